@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(runsafe VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Code-provision engine for the running safety of railway vehicles on structures")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Tests, benchmarks and install default to ON only when runsafe is the top project (fmt, CLI11).
+option(RUNSAFE_BUILD_TESTS "Build the unit tests" ${PROJECT_IS_TOP_LEVEL})
+option(RUNSAFE_BUILD_BENCH "Build the Google Benchmark targets" ${PROJECT_IS_TOP_LEVEL})
+option(RUNSAFE_INSTALL "Generate the install target" ${PROJECT_IS_TOP_LEVEL})
+option(RUNSAFE_WARNINGS_AS_ERRORS "Treat warnings as errors (CI)" OFF)
+
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(OpenSSL REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Warnings live on an unexported interface target; only our own targets link it.
+add_library(runsafe_warnings INTERFACE)
+target_compile_options(runsafe_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wfloat-conversion
+                       -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
+if(RUNSAFE_WARNINGS_AS_ERRORS)
+  target_compile_options(runsafe_warnings INTERFACE -Werror)
+endif()
+
+option(RUNSAFE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+if(RUNSAFE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Where the shipped data lives in the build tree; installed data goes under share/runsafe.
+set(RUNSAFE_SOURCE_DATA_DIR "${PROJECT_SOURCE_DIR}")
+set(RUNSAFE_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder with third-party reference records")
+
+add_subdirectory(kernel)
+add_subdirectory(plugins)
+add_subdirectory(cli)
+
+if(RUNSAFE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RUNSAFE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

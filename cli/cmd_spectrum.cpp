@@ -1,0 +1,155 @@
+// runsafe spectrum: PGA, PGV, SI under the named presets and a user definition; CSV spectrum.
+#include <fmt/format.h>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "runsafe/demo.hpp"
+#include "runsafe/error.hpp"
+#include "runsafe/records.hpp"
+#include "runsafe/si.hpp"
+#include "runsafe/signal.hpp"
+#include "runsafe/spectrum.hpp"
+
+namespace runsafe::cli {
+namespace {
+
+struct SpectrumArgs {
+  std::string file;
+  std::string format = "auto";
+  std::string units;
+  double dt = 0.0;
+  int column = -1;
+  std::string component;
+  bool json = false;
+  std::string csv;
+  // user-defined SI
+  std::string si_kind = "PSV";
+  double si_damping = 0.05;
+  double si_t1 = 0.1, si_t2 = 2.5, si_step = 0.01;
+  std::string si_norm = "none";
+  double csv_damping = 0.05;
+};
+
+nlohmann::json si_json(const SiResult& r) {
+  const auto& d = r.definition;
+  return {{"name", d.name},
+          {"value", r.display_value()},
+          {"unit", d.display_unit()},
+          {"definition",
+           {{"spectrum", spectrum_kind_name(d.spectrum)},
+            {"damping", d.damping},
+            {"t1_s", d.t1},
+            {"t2_s", d.t2},
+            {"step_s", d.step},
+            {"rule", d.rule},
+            {"normalisation", d.normalisation == SiNormalisation::none ? "1" : "1/(T2-T1)"},
+            {"text", d.describe()}}}};
+}
+
+int run(const SpectrumArgs& a) {
+  Motion m = [&] {
+    if (a.file.empty()) return demo_motion();
+    RecordOptions o;
+    o.format = a.format;
+    if (!a.units.empty()) o.unit = parse_accel_unit(a.units);
+    if (a.dt > 0.0) o.dt = a.dt;
+    o.column = a.column;
+    o.component = a.component;
+    return read_record(a.file, o);
+  }();
+
+  SiDefinition user;
+  user.name = "user";
+  user.spectrum = parse_spectrum_kind(a.si_kind);
+  user.damping = a.si_damping;
+  user.t1 = a.si_t1;
+  user.t2 = a.si_t2;
+  user.step = a.si_step;
+  if (a.si_norm == "none")
+    user.normalisation = SiNormalisation::none;
+  else if (a.si_norm == "range")
+    user.normalisation = SiNormalisation::per_range;
+  else
+    throw Error(fmt::format("--si-norm must be 'none' or 'range', got '{}'", a.si_norm));
+
+  const std::vector<SiDefinition> defs = {housner_si(0.05), japanese_si(), user};
+  std::vector<SiResult> res;
+  for (const auto& d : defs) res.push_back(spectral_intensity(m, d));
+  const double pga = m.pga(), v = pgv(m);
+
+  if (!a.csv.empty()) {
+    const auto periods = period_grid(0.1, 2.5, 0.01);
+    const Spectrum s = response_spectrum(m, periods, a.csv_damping);
+    const std::string tmp = a.csv + ".tmp";
+    {
+      std::ofstream out(tmp);
+      if (!out) throw Error(fmt::format("{}: cannot write the spectrum CSV", a.csv));
+      out << fmt::format("# response spectrum of {} (h = {:g})\n", m.provenance().source, a.csv_damping);
+      out << "T_s,SD_m,SV_mps,PSV_mps,PSA_mps2,SA_mps2\n";
+      for (std::size_t k = 0; k < periods.size(); ++k)
+        out << fmt::format("{:.4f},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n", periods[k], s.sd[k],
+                           s.sv[k], s.psv[k], s.psa[k], s.sa[k]);
+      if (!out) throw Error(fmt::format("{}: write failed", a.csv));
+    }
+    std::filesystem::rename(tmp, a.csv);  // nothing half-written under the final name
+  }
+
+  if (a.json) {
+    nlohmann::json j;
+    j["motion"] = {{"source", m.provenance().source},
+                   {"format", m.provenance().format},
+                   {"sha256", m.provenance().sha256},
+                   {"dt_s", m.dt()},
+                   {"samples", m.size()},
+                   {"duration_s", m.duration()}};
+    j["pga"] = {{"value", pga * 100.0}, {"unit", "cm/s2"}};
+    j["pgv"] = {{"value", v * 100.0}, {"unit", "cm/s"}, {"baseline", "none"}};
+    j["si"] = nlohmann::json::array();
+    for (const auto& r : res) j["si"].push_back(si_json(r));
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << fmt::format("motion   {}\n", m.provenance().source);
+  std::cout << fmt::format("         {} samples, dt = {:g} s, duration {:.2f} s\n", m.size(), m.dt(),
+                           m.duration());
+  std::cout << fmt::format("PGA      {:10.3f} gal\n", pga * 100.0);
+  std::cout << fmt::format("PGV      {:10.3f} cm/s  (trapezoid, no baseline correction)\n", v * 100.0);
+  for (const auto& r : res)
+    std::cout << fmt::format("SI {:<7}{:10.3f} {:<5} {}\n", r.definition.name, r.display_value(),
+                             r.definition.display_unit(), r.definition.describe());
+  return 0;
+}
+
+const Registrar reg("spectrum", 10, [](CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<SpectrumArgs>();
+  auto* c = app.add_subcommand("spectrum", "PGA, PGV and SI of a record (or the built-in demo motion)");
+  c->add_option("file", args->file, "record file (plain text/CSV: t,a or one column with --dt); "
+                                    "omit for the built-in demo motion");
+  c->add_option("--format", args->format, "record format (auto, plain, ...)")->capture_default_str();
+  c->add_option("--units", args->units, "acceleration unit of a plain file: gal, m/s2, g (default gal)");
+  c->add_option("--dt", args->dt, "time step of a one-column file [s]");
+  c->add_option("--column", args->column, "0-based acceleration column of a plain file");
+  c->add_option("--component", args->component, "component of a multi-component file (NS, EW, UD)");
+  c->add_flag("--json", args->json, "print JSON with units and each SI's definition");
+  c->add_option("--csv", args->csv, "write the spectrum T, SD, SV, PSV, PSA, SA (0.1-2.5 s) to this CSV");
+  c->add_option("--csv-damping", args->csv_damping, "damping of the CSV spectrum")->capture_default_str();
+  c->add_option("--si-kind", args->si_kind, "user SI: spectrum PSV or SV")->capture_default_str();
+  c->add_option("--si-damping", args->si_damping, "user SI: damping ratio")->capture_default_str();
+  c->add_option("--si-t1", args->si_t1, "user SI: lower period [s]")->capture_default_str();
+  c->add_option("--si-t2", args->si_t2, "user SI: upper period [s]")->capture_default_str();
+  c->add_option("--si-step", args->si_step, "user SI: period step [s]")->capture_default_str();
+  c->add_option("--si-norm", args->si_norm, "user SI: normalisation 'none' (c=1) or 'range' (c=1/(T2-T1))")
+      ->capture_default_str();
+  c->footer(
+      "Examples:\n"
+      "  runsafe spectrum                                  # built-in demo motion\n"
+      "  runsafe spectrum kob.ns --units gal --json\n"
+      "  runsafe spectrum acc.txt --dt 0.01 --units g --csv spectrum.csv\n"
+      "  runsafe spectrum rec.csv --si-kind SV --si-damping 0.2 --si-norm range");
+  c->callback([args, &exit_code] { exit_code = run(*args); });
+});
+
+}  // namespace
+}  // namespace runsafe::cli

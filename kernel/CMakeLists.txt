@@ -1,0 +1,19 @@
+# The kernel: motions, exact SDOF response, spectra, SI, PV, filters, loading, assessment.
+# Sources are globbed so that each component can add its files without editing this list.
+file(GLOB_RECURSE RUNSAFE_KERNEL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+
+add_library(runsafe_kernel STATIC ${RUNSAFE_KERNEL_SOURCES})
+add_library(runsafe::kernel ALIAS runsafe_kernel)
+set_target_properties(runsafe_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME kernel
+                                                OUTPUT_NAME runsafe)
+target_include_directories(runsafe_kernel PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(runsafe_kernel
+  PRIVATE runsafe_warnings Eigen3::Eigen yaml-cpp OpenSSL::Crypto nlohmann_json::nlohmann_json
+          fmt::fmt Boost::headers ${CMAKE_DL_LIBS})
+target_compile_definitions(runsafe_kernel PRIVATE BOOST_DLL_USE_STD_FS)
+
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.hpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/include/runsafe/version.hpp @ONLY)

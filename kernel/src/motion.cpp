@@ -1,0 +1,63 @@
+#include "runsafe/motion.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "runsafe/error.hpp"
+
+namespace runsafe {
+
+std::string_view unit_name(AccelUnit u) noexcept {
+  switch (u) {
+    case AccelUnit::mps2: return "m/s2";
+    case AccelUnit::gal: return "gal";
+    case AccelUnit::g: return "g";
+  }
+  return "?";
+}
+
+AccelUnit parse_accel_unit(std::string_view text) {
+  std::string s(text);
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (s == "gal" || s == "cm/s2" || s == "cm/s^2" || s == "cm/s/s" || s == "cm/sec2" ||
+      s == "cm/sec^2")
+    return AccelUnit::gal;
+  if (s == "m/s2" || s == "m/s^2" || s == "mps2" || s == "m/s/s") return AccelUnit::mps2;
+  if (s == "g") return AccelUnit::g;
+  throw Error(fmt::format("unknown acceleration unit '{}' (expected gal, cm/s2, m/s2 or g)", text));
+}
+
+Motion::Motion(std::vector<double> samples, double dt, AccelUnit unit, double t0,
+               Provenance provenance)
+    : a_(std::move(samples)), dt_(dt), t0_(t0), prov_(std::move(provenance)) {
+  const std::string where = prov_.source.empty() ? std::string("motion") : prov_.source;
+  if (!std::isfinite(dt) || dt <= 0.0)
+    throw Error(fmt::format("{}: time step dt must be a finite number > 0, got {}", where, dt));
+  if (!std::isfinite(t0)) throw Error(fmt::format("{}: start time must be finite, got {}", where, t0));
+  if (a_.size() < 2)
+    throw Error(fmt::format("{}: a motion needs at least 2 samples, got {}", where, a_.size()));
+  const double f = to_mps2(unit);
+  for (std::size_t i = 0; i < a_.size(); ++i) {
+    if (!std::isfinite(a_[i]))
+      throw Error(fmt::format("{}: sample {} (t = {} s) is not a finite number ({})", where, i,
+                              t0 + dt * static_cast<double>(i), a_[i]));
+    a_[i] *= f;
+  }
+}
+
+std::vector<double> Motion::samples_in(AccelUnit unit) const {
+  std::vector<double> out(a_);
+  const double f = 1.0 / to_mps2(unit);
+  for (auto& x : out) x *= f;
+  return out;
+}
+
+double Motion::pga() const noexcept {
+  double m = 0.0;
+  for (double x : a_) m = std::max(m, std::abs(x));
+  return m;
+}
+
+}  // namespace runsafe

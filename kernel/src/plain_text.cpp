@@ -1,0 +1,117 @@
+#include "runsafe/plain_text.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+
+#include "runsafe/error.hpp"
+#include "runsafe/hash.hpp"
+
+namespace runsafe {
+
+namespace {
+
+bool is_comment(std::string_view s) {
+  const auto p = s.find_first_not_of(" \t\r");
+  if (p == std::string_view::npos) return true;
+  const char c = s[p];
+  return c == '#' || c == '%' || (c == '/' && p + 1 < s.size() && s[p + 1] == '/');
+}
+
+std::vector<std::string_view> split_fields(std::string_view s) {
+  std::vector<std::string_view> f;
+  std::size_t i = 0;
+  auto sep = [](char c) { return c == ',' || c == ';' || c == ' ' || c == '\t' || c == '\r'; };
+  while (i < s.size()) {
+    while (i < s.size() && sep(s[i]) && s[i] != ',' && s[i] != ';') ++i;
+    if (i >= s.size()) break;
+    std::size_t j = i;
+    while (j < s.size() && !sep(s[j])) ++j;
+    f.push_back(s.substr(i, j - i));
+    // consume trailing blanks and at most one comma/semicolon
+    while (j < s.size() && (s[j] == ' ' || s[j] == '\t' || s[j] == '\r')) ++j;
+    if (j < s.size() && (s[j] == ',' || s[j] == ';')) ++j;
+    i = j;
+  }
+  return f;
+}
+
+double parse_number(std::string_view tok, const std::string& name, std::size_t line, std::size_t col) {
+  if (!tok.empty() && tok.front() == '+') tok.remove_prefix(1);
+  double v = 0.0;
+  const auto r = std::from_chars(tok.data(), tok.data() + tok.size(), v);
+  if (r.ec != std::errc() || r.ptr != tok.data() + tok.size() || !std::isfinite(v))
+    throw InputError(name, line,
+                     fmt::format("column {}: expected a finite number, got \"{}\"", col + 1, tok));
+  return v;
+}
+
+}  // namespace
+
+Motion parse_plain_text(const std::string& text, const std::string& name,
+                        const PlainTextOptions& options) {
+  std::vector<double> t, a;
+  std::size_t ncols = 0, lineno = 0, first_line = 0;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (is_comment(line)) continue;
+    const auto f = split_fields(line);
+    if (ncols == 0) {
+      ncols = f.size();
+      first_line = lineno;
+      if (ncols > 2 && options.column < 0 && !options.dt)
+        throw InputError(name, lineno,
+                         fmt::format("{} columns: expected 1 (acceleration, with --dt) or 2 (time, "
+                                     "acceleration); choose the column explicitly",
+                                     ncols));
+    }
+    if (f.size() != ncols)
+      throw InputError(name, lineno,
+                       fmt::format("expected {} fields as on line {}, got {}", ncols, first_line,
+                                   f.size()));
+    const std::size_t acol = options.column >= 0 ? static_cast<std::size_t>(options.column) : ncols - 1;
+    if (acol >= ncols)
+      throw InputError(name, lineno, fmt::format("column {} requested, the line has {}", acol + 1, ncols));
+    a.push_back(parse_number(f[acol], name, lineno, acol));
+    if (ncols >= 2 && !options.dt) t.push_back(parse_number(f[0], name, lineno, 0));
+  }
+  if (a.size() < 2)
+    throw InputError(name, 0, fmt::format("expected at least 2 samples, found {}", a.size()));
+  double dt = 0.0, t0 = 0.0;
+  if (!t.empty()) {
+    t0 = t.front();
+    dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+    if (!(dt > 0.0)) throw InputError(name, first_line, "time column must increase");
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double expect = t0 + dt * static_cast<double>(i);
+      if (std::abs(t[i] - expect) > 1e-3 * dt)
+        throw InputError(name, 0,
+                         fmt::format("time step is not uniform: sample {} has t = {} s, expected {} s "
+                                     "(dt = {} s)",
+                                     i + 1, t[i], expect, dt));
+    }
+  } else {
+    if (!options.dt)
+      throw InputError(name, 0, "one-column record: the time step must be given (--dt)");
+    dt = *options.dt;
+  }
+  Provenance p;
+  p.source = name;
+  p.format = "plain";
+  p.sha256 = sha256_hex(text);
+  return Motion(std::move(a), dt, options.unit, t0, std::move(p));
+}
+
+Motion read_plain_text(const std::filesystem::path& file, const PlainTextOptions& options) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), 0, "cannot open the record file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_plain_text(ss.str(), file.string(), options);
+}
+
+}  // namespace runsafe

@@ -1,0 +1,1 @@
+# Provision and vehicle-model plugins (added by the plugin-kernel issue).

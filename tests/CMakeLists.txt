@@ -1,0 +1,30 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One Catch2 executable per component: tests/unit/test_<component>.cpp -> test_<component>.
+# Extra sources of a component may sit in tests/unit/<component>/ (globbed into that executable).
+set(RUNSAFE_TEST_SHARED_DIR "${RUNSAFE_SHARED_DIR}")
+file(GLOB RUNSAFE_UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp")
+foreach(src IN LISTS RUNSAFE_UNIT_TESTS)
+  get_filename_component(name ${src} NAME_WE)
+  string(REPLACE "test_" "" component ${name})
+  file(GLOB extra CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/${component}/*.cpp")
+  add_executable(${name} ${src} ${extra})
+  target_link_libraries(${name} PRIVATE runsafe::kernel runsafe_warnings Catch2::Catch2WithMain
+                                        Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_definitions(${name} PRIVATE
+    RUNSAFE_SHARED_DIR="${RUNSAFE_TEST_SHARED_DIR}"
+    RUNSAFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RUNSAFE_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    RUNSAFE_CLI="$<TARGET_FILE:runsafe>")
+  add_dependencies(${name} runsafe)
+  catch_discover_tests(${name} TEST_PREFIX "${component}: ")
+endforeach()
+
+# Components with extra wiring (plugins, install consumer, fuzzers) add their own CMake here.
+file(GLOB RUNSAFE_TEST_SUBDIRS CONFIGURE_DEPENDS LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt")
+foreach(f IN LISTS RUNSAFE_TEST_SUBDIRS)
+  get_filename_component(d ${f} DIRECTORY)
+  add_subdirectory(${d})
+endforeach()
