@@ -55,3 +55,33 @@ endif()
 if(RUNSAFE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# Install and export (plugin-kernel issue): kernel + built-in plugins + plugin API headers,
+# plugins under lib/runsafe/plugins (see plugins/CMakeLists.txt), data under share/runsafe, and a
+# relocatable runsafeConfig.cmake with the runsafe:: namespace.
+if(RUNSAFE_INSTALL)
+  include(CMakePackageConfigHelpers)
+  set(RUNSAFE_INSTALL_DATA_DIR "${CMAKE_INSTALL_DATADIR}/runsafe")
+  set(RUNSAFE_INSTALL_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/runsafe")
+  install(TARGETS runsafe_kernel runsafe_plugin_api runsafe_builtin_plugins runsafe_warnings
+          EXPORT runsafeTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY kernel/include/runsafe plugins/api/runsafe DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          FILES_MATCHING PATTERN "*.hpp")
+  install(FILES ${PROJECT_BINARY_DIR}/kernel/include/runsafe/version.hpp
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/runsafe)
+  install(DIRECTORY provisions/ DESTINATION ${RUNSAFE_INSTALL_DATA_DIR}/provisions
+          FILES_MATCHING PATTERN "*.yaml")
+  install(DIRECTORY ground_classes/ DESTINATION ${RUNSAFE_INSTALL_DATA_DIR}/ground_classes)
+  install(EXPORT runsafeTargets NAMESPACE runsafe:: DESTINATION ${RUNSAFE_INSTALL_CMAKE_DIR})
+  configure_package_config_file(cmake/runsafeConfig.cmake.in
+    ${PROJECT_BINARY_DIR}/runsafeConfig.cmake INSTALL_DESTINATION ${RUNSAFE_INSTALL_CMAKE_DIR}
+    PATH_VARS RUNSAFE_INSTALL_DATA_DIR RUNSAFE_INSTALL_PLUGIN_DIR)
+  # Pre-1.0: a minor bump may break the API (the plugin ABI is versioned separately).
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/runsafeConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/runsafeConfig.cmake ${PROJECT_BINARY_DIR}/runsafeConfigVersion.cmake
+          DESTINATION ${RUNSAFE_INSTALL_CMAKE_DIR})
+endif()

@@ -20,6 +20,7 @@ struct SpectrumArgs {
   std::string format = "auto";
   std::string units;
   double dt = 0.0;
+  bool dt_given = false;  // --dt present (so --dt 0 or --dt -1 reaches validation)
   int column = -1;
   std::string component;
   bool json = false;
@@ -54,7 +55,7 @@ int run(const SpectrumArgs& a) {
     RecordOptions o;
     o.format = a.format;
     if (!a.units.empty()) o.unit = parse_accel_unit(a.units);
-    if (a.dt > 0.0) o.dt = a.dt;
+    if (a.dt_given) o.dt = a.dt;
     o.column = a.column;
     o.component = a.component;
     return read_record(a.file, o);
@@ -129,7 +130,7 @@ const Registrar reg("spectrum", 10, [](CLI::App& app, int& exit_code) {
                                     "omit for the built-in demo motion");
   c->add_option("--format", args->format, "record format (auto, plain, ...)")->capture_default_str();
   c->add_option("--units", args->units, "acceleration unit of a plain file: gal, m/s2, g (default gal)");
-  c->add_option("--dt", args->dt, "time step of a one-column file [s]");
+  auto* dt_opt = c->add_option("--dt", args->dt, "time step of a one-column file [s]");
   c->add_option("--column", args->column, "0-based acceleration column of a plain file");
   c->add_option("--component", args->component, "component of a multi-component file (NS, EW, UD)");
   c->add_flag("--json", args->json, "print JSON with units and each SI's definition");
@@ -148,7 +149,10 @@ const Registrar reg("spectrum", 10, [](CLI::App& app, int& exit_code) {
       "  runsafe spectrum kob.ns --units gal --json\n"
       "  runsafe spectrum acc.txt --dt 0.01 --units g --csv spectrum.csv\n"
       "  runsafe spectrum rec.csv --si-kind SV --si-damping 0.2 --si-norm range");
-  c->callback([args, &exit_code] { exit_code = run(*args); });
+  c->callback([args, dt_opt, &exit_code] {
+    args->dt_given = dt_opt->count() > 0;
+    exit_code = run(*args);
+  });
 });
 
 }  // namespace

@@ -1,1 +1,91 @@
-# Provision and vehicle-model plugins (added by the plugin-kernel issue).
+# Provision and vehicle-model plugins. Each plugin lives in its own subfolder with a CMakeLists.txt;
+# the plugin API headers are in plugins/api/runsafe/ (target runsafe::plugin_api).
+add_library(runsafe_plugin_api INTERFACE)
+add_library(runsafe::plugin_api ALIAS runsafe_plugin_api)
+set_target_properties(runsafe_plugin_api PROPERTIES EXPORT_NAME plugin_api)
+target_include_directories(runsafe_plugin_api INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/api>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(runsafe_plugin_api INTERFACE cxx_std_20)
+
+# Plugins built in this tree land where an installed tree keeps them (lib/runsafe/plugins), so the
+# kernel can find them from the build tree too (the path is compiled in, see kernel/CMakeLists.txt).
+set(RUNSAFE_BUILD_PLUGIN_DIR "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/runsafe/plugins"
+    CACHE INTERNAL "Plugin modules in the build tree")
+set(RUNSAFE_INSTALL_PLUGIN_DIR "${CMAKE_INSTALL_LIBDIR}/runsafe/plugins"
+    CACHE INTERNAL "Plugin modules, relative to the install prefix")
+set(RUNSAFE_TEST_PLUGIN_DIR "${PROJECT_BINARY_DIR}/test-plugins"
+    CACHE INTERNAL "Deliberately broken test plugins (never installed)")
+set_property(GLOBAL PROPERTY RUNSAFE_BUILTIN_PLUGIN_IDS "")
+
+# runsafe_add_plugin(<id> SOURCES <src>... [TEST] [NO_BUILTIN] [MODULE_DEFINITIONS <def>...])
+#   <id>: a C identifier (e.g. provision_sinusoid). Builds, from the same sources,
+#   - MODULE target runsafe_<id> (file runsafe_<id>.so) with RUNSAFE_PLUGIN_MODULE, hidden
+#     visibility, in lib/runsafe/plugins (TEST: in test-plugins/, not installed);
+#   - OBJECT target runsafe_builtin_<id> with RUNSAFE_PLUGIN_BUILTIN_ID=<id>; unless TEST or
+#     NO_BUILTIN it joins the built-in registry runsafe::builtin_plugins.
+function(runsafe_add_plugin id)
+  cmake_parse_arguments(P "TEST;NO_BUILTIN" "" "SOURCES;LINK" ${ARGN})
+  set(mod runsafe_${id})
+  add_library(${mod} MODULE ${P_SOURCES})
+  set_target_properties(${mod} PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
+                                          VISIBILITY_INLINES_HIDDEN ON)
+  target_compile_definitions(${mod} PRIVATE RUNSAFE_PLUGIN_MODULE)
+  target_link_libraries(${mod} PRIVATE runsafe::plugin_api Boost::headers runsafe_warnings ${P_LINK})
+  if(P_TEST)
+    set_target_properties(${mod} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${RUNSAFE_TEST_PLUGIN_DIR}")
+  else()
+    set_target_properties(${mod} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${RUNSAFE_BUILD_PLUGIN_DIR}")
+    if(RUNSAFE_INSTALL)
+      install(TARGETS ${mod} LIBRARY DESTINATION ${RUNSAFE_INSTALL_PLUGIN_DIR})
+    endif()
+  endif()
+
+  set(obj runsafe_builtin_${id})
+  add_library(${obj} OBJECT ${P_SOURCES})
+  set_target_properties(${obj} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_definitions(${obj} PRIVATE RUNSAFE_PLUGIN_BUILTIN_ID=${id})
+  target_link_libraries(${obj} PRIVATE runsafe::plugin_api runsafe_warnings ${P_LINK})
+  if(NOT P_TEST AND NOT P_NO_BUILTIN)
+    set_property(GLOBAL APPEND PROPERTY RUNSAFE_BUILTIN_PLUGIN_IDS ${id})
+    set_property(GLOBAL APPEND PROPERTY RUNSAFE_BUILTIN_PLUGIN_LINKS ${P_LINK})
+  endif()
+endfunction()
+
+file(GLOB RUNSAFE_PLUGIN_DIRS CONFIGURE_DEPENDS LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt")
+foreach(f IN LISTS RUNSAFE_PLUGIN_DIRS)
+  get_filename_component(d ${f} DIRECTORY)
+  add_subdirectory(${d})
+endforeach()
+
+# The built-in registry: a generated table of every registered plugin's alias table, compiled with
+# the plugins' object files into one static library (no dlopen, no -rdynamic).
+get_property(ids GLOBAL PROPERTY RUNSAFE_BUILTIN_PLUGIN_IDS)
+list(SORT ids)
+set(decls "")
+set(entries "")
+set(objs "")
+foreach(id IN LISTS ids)
+  string(APPEND decls "const ::runsafe::BuiltinPlugin& ${id}();\n")
+  string(APPEND entries "      &runsafe_builtin::${id}(),\n")
+  list(APPEND objs $<TARGET_OBJECTS:runsafe_builtin_${id}>)
+endforeach()
+configure_file(builtin_registry.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_registry.cpp @ONLY)
+add_library(runsafe_builtin_plugins STATIC ${CMAKE_CURRENT_BINARY_DIR}/builtin_registry.cpp ${objs})
+add_library(runsafe::builtin_plugins ALIAS runsafe_builtin_plugins)
+set_target_properties(runsafe_builtin_plugins PROPERTIES EXPORT_NAME builtin_plugins
+                                                         OUTPUT_NAME runsafe_builtin_plugins
+                                                         POSITION_INDEPENDENT_CODE ON)
+# Object files do not carry their link dependencies: the registry library links them.
+get_property(links GLOBAL PROPERTY RUNSAFE_BUILTIN_PLUGIN_LINKS)
+if(links)
+  list(REMOVE_DUPLICATES links)
+endif()
+target_link_libraries(runsafe_builtin_plugins PUBLIC runsafe::plugin_api PRIVATE $<BUILD_INTERFACE:runsafe_warnings> ${links})
+
+# The kernel uses the plugin API types in its public headers and links the built-in registry, so
+# embedders get the plugins without dlopen. The search paths are compiled into one kernel source.
+target_link_libraries(runsafe_kernel PUBLIC runsafe::plugin_api runsafe::builtin_plugins)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/kernel/src/engine/plugin_paths.cpp
+  TARGET_DIRECTORY runsafe_kernel PROPERTIES COMPILE_DEFINITIONS
+  "RUNSAFE_BUILD_PLUGIN_DIR=\"${RUNSAFE_BUILD_PLUGIN_DIR}\";RUNSAFE_INSTALL_PLUGIN_DIR=\"${RUNSAFE_INSTALL_PLUGIN_DIR}\";RUNSAFE_INSTALL_PREFIX=\"${CMAKE_INSTALL_PREFIX}\";RUNSAFE_INSTALL_DATA_REL=\"${CMAKE_INSTALL_DATADIR}/runsafe\"")

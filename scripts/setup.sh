@@ -2,8 +2,8 @@
 # Installs the Debian 12 packages runsafe needs, only those that are missing (idempotent).
 set -euo pipefail
 pkgs=(cmake g++ make libeigen3-dev libyaml-cpp-dev libboost-dev catch2 libbenchmark-dev
-      libcli11-dev nlohmann-json3-dev libfmt-dev libssl-dev)
-pkgs+=("$@")  # callers may add optional packages (e.g. chromium for the report screenshot test)
+      libcli11-dev nlohmann-json3-dev libfmt-dev libssl-dev zlib1g-dev)
+pkgs+=("$@")  # callers add what only they need (the test suite: chromium, librsvg2-bin)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

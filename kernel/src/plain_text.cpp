@@ -1,6 +1,7 @@
 #include "runsafe/plain_text.hpp"
 
 #include <charconv>
+#include <optional>
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
@@ -48,17 +49,61 @@ double parse_number(std::string_view tok, const std::string& name, std::size_t l
   return v;
 }
 
+/// Unit named in a comment line next to "acc..." as "(g's)", "(gal)", "[m/s2]"; nullopt if none.
+std::optional<AccelUnit> unit_in_comment(std::string_view line) {
+  std::string s;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    // "²" (UTF-8 C2 B2) -> "2", lower-case ASCII
+    if (static_cast<unsigned char>(line[i]) == 0xC2 && i + 1 < line.size() &&
+        static_cast<unsigned char>(line[i + 1]) == 0xB2) {
+      s += '2';
+      ++i;
+      continue;
+    }
+    const char c = line[i];
+    s += (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
+  }
+  const auto acc = s.find("acc");
+  if (acc == std::string::npos) return std::nullopt;
+  for (std::size_t i = acc; i < s.size(); ++i) {
+    if (s[i] != '(' && s[i] != '[') continue;
+    const char close = s[i] == '(' ? ')' : ']';
+    const auto j = s.find(close, i + 1);
+    if (j == std::string::npos) break;
+    std::string inner = s.substr(i + 1, j - i - 1);
+    while (!inner.empty() && inner.front() == ' ') inner.erase(inner.begin());
+    while (!inner.empty() && inner.back() == ' ') inner.pop_back();
+    if (inner.size() > 2 && inner.compare(inner.size() - 2, 2, "'s") == 0) inner.resize(inner.size() - 2);
+    try {
+      return parse_accel_unit(inner);
+    } catch (const Error&) {
+      // not a unit, e.g. "(s)" or "(NS)": keep looking
+    }
+    i = j;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 Motion parse_plain_text(const std::string& text, const std::string& name,
                         const PlainTextOptions& options) {
   std::vector<double> t, a;
+  std::vector<std::size_t> line_of;  // line of each sample, for messages
+  std::optional<AccelUnit> comment_unit;
+  std::size_t comment_unit_line = 0;
   std::size_t ncols = 0, lineno = 0, first_line = 0;
   std::istringstream in(text);
   std::string line;
   while (std::getline(in, line)) {
     ++lineno;
-    if (is_comment(line)) continue;
+    if (is_comment(line)) {
+      if (options.detect_unit && ncols == 0 && !comment_unit) {
+        comment_unit = unit_in_comment(line);
+        if (comment_unit) comment_unit_line = lineno;
+      }
+      continue;
+    }
     const auto f = split_fields(line);
     if (ncols == 0) {
       ncols = f.size();
@@ -78,6 +123,7 @@ Motion parse_plain_text(const std::string& text, const std::string& name,
       throw InputError(name, lineno, fmt::format("column {} requested, the line has {}", acol + 1, ncols));
     a.push_back(parse_number(f[acol], name, lineno, acol));
     if (ncols >= 2 && !options.dt) t.push_back(parse_number(f[0], name, lineno, 0));
+    line_of.push_back(lineno);
   }
   if (a.size() < 2)
     throw InputError(name, 0, fmt::format("expected at least 2 samples, found {}", a.size()));
@@ -89,7 +135,7 @@ Motion parse_plain_text(const std::string& text, const std::string& name,
     for (std::size_t i = 0; i < t.size(); ++i) {
       const double expect = t0 + dt * static_cast<double>(i);
       if (std::abs(t[i] - expect) > 1e-3 * dt)
-        throw InputError(name, 0,
+        throw InputError(name, line_of[i],
                          fmt::format("time step is not uniform: sample {} has t = {} s, expected {} s "
                                      "(dt = {} s)",
                                      i + 1, t[i], expect, dt));
@@ -103,7 +149,12 @@ Motion parse_plain_text(const std::string& text, const std::string& name,
   p.source = name;
   p.format = "plain";
   p.sha256 = sha256_hex(text);
-  return Motion(std::move(a), dt, options.unit, t0, std::move(p));
+  const AccelUnit unit = comment_unit ? *comment_unit : options.unit;
+  p.notes = comment_unit ? fmt::format("values in {} (from the header comment on line {})",
+                                       unit_name(unit), comment_unit_line)
+                         : fmt::format("values in {}{}", unit_name(unit),
+                                       options.detect_unit ? " (default; no unit in the file)" : "");
+  return Motion(std::move(a), dt, unit, t0, std::move(p));
 }
 
 Motion read_plain_text(const std::filesystem::path& file, const PlainTextOptions& options) {

@@ -1,26 +1,144 @@
 #include "runsafe/records.hpp"
 
 #include <fmt/format.h>
+#include <fstream>
+#include <sstream>
 
+#include "records/text_scan.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/plain_text.hpp"
 
 namespace runsafe {
 
-std::vector<std::string> record_formats() { return {"plain"}; }
+namespace {
 
-std::string detect_record_format(const std::filesystem::path&) { return "plain"; }
+using namespace records_detail;
+
+struct Reader {
+  const char* name;
+  bool (*sniff)(std::string_view);
+  Motion (*parse)(std::string_view, const std::string&, const RecordOptions&);
+};
+
+Motion parse_plain(std::string_view bytes, const std::string& name, const RecordOptions& options) {
+  PlainTextOptions o;
+  o.unit = options.unit.value_or(AccelUnit::gal);
+  o.detect_unit = !options.unit.has_value();
+  o.dt = options.dt;
+  o.column = options.column;
+  return parse_plain_text(std::string(bytes), name, o);
+}
+
+/// Formats with no component field (plain, eqsig): record the caller's word for it.
+bool component_from_caller(Motion& m, const std::string& fmt_name, const RecordOptions& o) {
+  if (fmt_name != "plain" && fmt_name != "eqsig-txt") return false;
+  if (!o.component.empty()) {
+    m.provenance().component = o.component;
+    m.provenance().notes += fmt::format("{}component '{}' as given by the caller (not in the file)",
+                                        m.provenance().notes.empty() ? "" : "; ", o.component);
+  }
+  return true;
+}
+
+// Detection order matters: the specific formats first, plain last (it accepts almost anything).
+constexpr Reader kReaders[] = {
+    {"peer-at2", looks_like_peer_at2, parse_peer_at2},
+    {"knet", looks_like_knet, parse_knet},
+    {"jma-csv", looks_like_jma_csv, parse_jma_csv},
+    {"cosmos-v2", looks_like_cosmos_v2, parse_cosmos_v2},
+    {"eqsig-txt", looks_like_eqsig_txt, parse_eqsig_txt},
+    {"plain", nullptr, parse_plain},
+};
+
+std::string supported_list() {
+  std::string s;
+  for (const auto& r : kReaders) s += (s.empty() ? "" : ", ") + std::string(r.name);
+  return s;
+}
+
+/// "NS", "EW", "UD" for a component label such as "N-S", "090", "360", "UP"; empty if unknown.
+std::string compass(const std::string& label) {
+  const std::string u = upper(trim(label));
+  if (u == "NS" || u == "N-S" || u == "N" || u == "EW" || u == "E-W" || u == "E" || u == "UD" ||
+      u == "U-D" || u == "UP" || u == "Z" || u == "V" || u == "VER" || u == "VERT")
+    return u[0] == 'N' ? "NS" : u[0] == 'E' ? "EW" : "UD";
+  // Azimuth in degrees (PEER "090", "360", "090 (CUE)"): NS for 0/180/360, EW for 90/270.
+  std::size_t i = 0;
+  while (i < u.size() && u[i] >= '0' && u[i] <= '9') ++i;
+  if (i > 0 && i <= 3 && (i == u.size() || u[i] == ' ')) {
+    const int az = std::stoi(u.substr(0, i));
+    if (az % 180 == 0) return "NS";
+    if (az % 180 == 90) return "EW";
+  }
+  return {};
+}
+
+/// Single-component formats: a requested component must be the one in the file.
+void check_component(const Motion& m, const std::string& fmt_name, const RecordOptions& o,
+                     const std::string& name) {
+  if (o.component.empty() || fmt_name == "jma-csv") return;
+  const std::string want = upper(trim(o.component));
+  const std::string& have = m.provenance().component;
+  const std::string hc = compass(have);
+  if (upper(trim(have)) == want || (!hc.empty() && hc == compass(want))) return;
+  if (have.empty())
+    throw InputError(name, 0,
+                     fmt::format("{}: component '{}' requested, but the file does not state its "
+                                 "component; omit the component option",
+                                 fmt_name, o.component));
+  throw InputError(name, 0,
+                   fmt::format("{}: component '{}' requested, but this single-component file holds "
+                               "'{}'{}",
+                               fmt_name, o.component, have,
+                               hc.empty() || hc == have ? "" : " (" + hc + ")"));
+}
+
+}  // namespace
+
+std::vector<std::string> record_formats() {
+  std::vector<std::string> v;
+  for (const auto& r : kReaders) v.emplace_back(r.name);
+  return v;
+}
+
+std::string detect_record_format_bytes(std::string_view bytes, std::string_view) {
+  for (const auto& r : kReaders)
+    if (r.sniff && r.sniff(bytes)) return r.name;
+  return "plain";
+}
+
+namespace {
+std::string read_bytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), 0, "cannot open the record file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw InputError(file.string(), 0, "read error");
+  return ss.str();
+}
+}  // namespace
+
+std::string detect_record_format(const std::filesystem::path& file) {
+  return detect_record_format_bytes(read_bytes(file), file.string());
+}
+
+Motion parse_record(std::string_view bytes, std::string_view name_view, const RecordOptions& options) {
+  const std::string name(name_view);
+  const std::string fmt_name =
+      options.format == "auto" || options.format.empty() ? detect_record_format_bytes(bytes, name)
+                                                         : options.format;
+  for (const auto& r : kReaders) {
+    if (fmt_name != r.name) continue;
+    Motion m = r.parse(bytes, name, options);
+    if (!component_from_caller(m, fmt_name, options)) check_component(m, fmt_name, options, name);
+    return m;
+  }
+  throw Error(fmt::format("{}: unknown record format '{}' (supported: auto, {})", name, fmt_name,
+                          supported_list()));
+}
 
 Motion read_record(const std::filesystem::path& file, const RecordOptions& options) {
-  const std::string fmt_name = options.format == "auto" ? detect_record_format(file) : options.format;
-  if (fmt_name == "plain") {
-    PlainTextOptions o;
-    if (options.unit) o.unit = *options.unit;
-    o.dt = options.dt;
-    o.column = options.column;
-    return read_plain_text(file, o);
-  }
-  throw Error(fmt::format("{}: unknown record format '{}' (supported: plain)", file.string(), fmt_name));
+  return parse_record(read_bytes(file), file.string(), options);
 }
 
 }  // namespace runsafe

@@ -31,8 +31,11 @@ const char* SiDefinition::display_unit() const noexcept {
 std::string SiDefinition::describe() const {
   const std::string c =
       normalisation == SiNormalisation::per_range ? fmt::format("1/{:g} · ", t2 - t1) : "";
-  return fmt::format("SI = {}∫_{:g}^{:g} {}(T; h={:.2f}) dT, {}, ΔT={:g} s [{}]", c, t1, t2,
-                     spectrum_kind_name(spectrum), damping, rule, step, display_unit());
+  // Two decimals ("h=0.05", "h=0.20") unless that would round the damping (h = 0.025 stays 0.025).
+  const bool two = std::abs(damping * 100.0 - std::round(damping * 100.0)) < 1e-9;
+  const std::string hs = two ? fmt::format("{:.2f}", damping) : fmt::format("{:g}", damping);
+  return fmt::format("SI = {}∫_{:g}^{:g} {}(T; h={}) dT, {}, ΔT={:g} s [{}]", c, t1, t2,
+                     spectrum_kind_name(spectrum), hs, rule, step, display_unit());
 }
 
 SiDefinition housner_si(double h) {

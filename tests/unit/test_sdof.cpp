@@ -1,7 +1,10 @@
 // Exact SDOF recurrence: closed forms (free vibration, harmonic steady state, step, ramp),
-// dt-independence, and the bank against the single-oscillator path.
+// dt-independence, the coefficients against an independent Nigam-Jennings closed form over
+// dt/T = 1e-4..10, and the bank against the single-oscillator path. Each test prints the error
+// it achieved (run with -s).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <complex>
 #include <numbers>
 
 #include "runsafe/error.hpp"
@@ -31,6 +34,7 @@ TEST_CASE("step response matches the closed form to 1e-9") {
     maxerr = std::max(maxerr, std::abs(r.displacement[i] - u) / (a0 / (w * w)));
     maxerr = std::max(maxerr, std::abs(r.velocity[i] - v) / (a0 / w));
   }
+  INFO("max error " << maxerr);
   CHECK(maxerr < 1e-9);
 }
 
@@ -52,6 +56,7 @@ TEST_CASE("ramp response matches the closed form to 1e-9") {
     const double scale = s / (w * w) * dt * static_cast<double>(n);
     maxerr = std::max(maxerr, std::abs(r.displacement[i] - u) / scale);
   }
+  INFO("max error " << maxerr);
   CHECK(maxerr < 1e-9);
 }
 
@@ -71,30 +76,80 @@ TEST_CASE("free vibration after a pulse decays at the damped frequency") {
     const double u = e * (u2 * std::cos(wd * t) + (v2 + h * w * u2) / wd * std::sin(wd * t));
     maxerr = std::max(maxerr, std::abs(r.displacement[i] - u));
   }
+  INFO("max relative error " << maxerr / std::abs(u2));
   CHECK(maxerr / std::abs(u2) < 1e-9);
 }
 
 TEST_CASE("harmonic steady state: amplitude and phase to 1e-9") {
-  // a_g = −A sin(Ωt); start from the exact steady state is not possible (at rest), so run long
-  // with h = 0.2 until the transient has decayed below 1e-12 and compare with the steady state.
-  const double T = 0.8, h = 0.2, A = 1.0, Tf = 1.1, dt = 0.001;
-  const double w = 2 * pi / T, W = 2 * pi / Tf;
-  const std::size_t n = 60000;  // 60 s; transient e^{-hωt} ~ e^{-94}
+  // The recurrence is exact for the piecewise-linear (PL) interpolant of the samples, so its
+  // steady state under a sampled sine is the steady state under that PL input, not under the sine.
+  // Construct it independently: with dt = Tf/N the PL interpolant of sin(Ωt_j) is periodic and,
+  // by Poisson summation, equals Σ_m sinc²(1/N + m)·e^{iν_m t} (imaginary part), ν_m = Ω + 2πm/dt
+  // (the triangle kernel's transform is sinc²). Each harmonic has the closed-form steady state
+  // u = −e^{iνt}/(ω² − ν² + 2ihων). The sum converges like m⁻⁴ (u) and m⁻³ (u̇).
+  const double T = 0.8, h = 0.2, A = 1.0;
+  const double dt = 1.0 / 1024.0;  // exact binary step, so t_j = j·dt is exact
+  const int N = 1126;              // forcing period Tf = N·dt ≈ 1.0996 s
+  const double w = 2 * pi / T, W = 2 * pi / (N * dt);
+  const std::size_t n = 64 * 1024;  // 64 s; transient e^{−hωt} ~ e^{−100}, compare the last 4 cycles
   std::vector<double> a(n);
-  for (std::size_t i = 0; i < n; ++i) a[i] = -A * std::sin(W * dt * static_cast<double>(i));
+  for (std::size_t i = 0; i < n; ++i)
+    a[i] = -A * std::sin(2 * pi * static_cast<double>(i % N) / N);
   const auto r = sdof_response(Motion(a, dt), T, h);
-  const double den = std::sqrt(std::pow(w * w - W * W, 2) + std::pow(2 * h * w * W, 2));
-  const double amp = A / den, phase = std::atan2(2 * h * w * W, w * w - W * W);
-  double maxerr = 0.0;
-  for (std::size_t i = n - 5000; i < n; ++i) {
-    const double t = dt * static_cast<double>(i);
-    const double u = amp * std::sin(W * t - phase);
-    maxerr = std::max(maxerr, std::abs(r.displacement[i] - u) / amp);
+
+  // Complex amplitudes (at t = 0) of u and u̇ for the input −A·Im(PL interpolant of e^{iΩt}).
+  using ld = long double;
+  const ld pil = std::numbers::pi_v<long double>;
+  std::complex<ld> U = 0, V = 0, U0 = 0;
+  const int M = 20000;
+  auto term = [&](int m) {
+    const ld x = pil * (1.0L / N + m);
+    const ld sinc2 = std::pow(std::sin(x) / x, 2);
+    const ld nu = static_cast<ld>(W) + 2 * pil * m / static_cast<ld>(dt);
+    const ld wl = w;
+    const std::complex<ld> H = -1.0L / std::complex<ld>(wl * wl - nu * nu, 2 * h * wl * nu);
+    U += sinc2 * H;
+    V += sinc2 * H * std::complex<ld>(0, nu);
+    if (m == 0) U0 = H;
+  };
+  for (int k = M; k >= 1; --k) {  // smallest terms first
+    term(k);
+    term(-k);
   }
-  // The piecewise-linear interpolation of the sine is the only approximation: O((Ωdt)²/12) ~ 3e-6
-  // of the input, so compare with the exact response to the interpolated input instead: the
-  // error bound below is the interpolation error, and the dt-independence test checks exactness.
-  CHECK(maxerr < 1e-5);
+  term(0);
+  // Real response to −A·sin: u(t) = −A·Im(U e^{iΩt}).
+  const double amp = static_cast<double>(A * std::abs(U));
+  double maxu = 0.0, maxv = 0.0;
+  for (std::size_t i = n - 4 * N; i < n; ++i) {
+    const ld ph = 2 * pil * static_cast<ld>(i % N) / N;
+    const std::complex<ld> e(std::cos(ph), std::sin(ph));
+    const double u = static_cast<double>(-A * (U * e).imag());
+    const double v = static_cast<double>(-A * (V * e).imag());
+    maxu = std::max(maxu, std::abs(r.displacement[i] - u) / amp);
+    maxv = std::max(maxv, std::abs(r.velocity[i] - v) / (amp * W));
+  }
+  INFO("max relative error u: " << maxu << ", u': " << maxv);
+  CHECK(maxu < 1e-9);
+  CHECK(maxv < 1e-9);
+
+  // Amplitude and phase of the fundamental: the classical closed form for the pure sine, reduced
+  // by the PL interpolation factor sinc²(1/N); the remaining harmonics are aliases of ν_0 at the
+  // samples. The classical amplitude A/√((ω²−Ω²)² + (2hωΩ)²) and phase atan2(2hωΩ, ω²−Ω²):
+  const double den = std::sqrt(std::pow(w * w - W * W, 2) + std::pow(2 * h * w * W, 2));
+  const double phase = std::atan2(2 * h * w * W, w * w - W * W);
+  CHECK(std::abs(static_cast<double>(std::abs(U0)) * den - 1.0) < 1e-14);
+  CHECK(std::abs(static_cast<double>(std::arg(-U0)) + phase) < 1e-14);
+  // ...and the recurrence's response to the sampled sine differs from the pure-sine steady state
+  // only by the interpolation error, O((Ωdt)²/12) ≈ 1e-6 here: a sanity bound, not exactness.
+  double maxsine = 0.0;
+  for (std::size_t i = n - 4 * N; i < n; ++i) {
+    const double t = dt * static_cast<double>(i);
+    maxsine = std::max(maxsine, std::abs(r.displacement[i] - A / den * std::sin(W * t - phase)) /
+                                    (A / den));
+  }
+  INFO("pure-sine steady state deviation: " << maxsine);
+  CHECK(maxsine < 1e-5);
+  CHECK(maxsine > 1e-8);  // the interpolation effect is real: the exact check above is not vacuous
 }
 
 TEST_CASE("exact recurrence is dt-independent for piecewise-linear input") {
@@ -115,6 +170,7 @@ TEST_CASE("exact recurrence is dt-independent for piecewise-linear input") {
     maxerr = std::max(maxerr, std::abs(rc.displacement[i] - rf.displacement[4 * i]));
     maxerr = std::max(maxerr, std::abs(rc.velocity[i] - rf.velocity[4 * i]) / (2 * pi / T));
   }
+  INFO("max relative difference " << maxerr / scale);
   CHECK(maxerr / scale < 1e-11);
 }
 
@@ -154,4 +210,85 @@ TEST_CASE("invalid oscillator parameters are rejected with a message") {
   CHECK_THROWS_WITH(sdof_coefficients(1.0, -0.1, 0.01), Catch::Contains("damping"));
   CHECK_THROWS_WITH(sdof_coefficients(1.0, 0.05, 0.0), Catch::Contains("time step"));
   CHECK_THROWS_WITH(sdof_coefficients(std::nan(""), 0.05, 0.01), Catch::Contains("period"));
+}
+
+namespace {
+// Independent closed form of the Nigam & Jennings (1969) coefficients for 0 < h < 1, written out
+// term by term from the paper's formulas (not from the kernel's matrix exponential), evaluated in
+// long double because the Γ terms cancel like 1/(ω dt)² at small steps.
+struct NjRef {
+  long double a11, a12, a21, a22, b0u, b1u, b0v, b1v;
+};
+NjRef nigam_jennings(long double T, long double h, long double dt) {
+  const long double w = 2 * std::numbers::pi_v<long double> / T;
+  const long double sq = std::sqrt(1 - h * h), wd = w * sq;
+  const long double E = std::exp(-h * w * dt), S = std::sin(wd * dt), C = std::cos(wd * dt);
+  NjRef r{};
+  r.a11 = E * (h / sq * S + C);
+  r.a12 = E * S / wd;
+  r.a21 = -w / sq * E * S;
+  r.a22 = E * (C - h / sq * S);
+  const long double t1 = (2 * h * h - 1) / (w * w * dt), t2 = 2 * h / (w * w * w * dt);
+  r.b0u = E * ((t1 + h / w) * S / wd + (t2 + 1 / (w * w)) * C) - t2;
+  r.b1u = -E * (t1 * S / wd + t2 * C) - 1 / (w * w) + t2;
+  r.b0v = E * ((t1 + h / w) * (C - h / sq * S) - (t2 + 1 / (w * w)) * (wd * S + h * w * C)) +
+          1 / (w * w * dt);
+  r.b1v = -E * (t1 * (C - h / sq * S) - t2 * (wd * S + h * w * C)) - 1 / (w * w * dt);
+  return r;
+}
+}  // namespace
+
+TEST_CASE("coefficients equal the independent Nigam-Jennings closed form, dt/T = 1e-4..10") {
+  // Each coefficient is compared relative to its natural scale at that step, so entries that pass
+  // through zero at some dt/T (e.g. Φ11 = cos-like) are not divided by ~0: Φ by (1, 1/ω, ω, 1),
+  // Γ by the norm of its (u, u̇·1/ω) column pair.
+  double worst = 0.0, worst_ratio = 0.0;
+  for (double h : {0.0001, 0.02, 0.05, 0.2, 0.5, 0.9}) {
+    for (int k = 0; k <= 50; ++k) {
+      const double ratio = std::pow(10.0, -4.0 + 5.0 * k / 50.0);  // dt/T from 1e-4 to 10
+      const double T = 0.7, dt = ratio * T;
+      const auto c = sdof_coefficients(T, h, dt);
+      const auto r = nigam_jennings(T, h, dt);
+      const double w = 2 * pi / T;
+      auto err = [&](double got, long double ref, double scale) {
+        return std::abs(got - static_cast<double>(ref)) / scale;
+      };
+      const double sb0 = std::hypot(static_cast<double>(r.b0u), static_cast<double>(r.b0v) / w);
+      const double sb1 = std::hypot(static_cast<double>(r.b1u), static_cast<double>(r.b1v) / w);
+      const double e = std::max({err(c.a11, r.a11, 1.0), err(c.a12, r.a12, 1.0 / w),
+                                 err(c.a21, r.a21, w), err(c.a22, r.a22, 1.0),
+                                 err(c.b0u, r.b0u, sb0), err(c.b0v, r.b0v, sb0 * w),
+                                 err(c.b1u, r.b1u, sb1), err(c.b1v, r.b1v, sb1 * w)});
+      if (e > worst) {
+        worst = e;
+        worst_ratio = ratio;
+      }
+    }
+  }
+  INFO("worst scaled coefficient difference " << worst << " at dt/T = " << worst_ratio);
+  CHECK(worst < 1e-12);
+}
+
+TEST_CASE("free vibration: velocity follows the closed form too") {
+  const double T = 1.1, h = 0.07, dt = 0.01, u0 = 0.02;
+  // Set up an initial state by a half-sine pulse, then compare the free phase (u and u̇).
+  std::vector<double> a(3000, 0.0);
+  for (int i = 0; i <= 20; ++i) a[i] = std::sin(pi * i / 20.0) * u0 * 100;
+  const auto r = sdof_response(Motion(a, dt), T, h);
+  const double w = 2 * pi / T, wd = w * std::sqrt(1 - h * h);
+  const std::size_t i0 = 20;
+  const double ua = r.displacement[i0], va = r.velocity[i0];
+  double maxerr = 0.0, scale = std::hypot(ua, va / w);
+  for (std::size_t i = i0; i < a.size(); ++i) {
+    const double t = dt * static_cast<double>(i - i0), e = std::exp(-h * w * t);
+    const double B = (va + h * w * ua) / wd;
+    const double u = e * (ua * std::cos(wd * t) + B * std::sin(wd * t));
+    const double v = e * (-h * w * (ua * std::cos(wd * t) + B * std::sin(wd * t)) +
+                          wd * (-ua * std::sin(wd * t) + B * std::cos(wd * t)));
+    maxerr = std::max({maxerr, std::abs(r.displacement[i] - u) / scale,
+                       std::abs(r.velocity[i] - v) / (scale * w)});
+  }
+  INFO("max scaled error " << maxerr);
+  INFO("max error " << maxerr);
+  CHECK(maxerr < 1e-9);
 }

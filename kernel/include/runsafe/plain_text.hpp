@@ -13,6 +13,9 @@ struct PlainTextOptions {
   AccelUnit unit = AccelUnit::gal;  ///< unit of the acceleration column
   std::optional<double> dt;         ///< required for one-column files; checked against t if given
   int column = -1;                  ///< 0-based acceleration column; −1: last column
+  /// Take the unit from a header comment such as "# Time (s),Acceleration (g's)" when present
+  /// (then `unit` is only the fallback); the unit used is stated in Provenance::notes.
+  bool detect_unit = false;
 };
 
 /// Parses plain text: lines starting with '#', '%' or '//' and blank lines are comments;

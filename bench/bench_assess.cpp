@@ -1,0 +1,115 @@
+// Assessment speed: one assess() from a warm engine (new T_eq uncached, and cached), and a cold
+// `runsafe check` process including plugin loading (std::system loop).
+// Targets (issue 4): warm assessment of a new T_eq < 5 ms for 3 motions of 4,000 points;
+// cold CLI < 100 ms. Run: build/bench/bench_assess
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "runsafe/demo.hpp"
+#include "runsafe/engine.hpp"
+#include "runsafe/ground.hpp"
+#include "runsafe/hash.hpp"
+
+namespace fs = std::filesystem;
+using namespace runsafe;
+
+namespace {
+
+// A ground class "GB" with 3 synthetic motions of 4,000 points (demo motion variants), written
+// with the kernel's CSV writer. Benchmark data only.
+fs::path bench_ground_dir() {
+  const fs::path dir = fs::temp_directory_path() / "runsafe_bench_ground";
+  if (fs::exists(dir / "GB.yaml")) return dir;
+  fs::create_directories(dir / "motions");
+  std::string motions;
+  for (int k = 1; k <= 3; ++k) {
+    const Motion d = demo_motion();
+    std::vector<double> s(d.samples().begin(), d.samples().begin() + 4000);
+    for (auto& x : s) x *= 0.8 + 0.2 * k;
+    const fs::path f = dir / "motions" / ("GB_L1_" + std::to_string(k) + ".csv");
+    write_motion_csv(f, Motion(s, d.dt()), {{"note", "benchmark data: scaled demo motion"}});
+    motions += "      - {label: M" + std::to_string(k) + ", file: motions/" + f.filename().string() +
+               ", sha256: " + sha256_file(f) + "}\n";
+  }
+  std::ofstream(dir / "GB.yaml")
+      << "schema: runsafe-ground-class/1\nid: GB\nname: 'benchmark'\ndescription: 'benchmark'\n"
+         "standard: 'none'\nsource: 'benchmark'\nstatus: 'benchmark'\nlevels:\n"
+         "  - id: L1\n    description: 'benchmark'\n    source: 'benchmark'\n"
+         "    spectrum: {damping: 0.05, unit: gal, plateau: 350, tc: 1.4,\n"
+         "               falling: {coefficient: 490, exponent: -1},\n"
+         "               sources: {plateau: x, tc: x, falling: x}}\n"
+         "    motions:\n"
+      << motions;
+  return dir;
+}
+
+EngineOptions options(bool cache) {
+  EngineOptions o;
+  o.ground_dir = bench_ground_dir();
+  o.provisions_dir = fs::path(RUNSAFE_SOURCE_DIR) / "provisions";
+  o.cache_responses = cache;
+  return o;
+}
+
+AssessmentRequest request(double teq) {
+  AssessmentRequest r;
+  r.ground_class = "GB";
+  r.level = "L1";
+  r.teq_s = teq;
+  return r;
+}
+
+void BM_AssessWarmNewTeq(benchmark::State& state) {
+  Engine engine(options(false));
+  engine.assess(request(0.5));  // warm: plugins bound, motions loaded, SI bank built
+  int i = 0;
+  for (auto _ : state) {
+    const Verdict v = engine.assess(request(0.3 + 0.001 * (i++ % 1000)));
+    if (v.status == VerdictStatus::error) state.SkipWithError(v.message.c_str());
+    benchmark::DoNotOptimize(v.response);
+  }
+}
+BENCHMARK(BM_AssessWarmNewTeq)->Unit(benchmark::kMillisecond);
+
+void BM_AssessWarmCached(benchmark::State& state) {
+  Engine engine(options(true));
+  engine.assess(request(0.8));
+  for (auto _ : state) {
+    const Verdict v = engine.assess(request(0.8));
+    benchmark::DoNotOptimize(v.response);
+  }
+}
+BENCHMARK(BM_AssessWarmCached)->Unit(benchmark::kMillisecond);
+
+void BM_TraceJson(benchmark::State& state) {
+  Engine engine(options(true));
+  const Verdict v = engine.assess(request(0.8));
+  for (auto _ : state) benchmark::DoNotOptimize(to_json(v.trace));
+}
+BENCHMARK(BM_TraceJson)->Unit(benchmark::kMicrosecond);
+
+// Cold process: `runsafe check` including plugin discovery, dlopen, hashing, YAML, the motions
+// and the assessment. The CLI is found next to this build's bench/ directory or via $RUNSAFE_CLI.
+void BM_ColdCliCheck(benchmark::State& state) {
+  fs::path cli = std::getenv("RUNSAFE_CLI") ? fs::path(std::getenv("RUNSAFE_CLI"))
+                                            : executable_directory().parent_path() / "cli" / "runsafe";
+  if (!fs::exists(cli)) {
+    state.SkipWithError("runsafe CLI not found (set RUNSAFE_CLI)");
+    return;
+  }
+  const std::string cmd = cli.string() + " check --ground GB --teq 0.8 --ground-dir " +
+                          bench_ground_dir().string() + " -q > /dev/null 2>&1";
+  for (auto _ : state) {
+    const int rc = std::system(cmd.c_str());
+    if (rc == -1 || WEXITSTATUS(rc) > 2) state.SkipWithError("runsafe check failed");
+  }
+}
+BENCHMARK(BM_ColdCliCheck)->Unit(benchmark::kMillisecond)->Iterations(20);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,157 @@
+// runsafe batch: a verdict per structure row of a CSV file, as CSV and JSON lines with trace
+// references; invalid rows reported with their line number while the rest is processed.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+
+#include "commands.hpp"
+#include "engine_options.hpp"
+#include "runsafe/batch.hpp"
+
+namespace runsafe::cli {
+namespace {
+
+struct BatchArgs {
+  EngineArgs engine;
+  std::string input, out_csv, out_jsonl, trace_dir;
+  bool quiet = false, no_progress = false;
+};
+
+// An output file written under a temporary name and renamed at the end (nothing half-written).
+class AtomicOut {
+ public:
+  explicit AtomicOut(const std::string& file) : file_(file) {
+    if (file_.empty()) return;
+    if (file_ == "-") {
+      os_ = &std::cout;
+      return;
+    }
+    tmp_ = file_ + ".tmp";
+    f_.open(tmp_, std::ios::binary | std::ios::trunc);
+    if (!f_) throw Error("cannot write '" + tmp_ + "'");
+    os_ = &f_;
+  }
+  ~AtomicOut() {
+    if (!tmp_.empty() && !committed_) {
+      f_.close();
+      std::error_code ec;
+      std::filesystem::remove(tmp_, ec);
+    }
+  }
+  explicit operator bool() const { return os_ != nullptr; }
+  void write(const std::string& s) { os_->write(s.data(), static_cast<std::streamsize>(s.size())); }
+  /// Lines are gathered in a buffer and written in large blocks (batches of 100,000 rows).
+  std::string& buffer() { return buf_; }
+  void flush_if_full() {
+    if (buf_.size() >= (1u << 20)) flush_buffer();
+  }
+  void flush_buffer() {
+    if (os_ && !buf_.empty()) write(buf_);
+    buf_.clear();
+  }
+  void commit() {
+    if (tmp_.empty()) {
+      if (os_) os_->flush();
+      return;
+    }
+    f_.close();
+    if (!f_) throw Error("cannot write '" + tmp_ + "'");
+    std::error_code ec;
+    std::filesystem::rename(tmp_, file_, ec);
+    if (ec) throw Error("cannot write '" + file_ + "'");
+    committed_ = true;
+  }
+
+ private:
+  std::string file_, tmp_, buf_;
+  std::ofstream f_;
+  std::ostream* os_ = nullptr;
+  bool committed_ = false;
+};
+
+int run(const BatchArgs& a) {
+  const BatchInput input = read_batch_csv(a.input);
+  Engine engine(a.engine.options());
+  // Without an output option the CSV goes to stdout.
+  AtomicOut csv(a.out_csv.empty() && a.out_jsonl.empty() ? std::string("-") : a.out_csv);
+  AtomicOut jsonl(a.out_jsonl);
+  if (csv) csv.write(batch_csv_header());
+  if (!a.trace_dir.empty()) std::filesystem::create_directories(a.trace_dir);
+  std::set<std::string> traces_written;
+
+  const bool tty = !a.quiet && !a.no_progress && isatty(fileno(stderr));
+  const auto t0 = std::chrono::steady_clock::now();
+  auto last = t0;
+  BatchRunner runner(engine);
+  const BatchSummary s = runner.run(
+      input,
+      [&](const BatchResult& r) {
+        if (csv) {
+          append_batch_csv_line(csv.buffer(), r);
+          csv.flush_if_full();
+        }
+        if (jsonl) {
+          append_batch_json_line(jsonl.buffer(), r);
+          jsonl.flush_if_full();
+        }
+        if (r.status == "invalid" && !a.quiet)
+          std::cerr << fmt::format("{}{}:{}: invalid row{}: {}\n", tty ? "\r\033[K" : "", a.input, r.line,
+                                   r.id.empty() ? "" : " '" + r.id + "'", r.message);
+        if (r.entry && !a.trace_dir.empty()) {
+          const Trace& t = r.entry->verdict.trace;
+          if (!t.request_sha256.empty() && traces_written.insert(t.request_sha256).second)
+            write_text_file((std::filesystem::path(a.trace_dir) / (t.request_sha256 + ".json")).string(),
+                            to_json(t));
+        }
+      },
+      [&](std::size_t done, std::size_t total) {
+        if (!tty) return;
+        const auto now = std::chrono::steady_clock::now();
+        if (done != total && now - last < std::chrono::milliseconds(100)) return;
+        last = now;
+        const double f = total ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
+        const int w = 40, filled = static_cast<int>(f * w);
+        std::cerr << fmt::format("\r[{}{}] {:3.0f}% {}/{} rows", std::string(filled, '#'),
+                                 std::string(w - filled, '.'), 100.0 * f, done, total)
+                  << std::flush;
+      });
+  if (tty) std::cerr << "\n";
+  csv.flush_buffer();
+  jsonl.flush_buffer();
+  csv.commit();
+  jsonl.commit();
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!a.quiet)
+    std::cerr << fmt::format("batch: {} rows: {} pass, {} fail, {} not applicable, {} error, {} invalid "
+                             "({} distinct requests assessed, {:.2f} s); exit {}\n",
+                             s.total(), s.pass, s.fail, s.not_applicable, s.error, s.invalid, s.assessed,
+                             secs, s.exit_code());
+  return s.exit_code();
+}
+
+const Registrar reg("batch", 90, [](CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<BatchArgs>();
+  auto* c = app.add_subcommand(
+      "batch", "Check many structures from a CSV (id,T_eq,ground_class,level,edition[,motion]): exit 0 "
+               "all pass, 1 some fail, 2 some not applicable (none fail, no errors), 3 invalid rows or "
+               "errors (none fail)");
+  c->add_option("structures", args->input, "CSV file: id,T_eq,ground_class,level,edition[,motion]")->required();
+  c->add_option("--out-csv", args->out_csv, "Write the verdicts as CSV to FILE ('-' = stdout; the "
+                                            "default when no output is given)");
+  c->add_option("--out-jsonl", args->out_jsonl, "Write the verdicts as JSON lines with trace references "
+                                                "to FILE ('-' = stdout)");
+  c->add_option("--trace-dir", args->trace_dir, "Also write each distinct trace to DIR/<request_sha256>.json");
+  c->add_flag("--no-progress", args->no_progress, "No progress bar (it is shown only on a terminal)");
+  c->add_flag("-q,--quiet", args->quiet, "No progress, no messages; the exit code tells");
+  args->engine.add(c);
+  c->callback([args, &exit_code] { exit_code = run(*args); });
+});
+
+}  // namespace
+}  // namespace runsafe::cli

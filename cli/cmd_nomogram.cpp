@@ -1,0 +1,107 @@
+// runsafe nomogram: the limit line of each edition and the response curve of each ground class
+// over T_eq (the seed paper's Fig. 9), as SVG and CSV.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <iostream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "engine_options.hpp"
+#include "runsafe/nomogram.hpp"
+
+namespace runsafe::cli {
+namespace {
+
+struct NomogramArgs {
+  EngineArgs engine;
+  std::vector<std::string> editions, classes;
+  std::string level, mark, mark_label, svg, csv, index = "SI";
+  double teq_min = 0.05, teq_max = 3.0, teq_step = 0.01;
+  unsigned threads = 0;
+  bool per_motion = false, quiet = false;
+};
+
+// "TEQ,VALUE" → the two numbers (a clear message otherwise).
+std::pair<double, double> parse_mark(const std::string& s) {
+  const auto comma = s.find(',');
+  double a = 0, b = 0;
+  std::size_t ia = 0, ib = 0;
+  try {
+    if (comma == std::string::npos) throw std::invalid_argument("no comma");
+    const std::string sa = s.substr(0, comma), sb = s.substr(comma + 1);
+    a = std::stod(sa, &ia);
+    b = std::stod(sb, &ib);
+    if (ia != sa.size() || ib != sb.size()) throw std::invalid_argument("trailing text");
+  } catch (const std::exception&) {
+    throw Error(fmt::format("--mark: expected TEQ,VALUE (e.g. 0.8,12.5), got \"{}\"", s));
+  }
+  if (!(a > 0.0) || !(b >= 0.0)) throw Error(fmt::format("--mark: T_eq must be > 0 and the value >= 0, got \"{}\"", s));
+  return {a, b};
+}
+
+int run(const NomogramArgs& a) {
+  if (a.svg.empty() && a.csv.empty()) throw Error("nomogram: give --svg FILE and/or --csv FILE");
+  NomogramOptions o;
+  o.editions = a.editions;
+  o.ground_classes = a.classes;
+  o.level = a.level;
+  if (a.index == "SI") o.index = IndexKind::SI;
+  else if (a.index == "PV") o.index = IndexKind::PV;
+  else throw Error(fmt::format("--index: expected SI or PV, got \"{}\"", a.index));
+  o.teq_first = a.teq_min;
+  o.teq_last = a.teq_max;
+  o.teq_step = a.teq_step;
+  o.threads = a.threads;
+  o.per_motion_curves = a.per_motion;
+  o.mark_label = a.mark_label;
+  if (!a.mark.empty()) {
+    const auto [t, v] = parse_mark(a.mark);
+    o.mark_teq = t;
+    o.mark_value = v;
+  }
+  Engine engine(a.engine.options());
+  const auto t0 = std::chrono::steady_clock::now();
+  const Nomogram n = build_nomogram(engine, o);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!a.svg.empty()) write_text_file(a.svg, nomogram_svg(n));
+  if (!a.csv.empty()) write_text_file(a.csv, nomogram_csv(n));
+  if (!a.quiet) {
+    std::size_t points = 0;
+    for (const auto& r : n.responses) points += r.teq.size() * r.per_motion.size();
+    std::cerr << fmt::format("nomogram: {} limit line(s), {} response curve(s) ({} crest responses, "
+                             "{:.2f} s), level {}\n",
+                             n.limits.size(), n.responses.size(), points, secs, n.level);
+    for (const auto& note : n.notes) std::cerr << "  note: " << note << "\n";
+  }
+  return 0;
+}
+
+const Registrar reg("nomogram", 60, [](CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<NomogramArgs>();
+  auto* c = app.add_subcommand(
+      "nomogram", "Draw the nomogram: limit line of each edition and response curve of each ground "
+                  "class over T_eq, as SVG and CSV (exit 0 ok, 3 error)");
+  c->add_option("--editions", args->editions, "Edition ids, comma-separated (default: every edition "
+                                              "of the index)")->delimiter(',');
+  c->add_option("--level", args->level, "Seismic level of the design motions: L1 (default), L2-II");
+  c->add_option("--ground", args->classes, "Ground classes, comma-separated (default: every shipped "
+                                           "class)")->delimiter(',');
+  c->add_option("--mark", args->mark, "Mark a check point TEQ,VALUE (T_eq in s, value in the axis unit)");
+  c->add_option("--mark-label", args->mark_label, "Legend text of the marked point (default \"check point\")");
+  c->add_option("--svg", args->svg, "Write the SVG figure to FILE ('-' = stdout)");
+  c->add_option("--csv", args->csv, "Write the same data as CSV to FILE ('-' = stdout)");
+  c->add_option("--index", args->index, "Index on the y axis: SI (default) or PV");
+  c->add_option("--teq-min", args->teq_min, "First T_eq of the grid [s] (default 0.05)");
+  c->add_option("--teq-max", args->teq_max, "Last T_eq of the grid [s] (default 3.0)");
+  c->add_option("--teq-step", args->teq_step, "T_eq step [s] (default 0.01)");
+  c->add_option("--threads", args->threads, "Worker threads (default: all cores; results do not "
+                                            "depend on it)");
+  c->add_flag("--per-motion", args->per_motion, "Also draw each design motion's curve (thin, dotted)");
+  c->add_flag("-q,--quiet", args->quiet, "No summary on stderr");
+  args->engine.add(c);
+  c->callback([args, &exit_code] { exit_code = run(*args); });
+});
+
+}  // namespace
+}  // namespace runsafe::cli

@@ -1,0 +1,68 @@
+// runsafe plugins: the plugin load report (every attempt, with its reason).
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "engine_options.hpp"
+
+namespace runsafe::cli {
+namespace {
+
+struct PluginsArgs {
+  EngineArgs engine;
+  bool json = false;
+};
+
+int run(const PluginsArgs& a) {
+  const EngineOptions o = a.engine.options();
+  PluginRegistry reg;
+  std::vector<std::filesystem::path> dirs;
+  if (o.plugin_sources != PluginSources::builtin_only) {
+    for (const auto& d : o.plugin_dirs) {
+      std::error_code ec;
+      if (!std::filesystem::is_directory(d, ec)) reg.load_directory(d);
+    }
+    dirs = PluginRegistry::search_path(o.plugin_dirs);
+    for (const auto& d : dirs) reg.load_directory(d);
+  }
+  if (o.plugin_sources != PluginSources::dynamic_only) reg.add_builtins();
+  bool bad = false;
+  if (a.json) {
+    nlohmann::ordered_json j;
+    j["abi_version"] = kPluginAbiVersion;
+    j["abi_tag"] = kPluginAbiTag;
+    j["search_path"] = nlohmann::ordered_json::array();
+    for (const auto& d : dirs) j["search_path"].push_back(d.string());
+    j["reports"] = nlohmann::ordered_json::array();
+    for (const auto& r : reg.reports())
+      j["reports"].push_back({{"source", r.source}, {"status", to_string(r.status)},
+                              {"message", r.message}, {"kind", r.info.kind}, {"name", r.info.name},
+                              {"version", r.info.version}, {"index", r.info.index}});
+    fmt::print("{}\n", j.dump(2));
+  } else {
+    fmt::print("host ABI {} ({})\nsearch path:\n", kPluginAbiVersion, kPluginAbiTag);
+    for (const auto& d : dirs) fmt::print("  {}\n", d.string());
+    fmt::print("load report:\n");
+    for (const auto& r : reg.reports()) {
+      fmt::print("  {:<20} {:<10} {:<16} {:<7} {}\n", to_string(r.status), r.info.kind,
+                 r.info.name.empty() ? "-" : r.info.name, r.info.version, r.source);
+      if (!r.message.empty()) fmt::print("      {}\n", r.message);
+    }
+  }
+  for (const auto& r : reg.reports())
+    bad = bad || (r.status != PluginLoadStatus::loaded && r.status != PluginLoadStatus::duplicate);
+  (void)bad;  // a bad plugin is reported, not fatal: the others still load
+  return 0;
+}
+
+const Registrar reg("plugins", 23, [](CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<PluginsArgs>();
+  auto* c = app.add_subcommand("plugins", "Plugin search path and load report");
+  c->add_flag("--json", args->json, "Report as JSON");
+  args->engine.add(c);
+  c->callback([args, &exit_code] { exit_code = run(*args); });
+});
+
+}  // namespace
+}  // namespace runsafe::cli

@@ -1,0 +1,88 @@
+// runsafe verify: replay a trace with the data and plugins installed now; "reproduced" only when the
+// verdict, every value (bit for bit) and every hash match.
+#include <fmt/format.h>
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "engine_options.hpp"
+#include "runsafe/records.hpp"
+#include "runsafe/report.hpp"
+#include "runsafe/units.hpp"
+
+namespace runsafe::cli {
+
+/// Reads a trace JSON file (shared with cmd_report.cpp).
+Trace read_trace_file(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, 0, "cannot open the trace file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  try {
+    return trace_from_json(ss.str());
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(file, 0, e.what());
+  }
+}
+
+namespace {
+
+struct VerifyArgs {
+  EngineArgs engine;
+  std::string trace, motion, motion_units, motion_format = "auto", json;
+  double motion_dt = 0.0;
+  bool quiet = false;
+};
+
+int run(const VerifyArgs& a) {
+  const Trace recorded = read_trace_file(a.trace);
+  std::optional<Motion> motion;
+  if (!a.motion.empty()) {
+    RecordOptions o;
+    o.format = a.motion_format;
+    if (!a.motion_units.empty()) o.unit = parse_accel_unit(a.motion_units);
+    if (a.motion_dt > 0.0) o.dt = a.motion_dt;
+    motion = read_record(a.motion, o);
+  }
+  Engine engine(a.engine.options());
+  const VerifyResult r = verify_trace(engine, recorded, std::move(motion));
+  if (!a.json.empty()) write_text_file(a.json, to_json(r.replay));
+  if (r.reproduced) {
+    if (!a.quiet)
+      fmt::print("reproduced: {} ({} = {} {}, limit {} {}), {} steps, {} data files, every value and "
+                 "hash identical\n",
+                 r.replay.status, r.replay.index, r.replay.response, r.replay.unit, r.replay.limit,
+                 r.replay.unit, r.replay.steps.size(), r.replay.data_files.size());
+    return 0;
+  }
+  if (!a.quiet) {
+    fmt::print("NOT reproduced: {} difference(s) (recorded verdict {}, now {})\n", r.differences.size(),
+               recorded.status, r.replay.status);
+    for (const auto& d : r.differences) fmt::print("  - {}\n", d.describe());
+    if (r.replay.status == "error") fmt::print("  replay error: {}\n", r.replay.message);
+  }
+  return 1;
+}
+
+const Registrar reg("verify", 80, [](CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<VerifyArgs>();
+  auto* c = app.add_subcommand(
+      "verify", "Replay a trace with the data and plugins installed now: exit 0 reproduced (verdict, "
+                "values to the last bit and hashes match), 1 not reproduced (differences listed), 3 error");
+  c->add_option("trace", args->trace, "Trace JSON written by `runsafe check --json`")->required();
+  c->add_option("--motion", args->motion, "The user ground motion the trace was computed with");
+  c->add_option("--motion-format", args->motion_format, "Record format of --motion (default auto)");
+  c->add_option("--motion-units", args->motion_units, "Units of a plain-text --motion (gal, g, m/s2)");
+  c->add_option("--motion-dt", args->motion_dt, "Time step of a one-column plain-text --motion [s]");
+  c->add_option("--json", args->json, "Write the replayed trace to FILE ('-' = stdout)");
+  c->add_flag("-q,--quiet", args->quiet, "No output; the exit code tells");
+  args->engine.add(c);
+  c->callback([args, &exit_code] { exit_code = run(*args); });
+});
+
+}  // namespace
+}  // namespace runsafe::cli

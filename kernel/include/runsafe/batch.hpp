@@ -1,0 +1,113 @@
+#pragma once
+/// \file batch.hpp  Batch checks: one verdict per structure row of a CSV file.
+///
+/// Input (docs/cli.md, "batch"): a header line naming the columns `id`, `T_eq` (or `teq_s`),
+/// `ground_class` (or `ground`), `level`, `edition` and optionally `motion` (a record file,
+/// relative to the CSV's directory); `level` and `edition` may be empty (defaults). Blank lines and
+/// lines starting with '#' are ignored. Invalid rows are reported with their line number and do not
+/// stop the others.
+///
+/// Speed: identical requests (edition, class, level, T_eq bits) are assessed once and their
+/// verdict reused; the engine's response cache covers the rest, so a batch with many rows and few
+/// distinct T_eq values costs little more than its distinct requests.
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <unordered_map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runsafe/engine.hpp"
+
+namespace runsafe {
+
+/// One structure to check.
+struct BatchRow {
+  std::size_t line = 0;  ///< 1-based line in the CSV file
+  std::string id;
+  double teq_s = 0.0;
+  std::string ground_class, level, edition;
+  std::string motion;    ///< record file as written in the CSV (empty: the class's design motions)
+};
+
+/// A row that could not be read.
+struct BatchInvalidRow {
+  std::size_t line = 0;
+  std::string id;       ///< if it could be read
+  std::string message;  ///< "column T_eq: expected a number > 0, got "abc""
+};
+
+/// A parsed batch file.
+struct BatchInput {
+  std::filesystem::path file;  ///< for messages and to resolve motion files
+  std::vector<BatchRow> rows;
+  std::vector<BatchInvalidRow> invalid;
+};
+
+/// Parses batch CSV text (RFC 4180 quoting). A missing header column is an InputError (nothing can
+/// be processed); bad rows go to `invalid` with their line number.
+BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path& file = "STRUCTURES.csv");
+/// Reads and parses a batch file. Throws InputError if it cannot be read.
+BatchInput read_batch_csv(const std::filesystem::path& file);
+
+/// A verdict shared by every row with the same request, with its output fields rendered once.
+struct BatchVerdict {
+  Verdict verdict;
+  std::string csv_fields;   ///< everything of the CSV line after "line,id,"
+  std::string json_fields;  ///< everything of the JSON line after {"line":..,"id":..,
+};
+
+/// The outcome of one row (a verdict, or the reason the row is invalid).
+struct BatchResult {
+  std::size_t line = 0;
+  std::string id;
+  std::string status;  ///< "pass", "fail", "not_applicable", "error" or "invalid"
+  std::shared_ptr<const BatchVerdict> entry;  ///< null for invalid rows
+  std::string message;                        ///< invalid rows: why
+};
+
+/// Counts per status and the batch exit code.
+struct BatchSummary {
+  std::size_t pass = 0, fail = 0, not_applicable = 0, error = 0, invalid = 0;
+  std::size_t assessed = 0;  ///< distinct requests actually assessed (the rest reused a verdict)
+  std::size_t total() const noexcept { return pass + fail + not_applicable + error + invalid; }
+  /// 1 if any row fails; else 3 if any row is invalid or gave an error (or there are no rows);
+  /// else 2 if any row is not applicable; else 0 (every row passes). A failure outranks an input
+  /// problem because it is the safety-relevant news; the counts tell the rest.
+  int exit_code() const noexcept;
+};
+
+/// Runs a batch through one engine, in row order. `on_result` receives each row's result as soon as
+/// it is known (for streaming output); `on_progress(done, total)` is called now and then.
+class BatchRunner {
+ public:
+  explicit BatchRunner(Engine& engine) : engine_(engine) {}
+  /// Processes every row and invalid row of `input` (merged in line order).
+  BatchSummary run(const BatchInput& input, const std::function<void(const BatchResult&)>& on_result,
+                   const std::function<void(std::size_t, std::size_t)>& on_progress = {});
+  /// Forgets the verdicts of earlier runs (the engine's own cache is separate).
+  void clear() { verdicts_.clear(); motions_.clear(); }
+
+ private:
+  Engine& engine_;
+  std::unordered_map<std::string, std::shared_ptr<const BatchVerdict>> verdicts_;  // request key
+  std::map<std::string, std::shared_ptr<const Motion>> motions_;    // motion file → motion
+};
+
+/// CSV header of batch_csv_line().
+std::string batch_csv_header();
+/// One result as a CSV line: line,id,status,edition,ground_class,level,T_eq_s,index,response,
+/// limit,unit,utilisation,margin,request_sha256,edition_sha256,message (round-trip numbers).
+std::string batch_csv_line(const BatchResult& r);
+/// Appends batch_csv_line(r) to `out` (no temporary strings: the batch hot path).
+void append_batch_csv_line(std::string& out, const BatchResult& r);
+/// Appends batch_json_line(r) to `out`.
+void append_batch_json_line(std::string& out, const BatchResult& r);
+/// One result as a JSON line with its trace references: request (what was assessed), verdict
+/// values, request_sha256, edition_sha256, plugin name/version/sha256, data files with SHA-256,
+/// and the `runsafe check` command that reproduces the full trace.
+std::string batch_json_line(const BatchResult& r);
+
+}  // namespace runsafe

@@ -1,0 +1,237 @@
+#pragma once
+/// \file derive.hpp  Derivation of SI_L and PV_L limit curves from a motion set (Luo 2008 Fig. 6).
+///
+/// For each motion (normalised to a PGA, 100 gal in the paper) and each T_eq of a grid:
+///   1. crest absolute acceleration of the SDOF structure (T_eq, h) — crest_response();
+///   2. vehicle input = that acceleration high-passed at 0.1 Hz (highpass_butterworth, as the paper);
+///   3. limit magnification k: the smallest factor at which the vehicle's governing criterion ratio
+///      reaches 1, by a geometric scan (bracket) and bisection; non-monotonic ratios are detected
+///      and reported, never hidden;
+///   4. SI_L = k·SI(crest) and PV_L = k·PV(crest) (SI and PV are linear in the input).
+/// The limit curve is the lower envelope over the motions at each T_eq; mean, coefficient of
+/// variation and the governing motion are reported too. The vehicle enters as a callback, so the
+/// kernel does not depend on any vehicle plugin. Results do not depend on the thread count.
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "runsafe/motion.hpp"
+#include "runsafe/si.hpp"
+#include "runsafe/signal.hpp"
+
+namespace runsafe {
+
+// ---------------------------------------------------------------------------------------------
+// Motion sets (YAML manifest, schema "runsafe-motion-set/1", docs/vehicle-models.md §Motion sets)
+
+/// One entry of a motion set.
+struct MotionSetEntry {
+  std::string label;            ///< short unique label used in tables and plots
+  std::string kind;             ///< "record" or "design"
+  // kind = record
+  std::string file;             ///< path relative to the records directory
+  std::string format = "auto";  ///< read_record format
+  std::string units;            ///< plain files: acceleration unit ("gal", "g", "m/s2"); empty: reader default
+  std::string component;        ///< component ("NS", "EW", "090"); selects it in multi-component files, checked against single-component ones
+  std::string sha256;           ///< expected SHA-256 of the file (record: required)
+  // kind = design
+  std::string ground_class;     ///< "G3"
+  std::string level;            ///< "L1", "L2-II"
+  std::size_t motion_index = 0; ///< which design motion of the level (0-based)
+  // both
+  double normalise_pga_gal = 100.0;  ///< target PGA [gal] (the paper: 100 gal)
+  std::string baseline = "mean";     ///< correction before use: none | mean | linear
+  std::string stands_in_for;         ///< which paper motion (Table 3.1) this replaces
+  std::string why;                   ///< why it is the closest available stand-in
+  bool optional = false;             ///< skipped (with a reported reason) when unavailable
+  std::size_t line = 0;              ///< line in the manifest (for messages)
+};
+
+/// A motion-set manifest.
+struct MotionSet {
+  std::string id;
+  std::string title;
+  std::string description;
+  std::vector<MotionSetEntry> entries;
+  std::filesystem::path file;
+  std::string file_sha256;
+};
+
+/// Reads a motion-set manifest. Unknown keys, missing fields and bad values are InputErrors
+/// naming the file, line and field.
+MotionSet load_motion_set(const std::filesystem::path& file);
+
+/// A motion ready for the derivation: baseline-corrected and normalised.
+struct PreparedMotion {
+  MotionSetEntry entry;
+  Motion motion;          ///< normalised ground acceleration [m/s²]
+  std::string sha256;     ///< SHA-256 of the file actually read
+  double scale = 1.0;     ///< factor applied for the normalisation
+  double raw_pga = 0.0;   ///< PGA before normalisation [m/s²]
+};
+
+/// Result of preparing a motion set.
+struct PreparedSet {
+  std::vector<PreparedMotion> motions;
+  std::vector<std::string> skipped;  ///< "label: reason" for optional entries not available
+};
+
+/// Reads, verifies (SHA-256) and normalises every entry. Records are looked up under
+/// `records_dir`; design motions in the ground-class catalog at `ground_dir`. A missing or
+/// mismatching required entry throws Error naming the entry; an optional one is skipped.
+PreparedSet prepare_motion_set(const MotionSet& set, const std::filesystem::path& records_dir,
+                               const std::filesystem::path& ground_dir);
+
+// ---------------------------------------------------------------------------------------------
+// Limit magnification search
+
+/// The vehicle as seen by the derivation: the governing criterion ratio (peak/limit, ≥ 1 means
+/// the limit is reached) for a rail acceleration [m/s²] at step dt. `stop_at_ratio` > 0 allows
+/// the model to stop once that ratio is reached. Must be thread-safe.
+using VehicleRatioFn =
+    std::function<double(std::span<const double> acceleration, double dt, double stop_at_ratio)>;
+
+/// How the limit magnification is searched.
+struct LimitSearchOptions {
+  /// Acceleration below which the vehicle provably does nothing (rigid rocking: g·tan α*); the
+  /// scan starts where the input's peak reaches it. 0: unknown, the scan starts at k = 1.
+  double quiet_acceleration = 0.0;
+  double scan_factor = 1.1;    ///< geometric step of the bracketing scan
+  double rel_tol = 1e-4;       ///< bisection stops when (k_hi − k_lo)/k_hi < rel_tol
+  double k_max = 1000.0;       ///< no limit below this factor → status "no-limit"
+  /// Factors above the limit probed for non-monotonic behaviour (ratio falling back below 1).
+  std::vector<double> probe_above = {1.02, 1.05, 1.1, 1.2, 1.5};
+};
+
+/// Outcome of one limit search.
+struct LimitSearch {
+  double k = 0.0;                ///< limit magnification (smallest k found with ratio ≥ 1)
+  std::string status = "ok";     ///< "ok", "non-monotonic", "no-limit"
+  std::string note;              ///< what was non-monotonic, where
+  std::size_t vehicle_runs = 0;  ///< vehicle simulations used
+};
+
+/// Finds the limit magnification of `input` (already high-passed) for `vehicle`.
+LimitSearch find_limit_magnification(std::span<const double> input, double dt,
+                                     const VehicleRatioFn& vehicle, const LimitSearchOptions& options);
+
+// ---------------------------------------------------------------------------------------------
+// Derivation over a motion set
+
+/// Settings of a derivation (every field is recorded in the edition's provenance).
+struct DeriveOptions {
+  std::vector<double> teq;                 ///< T_eq grid [s]; empty: 0.1–2.5 step 0.05
+  double structure_damping = 0.05;         ///< h of the structure SDOF
+  double highpass_hz = 0.1;                ///< vehicle-input high-pass corner (the paper: 0.1 Hz)
+  int highpass_order = 4;                  ///< Butterworth order (not stated in the paper)
+  SiDefinition si;                         ///< the edition's SI definition
+  bool si_from_filtered = false;           ///< SI/PV from the high-passed crest (default: unfiltered)
+  Baseline pv_baseline = Baseline::none;   ///< baseline before integrating the crest to velocity
+  LimitSearchOptions search;
+  unsigned threads = 2;                    ///< worker threads (results do not depend on it)
+  /// Called after each (motion, T_eq) point, from worker threads (serialised by the kernel).
+  std::function<void(std::size_t done, std::size_t total)> progress;
+};
+
+/// One (motion, T_eq) point.
+struct DerivePoint {
+  std::size_t motion = 0;      ///< index into the prepared motions
+  double teq = 0.0;            ///< [s]
+  double k = 0.0;              ///< limit magnification
+  double si_crest = 0.0;       ///< SI of the crest at k = 1 (SI units: m or m/s)
+  double pv_crest = 0.0;       ///< PV of the crest at k = 1 [m/s]
+  double si_limit = 0.0;       ///< k·si_crest
+  double pv_limit = 0.0;       ///< k·pv_crest
+  double crest_peak = 0.0;     ///< peak |vehicle input| at k = 1 [m/s²]
+  std::string status;          ///< from LimitSearch
+  std::string note;
+  std::size_t vehicle_runs = 0;
+};
+
+/// Statistics at one T_eq over the motions with a limit.
+struct EnvelopeRow {
+  double teq = 0.0;
+  std::size_t n = 0;                    ///< motions with a limit at this T_eq
+  double si_min = 0.0, si_mean = 0.0, si_cov = 0.0;  ///< SI_L (SI units), CoV = s/mean (n−1)
+  double pv_min = 0.0, pv_mean = 0.0, pv_cov = 0.0;  ///< PV_L [m/s]
+  std::size_t si_governing = 0, pv_governing = 0;    ///< motion index of the minimum
+};
+
+/// Cost split of a derivation: thread CPU time summed over the worker threads [s], and wall time.
+struct DeriveTiming {
+  double structure_s = 0.0;  ///< crest response + high-pass (CPU)
+  double si_s = 0.0;         ///< SI and PV of the crest (CPU)
+  double vehicle_s = 0.0;    ///< vehicle simulations, limit search (CPU)
+  double wall_s = 0.0;       ///< elapsed
+};
+
+/// A complete derivation.
+struct Derivation {
+  std::vector<std::string> labels;    ///< motion labels
+  std::vector<double> teq;            ///< grid
+  std::vector<DerivePoint> points;    ///< motion-major: points[m·teq.size() + j]
+  std::vector<EnvelopeRow> envelope;  ///< per T_eq
+  double mean_si_cov = 0.0, mean_pv_cov = 0.0;  ///< averages of the CoVs over T_eq
+  std::size_t vehicle_runs = 0;
+  std::size_t non_monotonic = 0, no_limit = 0;
+  DeriveTiming timing;
+  DeriveOptions options;
+  /// The point of motion m at T_eq index j.
+  const DerivePoint& at(std::size_t m, std::size_t j) const { return points[m * teq.size() + j]; }
+};
+
+/// The default T_eq grid 0.1, 0.15, …, 2.5 s (49 values).
+std::vector<double> default_teq_grid();
+
+/// Runs the derivation on normalised ground motions.
+Derivation derive_limits(const std::vector<Motion>& motions, const std::vector<std::string>& labels,
+                         const VehicleRatioFn& vehicle, DeriveOptions options);
+
+}  // namespace runsafe
+
+namespace runsafe {
+
+// ---------------------------------------------------------------------------------------------
+// Outputs: edition file, per-motion CSV, stability report (Markdown + SVG)
+
+/// A motion as described in outputs.
+struct DerivedMotionInfo {
+  std::string label, source, sha256, stands_in_for;
+};
+
+/// What an output needs besides the numbers (all of it goes into provenance).
+struct DeriveOutputInfo {
+  std::string edition_id;        ///< e.g. "rtri-2006-si-envelope"
+  std::string title;
+  std::string index = "SI";      ///< "SI" (plugin si-envelope) or "PV" (plugin pv-table)
+  std::string plugin_name;       ///< provision plugin that evaluates the edition
+  std::string plugin_min_version = "1.0.0";
+  std::string vehicle_name;      ///< "rigid-rocking"
+  std::string vehicle_version;   ///< plugin version
+  std::string vehicle_description;
+  std::vector<std::pair<std::string, std::string>> vehicle_parameters;  ///< name → text
+  std::string motion_set_id, motion_set_file, motion_set_sha256;
+  std::vector<DerivedMotionInfo> motions;  ///< in derivation order
+  std::vector<std::string> skipped;        ///< optional entries not used, with reasons
+  std::string command_line;
+  std::string engine_version;
+};
+
+/// The edition file (schema runsafe-edition/1) for the lower envelope of SI_L (index SI) or
+/// PV_L (index PV). Throws Error if some T_eq has no limit from any motion.
+std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo& info);
+/// One row per (motion, T_eq): k, SI and PV of the crest, SI_L, PV_L, status, vehicle runs.
+std::string derivation_csv(const Derivation& d);
+/// Fig. 7-style plot: SI_L and PV_L of every motion vs T_eq, envelope, CoV on a second axis.
+std::string derivation_svg(const Derivation& d);
+/// Markdown stability report (embeds `svg_name` as an image).
+std::string derivation_report_markdown(const Derivation& d, const DeriveOutputInfo& info,
+                                       const std::string& svg_name);
+/// Writes `text` to `file` through a temporary file and a rename (nothing half-written).
+void write_text_atomic(const std::filesystem::path& file, const std::string& text);
+
+}  // namespace runsafe

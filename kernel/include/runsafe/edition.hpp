@@ -1,0 +1,98 @@
+#pragma once
+/// \file edition.hpp  Edition files (provisions/*.yaml, schema "runsafe-edition/1"): what a
+/// provision is checked against, as data. Parsed strictly: unknown keys, wrong types and missing
+/// fields are InputErrors naming file, line and field. Schema: docs/authoring-editions.md.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "runsafe/si.hpp"
+
+namespace runsafe {
+
+/// The response index an edition compares.
+enum class IndexKind { SI, PV };
+/// "SI" / "PV".
+const char* to_string(IndexKind k) noexcept;
+
+/// How a ground class's several design motions are combined into one response.
+enum class Combination { mean, max };
+/// "mean" / "max".
+const char* to_string(Combination c) noexcept;
+
+/// One recorded assumption and its alternatives.
+struct EditionAssumption {
+  std::string id;
+  std::string text;
+  std::vector<std::string> alternatives;
+};
+
+/// One edition, as read from its file.
+struct Edition {
+  std::string id;         ///< unique id, [a-z0-9.-]+
+  std::string title;
+  std::string document;
+  std::string publisher;
+  int year = 0;
+  std::string plugin_name;         ///< provision plugin that evaluates it
+  std::string plugin_min_version;  ///< minimum plugin version "MAJOR.MINOR.PATCH"
+  IndexKind index = IndexKind::SI;
+  SiDefinition si;                 ///< SI definition (also used for nothing else when index = PV)
+  double structure_damping = 0.05;
+  Combination combination = Combination::max;
+  double teq_min = 0.0, teq_max = 0.0;  ///< validity range [s]; outside → not applicable
+  std::string clause_response, clause_limit, clause_verdict;  ///< edition-scoped clause references
+  std::string limit_json;          ///< the plugin-specific `limit:` block as JSON text
+  std::size_t limit_line = 0;      ///< line of the `limit:` block (for plugin messages)
+  std::vector<EditionAssumption> assumptions;
+  std::vector<std::pair<std::string, std::string>> provenance;  ///< key → value (non-scalars as JSON)
+  std::filesystem::path file;      ///< the file it was read from
+  std::string file_sha256;         ///< SHA-256 of that file
+};
+
+/// Reads and validates one edition file. Throws InputError(file, line, "field: what").
+Edition load_edition(const std::filesystem::path& file);
+
+/// Parses a YAML node of a `limit:`-like block into JSON text (numbers, booleans, strings, null,
+/// lists, maps), as handed to the plugin. Exposed for tests.
+std::string yaml_text_to_json(const std::string& yaml_text);
+
+/// Compares "MAJOR.MINOR.PATCH" versions numerically: <0, 0, >0. Throws Error if malformed.
+int compare_versions(const std::string& a, const std::string& b);
+
+/// All editions of a directory, plus its defaults.yaml (schema "runsafe-defaults/1").
+class EditionCatalog {
+ public:
+  /// Loads every *.yaml of `dir` (sorted). defaults.yaml names the default edition and level.
+  /// Throws InputError on the first malformed file and Error on a duplicate id.
+  static EditionCatalog load(const std::filesystem::path& dir);
+  /// $RUNSAFE_PROVISIONS_DIR, else <exe>/../share/runsafe/provisions if it exists, else the source
+  /// tree's provisions/ if it exists (build tree), else <install data dir>/provisions.
+  static std::filesystem::path default_directory();
+
+  /// Ids, sorted.
+  std::vector<std::string> ids() const;
+  /// The edition `id`; throws Error listing the known ids.
+  const Edition& at(const std::string& id) const;
+  const std::vector<Edition>& editions() const noexcept { return editions_; }
+  /// Default edition id from defaults.yaml (empty if there is none).
+  const std::string& default_edition() const noexcept { return default_edition_; }
+  /// Default level from defaults.yaml ("L1" if not given).
+  const std::string& default_level() const noexcept { return default_level_; }
+  /// The defaults.yaml file and its SHA-256 (empty if none).
+  const std::filesystem::path& defaults_file() const noexcept { return defaults_file_; }
+  const std::string& defaults_sha256() const noexcept { return defaults_sha256_; }
+  const std::filesystem::path& directory() const noexcept { return dir_; }
+
+ private:
+  std::filesystem::path dir_;
+  std::vector<Edition> editions_;
+  std::string default_edition_;
+  std::string default_level_ = "L1";
+  std::filesystem::path defaults_file_;
+  std::string defaults_sha256_;
+};
+
+}  // namespace runsafe

@@ -1,0 +1,111 @@
+#pragma once
+/// \file engine.hpp  The assessment engine: plugins + editions + ground classes → traced verdicts.
+///
+///   Engine engine;                                   // default search paths, built-ins as fallback
+///   Verdict v = engine.assess({.edition = "", .ground_class = "G3", .level = "L1", .teq_s = 0.8});
+///   if (v.status == VerdictStatus::fail) ...;  to_json(v.trace) is the audit record.
+///
+/// The engine never branches on an edition id: everything an edition does is its data and its
+/// plugin. Not thread-safe for concurrent assess() calls on one Engine (use one per thread).
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runsafe/edition.hpp"
+#include "runsafe/motion.hpp"
+#include "runsafe/plugin.hpp"
+#include "runsafe/trace.hpp"
+
+namespace runsafe {
+
+class GroundCatalog;
+class SiEvaluator;
+
+/// Where the engine finds its plugins and data.
+struct EngineOptions {
+  std::vector<std::filesystem::path> plugin_dirs;  ///< searched first (explicit option)
+  PluginSources plugin_sources = PluginSources::dynamic_then_builtin;
+  std::filesystem::path provisions_dir;  ///< empty: EditionCatalog::default_directory()
+  std::filesystem::path ground_dir;      ///< empty: GroundCatalog::default_directory()
+  bool cache_responses = true;           ///< cache per (class, level, T_eq, response definition)
+};
+
+/// One assessment request.
+struct AssessmentRequest {
+  std::string edition;       ///< empty: the default edition (provisions/defaults.yaml)
+  std::string ground_class;  ///< "G3" (ignored with a user motion)
+  std::string level;         ///< empty: the default level ("L1")
+  double teq_s = 0.0;        ///< equivalent natural period T_eq [s]
+  std::optional<Motion> motion;  ///< a user ground motion instead of the class's design motions
+};
+
+/// Verdict status.
+enum class VerdictStatus { pass, fail, not_applicable, error };
+/// "pass" / "fail" / "not_applicable" / "error".
+const char* to_string(VerdictStatus s) noexcept;
+/// CLI exit code: 0 pass, 1 fail, 2 not applicable, 3 error.
+int exit_code(VerdictStatus s) noexcept;
+
+/// The answer.
+struct Verdict {
+  VerdictStatus status = VerdictStatus::error;
+  IndexKind index = IndexKind::SI;
+  double response = 0.0;     ///< combined response index, in `unit`
+  double limit = 0.0;        ///< the edition's limit at T_eq, in `unit`
+  std::string unit;          ///< "cm/s" (or "cm" for an un-normalised SI)
+  double utilisation = 0.0;  ///< response / limit
+  double margin = 0.0;       ///< limit − response, in `unit`
+  std::string message;       ///< one line: why (not applicable / error reason, or the comparison)
+  Trace trace;
+};
+
+/// Loads plugins, editions and ground classes once; assesses many requests.
+class Engine {
+ public:
+  /// Throws Error if the edition directory is unusable (a missing ground directory is allowed:
+  /// class-based requests then fail with an error verdict).
+  explicit Engine(EngineOptions options = {});
+  ~Engine();
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  /// Assesses one request. Never throws for bad requests or plugin failures: those give an
+  /// error verdict with the reason (runsafe::Error / plugin exceptions are caught here).
+  Verdict assess(const AssessmentRequest& request);
+
+  const EditionCatalog& editions() const noexcept { return editions_; }
+  const PluginRegistry& plugins() const noexcept { return plugins_; }
+  /// The ground catalog, or nullptr when none could be loaded (see ground_error()).
+  const GroundCatalog* ground() const noexcept { return ground_.get(); }
+  /// Why the ground catalog could not be loaded (empty if it was).
+  const std::string& ground_error() const noexcept { return ground_error_; }
+  /// The edition's bound provision, or throws Error (unknown plugin, version too old, bad data).
+  const Provision& provision(const std::string& edition_id);
+  /// Drops cached responses and motions.
+  void clear_cache();
+
+ private:
+  struct Bound;
+  struct Cache;
+  Verdict assess_impl(const AssessmentRequest& request, Trace& trace);
+
+  EngineOptions options_;
+  PluginRegistry plugins_;
+  EditionCatalog editions_;
+  std::unique_ptr<GroundCatalog> ground_;
+  std::string ground_error_;
+  std::map<std::string, std::unique_ptr<Bound>> bound_;
+  std::unique_ptr<Cache> cache_;
+};
+
+/// The request a trace records (for replay). A user motion is not stored in the trace: pass a
+/// `motion` whose samples hash matches the trace's, or a class-based trace is replayed as is.
+/// Throws Error if the trace needs a motion and none (or a different one) is given.
+AssessmentRequest request_from_trace(const Trace& trace, std::optional<Motion> motion = {});
+/// SHA-256 of a motion's samples (IEEE-754 little-endian bytes) and dt, as recorded in traces.
+std::string motion_samples_sha256(const Motion& motion);
+
+}  // namespace runsafe

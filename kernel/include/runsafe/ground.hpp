@@ -1,0 +1,139 @@
+#pragma once
+/// \file ground.hpp  Ground classes, their design spectra and design motions, loaded from YAML.
+///
+/// One YAML file per ground class (schema: docs/ground-classes.md). Each class lists its seismic
+/// levels ("L1", "L2-II"); each level carries the 5 %-damped target elastic acceleration spectrum
+/// as the standard's piecewise power laws and the design motions (CSV files, each pinned by
+/// SHA-256).
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runsafe/motion.hpp"
+
+namespace runsafe {
+
+/// One power-law branch  Sa = coefficient · T^exponent  (coefficient in the spectrum's
+/// unit·s^−exponent).
+struct PowerLaw {
+  double coefficient = 0.0;
+  double exponent = 0.0;
+  /// Value at period `t` [s] in the spectrum's unit.
+  double at(double t) const;
+};
+
+/// Target elastic absolute-acceleration spectrum (5 % damping) in the standard's piecewise form:
+///   rising branch   Sa = rising(T)   for 0 < T < tb     (absent: the plateau starts at T = 0)
+///   plateau         Sa = plateau     for tb ≤ T ≤ tc
+///   falling branch  Sa = falling(T)  for T > tc
+/// Values are stored in the file's unit (`unit_to_mps2` converts); sa() returns m/s².
+struct TargetSpectrum {
+  double damping = 0.05;       ///< damping ratio the spectrum is defined for
+  double unit_to_mps2 = 0.01;  ///< factor from the file's acceleration unit to m/s² (gal: 0.01)
+  std::string unit = "gal";    ///< the file's acceleration unit name
+  std::optional<PowerLaw> rising;    ///< rising branch, if any
+  double tb = 0.0;                   ///< corner period rising → plateau [s] (0 without rising)
+  double plateau = 0.0;              ///< plateau value [unit]
+  double tc = 0.0;                   ///< corner period plateau → falling [s]
+  PowerLaw falling;                  ///< falling branch
+  std::string discontinuity_reason;  ///< why the corners are not continuous, if they are not
+
+  /// Target spectral acceleration at `period` [s] > 0, in m/s². Throws Error for period ≤ 0.
+  double sa(double period) const;
+  /// Same in the file's unit (gal for the shipped data).
+  double sa_in_unit(double period) const;
+  /// Largest relative jump |left − right| / right over the corner periods (0 when continuous).
+  double max_corner_jump() const;
+  /// The formula as text, e.g. "744·T^0.44 (T < 0.18 s); 350 (T ≤ 1.4 s); 490·T^-1 (T > 1.4 s) gal,
+  /// h = 0.05".
+  std::string formula() const;
+};
+
+/// A design motion of a level: its label, file (absolute after loading) and expected SHA-256.
+struct DesignMotionRef {
+  std::string label;
+  std::filesystem::path file;
+  std::string sha256;
+};
+
+/// One seismic level of a ground class.
+struct GroundLevel {
+  std::string id;           ///< "L1", "L2-II"
+  std::string description;  ///< what the level represents
+  TargetSpectrum target;    ///< 5 % damping, sa() in m/s²
+  std::vector<DesignMotionRef> motions;
+  std::string generated_by;  ///< exact command that produced the motions, if generated
+  std::uint64_t seed = 0;    ///< generator seed recorded in the file (0 if none)
+  std::string source;        ///< provenance of this level's coefficients
+  std::vector<std::pair<std::string, std::string>> coefficient_sources;  ///< field → source text
+
+  /// Reads every design motion, verifying its SHA-256 first; throws Error naming the file on a
+  /// mismatch, a missing file or a malformed CSV.
+  std::vector<Motion> load_motions() const;
+};
+
+/// A ground class (G0 … G5 shipped).
+struct GroundClass {
+  std::string id, name, description, source;
+  std::string standard;  ///< standard and edition the values come from
+  std::string status;    ///< verification status ("unverified against the printed standard")
+  std::filesystem::path file;
+  std::string file_sha256;
+  std::vector<GroundLevel> levels;
+
+  /// The level `id` ("L1", "L2-II"; "L2" is an alias of "L2-II"). Throws Error for unknown levels
+  /// and for levels the standard defines but the data does not contain ("L2-I").
+  const GroundLevel& level(const std::string& id) const;
+  /// Level ids in file order.
+  std::vector<std::string> level_ids() const;
+};
+
+/// Maps "L2" to "L2-II" (the documented alias); other ids are returned unchanged.
+std::string canonical_level_id(const std::string& id);
+
+/// All ground classes of one directory.
+class GroundCatalog {
+ public:
+  /// Loads every *.yaml in `dir` (sorted by name). Throws InputError naming file, line and field
+  /// on the first malformed file. Checks that motion files exist and hashes are well-formed; the
+  /// hashes themselves are verified by GroundLevel::load_motions().
+  static GroundCatalog load(const std::filesystem::path& dir);
+  /// Loads one ground-class file (the same checks as load()).
+  static GroundClass load_file(const std::filesystem::path& file);
+  /// Class ids, sorted.
+  std::vector<std::string> ids() const;
+  /// The class `id`. G6, G7 and unknown ids throw Error explaining how to supply a file.
+  const GroundClass& at(const std::string& id) const;
+  /// All classes, sorted by id.
+  const std::vector<GroundClass>& classes() const noexcept { return classes_; }
+  /// Directory the catalog was loaded from.
+  const std::filesystem::path& directory() const noexcept { return dir_; }
+  /// $RUNSAFE_GROUND_DIR if set, else <kSourceDataDir>/ground_classes if it exists (build tree),
+  /// else <kInstallDataDir>/ground_classes.
+  static std::filesystem::path default_directory();
+
+ private:
+  std::filesystem::path dir_;
+  std::vector<GroundClass> classes_;
+};
+
+/// Header fields of a runsafe design-motion CSV ("# key: value" lines before the column header).
+struct MotionFileHeader {
+  std::vector<std::pair<std::string, std::string>> fields;
+  /// Value of `key`, or empty.
+  std::string get(const std::string& key) const;
+};
+
+/// Reads a runsafe design-motion CSV (format "runsafe-motion-csv/1", docs/ground-classes.md).
+/// Throws InputError naming file and line.
+Motion read_motion_csv(const std::filesystem::path& file, MotionFileHeader* header = nullptr);
+
+/// Writes `m` as a runsafe design-motion CSV with the given header fields (in order; "format",
+/// "units", "dt" and "samples" are written first by the function). Accelerations in gal with 4
+/// decimals. Writes a temporary file and renames it, so nothing is half-written.
+void write_motion_csv(const std::filesystem::path& file, const Motion& m,
+                      const std::vector<std::pair<std::string, std::string>>& fields);
+
+}  // namespace runsafe

@@ -1,0 +1,127 @@
+#pragma once
+/// \file nomogram.hpp  The nomogram of the seed paper's Fig. 9: the limit line SI_L(T_eq) of each
+/// edition and the response-SI curve of each ground class over T_eq, plus its SVG and CSV forms.
+///
+///   Engine engine;
+///   Nomogram n = build_nomogram(engine, {.editions = {}, .level = "L1"});
+///   write(nomogram_svg(n)); write(nomogram_csv(n));
+///
+/// Every value comes from the same numerics as Engine::assess: the limit from the edition's bound
+/// provision (only inside the edition's validity range, never extrapolated), the response from
+/// crest_response() + SiEvaluator (or peak_velocity() for PV editions) under the edition's
+/// definition, combined by the edition's rule. A curve point therefore equals, bit for bit, the
+/// response `runsafe check` reports at that T_eq.
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "runsafe/edition.hpp"
+#include "runsafe/motion.hpp"
+
+namespace runsafe {
+
+class Engine;
+
+/// A T_eq grid first, first+step, ..., last [s]. Points are k/n with n = 1/step when 1/step is a
+/// whole number (so 0.8 on the grid equals the parsed literal 0.8), else first + i·step. Throws
+/// Error unless 0 < first ≤ last and step > 0.
+std::vector<double> teq_grid(double first, double last, double step);
+
+/// How a response index is computed for one edition (the part of an edition the response
+/// depends on); editions with equal definitions share their response curves.
+struct ResponseDefinition {
+  IndexKind index = IndexKind::SI;
+  SiDefinition si;                 ///< used when index == SI (its `name` label is cleared)
+  double structure_damping = 0.05;
+  /// Definition of `e` (its index, SI definition and structure damping).
+  static ResponseDefinition of(const Edition& e);
+  /// Display unit of the index ("cm/s", or "cm" for an un-normalised SI).
+  std::string unit() const;
+  /// One line, e.g. "SI = 1/2.4 · ∫ ... ; structure h = 0.05".
+  std::string describe() const;
+  bool operator==(const ResponseDefinition&) const = default;
+};
+
+/// Responses of several motions over a T_eq grid: values[m][i] for motion m at teq[i], in unit.
+struct MotionResponses {
+  std::vector<double> teq;
+  std::vector<std::vector<double>> values;
+  std::string unit;
+};
+
+/// Computes the response of each motion at each T_eq under `def`. One SiEvaluator per distinct
+/// dt is shared by all threads; `threads` = 0 uses std::thread::hardware_concurrency(). The
+/// result does not depend on the thread count (each value is computed by the same code alone).
+MotionResponses compute_motion_responses(std::span<const Motion> motions,
+                                         const ResponseDefinition& def,
+                                         std::span<const double> teq, unsigned threads = 0);
+
+/// Combines per-motion values (values[m][i]) by `rule` into one value per T_eq, with the same
+/// arithmetic as the engine (max_element, or left-to-right sum divided by the count).
+std::vector<double> combine_responses(const std::vector<std::vector<double>>& values,
+                                      Combination rule);
+
+/// The limit line of one edition.
+struct NomogramLimit {
+  std::string edition, title;
+  std::string unit;
+  std::string clause;                  ///< the edition's limit clause
+  std::string plugin;                  ///< "name version"
+  double teq_min = 0.0, teq_max = 0.0;  ///< the edition's validity range [s]
+  std::vector<double> teq, value;      ///< applicable grid points only
+};
+
+/// The response curve of one ground class under one response definition.
+struct NomogramResponse {
+  std::string ground_class, level;
+  Combination combination = Combination::max;
+  std::string definition;                ///< ResponseDefinition::describe()
+  std::vector<std::string> editions;     ///< editions whose definition and rule this curve is
+  std::vector<std::string> motion_labels;
+  std::vector<double> teq;
+  std::vector<double> combined;          ///< combined[i] at teq[i]
+  std::vector<std::vector<double>> per_motion;
+};
+
+/// Options of build_nomogram().
+struct NomogramOptions {
+  std::vector<std::string> editions;  ///< empty: every edition of the index
+  IndexKind index = IndexKind::SI;    ///< which index the nomogram shows
+  std::string level;                  ///< empty: the catalog's default level
+  std::vector<std::string> ground_classes;  ///< empty: every shipped class
+  double teq_first = 0.05, teq_last = 3.0, teq_step = 0.01;
+  unsigned threads = 0;               ///< 0: hardware concurrency
+  std::optional<double> mark_teq, mark_value;  ///< a marked check point (both or none)
+  std::string mark_label;             ///< legend text of the mark (default "check point")
+  bool per_motion_curves = false;     ///< also draw each design motion's curve (thin)
+};
+
+/// A complete nomogram.
+struct Nomogram {
+  IndexKind index = IndexKind::SI;
+  std::string level;
+  std::string unit;  ///< of the y axis
+  std::vector<NomogramLimit> limits;
+  std::vector<NomogramResponse> responses;
+  std::optional<double> mark_teq, mark_value;
+  std::string mark_label;
+  bool per_motion_curves = false;
+  std::vector<std::string> notes;  ///< what was left out and why (shown under the figure)
+};
+
+/// Builds the nomogram. Editions of another index or another unit than the first chosen one are
+/// left out with a note; a ground class without design motions at `level` is left out with a
+/// note. Throws Error if an explicitly named edition is unknown, if no edition of the index
+/// remains, or if no ground class has motions and no limit line exists.
+Nomogram build_nomogram(Engine& engine, const NomogramOptions& options);
+
+/// The nomogram as a self-contained SVG document (no scripts, no external references), sized
+/// for A4 (width 1000 user units; fonts ≥ 13 px).
+std::string nomogram_svg(const Nomogram& n);
+/// The same data in long CSV form: series,edition,ground_class,level,combination,T_eq_s,value,
+/// unit (round-trip precision, one row per point; the mark as series "mark").
+std::string nomogram_csv(const Nomogram& n);
+
+}  // namespace runsafe

@@ -1,0 +1,109 @@
+#pragma once
+/// \file trace.hpp  The audit trace of one assessment and its JSON form (schema "runsafe-trace/1",
+/// docs/trace-schema.md). Same input → byte-identical JSON: keys in a fixed order, doubles printed
+/// with round-trip precision, no timestamps, file names without directories (files are identified
+/// by their SHA-256).
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace runsafe {
+
+/// Version of the trace JSON schema.
+inline constexpr const char* kTraceSchema = "runsafe-trace/1";
+
+/// A named value with its unit.
+struct TraceQuantity {
+  std::string name;
+  double value = 0.0;
+  std::string unit;
+  bool operator==(const TraceQuantity&) const = default;
+};
+
+/// One ordered step of the assessment.
+struct TraceStep {
+  std::string id;           ///< "request", "validity", "limit", "response", "combination", "verdict"
+  std::string clause;       ///< edition-scoped clause reference ("<edition id>: <clause>")
+  std::string description;
+  std::vector<TraceQuantity> inputs;
+  std::vector<TraceQuantity> outputs;
+  std::vector<std::string> warnings;
+  bool operator==(const TraceStep&) const = default;
+};
+
+/// What was asked (enough to replay).
+struct TraceRequest {
+  std::string edition;        ///< resolved edition id
+  std::string ground_class;   ///< empty with a user motion
+  std::string level;          ///< "L1", "L2-II"; empty with a user motion
+  double teq_s = 0.0;
+  bool user_motion = false;   ///< true: a user Motion replaced the class motions
+  std::string motion_source;  ///< user motion: provenance source (file name)
+  std::string motion_file_sha256;     ///< user motion: SHA-256 of its source file (if any)
+  std::string motion_samples_sha256;  ///< user motion: SHA-256 of the samples (IEEE-754 LE bytes)
+  double motion_dt = 0.0;
+  std::size_t motion_samples = 0;
+  bool operator==(const TraceRequest&) const = default;
+};
+
+/// A data file used by the assessment.
+struct TraceDataFile {
+  std::string role;    ///< "edition", "defaults", "ground-class", "design-motion", "user-motion"
+  std::string name;    ///< file name (no directory)
+  std::string sha256;
+  bool operator==(const TraceDataFile&) const = default;
+};
+
+/// The plugin that evaluated the limit.
+struct TracePlugin {
+  std::string name, version, kind, index;
+  unsigned abi_version = 0;
+  std::string abi_tag;
+  bool builtin = false;
+  std::string file;    ///< module file name, or "builtin:<id>"
+  std::string sha256;  ///< module file SHA-256; empty for built-in
+  bool operator==(const TracePlugin&) const = default;
+};
+
+/// One design motion's own response.
+struct TraceMotion {
+  std::string label;
+  std::string file;    ///< file name (no directory)
+  std::string sha256;
+  double response = 0.0;
+  std::string unit;
+  bool operator==(const TraceMotion&) const = default;
+};
+
+/// The complete trace.
+struct Trace {
+  std::string schema = kTraceSchema;
+  std::string engine_version;
+  TraceRequest request;
+  std::string request_sha256;   ///< SHA-256 of the canonical JSON of `request`
+  std::string edition_title;
+  std::string edition_sha256;   ///< SHA-256 of the edition file
+  std::string combination;      ///< "mean" | "max"
+  std::string si_definition;    ///< SiDefinition::describe() of the edition (for SI editions)
+  TracePlugin plugin;
+  std::vector<TraceDataFile> data_files;
+  std::vector<TraceStep> steps;
+  std::vector<TraceMotion> motions;
+  std::vector<std::string> assumptions;  ///< "id: text (alternatives: a | b)"
+  // Verdict summary (repeated from the Verdict so the JSON is self-contained).
+  std::string status;           ///< "pass" | "fail" | "not_applicable" | "error"
+  std::string index;            ///< "SI" | "PV"
+  double response = 0.0, limit = 0.0, utilisation = 0.0, margin = 0.0;
+  std::string unit;
+  std::string message;
+  bool operator==(const Trace&) const = default;
+};
+
+/// Canonical JSON of a request (the input of request_sha256).
+std::string request_json(const TraceRequest& request);
+/// The trace as deterministic JSON (2-space indent, trailing newline).
+std::string to_json(const Trace& trace);
+/// Parses a trace back (throws Error naming the missing or malformed field).
+Trace trace_from_json(const std::string& json_text);
+
+}  // namespace runsafe

@@ -1,0 +1,252 @@
+// Limit-magnification search and the derivation of SI_L / PV_L over a motion set (Fig. 6).
+#include "runsafe/derive.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <fmt/format.h>
+#include <map>
+#include <mutex>
+#include <thread>
+#include <time.h>
+
+#include "runsafe/crest.hpp"
+#include "runsafe/error.hpp"
+#include "runsafe/spectrum.hpp"
+
+namespace runsafe {
+
+std::vector<double> default_teq_grid() { return period_grid(0.1, 2.5, 0.05); }
+
+LimitSearch find_limit_magnification(std::span<const double> input, double dt,
+                                     const VehicleRatioFn& vehicle, const LimitSearchOptions& o) {
+  if (!(o.scan_factor > 1.0)) throw Error("limit search: scan_factor must be > 1");
+  if (!(o.rel_tol > 0.0 && o.rel_tol < 0.1)) throw Error("limit search: rel_tol must be in (0, 0.1)");
+  LimitSearch res;
+  double peak = 0.0;
+  for (double x : input) peak = std::max(peak, std::abs(x));
+  if (peak == 0.0) {
+    res.status = "no-limit";
+    res.note = "the vehicle input is identically zero";
+    return res;
+  }
+  std::vector<double> buf(input.size());
+  auto ratio = [&](double k) {
+    ++res.vehicle_runs;
+    for (std::size_t i = 0; i < input.size(); ++i) buf[i] = k * input[i];
+    return vehicle(buf, dt, 1.0);  // only "reached or not" matters above 1: stop there
+  };
+  auto add_note = [&](const std::string& s) {
+    res.status = "non-monotonic";
+    res.note += (res.note.empty() ? "" : "; ") + s;
+  };
+
+  double k_lo = 0.0, k_hi = 0.0;
+  const double k0 = o.quiet_acceleration > 0.0 ? o.quiet_acceleration / peak : 1.0;
+  const double r0 = ratio(k0);
+  if (r0 >= 1.0) {  // already at the limit: scan down to bracket
+    k_hi = k0;
+    for (;;) {
+      const double k = k_hi / o.scan_factor;
+      if (k < 1e-9 * k0) {
+        res.status = "no-limit";
+        res.note = "the limit is reached at every magnification tried";
+        return res;
+      }
+      if (ratio(k) < 1.0) {
+        k_lo = k;
+        break;
+      }
+      k_hi = k;
+    }
+  } else {  // scan up; a ratio that falls between scan points is reported
+    k_lo = k0;
+    double r_lo = r0;
+    for (;;) {
+      const double k = k_lo * o.scan_factor;
+      if (k > o.k_max) {
+        res.status = "no-limit";
+        res.note = fmt::format("limit not reached up to k = {:g} (peak ratio {:.3g})", o.k_max, r_lo);
+        return res;
+      }
+      const double r = ratio(k);
+      if (r >= 1.0) {
+        k_hi = k;
+        break;
+      }
+      if (r_lo > 0.0 && r < r_lo * (1.0 - 1e-3))
+        add_note(fmt::format("ratio fell from {:.4g} at k={:.4g} to {:.4g} at k={:.4g}", r_lo, k_lo, r, k));
+      k_lo = k;
+      r_lo = r;
+    }
+  }
+  while ((k_hi - k_lo) / k_hi > o.rel_tol) {
+    const double mid = 0.5 * (k_lo + k_hi);
+    (ratio(mid) >= 1.0 ? k_hi : k_lo) = mid;
+  }
+  res.k = k_hi;
+  for (double f : o.probe_above) {
+    const double r = ratio(res.k * f);
+    if (r < 1.0)
+      add_note(fmt::format("ratio back below 1 ({:.4g}) at {:g} x the limit magnification", r, f));
+  }
+  return res;
+}
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+// CPU time of the calling thread [s]: the split stays meaningful on a loaded machine.
+double thread_cpu() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
+
+Derivation derive_limits(const std::vector<Motion>& motions, const std::vector<std::string>& labels,
+                         const VehicleRatioFn& vehicle, DeriveOptions options) {
+  if (motions.empty()) throw Error("derive: the motion set is empty");
+  if (labels.size() != motions.size()) throw Error("derive: one label per motion is required");
+  if (!vehicle) throw Error("derive: no vehicle model");
+  if (options.teq.empty()) options.teq = default_teq_grid();
+  for (std::size_t j = 0; j < options.teq.size(); ++j)
+    if (!(options.teq[j] > 0.0) || (j > 0 && options.teq[j] <= options.teq[j - 1]))
+      throw Error(fmt::format("derive: T_eq grid must be positive and increasing (entry {})", j));
+  if (!(options.structure_damping >= 0.0 && options.structure_damping < 1.0))
+    throw Error("derive: structure damping must be in [0, 1)");
+  options.si.validate();
+  if (options.threads == 0) options.threads = 1;
+
+  Derivation d;
+  d.labels = labels;
+  d.teq = options.teq;
+  const std::size_t nt = d.teq.size(), total = motions.size() * nt;
+  d.points.resize(total);
+
+  std::map<double, SiEvaluator> evaluators;  // one oscillator bank per distinct dt, shared
+  for (const auto& m : motions)
+    if (!evaluators.count(m.dt())) evaluators.emplace(m.dt(), SiEvaluator(options.si, m.dt()));
+
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex mu;
+  std::size_t done = 0;
+  const auto t_start = Clock::now();
+
+  auto worker = [&] {
+    DeriveTiming local;
+    for (;;) {
+      const std::size_t t = next.fetch_add(1);
+      if (t >= total || failed) break;
+      try {
+        const std::size_t mi = t / nt, j = t % nt;
+        const Motion& g = motions[mi];
+        const double a = thread_cpu();
+        const CrestResponse crest = crest_response(g, {d.teq[j], options.structure_damping});
+        const Motion input = highpass_butterworth(crest.absolute_acceleration, options.highpass_hz,
+                                                  options.highpass_order);
+        const double b = thread_cpu();
+        const Motion& index_input = options.si_from_filtered ? input : crest.absolute_acceleration;
+        DerivePoint p;
+        p.motion = mi;
+        p.teq = d.teq[j];
+        p.si_crest = evaluators.at(g.dt())(index_input.samples()).value_si;
+        p.pv_crest = peak_velocity(index_input, options.pv_baseline).value_mps;
+        const double c = thread_cpu();
+        const LimitSearch s = find_limit_magnification(input.samples(), g.dt(), vehicle, options.search);
+        const double e = thread_cpu();
+        for (double x : input.samples()) p.crest_peak = std::max(p.crest_peak, std::abs(x));
+        p.k = s.k;
+        p.status = s.status;
+        p.note = s.note;
+        p.vehicle_runs = s.vehicle_runs;
+        p.si_limit = s.k * p.si_crest;
+        p.pv_limit = s.k * p.pv_crest;
+        d.points[t] = std::move(p);
+        local.structure_s += b - a;
+        local.si_s += c - b;
+        local.vehicle_s += e - c;
+        if (options.progress) {
+          std::lock_guard<std::mutex> lock(mu);
+          options.progress(++done, total);
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!error) error = std::current_exception();
+        failed = true;
+      }
+    }
+    std::lock_guard<std::mutex> lock(mu);
+    d.timing.structure_s += local.structure_s;
+    d.timing.si_s += local.si_s;
+    d.timing.vehicle_s += local.vehicle_s;
+  };
+  const unsigned nthreads = static_cast<unsigned>(std::min<std::size_t>(options.threads, total));
+  if (nthreads <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (unsigned i = 0; i < nthreads; ++i) pool.emplace_back(worker);
+    for (auto& th : pool) th.join();
+  }
+  if (error) std::rethrow_exception(error);
+  d.timing.wall_s = seconds(t_start, Clock::now());
+
+  // Envelope and stability statistics per T_eq (sample CoV, n − 1).
+  double si_cov_sum = 0.0, pv_cov_sum = 0.0;
+  std::size_t cov_rows = 0;
+  for (std::size_t j = 0; j < nt; ++j) {
+    EnvelopeRow row;
+    row.teq = d.teq[j];
+    std::vector<std::size_t> ok;
+    for (std::size_t m = 0; m < motions.size(); ++m)
+      if (d.at(m, j).status != "no-limit") ok.push_back(m);
+    row.n = ok.size();
+    if (!ok.empty()) {
+      auto stats = [&](auto get, double& mn, double& mean, double& cov, std::size_t& gov) {
+        mn = get(d.at(ok[0], j));
+        gov = ok[0];
+        double sum = 0.0;
+        for (std::size_t m : ok) {
+          const double v = get(d.at(m, j));
+          sum += v;
+          if (v < mn) mn = v, gov = m;
+        }
+        mean = sum / static_cast<double>(ok.size());
+        double ss = 0.0;
+        for (std::size_t m : ok) ss += (get(d.at(m, j)) - mean) * (get(d.at(m, j)) - mean);
+        cov = ok.size() > 1 ? std::sqrt(ss / static_cast<double>(ok.size() - 1)) / mean : 0.0;
+      };
+      stats([](const DerivePoint& p) { return p.si_limit; }, row.si_min, row.si_mean, row.si_cov,
+            row.si_governing);
+      stats([](const DerivePoint& p) { return p.pv_limit; }, row.pv_min, row.pv_mean, row.pv_cov,
+            row.pv_governing);
+      if (ok.size() > 1) {
+        si_cov_sum += row.si_cov;
+        pv_cov_sum += row.pv_cov;
+        ++cov_rows;
+      }
+    }
+    d.envelope.push_back(row);
+  }
+  if (cov_rows > 0) {
+    d.mean_si_cov = si_cov_sum / static_cast<double>(cov_rows);
+    d.mean_pv_cov = pv_cov_sum / static_cast<double>(cov_rows);
+  }
+  for (const auto& p : d.points) {
+    d.vehicle_runs += p.vehicle_runs;
+    if (p.status == "non-monotonic") ++d.non_monotonic;
+    if (p.status == "no-limit") ++d.no_limit;
+  }
+  d.options = std::move(options);
+  d.options.progress = nullptr;
+  return d;
+}
+
+}  // namespace runsafe

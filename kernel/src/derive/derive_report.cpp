@@ -1,0 +1,287 @@
+// Outputs of a derivation: edition YAML, per-motion CSV, Markdown stability report, SVG plot.
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "runsafe/derive.hpp"
+#include "runsafe/error.hpp"
+
+namespace runsafe {
+namespace {
+
+// A YAML double-quoted scalar: JSON string escaping is a subset of YAML's.
+std::string q(const std::string& s) { return nlohmann::json(s).dump(); }
+
+std::string join_numbers(const std::vector<double>& v, const char* fmtspec) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i) s += ", ";
+    s += fmt::format(fmt::runtime(fmtspec), v[i]);
+  }
+  return s;
+}
+
+std::string si_text(const SiDefinition& si) {
+  return fmt::format(
+      "{{spectrum: {}, damping: {:g}, t1_s: {:g}, t2_s: {:g}, step_s: {:g},\n"
+      "                normalisation: {}, rule: {}}}",
+      spectrum_kind_name(si.spectrum), si.damping, si.t1, si.t2, si.step,
+      si.normalisation == SiNormalisation::per_range ? "per_range" : "none", si.rule);
+}
+
+}  // namespace
+
+std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo& info) {
+  const bool pv = info.index == "PV";
+  if (!pv && info.index != "SI") throw Error("derive: index must be SI or PV, got " + info.index);
+  std::vector<double> values;
+  for (const auto& r : d.envelope) {
+    if (r.n == 0)
+      throw Error(fmt::format("derive: no motion gives a limit at T_eq = {:g} s; cannot write an "
+                              "edition (shrink the T_eq grid or check the vehicle)", r.teq));
+    values.push_back((pv ? r.pv_min : r.si_min) * 100.0);  // m/s → cm/s (or m → cm)
+  }
+  const std::string unit = pv ? "cm/s" : d.options.si.display_unit();
+  const std::string quantity = pv ? "PV_L" : "SI_L";
+  const std::string source = fmt::format(
+      "derived by runsafe derive (engine {}) with the {} vehicle model and motion set '{}': lower "
+      "envelope over {} motions of {} = k x {}(crest), k the limit magnification of the vehicle "
+      "simulation (Luo 2008 Fig. 6 procedure); NOT read from the printed standard",
+      info.engine_version, info.vehicle_name, info.motion_set_id, d.labels.size(), quantity,
+      pv ? "PV" : "SI");
+  std::string y;
+  y += fmt::format(
+      "# {} derived by `runsafe derive` — a curve computed by this engine with the {} vehicle\n"
+      "# model and the motion set {}, NOT the curve printed in the standard (whose numbers were\n"
+      "# not available). Lower envelope over the motions at each T_eq. Regenerate with:\n#   {}\n",
+      quantity, info.vehicle_name, info.motion_set_id, info.command_line);
+  y += "schema: runsafe-edition/1\n";
+  y += fmt::format("id: {}\n", info.edition_id);
+  y += fmt::format("title: {}\n", q(info.title));
+  y += "document: \"Design Standards for Railway Structures and Commentary (Displacement Limits)\"\n";
+  y += "publisher: \"Railway Technical Research Institute (RTRI)\"\n";
+  y += "year: 2006\n";
+  y += fmt::format("plugin: {{name: {}, min_version: \"{}\"}}\n", info.plugin_name, info.plugin_min_version);
+  y += fmt::format("index: {}\n", info.index);
+  y += fmt::format("si_definition: {}\n", si_text(d.options.si));
+  y += fmt::format("structure: {{damping: {:g}}}\n", d.options.structure_damping);
+  y += "combination: max\n";
+  y += fmt::format("teq_range_s: [{:g}, {:g}]\n", d.teq.front(), d.teq.back());
+  y += "clauses:\n";
+  y += fmt::format("  response: {}\n", q(fmt::format(
+      "Displacement Limits (2006), clause TBD: response {} of the structure crest", info.index)));
+  y += fmt::format("  limit: {}\n", q(fmt::format(
+      "Displacement Limits (2006), clause TBD: {} (derived by runsafe, not the printed curve)", quantity)));
+  y += fmt::format("  verdict: {}\n", q(fmt::format(
+      "Displacement Limits (2006), clause TBD: running safety holds if {} <= {}", info.index, quantity)));
+  y += "limit:\n";
+  y += fmt::format("  teq_s: [{}]\n", join_numbers(d.teq, "{:.4g}"));
+  y += fmt::format("  values: [{}]\n", join_numbers(values, "{:.6g}"));
+  y += fmt::format("  unit: {}\n", unit);
+  y += "  interpolation: linear\n";
+  y += fmt::format("  source: {}\n", q(source));
+  y += "assumptions:\n";
+  auto assumption = [&](const std::string& id, const std::string& text, std::vector<std::string> alts) {
+    y += fmt::format("  - id: {}\n    text: {}\n    alternatives: [", id, q(text));
+    for (std::size_t i = 0; i < alts.size(); ++i) y += (i ? ", " : "") + q(alts[i]);
+    y += "]\n";
+  };
+  assumption("derived-curve",
+             fmt::format("{} is derived by this engine with the {} vehicle model and the motion set "
+                         "'{}' (stand-ins for the paper's Table 3.1 motions), not read from the "
+                         "printed 2006 standard", quantity, info.vehicle_name, info.motion_set_id),
+             {"digitise the printed Displacement-Limits curve", "derive with the 58-DOF vehicle model of the paper"});
+  assumption("envelope", "the limit is the lower envelope (minimum) over the motions at each T_eq",
+             {"mean over the motions", "mean minus one standard deviation"});
+  assumption("vehicle-criterion",
+             fmt::format("the limit magnification is where the vehicle's governing criterion ratio "
+                         "first reaches 1 ({}); scan factor {:g}, bisection to {:g}",
+                         info.vehicle_description, d.options.search.scan_factor, d.options.search.rel_tol),
+             {"lateral wheel/rail displacement 70 mm with a multi-body model (paper Fig. 5)"});
+  assumption("vehicle-input",
+             fmt::format("vehicle input: crest absolute acceleration high-passed at {:g} Hz "
+                         "(zero-phase Butterworth order {}); {} computed from the {} crest acceleration",
+                         d.options.highpass_hz, d.options.highpass_order, info.index,
+                         d.options.si_from_filtered ? "high-passed" : "unfiltered"),
+             {"causal filter", d.options.si_from_filtered ? "index from the unfiltered crest" : "index from the high-passed crest"});
+  assumption("normalisation", "every motion scaled to PGA 100 gal after removing its mean (paper §3.1)",
+             {"no baseline correction", "linear detrending"});
+  if (!pv)
+    assumption("si-normalisation",
+               fmt::format("SI as {} (per_range: divided by T2-T1 so that SI is in cm/s)", d.options.si.describe()),
+               {"no normalisation (SI in cm)", "relative-velocity spectrum SV"});
+  else
+    assumption("pv-definition",
+               fmt::format("PV = peak absolute crest velocity, trapezoid integral, baseline {}",
+                           baseline_name(d.options.pv_baseline)),
+               {"baseline-corrected integration"});
+  y += "provenance:\n";
+  auto prov = [&](const std::string& k, const std::string& v) { y += fmt::format("  {}: {}\n", k, q(v)); };
+  prov("command", info.command_line);
+  prov("engine_version", info.engine_version);
+  prov("vehicle", fmt::format("{} {}", info.vehicle_name, info.vehicle_version));
+  prov("vehicle_description", info.vehicle_description);
+  for (const auto& [k, v] : info.vehicle_parameters) prov("vehicle_param_" + k, v);
+  prov("motion_set", fmt::format("{} ({}, sha256 {})", info.motion_set_id, info.motion_set_file, info.motion_set_sha256));
+  for (std::size_t i = 0; i < info.motions.size(); ++i)
+    prov(fmt::format("motion_{:02d}", i + 1),
+         fmt::format("{}: {} sha256 {} (stands in for {})", info.motions[i].label, info.motions[i].source,
+                     info.motions[i].sha256, info.motions[i].stands_in_for));
+  for (std::size_t i = 0; i < info.skipped.size(); ++i) prov(fmt::format("skipped_{:02d}", i + 1), info.skipped[i]);
+  prov("teq_grid", fmt::format("{:g} to {:g} s, {} values", d.teq.front(), d.teq.back(), d.teq.size()));
+  prov("structure", fmt::format("linear SDOF, h = {:g}, exact piecewise-linear recurrence", d.options.structure_damping));
+  prov("search", fmt::format("scan x{:g} from the quiet acceleration {:g} m/s2, bisection rel. tol {:g}, probes above {}",
+                             d.options.search.scan_factor, d.options.search.quiet_acceleration,
+                             d.options.search.rel_tol, join_numbers(d.options.search.probe_above, "{:g}")));
+  prov("mean_cov_si_l", fmt::format("{:.4f}", d.mean_si_cov));
+  prov("mean_cov_pv_l", fmt::format("{:.4f}", d.mean_pv_cov));
+  prov("non_monotonic_points", fmt::format("{} of {}", d.non_monotonic, d.points.size()));
+  prov("vehicle_simulations", fmt::format("{}", d.vehicle_runs));
+  std::string gov;
+  for (const auto& r : d.envelope) {
+    if (!gov.empty()) gov += ", ";
+    gov += fmt::format("{:g}:{}", r.teq, d.labels[pv ? r.pv_governing : r.si_governing]);
+  }
+  prov("governing_motion", gov);
+  return y;
+}
+
+std::string derivation_csv(const Derivation& d) {
+  std::string s = "motion,teq_s,k,si_crest,pv_crest_cm_s,si_limit,pv_limit_cm_s,si_unit,crest_peak_gal,status,vehicle_runs,note\n";
+  const std::string unit = d.options.si.display_unit();
+  for (const auto& p : d.points)
+    s += fmt::format("{},{:.4g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{:.5g},{},{},{}\n", d.labels[p.motion],
+                     p.teq, p.k, p.si_crest * 100, p.pv_crest * 100, p.si_limit * 100, p.pv_limit * 100,
+                     unit, p.crest_peak * 100, p.status, p.vehicle_runs, q(p.note));
+  return s;
+}
+
+std::string derivation_svg(const Derivation& d) {
+  const double W = 520, H = 380, ml = 60, mr = 55, mt = 30, mb = 45;
+  const double pw = W - ml - mr, ph = H - mt - mb;
+  static const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
+                                  "#e377c2", "#7f7f7f", "#bcbd22", "#17becf", "#393b79", "#637939"};
+  std::string s = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" font-family=\"sans-serif\" "
+      "font-size=\"11\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
+      2 * W, H + 20 + 14 * static_cast<double>((d.labels.size() + 3) / 4));
+  const double tmax = std::ceil(d.teq.back() * 2.0) / 2.0;
+  for (int panel = 0; panel < 2; ++panel) {
+    const bool pv = panel == 1;
+    const double x0 = panel * W + ml;
+    double vmax = 0.0;
+    for (const auto& p : d.points)
+      if (p.status != "no-limit") vmax = std::max(vmax, 100 * (pv ? p.pv_limit : p.si_limit));
+    if (vmax <= 0) vmax = 1;
+    const double mag = std::pow(10.0, std::floor(std::log10(vmax)));
+    const double ystep = vmax / mag > 5 ? 2 * mag : (vmax / mag > 2 ? mag : 0.5 * mag);
+    const double ymax = std::ceil(vmax / ystep) * ystep;
+    auto X = [&](double t) { return x0 + pw * t / tmax; };
+    auto Y = [&](double v) { return mt + ph * (1 - v / ymax); };
+    auto Yc = [&](double c) { return mt + ph * (1 - c / 1.0); };  // CoV axis 0–1
+    s += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", x0, mt, pw, ph);
+    for (double t = 0; t <= tmax + 1e-9; t += 0.5)
+      s += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#ddd\"/><text x=\"{0}\" y=\"{3}\" text-anchor=\"middle\">{4:g}</text>\n",
+                       X(t), mt, mt + ph, mt + ph + 14, t);
+    for (double v = 0; v <= ymax + 1e-9; v += ystep)
+      s += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"#ddd\"/><text x=\"{3}\" y=\"{4}\" text-anchor=\"end\">{5:g}</text>\n",
+                       x0, Y(v), x0 + pw, x0 - 4, Y(v) + 4, v);
+    for (double c = 0; c <= 1.0 + 1e-9; c += 0.2)
+      s += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#c00\">{:.1f}</text>\n", x0 + pw + 4, Yc(c) + 4, c);
+    const std::string unit = pv ? "cm/s" : d.options.si.display_unit();
+    s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">Equivalent natural period T_eq (s)</text>\n", x0 + pw / 2, H - 8);
+    s += fmt::format("<text x=\"{}\" y=\"{}\" font-weight=\"bold\">({}) {} ({}) per motion, envelope (black), CoV (red, right axis)</text>\n",
+                     x0, mt - 10, pv ? "b" : "a", pv ? "PV_L" : "SI_L", unit);
+    for (std::size_t m = 0; m < d.labels.size(); ++m) {
+      std::string pts;
+      for (std::size_t j = 0; j < d.teq.size(); ++j) {
+        const auto& p = d.at(m, j);
+        if (p.status == "no-limit") continue;
+        pts += fmt::format("{:.1f},{:.1f} ", X(p.teq), Y(100 * (pv ? p.pv_limit : p.si_limit)));
+      }
+      s += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.2\"/>\n", pts, colours[m % 12]);
+    }
+    std::string env, cov;
+    for (const auto& r : d.envelope) {
+      if (r.n == 0) continue;
+      env += fmt::format("{:.1f},{:.1f} ", X(r.teq), Y(100 * (pv ? r.pv_min : r.si_min)));
+      cov += fmt::format("{:.1f},{:.1f} ", X(r.teq), Yc(std::min(1.0, pv ? r.pv_cov : r.si_cov)));
+    }
+    s += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"black\" stroke-width=\"2.5\"/>\n", env);
+    s += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"#c00\" stroke-width=\"1.8\" stroke-dasharray=\"6,3\"/>\n", cov);
+    s += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#c00\" text-anchor=\"end\">mean CoV {:.3f}</text>\n",
+                     x0 + pw - 6, mt + 14, pv ? d.mean_pv_cov : d.mean_si_cov);
+  }
+  for (std::size_t m = 0; m < d.labels.size(); ++m) {
+    const double lx = ml + static_cast<double>(m % 4) * 250, ly = H + 14 + 14 * static_cast<double>(m / 4);
+    s += fmt::format("<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"{}\" stroke-width=\"2\"/><text x=\"{}\" y=\"{}\">{}</text>\n",
+                     lx, ly - 4, lx + 20, ly - 4, colours[m % 12], lx + 25, ly, d.labels[m]);
+  }
+  s += "</svg>\n";
+  return s;
+}
+
+std::string derivation_report_markdown(const Derivation& d, const DeriveOutputInfo& info,
+                                       const std::string& svg_name) {
+  const std::string unit = d.options.si.display_unit();
+  std::string s = fmt::format("# Stability of SI_L and PV_L — motion set `{}`, vehicle `{}`\n\n",
+                              info.motion_set_id, info.vehicle_name);
+  s += "Derived by `runsafe derive` (the paper's Fig. 6 procedure); these are this engine's numbers "
+       "with the named vehicle model, not the printed standard's.\n\n";
+  s += fmt::format("Command: `{}`\n\n", info.command_line);
+  s += fmt::format("- Vehicle: {}\n", info.vehicle_description);
+  s += fmt::format("- SI definition: {}\n", d.options.si.describe());
+  s += fmt::format("- Structure: SDOF h = {:g}; vehicle input high-passed at {:g} Hz (order {})\n",
+                   d.options.structure_damping, d.options.highpass_hz, d.options.highpass_order);
+  s += fmt::format("- T_eq grid: {:g}–{:g} s ({} values); {} motions; {} vehicle simulations\n",
+                   d.teq.front(), d.teq.back(), d.teq.size(), d.labels.size(), d.vehicle_runs);
+  s += fmt::format("- **Mean coefficient of variation: SI_L {:.3f}, PV_L {:.3f}** (the paper, with its "
+                   "58-DOF model: about 0.1 for SI_L and 0.3–0.5 for PV_L). The model was not tuned to "
+                   "match.\n",
+                   d.mean_si_cov, d.mean_pv_cov);
+  s += fmt::format("- Non-monotonic limit searches: {} of {}; no limit found: {}\n", d.non_monotonic,
+                   d.points.size(), d.no_limit);
+  s += fmt::format("- Time: {:.2f} s wall; CPU summed over threads: structure response {:.2f} s, SI/PV {:.2f} s, "
+                   "vehicle simulation {:.2f} s\n\n",
+                   d.timing.wall_s, d.timing.structure_s, d.timing.si_s, d.timing.vehicle_s);
+  s += fmt::format("![SI_L and PV_L per motion with CoV]({})\n\n", svg_name);
+  s += "## Motions\n\n| # | label | source | stands in for |\n|---|---|---|---|\n";
+  for (std::size_t i = 0; i < info.motions.size(); ++i)
+    s += fmt::format("| {} | {} | `{}` | {} |\n", i + 1, info.motions[i].label, info.motions[i].source,
+                     info.motions[i].stands_in_for);
+  if (!info.skipped.empty()) {
+    s += "\nSkipped optional entries:\n\n";
+    for (const auto& k : info.skipped) s += "- " + k + "\n";
+  }
+  s += fmt::format("\n## Envelope and statistics per T_eq\n\n| T_eq (s) | n | SI_L min ({0}) | SI_L mean | CoV SI_L | governs SI_L | PV_L min (cm/s) | PV_L mean | CoV PV_L | governs PV_L |\n|---|---|---|---|---|---|---|---|---|---|\n", unit);
+  for (const auto& r : d.envelope)
+    s += fmt::format("| {:.2f} | {} | {:.2f} | {:.2f} | {:.3f} | {} | {:.2f} | {:.2f} | {:.3f} | {} |\n", r.teq, r.n,
+                     100 * r.si_min, 100 * r.si_mean, r.si_cov, r.n ? d.labels[r.si_governing] : "-",
+                     100 * r.pv_min, 100 * r.pv_mean, r.pv_cov, r.n ? d.labels[r.pv_governing] : "-");
+  s += "\n## Non-monotonic and failed searches\n\n";
+  bool any = false;
+  for (const auto& p : d.points)
+    if (p.status != "ok") {
+      any = true;
+      s += fmt::format("- {} at T_eq = {:.2f} s: {} — {} (k = {:.5g})\n", d.labels[p.motion], p.teq,
+                       p.status, p.note, p.k);
+    }
+  if (!any) s += "None.\n";
+  return s;
+}
+
+void write_text_atomic(const std::filesystem::path& file, const std::string& text) {
+  const auto tmp = std::filesystem::path(file.string() + ".tmp");
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw Error(fmt::format("{}: cannot write", file.string()));
+    out << text;
+    out.flush();
+    if (!out) throw Error(fmt::format("{}: write failed", file.string()));
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+}  // namespace runsafe

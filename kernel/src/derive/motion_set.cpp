@@ -1,0 +1,182 @@
+// Motion-set manifests (schema runsafe-motion-set/1): strict YAML with file/line/field messages.
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fmt/format.h>
+#include <set>
+
+#include "runsafe/derive.hpp"
+#include "runsafe/error.hpp"
+#include "../yaml_reader.hpp"
+#include "runsafe/ground.hpp"
+#include "runsafe/hash.hpp"
+#include "runsafe/records.hpp"
+
+namespace runsafe {
+namespace {
+
+using Reader = detail::YamlReader;
+
+bool is_hex64(const std::string& s) {
+  if (s.size() != 64) return false;
+  for (char c : s)
+    if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'))) return false;
+  return true;
+}
+
+}  // namespace
+
+MotionSet load_motion_set(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  if (!std::filesystem::is_regular_file(file)) throw InputError(name, 0, "motion set not found");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(name);
+  } catch (const YAML::Exception& e) {
+    throw InputError(name, e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0,
+                     fmt::format("not valid YAML: {}", e.msg));
+  }
+  const Reader r(name);
+  r.keys(root, "", {"schema", "id", "title", "description", "normalise_pga_gal", "motions"},
+         {"schema", "id", "title", "motions"});
+  if (r.str(root["schema"], "schema") != "runsafe-motion-set/1")
+    r.fail(root["schema"], "schema", "must be 'runsafe-motion-set/1'");
+  MotionSet set;
+  set.file = file;
+  set.file_sha256 = sha256_file(file);
+  set.id = r.str(root["id"], "id");
+  set.title = r.str(root["title"], "title");
+  if (root["description"]) set.description = r.str(root["description"], "description");
+  double pga = 100.0;
+  if (root["normalise_pga_gal"]) pga = r.num(root["normalise_pga_gal"], "normalise_pga_gal");
+  const YAML::Node ms = root["motions"];
+  if (!ms.IsSequence() || ms.size() == 0) r.fail(ms, "motions", "must be a non-empty list");
+  std::set<std::string> labels;
+  for (std::size_t i = 0; i < ms.size(); ++i) {
+    const YAML::Node m = ms[i];
+    const std::string where = fmt::format("motions[{}]", i);
+    r.keys(m, where,
+           {"label", "kind", "file", "format", "units", "component", "sha256", "ground_class",
+            "level", "motion", "normalise_pga_gal", "baseline", "stands_in_for", "why", "optional"},
+           {"label", "kind", "stands_in_for", "why"});
+    MotionSetEntry e;
+    e.line = Reader::line(m);
+    e.label = r.str(m["label"], where + ".label");
+    if (!labels.insert(e.label).second) r.fail(m["label"], where + ".label", "duplicate label");
+    e.kind = r.str(m["kind"], where + ".kind");
+    e.stands_in_for = r.str(m["stands_in_for"], where + ".stands_in_for");
+    e.why = r.str(m["why"], where + ".why");
+    e.normalise_pga_gal = m["normalise_pga_gal"] ? r.num(m["normalise_pga_gal"], where + ".normalise_pga_gal") : pga;
+    if (!(e.normalise_pga_gal > 0.0))
+      r.fail(m["normalise_pga_gal"] ? m["normalise_pga_gal"] : m, where + ".normalise_pga_gal", "must be > 0");
+    if (m["baseline"]) {
+      e.baseline = r.str(m["baseline"], where + ".baseline");
+      if (e.baseline != "none" && e.baseline != "mean" && e.baseline != "linear")
+        r.fail(m["baseline"], where + ".baseline", "must be none, mean or linear");
+    }
+    if (m["optional"]) e.optional = r.boolean(m["optional"], where + ".optional");
+    if (m["component"]) e.component = r.str(m["component"], where + ".component");
+    if (e.kind == "record") {
+      for (const char* k : {"ground_class", "level", "motion"})
+        if (m[k]) r.fail(m[k], fmt::format("{}.{}", where, k), "only for kind: design");
+      if (!m["file"]) r.fail(m, where + ".file", "missing (kind: record)");
+      if (!m["sha256"]) r.fail(m, where + ".sha256", "missing (kind: record)");
+      e.file = r.str(m["file"], where + ".file");
+      if (std::filesystem::path(e.file).is_absolute())
+        r.fail(m["file"], where + ".file", "must be relative to the records directory");
+      e.sha256 = r.str(m["sha256"], where + ".sha256");
+      if (!is_hex64(e.sha256)) r.fail(m["sha256"], where + ".sha256", "must be 64 lower-case hex digits");
+      if (m["format"]) e.format = r.str(m["format"], where + ".format");
+      if (m["units"]) e.units = r.str(m["units"], where + ".units");
+    } else if (e.kind == "design") {
+      for (const char* k : {"file", "format", "units", "sha256"})
+        if (m[k]) r.fail(m[k], fmt::format("{}.{}", where, k), "only for kind: record (design motions are pinned by their ground-class file)");
+      if (!m["ground_class"]) r.fail(m, where + ".ground_class", "missing (kind: design)");
+      if (!m["level"]) r.fail(m, where + ".level", "missing (kind: design)");
+      e.ground_class = r.str(m["ground_class"], where + ".ground_class");
+      e.level = r.str(m["level"], where + ".level");
+      if (m["motion"]) {
+        const double v = r.num(m["motion"], where + ".motion");
+        if (v < 0 || v != std::floor(v)) r.fail(m["motion"], where + ".motion", "must be an index >= 0");
+        e.motion_index = static_cast<std::size_t>(v);
+      }
+    } else {
+      r.fail(m["kind"], where + ".kind", fmt::format("must be 'record' or 'design', got '{}'", e.kind));
+    }
+    set.entries.push_back(std::move(e));
+  }
+  return set;
+}
+
+PreparedSet prepare_motion_set(const MotionSet& set, const std::filesystem::path& records_dir,
+                               const std::filesystem::path& ground_dir) {
+  PreparedSet out;
+  std::optional<GroundCatalog> catalog;
+  std::string catalog_error;
+  const std::string mfile = set.file.string();
+  for (const auto& e : set.entries) {
+    auto unavailable = [&](const std::string& why) {
+      if (!e.optional) throw InputError(mfile, e.line, fmt::format("motion '{}': {}", e.label, why));
+      out.skipped.push_back(fmt::format("{}: {}", e.label, why));
+    };
+    Motion raw({0.0, 0.0}, 1.0);
+    std::string sha;
+    if (e.kind == "record") {
+      const auto path = records_dir / e.file;
+      if (!std::filesystem::is_regular_file(path)) {
+        unavailable(fmt::format("record {} not found (records directory {})", path.string(),
+                                records_dir.string()));
+        continue;
+      }
+      sha = sha256_file(path);
+      if (sha != e.sha256) {
+        unavailable(fmt::format("{}: SHA-256 {} differs from the manifest's {}", path.string(), sha,
+                                e.sha256));
+        continue;
+      }
+      RecordOptions o;
+      o.format = e.format;
+      if (!e.units.empty()) o.unit = parse_accel_unit(e.units);
+      o.component = e.component;  // checked against the file's own component where it has one
+      raw = read_record(path, o);
+    } else {
+      if (!catalog && catalog_error.empty()) {
+        try {
+          catalog = GroundCatalog::load(ground_dir);
+        } catch (const std::exception& ex) {
+          catalog_error = ex.what();
+        }
+      }
+      if (!catalog) {
+        unavailable(fmt::format("ground-class catalog {} not usable: {}", ground_dir.string(), catalog_error));
+        continue;
+      }
+      try {
+        const GroundLevel& lv = catalog->at(e.ground_class).level(e.level);
+        if (e.motion_index >= lv.motions.size()) {
+          unavailable(fmt::format("{} {} has {} design motions, index {} requested", e.ground_class,
+                                  e.level, lv.motions.size(), e.motion_index));
+          continue;
+        }
+        auto all = lv.load_motions();  // verifies every motion's SHA-256
+        raw = all.at(e.motion_index);
+        sha = lv.motions[e.motion_index].sha256;
+      } catch (const std::exception& ex) {
+        unavailable(ex.what());
+        continue;
+      }
+    }
+    Motion m = e.baseline == "mean" ? remove_mean(raw)
+               : e.baseline == "linear" ? remove_linear_trend(raw)
+                                        : raw;
+    const double pga0 = m.pga();
+    Motion scaled = scale_to_pga(m, e.normalise_pga_gal * 0.01);
+    scaled.provenance().notes += fmt::format("{}baseline {}; normalised to PGA {:g} gal (x{:.6g})",
+                                             scaled.provenance().notes.empty() ? "" : "; ", e.baseline,
+                                             e.normalise_pga_gal, e.normalise_pga_gal * 0.01 / pga0);
+    out.motions.push_back({e, std::move(scaled), sha, e.normalise_pga_gal * 0.01 / pga0, pga0});
+  }
+  return out;
+}
+
+}  // namespace runsafe

@@ -1,0 +1,310 @@
+// Edition files: strict YAML parsing with file/line/field messages.
+#include "runsafe/edition.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "runsafe/error.hpp"
+#include "../yaml_reader.hpp"
+#include "runsafe/hash.hpp"
+#include "runsafe/plugin.hpp"
+#include "runsafe/version.hpp"
+
+namespace runsafe {
+
+const char* to_string(IndexKind k) noexcept { return k == IndexKind::SI ? "SI" : "PV"; }
+const char* to_string(Combination c) noexcept { return c == Combination::mean ? "mean" : "max"; }
+
+namespace {
+
+std::string join(std::initializer_list<std::string_view> parts) {
+  std::string s;
+  for (auto p : parts) s.append(p);
+  return s;
+}
+
+using Reader = detail::YamlReader;
+
+nlohmann::ordered_json to_json(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined: return nullptr;
+    case YAML::NodeType::Sequence: {
+      auto a = nlohmann::ordered_json::array();
+      for (const auto& e : n) a.push_back(to_json(e));
+      return a;
+    }
+    case YAML::NodeType::Map: {
+      auto o = nlohmann::ordered_json::object();
+      for (auto it = n.begin(); it != n.end(); ++it) o[it->first.as<std::string>()] = to_json(it->second);
+      return o;
+    }
+    case YAML::NodeType::Scalar: break;
+  }
+  const std::string& s = n.Scalar();
+  if (n.Tag() == "!") return s;  // quoted: always a string
+  if (s == "true" || s == "True") return true;
+  if (s == "false" || s == "False") return false;
+  if (s == "null" || s == "~") return nullptr;
+  if (!s.empty()) {
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (end == s.c_str() + s.size() && std::isfinite(v)) {
+      const bool integral = s.find_first_of(".eE") == std::string::npos;
+      if (integral) {
+        const long long i = std::strtoll(s.c_str(), &end, 10);
+        if (end == s.c_str() + s.size()) return i;
+      }
+      return v;
+    }
+  }
+  return s;
+}
+
+bool valid_id(const std::string& id) {
+  return !id.empty() && std::all_of(id.begin(), id.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '.' || c == '_';
+  });
+}
+
+YAML::Node load_yaml(const std::filesystem::path& file) {
+  try {
+    return YAML::LoadFile(file.string());
+  } catch (const YAML::BadFile&) {
+    throw InputError(file.string(), 0, "cannot read the file");
+  } catch (const YAML::Exception& e) {
+    throw InputError(file.string(), e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0,
+                     join({"not valid YAML: ", e.msg}));
+  }
+}
+
+}  // namespace
+
+std::string yaml_text_to_json(const std::string& yaml_text) {
+  return to_json(YAML::Load(yaml_text)).dump();
+}
+
+int compare_versions(const std::string& a, const std::string& b) {
+  auto parse = [](const std::string& v) {
+    std::vector<long> out;
+    std::size_t pos = 0;
+    while (pos <= v.size()) {
+      const std::size_t dot = v.find('.', pos);
+      const std::string part = v.substr(pos, dot == std::string::npos ? std::string::npos : dot - pos);
+      if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos)
+        throw Error(join({"malformed version '", v, "' (expected MAJOR.MINOR.PATCH)"}));
+      out.push_back(std::stol(part));
+      if (dot == std::string::npos) break;
+      pos = dot + 1;
+    }
+    if (out.size() != 3) throw Error(join({"malformed version '", v, "' (expected MAJOR.MINOR.PATCH)"}));
+    return out;
+  };
+  const auto va = parse(a), vb = parse(b);
+  for (std::size_t i = 0; i < 3; ++i)
+    if (va[i] != vb[i]) return va[i] < vb[i] ? -1 : 1;
+  return 0;
+}
+
+Edition load_edition(const std::filesystem::path& file) {
+  const Reader r(file.string());
+  const YAML::Node root = load_yaml(file);
+  r.keys(root, "", {"schema", "id", "title", "document", "publisher", "year", "plugin", "index",
+                    "si_definition", "structure", "combination", "teq_range_s", "clauses", "limit",
+                    "assumptions", "provenance"},
+         {"schema", "id", "title", "document", "publisher", "year", "plugin", "index",
+          "si_definition", "structure", "combination", "teq_range_s", "clauses", "limit",
+          "assumptions"});
+  if (r.str(root["schema"], "schema") != "runsafe-edition/1")
+    r.fail(root["schema"], "schema", "must be 'runsafe-edition/1'");
+  Edition e;
+  e.file = file;
+  e.file_sha256 = sha256_file(file);
+  e.id = r.str(root["id"], "id");
+  if (!valid_id(e.id)) r.fail(root["id"], "id", "only a-z, 0-9, '-', '.', '_' are allowed");
+  e.title = r.str(root["title"], "title");
+  e.document = r.str(root["document"], "document");
+  e.publisher = r.str(root["publisher"], "publisher");
+  const double year = r.num(root["year"], "year");
+  if (year != std::floor(year) || year < 1900 || year > 2200)
+    r.fail(root["year"], "year", "must be a four-digit year");
+  e.year = static_cast<int>(year);
+
+  const YAML::Node plugin = root["plugin"];
+  r.keys(plugin, "plugin", {"name", "min_version"}, {"name", "min_version"});
+  e.plugin_name = r.str(plugin["name"], "plugin.name");
+  e.plugin_min_version = r.str(plugin["min_version"], "plugin.min_version");
+  try {
+    compare_versions(e.plugin_min_version, "0.0.0");
+  } catch (const Error& x) {
+    r.fail(plugin["min_version"], "plugin.min_version", x.what());
+  }
+
+  const std::string index = r.str(root["index"], "index");
+  if (index == "SI") e.index = IndexKind::SI;
+  else if (index == "PV") e.index = IndexKind::PV;
+  else r.fail(root["index"], "index", join({"must be SI or PV, got '", index, "'"}));
+
+  const YAML::Node si = root["si_definition"];
+  const std::set<std::string> si_keys{"spectrum", "damping", "t1_s", "t2_s", "step_s",
+                                      "normalisation", "rule"};
+  r.keys(si, "si_definition", si_keys, si_keys);
+  e.si.name = e.id;
+  const std::string kind = r.str(si["spectrum"], "si_definition.spectrum");
+  if (kind == "PSV") e.si.spectrum = SpectrumKind::PSV;
+  else if (kind == "SV") e.si.spectrum = SpectrumKind::SV;
+  else r.fail(si["spectrum"], "si_definition.spectrum", join({"must be PSV or SV, got '", kind, "'"}));
+  e.si.damping = r.num(si["damping"], "si_definition.damping");
+  e.si.t1 = r.num(si["t1_s"], "si_definition.t1_s");
+  e.si.t2 = r.num(si["t2_s"], "si_definition.t2_s");
+  e.si.step = r.num(si["step_s"], "si_definition.step_s");
+  const std::string norm = r.str(si["normalisation"], "si_definition.normalisation");
+  if (norm == "none") e.si.normalisation = SiNormalisation::none;
+  else if (norm == "per_range") e.si.normalisation = SiNormalisation::per_range;
+  else r.fail(si["normalisation"], "si_definition.normalisation",
+              join({"must be none or per_range, got '", norm, "'"}));
+  e.si.rule = r.str(si["rule"], "si_definition.rule");
+  try {
+    e.si.validate();
+  } catch (const Error& x) {
+    r.fail(si, "si_definition", x.what());
+  }
+
+  const YAML::Node st = root["structure"];
+  r.keys(st, "structure", {"damping"}, {"damping"});
+  e.structure_damping = r.num(st["damping"], "structure.damping");
+  if (!(e.structure_damping >= 0.0 && e.structure_damping < 1.0))
+    r.fail(st["damping"], "structure.damping", "must be in [0, 1)");
+
+  const std::string comb = r.str(root["combination"], "combination");
+  if (comb == "mean") e.combination = Combination::mean;
+  else if (comb == "max") e.combination = Combination::max;
+  else r.fail(root["combination"], "combination", join({"must be mean or max, got '", comb, "'"}));
+
+  const YAML::Node range = root["teq_range_s"];
+  if (!range.IsSequence() || range.size() != 2)
+    r.fail(range, "teq_range_s", "must be a list [min, max] in seconds");
+  e.teq_min = r.num(range[0], "teq_range_s[0]");
+  e.teq_max = r.num(range[1], "teq_range_s[1]");
+  if (!(e.teq_min > 0.0 && e.teq_max > e.teq_min))
+    r.fail(range, "teq_range_s", "needs 0 < min < max");
+
+  const YAML::Node cl = root["clauses"];
+  r.keys(cl, "clauses", {"response", "limit", "verdict"}, {"response", "limit", "verdict"});
+  e.clause_response = r.str(cl["response"], "clauses.response");
+  e.clause_limit = r.str(cl["limit"], "clauses.limit");
+  e.clause_verdict = r.str(cl["verdict"], "clauses.verdict");
+
+  const YAML::Node limit = root["limit"];
+  if (!limit.IsMap()) r.fail(limit, "limit", "must be a map (the plugin's parameters)");
+  e.limit_json = to_json(limit).dump();
+  e.limit_line = Reader::line(limit);
+
+  const YAML::Node as = root["assumptions"];
+  if (!as.IsSequence()) r.fail(as, "assumptions", "must be a list (may be empty: [])");
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < as.size(); ++i) {
+    const std::string w = join({"assumptions[", std::to_string(i), "]"});
+    r.keys(as[i], w, {"id", "text", "alternatives"}, {"id", "text", "alternatives"});
+    EditionAssumption a;
+    a.id = r.str(as[i]["id"], w + ".id");
+    if (!seen.insert(a.id).second) r.fail(as[i]["id"], w + ".id", "duplicate assumption id");
+    a.text = r.str(as[i]["text"], w + ".text");
+    const YAML::Node alt = as[i]["alternatives"];
+    if (!alt.IsSequence() || alt.size() == 0)
+      r.fail(alt, w + ".alternatives", "must be a non-empty list of strings");
+    for (std::size_t k = 0; k < alt.size(); ++k)
+      a.alternatives.push_back(r.str(alt[k], join({w, ".alternatives[", std::to_string(k), "]"})));
+    e.assumptions.push_back(std::move(a));
+  }
+
+  if (const YAML::Node pv = root["provenance"]) {
+    if (!pv.IsMap()) r.fail(pv, "provenance", "must be a map");
+    for (auto it = pv.begin(); it != pv.end(); ++it) {
+      const auto& v = it->second;
+      e.provenance.emplace_back(it->first.as<std::string>(),
+                                v.IsScalar() ? v.Scalar() : to_json(v).dump());
+    }
+  }
+  return e;
+}
+
+EditionCatalog EditionCatalog::load(const std::filesystem::path& dir) {
+  EditionCatalog c;
+  c.dir_ = dir;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw Error(join({"edition directory '", dir.string(), "' does not exist"}));
+  std::vector<std::filesystem::path> files;
+  for (const auto& f : std::filesystem::directory_iterator(dir))
+    if (f.is_regular_file() && f.path().extension() == ".yaml") files.push_back(f.path());
+  std::sort(files.begin(), files.end());
+  YAML::Node defaults;
+  for (const auto& f : files) {
+    if (f.filename() == "defaults.yaml") {
+      const Reader r(f.string());
+      defaults = load_yaml(f);
+      r.keys(defaults, "", {"schema", "default_edition", "default_level", "notes"},
+             {"schema", "default_edition"});
+      if (r.str(defaults["schema"], "schema") != "runsafe-defaults/1")
+        r.fail(defaults["schema"], "schema", "must be 'runsafe-defaults/1'");
+      c.default_edition_ = r.str(defaults["default_edition"], "default_edition");
+      if (defaults["default_level"]) c.default_level_ = r.str(defaults["default_level"], "default_level");
+      c.defaults_file_ = f;
+      c.defaults_sha256_ = sha256_file(f);
+      continue;
+    }
+    Edition e = load_edition(f);
+    for (const auto& other : c.editions_)
+      if (other.id == e.id)
+        throw InputError(f.string(), 0, join({"id: '", e.id, "' is already defined in ",
+                                             other.file.string()}));
+    c.editions_.push_back(std::move(e));
+  }
+  std::sort(c.editions_.begin(), c.editions_.end(),
+            [](const Edition& a, const Edition& b) { return a.id < b.id; });
+  if (!c.default_edition_.empty()) {
+    const bool known = std::any_of(c.editions_.begin(), c.editions_.end(),
+                                   [&](const Edition& e) { return e.id == c.default_edition_; });
+    if (!known)
+      throw InputError(c.defaults_file_.string(), Reader::line(defaults["default_edition"]),
+                       join({"default_edition: no edition '", c.default_edition_, "' in ",
+                             dir.string()}));
+  }
+  return c;
+}
+
+std::filesystem::path EditionCatalog::default_directory() {
+  if (const char* env = std::getenv("RUNSAFE_PROVISIONS_DIR")) return env;
+  std::error_code ec;
+  const auto exe = executable_directory();
+  if (!exe.empty()) {
+    auto p = exe.parent_path() / "share" / "runsafe" / "provisions";
+    if (std::filesystem::is_directory(p, ec)) return p;
+  }
+  const auto src = std::filesystem::path(kSourceDataDir) / "provisions";
+  if (std::filesystem::is_directory(src, ec)) return src;
+  return std::filesystem::path(kInstallDataDir) / "provisions";
+}
+
+std::vector<std::string> EditionCatalog::ids() const {
+  std::vector<std::string> out;
+  for (const auto& e : editions_) out.push_back(e.id);
+  return out;
+}
+
+const Edition& EditionCatalog::at(const std::string& id) const {
+  for (const auto& e : editions_)
+    if (e.id == id) return e;
+  std::string list;
+  for (const auto& e : editions_) list += (list.empty() ? "" : ", ") + e.id;
+  throw Error(join({"unknown edition '", id, "' (known: ", list.empty() ? "none" : list, "; directory ",
+                    dir_.string(), ")"}));
+}
+
+}  // namespace runsafe

@@ -1,0 +1,190 @@
+// Trace JSON (schema runsafe-trace/1): deterministic writer and strict reader.
+#include "runsafe/trace.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "runsafe/error.hpp"
+
+namespace runsafe {
+
+namespace {
+
+using OJ = nlohmann::ordered_json;
+
+// Non-finite numbers have no JSON form; they never occur in a well-formed trace, but if one
+// does it is written as null and reported on reading.
+OJ number(double v) { return std::isfinite(v) ? OJ(v) : OJ(nullptr); }
+
+OJ quantities(const std::vector<TraceQuantity>& qs) {
+  OJ a = OJ::array();
+  for (const auto& q : qs) a.push_back(OJ{{"name", q.name}, {"value", number(q.value)}, {"unit", q.unit}});
+  return a;
+}
+
+OJ request_obj(const TraceRequest& r) {
+  OJ j{{"edition", r.edition}, {"ground_class", r.ground_class}, {"level", r.level},
+       {"teq_s", number(r.teq_s)}, {"user_motion", r.user_motion}};
+  if (r.user_motion) {
+    j["motion"] = OJ{{"source", r.motion_source},
+                     {"file_sha256", r.motion_file_sha256},
+                     {"samples_sha256", r.motion_samples_sha256},
+                     {"dt_s", number(r.motion_dt)},
+                     {"samples", r.motion_samples}};
+  }
+  return j;
+}
+
+const nlohmann::json& field(const nlohmann::json& j, const char* key, const std::string& where) {
+  if (!j.is_object() || !j.contains(key))
+    throw Error("trace: missing field '" + (where.empty() ? std::string(key) : where + "." + key) + "'");
+  return j.at(key);
+}
+std::string str(const nlohmann::json& j, const char* key, const std::string& where) {
+  const auto& v = field(j, key, where);
+  if (!v.is_string()) throw Error("trace: field '" + where + "." + key + "' must be a string");
+  return v.get<std::string>();
+}
+double num(const nlohmann::json& j, const char* key, const std::string& where) {
+  const auto& v = field(j, key, where);
+  if (!v.is_number()) throw Error("trace: field '" + where + "." + key + "' must be a number");
+  return v.get<double>();
+}
+std::vector<TraceQuantity> read_quantities(const nlohmann::json& a, const std::string& where) {
+  if (!a.is_array()) throw Error("trace: field '" + where + "' must be a list");
+  std::vector<TraceQuantity> out;
+  for (const auto& q : a) out.push_back({str(q, "name", where), num(q, "value", where), str(q, "unit", where)});
+  return out;
+}
+std::vector<std::string> strings(const nlohmann::json& a, const std::string& where) {
+  if (!a.is_array()) throw Error("trace: field '" + where + "' must be a list");
+  std::vector<std::string> out;
+  for (const auto& s : a) {
+    if (!s.is_string()) throw Error("trace: field '" + where + "' must hold strings");
+    out.push_back(s.get<std::string>());
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string request_json(const TraceRequest& request) { return request_obj(request).dump(); }
+
+std::string to_json(const Trace& t) {
+  OJ j;
+  j["schema"] = t.schema;
+  j["engine_version"] = t.engine_version;
+  j["request"] = request_obj(t.request);
+  j["request_sha256"] = t.request_sha256;
+  j["verdict"] = OJ{{"status", t.status},   {"index", t.index},
+                    {"response", number(t.response)}, {"limit", number(t.limit)},
+                    {"unit", t.unit},       {"utilisation", number(t.utilisation)},
+                    {"margin", number(t.margin)},     {"message", t.message}};
+  j["edition"] = OJ{{"id", t.request.edition}, {"title", t.edition_title}, {"sha256", t.edition_sha256},
+                    {"combination", t.combination}, {"si_definition", t.si_definition}};
+  j["plugin"] = OJ{{"name", t.plugin.name},       {"version", t.plugin.version},
+                   {"kind", t.plugin.kind},       {"index", t.plugin.index},
+                   {"abi_version", t.plugin.abi_version}, {"abi_tag", t.plugin.abi_tag},
+                   {"builtin", t.plugin.builtin}, {"file", t.plugin.file},
+                   {"sha256", t.plugin.sha256}};
+  OJ files = OJ::array();
+  for (const auto& f : t.data_files) files.push_back(OJ{{"role", f.role}, {"name", f.name}, {"sha256", f.sha256}});
+  j["data_files"] = files;
+  OJ steps = OJ::array();
+  for (const auto& s : t.steps)
+    steps.push_back(OJ{{"id", s.id},
+                       {"clause", s.clause},
+                       {"description", s.description},
+                       {"inputs", quantities(s.inputs)},
+                       {"outputs", quantities(s.outputs)},
+                       {"warnings", s.warnings}});
+  j["steps"] = steps;
+  OJ motions = OJ::array();
+  for (const auto& m : t.motions)
+    motions.push_back(OJ{{"label", m.label}, {"file", m.file}, {"sha256", m.sha256},
+                         {"response", number(m.response)}, {"unit", m.unit}});
+  j["motions"] = motions;
+  j["assumptions"] = t.assumptions;
+  return j.dump(2) + "\n";
+}
+
+Trace trace_from_json(const std::string& text) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw Error(std::string("trace: not valid JSON: ") + e.what());
+  }
+  Trace t;
+  t.schema = str(j, "schema", "");
+  if (t.schema != kTraceSchema)
+    throw Error("trace: schema '" + t.schema + "' is not supported (expected " + kTraceSchema + ")");
+  t.engine_version = str(j, "engine_version", "");
+  const auto& r = field(j, "request", "");
+  t.request.edition = str(r, "edition", "request");
+  t.request.ground_class = str(r, "ground_class", "request");
+  t.request.level = str(r, "level", "request");
+  t.request.teq_s = num(r, "teq_s", "request");
+  const auto& um = field(r, "user_motion", "request");
+  if (!um.is_boolean()) throw Error("trace: field 'request.user_motion' must be true or false");
+  t.request.user_motion = um.get<bool>();
+  if (t.request.user_motion) {
+    const auto& m = field(r, "motion", "request");
+    t.request.motion_source = str(m, "source", "request.motion");
+    t.request.motion_file_sha256 = str(m, "file_sha256", "request.motion");
+    t.request.motion_samples_sha256 = str(m, "samples_sha256", "request.motion");
+    t.request.motion_dt = num(m, "dt_s", "request.motion");
+    t.request.motion_samples = static_cast<std::size_t>(num(m, "samples", "request.motion"));
+  }
+  t.request_sha256 = str(j, "request_sha256", "");
+  const auto& v = field(j, "verdict", "");
+  t.status = str(v, "status", "verdict");
+  t.index = str(v, "index", "verdict");
+  t.unit = str(v, "unit", "verdict");
+  t.message = str(v, "message", "verdict");
+  auto opt_num = [&](const char* k) {
+    const auto& x = field(v, k, "verdict");
+    if (x.is_null()) return 0.0;
+    if (!x.is_number()) throw Error(std::string("trace: field 'verdict.") + k + "' must be a number");
+    return x.get<double>();
+  };
+  t.response = opt_num("response");
+  t.limit = opt_num("limit");
+  t.utilisation = opt_num("utilisation");
+  t.margin = opt_num("margin");
+  const auto& e = field(j, "edition", "");
+  t.edition_title = str(e, "title", "edition");
+  t.edition_sha256 = str(e, "sha256", "edition");
+  t.combination = str(e, "combination", "edition");
+  t.si_definition = str(e, "si_definition", "edition");
+  const auto& p = field(j, "plugin", "");
+  t.plugin.name = str(p, "name", "plugin");
+  t.plugin.version = str(p, "version", "plugin");
+  t.plugin.kind = str(p, "kind", "plugin");
+  t.plugin.index = str(p, "index", "plugin");
+  t.plugin.abi_version = static_cast<unsigned>(num(p, "abi_version", "plugin"));
+  t.plugin.abi_tag = str(p, "abi_tag", "plugin");
+  t.plugin.builtin = field(p, "builtin", "plugin").get<bool>();
+  t.plugin.file = str(p, "file", "plugin");
+  t.plugin.sha256 = str(p, "sha256", "plugin");
+  for (const auto& f : field(j, "data_files", ""))
+    t.data_files.push_back({str(f, "role", "data_files"), str(f, "name", "data_files"),
+                            str(f, "sha256", "data_files")});
+  for (const auto& s : field(j, "steps", "")) {
+    TraceStep st;
+    st.id = str(s, "id", "steps");
+    st.clause = str(s, "clause", "steps");
+    st.description = str(s, "description", "steps");
+    st.inputs = read_quantities(field(s, "inputs", "steps"), "steps.inputs");
+    st.outputs = read_quantities(field(s, "outputs", "steps"), "steps.outputs");
+    st.warnings = strings(field(s, "warnings", "steps"), "steps.warnings");
+    t.steps.push_back(std::move(st));
+  }
+  for (const auto& m : field(j, "motions", ""))
+    t.motions.push_back({str(m, "label", "motions"), str(m, "file", "motions"), str(m, "sha256", "motions"),
+                         num(m, "response", "motions"), str(m, "unit", "motions")});
+  t.assumptions = strings(field(j, "assumptions", ""), "assumptions");
+  return t;
+}
+
+}  // namespace runsafe

@@ -1,0 +1,413 @@
+// Ground-class catalog: strict YAML loading (unknown keys are errors, every error names file,
+// line and field) and the piecewise target spectrum.
+#include "runsafe/ground.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <set>
+
+#include "runsafe/error.hpp"
+#include "runsafe/hash.hpp"
+#include "runsafe/units.hpp"
+#include "runsafe/version.hpp"
+
+namespace runsafe {
+
+double PowerLaw::at(double t) const {
+  return coefficient * std::pow(t, exponent);
+}
+
+double TargetSpectrum::sa_in_unit(double period) const {
+  if (!(period > 0.0) || !std::isfinite(period))
+    throw Error(fmt::format("target spectrum: period must be a positive number of seconds, got {}",
+                            period));
+  if (rising && period < tb) return rising->at(period);
+  if (period <= tc) return plateau;
+  return falling.at(period);
+}
+
+double TargetSpectrum::sa(double period) const {
+  return sa_in_unit(period) * unit_to_mps2;
+}
+
+double TargetSpectrum::max_corner_jump() const {
+  double worst = 0.0;
+  if (rising) worst = std::abs(rising->at(tb) - plateau) / plateau;
+  return std::max(worst, std::abs(falling.at(tc) - plateau) / plateau);
+}
+
+std::string TargetSpectrum::formula() const {
+  std::string s;
+  if (rising)
+    s += fmt::format("{:g}·T^{:g} (T < {:g} s); ", rising->coefficient, rising->exponent, tb);
+  s += fmt::format("{:g} (T ≤ {:g} s); {:g}·T^{:g} (T > {:g} s) {}, h = {:g}", plateau, tc,
+                   falling.coefficient, falling.exponent, tc, unit, damping);
+  return s;
+}
+
+std::string canonical_level_id(const std::string& id) {
+  return id == "L2" ? "L2-II" : id;
+}
+
+namespace {
+
+// Levels the 2012 standard defines but whose formulas this project does not have.
+bool known_but_missing_level(const std::string& id) {
+  return id == "L2-I";
+}
+// Classes the standard defines but whose spectra this project does not have.
+bool known_but_missing_class(const std::string& id) {
+  return id == "G6" || id == "G7";
+}
+
+constexpr const char* kHowToSupply =
+    "write a ground-class YAML file in the schema of docs/ground-classes.md into a directory of "
+    "your own and point runsafe at it (--grounds DIR, or the environment variable "
+    "RUNSAFE_GROUND_DIR)";
+
+// Walks one YAML file, producing "file:line: context: message" errors.
+class Reader {
+ public:
+  explicit Reader(std::filesystem::path file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& ctx,
+                         const std::string& what) const {
+    const YAML::Mark m = at.Mark();
+    const std::size_t line = m.line >= 0 ? static_cast<std::size_t>(m.line) + 1 : 0;
+    throw InputError(file_.string(), line, ctx.empty() ? what : fmt::format("{}: {}", ctx, what));
+  }
+
+  // Checks that `map` is a map whose keys are all in `allowed`.
+  void keys(const YAML::Node& map, const std::string& ctx,
+            const std::set<std::string>& allowed) const {
+    if (!map.IsMap()) fail(map, ctx, "expected a mapping (key: value lines)");
+    for (const auto& kv : map) {
+      const std::string k = kv.first.as<std::string>();
+      if (!allowed.count(k)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(kv.first, ctx, fmt::format("unknown key '{}' (allowed: {})", k, list));
+      }
+    }
+  }
+
+  YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& ctx) const {
+    const YAML::Node n = map[key];
+    if (!n) fail(map, ctx, fmt::format("missing required field '{}'", key));
+    return n;
+  }
+
+  std::string text(const YAML::Node& map, const std::string& key, const std::string& ctx,
+                   bool is_required = true) const {
+    const YAML::Node n = map[key];
+    if (!n) {
+      if (is_required) fail(map, ctx, fmt::format("missing required field '{}'", key));
+      return {};
+    }
+    if (!n.IsScalar()) fail(n, ctx, fmt::format("'{}' must be a text value", key));
+    const std::string s = n.as<std::string>();
+    if (is_required && s.empty()) fail(n, ctx, fmt::format("'{}' must not be empty", key));
+    return s;
+  }
+
+  // A number; `what` describes the expectation ("a positive number in gal").
+  double number(const YAML::Node& n, const std::string& key, const std::string& ctx,
+                const std::string& what, bool positive) const {
+    const std::string s = n.IsScalar() ? n.as<std::string>() : std::string("<not a scalar>");
+    double v = 0.0;
+    const char* b = s.data();
+    const char* e = s.data() + s.size();
+    if (b != e && *b == '+') ++b;
+    const auto r = std::from_chars(b, e, v);
+    const bool ok = n.IsScalar() && r.ec == std::errc() && r.ptr == e && std::isfinite(v) &&
+                    (!positive || v > 0.0);
+    if (!ok) fail(n, ctx, fmt::format("'{}' must be {}, got \"{}\"", key, what, s));
+    return v;
+  }
+
+  double number(const YAML::Node& map, const std::string& key, const std::string& ctx,
+                const std::string& what, bool positive, bool) const {
+    return number(required(map, key, ctx), key, ctx, what, positive);
+  }
+
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  std::filesystem::path file_;
+};
+
+PowerLaw read_power_law(const Reader& r, const YAML::Node& n, const std::string& key,
+                        const std::string& ctx, const std::string& unit) {
+  const std::string c = fmt::format("{}: '{}'", ctx, key);
+  r.keys(n, c, {"coefficient", "exponent"});
+  PowerLaw p;
+  p.coefficient = r.number(n, "coefficient", c,
+                           fmt::format("a positive number in {}·s^-exponent", unit), true, true);
+  p.exponent = r.number(n, "exponent", c, "a number", false, true);
+  return p;
+}
+
+TargetSpectrum read_spectrum(const Reader& r, const YAML::Node& n, const std::string& ctx,
+                             GroundLevel& lvl) {
+  r.keys(n, ctx,
+         {"damping", "unit", "rising", "tb", "plateau", "tc", "falling", "sources",
+          "discontinuity_reason", "note"});
+  TargetSpectrum s;
+  s.damping = r.number(n, "damping", ctx, "the damping ratio 0.05 (the shipped spectra are 5 %)",
+                       true, true);
+  if (std::abs(s.damping - 0.05) > 1e-12)
+    r.fail(n["damping"], ctx,
+           fmt::format("'damping' must be 0.05 (target spectra are defined for "
+                       "5 % damping), got \"{}\"",
+                       n["damping"].as<std::string>()));
+  const YAML::Node un = r.required(n, "unit", ctx);
+  s.unit = r.text(n, "unit", ctx);
+  try {
+    s.unit_to_mps2 = to_mps2(parse_accel_unit(s.unit));
+  } catch (const Error&) {
+    r.fail(un, ctx, fmt::format("'unit' must be gal, m/s2 or g, got \"{}\"", s.unit));
+  }
+  const std::string in_unit = fmt::format("a positive number in {}", s.unit);
+  if (n["rising"]) {
+    s.rising = read_power_law(r, n["rising"], "rising", ctx, s.unit);
+    s.tb = r.number(n, "tb", ctx, "a positive period in s (corner rising -> plateau)", true, true);
+  } else if (n["tb"]) {
+    r.fail(n["tb"], ctx,
+           "'tb' given without a 'rising' branch (omit both for a plateau from T = 0)");
+  }
+  s.plateau = r.number(n, "plateau", ctx, in_unit, true, true);
+  s.tc = r.number(n, "tc", ctx, "a positive period in s (corner plateau -> falling)", true, true);
+  if (s.rising && !(s.tc > s.tb))
+    r.fail(n["tc"], ctx, fmt::format("'tc' ({} s) must be greater than 'tb' ({} s)", s.tc, s.tb));
+  s.falling = read_power_law(r, r.required(n, "falling", ctx), "falling", ctx, s.unit);
+  if (n["discontinuity_reason"]) s.discontinuity_reason = r.text(n, "discontinuity_reason", ctx);
+
+  // Every coefficient present needs a source.
+  const YAML::Node src = r.required(n, "sources", ctx);
+  const std::string sctx = ctx + ": sources";
+  r.keys(src, sctx, {"rising", "tb", "plateau", "tc", "falling"});
+  std::vector<std::string> need = {"plateau", "tc", "falling"};
+  if (s.rising) need.insert(need.begin(), {"rising", "tb"});
+  for (const auto& k : need) lvl.coefficient_sources.emplace_back(k, r.text(src, k, sctx));
+  for (const auto& kv : src) {
+    const std::string k = kv.first.as<std::string>();
+    if (std::find(need.begin(), need.end(), k) == need.end())
+      r.fail(kv.first, sctx,
+             fmt::format("source given for '{}', which the spectrum does not have", k));
+  }
+  if (n["note"]) lvl.coefficient_sources.emplace_back("note", r.text(n, "note", ctx));
+
+  const double jump = s.max_corner_jump();
+  if (jump > 0.005 && s.discontinuity_reason.empty())
+    r.fail(n, ctx,
+           fmt::format("the spectrum jumps by {:.2f} % at a corner period (more than 0.5 %); "
+                       "fix the corner periods or explain with 'discontinuity_reason'",
+                       100.0 * jump));
+  return s;
+}
+
+bool is_hex64(const std::string& s) {
+  return s.size() == 64 && std::all_of(s.begin(), s.end(), [](char c) {
+           return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
+         });
+}
+
+GroundLevel read_level(const Reader& r, const YAML::Node& n, const std::string& class_ctx) {
+  GroundLevel lvl;
+  if (!n.IsMap()) r.fail(n, class_ctx, "each entry of 'levels' must be a mapping");
+  lvl.id = r.text(n, "id", class_ctx + ": level");
+  const std::string ctx = fmt::format("level {}", lvl.id);
+  r.keys(n, ctx, {"id", "description", "source", "spectrum", "motions", "generated_by", "seed"});
+  lvl.description = r.text(n, "description", ctx);
+  lvl.source = r.text(n, "source", ctx);
+  lvl.target = read_spectrum(r, r.required(n, "spectrum", ctx), ctx, lvl);
+  if (n["generated_by"]) lvl.generated_by = r.text(n, "generated_by", ctx);
+  if (n["seed"]) {
+    const double s = r.number(n["seed"], "seed", ctx, "a non-negative whole number", false);
+    if (s < 0 || s != std::floor(s) || s > 9.0e15)
+      r.fail(n["seed"], ctx,
+             fmt::format("'seed' must be a non-negative whole number, got \"{}\"",
+                         n["seed"].as<std::string>()));
+    lvl.seed = static_cast<std::uint64_t>(s);
+  }
+  const YAML::Node ms = r.required(n, "motions", ctx);
+  if (!ms.IsSequence()) r.fail(ms, ctx, "'motions' must be a list (possibly empty: [])");
+  std::set<std::string> labels;
+  const std::filesystem::path base = r.file().parent_path();
+  for (const auto& m : ms) {
+    const std::string mctx = ctx + ": motion";
+    if (!m.IsMap()) r.fail(m, mctx, "each motion must be a mapping {label, file, sha256}");
+    r.keys(m, mctx, {"label", "file", "sha256"});
+    DesignMotionRef d;
+    d.label = r.text(m, "label", mctx);
+    const std::string lctx = fmt::format("{} {}", mctx, d.label);
+    if (!labels.insert(d.label).second) r.fail(m["label"], lctx, "duplicate motion label");
+    const std::string rel = r.text(m, "file", lctx);
+    d.file = std::filesystem::path(rel).is_absolute() ? std::filesystem::path(rel) : base / rel;
+    d.sha256 = r.text(m, "sha256", lctx);
+    if (!is_hex64(d.sha256))
+      r.fail(m["sha256"], lctx,
+             fmt::format("'sha256' must be 64 lower-case hex digits, got \"{}\"", d.sha256));
+    if (!std::filesystem::is_regular_file(d.file))
+      r.fail(m["file"], lctx, fmt::format("motion file '{}' not found", d.file.string()));
+    lvl.motions.push_back(std::move(d));
+  }
+  return lvl;
+}
+
+}  // namespace
+
+GroundClass GroundCatalog::load_file(const std::filesystem::path& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::BadFile&) {
+    throw InputError(file.string(), 0, "cannot open the ground-class file");
+  } catch (const YAML::Exception& e) {
+    throw InputError(file.string(),
+                     e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0,
+                     fmt::format("YAML syntax error: {}", e.msg));
+  }
+  Reader r(file);
+  const std::string stem = file.stem().string();
+  try {
+    if (!root.IsMap())
+      r.fail(root, "", "expected a ground-class mapping (see docs/ground-classes.md)");
+    r.keys(root, "",
+           {"schema", "id", "name", "description", "standard", "source", "status", "levels"});
+    const std::string schema = r.text(root, "schema", "");
+    if (schema != "runsafe-ground-class/1")
+      r.fail(root["schema"], "",
+             fmt::format("'schema' must be runsafe-ground-class/1, got \"{}\"", schema));
+    GroundClass g;
+    g.id = r.text(root, "id", "");
+    if (g.id != stem)
+      r.fail(root["id"], "",
+             fmt::format("'id' is \"{}\" but the file is named {}.yaml (they must agree)", g.id,
+                         stem));
+    const std::string ctx = "class " + g.id;
+    g.name = r.text(root, "name", ctx);
+    g.description = r.text(root, "description", ctx);
+    g.standard = r.text(root, "standard", ctx);
+    g.source = r.text(root, "source", ctx);
+    g.status = r.text(root, "status", ctx);
+    const YAML::Node lv = r.required(root, "levels", ctx);
+    if (!lv.IsSequence() || lv.size() == 0) r.fail(lv, ctx, "'levels' must be a non-empty list");
+    std::set<std::string> ids;
+    for (const auto& l : lv) {
+      GroundLevel lvl = read_level(r, l, ctx);
+      if (lvl.id == "L2") r.fail(l["id"], ctx, "level id 'L2' is ambiguous: write L2-I or L2-II");
+      if (!ids.insert(lvl.id).second)
+        r.fail(l["id"], ctx, fmt::format("duplicate level '{}'", lvl.id));
+      g.levels.push_back(std::move(lvl));
+    }
+    g.file = std::filesystem::absolute(file);
+    g.file_sha256 = sha256_file(file);
+    return g;
+  } catch (const YAML::Exception& e) {  // e.g. a conversion yaml-cpp refuses
+    throw InputError(file.string(),
+                     e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0, e.msg);
+  }
+}
+
+GroundCatalog GroundCatalog::load(const std::filesystem::path& dir) {
+  if (!std::filesystem::is_directory(dir))
+    throw Error(
+        fmt::format("ground-class directory '{}' not found ({})", dir.string(), kHowToSupply));
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  GroundCatalog c;
+  c.dir_ = dir;
+  for (const auto& f : files) {
+    GroundClass g = load_file(f);
+    for (const auto& other : c.classes_)
+      if (other.id == g.id)
+        throw InputError(f.string(), 0, fmt::format("duplicate class {}", g.id));
+    c.classes_.push_back(std::move(g));
+  }
+  std::sort(c.classes_.begin(), c.classes_.end(),
+            [](const GroundClass& a, const GroundClass& b) { return a.id < b.id; });
+  return c;
+}
+
+std::vector<std::string> GroundCatalog::ids() const {
+  std::vector<std::string> out;
+  for (const auto& g : classes_) out.push_back(g.id);
+  return out;
+}
+
+const GroundClass& GroundCatalog::at(const std::string& id) const {
+  for (const auto& g : classes_)
+    if (g.id == id) return g;
+  std::string known;
+  for (const auto& g : classes_) known += (known.empty() ? "" : ", ") + g.id;
+  if (known_but_missing_class(id))
+    throw Error(fmt::format(
+        "ground class {} is not in the shipped data ({}): the 2012 Seismic Design standard defines "
+        "it, but its spectra were not available to this project and are not invented. To use it, "
+        "{}. Classes available: {}",
+        id, dir_.string(), kHowToSupply, known));
+  throw Error(fmt::format("unknown ground class '{}' in {} (available: {}); to add a class, {}", id,
+                          dir_.string(), known, kHowToSupply));
+}
+
+std::filesystem::path GroundCatalog::default_directory() {
+  if (const char* env = std::getenv("RUNSAFE_GROUND_DIR"); env && *env) return env;
+  const std::filesystem::path src = std::filesystem::path(kSourceDataDir) / "ground_classes";
+  if (std::filesystem::is_directory(src)) return src;
+  return std::filesystem::path(kInstallDataDir) / "ground_classes";
+}
+
+const GroundLevel& GroundClass::level(const std::string& requested) const {
+  const std::string want = canonical_level_id(requested);
+  for (const auto& l : levels)
+    if (l.id == want) return l;
+  std::string known;
+  for (const auto& l : levels) known += (known.empty() ? "" : ", ") + l.id;
+  if (known_but_missing_level(want))
+    throw Error(fmt::format(
+        "level {} (L2 Spectrum I, interplate) of {} is not in the shipped data ({}): its formulas "
+        "were not available to this project and are not invented. To use it, add a level with id "
+        "'{}' (schema: docs/ground-classes.md) to a copy of this file in a directory of your own "
+        "and point runsafe at that directory (--grounds DIR, or the environment variable "
+        "RUNSAFE_GROUND_DIR). Levels available: {}",
+        want, this->id, file.string(), want, known));
+  throw Error(
+      fmt::format("unknown level '{}' of ground class {} (available: {}; 'L2' is an alias "
+                  "of L2-II)",
+                  requested, this->id, known));
+}
+
+std::vector<std::string> GroundClass::level_ids() const {
+  std::vector<std::string> out;
+  for (const auto& l : levels) out.push_back(l.id);
+  return out;
+}
+
+std::vector<Motion> GroundLevel::load_motions() const {
+  std::vector<Motion> out;
+  for (const auto& d : motions) {
+    if (!std::filesystem::is_regular_file(d.file))
+      throw Error(fmt::format("{}: design motion {} not found", d.file.string(), d.label));
+    const std::string h = sha256_file(d.file);
+    if (h != d.sha256)
+      throw Error(
+          fmt::format("{}: SHA-256 mismatch for design motion {} (file has {}, the ground-class "
+                      "file expects {}); the file was changed or the YAML is out of date",
+                      d.file.string(), d.label, h, d.sha256));
+    Motion m = read_motion_csv(d.file);
+    m.provenance().sha256 = h;
+    m.provenance().station = d.label;
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+}  // namespace runsafe

@@ -1,0 +1,155 @@
+// The runsafe design-motion CSV: "# key: value" header lines, a column header, then t,a rows.
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "runsafe/error.hpp"
+#include "runsafe/ground.hpp"
+
+namespace runsafe {
+namespace {
+
+constexpr const char* kFormat = "runsafe-motion-csv/1";
+constexpr const char* kColumns = "t_s,acc_gal";
+constexpr const char* kUnits = "time s, acceleration gal";
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return {};
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+bool parse_double(const std::string& s, double& v) {
+  const std::string t = trim(s);
+  const char* b = t.data();
+  const char* e = t.data() + t.size();
+  if (b != e && *b == '+') ++b;
+  const auto r = std::from_chars(b, e, v);
+  return b != e && r.ec == std::errc() && r.ptr == e && std::isfinite(v);
+}
+
+}  // namespace
+
+std::string MotionFileHeader::get(const std::string& key) const {
+  for (const auto& [k, v] : fields)
+    if (k == key) return v;
+  return {};
+}
+
+Motion read_motion_csv(const std::filesystem::path& file, MotionFileHeader* header_out) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string fname = file.string();
+  if (!in) throw InputError(fname, 0, "cannot open the design-motion file");
+  MotionFileHeader h;
+  std::string line;
+  std::size_t lineno = 0;
+  bool columns_seen = false;
+  std::vector<double> a;
+  double dt = 0.0;
+  long long expected = -1;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!columns_seen) {
+      if (line.rfind('#', 0) == 0) {
+        const std::string body = trim(line.substr(1));
+        const auto colon = body.find(':');
+        if (colon != std::string::npos)
+          h.fields.emplace_back(trim(body.substr(0, colon)), trim(body.substr(colon + 1)));
+        continue;
+      }
+      if (h.get("format") != kFormat)
+        throw InputError(
+            fname, lineno,
+            fmt::format("header field 'format' must be {}, got \"{}\"", kFormat, h.get("format")));
+      if (h.get("units") != kUnits)
+        throw InputError(
+            fname, lineno,
+            fmt::format("header field 'units' must be \"{}\", got \"{}\"", kUnits, h.get("units")));
+      if (!parse_double(h.get("dt"), dt) || !(dt > 0.0))
+        throw InputError(fname, lineno,
+                         fmt::format("header field 'dt' must be a positive number of "
+                                     "seconds, got \"{}\"",
+                                     h.get("dt")));
+      double n = 0.0;
+      if (!parse_double(h.get("samples"), n) || n < 2 || n != std::floor(n))
+        throw InputError(fname, lineno,
+                         fmt::format("header field 'samples' must be a whole number "
+                                     "≥ 2, got \"{}\"",
+                                     h.get("samples")));
+      expected = static_cast<long long>(n);
+      if (trim(line) != kColumns)
+        throw InputError(
+            fname, lineno,
+            fmt::format("expected the column header '{}', got \"{}\"", kColumns, line));
+      columns_seen = true;
+      a.reserve(static_cast<std::size_t>(expected));
+      continue;
+    }
+    if (trim(line).empty()) continue;
+    const auto comma = line.find(',');
+    double t = 0.0, v = 0.0;
+    if (comma == std::string::npos || !parse_double(line.substr(0, comma), t) ||
+        !parse_double(line.substr(comma + 1), v))
+      throw InputError(fname, lineno,
+                       fmt::format("expected 't_s,acc_gal' numbers, got \"{}\"", line));
+    const double tk = dt * static_cast<double>(a.size());
+    if (std::abs(t - tk) > 1e-6 + 1e-6 * dt)
+      throw InputError(fname, lineno,
+                       fmt::format("time {} s does not match sample {} at dt = {} s "
+                                   "(expected {} s)",
+                                   t, a.size(), dt, tk));
+    a.push_back(v);
+  }
+  if (!columns_seen) throw InputError(fname, lineno, "no column header 't_s,acc_gal' found");
+  if (static_cast<long long>(a.size()) != expected)
+    throw InputError(fname, lineno,
+                     fmt::format("header says {} samples, the file has {}", expected, a.size()));
+  Provenance p;
+  p.source = fname;
+  p.format = kFormat;
+  p.notes = h.get("generator").empty() ? "" : "generated: " + h.get("generator");
+  if (header_out) *header_out = h;
+  return Motion(std::move(a), dt, AccelUnit::gal, 0.0, std::move(p));
+}
+
+void write_motion_csv(const std::filesystem::path& file, const Motion& m,
+                      const std::vector<std::pair<std::string, std::string>>& fields) {
+  std::string out;
+  out.reserve(m.size() * 24 + 1024);
+  out += "# runsafe design motion\n";
+  out += fmt::format("# format: {}\n# units: {}\n# dt: {}\n# samples: {}\n", kFormat, kUnits,
+                     m.dt(), m.size());
+  for (const auto& [k, v] : fields) {
+    if (k.find(':') != std::string::npos || v.find('\n') != std::string::npos)
+      throw Error(
+          fmt::format("motion header field '{}': keys must not contain ':' and values no "
+                      "line breaks",
+                      k));
+    out += fmt::format("# {}: {}\n", k, v);
+  }
+  out += kColumns;
+  out += '\n';
+  const auto s = m.samples();
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    double g = s[k] * 100.0;  // m/s² → gal
+    // Print -0.0000 as 0.0000 so the text does not depend on the sign of tiny values.
+    std::string v = fmt::format("{:.4f}", g);
+    if (v == "-0.0000") v = "0.0000";
+    out += fmt::format("{:.6f},{}\n", m.dt() * static_cast<double>(k), v);
+  }
+  const std::filesystem::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw Error(fmt::format("{}: cannot write the design-motion file", file.string()));
+    f.write(out.data(), static_cast<std::streamsize>(out.size()));
+    if (!f) throw Error(fmt::format("{}: write failed", file.string()));
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+}  // namespace runsafe

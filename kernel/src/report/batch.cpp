@@ -1,0 +1,406 @@
+// Batch checks: strict CSV rows → verdicts, equal requests assessed once, outputs rendered once per
+// distinct verdict so that large batches are limited by I/O rather than by formatting.
+#include "runsafe/batch.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <fmt/format.h>
+#include <iterator>
+#include <fstream>
+#include <sstream>
+
+#include "runsafe/error.hpp"
+#include "runsafe/records.hpp"
+
+namespace runsafe {
+
+namespace {
+
+std::string lower(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string_view::npos) return {};
+  const auto e = s.find_last_not_of(" \t\r");
+  return std::string(s.substr(b, e - b + 1));
+}
+
+// Splits one CSV line (RFC 4180 quotes; no embedded newlines). Returns false on a bad quote.
+bool split_csv(std::string_view line, std::vector<std::string>& out, std::string& why) {
+  out.clear();
+  std::string cur;
+  bool quoted = false, was_quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"') {
+        if (i + 1 < line.size() && line[i + 1] == '"') {
+          cur += '"';
+          ++i;
+        } else {
+          quoted = false;
+        }
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      if (!trim(cur).empty()) {
+        why = fmt::format("column {}: a quote inside an unquoted field", out.size() + 1);
+        return false;
+      }
+      cur.clear();
+      quoted = was_quoted = true;
+    } else if (c == ',') {
+      out.push_back(was_quoted ? cur : trim(cur));
+      cur.clear();
+      was_quoted = false;
+    } else if (was_quoted && c != ' ' && c != '\t' && c != '\r') {
+      why = fmt::format("column {}: text after the closing quote", out.size() + 1);
+      return false;
+    } else if (!was_quoted) {
+      cur += c;
+    }
+  }
+  if (quoted) {
+    why = fmt::format("column {}: unterminated quoted field", out.size() + 1);
+    return false;
+  }
+  out.push_back(was_quoted ? cur : trim(cur));
+  return true;
+}
+
+std::string json_escape(std::string_view s) {
+  std::string o;
+  o.reserve(s.size() + 2);
+  for (unsigned char c : s) {
+    switch (c) {
+      case '"': o += "\\\""; break;
+      case '\\': o += "\\\\"; break;
+      case '\n': o += "\\n"; break;
+      case '\r': o += "\\r"; break;
+      case '\t': o += "\\t"; break;
+      default:
+        if (c < 0x20) o += fmt::format("\\u{:04x}", c);
+        else o += static_cast<char>(c);
+    }
+  }
+  return o;
+}
+std::string jstr(std::string_view s) {
+  std::string o = "\"";
+  o += json_escape(s);
+  o += '"';
+  return o;
+}
+std::string jnum(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string("null"); }
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+std::string cnum(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
+
+// A command line argument, quoted for a POSIX shell when needed.
+std::string shell_arg(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
+                                        "._-/+=:,") == std::string::npos)
+    return s;
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+bool decided(const Verdict& v) {
+  return v.status == VerdictStatus::pass || v.status == VerdictStatus::fail;
+}
+
+void render(BatchVerdict& bv, const BatchRow& row) {
+  const Verdict& v = bv.verdict;
+  const Trace& t = v.trace;
+  const TraceRequest& r = t.request;
+  const bool d = decided(v);
+  // CSV: status,edition,ground_class,level,T_eq_s,index,response,limit,unit,utilisation,margin,
+  //      request_sha256,edition_sha256,motion,message
+  bv.csv_fields = fmt::format(
+      "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", to_string(v.status),
+      csv_field(r.edition.empty() ? row.edition : r.edition),
+      csv_field(r.user_motion ? std::string() : (r.ground_class.empty() ? row.ground_class : r.ground_class)),
+      csv_field(r.user_motion ? std::string() : (r.level.empty() ? row.level : r.level)), jnum(row.teq_s),
+      t.index.empty() ? std::string() : t.index, d ? cnum(v.response) : "", d ? cnum(v.limit) : "",
+      d ? v.unit : "", d ? cnum(v.utilisation) : "", d ? cnum(v.margin) : "", t.request_sha256,
+      t.edition_sha256, csv_field(row.motion), csv_field(v.message));
+
+  std::string files = "[";
+  for (const auto& f : t.data_files) {
+    if (files.size() > 1) files += ',';
+    files += fmt::format("{{\"role\":{},\"name\":{},\"sha256\":{}}}", jstr(f.role), jstr(f.name), jstr(f.sha256));
+  }
+  files += ']';
+  // The row's own edition field: an empty one replays through the default edition (defaults.yaml).
+  std::string replay = row.edition.empty() ? fmt::format("runsafe check --teq {}", jnum(row.teq_s))
+                                           : fmt::format("runsafe check --edition {} --teq {}",
+                                                         shell_arg(row.edition), jnum(row.teq_s));
+  if (r.user_motion || !row.motion.empty())
+    replay += " --motion " + shell_arg(row.motion);
+  else
+    replay += fmt::format(" --ground {} --level {}", shell_arg(r.ground_class), shell_arg(r.level));
+  replay += " --json TRACE.json";
+  bv.json_fields = fmt::format(
+      "\"status\":{},\"request\":{{\"edition\":{},\"ground_class\":{},\"level\":{},\"teq_s\":{},\"motion\":{}}},"
+      "\"index\":{},\"response\":{},\"limit\":{},\"unit\":{},\"utilisation\":{},\"margin\":{},\"message\":{},"
+      "\"trace\":{{\"schema\":{},\"engine_version\":{},\"request_sha256\":{},\"edition_sha256\":{},"
+      "\"plugin\":{{\"name\":{},\"version\":{},\"builtin\":{},\"sha256\":{}}},\"data_files\":{},"
+      "\"motion_samples_sha256\":{},\"replay\":{}}}",
+      jstr(to_string(v.status)), jstr(r.edition.empty() ? row.edition : r.edition),
+      r.user_motion ? "null" : jstr(r.ground_class.empty() ? row.ground_class : r.ground_class),
+      r.user_motion ? "null" : jstr(r.level.empty() ? row.level : r.level), jnum(row.teq_s),
+      row.motion.empty() ? "null" : jstr(row.motion), t.index.empty() ? "null" : jstr(t.index),
+      d ? jnum(v.response) : "null", d ? jnum(v.limit) : "null", d ? jstr(v.unit) : "null",
+      d ? jnum(v.utilisation) : "null", d ? jnum(v.margin) : "null", jstr(v.message), jstr(t.schema),
+      jstr(t.engine_version), jstr(t.request_sha256), jstr(t.edition_sha256), jstr(t.plugin.name),
+      jstr(t.plugin.version), t.plugin.builtin ? "true" : "false", jstr(t.plugin.sha256), files,
+      r.user_motion ? jstr(r.motion_samples_sha256) : "null", jstr(replay));
+}
+
+}  // namespace
+
+BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path& file) {
+  BatchInput in;
+  in.file = file;
+  const std::string fname = file.string();
+  std::vector<std::string> f;
+  std::string why;
+  enum Col { c_id, c_teq, c_ground, c_level, c_edition, c_motion, c_count };
+  int col[c_count];
+  std::fill(std::begin(col), std::end(col), -1);
+  std::size_t ncols = 0;
+  bool have_header = false;
+  std::size_t line_no = 0, pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t e = std::min(text.find('\n', pos), text.size());
+    const std::string_view line(text.data() + pos, e - pos);
+    pos = e + 1;
+    ++line_no;
+    const std::string t = trim(line);
+    if (t.empty() || t[0] == '#') {
+      if (e >= text.size()) break;
+      continue;
+    }
+    if (!have_header) {
+      if (!split_csv(line, f, why)) throw InputError(fname, line_no, "header: " + why);
+      for (std::size_t i = 0; i < f.size(); ++i) {
+        const std::string h = lower(f[i]);
+        int which = -1;
+        if (h == "id") which = c_id;
+        else if (h == "t_eq" || h == "teq" || h == "teq_s" || h == "t_eq_s") which = c_teq;
+        else if (h == "ground_class" || h == "ground" || h == "class" || h == "ground class") which = c_ground;
+        else if (h == "level") which = c_level;
+        else if (h == "edition") which = c_edition;
+        else if (h == "motion" || h == "motion_file") which = c_motion;
+        if (which < 0) continue;  // other columns (names, notes) are carried by the user, not read
+        if (col[which] >= 0)
+          throw InputError(fname, line_no, fmt::format("header: column '{}' appears twice", f[i]));
+        col[which] = static_cast<int>(i);
+      }
+      ncols = f.size();
+      std::vector<std::string> missing;
+      if (col[c_id] < 0) missing.push_back("id");
+      if (col[c_teq] < 0) missing.push_back("T_eq");
+      if (col[c_ground] < 0 && col[c_motion] < 0) missing.push_back("ground_class (or motion)");
+      if (!missing.empty())
+        throw InputError(fname, line_no,
+                         fmt::format("header: missing column(s) {}; expected id,T_eq,ground_class,level,"
+                                     "edition[,motion]",
+                                     fmt::join(missing, ", ")));
+      have_header = true;
+      if (e >= text.size()) break;
+      continue;
+    }
+    BatchRow r;
+    r.line = line_no;
+    auto bad = [&](std::string msg) { in.invalid.push_back({line_no, r.id, std::move(msg)}); };
+    if (!split_csv(line, f, why)) {
+      bad(why);
+    } else if (f.size() != ncols) {
+      if (col[c_id] >= 0 && static_cast<std::size_t>(col[c_id]) < f.size()) r.id = f[col[c_id]];
+      bad(fmt::format("expected {} fields (as in the header), got {}", ncols, f.size()));
+    } else {
+      auto get = [&](int c) { return c >= 0 ? f[static_cast<std::size_t>(c)] : std::string(); };
+      r.id = get(col[c_id]);
+      r.ground_class = get(col[c_ground]);
+      r.level = get(col[c_level]);
+      r.edition = get(col[c_edition]);
+      r.motion = get(col[c_motion]);
+      const std::string teq = get(col[c_teq]);
+      double v = 0.0;
+      const auto res = std::from_chars(teq.data(), teq.data() + teq.size(), v);
+      if (r.id.empty()) {
+        bad("column id: empty (every row needs an id)");
+      } else if (teq.empty() || res.ec != std::errc() || res.ptr != teq.data() + teq.size() ||
+                 !std::isfinite(v) || !(v > 0.0)) {
+        bad(fmt::format("column T_eq: expected a period in s > 0, got \"{}\"", teq));
+      } else if (r.ground_class.empty() && r.motion.empty()) {
+        bad("column ground_class: empty (give a ground class such as G3, or a motion file)");
+      } else {
+        r.teq_s = v;
+        in.rows.push_back(std::move(r));
+      }
+    }
+    if (e >= text.size()) break;
+  }
+  if (!have_header)
+    throw InputError(fname, line_no, "no header line; expected id,T_eq,ground_class,level,edition[,motion]");
+  return in;
+}
+
+BatchInput read_batch_csv(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), 0, "cannot open the batch file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_batch_csv(ss.str(), file);
+}
+
+int BatchSummary::exit_code() const noexcept {
+  if (fail) return 1;
+  if (invalid || error || total() == 0) return 3;
+  if (not_applicable) return 2;
+  return 0;
+}
+
+BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(const BatchResult&)>& on_result,
+                              const std::function<void(std::size_t, std::size_t)>& on_progress) {
+  BatchSummary s;
+  const std::size_t total = input.rows.size() + input.invalid.size();
+  std::size_t ri = 0, ii = 0, done = 0, reported = 0;
+  const std::filesystem::path base = input.file.parent_path();
+  std::string key;
+  BatchResult res;
+  while (ri < input.rows.size() || ii < input.invalid.size()) {
+    const bool take_invalid =
+        ii < input.invalid.size() && (ri >= input.rows.size() || input.invalid[ii].line < input.rows[ri].line);
+    res.entry.reset();
+    res.message.clear();
+    if (take_invalid) {
+      const auto& b = input.invalid[ii++];
+      res.line = b.line;
+      res.id = b.id;
+      res.status = "invalid";
+      res.message = b.message;
+      ++s.invalid;
+    } else {
+      const BatchRow& row = input.rows[ri++];
+      res.line = row.line;
+      res.id = row.id;
+      key.clear();
+      key += row.edition;
+      key += '\x1f';
+      key += row.ground_class;
+      key += '\x1f';
+      key += row.level;
+      key += '\x1f';
+      key += std::to_string(std::bit_cast<std::uint64_t>(row.teq_s));
+      key += '\x1f';
+      key += row.motion;
+      auto it = verdicts_.find(key);
+      if (it == verdicts_.end()) {
+        auto bv = std::make_shared<BatchVerdict>();
+        AssessmentRequest rq;
+        rq.edition = row.edition;
+        rq.level = row.level;
+        rq.teq_s = row.teq_s;
+        bool ok = true;
+        if (!row.motion.empty()) {
+          const std::filesystem::path p =
+              std::filesystem::path(row.motion).is_absolute() ? std::filesystem::path(row.motion) : base / row.motion;
+          auto mit = motions_.find(p.string());
+          try {
+            if (mit == motions_.end())
+              mit = motions_.emplace(p.string(), std::make_shared<const Motion>(read_record(p, {}))).first;
+            rq.motion = *mit->second;
+          } catch (const std::exception& e) {
+            bv->verdict.status = VerdictStatus::error;
+            bv->verdict.message = fmt::format("motion file '{}': {}", row.motion, e.what());
+            ok = false;
+          }
+        } else {
+          rq.ground_class = row.ground_class;
+        }
+        if (ok) bv->verdict = engine_.assess(rq);
+        ++s.assessed;
+        render(*bv, row);
+        it = verdicts_.emplace(key, std::move(bv)).first;
+      }
+      res.entry = it->second;
+      const VerdictStatus st = res.entry->verdict.status;
+      res.status = to_string(st);
+      switch (st) {
+        case VerdictStatus::pass: ++s.pass; break;
+        case VerdictStatus::fail: ++s.fail; break;
+        case VerdictStatus::not_applicable: ++s.not_applicable; break;
+        case VerdictStatus::error: ++s.error; break;
+      }
+    }
+    if (on_result) on_result(res);
+    ++done;
+    // Every 1024 rows, and after each new assessment (those are the slow rows).
+    if (on_progress && (done % 1024 == 0 || done == total || s.assessed != reported)) {
+      reported = s.assessed;
+      on_progress(done, total);
+    }
+  }
+  if (on_progress && total == 0) on_progress(0, 0);
+  return s;
+}
+
+std::string batch_csv_header() {
+  return "line,id,status,edition,ground_class,level,T_eq_s,index,response,limit,unit,utilisation,margin,"
+         "request_sha256,edition_sha256,motion,message\n";
+}
+
+void append_batch_csv_line(std::string& o, const BatchResult& r) {
+  fmt::format_to(std::back_inserter(o), "{},", r.line);
+  if (r.id.find_first_of(",\"\n\r") == std::string::npos)
+    o += r.id;
+  else
+    o += csv_field(r.id);
+  o += ',';
+  if (r.entry)
+    o += r.entry->csv_fields;
+  else
+    o += "invalid,,,,,,,,,,,,,," + csv_field(fmt::format("line {}: {}", r.line, r.message));
+  o += '\n';
+}
+
+void append_batch_json_line(std::string& o, const BatchResult& r) {
+  fmt::format_to(std::back_inserter(o), "{{\"line\":{},\"id\":\"", r.line);
+  o += json_escape(r.id);
+  o += "\",";
+  if (r.entry)
+    o += r.entry->json_fields;
+  else
+    o += "\"status\":\"invalid\",\"message\":" + jstr(fmt::format("line {}: {}", r.line, r.message));
+  o += "}\n";
+}
+
+std::string batch_csv_line(const BatchResult& r) {
+  std::string o;
+  append_batch_csv_line(o, r);
+  return o;
+}
+
+std::string batch_json_line(const BatchResult& r) {
+  std::string o;
+  append_batch_json_line(o, r);
+  return o;
+}
+
+}  // namespace runsafe

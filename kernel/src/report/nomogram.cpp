@@ -1,0 +1,368 @@
+// The nomogram: limit lines through the editions' provisions, response curves through the same
+// crest-response + SI numerics as the engine, multithreaded over (motion, T_eq) cells.
+#include "runsafe/nomogram.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <fmt/format.h>
+#include <map>
+#include <memory>
+#include <numeric>
+#include <thread>
+
+#include "runsafe/crest.hpp"
+#include "runsafe/engine.hpp"
+#include "runsafe/error.hpp"
+#include "runsafe/ground.hpp"
+#include "runsafe/si.hpp"
+#include "svg_chart.hpp"
+
+namespace runsafe {
+
+std::vector<double> teq_grid(double first, double last, double step) {
+  if (!(first > 0.0) || !(last >= first) || !(step > 0.0) || !std::isfinite(last))
+    throw Error(fmt::format("T_eq grid: need 0 < first <= last and step > 0 (got first {}, last {}, "
+                            "step {})",
+                            first, last, step));
+  const double inv = 1.0 / step;
+  const double n_per_s = std::round(inv);
+  std::vector<double> g;
+  if (n_per_s >= 1.0 && std::fabs(inv - n_per_s) < 1e-9 * n_per_s) {
+    // k / n: the grid values equal the decimal literals a user would type (0.8, 1.25, ...).
+    const auto k0 = static_cast<long long>(std::llround(first * n_per_s));
+    const auto k1 = static_cast<long long>(std::floor(last * n_per_s + 1e-6));
+    for (long long k = k0; k <= k1; ++k) g.push_back(static_cast<double>(k) / n_per_s);
+  } else {
+    const auto n = static_cast<long long>(std::floor((last - first) / step + 1e-9));
+    for (long long i = 0; i <= n; ++i) g.push_back(first + static_cast<double>(i) * step);
+  }
+  if (g.size() > 1000000) throw Error("T_eq grid: more than 1,000,000 points");
+  return g;
+}
+
+ResponseDefinition ResponseDefinition::of(const Edition& e) {
+  ResponseDefinition d;
+  d.index = e.index;
+  d.si = e.si;
+  d.si.name.clear();  // a label only: editions differing just by it share their curves
+  d.structure_damping = e.structure_damping;
+  return d;
+}
+
+std::string ResponseDefinition::unit() const {
+  return index == IndexKind::SI ? si.display_unit() : "cm/s";
+}
+
+std::string ResponseDefinition::describe() const {
+  if (index == IndexKind::SI)
+    return fmt::format("{}; crest SDOF h = {}", si.describe(), structure_damping);
+  return fmt::format("PV = peak absolute crest velocity (no baseline correction); crest SDOF h = {}",
+                     structure_damping);
+}
+
+MotionResponses compute_motion_responses(std::span<const Motion> motions,
+                                         const ResponseDefinition& def,
+                                         std::span<const double> teq, unsigned threads) {
+  MotionResponses out;
+  out.teq.assign(teq.begin(), teq.end());
+  out.unit = def.unit();
+  out.values.assign(motions.size(), std::vector<double>(teq.size(), 0.0));
+  if (motions.empty() || teq.empty()) return out;
+  for (double t : teq)
+    if (!(t > 0.0) || !std::isfinite(t)) throw Error(fmt::format("T_eq must be > 0, got {}", t));
+
+  // One evaluator per distinct dt, shared read-only by all workers (SiEvaluator is const-callable).
+  std::map<double, std::shared_ptr<const SiEvaluator>> evaluators;
+  std::vector<const SiEvaluator*> ev(motions.size(), nullptr);
+  if (def.index == IndexKind::SI) {
+    for (std::size_t m = 0; m < motions.size(); ++m) {
+      auto& p = evaluators[motions[m].dt()];
+      if (!p) p = std::make_shared<const SiEvaluator>(def.si, motions[m].dt());
+      ev[m] = p.get();
+    }
+  }
+  const std::size_t cells = motions.size() * teq.size();
+  unsigned n = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
+  n = static_cast<unsigned>(std::min<std::size_t>(n, cells));
+  std::atomic<std::size_t> next{0};
+  std::vector<std::string> errors(n);
+  auto work = [&](unsigned w) {
+    try {
+      for (std::size_t c = next++; c < cells; c = next++) {
+        const std::size_t m = c / teq.size(), i = c % teq.size();
+        // Exactly the engine's computation (engine.cpp, "Response per motion").
+        const CrestResponse cr = crest_response(motions[m], StructureModel{teq[i], def.structure_damping});
+        out.values[m][i] = def.index == IndexKind::SI
+                               ? (*ev[m])(cr.absolute_acceleration.samples()).display_value()
+                               : peak_velocity(cr.absolute_acceleration, Baseline::none).value_mps * 100.0;
+      }
+    } catch (const std::exception& e) {
+      errors[w] = e.what();
+      next = cells;  // stop the others early
+    }
+  };
+  if (n <= 1) {
+    work(0);
+  } else {
+    std::vector<std::thread> pool;
+    for (unsigned w = 0; w < n; ++w) pool.emplace_back(work, w);
+    for (auto& t : pool) t.join();
+  }
+  for (const auto& e : errors)
+    if (!e.empty()) throw Error("response curve: " + e);
+  return out;
+}
+
+std::vector<double> combine_responses(const std::vector<std::vector<double>>& values, Combination rule) {
+  if (values.empty()) return {};
+  const std::size_t n = values.front().size();
+  std::vector<double> out(n);
+  std::vector<double> col(values.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t m = 0; m < values.size(); ++m) col[m] = values[m].at(i);
+    out[i] = rule == Combination::max
+                 ? *std::max_element(col.begin(), col.end())
+                 : std::accumulate(col.begin(), col.end(), 0.0) / static_cast<double>(col.size());
+  }
+  return out;
+}
+
+Nomogram build_nomogram(Engine& engine, const NomogramOptions& o) {
+  Nomogram n;
+  n.index = o.index;
+  n.per_motion_curves = o.per_motion_curves;
+  const EditionCatalog& cat = engine.editions();
+  n.level = canonical_level_id(o.level.empty() ? cat.default_level() : o.level);
+  if (o.mark_teq.has_value() != o.mark_value.has_value())
+    throw Error("nomogram mark: give both T_eq and the index value");
+  n.mark_teq = o.mark_teq;
+  n.mark_value = o.mark_value;
+  n.mark_label = o.mark_label.empty() ? "check point" : o.mark_label;
+  const std::vector<double> grid = teq_grid(o.teq_first, o.teq_last, o.teq_step);
+
+  // Editions: explicit ones must exist; those of another index or unit are left out with a note.
+  std::vector<const Edition*> eds;
+  const std::vector<std::string> ids = o.editions.empty() ? cat.ids() : o.editions;
+  for (const auto& id : ids) {
+    const Edition& e = cat.at(id);  // throws listing the known ids
+    if (e.index != o.index) {
+      n.notes.push_back(fmt::format("edition {} compares {}, not {}: not drawn", e.id, to_string(e.index),
+                                    to_string(o.index)));
+      continue;
+    }
+    const std::string u = ResponseDefinition::of(e).unit();
+    if (n.unit.empty()) n.unit = u;
+    if (u != n.unit) {
+      n.notes.push_back(fmt::format("edition {} gives {} in {}, the axis is in {}: not drawn", e.id,
+                                    to_string(e.index), u, n.unit));
+      continue;
+    }
+    eds.push_back(&e);
+  }
+  if (eds.empty())
+    throw Error(fmt::format("nomogram: no {} edition to draw (editions: {})", to_string(o.index),
+                            fmt::join(cat.ids(), ", ")));
+
+  // Limit lines: the bound provision at each grid T_eq inside the validity range only.
+  for (const Edition* e : eds) {
+    const Provision& prov = engine.provision(e->id);
+    NomogramLimit L;
+    L.edition = e->id;
+    L.title = e->title;
+    L.unit = n.unit;
+    L.clause = e->clause_limit;
+    const Plugin* p = engine.plugins().find(e->plugin_name, "provision");
+    if (p) L.plugin = p->info().name + " " + p->info().version;
+    L.teq_min = e->teq_min;
+    L.teq_max = e->teq_max;
+    std::size_t skipped = 0;
+    for (double t : grid) {
+      if (t < e->teq_min || t > e->teq_max) continue;  // the engine's validity test
+      const LimitEvaluation lim = call_plugin("plugin '" + e->plugin_name + "': limit",
+                                              [&] { return prov.limit(t); });
+      if (!lim.applicable) {
+        ++skipped;
+        continue;
+      }
+      if (lim.unit != n.unit)
+        throw Error(fmt::format("plugin '{}' returned a limit in '{}', expected '{}'", e->plugin_name,
+                                lim.unit, n.unit));
+      L.teq.push_back(t);
+      L.value.push_back(lim.value);
+    }
+    if (skipped)
+      n.notes.push_back(fmt::format("{}: the provision gives no limit at {} grid point(s) inside "
+                                    "[{}, {}] s (not extrapolated)",
+                                    e->id, skipped, e->teq_min, e->teq_max));
+    if (L.teq.empty())
+      n.notes.push_back(fmt::format("{}: no limit on the grid {}–{} s", e->id, o.teq_first, o.teq_last));
+    n.limits.push_back(std::move(L));
+  }
+
+  // Response curves: per ground class × distinct response definition, combined per rule.
+  const GroundCatalog* ground = engine.ground();
+  if (!ground) {
+    n.notes.push_back("no ground classes: " + engine.ground_error());
+  } else {
+    const std::vector<std::string> classes = o.ground_classes.empty() ? ground->ids() : o.ground_classes;
+    struct DefGroup {
+      ResponseDefinition def;
+      std::vector<std::pair<Combination, std::vector<std::string>>> rules;  // rule → editions
+    };
+    std::vector<DefGroup> groups;
+    for (const Edition* e : eds) {
+      const ResponseDefinition d = ResponseDefinition::of(*e);
+      auto g = std::find_if(groups.begin(), groups.end(), [&](const DefGroup& x) { return x.def == d; });
+      if (g == groups.end()) g = groups.insert(groups.end(), DefGroup{d, {}});
+      auto r = std::find_if(g->rules.begin(), g->rules.end(),
+                            [&](const auto& x) { return x.first == e->combination; });
+      if (r == g->rules.end()) r = g->rules.insert(g->rules.end(), {e->combination, {}});
+      r->second.push_back(e->id);
+    }
+    for (const auto& cid : classes) {
+      const GroundClass& gc = ground->at(cid);
+      const GroundLevel* lvl = nullptr;
+      try {
+        lvl = &gc.level(n.level);
+      } catch (const Error& x) {
+        n.notes.push_back(fmt::format("{}: {}", cid, x.what()));
+        continue;
+      }
+      if (lvl->motions.empty()) {
+        n.notes.push_back(fmt::format("{} {}: no design motions in {} (generate them with: {})", cid,
+                                      n.level, gc.file.filename().string(),
+                                      lvl->generated_by.empty() ? "runsafe motions generate" : lvl->generated_by));
+        continue;
+      }
+      const std::vector<Motion> motions = lvl->load_motions();
+      std::vector<std::string> labels;
+      for (const auto& m : lvl->motions) labels.push_back(m.label);
+      for (const auto& g : groups) {
+        const MotionResponses mr = compute_motion_responses(motions, g.def, grid, o.threads);
+        for (const auto& [rule, editions] : g.rules) {
+          NomogramResponse R;
+          R.ground_class = cid;
+          R.level = n.level;
+          R.combination = rule;
+          R.definition = g.def.describe();
+          R.editions = editions;
+          R.motion_labels = labels;
+          R.teq = grid;
+          R.combined = combine_responses(mr.values, rule);
+          R.per_motion = mr.values;
+          n.responses.push_back(std::move(R));
+        }
+      }
+    }
+  }
+  if (n.responses.empty() && std::all_of(n.limits.begin(), n.limits.end(),
+                                         [](const NomogramLimit& l) { return l.teq.empty(); }))
+    throw Error("nomogram: nothing to draw (no limit on the grid and no ground class with design "
+                "motions at level " + n.level + ")");
+  return n;
+}
+
+namespace {
+
+const char* kClassColours[] = {"#0072B2", "#E69F00", "#009E73", "#CC79A7", "#56B4E9", "#D55E00",
+                               "#999999", "#8C564B"};
+const char* kLimitDashes[] = {"", "12 6", "4 4", "12 4 3 4"};
+
+}  // namespace
+
+std::string nomogram_svg(const Nomogram& n) {
+  report::Chart c;
+  const std::string sym = to_string(n.index);
+  c.title = fmt::format("Nomogram: response {0} and limit {0}_L vs equivalent natural period (level {1})",
+                        sym, n.level);
+  c.subtitle = "Structure crest SDOF response to the ground class's design motions; check: response ≤ limit at T_eq";
+  c.x_label = "Equivalent natural period T_eq [s]";
+  c.y_label = n.unit == "cm/s" ? fmt::format("{} [kine = cm/s]", sym) : fmt::format("{} [{}]", sym, n.unit);
+  std::size_t li = 0;
+  for (const auto& L : n.limits) {
+    report::ChartSeries s;
+    s.label = fmt::format("{}_L {} (T_eq {}–{} s)", sym, L.edition, L.teq_min, L.teq_max);
+    s.x = L.teq;
+    s.y = L.value;
+    s.colour = "#000000";
+    s.width = 3.0;
+    s.dash = kLimitDashes[li++ % std::size(kLimitDashes)];
+    c.series.push_back(std::move(s));
+  }
+  // One colour per ground class; a distinct dash per response definition/rule of the same class.
+  std::map<std::string, std::size_t> colour_of, variant_of;
+  const bool several_defs = [&] {
+    std::vector<std::string> keys;
+    for (const auto& r : n.responses) keys.push_back(r.definition + to_string(r.combination));
+    std::sort(keys.begin(), keys.end());
+    return std::unique(keys.begin(), keys.end()) - keys.begin() > 1;
+  }();
+  for (const auto& r : n.responses) {
+    if (!colour_of.count(r.ground_class)) colour_of.emplace(r.ground_class, colour_of.size());
+    const std::size_t v = variant_of[r.ground_class]++;
+    const std::string colour = kClassColours[colour_of[r.ground_class] % std::size(kClassColours)];
+    if (n.per_motion_curves)
+      for (std::size_t m = 0; m < r.per_motion.size(); ++m) {
+        report::ChartSeries s;
+        s.label = fmt::format("{} motion {}", r.ground_class, r.motion_labels.at(m));
+        s.x = r.teq;
+        s.y = r.per_motion[m];
+        s.colour = colour;
+        s.width = 0.8;
+        s.dash = "2 3";
+        c.series.push_back(std::move(s));
+      }
+    report::ChartSeries s;
+    s.label = fmt::format("{} {}: {} of {} motions{}", r.ground_class, r.level, to_string(r.combination),
+                          r.per_motion.size(),
+                          several_defs ? fmt::format(" ({})", fmt::join(r.editions, ", ")) : "");
+    s.x = r.teq;
+    s.y = r.combined;
+    s.colour = colour;
+    s.width = 2.0;
+    s.dash = v == 0 ? "" : kLimitDashes[(v % (std::size(kLimitDashes) - 1)) + 1];
+    c.series.push_back(std::move(s));
+  }
+  if (n.mark_teq)
+    c.mark = report::ChartMark{*n.mark_teq, *n.mark_value,
+                               fmt::format("{} (T_eq {} s, {} {} {})", n.mark_label, *n.mark_teq, sym,
+                                           fmt::format("{:.4g}", *n.mark_value), n.unit)};
+  std::vector<std::string> defs;
+  for (const auto& r : n.responses)
+    if (std::find(defs.begin(), defs.end(), r.definition) == defs.end()) defs.push_back(r.definition);
+  for (const auto& d : defs) c.notes.push_back("Response: " + d);
+  for (const auto& L : n.limits)
+    c.notes.push_back(fmt::format("Limit {}: {} — provision {}; {}", L.edition, L.title, L.plugin, L.clause));
+  for (const auto& note : n.notes) c.notes.push_back("Note: " + note);
+  return report::render_svg(c, true);
+}
+
+std::string nomogram_csv(const Nomogram& n) {
+  std::string o = "series,edition,ground_class,level,combination,T_eq_s,value,unit\n";
+  auto field = [](const std::string& s) {
+    if (s.find_first_of(",\"\n") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    return q + "\"";
+  };
+  const std::string sym = to_string(n.index);
+  for (const auto& L : n.limits)
+    for (std::size_t i = 0; i < L.teq.size(); ++i)
+      o += fmt::format("{}_L,{},,,,{},{},{}\n", sym, field(L.edition), L.teq[i], L.value[i], L.unit);
+  for (const auto& r : n.responses) {
+    const std::string eds = field(fmt::format("{}", fmt::join(r.editions, " ")));
+    for (std::size_t i = 0; i < r.teq.size(); ++i)
+      o += fmt::format("{},{},{},{},{},{},{},{}\n", sym, eds, r.ground_class, r.level,
+                       to_string(r.combination), r.teq[i], r.combined[i], n.unit);
+    for (std::size_t m = 0; m < r.per_motion.size(); ++m)
+      for (std::size_t i = 0; i < r.teq.size(); ++i)
+        o += fmt::format("{},{},{},{},motion,{},{},{}\n", field(fmt::format("{}[{}]", sym, r.motion_labels.at(m))), eds,
+                         r.ground_class, r.level, r.teq[i], r.per_motion[m][i], n.unit);
+  }
+  if (n.mark_teq)
+    o += fmt::format("mark,,,{},,{},{},{}\n", n.level, *n.mark_teq, *n.mark_value, n.unit);
+  return o;
+}
+
+}  // namespace runsafe

@@ -1,0 +1,72 @@
+#pragma once
+// Strict YAML field reading shared by the edition and motion-set loaders: unknown keys are
+// errors, and every error names the file, the line and the field (runsafe::InputError).
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <set>
+#include <string>
+
+#include "runsafe/error.hpp"
+
+namespace runsafe::detail {
+
+class YamlReader {
+ public:
+  explicit YamlReader(std::string file) : file_(std::move(file)) {}
+
+  /// 1-based line of a node (0 when yaml-cpp has no mark).
+  static std::size_t line(const YAML::Node& n) {
+    const auto m = n.Mark();
+    return m.line >= 0 ? static_cast<std::size_t>(m.line) + 1 : 0;
+  }
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& field, const std::string& what) const {
+    std::string msg;  // appended piecewise (GCC 12 -Wrestrict false positive on chained +)
+    msg.append(field).append(": ").append(what);
+    throw InputError(file_, line(at), msg);
+  }
+  /// Checks that `map` is a map whose keys are all in `allowed` and that `required` are present.
+  void keys(const YAML::Node& map, const std::string& where, const std::set<std::string>& allowed,
+            const std::set<std::string>& required) const {
+    if (!map.IsMap()) fail(map, where, "must be a map");
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const auto k = it->first.as<std::string>();
+      if (!allowed.count(k)) {
+        std::string list;
+        for (const auto& a : allowed) list.append(list.empty() ? "" : ", ").append(a);
+        fail(it->first, qualified(where, k),
+             std::string("unknown key (expected one of: ").append(list).append(")"));
+      }
+    }
+    for (const auto& r : required)
+      if (!map[r]) fail(map, qualified(where, r), "missing");
+  }
+  std::string str(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsScalar() || n.Scalar().empty()) fail(n, field, "must be a non-empty string");
+    return n.Scalar();
+  }
+  /// A finite number; a quoted scalar ("1.0") is refused so strings never pass as numbers.
+  double num(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsScalar() || n.Tag() == "!") fail(n, field, "must be a number");
+    const std::string& s = n.Scalar();
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
+      fail(n, field, std::string("must be a finite number, got '").append(s).append("'"));
+    return v;
+  }
+  bool boolean(const YAML::Node& n, const std::string& field) const {
+    if (n.IsScalar() && (n.Scalar() == "true" || n.Scalar() == "false")) return n.Scalar() == "true";
+    fail(n, field, "must be true or false");
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  static std::string qualified(const std::string& where, const std::string& key) {
+    return where.empty() ? key : std::string(where).append(".").append(key);
+  }
+  std::string file_;
+};
+
+}  // namespace runsafe::detail

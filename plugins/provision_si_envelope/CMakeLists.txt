@@ -1,0 +1,1 @@
+runsafe_add_plugin(provision_si_envelope SOURCES si_envelope.cpp LINK nlohmann_json::nlohmann_json)

@@ -1,0 +1,22 @@
+# libFuzzer targets for the record readers (one per format, plus "auto" for detection).
+# Only built with clang and -DRUNSAFE_FUZZ=ON (scripts/fuzz.sh does this in its own build dir);
+# with RUNSAFE_FUZZ OFF, the normal GCC build, this file does nothing.
+option(RUNSAFE_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz.sh)" OFF)
+if(NOT RUNSAFE_FUZZ)
+  return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "RUNSAFE_FUZZ=ON needs clang (libFuzzer); use scripts/fuzz.sh")
+endif()
+
+set(RUNSAFE_FUZZ_FORMATS peer-at2 knet jma-csv cosmos-v2 eqsig-txt plain auto)
+add_custom_target(runsafe_fuzzers)
+foreach(format IN LISTS RUNSAFE_FUZZ_FORMATS)
+  string(REPLACE "-" "_" id ${format})
+  add_executable(fuzz_${id} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_record.cpp)
+  target_compile_definitions(fuzz_${id} PRIVATE RUNSAFE_FUZZ_FORMAT="${format}")
+  target_compile_options(fuzz_${id} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_${id} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_${id} PRIVATE runsafe::kernel runsafe_warnings)
+  add_dependencies(runsafe_fuzzers fuzz_${id})
+endforeach()

@@ -1,0 +1,25 @@
+# Package consumer test: install this build into a private prefix, configure and build the
+# consumer project in consumer/ against the INSTALLED tree only, and run it (one assessment via
+# the installed plugin modules and one via the built-in registry). Part of the normal `ctest` run.
+if(NOT RUNSAFE_INSTALL)
+  return()
+endif()
+set(prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
+set(cbuild ${CMAKE_CURRENT_BINARY_DIR}/consumer-build)
+add_test(NAME package.install
+         COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${prefix})
+add_test(NAME package.configure
+         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer -B ${cbuild}
+                 -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
+                 -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+add_test(NAME package.build COMMAND ${CMAKE_COMMAND} --build ${cbuild})
+add_test(NAME package.run.modules COMMAND ${cbuild}/runsafe_consumer modules)
+add_test(NAME package.run.builtin COMMAND ${cbuild}/runsafe_consumer builtin)
+set_tests_properties(package.install PROPERTIES FIXTURES_SETUP runsafe_pkg_installed)
+set_tests_properties(package.configure PROPERTIES FIXTURES_REQUIRED runsafe_pkg_installed
+                                                  FIXTURES_SETUP runsafe_pkg_configured)
+set_tests_properties(package.build PROPERTIES FIXTURES_REQUIRED runsafe_pkg_configured
+                                              FIXTURES_SETUP runsafe_pkg_built)
+set_tests_properties(package.run.modules package.run.builtin PROPERTIES
+                     FIXTURES_REQUIRED runsafe_pkg_built
+                     PASS_REGULAR_EXPRESSION "verdict (pass|fail)")

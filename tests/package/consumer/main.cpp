@@ -1,0 +1,30 @@
+// Embedding runsafe: assess one structure with the installed engine (docs/embedding.md).
+#include <iostream>
+#include <string>
+
+#include <runsafe/demo.hpp>
+#include <runsafe/engine.hpp>
+
+int main(int argc, char** argv) {
+  const std::string mode = argc > 1 ? argv[1] : "modules";
+  runsafe::EngineOptions options;
+  options.provisions_dir = std::string(RUNSAFE_DATA_DIR) + "/provisions";
+  options.ground_dir = std::string(RUNSAFE_DATA_DIR) + "/ground_classes";
+  options.plugin_dirs = {RUNSAFE_PLUGIN_DIR};
+  options.plugin_sources = mode == "builtin" ? runsafe::PluginSources::builtin_only
+                                             : runsafe::PluginSources::dynamic_only;
+  runsafe::Engine engine(options);
+
+  runsafe::AssessmentRequest request;  // default edition (provisions/defaults.yaml)
+  request.teq_s = 0.8;                 // equivalent natural period of the structure [s]
+  request.motion = runsafe::demo_motion();  // or: .ground_class = "G3", .level = "L1"
+  const runsafe::Verdict v = engine.assess(request);
+
+  std::cout << "edition " << v.trace.request.edition << " via plugin " << v.trace.plugin.name << " "
+            << v.trace.plugin.version << (v.trace.plugin.builtin ? " (built-in)" : " (module)")
+            << "\nresponse " << v.response << " " << v.unit << ", limit " << v.limit << " "
+            << v.unit << ", utilisation " << v.utilisation << "\nverdict "
+            << runsafe::to_string(v.status) << (v.message.empty() ? "" : ": ") << v.message << "\n";
+  if (mode != "builtin" && v.trace.plugin.builtin) return 4;  // must have used the module
+  return runsafe::exit_code(v.status) <= 1 ? 0 : 1;
+}

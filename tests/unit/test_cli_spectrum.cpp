@@ -1,0 +1,173 @@
+// `runsafe spectrum` end to end (RUNSAFE_CLI): demo motion, --json, --csv, and bad input
+// (missing file, NaN in the file, dt <= 0) giving exit code 3, a clear message and no output file.
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+struct Run {
+  int rc = -1;
+  std::string out, err;
+};
+
+// Runs the CLI with `args` (already shell-quoted where needed); stdout and stderr separately.
+Run run_cli(const std::string& args) {
+  const fs::path dir = fs::path(RUNSAFE_BINARY_DIR) / "tests" / "cli_spectrum_tmp";
+  fs::create_directories(dir);
+  const fs::path err = dir / "stderr.txt";
+  const std::string cmd = std::string("'") + RUNSAFE_CLI + "' spectrum " + args + " 2>'" +
+                          err.string() + "'";
+  Run r;
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int st = pclose(p);
+  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  std::ifstream e(err);
+  std::stringstream ss;
+  ss << e.rdbuf();
+  r.err = ss.str();
+  return r;
+}
+
+fs::path tmp_dir(const std::string& name) {
+  const fs::path d = fs::path(RUNSAFE_BINARY_DIR) / "tests" / "cli_spectrum_tmp" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// fmt rather than "'" + s + "'": GCC 12 flags the chained operator+ with a false -Wrestrict.
+std::string q(const fs::path& p) { return fmt::format("'{}'", p.string()); }
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+}  // namespace
+
+TEST_CASE("runsafe spectrum without a file uses the demo motion") {
+  const Run r = run_cli("");
+  INFO(r.err);
+  CHECK(r.rc == 0);
+  CHECK_THAT(r.out, Catch::Contains("demo") && Catch::Contains("PGA") && Catch::Contains("jp-si") &&
+                        Catch::Contains("housner"));
+}
+
+TEST_CASE("JSON output (--json) parses and carries units and the SI definitions") {
+  const Run r = run_cli("--json");
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  const auto j = nlohmann::json::parse(r.out);  // throws (fails the test) if not JSON
+  CHECK(j.at("pga").at("unit") == "cm/s2");
+  CHECK(std::abs(j.at("pga").at("value").get<double>() - 100.0) < 1e-9);  // demo is scaled to 100 gal
+  CHECK(j.at("pgv").at("unit") == "cm/s");
+  CHECK(j.at("pgv").at("baseline") == "none");
+  CHECK(j.at("motion").at("dt_s").get<double>() == 0.01);
+  REQUIRE(j.at("si").size() == 3);
+  for (const auto& s : j.at("si")) {
+    CHECK(s.at("value").get<double>() > 0.0);
+    const auto& d = s.at("definition");
+    for (const char* k : {"spectrum", "damping", "t1_s", "t2_s", "step_s", "rule", "normalisation", "text"})
+      CHECK(d.contains(k));
+  }
+  const auto& jp = j.at("si")[1];
+  CHECK(jp.at("name") == "jp-si");
+  CHECK(jp.at("unit") == "cm/s");
+  CHECK(jp.at("definition").at("spectrum") == "SV");
+  CHECK(jp.at("definition").at("damping").get<double>() == 0.2);
+  CHECK(jp.at("definition").at("normalisation") == "1/(T2-T1)");
+  CHECK(j.at("si")[0].at("unit") == "cm");
+}
+
+TEST_CASE("CSV output (--csv) has 241 valid rows, written atomically") {
+  const fs::path d = tmp_dir("csv_ok");
+  const fs::path out = d / "spec.csv";
+  const Run r = run_cli("--csv " + q(out));
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  REQUIRE(fs::exists(out));
+  CHECK_FALSE(fs::exists(out.string() + ".tmp"));
+  std::ifstream in(out);
+  std::string line;
+  std::vector<std::vector<double>> rows;
+  bool header = false;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      CHECK(line == "T_s,SD_m,SV_mps,PSV_mps,PSA_mps2,SA_mps2");
+      header = true;
+      continue;
+    }
+    std::vector<double> v;
+    std::stringstream ls(line);
+    std::string f;
+    while (std::getline(ls, f, ',')) {
+      std::size_t pos = 0;
+      v.push_back(std::stod(f, &pos));
+      CHECK(pos == f.size());
+    }
+    CHECK(v.size() == 6);
+    rows.push_back(v);
+  }
+  REQUIRE(rows.size() == 241);
+  CHECK(rows.front()[0] == 0.1);
+  CHECK(rows.back()[0] == 2.5);
+  for (const auto& v : rows) {
+    CHECK(std::isfinite(v[1]));
+    CHECK(v[3] == Approx(2 * M_PI / v[0] * v[1]).epsilon(1e-8));  // PSV = ω·SD
+  }
+}
+
+TEST_CASE("bad input: exit code 3, a clear message, nothing written") {
+  const fs::path d = tmp_dir("bad");
+  const fs::path out = d / "spec.csv";
+  SECTION("missing file") {
+    const fs::path missing = d / "no_such_record.txt";
+    const Run r = run_cli(q(missing) + " --csv " + q(out));
+    CHECK(r.rc == 3);
+    CHECK_THAT(r.err, Catch::Contains("no_such_record.txt") && Catch::Contains("cannot open"));
+  }
+  SECTION("NaN in the file") {
+    const fs::path f = d / "nan.txt";
+    write(f, "0.00 1.0\n0.01 2.0\n0.02 nan\n0.03 1.0\n");
+    const Run r = run_cli(q(f) + " --csv " + q(out));
+    CHECK(r.rc == 3);
+    CHECK_THAT(r.err, Catch::Contains("nan.txt") && Catch::Contains("3") && Catch::Contains("nan"));
+  }
+  SECTION("dt <= 0 given for a one-column file") {
+    const fs::path f = d / "one.txt";
+    write(f, "1.0\n2.0\n-1.0\n0.5\n");
+    for (const char* dt : {"0", "-0.01"}) {
+      const Run r = run_cli(q(f) + " --dt " + dt + " --csv " + q(out));
+      INFO("--dt " << dt << ": " << r.err);
+      CHECK(r.rc == 3);
+      CHECK_THAT(r.err, Catch::Contains("one.txt") && Catch::Contains("dt") && Catch::Contains(dt));
+    }
+  }
+  SECTION("time column that does not increase (dt <= 0 in the file)") {
+    const fs::path f = d / "back.txt";
+    write(f, "0.03 1.0\n0.02 2.0\n0.01 -1.0\n0.00 0.5\n");
+    const Run r = run_cli(q(f) + " --csv " + q(out));
+    CHECK(r.rc == 3);
+    CHECK_THAT(r.err, Catch::Contains("back.txt") && Catch::Contains("increase"));
+  }
+  SECTION("CSV into a directory that does not exist") {
+    const Run r = run_cli("--csv " + q(d / "no_dir" / "spec.csv"));
+    CHECK(r.rc == 3);
+    CHECK_THAT(r.err, Catch::Contains("no_dir") && Catch::Contains("cannot write"));
+    CHECK_FALSE(fs::exists(d / "no_dir"));
+  }
+  CHECK_FALSE(fs::exists(out));
+  CHECK_FALSE(fs::exists(out.string() + ".tmp"));
+}

@@ -1,0 +1,288 @@
+// The engine: verdicts against independent computations, ground-class motions, combination,
+// not-applicable and error verdicts, deterministic trace JSON and its replay.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "runsafe/crest.hpp"
+#include "runsafe/demo.hpp"
+#include "runsafe/engine.hpp"
+#include "runsafe/ground.hpp"
+#include "runsafe/hash.hpp"
+#include "runsafe/si.hpp"
+#include "test_support.hpp"
+
+using namespace runsafe;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kFixtures = fs::path(RUNSAFE_SOURCE_DIR) / "tests/data/editions";
+const fs::path kProvisions = fs::path(RUNSAFE_SOURCE_DIR) / "provisions";
+
+// A fixture ground-class directory "GT" with two synthetic design motions (scaled demo motion),
+// written with the kernel's own CSV writer and pinned by SHA-256 like the shipped data.
+fs::path fixture_ground_dir() {
+  // One directory per process (ctest may run cases in parallel), removed at exit.
+  struct TempDir {
+    fs::path path = fs::temp_directory_path() /
+                    ("runsafe_test_engine_ground_" + std::to_string(::getpid()));
+    TempDir() { fs::remove_all(path); }
+    ~TempDir() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  };
+  static const TempDir temp;
+  const fs::path& dir = temp.path;
+  if (fs::exists(dir / "GT.yaml")) return dir;
+  fs::create_directories(dir / "motions");
+  std::string motions;
+  for (int k = 1; k <= 2; ++k) {
+    const Motion d = demo_motion();
+    std::vector<double> s(d.samples().begin(), d.samples().end());
+    for (auto& x : s) x *= (k == 1 ? 1.0 : 1.6);
+    const Motion m(s, d.dt());
+    const fs::path f = dir / "motions" / ("GT_L1_" + std::to_string(k) + ".csv");
+    write_motion_csv(f, m, {{"note", "TEST FIXTURE: scaled demo motion"}});
+    motions += "      - {label: M" + std::to_string(k) + ", file: motions/" + f.filename().string() +
+               ", sha256: " + sha256_file(f) + "}\n";
+  }
+  std::ofstream(dir / "GT.yaml")
+      << "schema: runsafe-ground-class/1\nid: GT\nname: 'TEST FIXTURE'\ndescription: 'fixture'\n"
+         "standard: 'none'\nsource: 'test fixture'\nstatus: 'fixture'\nlevels:\n"
+         "  - id: L1\n    description: 'fixture level'\n    source: 'fixture'\n"
+         "    spectrum: {damping: 0.05, unit: gal, plateau: 350, tc: 1.4,\n"
+         "               falling: {coefficient: 490, exponent: -1},\n"
+         "               sources: {plateau: x, tc: x, falling: x}}\n"
+         "    motions:\n"
+      << motions;
+  return dir;
+}
+
+EngineOptions options(PluginSources src = PluginSources::builtin_only) {
+  EngineOptions o;
+  o.provisions_dir = kFixtures;
+  o.ground_dir = fixture_ground_dir();
+  o.plugin_sources = src;
+  o.plugin_dirs = {RUNSAFE_BUILD_PLUGIN_DIR};
+  return o;
+}
+
+// Independent response: the kernel's numerics called directly.
+double si_of(const Motion& ground, double teq) {
+  const CrestResponse cr = crest_response(ground, {teq, 0.05});
+  SiDefinition def;
+  def.normalisation = SiNormalisation::per_range;
+  return spectral_intensity(cr.absolute_acceleration, def).display_value();
+}
+
+AssessmentRequest class_request(const std::string& edition, double teq) {
+  AssessmentRequest r;
+  r.edition = edition;
+  r.ground_class = "GT";
+  r.level = "L1";
+  r.teq_s = teq;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("ground-class assessment: per-motion responses, max combination, verdict arithmetic") {
+  Engine engine(options());
+  REQUIRE(engine.ground() != nullptr);
+  const Verdict v = engine.assess(class_request("fixture-si-envelope", 0.8));
+  INFO(v.message);
+  REQUIRE((v.status == VerdictStatus::pass || v.status == VerdictStatus::fail));
+  const auto motions = engine.ground()->at("GT").level("L1").load_motions();
+  REQUIRE(v.trace.motions.size() == 2);
+  const double r1 = si_of(motions[0], 0.8), r2 = si_of(motions[1], 0.8);
+  CHECK(v.trace.motions[0].response == Approx(r1).epsilon(1e-12));
+  CHECK(v.trace.motions[1].response == Approx(r2).epsilon(1e-12));
+  CHECK(v.response == std::max(v.trace.motions[0].response, v.trace.motions[1].response));
+  CHECK(v.limit == Approx(60.0 + (0.8 - 0.5) / 0.5 * 20.0).epsilon(1e-14));  // fixture table
+  CHECK(v.utilisation == v.response / v.limit);
+  CHECK(v.margin == v.limit - v.response);
+  CHECK(v.status == (v.response <= v.limit ? VerdictStatus::pass : VerdictStatus::fail));
+  CHECK(v.unit == "cm/s");
+  // The trace names every data file and the plugin.
+  CHECK(v.trace.plugin.name == "si-envelope");
+  CHECK(v.trace.plugin.builtin);
+  CHECK(v.trace.data_files.size() == 4);  // edition, class, 2 motions
+  std::vector<std::string> ids;
+  for (const auto& s : v.trace.steps) ids.push_back(s.id);
+  CHECK(ids == std::vector<std::string>{"request", "validity", "limit", "response", "combination",
+                                        "verdict"});
+}
+
+TEST_CASE("PV edition: peak absolute crest velocity, mean combination") {
+  Engine engine(options());
+  const Verdict v = engine.assess(class_request("fixture-pv-table", 0.6));
+  INFO(v.message);
+  REQUIRE(v.trace.motions.size() == 2);
+  const auto motions = engine.ground()->at("GT").level("L1").load_motions();
+  for (std::size_t i = 0; i < 2; ++i) {
+    const CrestResponse cr = crest_response(motions[i], {0.6, 0.05});
+    CHECK(v.trace.motions[i].response ==
+          Approx(peak_velocity(cr.absolute_acceleration).value_mps * 100.0).epsilon(1e-12));
+  }
+  CHECK(v.response == Approx(0.5 * (v.trace.motions[0].response + v.trace.motions[1].response)));
+  CHECK(v.index == IndexKind::PV);
+}
+
+TEST_CASE("user motion replaces the class motions") {
+  Engine engine(options());
+  AssessmentRequest r;
+  r.teq_s = 1.2;
+  r.motion = demo_motion();
+  const Verdict v = engine.assess(r);  // default edition of the fixture directory
+  INFO(v.message);
+  CHECK(v.trace.request.edition == "fixture-si-envelope");
+  CHECK(v.trace.request.user_motion);
+  CHECK(v.response == Approx(si_of(demo_motion(), 1.2)).epsilon(1e-12));
+  CHECK(v.trace.request.motion_samples_sha256 == motion_samples_sha256(demo_motion()));
+}
+
+TEST_CASE("outside the validity range: not applicable, never extrapolated") {
+  Engine engine(options());
+  const Verdict v = engine.assess(class_request("fixture-si-envelope", 2.4));
+  CHECK(v.status == VerdictStatus::not_applicable);
+  CHECK(exit_code(v.status) == 2);
+  CHECK_THAT(v.message, Catch::Contains("never extrapolated"));
+}
+
+TEST_CASE("errors become error verdicts with the reason") {
+  Engine engine(options());
+  Verdict v = engine.assess(class_request("no-such-edition", 0.8));
+  CHECK(v.status == VerdictStatus::error);
+  CHECK(exit_code(v.status) == 3);
+  CHECK_THAT(v.message, Catch::Contains("unknown edition"));
+  v = engine.assess(class_request("fixture-si-envelope", 0.8));
+  AssessmentRequest bad = class_request("fixture-si-envelope", 0.8);
+  bad.ground_class = "G9";
+  CHECK(engine.assess(bad).status == VerdictStatus::error);
+}
+
+TEST_CASE("a plugin that rejects the edition's limit data gives an error naming the file") {
+  const fs::path dir = fs::temp_directory_path() / "runsafe_test_engine_badlimit";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ifstream in(kFixtures / "fixture-si-envelope.yaml");
+  std::string text{std::istreambuf_iterator<char>(in), {}};
+  text.replace(text.find("values: [40.0"), 13, "values: [-40.0");
+  std::ofstream(dir / "bad.yaml") << text;
+  EngineOptions o = options();
+  o.provisions_dir = dir;
+  Engine engine(o);
+  const Verdict v = engine.assess(class_request("fixture-si-envelope", 0.8));
+  CHECK(v.status == VerdictStatus::error);
+  CHECK_THAT(v.message, Catch::Contains("bad.yaml") && Catch::Contains("limit.values[0]"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("the engine never branches on the edition id: a renamed edition gives the same numbers") {
+  const fs::path dir = fs::temp_directory_path() / "runsafe_test_engine_renamed";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ifstream in(kFixtures / "fixture-si-envelope.yaml");
+  std::string text{std::istreambuf_iterator<char>(in), {}};
+  fs::copy_file(kFixtures / "fixture-si-envelope.yaml", dir / "a.yaml");
+  text.replace(text.find("id: fixture-si-envelope"), 23, "id: some-other-name");
+  std::ofstream(dir / "b.yaml") << text;
+  EngineOptions o = options();
+  o.provisions_dir = dir;
+  Engine engine(o);
+  const Verdict a = engine.assess(class_request("fixture-si-envelope", 0.9));
+  const Verdict b = engine.assess(class_request("some-other-name", 0.9));
+  CHECK(a.response == b.response);
+  CHECK(a.limit == b.limit);
+  CHECK(a.status == b.status);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("cached, uncached, built-in and module engines agree to the last bit") {
+  EngineOptions nocache = options();
+  nocache.cache_responses = false;
+  Engine e1(options()), e2(nocache), e3(options(PluginSources::dynamic_only));
+  REQUIRE(e3.plugins().find("si-envelope") != nullptr);
+  REQUIRE_FALSE(e3.plugins().find("si-envelope")->builtin());
+  const auto r = class_request("fixture-si-envelope", 0.7);
+  const Verdict a = e1.assess(r), a2 = e1.assess(r), b = e2.assess(r), c = e3.assess(r);
+  CHECK(a.response == a2.response);
+  CHECK(a.response == b.response);
+  CHECK(a.response == c.response);
+  CHECK(a.limit == c.limit);
+  CHECK(to_json(a.trace) == to_json(a2.trace));
+  CHECK(to_json(a.trace) == to_json(b.trace));
+  CHECK_FALSE(c.trace.plugin.builtin);
+  CHECK(c.trace.plugin.sha256.size() == 64);
+}
+
+TEST_CASE("trace JSON: byte-identical across engines, parses back, replays") {
+  const auto r = class_request("fixture-si-envelope", 0.85);
+  const std::string j1 = to_json(Engine(options()).assess(r).trace);
+  const std::string j2 = to_json(Engine(options()).assess(r).trace);
+  CHECK(j1 == j2);
+  CHECK(j1.find("time") == std::string::npos);  // no timestamps
+  const Trace t = trace_from_json(j1);
+  CHECK(to_json(t) == j1);  // doubles survive the round trip exactly
+  const AssessmentRequest back = request_from_trace(t);
+  CHECK(back.edition == r.edition);
+  CHECK(back.ground_class == r.ground_class);
+  CHECK(back.level == r.level);
+  CHECK(back.teq_s == r.teq_s);
+  Engine replay(options());
+  CHECK(to_json(replay.assess(back).trace) == j1);
+  CHECK_THROWS_WITH(trace_from_json("{\"schema\": \"runsafe-trace/9\"}"), Catch::Contains("not supported"));
+}
+
+TEST_CASE("a user-motion trace replays only with the same motion") {
+  Engine engine(options());
+  AssessmentRequest r;
+  r.edition = "fixture-si-envelope";
+  r.teq_s = 0.5;
+  r.motion = demo_motion();
+  const Trace t = trace_from_json(to_json(engine.assess(r).trace));
+  CHECK_THROWS_WITH(request_from_trace(t), Catch::Contains("user motion"));
+  const Motion demo = demo_motion();
+  std::vector<double> s(demo.samples().begin(), demo.samples().end());
+  s[10] += 1e-9;
+  CHECK_THROWS_WITH(request_from_trace(t, Motion(s, 0.01)), Catch::Contains("mismatch"));
+  const auto back = request_from_trace(t, demo_motion());
+  CHECK(to_json(engine.assess(back).trace) == to_json(t));
+}
+
+TEST_CASE("the shipped default edition assesses a user motion") {
+  EngineOptions o = options();
+  o.provisions_dir = kProvisions;
+  Engine engine(o);
+  AssessmentRequest r;
+  r.teq_s = 0.8;
+  r.motion = demo_motion();
+  const Verdict v = engine.assess(r);
+  INFO(v.message);
+  REQUIRE((v.status == VerdictStatus::pass || v.status == VerdictStatus::fail));
+  CHECK(v.trace.request.edition == engine.editions().default_edition());
+  CHECK(v.trace.plugin.name == engine.editions().at(v.trace.request.edition).plugin_name);
+}
+
+TEST_CASE("the shipped sinusoid reconstruction flags its assumed vehicle parameters") {
+  EngineOptions o = options();
+  o.provisions_dir = kProvisions;
+  Engine engine(o);
+  AssessmentRequest r;
+  r.edition = "rtri-1999-si-sinusoid";
+  r.teq_s = 0.8;
+  r.motion = demo_motion();
+  const Verdict v = engine.assess(r);
+  INFO(v.message);
+  REQUIRE((v.status == VerdictStatus::pass || v.status == VerdictStatus::fail));
+  CHECK(v.trace.plugin.name == engine.editions().at(v.trace.request.edition).plugin_name);
+  CHECK(v.limit > 0.0);
+  bool warned = false;
+  for (const auto& s : v.trace.steps)
+    for (const auto& w : s.warnings) warned = warned || w.find("assumption") != std::string::npos;
+  CHECK(warned);  // the vehicle parameters are assumptions and the trace says so
+}

@@ -1,0 +1,213 @@
+// Nomogram: T_eq grid, response curves equal to the engine's responses bit for bit, independent of
+// the thread count, limit lines only inside the validity range, SVG/CSV content, the CLI.
+#include <bit>
+#include <catch2/catch.hpp>
+#include <cstdint>
+
+#include "report_fixture.hpp"
+#include "runsafe/error.hpp"
+#include "runsafe/nomogram.hpp"
+
+using namespace runsafe;
+using runsafe::test::Fixture;
+
+namespace {
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+}  // namespace
+
+TEST_CASE("teq_grid gives the literal decimal values", "[nomogram]") {
+  const auto g = teq_grid(0.05, 3.0, 0.01);
+  REQUIRE(g.size() == 296);
+  CHECK(g.front() == 0.05);
+  CHECK(g.back() == 3.0);
+  CHECK(g[75] == 0.8);   // equals the literal a user types for --teq 0.8
+  CHECK(g[120] == 1.25);
+  for (std::size_t i = 1; i < g.size(); ++i) REQUIRE(g[i] > g[i - 1]);
+  CHECK(teq_grid(0.1, 0.1, 0.01).size() == 1);
+  const auto odd = teq_grid(0.1, 1.0, 0.3);  // 1/step not whole: first + i*step
+  CHECK(odd.size() == 4);
+  CHECK_THROWS_AS(teq_grid(0.0, 1.0, 0.01), Error);
+  CHECK_THROWS_AS(teq_grid(1.0, 0.5, 0.01), Error);
+  CHECK_THROWS_AS(teq_grid(0.1, 1.0, 0.0), Error);
+}
+
+TEST_CASE("response curves are bitwise independent of the thread count", "[nomogram]") {
+  std::vector<Motion> ms{test::synthetic_motion(100, 1.0), test::synthetic_motion(80, 2.0, 0.005, 2000)};
+  ResponseDefinition def;
+  const auto grid = teq_grid(0.1, 1.5, 0.05);
+  const auto one = compute_motion_responses(ms, def, grid, 1);
+  const auto three = compute_motion_responses(ms, def, grid, 3);
+  REQUIRE(one.values.size() == 2);
+  for (std::size_t m = 0; m < 2; ++m)
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+      REQUIRE(one.values[m][i] > 0.0);
+      REQUIRE(same_bits(one.values[m][i], three.values[m][i]));
+    }
+  const auto mx = combine_responses(one.values, Combination::max);
+  const auto mean = combine_responses(one.values, Combination::mean);
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    CHECK(mx[i] == std::max(one.values[0][i], one.values[1][i]));
+    CHECK(mean[i] == (one.values[0][i] + one.values[1][i]) / 2.0);
+  }
+}
+
+TEST_CASE("nomogram points equal the engine's verdict values", "[nomogram]") {
+  Fixture fx;
+  Engine engine(fx.options());
+  NomogramOptions o;
+  o.level = "L1";
+  o.teq_first = 0.05;
+  o.teq_last = 3.0;
+  o.teq_step = 0.05;
+  const Nomogram n = build_nomogram(engine, o);
+  REQUIRE(n.responses.size() >= 2);  // G1 and G3 for every SI edition definition
+  REQUIRE(!n.limits.empty());
+  CHECK(n.unit == "cm/s");
+  for (const auto& L : n.limits) {
+    const Edition& e = engine.editions().at(L.edition);
+    REQUIRE(!L.teq.empty());
+    for (double t : L.teq) {
+      REQUIRE(t >= e.teq_min);  // never outside the validity range
+      REQUIRE(t <= e.teq_max);
+    }
+    // Every grid point inside the range is either drawn or noted as not applicable.
+    const auto g = teq_grid(0.05, 3.0, 0.05);
+    const auto inside = std::count_if(g.begin(), g.end(), [&](double t) { return t >= e.teq_min && t <= e.teq_max; });
+    if (static_cast<std::size_t>(inside) != L.teq.size())
+      CHECK(std::any_of(n.notes.begin(), n.notes.end(), [&](const std::string& s) { return s.find(L.edition) == 0; }));
+  }
+  for (const auto& r : n.responses) {
+    REQUIRE(r.per_motion.size() == 3);
+    for (const auto& ed : r.editions) {
+      const Edition& e = engine.editions().at(ed);
+      for (double t : {0.5, 0.8, 1.25}) {
+        if (t < e.teq_min || t > e.teq_max) continue;
+        const auto it = std::find(r.teq.begin(), r.teq.end(), t);
+        REQUIRE(it != r.teq.end());
+        const std::size_t i = static_cast<std::size_t>(it - r.teq.begin());
+        const Verdict v = engine.assess(test::request(ed, r.ground_class, "L1", t));
+        INFO(ed << " " << r.ground_class << " T_eq " << t << ": " << v.message);
+        REQUIRE((v.status == VerdictStatus::pass || v.status == VerdictStatus::fail));
+        CHECK(same_bits(v.response, r.combined[i]));
+        for (std::size_t m = 0; m < 3; ++m) CHECK(same_bits(v.trace.motions.at(m).response, r.per_motion[m][i]));
+        for (const auto& L : n.limits)
+          if (L.edition == ed) {
+            const auto j = std::find(L.teq.begin(), L.teq.end(), t);
+            REQUIRE(j != L.teq.end());
+            CHECK(same_bits(v.limit, L.value[static_cast<std::size_t>(j - L.teq.begin())]));
+          }
+      }
+    }
+  }
+}
+
+TEST_CASE("nomogram SVG and CSV carry labels, legend, mark and the same data", "[nomogram]") {
+  Fixture fx;
+  Engine engine(fx.options());
+  NomogramOptions o;
+  o.teq_step = 0.05;
+  o.mark_teq = 0.8;
+  o.mark_value = 7.5;
+  const Nomogram n = build_nomogram(engine, o);
+  const std::string svg = nomogram_svg(n);
+  CHECK(svg.rfind("<?xml", 0) == 0);
+  CHECK(svg.find("</svg>") != std::string::npos);
+  CHECK(svg.find("Equivalent natural period T_eq [s]") != std::string::npos);
+  CHECK(svg.find("SI [kine = cm/s]") != std::string::npos);
+  CHECK(svg.find("G1 L1: ") != std::string::npos);
+  CHECK(svg.find("of 3 motions") != std::string::npos);  // the combination rule in the legend
+  CHECK(svg.find("check point (T_eq 0.8 s") != std::string::npos);
+  for (const auto& L : n.limits) CHECK(svg.find("SI_L " + L.edition) != std::string::npos);
+  CHECK(svg.find("<script") == std::string::npos);
+
+  const std::string csv = nomogram_csv(n);
+  std::size_t rows = 0, expected = 1;  // + the mark
+  for (const auto& L : n.limits) expected += L.teq.size();
+  for (const auto& r : n.responses) expected += r.teq.size() * (1 + r.per_motion.size());
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  CHECK(line == "series,edition,ground_class,level,combination,T_eq_s,value,unit");
+  bool found = false;
+  while (std::getline(in, line)) {
+    ++rows;
+    // The G3 combined value at 0.8 s, round-trip: the CSV holds the exact double.
+    const auto& r = n.responses.front();
+    if (line.rfind("SI,", 0) == 0 && line.find("," + r.ground_class + ",L1," + to_string(r.combination) + ",0.8,") != std::string::npos) {
+      const auto i = static_cast<std::size_t>(std::find(r.teq.begin(), r.teq.end(), 0.8) - r.teq.begin());
+      const std::string v = line.substr(line.find(",0.8,") + 5, line.rfind(',') - line.find(",0.8,") - 5);
+      CHECK(std::stod(v) == r.combined[i]);
+      found = true;
+    }
+  }
+  CHECK(found);
+  CHECK(rows == expected);
+  CHECK(csv.find("mark,,,L1,,0.8,7.5,cm/s") != std::string::npos);
+}
+
+TEST_CASE("nomogram refuses what it cannot draw", "[nomogram]") {
+  Fixture fx;
+  Engine engine(fx.options());
+  NomogramOptions o;
+  o.editions = {"no-such-edition"};
+  CHECK_THROWS_AS(build_nomogram(engine, o), Error);
+  NomogramOptions half;
+  half.mark_teq = 1.0;
+  CHECK_THROWS_AS(build_nomogram(engine, half), Error);
+  NomogramOptions lvl;
+  lvl.level = "L2-II";  // the fixture classes have no L2-II: each is left out with a note
+  lvl.teq_step = 0.1;
+  const Nomogram n = build_nomogram(engine, lvl);
+  CHECK(n.responses.empty());
+  CHECK(n.notes.size() >= 2);
+}
+
+TEST_CASE("runsafe nomogram writes SVG and CSV, rsvg renders it", "[nomogram][cli]") {
+  Fixture fx;
+  const auto svg = fx.root / "n.svg", csv = fx.root / "n.csv";
+  auto r = test::run(fmt::format("{} nomogram {} --mark 0.8,6.5 --teq-step 0.05 --svg '{}' --csv '{}'", test::cli(),
+                                 fx.cli_data(), svg.string(), csv.string()));
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  CHECK(std::filesystem::file_size(svg) > 5000);
+  CHECK(test::read_file(csv).find("mark,,,L1,,0.8,6.5,cm/s") != std::string::npos);
+  r = test::run(fmt::format("{} nomogram {} --mark 0.8 --svg '{}'", test::cli(), fx.cli_data(), svg.string()));
+  CHECK(r.code == 3);
+  CHECK(r.out.find("--mark: expected TEQ,VALUE") != std::string::npos);
+  r = test::run(fmt::format("{} nomogram {} --editions nope --svg '{}'", test::cli(), fx.cli_data(), svg.string()));
+  CHECK(r.code == 3);
+  r = test::run(fmt::format("{} nomogram {}", test::cli(), fx.cli_data()));
+  CHECK(r.code == 3);  // no output requested
+  if (std::filesystem::exists("/usr/bin/rsvg-convert")) {
+    const auto png = fx.root / "n.png";
+    r = test::run(fmt::format("rsvg-convert -o '{}' '{}'", png.string(), svg.string()));
+    REQUIRE(r.code == 0);
+    CHECK(std::filesystem::file_size(png) > 10000);
+  } else {
+    WARN("rsvg-convert not installed: SVG rendering not checked");
+  }
+}
+
+TEST_CASE("on the shipped data, a nomogram point equals runsafe check", "[nomogram][shipped]") {
+  EngineOptions eo;
+  eo.plugin_sources = PluginSources::builtin_only;
+  Engine engine(eo);
+  const GroundCatalog* g = engine.ground();
+  if (!g || g->at("G3").level("L1").motions.empty()) {
+    WARN("the shipped G3 has no L1 design motions yet: check skipped");
+    return;
+  }
+  NomogramOptions o;
+  o.ground_classes = {"G3"};
+  o.teq_first = 0.5;
+  o.teq_last = 1.0;
+  o.teq_step = 0.25;
+  const Nomogram n = build_nomogram(engine, o);
+  REQUIRE(!n.responses.empty());
+  for (const auto& r : n.responses)
+    for (std::size_t i = 0; i < r.teq.size(); ++i) {
+      const Verdict v = engine.assess(test::request(r.editions.front(), "G3", "L1", r.teq[i]));
+      INFO(v.message);
+      CHECK(same_bits(v.response, r.combined[i]));
+    }
+}

@@ -1,0 +1,134 @@
+// Reports: the HTML is self-contained and carries the verdict, the figure, every step with its
+// clause and values and every hash; Markdown the same; headless Chromium renders the page.
+#include <catch2/catch.hpp>
+
+#include "report_fixture.hpp"
+#include "runsafe/nomogram.hpp"
+#include "runsafe/report.hpp"
+
+using namespace runsafe;
+using runsafe::test::Fixture;
+
+namespace {
+
+Verdict decided(Engine& engine) {
+  for (double t : {0.8, 0.5, 1.2, 2.0}) {
+    Verdict v = engine.assess(test::request("", "G3", "L1", t));
+    if (v.status == VerdictStatus::pass || v.status == VerdictStatus::fail) return v;
+  }
+  FAIL("no decided verdict for the fixture");
+  return {};
+}
+
+std::string esc(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '&') o += "&amp;";
+    else if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '"') o += "&quot;";
+    else if (c == '\'') o += "&#39;";
+    else o += c;
+  }
+  return o;
+}
+
+std::string verdict_word(const Trace& t) { return t.status == "pass" ? "PASS" : "FAIL"; }
+
+}  // namespace
+
+TEST_CASE("HTML report: verdict, figure, steps, clauses, values, hashes, no external references",
+          "[report]") {
+  Fixture fx;
+  Engine engine(fx.options());
+  const Verdict v = decided(engine);
+  NomogramOptions o;
+  o.editions = {v.trace.request.edition};
+  o.teq_step = 0.1;
+  o.mark_teq = v.trace.request.teq_s;
+  o.mark_value = v.response;
+  ReportContext ctx;
+  ctx.figure_svg = nomogram_svg(build_nomogram(engine, o));
+  ctx.verify = verify_trace(engine, v.trace);
+  const std::string html = report_html(v.trace, ctx);
+  CHECK(html.rfind("<!DOCTYPE html>", 0) == 0);
+  CHECK(html.find("Verdict: " + verdict_word(v.trace)) != std::string::npos);
+  CHECK(html.find("<svg") != std::string::npos);
+  CHECK(html.find("<?xml") == std::string::npos);  // the prolog is stripped when inlined
+  for (const auto& s : v.trace.steps) {
+    CHECK(html.find("<td>" + s.id + "</td>") != std::string::npos);
+    CHECK(html.find(esc(s.clause)) != std::string::npos);
+  }
+  for (const auto& f : v.trace.data_files) CHECK(html.find(f.sha256) != std::string::npos);
+  CHECK(html.find(v.trace.request_sha256) != std::string::npos);
+  CHECK(html.find(v.trace.edition_sha256) != std::string::npos);
+  CHECK(html.find(fmt::format("{}", v.trace.limit)) != std::string::npos);   // round-trip values
+  CHECK(html.find(fmt::format("{}", v.trace.margin)) != std::string::npos);
+  CHECK(html.find("<b>reproduced</b>") != std::string::npos);
+  CHECK(html.find("<script") == std::string::npos);
+  CHECK(html.find("src=") == std::string::npos);
+  CHECK(html.find("href=") == std::string::npos);
+  CHECK(report_html(v.trace, ctx) == html);  // deterministic
+
+  const std::string md = report_markdown(v.trace, {.figure_svg = ctx.figure_svg, .figure_file = "x.svg",
+                                                   .figure_notes = {}, .verify = ctx.verify});
+  CHECK(md.find("**Verdict: " + verdict_word(v.trace) + "**") != std::string::npos);
+  CHECK(md.find("![Nomogram with the check point](x.svg)") != std::string::npos);
+  CHECK(md.find("| # | Step | Clause |") != std::string::npos);
+  for (const auto& s : v.trace.steps) CHECK(md.find("| " + s.id + " |") != std::string::npos);
+}
+
+TEST_CASE("a not-applicable trace still renders, without a check point", "[report]") {
+  Fixture fx;
+  Engine engine(fx.options());
+  const Verdict v = engine.assess(test::request("", "G3", "L1", 9.0));
+  REQUIRE(v.status == VerdictStatus::not_applicable);
+  const std::string html = report_html(v.trace, {});
+  CHECK(html.find("Verdict: NOT APPLICABLE") != std::string::npos);
+  CHECK(html.find(v.trace.message.substr(0, 20)) != std::string::npos);
+}
+
+TEST_CASE("runsafe report: headless Chromium renders the verdict and the figure", "[report][cli]") {
+  Fixture fx;
+  const auto trace = fx.root / "t.json", html = fx.root / "r.html", md = fx.root / "r.md";
+  auto r = test::run(fmt::format("{} check {} --ground G3 --level L1 --teq 0.8 --json '{}' -q", test::cli(),
+                                 fx.cli_data(), trace.string()));
+  REQUIRE((r.code == 0 || r.code == 1));
+  const std::string word = r.code == 0 ? "PASS" : "FAIL";
+  r = test::run(fmt::format("{} report '{}' {} --html '{}' --md '{}'", test::cli(), trace.string(), fx.cli_data(),
+                            html.string(), md.string()));
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  const std::string page = test::read_file(html);
+  CHECK(page.find("Verdict: " + word) != std::string::npos);
+  CHECK(page.find("<svg") != std::string::npos);
+  CHECK(page.find("this check (G3 L1)") != std::string::npos);  // the marked point
+  CHECK(std::filesystem::exists(fx.root / "r.nomogram.svg"));
+  CHECK(test::read_file(md).find("r.nomogram.svg") != std::string::npos);
+
+  r = test::run(fmt::format("{} report '{}' {} ", test::cli(), trace.string(), fx.cli_data()));
+  CHECK(r.code == 3);  // no output requested
+  r = test::run(fmt::format("{} report '{}' {} --html x.html", test::cli(), (fx.root / "none.json").string(),
+                            fx.cli_data()));
+  CHECK(r.code == 3);
+
+  const char* chromium = "/usr/bin/chromium";
+  if (!std::filesystem::exists(chromium)) {
+    WARN("/usr/bin/chromium is absent (scripts/setup.sh installs it): screenshot check skipped");
+    return;
+  }
+  const auto profile = fx.root / "chromium-profile";
+  const std::string flags = fmt::format(
+      "--headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking "
+      "--disable-component-update --disable-sync --user-data-dir='{}'",
+      profile.string());
+  const auto png = fx.root / "out.png";
+  r = test::run(fmt::format("timeout 120 {} {} --screenshot='{}' --window-size=1200,1600 'file://{}' 2>&1 | grep -v dbus", chromium,
+                            flags, png.string(), html.string()));
+  INFO(r.out);
+  REQUIRE(std::filesystem::exists(png));
+  CHECK(std::filesystem::file_size(png) > 30000);  // a blank 1200x1600 page compresses to a few kB
+  r = test::run(fmt::format("timeout 120 {} {} --dump-dom 'file://{}' 2>/dev/null", chromium, flags, html.string()), false);
+  CHECK(r.out.find("Verdict: " + word) != std::string::npos);
+  CHECK(r.out.find("<svg") != std::string::npos);
+}
