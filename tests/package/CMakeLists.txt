@@ -8,10 +8,18 @@ set(prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
 set(cbuild ${CMAKE_CURRENT_BINARY_DIR}/consumer-build)
 add_test(NAME package.install
          COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${prefix})
+if(RUNSAFE_SANITIZE)
+  set(RUNSAFE_CONSUMER_FLAGS "-fsanitize=address,undefined")
+else()
+  set(RUNSAFE_CONSUMER_FLAGS "")
+endif()
 add_test(NAME package.configure
          COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer -B ${cbuild}
                  -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
-                 -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+                 -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 # a sanitized kernel needs the sanitizer runtime in the consumer too
+                 "-DCMAKE_CXX_FLAGS=${RUNSAFE_CONSUMER_FLAGS}"
+                 "-DCMAKE_EXE_LINKER_FLAGS=${RUNSAFE_CONSUMER_FLAGS}")
 add_test(NAME package.build COMMAND ${CMAKE_COMMAND} --build ${cbuild})
 add_test(NAME package.run.modules COMMAND ${cbuild}/runsafe_consumer modules)
 add_test(NAME package.run.builtin COMMAND ${cbuild}/runsafe_consumer builtin)

@@ -226,7 +226,7 @@ Edition load_edition(const std::filesystem::path& file) {
   if (const YAML::Node pv = root["provenance"]) {
     if (!pv.IsMap()) r.fail(pv, "provenance", "must be a map");
     for (auto it = pv.begin(); it != pv.end(); ++it) {
-      const auto& v = it->second;
+      const YAML::Node v = it->second;  // a copy: it->second lives in a temporary proxy
       e.provenance.emplace_back(it->first.as<std::string>(),
                                 v.IsScalar() ? v.Scalar() : to_json(v).dump());
     }
