@@ -72,5 +72,5 @@ assumptions:
     text: "several design motions of a ground class combine by their maximum (conservative)"
     alternatives: ["mean of the design motions"]
 provenance:
-  written_by: "developer H4 (plugin-kernel issue 4), by hand from domain-facts §2.1-2.2"
+  written_by: "runsafe developers (plugin-kernel issue 4), by hand from domain-facts §2.1-2.2"
   method: "seed paper Eq. 2.4: A = g*alpha*sqrt(1+(omega/p)^2); SI of A*sin(omega t), closed-form steady state"
