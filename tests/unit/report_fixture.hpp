@@ -3,6 +3,7 @@
 // ground-class directory with two classes whose L1 level has three short synthetic motions, so
 // that the tests do not depend on (or wait for) the shipped design motions. The spectra and the
 // motions are TEST INPUT, not design data: the numbers only have to be valid.
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -153,5 +154,15 @@ inline AssessmentRequest request(const std::string& edition, const std::string& 
 }
 
 inline std::string cli() { return std::string("'") + RUNSAFE_CLI + "'"; }
+
+/// A decided verdict (pass or fail) of the default edition for the fixture's G3.
+inline Verdict decided(Engine& engine) {
+  for (double t : {0.8, 0.5, 1.2, 2.0}) {
+    Verdict v = engine.assess(request("", "G3", "L1", t));
+    if (v.status == VerdictStatus::pass || v.status == VerdictStatus::fail) return v;
+  }
+  FAIL("no decided verdict for the fixture");
+  return {};
+}
 
 }  // namespace runsafe::test

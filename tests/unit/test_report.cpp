@@ -8,17 +8,9 @@
 
 using namespace runsafe;
 using runsafe::test::Fixture;
+using runsafe::test::decided;
 
 namespace {
-
-Verdict decided(Engine& engine) {
-  for (double t : {0.8, 0.5, 1.2, 2.0}) {
-    Verdict v = engine.assess(test::request("", "G3", "L1", t));
-    if (v.status == VerdictStatus::pass || v.status == VerdictStatus::fail) return v;
-  }
-  FAIL("no decided verdict for the fixture");
-  return {};
-}
 
 std::string esc(const std::string& s) {
   std::string o;

@@ -9,18 +9,9 @@
 
 using namespace runsafe;
 using runsafe::test::Fixture;
+using runsafe::test::decided;
 
 namespace {
-
-// A decided verdict (pass or fail) of the default edition for the fixture's G3.
-Verdict decided(Engine& engine) {
-  for (double t : {0.8, 0.5, 1.2, 2.0}) {
-    Verdict v = engine.assess(test::request("", "G3", "L1", t));
-    if (v.status == VerdictStatus::pass || v.status == VerdictStatus::fail) return v;
-  }
-  FAIL("no decided verdict for the fixture");
-  return {};
-}
 
 bool has_kind(const std::vector<TraceDifference>& d, const std::string& kind) {
   return std::any_of(d.begin(), d.end(), [&](const TraceDifference& x) { return x.kind == kind; });
