@@ -1,11 +1,19 @@
 // Oscillator-bank throughput: a 241-period bank (0.1–2.5 s, h = 0.05) stepped over a 30,000-point
-// record and over the JMA Kobe NS record, against a plain scalar loop measured in the same run.
+// record and over the JMA Kobe NS record, against a plain scalar loop measured in the same run and
+// against the core's multiply-add ceiling (bench_fma_peak.hpp, measured in the same process):
+// `of_ceiling` is the fraction of that ceiling each kernel figure reaches. BM_FmaPeak and BM_Clock
+// report the ceiling's two ingredients as benchmarks of their own (with repetitions, medians).
+// Also: each instruction-set path forced (they return the same bits; this is what each costs),
+// and the scaling in record length (2,500 … 1,000,000 points) and in the number of periods.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <filesystem>
 #include <random>
 
+#include "bench_fma_peak.hpp"
 #include "runsafe/plain_text.hpp"
 #include "runsafe/sdof.hpp"
 #include "runsafe/si.hpp"
@@ -65,9 +73,46 @@ void scalar_spectrum(const std::vector<double>& a, double dt, std::vector<double
   }
 }
 
-void report(benchmark::State& st, std::size_t n) {
-  st.counters["osc_steps_per_s"] = benchmark::Counter(
-      static_cast<double>(grid().size() * (n - 1)), benchmark::Counter::kIsIterationInvariantRate);
+// Oscillator-steps per second, and the fraction of the ceiling (8 FMA lanes per step; 10 when the
+// absolute-acceleration peak is computed).
+void report(benchmark::State& st, std::size_t n, bool with_acceleration = false,
+            std::size_t periods = 0) {
+  const double steps = static_cast<double>((periods ? periods : grid().size()) * (n - 1));
+  st.counters["osc_steps_per_s"] =
+      benchmark::Counter(steps, benchmark::Counter::kIsIterationInvariantRate);
+  const double ceiling = bench::process_fma_peak().ceiling(with_acceleration);
+  if (ceiling > 0)
+    st.counters["of_ceiling"] =
+        benchmark::Counter(steps / ceiling, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// ---- The ceiling --------------------------------------------------------------------------------
+
+void BM_Clock(benchmark::State& st) {  // dependent integer adds: one per cycle
+  for (auto _ : st) benchmark::DoNotOptimize(bench::add_chain(1000));
+  st.counters["GHz"] = benchmark::Counter(1e6 * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_FmaPeak(benchmark::State& st) {  // independent FMA chains, widest vectors available
+#if defined(__x86_64__)
+  const bool w512 = __builtin_cpu_supports("avx512f");
+  if (!w512 && !(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")))
+    return st.SkipWithError("no FMA instructions on this CPU");
+  const double lanes = w512 ? 24.0 * 8 : 12.0 * 4;
+  for (auto _ : st)
+    benchmark::DoNotOptimize(w512 ? bench::fma_chains_512(10000) : bench::fma_chains_256(10000));
+  const double per_iter = 10000 * lanes;
+  st.counters["GFLOPs"] =
+      benchmark::Counter(2 * per_iter * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+  // The ceiling this implies for the bank: 8 lanes per oscillator-step (10 with acceleration).
+  st.counters["ceiling_G_steps"] =
+      benchmark::Counter(per_iter / 8 * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+  st.counters["ceiling_G_steps_acc"] =
+      benchmark::Counter(per_iter / 10 * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+  st.SetLabel(w512 ? "512-bit" : "256-bit");
+#else
+  st.SkipWithError("x86-64 only");
+#endif
 }
 
 void BM_ScalarLoop_30k(benchmark::State& st) {
@@ -88,7 +133,7 @@ void BM_Bank_30k(benchmark::State& st) {
     bank.peaks(a, d, v, s);
     benchmark::DoNotOptimize(d.data());
   }
-  report(st, a.size());
+  report(st, a.size(), true);
 }
 
 void BM_BankWithSetup_30k(benchmark::State& st) {  // includes computing the 241 coefficient sets
@@ -99,7 +144,7 @@ void BM_BankWithSetup_30k(benchmark::State& st) {  // includes computing the 241
     bank.peaks(a, d, v, s);
     benchmark::DoNotOptimize(d.data());
   }
-  report(st, a.size());
+  report(st, a.size(), true);
 }
 
 void BM_ScalarLoop_KobeNS(benchmark::State& st) {
@@ -122,6 +167,18 @@ void BM_Bank_KobeNS(benchmark::State& st) {
     bank.peaks(*a, d, v, s);
     benchmark::DoNotOptimize(d.data());
   }
+  report(st, a->size(), true);
+}
+
+void BM_BankSdOnly_KobeNS(benchmark::State& st) {
+  const auto* a = kobe();
+  if (!a) return st.SkipWithError("../shared/records absent: JMA Kobe NS not found");
+  const OscillatorBank bank(grid(), 0.05, 0.02);
+  std::vector<double> d(grid().size());
+  for (auto _ : st) {
+    bank.peaks(*a, d, {}, {});
+    benchmark::DoNotOptimize(d.data());
+  }
   report(st, a->size());
 }
 
@@ -136,6 +193,70 @@ void BM_BankSdOnly_30k(benchmark::State& st) {  // the SI (PSV) path: displaceme
   report(st, a.size());
 }
 
+void BM_BankSvOnly_30k(benchmark::State& st) {  // the JR SI path: velocity peaks only
+  const auto& a = record30k();
+  const OscillatorBank bank(grid(), 0.05, 0.01);
+  std::vector<double> v(grid().size());
+  for (auto _ : st) {
+    bank.peaks(a, {}, v, {});
+    benchmark::DoNotOptimize(v.data());
+  }
+  report(st, a.size());
+}
+
+// Each instruction-set path forced: arg 0 = scalar, 1 = x86-64-v3, 2 = x86-64-v4; arg 1: 0 = SD
+// only, 1 = all three peaks.
+void BM_BankPath_30k(benchmark::State& st) {
+  const KernelPath p = st.range(0) == 0   ? KernelPath::scalar
+                       : st.range(0) == 1 ? KernelPath::x86_64_v3
+                                          : KernelPath::x86_64_v4;
+  const auto sup = supported_kernel_paths();
+  if (std::find(sup.begin(), sup.end(), p) == sup.end())
+    return st.SkipWithError("path not supported by this CPU");
+  const bool all = st.range(1) != 0;
+  const auto& a = record30k();
+  const OscillatorBank bank(grid(), 0.05, 0.01);
+  std::vector<double> d(grid().size()), v(d.size()), s(d.size());
+  for (auto _ : st) {
+    if (all)
+      bank.peaks(a, d, v, s, p);
+    else
+      bank.peaks(a, d, {}, {}, p);
+    benchmark::DoNotOptimize(d.data());
+  }
+  st.SetLabel(std::string(kernel_path_name(p)) + (all ? " all peaks" : " SD only"));
+  report(st, a.size(), all);
+}
+
+// Scaling in record length: SD peaks of the 241-period bank over 2,500 … 1,000,000 points.
+void BM_BankSdOnly_Length(benchmark::State& st) {
+  const auto n = static_cast<std::size_t>(st.range(0));
+  const auto a = synthetic(n);
+  const OscillatorBank bank(grid(), 0.05, 0.01);
+  std::vector<double> d(grid().size());
+  for (auto _ : st) {
+    bank.peaks(a, d, {}, {});
+    benchmark::DoNotOptimize(d.data());
+  }
+  report(st, n);
+}
+
+// Scaling in the number of periods: 8 … 1,024 periods spread over 0.05–5 s, 30,000 points.
+void BM_BankSdOnly_Periods(benchmark::State& st) {
+  const auto m = static_cast<std::size_t>(st.range(0));
+  std::vector<double> p(m);
+  for (std::size_t k = 0; k < m; ++k)
+    p[k] = 0.05 + (5.0 - 0.05) * static_cast<double>(k) / static_cast<double>(std::max<std::size_t>(m - 1, 1));
+  const auto& a = record30k();
+  const OscillatorBank bank(p, 0.05, 0.01);
+  std::vector<double> d(m);
+  for (auto _ : st) {
+    bank.peaks(a, d, {}, {});
+    benchmark::DoNotOptimize(d.data());
+  }
+  report(st, a.size(), false, m);
+}
+
 void BM_FullSI_30k(benchmark::State& st) {  // one complete SI from samples, bank setup included
   const Motion m(record30k(), 0.01);
   for (auto _ : st) benchmark::DoNotOptimize(spectral_intensity(m, housner_si(0.05)).value_si);
@@ -143,11 +264,22 @@ void BM_FullSI_30k(benchmark::State& st) {  // one complete SI from samples, ban
 
 }  // namespace
 
+BENCHMARK(BM_Clock);
+BENCHMARK(BM_FmaPeak);
 BENCHMARK(BM_ScalarLoop_30k)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Bank_30k)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BankWithSetup_30k)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScalarLoop_KobeNS)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Bank_KobeNS)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BankSdOnly_30k)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BankSdOnly_KobeNS)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BankSvOnly_30k)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BankPath_30k)->ArgsProduct({{0, 1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BankSdOnly_Length)
+    ->Arg(2500)->Arg(10000)->Arg(40000)->Arg(160000)->Arg(640000)->Arg(1000000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BankSdOnly_Periods)
+    ->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Arg(241)->Arg(512)->Arg(1024)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FullSI_30k)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -14,6 +14,9 @@ target_link_libraries(runsafe_kernel
   PRIVATE runsafe_warnings Eigen3::Eigen yaml-cpp OpenSSL::Crypto nlohmann_json::nlohmann_json
           fmt::fmt Boost::headers ${CMAKE_DL_LIBS})
 target_compile_definitions(runsafe_kernel PRIVATE BOOST_DLL_USE_STD_FS)
+# Reproducible floating point: the compiler never fuses a*b+c on its own (it would do so in some
+# instruction-set paths and not in others); fused multiply-adds are written out where wanted.
+target_compile_options(runsafe_kernel PRIVATE -ffp-contract=off)
 
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/include/runsafe/version.hpp @ONLY)

@@ -3,12 +3,18 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-#include <cstring>
+#include <cstdlib>
 #include <fmt/format.h>
 #include <numbers>
+#include <string>
+#include <string_view>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "runsafe/error.hpp"
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 namespace runsafe {
 
@@ -49,25 +55,226 @@ SdofCoefficients sdof_coefficients(double period, double damping, double dt) {
   return c;
 }
 
-SdofHistory sdof_response(const Motion& ground, double period, double damping) {
-  const SdofCoefficients c = sdof_coefficients(period, damping, ground.dt());
+namespace {
+
+// Coefficient slots of one oscillator (structure-of-arrays in the bank, one array per slot).
+// Φ; the forcing weights of the shifted state (ΦΓ₁ + Γ₀); Γ₁; ω²; 2hω (sdof_kernel.inc).
+enum Coef { A11, A12, A21, A22, FU, FV, B1U, B1V, W2, CV, kCoefs };
+
+// Which peaks a caller needs: fewer peaks, fewer operations per step.
+enum Want : unsigned { kWantU = 1, kWantV = 2, kWantA = 4 };
+
+// One bank evaluation: the record, the coefficients, where the peaks go (null: not wanted).
+struct BankJob {
+  const double* a;
+  std::size_t n;
+  const double* const* cf;
+  std::size_t m;  // real oscillators (the arrays are padded beyond)
+  unsigned want;
+  double* du;
+  double* dv;
+  double* da;
+  bool overflow = false;
+};
+
+// ---- The paths. Each one includes the same loop text (sdof_kernel.inc). ----------------------
+
+namespace scalar {
+struct Ops {
+  using V = double;
+  static constexpr std::size_t L = 1;
+  static V zero() { return 0.0; }
+  static V load(const double* p) { return *p; }
+  static void store(double* p, V x) { *p = x; }
+  static V set1(double x) { return x; }
+  static V fma(V a, V b, V c) { return std::fma(a, b, c); }
+  static V mul(V a, V b) { return a * b; }
+  static V neg(V x) { return -x; }
+  static V absmax(V p, V x) { return std::max(p, std::abs(x)); }
+};
+#include "sdof_kernel.inc"
+}  // namespace scalar
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define RUNSAFE_HAVE_X86_PATHS 1
+// Vector-typed helpers are internal and always inlined, so the psABI note GCC emits for them
+// (passing AVX vectors without AVX enabled by default) does not apply.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+#pragma GCC push_options
+#pragma GCC target("avx2,fma,bmi,bmi2,lzcnt,movbe,popcnt,f16c")
+namespace v3 {
+struct Ops {
+  using V = __m256d;
+  static constexpr std::size_t L = 4;
+  static V zero() { return _mm256_setzero_pd(); }
+  static V load(const double* p) { return _mm256_loadu_pd(p); }
+  static void store(double* p, V x) { _mm256_storeu_pd(p, x); }
+  static V set1(double x) { return _mm256_set1_pd(x); }
+  static V fma(V a, V b, V c) { return _mm256_fmadd_pd(a, b, c); }
+  static V mul(V a, V b) { return _mm256_mul_pd(a, b); }
+  static V neg(V x) { return _mm256_xor_pd(x, _mm256_set1_pd(-0.0)); }
+  // |x| by clearing the sign bit; max of two non-negative finite values is exact on any path.
+  static V absmax(V p, V x) { return _mm256_max_pd(p, _mm256_andnot_pd(_mm256_set1_pd(-0.0), x)); }
+};
+#include "sdof_kernel.inc"
+}  // namespace v3
+#pragma GCC pop_options
+
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512dq,avx512vl,avx512bw,avx512cd,avx2,fma,bmi,bmi2,lzcnt,movbe,popcnt,f16c")
+namespace v4 {
+struct Ops {
+  using V = __m512d;
+  static constexpr std::size_t L = 8;
+  static V zero() { return _mm512_setzero_pd(); }
+  static V load(const double* p) { return _mm512_loadu_pd(p); }
+  static void store(double* p, V x) { _mm512_storeu_pd(p, x); }
+  static V set1(double x) { return _mm512_set1_pd(x); }
+  static V fma(V a, V b, V c) { return _mm512_fmadd_pd(a, b, c); }
+  static V mul(V a, V b) { return _mm512_mul_pd(a, b); }
+  static V neg(V x) { return _mm512_xor_pd(x, _mm512_set1_pd(-0.0)); }
+  // VRANGEPD, imm 0b1011: max(|p|, |x|) with the sign cleared, in one instruction.
+  static V absmax(V p, V x) { return _mm512_range_pd(p, x, 0x0B); }
+};
+#include "sdof_kernel.inc"
+}  // namespace v4
+#pragma GCC pop_options
+#pragma GCC diagnostic pop
+#endif
+
+bool cpu_has(KernelPath p) {
+  switch (p) {
+    case KernelPath::scalar: return true;
+#ifdef RUNSAFE_HAVE_X86_PATHS
+    case KernelPath::x86_64_v3:
+      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    case KernelPath::x86_64_v4:
+      return cpu_has(KernelPath::x86_64_v3) && __builtin_cpu_supports("avx512f") &&
+             __builtin_cpu_supports("avx512dq");
+#endif
+    default: return false;
+  }
+}
+
+KernelPath widest_path() {
+  for (auto p : {KernelPath::x86_64_v4, KernelPath::x86_64_v3})
+    if (cpu_has(p)) return p;
+  return KernelPath::scalar;
+}
+
+// RUNSAFE_KERNEL_PATH, read once; an invalid value is reported on every use, not ignored.
+struct Resolved {
+  KernelPath path = KernelPath::scalar;
+  std::string error;
+};
+const Resolved& resolved() {
+  static const Resolved r = [] {
+    Resolved x;
+    const char* env = std::getenv("RUNSAFE_KERNEL_PATH");
+    if (env == nullptr || *env == '\0' || std::string_view(env) == "automatic") {
+      x.path = widest_path();
+      return x;
+    }
+    for (auto p : {KernelPath::scalar, KernelPath::x86_64_v3, KernelPath::x86_64_v4})
+      if (std::string_view(env) == kernel_path_name(p)) {
+        if (!cpu_has(p))
+          x.error = fmt::format("RUNSAFE_KERNEL_PATH={}: this CPU does not support that path", env);
+        x.path = p;
+        return x;
+      }
+    x.error = fmt::format(
+        "RUNSAFE_KERNEL_PATH={}: unknown path (expected scalar, x86-64-v3, x86-64-v4 or automatic)",
+        env);
+    return x;
+  }();
+  return r;
+}
+
+KernelPath concrete(KernelPath p) {
+  if (p == KernelPath::automatic) return resolved_kernel_path();
+  if (!cpu_has(p))
+    throw Error(fmt::format("kernel path {} is not supported by this CPU", kernel_path_name(p)));
+  return p;
+}
+
+void run_bank(KernelPath p, BankJob& j) {
+  switch (concrete(p)) {
+#ifdef RUNSAFE_HAVE_X86_PATHS
+    case KernelPath::x86_64_v4: v4::bank(j); return;
+    case KernelPath::x86_64_v3: v3::bank(j); return;
+#endif
+    default: scalar::bank(j); return;
+  }
+}
+
+void run_history(KernelPath p, const double* a, std::size_t n, const double* c, double* u,
+                 double* v, double* acc) {
+  switch (concrete(p)) {
+#ifdef RUNSAFE_HAVE_X86_PATHS
+    case KernelPath::x86_64_v4: v4::history(a, n, c, u, v, acc); return;
+    case KernelPath::x86_64_v3: v3::history(a, n, c, u, v, acc); return;
+#endif
+    default: scalar::history(a, n, c, u, v, acc); return;
+  }
+}
+
+void fill(double* c, const SdofCoefficients& s) {
+  c[A11] = s.a11;
+  c[A12] = s.a12;
+  c[A21] = s.a21;
+  c[A22] = s.a22;
+  // ΦΓ₁ + Γ₀ in extended precision, rounded once.
+  using ld = long double;
+  c[FU] = static_cast<double>(ld(s.a11) * ld(s.b1u) + ld(s.a12) * ld(s.b1v) + ld(s.b0u));
+  c[FV] = static_cast<double>(ld(s.a21) * ld(s.b1u) + ld(s.a22) * ld(s.b1v) + ld(s.b0v));
+  c[B1U] = s.b1u;
+  c[B1V] = s.b1v;
+  c[W2] = s.omega * s.omega;
+  c[CV] = 2.0 * s.damping * s.omega;
+}
+
+constexpr std::size_t kPad = 8;  // the widest vector
+
+}  // namespace
+
+const char* kernel_path_name(KernelPath p) noexcept {
+  switch (p) {
+    case KernelPath::automatic: return "automatic";
+    case KernelPath::scalar: return "scalar";
+    case KernelPath::x86_64_v3: return "x86-64-v3";
+    case KernelPath::x86_64_v4: return "x86-64-v4";
+  }
+  return "?";
+}
+
+std::vector<KernelPath> supported_kernel_paths() {
+  std::vector<KernelPath> r;
+  for (auto p : {KernelPath::scalar, KernelPath::x86_64_v3, KernelPath::x86_64_v4})
+    if (cpu_has(p)) r.push_back(p);
+  return r;
+}
+
+KernelPath resolved_kernel_path() {
+  const Resolved& r = resolved();
+  if (!r.error.empty()) throw Error(r.error);
+  return r.path;
+}
+
+SdofHistory sdof_response(const Motion& ground, double period, double damping, KernelPath path) {
+  const SdofCoefficients s = sdof_coefficients(period, damping, ground.dt());
+  double c[kCoefs];
+  fill(c, s);
   const auto a = ground.samples();
   const std::size_t n = a.size();
   SdofHistory h;
-  h.displacement.assign(n, 0.0);
-  h.velocity.assign(n, 0.0);
-  h.absolute_acceleration.assign(n, 0.0);
-  const double w2 = c.omega * c.omega, cv = 2.0 * damping * c.omega;
-  double u = 0.0, v = 0.0;
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    const double un = c.a11 * u + c.a12 * v + c.b0u * a[i] + c.b1u * a[i + 1];
-    const double vn = c.a21 * u + c.a22 * v + c.b0v * a[i] + c.b1v * a[i + 1];
-    u = un;
-    v = vn;
-    h.displacement[i + 1] = u;
-    h.velocity[i + 1] = v;
-    h.absolute_acceleration[i + 1] = -(w2 * u + cv * v);
-  }
+  if (n == 0) return h;
+  h.displacement.resize(n);
+  h.velocity.resize(n);
+  h.absolute_acceleration.resize(n);
+  run_history(path, a.data(), n, c, h.displacement.data(), h.velocity.data(),
+              h.absolute_acceleration.data());
   for (std::size_t i = 0; i < n; ++i) {
     h.peaks.displacement = std::max(h.peaks.displacement, std::abs(h.displacement[i]));
     h.peaks.velocity = std::max(h.peaks.velocity, std::abs(h.velocity[i]));
@@ -77,105 +284,21 @@ SdofHistory sdof_response(const Motion& ground, double period, double damping) {
   return h;
 }
 
-namespace {
-
-// Vector-typed helpers are internal and always inlined, so the psABI note GCC emits for them
-// (passing AVX vectors without AVX enabled in the default clone) does not apply.
-#pragma GCC diagnostic ignored "-Wpsabi"
-
-// The hot loop uses GCC/Clang vector extensions: explicit 4-wide double vectors that the compiler
-// lowers to AVX-512, AVX2 or SSE2 depending on the clone chosen at load time.
-typedef double v4 __attribute__((vector_size(32)));
-constexpr std::size_t kLanes = 4;
-constexpr std::size_t kVecs = 4;  // 16 oscillators per block: enough independent chains
-constexpr std::size_t kBlock = kLanes * kVecs;
-
-enum Coef { A11, A12, A21, A22, B0U, B1U, B0V, B1V, W2, CV };
-
-inline v4 load(const double* p) {
-  v4 r;
-  std::memcpy(&r, p, sizeof r);
-  return r;
-}
-inline void store(double* p, v4 x) { std::memcpy(p, &x, sizeof x); }
-inline v4 vmax(v4 a, v4 b) { return a > b ? a : b; }
-inline v4 vabs(v4 x) { return vmax(x, -x); }
-
-// Which peaks a caller needs: fewer peaks, fewer operations per step.
-enum Want : unsigned { kWantU = 1, kWantV = 2, kWantA = 4 };
-
-// Steps one block of oscillators over the whole record with the state held in registers.
-template <unsigned W>
-__attribute__((always_inline)) inline void step_block_impl(const double* __restrict a,
-                                                           std::size_t n,
-                                                           const double* const* __restrict cf,
-                                                           std::size_t off, double* mu, double* mv,
-                                                           double* ma) {
-  v4 u[kVecs], v[kVecs], pu[kVecs], pv[kVecs], pa[kVecs];
-  v4 c[10][kVecs];
-  for (std::size_t q = 0; q < kVecs; ++q) {
-    u[q] = v[q] = pu[q] = pv[q] = pa[q] = v4{0.0, 0.0, 0.0, 0.0};
-    for (int k = 0; k < 10; ++k) c[k][q] = load(cf[k] + off + q * kLanes);
-  }
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    const double g0 = a[i], g1 = a[i + 1];
-    for (std::size_t q = 0; q < kVecs; ++q) {
-      const v4 un = c[A11][q] * u[q] + c[A12][q] * v[q] + (c[B0U][q] * g0 + c[B1U][q] * g1);
-      const v4 vn = c[A21][q] * u[q] + c[A22][q] * v[q] + (c[B0V][q] * g0 + c[B1V][q] * g1);
-      u[q] = un;
-      v[q] = vn;
-      if constexpr ((W & kWantU) != 0) pu[q] = vmax(pu[q], vabs(un));
-      if constexpr ((W & kWantV) != 0) pv[q] = vmax(pv[q], vabs(vn));
-      if constexpr ((W & kWantA) != 0) pa[q] = vmax(pa[q], vabs(c[W2][q] * un + c[CV][q] * vn));
-    }
-  }
-  for (std::size_t q = 0; q < kVecs; ++q) {
-    store(mu + q * kLanes, pu[q]);
-    store(mv + q * kLanes, pv[q]);
-    store(ma + q * kLanes, pa[q]);
-  }
-}
-
-#define RUNSAFE_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-RUNSAFE_CLONES void step_all(const double* a, std::size_t n, const double* const* cf,
-                             std::size_t off, double* mu, double* mv, double* ma) {
-  step_block_impl<kWantU | kWantV | kWantA>(a, n, cf, off, mu, mv, ma);
-}
-RUNSAFE_CLONES void step_u(const double* a, std::size_t n, const double* const* cf,
-                           std::size_t off, double* mu, double* mv, double* ma) {
-  step_block_impl<kWantU>(a, n, cf, off, mu, mv, ma);
-}
-RUNSAFE_CLONES void step_v(const double* a, std::size_t n, const double* const* cf,
-                           std::size_t off, double* mu, double* mv, double* ma) {
-  step_block_impl<kWantV>(a, n, cf, off, mu, mv, ma);
-}
-#undef RUNSAFE_CLONES
-
-}  // namespace
-
 OscillatorBank::OscillatorBank(std::vector<double> periods, double damping, double dt)
     : periods_(std::move(periods)), damping_(damping), dt_(dt) {
   if (periods_.empty()) throw Error("oscillator bank needs at least one period");
-  padded_ = (periods_.size() + kBlock - 1) / kBlock * kBlock;
+  padded_ = (periods_.size() + kPad - 1) / kPad * kPad;
   for (auto& c : c_) c.assign(padded_, 0.0);  // padding oscillators have zero coefficients
   for (std::size_t k = 0; k < periods_.size(); ++k) {
-    const SdofCoefficients s = sdof_coefficients(periods_[k], damping, dt);
-    c_[A11][k] = s.a11;
-    c_[A12][k] = s.a12;
-    c_[A21][k] = s.a21;
-    c_[A22][k] = s.a22;
-    c_[B0U][k] = s.b0u;
-    c_[B1U][k] = s.b1u;
-    c_[B0V][k] = s.b0v;
-    c_[B1V][k] = s.b1v;
-    c_[W2][k] = s.omega * s.omega;
-    c_[CV][k] = 2.0 * damping * s.omega;
+    double one[kCoefs];
+    fill(one, sdof_coefficients(periods_[k], damping, dt));
+    for (int i = 0; i < kCoefs; ++i) c_[i][k] = one[i];
   }
 }
 
 void OscillatorBank::peaks(std::span<const double> ground, std::span<double> displacement,
-                           std::span<double> velocity,
-                           std::span<double> absolute_acceleration) const {
+                           std::span<double> velocity, std::span<double> absolute_acceleration,
+                           KernelPath path) const {
   const std::size_t m = periods_.size();
   for (auto sp : {displacement, velocity, absolute_acceleration})
     if (!sp.empty() && sp.size() != m)
@@ -183,19 +306,16 @@ void OscillatorBank::peaks(std::span<const double> ground, std::span<double> dis
                               "(or be empty when not wanted)", m));
   for (double x : ground)
     if (!std::isfinite(x)) throw Error("oscillator bank: input acceleration is not finite");
-  const double* cf[10];
-  for (int i = 0; i < 10; ++i) cf[i] = c_[i].data();
-  const bool wu = !displacement.empty(), wv = !velocity.empty(), wa = !absolute_acceleration.empty();
-  auto* step = (wu && !wv && !wa) ? &step_u : (!wu && wv && !wa) ? &step_v : &step_all;
-  double mu[kBlock], mv[kBlock], ma[kBlock];
-  for (std::size_t off = 0; off < padded_; off += kBlock) {
-    step(ground.data(), ground.size(), cf, off, mu, mv, ma);
-    for (std::size_t j = 0; j < kBlock && off + j < m; ++j) {
-      if (wu) displacement[off + j] = mu[j];
-      if (wv) velocity[off + j] = mv[j];
-      if (wa) absolute_acceleration[off + j] = ma[j];
-    }
-  }
+  const double* cf[kCoefs];
+  for (int i = 0; i < kCoefs; ++i) cf[i] = c_[i].data();
+  BankJob j{ground.data(), ground.size(), cf, m, 0u, nullptr, nullptr, nullptr};
+  if (!displacement.empty()) j.want |= kWantU, j.du = displacement.data();
+  if (!velocity.empty()) j.want |= kWantV, j.dv = velocity.data();
+  if (!absolute_acceleration.empty()) j.want |= kWantA, j.da = absolute_acceleration.data();
+  if (j.want == 0) return;
+  run_bank(path, j);
+  if (j.overflow)
+    throw Error("oscillator bank: the response overflowed (input accelerations far too large)");
 }
 
 std::vector<SdofPeaks> OscillatorBank::peaks(std::span<const double> ground) const {

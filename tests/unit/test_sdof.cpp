@@ -5,10 +5,15 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
+#include <cstring>
 #include <numbers>
+#include <random>
+#include <string>
 
 #include "runsafe/error.hpp"
+#include "runsafe/ground.hpp"
 #include "runsafe/sdof.hpp"
+#include "test_support.hpp"
 
 using namespace runsafe;
 using std::numbers::pi;
@@ -291,4 +296,187 @@ TEST_CASE("free vibration: velocity follows the closed form too") {
   INFO("max scaled error " << maxerr);
   INFO("max error " << maxerr);
   CHECK(maxerr < 1e-9);
+}
+
+// ---- Bit-identical instruction-set paths -----------------------------------------------------
+// Every path (scalar, AVX2+FMA, AVX-512) must return the same bits so that a trace made on one
+// x86-64 machine replays on any other. Each path is forced in turn and compared with the scalar
+// one on shipped design motions and on random inputs, for banks whose size exercises every block
+// shape (1 … 6 vectors, padding lanes) and for every choice of wanted peaks.
+namespace {
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+struct BankOut {
+  std::vector<double> d, v, a;
+};
+
+BankOut run(const OscillatorBank& bank, std::span<const double> g, unsigned want, KernelPath p) {
+  BankOut o;
+  const std::size_t m = bank.size();
+  if (want & 1) o.d.assign(m, -1.0);
+  if (want & 2) o.v.assign(m, -1.0);
+  if (want & 4) o.a.assign(m, -1.0);
+  bank.peaks(g, o.d, o.v, o.a, p);
+  return o;
+}
+
+std::string path_list() {
+  std::string s;
+  for (auto p : supported_kernel_paths()) s += std::string(s.empty() ? "" : ", ") + kernel_path_name(p);
+  return s;
+}
+}  // namespace
+
+TEST_CASE("every kernel path returns bit-identical peaks and histories") {
+  const auto paths = supported_kernel_paths();
+  REQUIRE(paths.front() == KernelPath::scalar);
+  INFO("paths on this CPU: " << path_list());
+  if (paths.size() == 1) WARN("only the scalar path exists on this CPU: nothing to compare");
+
+  // Inputs: three shipped design motions (gal → m/s²) and random records of awkward lengths with
+  // a wide dynamic range (including subnormal samples).
+  std::vector<std::pair<std::string, std::vector<double>>> inputs;
+  for (const char* f : {"G0_L1_1.csv", "G3_L2-II_2.csv", "G5_L1_3.csv"}) {
+    const Motion m = read_motion_csv(test::source_path(std::string("ground_classes/motions/") + f));
+    inputs.emplace_back(f, std::vector<double>(m.samples().begin(), m.samples().end()));
+  }
+  std::mt19937_64 rng(20261215);
+  std::normal_distribution<double> nd(0.0, 1.0);
+  for (std::size_t n : {1, 2, 3, 17, 1000}) {
+    std::vector<double> a(n);
+    for (auto& x : a) x = nd(rng) * std::pow(10.0, 4.0 * nd(rng));
+    inputs.emplace_back("random n=" + std::to_string(n), a);
+  }
+  inputs.emplace_back("subnormal", std::vector<double>{0.0, 4e-320, -3e-321, 1e-310, 0.0, 5e-324});
+
+  int compared = 0;
+  for (std::size_t m : {1, 5, 8, 9, 31, 47, 241}) {
+    std::vector<double> periods(m);
+    for (std::size_t k = 0; k < m; ++k)
+      periods[k] = 0.02 * std::pow(250.0, static_cast<double>(k) / std::max<double>(m - 1, 1));
+    for (double h : {0.0, 0.05, 0.2, 0.5}) {
+      for (double dt : {0.01, 0.005}) {
+        if (dt != 0.01 && h != 0.05) continue;
+        if (m > 50 && !(h == 0.05 && dt == 0.01)) continue;  // the SI bank once, to keep it short
+        const OscillatorBank bank(periods, h, dt);
+        for (const auto& [name, g] : inputs) {
+          if (m > 50 && name != inputs.front().first) continue;
+          INFO(name << ": " << m << " periods, h = " << h << ", dt = " << dt);
+          for (unsigned want = 1; want <= 7; ++want) {
+            const BankOut ref = run(bank, g, want, KernelPath::scalar);
+            for (auto p : paths) {
+              if (p == KernelPath::scalar) continue;  // that is the reference
+              INFO("path " << kernel_path_name(p) << ", peaks mask " << want);
+              const BankOut got = run(bank, g, want, p);
+              CHECK(same_bits(got.d, ref.d));
+              CHECK(same_bits(got.v, ref.v));
+              CHECK(same_bits(got.a, ref.a));
+              ++compared;
+            }
+          }
+        }
+      }
+    }
+  }
+  INFO(compared << " bank evaluations compared with the scalar path");
+  if (paths.size() > 1) CHECK(compared > 0);
+
+  // Single-oscillator histories: the same bits on every path, and their peaks equal the bank's.
+  for (const auto& [name, g] : inputs) {
+    if (g.size() < 2) continue;  // a Motion needs two samples
+    const Motion gm(g, 0.01);
+    for (double T : {0.03, 0.5, 2.7}) {
+      INFO(name << ": T = " << T);
+      const SdofHistory ref = sdof_response(gm, T, 0.05, KernelPath::scalar);
+      const OscillatorBank bank({T}, 0.05, 0.01);
+      const BankOut bp = run(bank, g, 7, KernelPath::scalar);
+      {
+        CHECK(std::memcmp(&ref.peaks.displacement, &bp.d[0], sizeof(double)) == 0);
+        CHECK(std::memcmp(&ref.peaks.velocity, &bp.v[0], sizeof(double)) == 0);
+        CHECK(std::memcmp(&ref.peaks.absolute_acceleration, &bp.a[0], sizeof(double)) == 0);
+      }
+      for (auto p : paths) {
+        INFO("path " << kernel_path_name(p));
+        const SdofHistory got = sdof_response(gm, T, 0.05, p);
+        CHECK(same_bits(got.displacement, ref.displacement));
+        CHECK(same_bits(got.velocity, ref.velocity));
+        CHECK(same_bits(got.absolute_acceleration, ref.absolute_acceleration));
+      }
+    }
+  }
+}
+
+TEST_CASE("an overflowing response is an error on every path, not a silent inf or NaN") {
+  // A step of 1e308 m/s² drives the static displacement a/ω² of 10 s and 20 s oscillators past
+  // the largest double within the record.
+  const OscillatorBank bank({5.0, 10.0, 20.0}, 0.05, 0.01);
+  const std::vector<double> a(1000, 1e308);
+  for (auto p : supported_kernel_paths()) {
+    INFO("path " << kernel_path_name(p));
+    std::vector<double> d(3);
+    CHECK_THROWS_WITH(bank.peaks(a, d, {}, {}, p), Catch::Contains("overflowed"));
+  }
+  std::vector<double> bad(10, 1.0);
+  bad[4] = std::nan("");
+  std::vector<double> d(3);
+  CHECK_THROWS_WITH(bank.peaks(bad, d, {}, {}), Catch::Contains("not finite"));
+  CHECK(std::string(kernel_path_name(resolved_kernel_path())) != "automatic");
+}
+
+TEST_CASE("the shifted-state recurrence is as accurate as the exact form, dt/T = 1e-4..10, h = 0..0.5") {
+  // The kernel advances y = x − Γ₁a_g (one forcing term per step instead of two) and recovers
+  // x = y + Γ₁a_g. Reference: the unshifted exact form x₁ = Φx₀ + Γ₀g₀ + Γ₁g₁ with the same
+  // coefficients, evaluated in long double. For comparison the unshifted form in double with
+  // 4 fused multiply-adds per component (the form the kernel replaced) is measured too; the
+  // kernel's peak errors must be of the same order.
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> nd(0.0, 1.0);
+  std::vector<double> a(3000);
+  for (auto& x : a) x = nd(rng);
+  double worst_kernel = 0.0, worst_plain = 0.0, at_ratio = 0.0, at_h = 0.0;
+  for (double h : {0.0, 0.01, 0.05, 0.2, 0.5}) {
+    for (int k = 0; k <= 10; ++k) {
+      const double ratio = std::pow(10.0, -4.0 + 0.5 * k);  // dt/T = 1e-4 … 10
+      const double T = 1.0, dt = ratio * T;
+      const auto c = sdof_coefficients(T, h, dt);
+      using ld = long double;
+      const ld w2 = ld(c.omega) * c.omega, cv = 2 * ld(h) * c.omega;
+      ld u = 0, v = 0, ru = 0, rv = 0, ra = 0;
+      double pu = 0, pv = 0, pa = 0, du = 0, dv = 0;
+      for (std::size_t i = 0; i + 1 < a.size(); ++i) {
+        const ld un = c.a11 * u + c.a12 * v + c.b0u * ld(a[i]) + c.b1u * ld(a[i + 1]);
+        const ld vn = c.a21 * u + c.a22 * v + c.b0v * ld(a[i]) + c.b1v * ld(a[i + 1]);
+        u = un;
+        v = vn;
+        ru = std::max(ru, std::abs(u));
+        rv = std::max(rv, std::abs(v));
+        ra = std::max(ra, std::abs(w2 * u + cv * v));
+        const double dun = std::fma(c.a11, du, std::fma(c.a12, dv, std::fma(c.b0u, a[i], c.b1u * a[i + 1])));
+        const double dvn = std::fma(c.a21, du, std::fma(c.a22, dv, std::fma(c.b0v, a[i], c.b1v * a[i + 1])));
+        du = dun;
+        dv = dvn;
+        pu = std::max(pu, std::abs(du));
+        pv = std::max(pv, std::abs(dv));
+        pa = std::max(pa, std::abs(std::fma(c.omega * c.omega, du, 2 * h * c.omega * dv)));
+      }
+      const OscillatorBank bank({T}, h, dt);
+      const auto p = bank.peaks(a);
+      auto e = [](double got, ld ref) { return static_cast<double>(std::abs(got - ref) / ref); };
+      const double ek = std::max({e(p[0].displacement, ru), e(p[0].velocity, rv),
+                                  e(p[0].absolute_acceleration, ra)});
+      const double ep = std::max({e(pu, ru), e(pv, rv), e(pa, ra)});
+      if (ek > worst_kernel) worst_kernel = ek, at_ratio = ratio, at_h = h;
+      worst_plain = std::max(worst_plain, ep);
+    }
+  }
+  INFO("worst peak error: kernel (shifted form) " << worst_kernel << " at dt/T = " << at_ratio
+                                                  << ", h = " << at_h << "; unshifted double form "
+                                                  << worst_plain);
+  CHECK(worst_kernel < 1e-12);
+  CHECK(worst_kernel < 10 * worst_plain + 1e-15);
+  WARN("worst peak error vs the long-double exact form: shifted " << worst_kernel
+                                                                  << ", unshifted " << worst_plain);
 }

@@ -1,0 +1,180 @@
+#pragma once
+// The core's multiply-add ceiling, measured in the running process: the clock (a chain of
+// dependent integer adds, one cycle each on every x86-64 core) and the FMA throughput (many
+// independent FMA chains on 512-bit vectors, or 256-bit ones without AVX-512). From them the
+// ceiling of the oscillator bank: the exact state update needs 8 FMA-pipe lanes per
+// oscillator-step (4 multiply-adds for u, 4 for u̇), 10 with the absolute-acceleration peak.
+#include <algorithm>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
+namespace runsafe::bench {
+
+struct FmaPeak {
+  double ghz = 0.0;              // estimated core clock
+  double fma_lanes_per_s = 0.0;  // double-precision multiply-adds per second (1 FMA = 2 flops)
+  int vector_bits = 0;           // width the throughput was measured at
+  double gflops() const { return 2.0 * fma_lanes_per_s * 1e-9; }
+  double lanes_per_cycle() const { return fma_lanes_per_s / (ghz * 1e9); }
+  /// Ceiling of the oscillator bank [oscillator-steps/s]: 8 lanes per step (displacement or
+  /// velocity peaks), 10 with the absolute-acceleration peak.
+  double ceiling(bool with_acceleration = false) const {
+    return fma_lanes_per_s / (with_acceleration ? 10.0 : 8.0);
+  }
+};
+
+inline double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// 1000 dependent register-register adds per iteration: one cycle each (an add of an immediate
+// is not used, some cores fold chains of those at rename).
+inline std::uint64_t add_chain(std::uint64_t iters) {
+  std::uint64_t x = 0, one = 1;
+  for (std::uint64_t i = 0; i < iters; ++i) {
+#if defined(__x86_64__)
+    asm volatile(".rept 1000\n\taddq %1, %0\n\t.endr" : "+r"(x) : "r"(one));
+#else
+    for (int k = 0; k < 1000; ++k) asm volatile("" : "+r"(x));
+#endif
+  }
+  return x;
+}
+
+#if defined(__x86_64__)
+// 24 independent FMA chains in registers (written in assembly so that the compiler can neither
+// spill nor fold them): enough to cover a 4-cycle latency on 2 ports with room to spare.
+__attribute__((target("avx512f"))) inline double fma_chains_512(std::uint64_t iters) {
+  const double m = 0.999999, c = 1e-7;
+  double out = 0.0;
+  if (iters == 0) return out;
+  asm volatile(
+      "vbroadcastsd %[m], %%zmm30\n\t"
+      "vbroadcastsd %[c], %%zmm31\n\t"
+      "vxorpd %%zmm0, %%zmm0, %%zmm0\n\t""vxorpd %%zmm1, %%zmm1, %%zmm1\n\t""vxorpd %%zmm2, %%zmm2, %%zmm2\n\t""vxorpd %%zmm3, %%zmm3, %%zmm3\n\t""vxorpd %%zmm4, %%zmm4, %%zmm4\n\t""vxorpd %%zmm5, %%zmm5, %%zmm5\n\t""vxorpd %%zmm6, %%zmm6, %%zmm6\n\t""vxorpd %%zmm7, %%zmm7, %%zmm7\n\t""vxorpd %%zmm8, %%zmm8, %%zmm8\n\t""vxorpd %%zmm9, %%zmm9, %%zmm9\n\t""vxorpd %%zmm10, %%zmm10, %%zmm10\n\t""vxorpd %%zmm11, %%zmm11, %%zmm11\n\t""vxorpd %%zmm12, %%zmm12, %%zmm12\n\t""vxorpd %%zmm13, %%zmm13, %%zmm13\n\t""vxorpd %%zmm14, %%zmm14, %%zmm14\n\t""vxorpd %%zmm15, %%zmm15, %%zmm15\n\t""vxorpd %%zmm16, %%zmm16, %%zmm16\n\t""vxorpd %%zmm17, %%zmm17, %%zmm17\n\t""vxorpd %%zmm18, %%zmm18, %%zmm18\n\t""vxorpd %%zmm19, %%zmm19, %%zmm19\n\t""vxorpd %%zmm20, %%zmm20, %%zmm20\n\t""vxorpd %%zmm21, %%zmm21, %%zmm21\n\t""vxorpd %%zmm22, %%zmm22, %%zmm22\n\t""vxorpd %%zmm23, %%zmm23, %%zmm23\n\t"
+      "1:\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm0\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm1\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm2\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm3\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm4\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm5\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm6\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm7\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm8\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm9\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm10\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm11\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm12\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm13\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm14\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm15\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm16\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm17\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm18\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm19\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm20\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm21\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm22\n\t"
+      "vfmadd213pd %%zmm31, %%zmm30, %%zmm23\n\t"
+      "dec %[n]\n\t"
+      "jnz 1b\n\t"
+      "vaddpd %%zmm1, %%zmm0, %%zmm0\n\t"
+      "vmovsd %%xmm0, %[out]\n\t"
+      : [n] "+r"(iters), [out] "=m"(out)
+      : [m] "m"(m), [c] "m"(c)
+      : "zmm0","zmm1","zmm2","zmm3","zmm4","zmm5","zmm6","zmm7","zmm8","zmm9","zmm10","zmm11","zmm12","zmm13","zmm14","zmm15","zmm16","zmm17","zmm18","zmm19","zmm20","zmm21","zmm22","zmm23", "zmm30", "zmm31", "cc");
+  return out;
+}
+__attribute__((target("avx2,fma"))) inline double fma_chains_256(std::uint64_t iters) {
+  const double m = 0.999999, c = 1e-7;
+  double out = 0.0;
+  if (iters == 0) return out;
+  asm volatile(
+      "vbroadcastsd %[m], %%ymm14\n\t"
+      "vbroadcastsd %[c], %%ymm15\n\t"
+      "vxorpd %%ymm0, %%ymm0, %%ymm0\n\t""vxorpd %%ymm1, %%ymm1, %%ymm1\n\t""vxorpd %%ymm2, %%ymm2, %%ymm2\n\t""vxorpd %%ymm3, %%ymm3, %%ymm3\n\t""vxorpd %%ymm4, %%ymm4, %%ymm4\n\t""vxorpd %%ymm5, %%ymm5, %%ymm5\n\t""vxorpd %%ymm6, %%ymm6, %%ymm6\n\t""vxorpd %%ymm7, %%ymm7, %%ymm7\n\t""vxorpd %%ymm8, %%ymm8, %%ymm8\n\t""vxorpd %%ymm9, %%ymm9, %%ymm9\n\t""vxorpd %%ymm10, %%ymm10, %%ymm10\n\t""vxorpd %%ymm11, %%ymm11, %%ymm11\n\t"
+      "1:\n\t"
+      "vfmadd213pd %%ymm15, %%ymm14, %%ymm0\n\t"
+      "vfmadd213pd %%ymm15, %%ymm14, %%ymm1\n\t"
+      "vfmadd213pd %%ymm15, %%ymm14, %%ymm2\n\t"
+      "vfmadd213pd %%ymm15, %%ymm14, %%ymm3\n\t"
+      "vfmadd213pd %%ymm15, %%ymm14, %%ymm4\n\t"
+      "vfmadd213pd %%ymm15, %%ymm14, %%ymm5\n\t"
+      "vfmadd213pd %%ymm15, %%ymm14, %%ymm6\n\t"
+      "vfmadd213pd %%ymm15, %%ymm14, %%ymm7\n\t"
+      "vfmadd213pd %%ymm15, %%ymm14, %%ymm8\n\t"
+      "vfmadd213pd %%ymm15, %%ymm14, %%ymm9\n\t"
+      "vfmadd213pd %%ymm15, %%ymm14, %%ymm10\n\t"
+      "vfmadd213pd %%ymm15, %%ymm14, %%ymm11\n\t"
+      "dec %[n]\n\t"
+      "jnz 1b\n\t"
+      "vaddpd %%ymm1, %%ymm0, %%ymm0\n\t"
+      "vmovsd %%xmm0, %[out]\n\t"
+      : [n] "+r"(iters), [out] "=m"(out)
+      : [m] "m"(m), [c] "m"(c)
+      : "ymm0","ymm1","ymm2","ymm3","ymm4","ymm5","ymm6","ymm7","ymm8","ymm9","ymm10","ymm11", "ymm14", "ymm15", "cc");
+  return out;
+}
+#endif
+
+/// Measures the clock and the FMA rate: `reps` timings of about `ms` milliseconds each, best of
+/// each kind (interference from other processes only ever slows a timing down).
+inline FmaPeak measure_fma_peak(int reps = 5, double ms = 40.0) {
+  FmaPeak r;
+  volatile double sink = 0.0;
+  // Clock.
+  std::uint64_t it = 1000;
+  for (;;) {
+    const auto t0 = std::chrono::steady_clock::now();
+    sink = sink + static_cast<double>(add_chain(it));
+    if (seconds_since(t0) > ms * 1e-3 / 4) break;
+    it *= 2;
+  }
+  double best = 0.0;
+  for (int k = 0; k < reps; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    sink = sink + static_cast<double>(add_chain(it * 4));
+    best = std::max(best, static_cast<double>(it * 4) * 1000.0 / seconds_since(t0));
+  }
+  r.ghz = best * 1e-9;
+#if defined(__x86_64__)
+  const bool w512 = __builtin_cpu_supports("avx512f");
+  const bool w256 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  if (w512 || w256) {
+    const int lanes = w512 ? 8 : 4, chains = w512 ? 24 : 12;
+    auto run = [&](std::uint64_t n) { return w512 ? fma_chains_512(n) : fma_chains_256(n); };
+    std::uint64_t n = 1000;
+    for (;;) {
+      const auto t0 = std::chrono::steady_clock::now();
+      sink = sink + run(n);
+      if (seconds_since(t0) > ms * 1e-3 / 4) break;
+      n *= 2;
+    }
+    best = 0.0;
+    for (int k = 0; k < reps; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      sink = sink + run(n * 4);
+      best = std::max(best, static_cast<double>(n * 4) * chains * lanes / seconds_since(t0));
+    }
+    r.fma_lanes_per_s = best;
+    r.vector_bits = lanes * 64;
+  }
+#endif
+  (void)sink;
+  return r;
+}
+
+/// The ceiling measured once per process (first use), shared by every kernel benchmark.
+inline const FmaPeak& process_fma_peak() {
+  static const FmaPeak p = measure_fma_peak();
+  return p;
+}
+
+}  // namespace runsafe::bench

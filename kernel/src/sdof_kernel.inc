@@ -1,0 +1,149 @@
+// The oscillator hot loops, written once and included by sdof.cpp once per instruction set, each
+// time inside a namespace that defines `Ops` (vector type V, lane count L and the six operations
+// below) and under that instruction set's `#pragma GCC target`. Every path performs, for every
+// oscillator, exactly the operations below in this order, each one rounded once (explicit fused
+// multiply-adds, no compiler contraction: the kernel is compiled with -ffp-contract=off), so the
+// paths agree to the bit.
+//
+// The state is advanced in the shifted form y = x − Γ₁·a_g (x = (u, u̇)): with x₁ = Φx₀ + Γ₀g₀ + Γ₁g₁
+// this gives y₁ = Φy₀ + (ΦΓ₁ + Γ₀)g₀, exactly the same recurrence with one forcing term instead of
+// two, and x is recovered as y + Γ₁g. Per oscillator and step:
+//   y1' = fma(a11, y1, fma(a12, y2, fu·g0))       y2' = fma(a21, y1, fma(a22, y2, fv·g0))
+//   u'  = fma(b1u, g1, y1')                       v'  = fma(b1v, g1, y2')
+//   peaks: max(peak, |u'|), max(peak, |v'|), max(peak, |fma(ω², u', 2hω·v')|)
+// i.e. 7 multiply-add lanes per oscillator-step for one of u, u̇ (8 for both), 2 more for the
+// acceleration, instead of 8 (+2) for the unshifted form.
+
+// Steps NV vectors of oscillators (NV·L oscillators starting at `off`) over the whole record with
+// the state held in registers; writes the wanted peaks and the final state of each lane.
+template <unsigned W, std::size_t NV>
+__attribute__((always_inline)) inline void bank_block(const double* __restrict a, std::size_t n,
+                                                      const double* const* __restrict cf,
+                                                      std::size_t off, double* __restrict out) {
+  using V = Ops::V;
+  constexpr std::size_t L = Ops::L;
+  V y1[NV], y2[NV], u[NV], v[NV], pu[NV], pv[NV], pa[NV];
+  for (std::size_t q = 0; q < NV; ++q)
+    y1[q] = y2[q] = u[q] = v[q] = pu[q] = pv[q] = pa[q] = Ops::zero();
+  const double* c11 = cf[A11] + off;
+  const double* c12 = cf[A12] + off;
+  const double* c21 = cf[A21] + off;
+  const double* c22 = cf[A22] + off;
+  const double* cfu = cf[FU] + off;
+  const double* cfv = cf[FV] + off;
+  const double* c1u = cf[B1U] + off;
+  const double* c1v = cf[B1V] + off;
+  const double* cw2 = cf[W2] + off;
+  const double* ccv = cf[CV] + off;
+  auto step = [&](const V g0, const V g1) __attribute__((always_inline)) {
+    for (std::size_t q = 0; q < NV; ++q) {
+      const std::size_t o = q * L;
+      // (State first, coefficient second: lets GCC accumulate into the temporary.)
+      const V n1 = Ops::fma(y1[q], Ops::load(c11 + o),
+                            Ops::fma(y2[q], Ops::load(c12 + o), Ops::mul(g0, Ops::load(cfu + o))));
+      const V n2 = Ops::fma(y1[q], Ops::load(c21 + o),
+                            Ops::fma(y2[q], Ops::load(c22 + o), Ops::mul(g0, Ops::load(cfv + o))));
+      y1[q] = n1;
+      y2[q] = n2;
+      if constexpr ((W & (kWantU | kWantA)) != 0) u[q] = Ops::fma(g1, Ops::load(c1u + o), n1);
+      if constexpr ((W & (kWantV | kWantA)) != 0) v[q] = Ops::fma(g1, Ops::load(c1v + o), n2);
+      if constexpr ((W & kWantU) != 0) pu[q] = Ops::absmax(pu[q], u[q]);
+      if constexpr ((W & kWantV) != 0) pv[q] = Ops::absmax(pv[q], v[q]);
+      if constexpr ((W & kWantA) != 0)
+        pa[q] = Ops::absmax(
+            pa[q], Ops::fma(Ops::load(cw2 + o), u[q], Ops::mul(Ops::load(ccv + o), v[q])));
+    }
+  };
+  // Two steps per trip: the state alternates between two register sets instead of being copied.
+  std::size_t i = 0;
+  if (n >= 2) {
+    V g0 = Ops::set1(a[0]);
+    for (std::size_t q = 0; q < NV; ++q) {  // y₀ = x₀ − Γ₁g₀ with x₀ = 0
+      y1[q] = Ops::mul(Ops::neg(Ops::load(c1u + q * L)), g0);
+      y2[q] = Ops::mul(Ops::neg(Ops::load(c1v + q * L)), g0);
+    }
+    for (; i + 2 < n; i += 2) {
+      const V g1 = Ops::set1(a[i + 1]), g2 = Ops::set1(a[i + 2]);
+      step(g0, g1);
+      step(g1, g2);
+      g0 = g2;
+    }
+    if (i + 1 < n) step(g0, Ops::set1(a[i + 1]));
+  }
+  constexpr std::size_t B = NV * L;
+  for (std::size_t q = 0; q < NV; ++q) {
+    Ops::store(out + 0 * B + q * L, pu[q]);
+    Ops::store(out + 1 * B + q * L, pv[q]);
+    Ops::store(out + 2 * B + q * L, pa[q]);
+    Ops::store(out + 3 * B + q * L, y1[q]);
+    Ops::store(out + 4 * B + q * L, y2[q]);
+  }
+}
+
+// Runs one block of NV vectors and copies its real oscillators out.
+template <unsigned W, std::size_t NV>
+void bank_run_block(BankJob& j, std::size_t off) {
+  constexpr std::size_t B = NV * Ops::L;
+  alignas(64) double out[5 * B];
+  bank_block<W, NV>(j.a, j.n, j.cf, off, out);
+  const std::size_t real = std::min(B, j.m - off);
+  for (std::size_t k = 0; k < real; ++k) {
+    if (j.du) j.du[off + k] = out[k];
+    if (j.dv) j.dv[off + k] = out[B + k];
+    if (j.da) j.da[off + k] = out[2 * B + k];
+    // A non-finite state stays non-finite to the end of the record, so the final state and the
+    // peaks tell whether anything overflowed on the way.
+    if (!std::isfinite(out[3 * B + k]) || !std::isfinite(out[4 * B + k]) ||
+        !std::isfinite(out[k]) || !std::isfinite(out[B + k]) || !std::isfinite(out[2 * B + k]))
+      j.overflow = true;
+  }
+}
+
+// The whole bank: blocks of NV vectors, and one block of 1–6 vectors for the rest, so that at
+// most one vector is padding. NV = 3 for one peak (3 × 8 multiply-adds per step cover the
+// 2-FMA latency of the state chain, and the 7 coefficient vectors of each fit in registers with
+// the state); 2 with more peaks (more coefficients per vector, more work per vector).
+template <unsigned W>
+void bank_run(BankJob& j) {
+  constexpr std::size_t NV = (W == kWantU || W == kWantV) ? 3 : 2;
+  const std::size_t nvec = (j.m + Ops::L - 1) / Ops::L;
+  std::size_t v = 0;
+  for (; nvec - v > 6; v += NV) bank_run_block<W, NV>(j, v * Ops::L);
+  switch (nvec - v) {
+    case 1: bank_run_block<W, 1>(j, v * Ops::L); break;
+    case 2: bank_run_block<W, 2>(j, v * Ops::L); break;
+    case 3: bank_run_block<W, 3>(j, v * Ops::L); break;
+    case 4: bank_run_block<W, 4>(j, v * Ops::L); break;
+    case 5: bank_run_block<W, 5>(j, v * Ops::L); break;
+    case 6: bank_run_block<W, 6>(j, v * Ops::L); break;
+    default: break;
+  }
+}
+
+void bank(BankJob& j) {
+  switch (j.want) {
+    case kWantU: bank_run<kWantU>(j); break;
+    case kWantV: bank_run<kWantV>(j); break;
+    case kWantA: bank_run<kWantA>(j); break;
+    case kWantU | kWantV: bank_run<kWantU | kWantV>(j); break;
+    default: bank_run<kWantU | kWantV | kWantA>(j); break;
+  }
+}
+
+// One oscillator with full histories: the same scalar operations as a bank lane.
+void history(const double* a, std::size_t n, const double* c, double* u, double* v, double* acc) {
+  u[0] = v[0] = acc[0] = 0.0;
+  if (n < 2) return;
+  double y1 = (-c[B1U]) * a[0], y2 = (-c[B1V]) * a[0];
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double g0 = a[i], g1 = a[i + 1];
+    const double n1 = std::fma(c[A11], y1, std::fma(c[A12], y2, c[FU] * g0));
+    const double n2 = std::fma(c[A21], y1, std::fma(c[A22], y2, c[FV] * g0));
+    y1 = n1;
+    y2 = n2;
+    const double x = std::fma(c[B1U], g1, n1), y = std::fma(c[B1V], g1, n2);
+    u[i + 1] = x;
+    v[i + 1] = y;
+    acc[i + 1] = -std::fma(c[W2], x, c[CV] * y);
+  }
+}
