@@ -5,7 +5,7 @@
 // ceiling of the oscillator bank: the exact state update needs 8 FMA-pipe lanes per
 // oscillator-step (4 multiply-adds for u, 4 for u̇), 10 with the absolute-acceleration peak.
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -29,9 +29,14 @@ struct FmaPeak {
   }
 };
 
-inline double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+// CPU time of this thread (as Google Benchmark's rates use): on a shared machine the wall clock
+// also counts the time other processes ran.
+inline double thread_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
+inline double seconds_since(double t0) { return thread_seconds() - t0; }
 
 // 1000 dependent register-register adds per iteration: one cycle each (an add of an immediate
 // is not used, some cores fold chains of those at rename).
@@ -132,14 +137,14 @@ inline FmaPeak measure_fma_peak(int reps = 5, double ms = 40.0) {
   // Clock.
   std::uint64_t it = 1000;
   for (;;) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = thread_seconds();
     sink = sink + static_cast<double>(add_chain(it));
     if (seconds_since(t0) > ms * 1e-3 / 4) break;
     it *= 2;
   }
   double best = 0.0;
   for (int k = 0; k < reps; ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = thread_seconds();
     sink = sink + static_cast<double>(add_chain(it * 4));
     best = std::max(best, static_cast<double>(it * 4) * 1000.0 / seconds_since(t0));
   }
@@ -152,14 +157,14 @@ inline FmaPeak measure_fma_peak(int reps = 5, double ms = 40.0) {
     auto run = [&](std::uint64_t n) { return w512 ? fma_chains_512(n) : fma_chains_256(n); };
     std::uint64_t n = 1000;
     for (;;) {
-      const auto t0 = std::chrono::steady_clock::now();
+      const double t0 = thread_seconds();
       sink = sink + run(n);
       if (seconds_since(t0) > ms * 1e-3 / 4) break;
       n *= 2;
     }
     best = 0.0;
     for (int k = 0; k < reps; ++k) {
-      const auto t0 = std::chrono::steady_clock::now();
+      const double t0 = thread_seconds();
       sink = sink + run(n * 4);
       best = std::max(best, static_cast<double>(n * 4) * chains * lanes / seconds_since(t0));
     }
