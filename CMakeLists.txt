@@ -75,6 +75,8 @@ if(RUNSAFE_INSTALL)
   install(DIRECTORY provisions/ DESTINATION ${RUNSAFE_INSTALL_DATA_DIR}/provisions
           FILES_MATCHING PATTERN "*.yaml")
   install(DIRECTORY ground_classes/ DESTINATION ${RUNSAFE_INSTALL_DATA_DIR}/ground_classes)
+  install(DIRECTORY vehicles/ DESTINATION ${RUNSAFE_INSTALL_DATA_DIR}/vehicles
+          FILES_MATCHING PATTERN "*.yaml")
   install(EXPORT runsafeTargets NAMESPACE runsafe:: DESTINATION ${RUNSAFE_INSTALL_CMAKE_DIR})
   configure_package_config_file(cmake/runsafeConfig.cmake.in
     ${PROJECT_BINARY_DIR}/runsafeConfig.cmake INSTALL_DESTINATION ${RUNSAFE_INSTALL_CMAKE_DIR}

@@ -1,7 +1,12 @@
-# The vehicle and derivation tests use the rigid-rocking model class directly (its objects come
-# with the kernel's built-in plugin registry); they only need its header.
-foreach(t test_vehicle test_derive)
+# The vehicle and derivation tests use the vehicle model classes directly (their objects come
+# with the kernel's built-in plugin registry); they only need the headers.
+foreach(t test_vehicle test_derive test_multibody)
   if(TARGET ${t})
-    target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/plugins/vehicle_rigid_rocking)
+    target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/plugins/vehicle_rigid_rocking
+                                            ${PROJECT_SOURCE_DIR}/plugins/vehicle_multibody)
   endif()
 endforeach()
+# Heavy multibody checks shrink under the sanitizer build (ASan+UBSan at -O1 is several times slower).
+if(TARGET test_multibody AND RUNSAFE_SANITIZE)
+  target_compile_definitions(test_multibody PRIVATE RUNSAFE_SANITIZE)
+endif()

@@ -1,0 +1,166 @@
+#pragma once
+/// \file multibody.hpp  Planar (cross-section) multibody car: car body, bogie frame and wheelset,
+/// each with lateral, vertical and roll motion, coupled by the primary and secondary suspension,
+/// standing on two rails through unilateral tread contact on a conical tread, a vertical flange
+/// wall beyond the flange clearance and saturated linear creep. The equations are written for
+/// large rotations (no small-angle geometry); see docs/vehicle-models.md §3.
+///
+/// Front and rear bogies (and the two wheelsets of a bogie) are assumed to move alike, so each
+/// "bogie" and "wheelset" body here lumps all of them (masses, inertias, springs and contacts
+/// multiplied by their count). That is exact for a symmetric car on a track motion uniform along
+/// the car; it leaves out pitch, yaw and any difference between the bogies.
+#include <array>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "runsafe/vehicle_api.hpp"
+
+namespace runsafe {
+
+/// Number of generalised coordinates: (y, z, φ) of car body, bogie, wheelset.
+inline constexpr int kMbDof = 9;
+using MbVector = std::array<double, kMbDof>;
+
+/// Indices of the bodies in the coordinate vector (coordinate 3·body + {0: y, 1: z, 2: φ}).
+enum MbBody : int { kCarBody = 0, kBogie = 1, kWheelset = 2 };
+
+/// Model parameters (SI units). Every value has a provenance entry in the vehicle data file
+/// (vehicles/*.yaml); see multibody_parameter_names() for the keys.
+struct MultibodyParameters {
+  double car_body_mass = 0, car_body_roll_inertia = 0, car_body_cg_height = 0;
+  double bogie_mass = 0, bogie_roll_inertia = 0, bogie_cg_height = 0;
+  double wheelset_mass = 0, wheelset_roll_inertia = 0, wheel_radius = 0;
+  double bogies = 2, wheelsets_per_bogie = 2;
+  double contact_half_span = 0;  ///< b: half the lateral distance of the contact points [m]
+  // primary suspension, per axlebox (one per wheelset side)
+  double primary_vertical_stiffness = 0, primary_vertical_damping = 0;
+  double primary_lateral_stiffness = 0, primary_lateral_damping = 0;
+  double primary_semi_span = 0, primary_top_height = 0, primary_bottom_height = 0,
+         primary_lateral_height = 0;
+  // secondary suspension, per side per bogie
+  double secondary_vertical_stiffness = 0, secondary_vertical_damping = 0;
+  double secondary_lateral_stiffness = 0, secondary_lateral_damping = 0;
+  double secondary_semi_span = 0, secondary_top_height = 0, secondary_bottom_height = 0,
+         secondary_lateral_height = 0;
+  double bump_stop_clearance = 0, bump_stop_stiffness = 0;  ///< per bogie
+  // wheel/rail contact, per wheel
+  double contact_stiffness = 0, contact_damping_ratio = 0;
+  double tread_conicity = 0, tread_outer_width = 0;
+  double flange_clearance = 0, flange_height = 0, flange_stiffness = 0;
+  double creep_coefficient = 0;  ///< Kalker f22 at the static wheel load [N]
+  double friction_coefficient = 0, running_speed = 0;
+  // criteria and numerics
+  double lift_limit = 0.025, lateral_limit = 0.070;
+  double gravity = 9.80665;
+  double max_step = 5e-4;  ///< largest RK4 step [s]
+};
+
+/// The keys of MultibodyParameters as used in vehicle files and config overrides, with units.
+const std::vector<std::pair<std::string, std::string>>& multibody_parameter_names();
+
+/// A vehicle data file: the parameters and their provenance.
+struct VehicleFile {
+  std::string id, title, file;
+  MultibodyParameters values;
+  std::vector<VehicleParameter> provenance;  ///< one per parameter, in file order
+};
+
+/// Reads a vehicle file (schema runsafe-vehicle/1); throws std::invalid_argument naming the file,
+/// line and field on any error (unknown key, missing parameter, bad value).
+VehicleFile load_vehicle_file(const std::filesystem::path& path);
+/// The same from YAML text (`name` is used in messages).
+VehicleFile parse_vehicle_file(const std::string& text, const std::string& name);
+
+/// Where the shipped vehicle files live: $RUNSAFE_VEHICLES_DIR, else <exe>/../share/runsafe/
+/// vehicles, else the source tree's vehicles/ (build tree), else the install data dir.
+std::filesystem::path default_vehicles_directory();
+
+/// Contact state of one wheel (side s = +1 right, −1 left).
+struct MbWheel {
+  double lift = 0;        ///< vertical gap between tread and rail crown [m] (> 0: lifted)
+  double lateral = 0;     ///< lateral wheel/rail displacement: tape point − rail crown [m]
+  double normal = 0;      ///< tread normal force, all lumped wheels of the side [N]
+  double flange = 0;      ///< flange force, lumped [N]
+  double tangential = 0;  ///< creep force along the tread, lumped [N]
+  bool tread_contact = false;
+};
+
+/// Per-run options beyond the interface's.
+struct MultibodyRunOptions {
+  bool keep_histories = false;
+  double stop_at_ratio = 0.0;
+  const std::vector<double>* vertical_acceleration = nullptr;  ///< rail vertical [m/s²], optional
+  const MbVector* initial_q = nullptr;                         ///< default: static equilibrium
+  const MbVector* initial_v = nullptr;                         ///< default: rest
+  bool record_energy = false;  ///< fill MultibodyRun::energy (verification)
+};
+
+/// Everything one run produces.
+struct MultibodyRun {
+  VehicleResult result;
+  double peak_lift[2] = {0, 0};     ///< per wheel side [0: left, 1: right] [m]
+  double peak_lateral[2] = {0, 0};  ///< max |lateral| per side [m]
+  double peak_roll = 0;             ///< max |car-body roll| [rad]
+  double time_peak_lift = 0;
+  std::size_t contact_losses = 0, landings = 0;
+  bool derailed = false;  ///< a wheel left the tread/flange region (run stopped)
+  // histories at the input samples (keep_histories)
+  std::vector<double> lift_left, lift_right, lateral_left, lateral_right, car_roll, bogie_roll,
+      wheelset_roll, car_lateral, energy;
+  MbVector q_at_peak_lift{};  ///< state at the peak lift (for the cross-section sketch)
+};
+
+/// The planar multibody vehicle. Immutable after construction; run()/simulate() are thread-safe.
+class MultibodyModel final : public VehicleModel {
+ public:
+  /// Validates the parameters and finds the static equilibrium; throws std::invalid_argument.
+  explicit MultibodyModel(MultibodyParameters p, std::vector<VehicleParameter> provenance = {},
+                          std::string vehicle_id = "");
+
+  std::string name() const override { return "multibody"; }
+  std::string describe() const override;
+  std::vector<VehicleParameter> parameters() const override;
+  VehicleResult simulate(const RailMotion& rail, const VehicleRunOptions& options) const override;
+  /// One run with all histories and verification hooks.
+  MultibodyRun run(const RailMotion& rail, const MultibodyRunOptions& options) const;
+
+  const MultibodyParameters& input() const noexcept { return p_; }
+  /// Mass matrix diagonal (lumped bodies).
+  const MbVector& mass() const noexcept { return m_; }
+  /// Nominal CG heights (unloaded contact: zero penetration).
+  MbVector nominal() const;
+  /// Static equilibrium (Newton on the generalised forces).
+  const MbVector& static_q() const noexcept { return q0_; }
+  /// Generalised forces on the bodies (suspension, contact, gravity with g + az, inertia of the
+  /// rail frame −m·ü) at state (q, v). Accelerations are Q / mass().
+  MbVector forces(const MbVector& q, const MbVector& v, double rail_acc,
+                  double rail_az = 0.0) const;
+  /// Potential energy of springs, contacts (elastic part) and gravity [J] (for the energy test).
+  double potential_energy(const MbVector& q) const;
+  /// State of the wheel on side s (+1 right, −1 left).
+  MbWheel wheel(const MbVector& q, const MbVector& v, int s) const;
+  /// Integration step used for input step dt.
+  double step_for(double dt) const;
+  /// Total CG height above the rail at static equilibrium and the total mass.
+  double total_cg_height() const;
+  double total_mass() const noexcept { return m_[0] + m_[3] + m_[6]; }
+
+ private:
+  MultibodyParameters p_;
+  std::vector<VehicleParameter> prov_;
+  std::string id_;
+  MbVector m_{};
+  MbVector q0_{};
+  // lumped element constants
+  double k2z_ = 0, c2z_ = 0, k2y_ = 0, c2y_ = 0, k1z_ = 0, c1z_ = 0, k1y_ = 0, c1y_ = 0;
+  double kbs_ = 0, free2_ = 0, free1_ = 0;  // free lengths of the vertical springs
+  double kc_ = 0, cc_ = 0, kf_ = 0, cf_ = 0, f22_ = 0, n0_wheel_ = 0, nwheels_ = 0;
+};
+
+/// Parses config JSON: {"vehicle_file": path | "vehicle_yaml": text, <parameter>: number ...};
+/// without a file the default vehicles/manchester-coach.yaml is used.
+std::unique_ptr<MultibodyModel> make_multibody_model(const std::string& config_json);
+
+}  // namespace runsafe

@@ -1,0 +1,26 @@
+// Plugin entry points of the planar multibody vehicle model (MODULE build and built-in registry).
+#include <memory>
+#include <string>
+
+#include "multibody.hpp"
+#include "runsafe/plugin_abi.hpp"
+#include "runsafe/vehicle_api.hpp"
+
+namespace runsafe_multibody {
+
+runsafe::PluginInfo plugin_info() {
+  return {
+      "vehicle", "multibody", "1.0.0",
+      "planar car body + bogie + wheelset with primary/secondary suspension, unilateral conical "
+      "tread contact, flange wall and saturated creep (25 mm lift and 70 mm lateral criteria)",
+      ""};
+}
+
+std::unique_ptr<runsafe::VehicleModel> create_vehicle(const std::string& config_json) {
+  return runsafe::make_multibody_model(config_json);
+}
+
+}  // namespace runsafe_multibody
+
+RUNSAFE_DEFINE_PLUGIN(runsafe_multibody::plugin_info, create_vehicle,
+                      runsafe_multibody::create_vehicle)

@@ -1,0 +1,437 @@
+// Planar multibody vehicle (plugin "multibody"): static equilibrium against hand statics,
+// linearised modes against an independent M/K assembly, energy conservation, step convergence,
+// the rigid limit against rigid-rocking, the quasi-static effective CG height, the sinusoidal
+// limit curve's shape, the vehicle file reader and the plugin interface.
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <stdexcept>
+#include <thread>
+
+#include "multibody.hpp"
+#include "rigid_rocking.hpp"
+
+using namespace runsafe;
+using std::numbers::pi;
+
+namespace {
+
+const std::string kFile = std::string(RUNSAFE_SOURCE_DIR) + "/vehicles/manchester-coach.yaml";
+
+MultibodyParameters coach() {
+  return load_vehicle_file(kFile).values;
+}
+
+// ü(t) = A sin(2π f t) after a raised-cosine ramp of `ramp` s, for `dur` s.
+RailMotion sine(double A, double f, double dt, double dur, double ramp = 2.0) {
+  RailMotion r;
+  r.dt = dt;
+  const auto n = static_cast<std::size_t>(std::ceil(dur / dt)) + 1;
+  r.acceleration.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = dt * static_cast<double>(i);
+    const double w = t < ramp ? 0.5 * (1 - std::cos(pi * t / ramp)) : 1.0;
+    r.acceleration[i] = A * w * std::sin(2 * pi * f * t);
+  }
+  return r;
+}
+
+// First time at which ü = −rate·t unloads a wheel (tread and flange force zero) [returns ü].
+double ramp_onset(const MultibodyModel& m, double rate, double dt = 0.005) {
+  RailMotion r;
+  r.dt = dt;
+  const double amax = 0.8 * m.input().gravity;
+  const auto n = static_cast<std::size_t>(amax / rate / dt) + 2;
+  r.acceleration.resize(n);
+  for (std::size_t i = 0; i < n; ++i) r.acceleration[i] = -rate * dt * static_cast<double>(i);
+  MultibodyRunOptions o;
+  o.keep_histories = true;  // runs until the car overturns (or the ramp ends)
+  const MultibodyRun run = m.run(r, o);
+  // the left wheel (s = −1) unloads when the inertial force points to +y; find lift > 1e-6 m
+  for (std::size_t i = 0; i < n; ++i)
+    if (run.lift_left[i] > 1e-6 || run.lift_right[i] > 1e-6)
+      return rate * dt * static_cast<double>(i);
+  return -1.0;
+}
+
+// Undamped frequencies [Hz] of K x = ω² M x, sorted.
+std::vector<double> frequencies(const Eigen::MatrixXd& K, const Eigen::VectorXd& M) {
+  const Eigen::MatrixXd Ks = 0.5 * (K + K.transpose());
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Ks, Eigen::MatrixXd(M.asDiagonal()));
+  std::vector<double> f;
+  for (int i = 0; i < es.eigenvalues().size(); ++i)
+    f.push_back(std::sqrt(std::max(0.0, es.eigenvalues()(i))) / (2 * pi));
+  std::sort(f.begin(), f.end());
+  return f;
+}
+
+// Independent linear assembly (hand derivation, docs/vehicle-models.md §3.4): each element adds
+// k J Jᵀ + f H, with J the first-order and H the second-order (Hessian) change of its length
+// coordinate at the nominal geometry and f its static force (tension positive).
+struct Assembly {
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(9, 9);
+  void add(const std::vector<std::pair<int, double>>& J, double k) {
+    for (auto [i, a] : J)
+      for (auto [j, b] : J) K(i, j) += k * a * b;
+  }
+  void addH(const std::vector<std::tuple<int, int, double>>& H, double f) {
+    for (auto [i, j, h] : H) {
+      K(i, j) += f * h;
+      if (i != j) K(j, i) += f * h;
+    }
+  }
+};
+
+Eigen::MatrixXd hand_stiffness(const MultibodyParameters& p) {
+  const double g = p.gravity, nb = p.bogies, nws = p.bogies * p.wheelsets_per_bogie;
+  const double hc = p.car_body_cg_height, hb = p.bogie_cg_height, r0 = p.wheel_radius;
+  const double lam = p.tread_conicity, kap = std::sqrt(1 + lam * lam), b = p.contact_half_span;
+  const double W = (p.car_body_mass + nb * p.bogie_mass + nws * p.wheelset_mass) * g;
+  Assembly A;
+  // vertical spring between body a (offset az_a) and body c below (offset az_c) at lateral ±d:
+  // δd = z_a − z_c + s d (φ_a − φ_c);  H: (y_a,φ_c) −1, (y_c,φ_c) +1, (φ_a,φ_c) az_a,
+  // (φ_a,φ_a) −az_a, (φ_c,φ_c) −(h_a + az_a − h_c)
+  auto vertical = [&](int a, int c, double d, double aza, double azc, double ha, double hcc,
+                      double k, double F) {
+    (void)azc;
+    for (int s : {-1, 1}) {
+      A.add({{3 * a + 1, 1.0}, {3 * a + 2, s * d}, {3 * c + 1, -1.0}, {3 * c + 2, -s * d}}, k);
+      A.addH({{3 * a, 3 * c + 2, -1.0},
+              {3 * c, 3 * c + 2, 1.0},
+              {3 * a + 2, 3 * c + 2, aza},
+              {3 * a + 2, 3 * a + 2, -aza},
+              {3 * c + 2, 3 * c + 2, -(ha + aza - hcc)}},
+             -F);  // compression F: tension −F
+    }
+  };
+  // zero-length lateral bushing at height hl: δd = y_a − y_c − (hl − h_a) φ_a + (hl − h_c) φ_c
+  auto lateral = [&](int a, int c, double hl, double ha, double hcc, double k) {
+    A.add({{3 * a, 1.0}, {3 * a + 2, -(hl - ha)}, {3 * c, -1.0}, {3 * c + 2, hl - hcc}}, 2 * k);
+  };
+  vertical(0, 1, p.secondary_semi_span, p.secondary_top_height - hc, 0, hc, hb,
+           nb * p.secondary_vertical_stiffness, 0.5 * p.car_body_mass * g);
+  lateral(0, 1, p.secondary_lateral_height, hc, hb, nb * p.secondary_lateral_stiffness);
+  vertical(1, 2, p.primary_semi_span, p.primary_top_height - hb, 0, hb, r0,
+           nws * p.primary_vertical_stiffness, 0.5 * (p.car_body_mass + nb * p.bogie_mass) * g);
+  lateral(1, 2, p.primary_lateral_height, hb, r0, nws * p.primary_lateral_stiffness);
+  // tread contact: gap κ = z − λ s y + s(b − λ r0) φ + ½[−2 yφ − 2 λ s zφ − (r0 + λ b) φ²]
+  const double kc = nws * p.contact_stiffness, N0 = kap * W / 2;
+  for (int s : {-1, 1}) {
+    A.add({{6, -lam * s / kap}, {7, 1 / kap}, {8, (s * b - lam * s * r0) / kap}}, kc);
+    A.addH({{6, 8, -1 / kap}, {7, 8, -lam * s / kap}, {8, 8, -(r0 + lam * b) / kap}}, -N0);
+  }
+  return A.K;
+}
+
+Eigen::MatrixXd model_stiffness(const MultibodyModel& m) {
+  Eigen::MatrixXd K(9, 9);
+  const MbVector q0 = m.static_q(), v{};
+  for (int j = 0; j < 9; ++j) {
+    const double h = 1e-7;
+    MbVector a = q0, b = q0;
+    a[j] += h;
+    b[j] -= h;
+    const MbVector Qa = m.forces(a, v, 0), Qb = m.forces(b, v, 0);
+    for (int i = 0; i < 9; ++i) K(i, j) = -(Qa[i] - Qb[i]) / (2 * h);
+  }
+  return K;
+}
+
+}  // namespace
+
+TEST_CASE("the Manchester coach file loads with a provenance for every parameter") {
+  const VehicleFile vf = load_vehicle_file(kFile);
+  CHECK(vf.id == "manchester-coach");
+  CHECK(vf.values.car_body_mass == 32000.0);
+  CHECK(vf.values.secondary_vertical_stiffness == 0.43e6);
+  CHECK(vf.provenance.size() == multibody_parameter_names().size());
+  for (const auto& p : vf.provenance) {
+    INFO(p.name);
+    CHECK(!p.source.empty());
+    if (p.status == "assumption") CHECK(!p.alternatives.empty());
+  }
+}
+
+TEST_CASE("vehicle files: bad input names the file, line and field") {
+  std::ifstream in(kFile);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto expect = [&](const std::string& from, const std::string& to, const std::string& msg) {
+    std::string t = text;
+    const auto pos = t.find(from);
+    REQUIRE(pos != std::string::npos);
+    t.replace(pos, from.size(), to);
+    CHECK_THROWS_WITH(parse_vehicle_file(t, "x.yaml"), Catch::Contains(msg));
+  };
+  expect("car_body_mass:\n", "car_body_mas:\n", "x.yaml:18: unknown parameter 'car_body_mas'");
+  expect("{value: 32000, unit: kg,", "{value: 32k, unit: kg,", "value must be a number");
+  expect("{value: 32000, unit: kg,", "{value: 32000, unit: g,", "unit must be 'kg'");
+  expect("schema: runsafe-vehicle/1", "schema: x", "schema must be");
+  expect("  gravity: {value: 9.80665, unit: m/s2, status: sourced, source: \"standard gravity\"}\n",
+         "", "missing parameter 'gravity'");
+  CHECK_THROWS_WITH(make_multibody_model(R"({"car_body_mass": -1})"),
+                    Catch::Contains("'car_body_mass' must be > 0"));
+  CHECK_THROWS_WITH(make_multibody_model(R"({"nonsense": 1})"),
+                    Catch::Contains("unknown parameter"));
+}
+
+TEST_CASE("static equilibrium: wheel loads and suspension deflections equal hand statics") {
+  const MultibodyParameters p = coach();
+  const MultibodyModel m(p);
+  const double g = p.gravity, nws = 4, kap = std::sqrt(1 + p.tread_conicity * p.tread_conicity);
+  const double W = (p.car_body_mass + 2 * p.bogie_mass + 4 * p.wheelset_mass) * g;
+  const MbVector q = m.static_q();
+  // wheel loads: W / 8 per wheel (vertical), normal N = κ W / 8
+  for (int s : {-1, 1}) {
+    const MbWheel w = m.wheel(q, {}, s);
+    CHECK(w.normal / kap / nws == Approx(W / 8).epsilon(1e-9));
+    CHECK(w.flange == 0.0);
+  }
+  // contact compression: the whole car sinks by κ² W / (2 · 4 k)
+  const double dz = kap * kap * W / (2 * nws * p.contact_stiffness);
+  CHECK(q[7] == Approx(p.wheel_radius - dz).epsilon(1e-12));
+  CHECK(q[4] == Approx(p.bogie_cg_height - dz).epsilon(1e-12));
+  CHECK(q[1] == Approx(p.car_body_cg_height - dz).epsilon(1e-12));
+  for (int i : {0, 2, 3, 5, 6, 8}) CHECK(std::abs(q[i]) < 1e-12);
+  // suspension deflections: secondary per spring m_c g / 4 / k2, primary (m_c + 2 m_b) g / 8 / k1;
+  // the model's springs: height difference of the ends at equilibrium vs the unloaded free length
+  const double sec = (q[1] + p.secondary_top_height - p.car_body_cg_height) -
+                     (q[4] + p.secondary_bottom_height - p.bogie_cg_height);
+  const double pri = (q[4] + p.primary_top_height - p.bogie_cg_height) -
+                     (q[7] + p.primary_bottom_height - p.wheel_radius);
+  const double sec_hand = p.car_body_mass * g / 4 / p.secondary_vertical_stiffness;
+  const double pri_hand =
+      (p.car_body_mass + 2 * p.bogie_mass) * g / 8 / p.primary_vertical_stiffness;
+  // the force in the model's springs at equilibrium (from its generalised forces, car body only)
+  MbVector noG{};
+  const MbVector Q = m.forces(q, noG, 0.0);
+  CHECK(std::abs(Q[1]) < 1e-6 * W);
+  // free length minus loaded length = deflection: compare the spring force k·deflection with the
+  // weight it carries by perturbing the car body's height (the car body only touches the
+  // secondary springs): ∂Q_z/∂z_c = −2 (sides) · 2 (bogies) · k2
+  MbVector up = q;
+  up[1] += 1e-6;
+  const MbVector Qu = m.forces(up, noG, 0.0);
+  CHECK((Qu[1] - Q[1]) / 1e-6 == Approx(-4 * p.secondary_vertical_stiffness).epsilon(1e-6));
+  WARN("static: wheel load " << W / 8 << " N, contact compression " << dz * 1e6
+                             << " um, secondary deflection " << sec_hand * 1e3
+                             << " mm, primary deflection " << pri_hand * 1e3 << " mm (springs "
+                             << sec << " / " << pri << " m long)");
+  CHECK(sec == Approx(p.secondary_top_height - p.secondary_bottom_height).epsilon(1e-12));
+  CHECK(pri == Approx(p.primary_top_height - p.primary_bottom_height).epsilon(1e-12));
+}
+
+TEST_CASE("linearised modes equal an independent M, K assembly; sway-roll modes") {
+  const MultibodyParameters p = coach();
+  const MultibodyModel m(p);
+  Eigen::VectorXd M(9);
+  for (int i = 0; i < 9; ++i) M(i) = m.mass()[i];
+  // independent mass matrix
+  Eigen::VectorXd Mh(9);
+  Mh << p.car_body_mass, p.car_body_mass, p.car_body_roll_inertia, 2 * p.bogie_mass,
+      2 * p.bogie_mass, 2 * p.bogie_roll_inertia, 4 * p.wheelset_mass, 4 * p.wheelset_mass,
+      4 * p.wheelset_roll_inertia;
+  CHECK((M - Mh).norm() == 0.0);
+  const Eigen::MatrixXd Km = model_stiffness(m), Kh = hand_stiffness(p);
+  const auto fm = frequencies(Km, M), fh = frequencies(Kh, Mh);
+  for (int i = 0; i < 9; ++i) {
+    INFO("mode " << i << ": model " << fm[i] << " Hz, hand " << fh[i] << " Hz");
+    CHECK(fm[i] == Approx(fh[i]).epsilon(2e-3));
+  }
+  // lateral-roll subsystem (y, φ of the three bodies): the two lowest are the sway-roll modes
+  const std::vector<int> lr = {0, 2, 3, 5, 6, 8};
+  Eigen::MatrixXd K6(6, 6);
+  Eigen::VectorXd M6(6);
+  for (int i = 0; i < 6; ++i) {
+    M6(i) = M(lr[i]);
+    for (int j = 0; j < 6; ++j) K6(i, j) = Km(lr[i], lr[j]);
+  }
+  const auto f6 = frequencies(K6, M6);
+  // the car body alone on its secondary suspension (bogies held): the classic sway-roll pair
+  Eigen::MatrixXd K2(2, 2);
+  Eigen::VectorXd M2(2);
+  const int cb[2] = {0, 2};
+  for (int i = 0; i < 2; ++i) {
+    M2(i) = M(cb[i]);
+    for (int j = 0; j < 2; ++j) K2(i, j) = Km(cb[i], cb[j]);
+  }
+  const auto f2 = frequencies(K2, M2);
+  WARN("lateral-roll modes of the whole car [Hz]: "
+       << f6[0] << ", " << f6[1] << ", " << f6[2] << ", " << f6[3] << ", " << f6[4] << ", " << f6[5]
+       << "; car body on the secondary suspension "
+          "(bogies held): lower sway-roll "
+       << f2[0] << " Hz, upper " << f2[1] << " Hz (hand estimate about 0.4 / 1.1 Hz)");
+  // plausibility only (the hand estimate is not a reference)
+  CHECK(f2[0] > 0.25);
+  CHECK(f2[0] < 0.8);
+  CHECK(f2[1] > 0.8);
+  CHECK(f2[1] < 2.0);
+  WARN("all modes [Hz]: " << fm[0] << ", " << fm[1] << ", " << fm[2] << ", " << fm[3] << ", "
+                          << fm[4] << ", " << fm[5] << ", " << fm[6] << ", " << fm[7] << ", "
+                          << fm[8]);
+}
+
+TEST_CASE("energy is conserved without dampers and contact loss, to RK4's order") {
+  MultibodyParameters p = coach();
+  p.primary_vertical_damping = p.primary_lateral_damping = 0;
+  p.secondary_vertical_damping = p.secondary_lateral_damping = 0;
+  p.contact_damping_ratio = 0;
+  p.creep_coefficient = 0;
+  p.bump_stop_stiffness = 0;
+  p.flange_clearance = 0.05;  // no flange contact: the motion stays smooth
+  std::vector<double> drift;
+  for (double h : {2e-3, 1e-3, 5e-4}) {
+    p.max_step = h;
+    const MultibodyModel m(p);
+    MbVector v{};
+    v[0] = 0.05;  // car body sways and rolls (no contact loss)
+    v[2] = 0.01;
+    RailMotion r;
+    r.dt = 0.01;
+    r.acceleration.assign(301, 0.0);
+    MultibodyRunOptions o;
+    o.initial_v = &v;
+    o.record_energy = true;
+    const MultibodyRun run = m.run(r, o);
+    REQUIRE(run.contact_losses == 0);
+    const double T0 = 0.5 * (m.mass()[0] * v[0] * v[0] + m.mass()[2] * v[2] * v[2]);
+    double d = 0;
+    for (double e : run.energy) d = std::max(d, std::abs(e - run.energy[0]));
+    drift.push_back(d / T0);
+  }
+  WARN("energy drift / initial kinetic energy over 3 s: " << drift[0] << ", " << drift[1] << ", "
+                                                          << drift[2] << " (h = 2, 1, 0.5 ms)");
+  CHECK(drift[2] < 1e-9);
+  CHECK(drift[0] / drift[1] > 8.0);  // fourth order: 16
+  CHECK(drift[1] / drift[2] > 8.0);
+}
+
+TEST_CASE("the peaks converge with the step, also with contact loss and flange contact") {
+  MultibodyParameters p = coach();
+  // 0.3 Hz near the lift limit: the wheel lifts, lands and the flange touches several times
+  const RailMotion r = sine(2.15, 0.3, 0.01, 40.0);
+  std::vector<double> lift, lat;
+#ifdef RUNSAFE_SANITIZE
+  const std::vector<double> steps = {2e-3, 1e-3, 5e-4};  // shrunk under the sanitizer build
+#else
+  const std::vector<double> steps = {2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4};
+#endif
+  for (double h : steps) {
+    p.max_step = h;
+    const MultibodyModel m(p);
+    const MultibodyRun run = m.run(r, {});
+    lift.push_back(run.result.criteria[0].peak);
+    lat.push_back(run.result.criteria[1].peak);
+    if (h == steps.back()) {
+      CHECK(run.contact_losses > 0);
+      CHECK(run.peak_lateral[0] + run.peak_lateral[1] > 2 * p.flange_clearance);  // flange contact
+      CHECK(run.result.criteria[0].peak > 0.002);
+    }
+  }
+  const double ref_l = lift.back(), ref_y = lat.back();
+  std::string text;
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    text += fmt::format(" h={:g} ms: lift {:.4f} mm, lateral {:.4f} mm;", steps[i] * 1e3,
+                        lift[i] * 1e3, lat[i] * 1e3);
+  WARN("step convergence (0.3 Hz, 2.15 m/s2, 40 s):" << text);
+  // the default step (1 ms) is within 1 % of the finest step, and 2 ms within 2 %
+  CHECK(std::abs(lift[1] - ref_l) < 0.01 * ref_l);
+  CHECK(std::abs(lat[1] - ref_y) < 0.01 * ref_y);
+  CHECK(std::abs(lift[0] - ref_l) < 0.02 * ref_l);
+}
+
+TEST_CASE(
+    "rigid limit: stiff suspension and no flange clearance lift off at rigid-rocking's g tan a*") {
+  std::vector<double> ratio;
+  double onset_rigid = 0;
+  for (double stiff : {1.0, 30.0, 1000.0}) {
+    MultibodyParameters p = coach();
+    for (double* k : {&p.primary_vertical_stiffness, &p.primary_lateral_stiffness,
+                      &p.secondary_vertical_stiffness, &p.secondary_lateral_stiffness})
+      *k *= stiff;
+    p.flange_clearance = 0;
+    p.max_step = stiff > 100 ? 1e-4 : 5e-4;
+    const MultibodyModel m(p);
+    RigidRockingParameters rp;
+    rp.hg_m = m.total_cg_height();
+    rp.hg_factor = 1.0;
+    rp.b_m = p.contact_half_span;
+    const RigidRockingModel rigid(rp);
+    onset_rigid = rigid.onset_acceleration();
+    const double a = ramp_onset(m, 0.05 * p.gravity);
+    REQUIRE(a > 0);
+    ratio.push_back(a / onset_rigid);
+  }
+  WARN("lift-off / rigid-rocking g tan a* ("
+       << onset_rigid << " m/s2) for suspension x1, x30, x1000: " << ratio[0] << ", " << ratio[1]
+       << ", " << ratio[2]);
+  CHECK(ratio[2] == Approx(1.0).epsilon(0.01));
+  CHECK(std::abs(ratio[1] - 1) < std::abs(ratio[0] - 1));
+  CHECK(ratio[0] < 1.0);
+}
+
+TEST_CASE("quasi-static ramp: a wheel unloads at g b / h_eff; the suspension raises h_eff") {
+  const MultibodyParameters p = coach();
+  const MultibodyModel m(p);
+  const double slow = ramp_onset(m, 0.02 * p.gravity), fast = ramp_onset(m, 0.05 * p.gravity);
+  REQUIRE(slow > 0);
+  const double heff = p.gravity * p.contact_half_span / slow;
+  WARN("quasi-static unloading at " << slow << " m/s2 (" << slow / p.gravity
+                                    << " g; ramp 0.05 g/s: " << fast << "): h_eff = " << heff
+                                    << " m, h_g = " << m.total_cg_height()
+                                    << " m, h_eff/h_g = " << heff / m.total_cg_height());
+  CHECK(std::abs(fast - slow) < 0.02 * slow);  // quasi-static: independent of the ramp rate
+  CHECK(heff / m.total_cg_height() > 1.0);
+  CHECK(heff / m.total_cg_height() < 1.6);
+}
+
+TEST_CASE(
+    "sinusoidal limit: a minimum near the sway-roll modes, rising steeply at high frequency") {
+  const MultibodyModel m(coach());
+  // smallest amplitude (10 % grid, then bisection to 2 %) at which a 20 s sinusoid reaches a limit
+  auto limit = [&](double f) {
+    auto reached = [&](double A) {
+      VehicleRunOptions o;
+      o.stop_at_ratio = 1.0;
+      return m.simulate(sine(A, f, 0.01, 20.0, 2.0), o).max_ratio >= 1.0;
+    };
+    double lo = 1.0, hi = lo;
+    while (!reached(hi)) lo = hi, hi *= 1.25;
+    while ((hi - lo) / hi > 0.02) {
+      const double mid = 0.5 * (lo + hi);
+      (reached(mid) ? hi : lo) = mid;
+    }
+    return hi;
+  };
+  const double a02 = limit(0.2), a05 = limit(0.5), a1 = limit(1.0), a4 = limit(4.0);
+  WARN("sinusoid limit amplitude [m/s2]: 0.2 Hz " << a02 << ", 0.5 Hz " << a05 << ", 1 Hz " << a1
+                                                  << ", 4 Hz " << a4);
+  CHECK(a05 < a02);  // a minimum between quasi-static and the upper modes
+  CHECK(a05 < a1);
+  CHECK(a4 > 2.0 * a1);  // rising steeply at high frequency
+}
+
+TEST_CASE("multibody through the plugin interface: criteria, early stop, thread safety") {
+  const auto model = make_multibody_model("{}");
+  CHECK(model->name() == "multibody");
+  const RailMotion r = sine(3.0, 1.0, 0.01, 10.0);
+  const VehicleResult full = model->simulate(r, {});
+  REQUIRE(full.criteria.size() == 2);
+  CHECK(full.criteria[0].name == "wheel_lift");
+  CHECK(full.criteria[1].name == "lateral_wheel_rail_displacement");
+  CHECK(full.not_modelled.empty());
+  VehicleRunOptions o;
+  o.stop_at_ratio = 0.5 * full.max_ratio;
+  const VehicleResult early = model->simulate(r, o);
+  CHECK(early.stopped_early);
+  CHECK(early.steps < full.steps);
+  // identical results from another thread (immutable model, no shared state)
+  VehicleResult other;
+  std::thread t([&] { other = model->simulate(r, {}); });
+  t.join();
+  CHECK(other.max_ratio == full.max_ratio);
+  CHECK_THROWS_AS(model->simulate(RailMotion{{1.0}, {}, {}, 0.01}, {}), std::invalid_argument);
+}
