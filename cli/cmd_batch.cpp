@@ -23,64 +23,38 @@ struct BatchArgs {
   bool quiet = false, no_progress = false;
 };
 
-// An output file written under a temporary name and renamed at the end (nothing half-written).
-class AtomicOut {
+// An optional output of the batch through the shared writer (runsafe/output_file.hpp): lines are
+// gathered in a buffer and written in large blocks; the target is replaced only at commit().
+class BatchOut {
  public:
-  explicit AtomicOut(const std::string& file) : file_(file) {
-    if (file_.empty()) return;
-    if (file_ == "-") {
-      os_ = &std::cout;
-      return;
-    }
-    tmp_ = file_ + ".tmp";
-    f_.open(tmp_, std::ios::binary | std::ios::trunc);
-    if (!f_) throw Error("cannot write '" + tmp_ + "'");
-    os_ = &f_;
+  explicit BatchOut(const std::string& file) {
+    if (!file.empty()) out_ = std::make_unique<OutputFile>(file);
   }
-  ~AtomicOut() {
-    if (!tmp_.empty() && !committed_) {
-      f_.close();
-      std::error_code ec;
-      std::filesystem::remove(tmp_, ec);
-    }
-  }
-  explicit operator bool() const { return os_ != nullptr; }
-  void write(const std::string& s) { os_->write(s.data(), static_cast<std::streamsize>(s.size())); }
-  /// Lines are gathered in a buffer and written in large blocks (batches of 100,000 rows).
+  explicit operator bool() const { return out_ != nullptr; }
+  void write(const std::string& s) { out_->write(s); }
   std::string& buffer() { return buf_; }
   void flush_if_full() {
     if (buf_.size() >= (1u << 20)) flush_buffer();
   }
   void flush_buffer() {
-    if (os_ && !buf_.empty()) write(buf_);
+    if (out_ && !buf_.empty()) out_->write(buf_);
     buf_.clear();
   }
   void commit() {
-    if (tmp_.empty()) {
-      if (os_) os_->flush();
-      return;
-    }
-    f_.close();
-    if (!f_) throw Error("cannot write '" + tmp_ + "'");
-    std::error_code ec;
-    std::filesystem::rename(tmp_, file_, ec);
-    if (ec) throw Error("cannot write '" + file_ + "'");
-    committed_ = true;
+    if (out_) out_->commit();
   }
 
  private:
-  std::string file_, tmp_, buf_;
-  std::ofstream f_;
-  std::ostream* os_ = nullptr;
-  bool committed_ = false;
+  std::unique_ptr<OutputFile> out_;
+  std::string buf_;
 };
 
 int run(const BatchArgs& a) {
   const BatchInput input = read_batch_csv(a.input);
   Engine engine(a.engine.options());
   // Without an output option the CSV goes to stdout.
-  AtomicOut csv(a.out_csv.empty() && a.out_jsonl.empty() ? std::string("-") : a.out_csv);
-  AtomicOut jsonl(a.out_jsonl);
+  BatchOut csv(a.out_csv.empty() && a.out_jsonl.empty() ? std::string("-") : a.out_csv);
+  BatchOut jsonl(a.out_jsonl);
   if (csv) csv.write(batch_csv_header());
   if (!a.trace_dir.empty()) std::filesystem::create_directories(a.trace_dir);
   std::set<std::string> traces_written;
@@ -107,7 +81,7 @@ int run(const BatchArgs& a) {
           const Trace& t = r.entry->verdict.trace;
           if (!t.request_sha256.empty() && traces_written.insert(t.request_sha256).second)
             write_text_file((std::filesystem::path(a.trace_dir) / (t.request_sha256 + ".json")).string(),
-                            to_json(t));
+                            to_json(t), {.durable = false, .track = false});
         }
       },
       [&](std::size_t done, std::size_t total) {

@@ -13,8 +13,8 @@ namespace {
 
 struct CheckArgs {
   EngineArgs engine;
-  std::string edition, ground, level, json, motion, motion_units, motion_format = "auto";
-  double teq = 0.0, motion_dt = 0.0;
+  std::string edition, ground, level, json, motion, motion_units, motion_format = "auto", teq;
+  double motion_dt = 0.0;
   bool quiet = false;
 };
 
@@ -49,12 +49,13 @@ void print_verdict(const Verdict& v) {
 }
 
 int run(const CheckArgs& a) {
+  const double teq = parse_period_option("--teq", a.teq);
   Engine engine(a.engine.options());
   AssessmentRequest r;
   r.edition = a.edition;
   r.ground_class = a.ground;
   r.level = a.level;
-  r.teq_s = a.teq;
+  r.teq_s = teq;
   if (!a.motion.empty()) {
     RecordOptions o;
     o.format = a.motion_format;

@@ -12,11 +12,11 @@ namespace {
 
 struct CompareArgs {
   EngineArgs engine;
-  std::string ground, level, json;
-  double teq = 0.0;
+  std::string ground, level, json, teq;
 };
 
 int run(const CompareArgs& a) {
+  const double teq = parse_period_option("--teq", a.teq);
   Engine engine(a.engine.options());
   std::vector<Verdict> verdicts;
   for (const auto& id : engine.editions().ids()) {
@@ -24,7 +24,7 @@ int run(const CompareArgs& a) {
     r.edition = id;
     r.ground_class = a.ground;
     r.level = a.level;
-    r.teq_s = a.teq;
+    r.teq_s = teq;
     verdicts.push_back(engine.assess(r));
   }
   if (!a.json.empty()) {
@@ -38,7 +38,7 @@ int run(const CompareArgs& a) {
     write_text_file(a.json, out);
   }
   if (a.json != "-") {
-    fmt::print("T_eq = {} s, ground class {}, level {}\n", a.teq, a.ground,
+    fmt::print("T_eq = {} s, ground class {}, level {}\n", teq, a.ground,
                a.level.empty() ? engine.editions().default_level() : a.level);
     fmt::print("{:<28} {:>5} {:>4} {:>12} {:>12} {:>6} {:>8}  {}\n", "edition", "year", "idx",
                "response", "limit", "unit", "util.", "verdict");

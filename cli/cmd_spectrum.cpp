@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "runsafe/output_file.hpp"
 #include "runsafe/demo.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/records.hpp"
@@ -83,18 +84,12 @@ int run(const SpectrumArgs& a) {
   if (!a.csv.empty()) {
     const auto periods = period_grid(0.1, 2.5, 0.01);
     const Spectrum s = response_spectrum(m, periods, a.csv_damping);
-    const std::string tmp = a.csv + ".tmp";
-    {
-      std::ofstream out(tmp);
-      if (!out) throw Error(fmt::format("{}: cannot write the spectrum CSV", a.csv));
-      out << fmt::format("# response spectrum of {} (h = {:g})\n", m.provenance().source, a.csv_damping);
-      out << "T_s,SD_m,SV_mps,PSV_mps,PSA_mps2,SA_mps2\n";
-      for (std::size_t k = 0; k < periods.size(); ++k)
-        out << fmt::format("{:.4f},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n", periods[k], s.sd[k],
-                           s.sv[k], s.psv[k], s.psa[k], s.sa[k]);
-      if (!out) throw Error(fmt::format("{}: write failed", a.csv));
-    }
-    std::filesystem::rename(tmp, a.csv);  // nothing half-written under the final name
+    std::string out = fmt::format("# response spectrum of {} (h = {:g})\n", m.provenance().source, a.csv_damping);
+    out += "T_s,SD_m,SV_mps,PSV_mps,PSA_mps2,SA_mps2\n";
+    for (std::size_t k = 0; k < periods.size(); ++k)
+      out += fmt::format("{:.4f},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n", periods[k], s.sd[k], s.sv[k],
+                         s.psv[k], s.psa[k], s.sa[k]);
+    write_output_file(a.csv, out);  // nothing half-written; never over the record itself
   }
 
   if (a.json) {

@@ -11,11 +11,13 @@
 #include "runsafe/records.hpp"
 #include "runsafe/report.hpp"
 #include "runsafe/units.hpp"
+#include "runsafe/output_file.hpp"
 
 namespace runsafe::cli {
 
 /// Reads a trace JSON file (shared with cmd_report.cpp).
 Trace read_trace_file(const std::string& file) {
+  note_input_file(file);  // no output of this run may replace it
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file, 0, "cannot open the trace file");
   std::ostringstream ss;

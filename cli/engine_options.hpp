@@ -2,6 +2,8 @@
 // Options shared by the assessment commands (check, compare, editions, plugins): where the engine
 // finds its plugins and data, plus small output helpers.
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -10,6 +12,7 @@
 
 #include "runsafe/engine.hpp"
 #include "runsafe/error.hpp"
+#include "runsafe/output_file.hpp"
 
 namespace runsafe::cli {
 
@@ -42,26 +45,22 @@ struct EngineArgs {
   }
 };
 
-/// Writes `text` to `file` via a temporary file and a rename (nothing half-written); "-" = stdout.
-inline void write_text_file(const std::string& file, const std::string& text) {
-  if (file == "-") {
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    return;
-  }
-  const std::filesystem::path target(file);
-  const std::filesystem::path tmp = target.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error("cannot write '" + tmp.string() + "'");
-    out << text;
-    if (!out.flush()) throw Error("cannot write '" + tmp.string() + "'");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw Error("cannot write '" + target.string() + "'");
-  }
+/// Parses the value of a period option such as `--teq` the way `batch` parses its T_eq column: a
+/// finite number > 0, else an Error (exit 3) naming the option. Never "not applicable": an
+/// impossible period is an input error, and it must not reach a trace (NaN cannot be stored).
+inline double parse_period_option(const std::string& option, const std::string& text) {
+  double v = 0.0;
+  const auto res = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || res.ec != std::errc() || res.ptr != text.data() + text.size() || !std::isfinite(v) ||
+      !(v > 0.0))
+    throw Error(option + ": expected a period in s > 0, got \"" + text + "\"");
+  return v;
+}
+
+/// Writes `text` to `file` through the shared output writer (runsafe/output_file.hpp: unique
+/// temporary file, lock, never replaces an input, a device or a symlink); "-" = stdout.
+inline void write_text_file(const std::string& file, const std::string& text, OutputOptions o = {}) {
+  write_output_file(file, text, o);
 }
 
 }  // namespace runsafe::cli

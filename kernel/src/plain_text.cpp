@@ -9,6 +9,7 @@
 
 #include "runsafe/error.hpp"
 #include "runsafe/hash.hpp"
+#include "runsafe/output_file.hpp"
 
 namespace runsafe {
 
@@ -158,6 +159,7 @@ Motion parse_plain_text(const std::string& text, const std::string& name,
 }
 
 Motion read_plain_text(const std::filesystem::path& file, const PlainTextOptions& options) {
+  note_input_file(file);  // no output of this run may replace it
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), 0, "cannot open the record file");
   std::ostringstream ss;

@@ -7,6 +7,8 @@
 #include "records/text_scan.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/plain_text.hpp"
+#include "runsafe/plausibility.hpp"
+#include "runsafe/output_file.hpp"
 
 namespace runsafe {
 
@@ -109,6 +111,7 @@ std::string detect_record_format_bytes(std::string_view bytes, std::string_view)
 
 namespace {
 std::string read_bytes(const std::filesystem::path& file) {
+  note_input_file(file);  // no output of this run may replace it
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), 0, "cannot open the record file");
   std::ostringstream ss;
@@ -138,7 +141,10 @@ Motion parse_record(std::string_view bytes, std::string_view name_view, const Re
 }
 
 Motion read_record(const std::filesystem::path& file, const RecordOptions& options) {
-  return parse_record(read_bytes(file), file.string(), options);
+  Motion m = parse_record(read_bytes(file), file.string(), options);
+  // A record file is user input: an implausible time step is refused here (fail closed).
+  check_record_dt(m.dt(), file.string());
+  return m;
 }
 
 }  // namespace runsafe

@@ -1,11 +1,14 @@
 // Strong-motion record readers: every shared record (dt, npts, PGA, metadata against the table in
 // ../shared/records/README.md) and a corpus of malformed inputs written here (never copies of the
 // shared records), each with the expected message and line.
+#include <algorithm>
 #include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <sys/wait.h>
 #include <utility>
@@ -647,13 +650,20 @@ TEST_CASE("fuzz seed corpus: every seed is a valid record of its format") {
   std::size_t n = 0;
   for (const auto& dir : std::filesystem::directory_iterator(root)) {
     const std::string fmt_name = dir.path().filename().string();
+    // Only the record formats (the corpus also seeds the batch, trace and YAML fuzzers).
+    const auto formats = runsafe::record_formats();
+    if (fmt_name != "auto" && std::find(formats.begin(), formats.end(), fmt_name) == formats.end()) continue;
     for (const auto& f : std::filesystem::directory_iterator(dir.path())) {
       INFO(f.path().string());
       RecordOptions o;
       o.format = fmt_name;
       if (fmt_name == "eqsig-txt" || f.path().filename() == "eqsig.txt") o.unit = AccelUnit::mps2;
       if (f.path().filename() == "one_col.txt") o.dt = 0.01;
-      CHECK_NOTHROW(runsafe::read_record(f.path(), o));
+      // parse_record, like the fuzzer: some synthetic seeds use a dt outside read_record's
+      // plausible range (K-NET at 4 Hz), which read_record refuses by design.
+      std::ifstream in(f.path(), std::ios::binary);
+      const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      CHECK_NOTHROW(runsafe::parse_record(bytes, f.path().string(), o));
       if (fmt_name != "auto" && fmt_name != "plain")
         CHECK(runsafe::detect_record_format(f.path()) == fmt_name);
       ++n;

@@ -40,11 +40,13 @@ std::string detect_record_format(const std::filesystem::path& file);
 std::string detect_record_format_bytes(std::string_view bytes, std::string_view name = {});
 
 /// Reads one component of a record as a Motion in m/s² with provenance (file SHA-256 included).
-/// Errors name the file, the line and what was expected.
+/// Errors name the file, the line and what was expected. A time step outside the plausible range
+/// of plausibility.hpp (0.001–0.05 s) is an InputError (a unit slip must not become a PASS).
 Motion read_record(const std::filesystem::path& file, const RecordOptions& options = {});
 
 /// Same as read_record, from the file's bytes in memory; `name` stands for the file in messages
-/// and provenance. The entry point of the fuzz targets: only runsafe::Error may escape.
+/// and provenance. The entry point of the fuzz targets: only runsafe::Error may escape. No dt
+/// plausibility check here (the engine checks a user motion's dt itself).
 Motion parse_record(std::string_view bytes, std::string_view name, const RecordOptions& options = {});
 
 }  // namespace runsafe

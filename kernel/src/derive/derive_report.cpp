@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runsafe/derive.hpp"
+#include "runsafe/output_file.hpp"
 #include "runsafe/error.hpp"
 
 namespace runsafe {
@@ -273,15 +274,7 @@ std::string derivation_report_markdown(const Derivation& d, const DeriveOutputIn
 }
 
 void write_text_atomic(const std::filesystem::path& file, const std::string& text) {
-  const auto tmp = std::filesystem::path(file.string() + ".tmp");
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw Error(fmt::format("{}: cannot write", file.string()));
-    out << text;
-    out.flush();
-    if (!out) throw Error(fmt::format("{}: write failed", file.string()));
-  }
-  std::filesystem::rename(tmp, file);
+  write_output_file(file, text);  // the shared writer: unique temp, lock, no clobbering
 }
 
 }  // namespace runsafe

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <numeric>
 
+#include "fail_closed.hpp"
 #include "runsafe/crest.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/ground.hpp"
@@ -269,6 +270,7 @@ Verdict Engine::assess_impl(const AssessmentRequest& req, Trace& trace) {
   if (lim.unit != unit)
     throw Error(join({"plugin '", plugin.info().name, "' returned a limit in '", lim.unit,
                       "' but the edition's index is in '", unit, "'"}));
+  engine_detail::check_limit(lim, plugin.info().name, tr.teq_s, e.index == IndexKind::SI ? "SI" : "PV");
   ls.outputs.push_back({e.index == IndexKind::SI ? "SI_L" : "PV_L", lim.value, unit});
   trace.steps.push_back(ls);
 
@@ -277,7 +279,11 @@ Verdict Engine::assess_impl(const AssessmentRequest& req, Trace& trace) {
   std::vector<std::string> labels;
   std::vector<std::pair<std::string, std::string>> files;  // per motion: file name, SHA-256
   std::string class_key;
+  std::vector<std::string> motion_warnings;
   if (tr.user_motion) {
+    motion_warnings = engine_detail::check_user_motion(
+        *req.motion, tr.motion_source.empty() ? "user motion" : tr.motion_source, tr.teq_s,
+        e.index == IndexKind::SI ? e.si.t2 : 0.0);
     motions.push_back(&*req.motion);
     labels.push_back(tr.motion_source.empty() ? "user motion" : tr.motion_source);
     files.emplace_back(tr.motion_source, tr.motion_samples_sha256);
@@ -332,6 +338,7 @@ Verdict Engine::assess_impl(const AssessmentRequest& req, Trace& trace) {
     if (!tr.user_motion && options_.cache_responses) cache_->responses[resp_key] = values;
   }
   const std::string sym = e.index == IndexKind::SI ? "SI" : "PV";
+  engine_detail::check_responses(values, labels, sym, unit);
   TraceStep rs{"response", clause(e.clause_response),
                e.index == IndexKind::SI
                    ? join({"SI of the crest absolute acceleration (SDOF T_eq, h = structure damping) "
@@ -340,7 +347,7 @@ Verdict Engine::assess_impl(const AssessmentRequest& req, Trace& trace) {
                                  "absolute acceleration, no baseline correction)"),
                {{"T_eq", tr.teq_s, "s"}, {"structure_damping", e.structure_damping, "1"}},
                {},
-               {}};
+               motion_warnings};
   for (std::size_t i = 0; i < values.size(); ++i) {
     rs.outputs.push_back({join({sym, "[", labels[i], "]"}), values[i], unit});
     trace.motions.push_back({labels[i], files[i].first, files[i].second, values[i], unit});

@@ -8,6 +8,7 @@
 
 #include "runsafe/error.hpp"
 #include "runsafe/ground.hpp"
+#include "runsafe/output_file.hpp"
 
 namespace runsafe {
 namespace {
@@ -41,6 +42,7 @@ std::string MotionFileHeader::get(const std::string& key) const {
 }
 
 Motion read_motion_csv(const std::filesystem::path& file, MotionFileHeader* header_out) {
+  note_input_file(file);  // no output of this run may replace it
   std::ifstream in(file, std::ios::binary);
   const std::string fname = file.string();
   if (!in) throw InputError(fname, 0, "cannot open the design-motion file");
@@ -142,14 +144,7 @@ void write_motion_csv(const std::filesystem::path& file, const Motion& m,
     if (v == "-0.0000") v = "0.0000";
     out += fmt::format("{:.6f},{}\n", m.dt() * static_cast<double>(k), v);
   }
-  const std::filesystem::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw Error(fmt::format("{}: cannot write the design-motion file", file.string()));
-    f.write(out.data(), static_cast<std::streamsize>(out.size()));
-    if (!f) throw Error(fmt::format("{}: write failed", file.string()));
-  }
-  std::filesystem::rename(tmp, file);
+  write_output_file(file, out);  // the shared writer: unique temp, lock, no clobbering
 }
 
 }  // namespace runsafe

@@ -14,6 +14,7 @@
 
 #include "runsafe/error.hpp"
 #include "runsafe/records.hpp"
+#include "runsafe/output_file.hpp"
 
 namespace runsafe {
 
@@ -262,6 +263,7 @@ BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path&
 }
 
 BatchInput read_batch_csv(const std::filesystem::path& file) {
+  note_input_file(file);  // no output of this run may replace it
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), 0, "cannot open the batch file");
   std::ostringstream ss;
