@@ -29,9 +29,29 @@ inline std::string cat(std::initializer_list<std::string_view> parts) {
   throw std::invalid_argument(cat({"limit.", field, ": ", what}));
 }
 
+/// Parses the limit block's JSON text. A key that appears twice in one object is refused (the
+/// kernel's strict YAML loader already refuses it in the edition file; an embedder passing JSON
+/// directly gets the same rule, so a second `values:` can never silently win).
 inline Json parse_block(const std::string& text) {
   try {
-    Json j = Json::parse(text);
+    std::vector<std::set<std::string>> seen;  // keys per open object
+    std::string duplicate;
+    const Json::parser_callback_t check = [&](int, Json::parse_event_t event, Json& parsed) {
+      switch (event) {
+        case Json::parse_event_t::object_start: seen.emplace_back(); break;
+        case Json::parse_event_t::object_end:
+          if (!seen.empty()) seen.pop_back();
+          break;
+        case Json::parse_event_t::key:
+          if (!seen.empty() && !seen.back().insert(parsed.get<std::string>()).second && duplicate.empty())
+            duplicate = parsed.get<std::string>();
+          break;
+        default: break;
+      }
+      return true;
+    };
+    Json j = Json::parse(text, check);
+    if (!duplicate.empty()) fail(duplicate, "duplicate key; each key may appear once");
     if (!j.is_object()) fail("", "must be a map");
     return j;
   } catch (const Json::parse_error& e) {

@@ -11,16 +11,20 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <string>
 
 #include "runsafe/demo.hpp"
+#include "runsafe/derive.hpp"
 #include "runsafe/engine.hpp"
+#include "runsafe/ground.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/output_file.hpp"
 #include "runsafe/plausibility.hpp"
 #include "runsafe/records.hpp"
+#include "../../plugins/common/limit_block.hpp"
 #include "test_support.hpp"
 
 using namespace runsafe;
@@ -374,4 +378,108 @@ TEST_CASE("D1c: the CLI refuses an output equal to its input (batch, check --mot
   CHECK(r.rc == 3);
   CHECK(slurp(d / "t.json") == trace);
   CHECK(leftovers(d).empty());
+}
+
+// ---------------------------------------------------------------------------------------------
+// D3, D4, D6, D7: strict YAML everywhere
+// ---------------------------------------------------------------------------------------------
+
+namespace {
+// A copy of the shipped provisions with `edit` applied to the si-envelope edition.
+fs::path provisions_with(const std::string& name, const std::function<void(std::string&)>& edit) {
+  const fs::path d = scratch(name);
+  fs::copy(test::source_path("provisions"), d / "prov", fs::copy_options::recursive);
+  const fs::path f = d / "prov" / "rtri-2006-si-envelope.yaml";
+  std::string y = slurp(f);
+  edit(y);
+  write(f, y);
+  return d / "prov";
+}
+std::string load_error(const fs::path& provisions) {
+  try {
+    Engine e(builtin_options(provisions));
+  } catch (const InputError& x) {
+    return x.what();
+  } catch (const std::exception& x) {
+    return std::string("NOT an InputError: ") + x.what();
+  }
+  return "loaded without error";
+}
+}  // namespace
+
+TEST_CASE("D3: a duplicate key is an error naming both lines (a second values: list cannot win)") {
+  const fs::path p = provisions_with("dup_values", [](std::string& y) {
+    const auto at = y.find("  unit: cm/s\n");
+    REQUIRE(at != std::string::npos);
+    std::string values = "  values: [";
+    for (int i = 0; i < 49; ++i) values += i ? ", 1000" : "1000";
+    y.insert(at, values + "]\n");
+  });
+  const std::string e = load_error(p);
+  INFO(e);
+  CHECK_THAT(e, Catch::Contains("rtri-2006-si-envelope.yaml:25: values: duplicate key (first at line 24)"));
+
+  const std::string top = load_error(provisions_with("dup_top", [](std::string& y) { y += "combination: max\n"; }));
+  CHECK_THAT(top, Catch::Contains("combination: duplicate key (first at line"));
+}
+
+TEST_CASE("D3: duplicate keys in a ground class and a motion set are refused too") {
+  const fs::path d = scratch("dup_ground");
+  std::string g = slurp(test::source_path("ground_classes/G3.yaml"));
+  g.insert(g.find("status:"), "name: 'second name'\n");
+  write(d / "G3.yaml", g);
+  CHECK_THROWS_WITH(GroundCatalog::load_file(d / "G3.yaml"),
+                    Catch::Contains("G3.yaml:") && Catch::Contains("name: duplicate key (first at line 6)"));
+  std::string m = slurp(test::source_path("motion_sets/paper11.yaml"));
+  m += "title: again\n";
+  write(d / "set.yaml", m);
+  CHECK_THROWS_WITH(load_motion_set(d / "set.yaml"), Catch::Contains("title: duplicate key"));
+}
+
+TEST_CASE("D4: an alias bomb is refused at its first anchor, in bounded memory") {
+  const fs::path p = provisions_with("bomb", [](std::string& y) {
+    const auto at = y.find("\nprovenance:");
+    if (at != std::string::npos) y.replace(at, 12, "\nprovenance_orig:");
+    y += "provenance:\n  a: &a [\"lol\",\"lol\",\"lol\",\"lol\",\"lol\",\"lol\",\"lol\",\"lol\",\"lol\"]\n";
+    std::string prev = "a";
+    for (char k = 'b'; k <= 'i'; ++k) {
+      y += fmt::format("  {}: &{} [", k, k);
+      for (int i = 0; i < 9; ++i) y += (i ? ",*" : "*") + prev;
+      y += "]\n";
+      prev = std::string(1, k);
+    }
+  });
+  const std::string e = load_error(p);
+  INFO(e);
+  CHECK_THAT(e, Catch::Contains("anchors (&a) are not allowed"));
+  // 9^9 expanded strings would take tens of GB; a refusal before expansion stays small.
+  CHECK_THAT(e, Catch::Contains("rtri-2006-si-envelope.yaml:"));
+}
+
+TEST_CASE("D7: a complex key and an out-of-range version are located input errors") {
+  const std::string ck = load_error(provisions_with("complex_key", [](std::string& y) { y += "? [a, b]\n: 1\n"; }));
+  CHECK_THAT(ck, Catch::Contains("rtri-2006-si-envelope.yaml:") && Catch::Contains("complex keys"));
+  const std::string mv = load_error(provisions_with("long_version", [](std::string& y) {
+    const auto at = y.find("min_version: \"");
+    REQUIRE(at != std::string::npos);
+    y.replace(at, std::string("min_version: \"1.0.0").size(), "min_version: \"99999999999999999999.0.0");
+  }));
+  CHECK_THAT(mv, Catch::Contains("rtri-2006-si-envelope.yaml:11: plugin.min_version: malformed version"));
+}
+
+TEST_CASE("D6: text that is not UTF-8 in an edition is a located input error") {
+  const std::string e = load_error(provisions_with("latin1", [](std::string& y) {
+    const auto at = y.find("\ntitle: \"");
+    REQUIRE(at != std::string::npos);
+    y.insert(at + 9, "caf\xE9 ");  // Latin-1 é
+  }));
+  CHECK_THAT(e, Catch::Contains("rtri-2006-si-envelope.yaml:") && Catch::Contains("not valid UTF-8") &&
+                    Catch::Contains("0xE9"));
+}
+
+TEST_CASE("D3: the plugins' limit-block reader refuses a duplicate key in JSON passed directly") {
+  CHECK_THROWS_WITH(plugin_common::parse_block(R"({"values": [1, 2], "unit": "cm/s", "values": [9, 9]})"),
+                    Catch::Contains("limit.values: duplicate key"));
+  CHECK_THROWS_WITH(plugin_common::parse_block(R"({"a": {"x": 1, "x": 2}})"), Catch::Contains("limit.x: duplicate"));
+  CHECK_NOTHROW(plugin_common::parse_block(R"({"a": {"x": 1}, "b": {"x": 2}})"));
 }

@@ -7,6 +7,7 @@
 
 #include "runsafe/derive.hpp"
 #include "runsafe/error.hpp"
+#include "../strict_yaml.hpp"
 #include "../yaml_reader.hpp"
 #include "runsafe/ground.hpp"
 #include "runsafe/hash.hpp"
@@ -30,12 +31,7 @@ MotionSet load_motion_set(const std::filesystem::path& file) {
   const std::string name = file.string();
   if (!std::filesystem::is_regular_file(file)) throw InputError(name, 0, "motion set not found");
   YAML::Node root;
-  try {
-    root = YAML::LoadFile(name);
-  } catch (const YAML::Exception& e) {
-    throw InputError(name, e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0,
-                     fmt::format("not valid YAML: {}", e.msg));
-  }
+  root = detail::load_yaml_strict(file);  // duplicates, aliases, complex keys, size: refused
   const Reader r(name);
   r.keys(root, "", {"schema", "id", "title", "description", "normalise_pga_gal", "motions"},
          {"schema", "id", "title", "motions"});

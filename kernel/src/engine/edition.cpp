@@ -10,6 +10,7 @@
 #include <set>
 
 #include "runsafe/error.hpp"
+#include "../strict_yaml.hpp"
 #include "../yaml_reader.hpp"
 #include "runsafe/hash.hpp"
 #include "runsafe/plugin.hpp"
@@ -72,21 +73,12 @@ bool valid_id(const std::string& id) {
   });
 }
 
-YAML::Node load_yaml(const std::filesystem::path& file) {
-  try {
-    return YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw InputError(file.string(), 0, "cannot read the file");
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string(), e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0,
-                     join({"not valid YAML: ", e.msg}));
-  }
-}
+YAML::Node load_yaml(const std::filesystem::path& file) { return detail::load_yaml_strict(file); }
 
 }  // namespace
 
 std::string yaml_text_to_json(const std::string& yaml_text) {
-  return to_json(YAML::Load(yaml_text)).dump();
+  return to_json(detail::parse_yaml_strict(yaml_text, "<YAML text>")).dump();
 }
 
 int compare_versions(const std::string& a, const std::string& b) {
@@ -98,6 +90,8 @@ int compare_versions(const std::string& a, const std::string& b) {
       const std::string part = v.substr(pos, dot == std::string::npos ? std::string::npos : dot - pos);
       if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos)
         throw Error(join({"malformed version '", v, "' (expected MAJOR.MINOR.PATCH)"}));
+      if (part.size() > 9)  // std::stol would throw out_of_range (an unlocated exit 4)
+        throw Error(join({"malformed version '", v, "' (each part at most 9 digits)"}));
       out.push_back(std::stol(part));
       if (dot == std::string::npos) break;
       pos = dot + 1;

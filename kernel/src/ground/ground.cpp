@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <set>
 
+#include "../strict_yaml.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/hash.hpp"
 #include "runsafe/units.hpp"
@@ -264,15 +265,7 @@ GroundLevel read_level(const Reader& r, const YAML::Node& n, const std::string& 
 
 GroundClass GroundCatalog::load_file(const std::filesystem::path& file) {
   YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw InputError(file.string(), 0, "cannot open the ground-class file");
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string(),
-                     e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0,
-                     fmt::format("YAML syntax error: {}", e.msg));
-  }
+  root = detail::load_yaml_strict(file);  // duplicates, aliases, complex keys, size: refused
   Reader r(file);
   const std::string stem = file.stem().string();
   try {

@@ -1,0 +1,31 @@
+#pragma once
+// The one strict YAML loader of every data file (editions, defaults, ground classes, motion sets,
+// vehicle files): before a node tree is built, the parser's event stream is checked, so that
+// - a duplicate key is an error naming both lines (yaml-cpp 0.7 keeps both silently),
+// - anchors and aliases are refused (an alias bomb fails on its first anchor, in bounded memory),
+// - a complex (non-scalar) key is refused, and only one document is allowed,
+// - nesting depth, node count and file size are capped (docs/security.md, "Input limits"),
+// - the text is valid UTF-8 (a leading byte-order mark is allowed).
+// Every error is an InputError "file:line: what was expected".
+#include <yaml-cpp/yaml.h>
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+
+namespace runsafe::detail {
+
+/// Largest YAML data file read [bytes].
+inline constexpr std::size_t kMaxYamlBytes = 16u << 20;
+/// Deepest nesting of maps and sequences.
+inline constexpr std::size_t kMaxYamlDepth = 64;
+/// Most nodes (scalars, maps, sequences) in one file.
+inline constexpr std::size_t kMaxYamlNodes = 1'000'000;
+
+/// Parses YAML text strictly (see above); `name` stands for the file in messages.
+YAML::Node parse_yaml_strict(const std::string& text, const std::string& name);
+
+/// Reads `file` (a regular file of at most kMaxYamlBytes) and parses it strictly.
+YAML::Node load_yaml_strict(const std::filesystem::path& file);
+
+}  // namespace runsafe::detail
