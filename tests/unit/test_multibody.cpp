@@ -166,7 +166,7 @@ TEST_CASE("vehicle files: bad input names the file, line and field") {
     t.replace(pos, from.size(), to);
     CHECK_THROWS_WITH(parse_vehicle_file(t, "x.yaml"), Catch::Contains(msg));
   };
-  expect("car_body_mass:\n", "car_body_mas:\n", "x.yaml:18: unknown parameter 'car_body_mas'");
+  expect("car_body_mass:\n", "car_body_mas:\n", "x.yaml:16: unknown parameter 'car_body_mas'");
   expect("{value: 32000, unit: kg,", "{value: 32k, unit: kg,", "value must be a number");
   expect("{value: 32000, unit: kg,", "{value: 32000, unit: g,", "unit must be 'kg'");
   expect("schema: runsafe-vehicle/1", "schema: x", "schema must be");

@@ -1,0 +1,120 @@
+// Multibody vehicle (plugin "multibody", Manchester coach): one 40 s simulation (a 1 Hz, 2 m/s²
+// sinusoid that does not reach a limit, so the run goes the full length), simulations per second
+// on 1 and 2 threads, and the whole paper11 derivation (both criteria; SI_L and PV_L share k).
+//   build/bench/bench_vehicle --benchmark_counters_tabular=true
+//   build/bench/bench_vehicle --benchmark_filter=Single   (only the 40 s simulation)
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <thread>
+
+#include "runsafe/derive.hpp"
+#include "runsafe/plugin.hpp"
+#include "runsafe/vehicle_api.hpp"
+
+using namespace runsafe;
+
+namespace {
+
+std::shared_ptr<const VehicleModel> multibody() {
+  static PluginRegistry reg = [] {
+    PluginRegistry r;
+    r.add_builtins();
+    return r;
+  }();
+  const Plugin* p = reg.find("multibody", "vehicle");
+  if (!p) return nullptr;
+  return p->function<CreateVehicleFn>(kAliasCreateVehicle)("{}");
+}
+
+RailMotion sine40() {
+  RailMotion r;
+  r.dt = 0.01;
+  r.acceleration.resize(4001);
+  for (std::size_t i = 0; i < r.acceleration.size(); ++i)
+    r.acceleration[i] = 2.0 * std::sin(2 * std::numbers::pi * 0.01 * static_cast<double>(i));
+  return r;
+}
+
+void BM_Single40s(benchmark::State& state) {
+  const auto model = multibody();
+  if (!model) return state.SkipWithError("multibody plugin not built in");
+  const RailMotion r = sine40();
+  std::size_t steps = 0;
+  for (auto _ : state) {
+    const VehicleResult res = model->simulate(r, {});
+    steps = res.steps;
+    benchmark::DoNotOptimize(res.max_ratio);
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+  state.counters["ns_per_step"] = benchmark::Counter(static_cast<double>(steps) * state.iterations(),
+                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_Single40s)->Unit(benchmark::kMillisecond);
+
+// Simulations per second with N threads, each running its own 40 s simulations (wall clock).
+void BM_Throughput(benchmark::State& state) {
+  const auto model = multibody();
+  if (!model) return state.SkipWithError("multibody plugin not built in");
+  const RailMotion r = sine40();
+  const auto nt = static_cast<unsigned>(state.range(0));
+  const int per_thread = 8;
+  for (auto _ : state) {
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < nt; ++t)
+      pool.emplace_back([&] {
+        for (int i = 0; i < per_thread; ++i) benchmark::DoNotOptimize(model->simulate(r, {}).max_ratio);
+      });
+    for (auto& th : pool) th.join();
+  }
+  state.counters["simulations_per_s"] =
+      benchmark::Counter(static_cast<double>(nt * per_thread) * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Throughput)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+void BM_DerivePaper11Multibody(benchmark::State& state) {
+  const std::filesystem::path records = std::filesystem::path(RUNSAFE_SHARED_DIR) / "records";
+  if (!std::filesystem::exists(records)) return state.SkipWithError("../shared/records not found");
+  const auto model = multibody();
+  if (!model) return state.SkipWithError("multibody plugin not built in");
+  const auto set = load_motion_set(std::filesystem::path(RUNSAFE_SOURCE_DIR) / "motion_sets/paper11.yaml");
+  const auto prepared =
+      prepare_motion_set(set, records, std::filesystem::path(RUNSAFE_SOURCE_DIR) / "ground_classes");
+  std::vector<Motion> motions;
+  std::vector<std::string> labels;
+  for (const auto& m : prepared.motions) {
+    motions.push_back(m.motion);
+    labels.push_back(m.entry.label);
+  }
+  DeriveOptions o;
+  o.si.normalisation = SiNormalisation::per_range;
+  o.threads = static_cast<unsigned>(state.range(0));
+  const VehicleRatioFn ratio = [model](std::span<const double> a, double dt, double stop) {
+    RailMotion r;
+    r.acceleration.assign(a.begin(), a.end());
+    r.dt = dt;
+    VehicleRunOptions ro;
+    ro.stop_at_ratio = stop;
+    return model->simulate(r, ro).max_ratio;
+  };
+  Derivation d;
+  for (auto _ : state) {
+    d = derive_limits(motions, labels, ratio, o);
+    benchmark::DoNotOptimize(d.envelope.data());
+  }
+  state.counters["motions"] = static_cast<double>(motions.size());
+  state.counters["vehicle_runs"] = static_cast<double>(d.vehicle_runs);
+  state.counters["cpu_structure_s"] = d.timing.structure_s;
+  state.counters["cpu_si_s"] = d.timing.si_s;
+  state.counters["cpu_vehicle_s"] = d.timing.vehicle_s;
+  state.counters["wall_s"] = d.timing.wall_s;
+  state.counters["mean_cov_si"] = d.mean_si_cov;
+  state.counters["mean_cov_pv"] = d.mean_pv_cov;
+}
+BENCHMARK(BM_DerivePaper11Multibody)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
