@@ -20,7 +20,7 @@ namespace {
 struct BatchArgs {
   EngineArgs engine;
   std::string input, out_csv, out_jsonl, trace_dir;
-  bool quiet = false, no_progress = false;
+  bool quiet = false, no_progress = false, motion_anywhere = false;
 };
 
 // An optional output of the batch through the shared writer (runsafe/output_file.hpp): lines are
@@ -63,6 +63,7 @@ int run(const BatchArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   auto last = t0;
   BatchRunner runner(engine);
+  runner.allow_motion_outside(a.motion_anywhere);
   const BatchSummary s = runner.run(
       input,
       [&](const BatchResult& r) {
@@ -79,6 +80,7 @@ int run(const BatchArgs& a) {
                                    r.id.empty() ? "" : " '" + r.id + "'", r.message);
         if (r.entry && !a.trace_dir.empty()) {
           const Trace& t = r.entry->verdict.trace;
+          if (traces_written.size() >= 100000) traces_written.clear();  // bounded memory: rewrites at worst
           if (!t.request_sha256.empty() && traces_written.insert(t.request_sha256).second)
             write_text_file((std::filesystem::path(a.trace_dir) / (t.request_sha256 + ".json")).string(),
                             to_json(t), {.durable = false, .track = false});
@@ -121,6 +123,9 @@ const Registrar reg("batch", 90, [](CLI::App& app, int& exit_code) {
   c->add_option("--out-jsonl", args->out_jsonl, "Write the verdicts as JSON lines with trace references "
                                                 "to FILE ('-' = stdout)");
   c->add_option("--trace-dir", args->trace_dir, "Also write each distinct trace to DIR/<request_sha256>.json");
+  c->add_flag("--allow-motion-outside", args->motion_anywhere,
+              "Let the motion column name files outside the CSV's directory (absolute paths, ../, "
+              "symbolic links); by default they are refused");
   c->add_flag("--no-progress", args->no_progress, "No progress bar (it is shown only on a terminal)");
   c->add_flag("-q,--quiet", args->quiet, "No progress, no messages; the exit code tells");
   args->engine.add(c);

@@ -9,7 +9,9 @@
 
 #include "runsafe/error.hpp"
 #include "runsafe/hash.hpp"
+#include "runsafe/confine.hpp"
 #include "runsafe/output_file.hpp"
+#include "runsafe/text.hpp"
 
 namespace runsafe {
 
@@ -46,7 +48,8 @@ double parse_number(std::string_view tok, const std::string& name, std::size_t l
   const auto r = std::from_chars(tok.data(), tok.data() + tok.size(), v);
   if (r.ec != std::errc() || r.ptr != tok.data() + tok.size() || !std::isfinite(v))
     throw InputError(name, line,
-                     fmt::format("column {}: expected a finite number, got \"{}\"", col + 1, tok));
+                     fmt::format("column {}: expected a finite number, got \"{}\"", col + 1,
+                                 printable_excerpt(tok, 24)));  // never a file's line verbatim
   return v;
 }
 
@@ -159,6 +162,7 @@ Motion parse_plain_text(const std::string& text, const std::string& name,
 }
 
 Motion read_plain_text(const std::filesystem::path& file, const PlainTextOptions& options) {
+  require_regular_file(file, kMaxRecordBytes, "record");
   note_input_file(file);  // no output of this run may replace it
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), 0, "cannot open the record file");

@@ -8,6 +8,9 @@
 #include "runsafe/error.hpp"
 #include "runsafe/plain_text.hpp"
 #include "runsafe/plausibility.hpp"
+#include "runsafe/confine.hpp"
+#include "runsafe/hash.hpp"
+#include "runsafe/text.hpp"
 #include "runsafe/output_file.hpp"
 
 namespace runsafe {
@@ -110,14 +113,18 @@ std::string detect_record_format_bytes(std::string_view bytes, std::string_view)
 }
 
 namespace {
+// Reads the whole file into one string (one copy of the bytes; a regular file of bounded size
+// only: /dev/zero or a FIFO must not be read without end).
 std::string read_bytes(const std::filesystem::path& file) {
+  require_regular_file(file, kMaxRecordBytes, "record");
   note_input_file(file);  // no output of this run may replace it
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), 0, "cannot open the record file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(file.string(), 0, "read error");
-  return ss.str();
+  if (!in) throw InputError(utf8_or_escaped(file.string()), 0, "cannot open the record file");
+  std::string bytes(static_cast<std::size_t>(std::filesystem::file_size(file)), '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) throw InputError(utf8_or_escaped(file.string()), 0, "read error");
+  return bytes;
 }
 }  // namespace
 
@@ -125,14 +132,19 @@ std::string detect_record_format(const std::filesystem::path& file) {
   return detect_record_format_bytes(read_bytes(file), file.string());
 }
 
-Motion parse_record(std::string_view bytes, std::string_view name_view, const RecordOptions& options) {
-  const std::string name(name_view);
+Motion parse_record(std::string_view file_bytes, std::string_view name_view, const RecordOptions& options) {
+  // A file name that is not UTF-8 is carried escaped (it reaches traces and JSON outputs).
+  const std::string name = utf8_or_escaped(name_view);
+  // A leading UTF-8 byte-order mark (Excel's "CSV UTF-8", some editors) is skipped by every
+  // reader; the provenance hash stays the hash of the file as it is.
+  const std::string_view bytes = strip_utf8_bom(file_bytes);
   const std::string fmt_name =
       options.format == "auto" || options.format.empty() ? detect_record_format_bytes(bytes, name)
                                                          : options.format;
   for (const auto& r : kReaders) {
     if (fmt_name != r.name) continue;
     Motion m = r.parse(bytes, name, options);
+    if (bytes.size() != file_bytes.size()) m.provenance().sha256 = sha256_hex(file_bytes);
     if (!component_from_caller(m, fmt_name, options)) check_component(m, fmt_name, options, name);
     return m;
   }
@@ -143,7 +155,7 @@ Motion parse_record(std::string_view bytes, std::string_view name_view, const Re
 Motion read_record(const std::filesystem::path& file, const RecordOptions& options) {
   Motion m = parse_record(read_bytes(file), file.string(), options);
   // A record file is user input: an implausible time step is refused here (fail closed).
-  check_record_dt(m.dt(), file.string());
+  check_record_dt(m.dt(), utf8_or_escaped(file.string()));
   return m;
 }
 

@@ -22,7 +22,11 @@
 #include "runsafe/ground.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/output_file.hpp"
+#include "runsafe/batch.hpp"
+#include "runsafe/hash.hpp"
+#include "runsafe/plain_text.hpp"
 #include "runsafe/plausibility.hpp"
+#include "runsafe/text.hpp"
 #include "runsafe/records.hpp"
 #include "../../plugins/common/limit_block.hpp"
 #include "test_support.hpp"
@@ -482,4 +486,154 @@ TEST_CASE("D3: the plugins' limit-block reader refuses a duplicate key in JSON p
                     Catch::Contains("limit.values: duplicate key"));
   CHECK_THROWS_WITH(plugin_common::parse_block(R"({"a": {"x": 1, "x": 2}})"), Catch::Contains("limit.x: duplicate"));
   CHECK_NOTHROW(plugin_common::parse_block(R"({"a": {"x": 1}, "b": {"x": 2}})"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// D5, D6, D12: confined paths, printable excerpts, UTF-8 and BOM
+// ---------------------------------------------------------------------------------------------
+
+namespace {
+// Runs a batch of `csv` (written to dir/sub/in.csv) and returns the run with the CSV output.
+Run batch_run(const fs::path& dir, const std::string& csv, const std::string& extra = "") {
+  fs::create_directories(dir / "sub");
+  write(dir / "sub" / "in.csv", csv);
+  return run_cli(fmt::format("batch --builtin-plugins -q {} --out-csv {} --out-jsonl {} {}",
+                             q(dir / "sub" / "in.csv"), q(dir / "out.csv"), q(dir / "out.jsonl"), extra),
+                 dir);
+}
+}  // namespace
+
+TEST_CASE("D5: a batch motion outside the CSV's directory is refused without reading or echoing it") {
+  const fs::path d = scratch("confine_batch");
+  write(d / "secret.txt", "TOPSECRET root:x:0:0:root:/root:/bin/bash\n");
+  fs::create_directories(d / "sub");
+  fs::create_symlink(d / "secret.txt", d / "sub" / "link.txt");
+  const std::string csv = fmt::format(
+      "id,T_eq,ground_class,level,edition,motion\nup,0.8,,,,../secret.txt\nabs,0.8,,,,{}\n"
+      "link,0.8,,,,link.txt\nzero,0.8,,,,/dev/zero\nok,0.8,G3,L1,,\n",
+      (d / "secret.txt").string());
+  const Run r = batch_run(d, csv);
+  const std::string out = slurp(d / "out.csv") + slurp(d / "out.jsonl");
+  INFO(out);
+  CHECK(r.rc == 1);  // the G3 row fails (a failure outranks the error rows)
+  CHECK(out.find("TOPSECRET") == std::string::npos);
+  CHECK(out.find("root:x") == std::string::npos);
+  CHECK_THAT(out, Catch::Contains("leaves the directory") && Catch::Contains("absolute path is not allowed"));
+  CHECK(out.find(",ok,") != std::string::npos);
+
+  // Explicitly allowed: the file is read (it is not a record, so an error, still no verbatim line).
+  const Run a = batch_run(d, "id,T_eq,ground_class,level,edition,motion\nup,0.8,,,,../secret.txt\n",
+                          "--allow-motion-outside");
+  const std::string out2 = slurp(d / "out.csv");
+  CHECK_THAT(out2, !Catch::Contains("leaves the directory"));
+  CHECK(out2.find("root:x:0:0:root:/root:/bin/bash") == std::string::npos);
+}
+
+TEST_CASE("D5: a ground class's file: may not leave its directory; a hash mismatch shows no full hash") {
+  const fs::path d = scratch("confine_ground");
+  fs::copy(test::source_path("ground_classes"), d / "g", fs::copy_options::recursive);
+  std::string g = slurp(d / "g" / "G3.yaml");
+  const auto at = g.find("file: motions/");
+  REQUIRE(at != std::string::npos);
+  std::string escaped = g;
+  escaped.replace(at, std::string("file: motions/").size(), "file: ../../g/motions/");
+  write(d / "g" / "G3.yaml", escaped);
+  CHECK_THROWS_WITH(GroundCatalog::load_file(d / "g" / "G3.yaml"),
+                    Catch::Contains("G3.yaml:") && Catch::Contains("leaves the directory"));
+
+  // A motion file whose content changed: the message gives the expected hash, not the file's.
+  write(d / "g" / "G3.yaml", g);
+  const GroundClass gc = GroundCatalog::load_file(d / "g" / "G3.yaml");
+  const auto& ref = gc.level("L1").motions.at(0);
+  std::string csv = slurp(ref.file);
+  csv += "# appended\n";
+  write(ref.file, csv);
+  const std::string actual = sha256_file(ref.file);
+  try {
+    (void)gc.level("L1").load_motions();
+    FAIL("no mismatch reported");
+  } catch (const Error& e) {
+    CHECK_THAT(e.what(), Catch::Contains("SHA-256 mismatch") && Catch::Contains(ref.sha256));
+    CHECK(std::string(e.what()).find(actual) == std::string::npos);
+  }
+}
+
+TEST_CASE("D5: a record that is not a regular file (/dev/zero, a directory) is refused at once") {
+  CHECK_THROWS_WITH(read_record("/dev/zero"), Catch::Contains("not a regular file"));
+  CHECK_THROWS_WITH(read_record(test::source_path("tests")), Catch::Contains("not a regular file"));
+}
+
+TEST_CASE("D5: an error excerpt of a file is short and printable") {
+  PlainTextOptions o;
+  o.dt = 0.01;
+  try {
+    (void)parse_plain_text("\x1b[31mroot:x:0:0:root:/root:/bin/bash\n1\n2\n", "x.txt", o);
+    FAIL("accepted");
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    INFO(m);
+    CHECK(m.find('\x1b') == std::string::npos);
+    CHECK(m.find("/root:/bin/bash") == std::string::npos);
+    CHECK_THAT(m, Catch::Contains("\\x1B"));
+  }
+}
+
+TEST_CASE("D6: a Shift-JIS record file name in one batch row fails alone, outputs stay UTF-8") {
+  const fs::path d = scratch("sjis");
+  fs::create_directories(d / "sub");
+  const std::string sjis = "\x93\x8c\x8b\x9e.AT2";  // 東京 in Shift-JIS
+  write(d / "sub" / sjis, peer_at2_of_demo("0.01"));
+  const Run r = batch_run(d, "id,T_eq,ground_class,level,edition,motion\ntokyo,0.8,,,," + sjis +
+                                 "\nlatin\xE9,0.8,G3,L1,,\n");
+  INFO(r.err);
+  CHECK((r.rc == 0 || r.rc == 1));  // both rows decided: nothing aborted
+  const std::string jl = slurp(d / "out.jsonl");
+  std::istringstream lines(jl);
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    CHECK(first_invalid_utf8(line) == std::string_view::npos);
+    ++n;
+  }
+  CHECK(n == 2);
+  CHECK_THAT(jl, Catch::Contains("\\\\x93\\\\x8C") && Catch::Contains("latin\\\\xE9"));
+}
+
+TEST_CASE("D12: a leading UTF-8 byte-order mark is skipped by the record, batch and YAML readers") {
+  const std::string bom = "\xEF\xBB\xBF";
+  const std::string knet = slurp(test::source_path("tests/fuzz/corpus/knet/knet.NS"));
+  const Motion a = parse_record(knet, "knet.NS"), b = parse_record(bom + knet, "bom.NS");
+  CHECK(b.provenance().format == a.provenance().format);
+  CHECK(b.size() == a.size());
+  const BatchInput in = parse_batch_csv(bom + "id,T_eq,ground_class\nb1,0.8,G3\n");
+  CHECK(in.rows.size() == 1);
+  const fs::path d = scratch("bom_yaml");
+  write(d / "set.yaml", bom + slurp(test::source_path("motion_sets/paper11.yaml")));
+  CHECK_NOTHROW(load_motion_set(d / "set.yaml"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// D11 and the minor list: batch CSV
+// ---------------------------------------------------------------------------------------------
+
+TEST_CASE("D11: a quoted field with embedded newlines is one row, not phantom rows") {
+  const BatchInput in = parse_batch_csv(
+      "id,T_eq,ground_class,notes\nb1,0.8,G3,\"first line\nb2,0.9,G3,looks like a row\"\nb3,1.0,G3,x\n");
+  REQUIRE(in.rows.size() == 2);
+  CHECK(in.rows[0].id == "b1");
+  CHECK(in.rows[1].id == "b3");
+  CHECK(in.rows[1].line == 4);  // line numbers count the embedded newline
+  CHECK(in.invalid.empty());
+  CHECK_THROWS_WITH(parse_batch_csv("id,T_eq,ground_class,notes\nb1,0.8,G3,\"never closed\nb2,0.9,G3,x\n"),
+                    Catch::Contains(":2:") && Catch::Contains("never closed"));
+}
+
+TEST_CASE("minor: an id starting with = + - @ is neutralised in the CSV output") {
+  const fs::path d = scratch("formula");
+  batch_run(d, "id,T_eq,ground_class,level,edition\n\"=HYPERLINK(\"\"http://x\"\")\",0.8,G3,L1,\n@cmd,0.8,G3,L1,\n");
+  const std::string out = slurp(d / "out.csv");
+  INFO(out);
+  CHECK_THAT(out, Catch::Contains(",'@cmd,") && Catch::Contains("\"'=HYPERLINK("));
+  CHECK(out.find(",=HYPERLINK") == std::string::npos);
+  CHECK(out.find(",\"=HYPERLINK") == std::string::npos);
 }

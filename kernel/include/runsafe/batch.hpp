@@ -89,9 +89,15 @@ class BatchRunner {
                    const std::function<void(std::size_t, std::size_t)>& on_progress = {});
   /// Forgets the verdicts of earlier runs (the engine's own cache is separate).
   void clear() { verdicts_.clear(); motions_.clear(); }
+  /// Lets a row's `motion` name any file (absolute, `..`, symlinks out of the CSV's directory).
+  /// Off by default: a CSV may only name files below its own directory (docs/security.md).
+  void allow_motion_outside(bool allow) { allow_outside_ = allow; }
 
  private:
+  static constexpr std::size_t kMaxCachedMotions = 64;
+  static constexpr std::size_t kMaxCachedVerdicts = 4096;
   Engine& engine_;
+  bool allow_outside_ = false;
   std::unordered_map<std::string, std::shared_ptr<const BatchVerdict>> verdicts_;  // request key
   std::map<std::string, std::shared_ptr<const Motion>> motions_;    // motion file → motion
 };

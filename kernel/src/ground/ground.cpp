@@ -12,6 +12,7 @@
 #include <set>
 
 #include "../strict_yaml.hpp"
+#include "runsafe/confine.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/hash.hpp"
 #include "runsafe/units.hpp"
@@ -249,7 +250,11 @@ GroundLevel read_level(const Reader& r, const YAML::Node& n, const std::string& 
     const std::string lctx = fmt::format("{} {}", mctx, d.label);
     if (!labels.insert(d.label).second) r.fail(m["label"], lctx, "duplicate motion label");
     const std::string rel = r.text(m, "file", lctx);
-    d.file = std::filesystem::path(rel).is_absolute() ? std::filesystem::path(rel) : base / rel;
+    try {  // below the class file's directory, a regular file (no ../, absolute or symlink escape)
+      d.file = resolve_confined(base, rel);
+    } catch (const Error& x) {
+      r.fail(m["file"], lctx, fmt::format("motion file {}", x.what()));
+    }
     d.sha256 = r.text(m, "sha256", lctx);
     if (!is_hex64(d.sha256))
       r.fail(m["sha256"], lctx,
@@ -392,9 +397,11 @@ std::vector<Motion> GroundLevel::load_motions() const {
     const std::string h = sha256_file(d.file);
     if (h != d.sha256)
       throw Error(
-          fmt::format("{}: SHA-256 mismatch for design motion {} (file has {}, the ground-class "
-                      "file expects {}); the file was changed or the YAML is out of date",
-                      d.file.string(), d.label, h, d.sha256));
+          // Only a short prefix of the file's hash: enough to tell versions apart, not a way
+          // to learn the hash of a file.
+          fmt::format("{}: SHA-256 mismatch for design motion {} (the ground-class file expects "
+                      "{}, the file's hash starts {}…); the file was changed or the YAML is out of date",
+                      d.file.string(), d.label, d.sha256, h.substr(0, 8)));
     Motion m = read_motion_csv(d.file);
     m.provenance().sha256 = h;
     m.provenance().station = d.label;

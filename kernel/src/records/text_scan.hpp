@@ -61,7 +61,7 @@ inline std::string upper(std::string_view s) {
 }
 
 /// Printable-ASCII copy of `s` for messages and provenance (other bytes as '?'); at most `max` chars.
-inline std::string printable(std::string_view s, std::size_t max = 60) {
+inline std::string printable(std::string_view s, std::size_t max = 32) {
   std::string o;
   for (char c : s) {
     if (o.size() >= max) {

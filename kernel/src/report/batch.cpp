@@ -14,7 +14,9 @@
 
 #include "runsafe/error.hpp"
 #include "runsafe/records.hpp"
+#include "runsafe/confine.hpp"
 #include "runsafe/output_file.hpp"
+#include "runsafe/text.hpp"
 
 namespace runsafe {
 
@@ -76,7 +78,11 @@ bool split_csv(std::string_view line, std::vector<std::string>& out, std::string
   return true;
 }
 
-std::string json_escape(std::string_view s) {
+std::string json_escape(std::string_view raw) {
+  // Text that is not UTF-8 (a Shift-JIS file name, a Latin-1 id) is carried with \xHH escapes:
+  // JSON must be UTF-8, and one such row must not abort the whole batch.
+  const std::string valid = utf8_or_escaped(raw);
+  const std::string_view s = valid;
   std::string o;
   o.reserve(s.size() + 2);
   for (unsigned char c : s) {
@@ -101,7 +107,12 @@ std::string jstr(std::string_view s) {
 }
 std::string jnum(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string("null"); }
 
-std::string csv_field(const std::string& s) {
+std::string csv_field(const std::string& raw) {
+  std::string s = utf8_or_escaped(raw);
+  // A field starting with = + - @ (or a tab/CR) is a formula to a spreadsheet: neutralised with a
+  // leading apostrophe (OWASP "CSV injection"); the JSON lines keep the text as it is.
+  if (!s.empty() && (s[0] == '=' || s[0] == '+' || s[0] == '-' || s[0] == '@' || s[0] == '\t' || s[0] == '\r'))
+    s.insert(s.begin(), '\'');
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string q = "\"";
   for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
@@ -184,12 +195,31 @@ BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path&
   std::fill(std::begin(col), std::end(col), -1);
   std::size_t ncols = 0;
   bool have_header = false;
-  std::size_t line_no = 0, pos = 0;
+  // A leading UTF-8 byte-order mark (Excel's "CSV UTF-8") is skipped.
+  const std::size_t start = text.size() - strip_utf8_bom(text).size();
+  std::size_t line_no = 0, pos = start, next_line = 1;
   while (pos <= text.size()) {
-    const std::size_t e = std::min(text.find('\n', pos), text.size());
+    // One CSV record: up to a newline outside quotes (RFC 4180: a quoted field may span lines,
+    // so a multi-line note is one row, never phantom rows).
+    std::size_t e = pos;
+    bool in_quotes = false;
+    std::size_t newlines = 0;
+    for (; e < text.size(); ++e) {
+      const char c = text[e];
+      if (c == '"') in_quotes = !in_quotes;
+      else if (c == '\n') {
+        if (!in_quotes) break;
+        ++newlines;
+      }
+    }
+    line_no = next_line;
+    next_line += newlines + 1;
+    if (in_quotes)
+      throw InputError(fname, line_no,
+                       "a quoted field opened on this line is never closed (unterminated '\"'); "
+                       "nothing was assessed");
     const std::string_view line(text.data() + pos, e - pos);
     pos = e + 1;
-    ++line_no;
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') {
       if (e >= text.size()) break;
@@ -231,14 +261,16 @@ BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path&
     if (!split_csv(line, f, why)) {
       bad(why);
     } else if (f.size() != ncols) {
-      if (col[c_id] >= 0 && static_cast<std::size_t>(col[c_id]) < f.size()) r.id = f[col[c_id]];
+      if (col[c_id] >= 0 && static_cast<std::size_t>(col[c_id]) < f.size()) r.id = utf8_or_escaped(f[col[c_id]]);
       bad(fmt::format("expected {} fields (as in the header), got {}", ncols, f.size()));
     } else {
       auto get = [&](int c) { return c >= 0 ? f[static_cast<std::size_t>(c)] : std::string(); };
-      r.id = get(col[c_id]);
-      r.ground_class = get(col[c_ground]);
-      r.level = get(col[c_level]);
-      r.edition = get(col[c_edition]);
+      // Text that is not UTF-8 is carried escaped (it reaches traces and JSON); the motion column
+      // keeps its bytes, since it names a file (shown escaped).
+      r.id = utf8_or_escaped(get(col[c_id]));
+      r.ground_class = utf8_or_escaped(get(col[c_ground]));
+      r.level = utf8_or_escaped(get(col[c_level]));
+      r.edition = utf8_or_escaped(get(col[c_edition]));
       r.motion = get(col[c_motion]);
       const std::string teq = get(col[c_teq]);
       double v = 0.0;
@@ -247,7 +279,7 @@ BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path&
         bad("column id: empty (every row needs an id)");
       } else if (teq.empty() || res.ec != std::errc() || res.ptr != teq.data() + teq.size() ||
                  !std::isfinite(v) || !(v > 0.0)) {
-        bad(fmt::format("column T_eq: expected a period in s > 0, got \"{}\"", teq));
+        bad(fmt::format("column T_eq: expected a period in s > 0, got \"{}\"", printable_excerpt(teq)));
       } else if (r.ground_class.empty() && r.motion.empty()) {
         bad("column ground_class: empty (give a ground class such as G3, or a motion file)");
       } else {
@@ -263,6 +295,7 @@ BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path&
 }
 
 BatchInput read_batch_csv(const std::filesystem::path& file) {
+  require_regular_file(file, kMaxBatchBytes, "batch");
   note_input_file(file);  // no output of this run may replace it
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), 0, "cannot open the batch file");
@@ -312,6 +345,9 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
       key += std::to_string(std::bit_cast<std::uint64_t>(row.teq_s));
       key += '\x1f';
       key += row.motion;
+      // Bounded memory (each verdict holds its trace, ~12 kB): past the cap the reuse table starts
+      // afresh; rows still stream out one by one (the engine's response cache stays).
+      if (verdicts_.size() >= kMaxCachedVerdicts) verdicts_.clear();
       auto it = verdicts_.find(key);
       if (it == verdicts_.end()) {
         auto bv = std::make_shared<BatchVerdict>();
@@ -321,16 +357,18 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
         rq.teq_s = row.teq_s;
         bool ok = true;
         if (!row.motion.empty()) {
-          const std::filesystem::path p =
-              std::filesystem::path(row.motion).is_absolute() ? std::filesystem::path(row.motion) : base / row.motion;
-          auto mit = motions_.find(p.string());
+          if (motions_.size() >= kMaxCachedMotions) motions_.clear();  // bounded memory
+          auto mit = motions_.find(row.motion);
           try {
+            // Below the CSV's directory and a regular file, unless the user allowed more; the
+            // file's content never reaches the message (D5).
+            const std::filesystem::path p = resolve_confined(base, row.motion, allow_outside_);
             if (mit == motions_.end())
-              mit = motions_.emplace(p.string(), std::make_shared<const Motion>(read_record(p, {}))).first;
+              mit = motions_.emplace(row.motion, std::make_shared<const Motion>(read_record(p, {}))).first;
             rq.motion = *mit->second;
           } catch (const std::exception& e) {
             bv->verdict.status = VerdictStatus::error;
-            bv->verdict.message = fmt::format("motion file '{}': {}", row.motion, e.what());
+            bv->verdict.message = fmt::format("motion file '{}': {}", utf8_or_escaped(row.motion), e.what());
             ok = false;
           }
         } else {
@@ -370,8 +408,10 @@ std::string batch_csv_header() {
 
 void append_batch_csv_line(std::string& o, const BatchResult& r) {
   fmt::format_to(std::back_inserter(o), "{},", r.line);
-  if (r.id.find_first_of(",\"\n\r") == std::string::npos)
-    o += r.id;
+  const char c0 = r.id.empty() ? 'x' : r.id[0];
+  if (r.id.find_first_of(",\"\n\r") == std::string::npos && c0 != '=' && c0 != '+' && c0 != '-' && c0 != '@' &&
+      c0 != '\t')
+    o += r.id;  // the hot path: nothing to quote or neutralise
   else
     o += csv_field(r.id);
   o += ',';

@@ -1,0 +1,29 @@
+#pragma once
+/// \file confine.hpp  Data paths written inside data files (a batch row's `motion`, a ground
+/// class's `file:`) are resolved against the directory of the file that names them and may not
+/// leave it: no absolute path, no `..` out of it, no symbolic link pointing outside, and only a
+/// regular file (not a directory, device or FIFO). Otherwise a CSV or YAML file could make
+/// runsafe read, hash or quote any file of the machine (`../../etc/passwd`, `/dev/zero`).
+/// Callers that must reach outside (the user asked explicitly) pass `allow_outside`.
+#include <filesystem>
+#include <string>
+
+namespace runsafe {
+
+/// Resolves `written` (as written in the data file) against `base_dir`. Throws Error with a
+/// message that says why it was refused; never reads the file. Returns base_dir / written.
+std::filesystem::path resolve_confined(const std::filesystem::path& base_dir, const std::string& written,
+                                       bool allow_outside = false);
+
+/// Throws InputError(file, 0, …) unless `file` is a regular file of at most `max_bytes`;
+/// `what` names the kind of file ("record", "batch file").
+void require_regular_file(const std::filesystem::path& file, std::uintmax_t max_bytes, const std::string& what);
+
+/// Largest record file read [bytes] (512 MiB: about 25 million samples as text).
+inline constexpr std::uintmax_t kMaxRecordBytes = 512ull << 20;
+/// Largest batch CSV file read [bytes] (1 GiB; rows are streamed).
+inline constexpr std::uintmax_t kMaxBatchBytes = 1ull << 30;
+/// Largest trace JSON or design-motion CSV read [bytes].
+inline constexpr std::uintmax_t kMaxTraceBytes = 64ull << 20;
+
+}  // namespace runsafe
