@@ -624,8 +624,14 @@ TEST_CASE("D11: a quoted field with embedded newlines is one row, not phantom ro
   CHECK(in.rows[1].id == "b3");
   CHECK(in.rows[1].line == 4);  // line numbers count the embedded newline
   CHECK(in.invalid.empty());
-  CHECK_THROWS_WITH(parse_batch_csv("id,T_eq,ground_class,notes\nb1,0.8,G3,\"never closed\nb2,0.9,G3,x\n"),
-                    Catch::Contains(":2:") && Catch::Contains("never closed"));
+  // A quote that is never closed: that line alone is invalid, the next rows are read as usual.
+  const BatchInput u = parse_batch_csv("id,T_eq,ground_class,notes\nb1,0.8,G3,\"never closed\nb2,0.9,G3,x\n");
+  REQUIRE(u.invalid.size() == 1);
+  CHECK(u.invalid[0].line == 2);
+  CHECK_THAT(u.invalid[0].message, Catch::Contains("unterminated"));
+  REQUIRE(u.rows.size() == 1);
+  CHECK(u.rows[0].id == "b2");
+  CHECK(u.rows[0].line == 3);
 }
 
 TEST_CASE("minor: an id starting with = + - @ is neutralised in the CSV output") {

@@ -212,12 +212,14 @@ BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path&
         ++newlines;
       }
     }
+    if (in_quotes) {
+      // Never closed: the row cannot span lines, so it is this physical line alone (reported
+      // invalid as "unterminated quoted field"), and the rows after it are read as usual.
+      e = std::min(text.find('\n', pos), text.size());
+      newlines = 0;
+    }
     line_no = next_line;
     next_line += newlines + 1;
-    if (in_quotes)
-      throw InputError(fname, line_no,
-                       "a quoted field opened on this line is never closed (unterminated '\"'); "
-                       "nothing was assessed");
     const std::string_view line(text.data() + pos, e - pos);
     pos = e + 1;
     const std::string t = trim(line);
