@@ -49,8 +49,9 @@ void BM_Single40s(benchmark::State& state) {
     benchmark::DoNotOptimize(res.max_ratio);
   }
   state.counters["steps"] = static_cast<double>(steps);
-  state.counters["ns_per_step"] = benchmark::Counter(static_cast<double>(steps) * state.iterations(),
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_step"] =
+      benchmark::Counter(static_cast<double>(steps) * state.iterations(),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_Single40s)->Unit(benchmark::kMillisecond);
 
@@ -65,23 +66,30 @@ void BM_Throughput(benchmark::State& state) {
     std::vector<std::thread> pool;
     for (unsigned t = 0; t < nt; ++t)
       pool.emplace_back([&] {
-        for (int i = 0; i < per_thread; ++i) benchmark::DoNotOptimize(model->simulate(r, {}).max_ratio);
+        for (int i = 0; i < per_thread; ++i)
+          benchmark::DoNotOptimize(model->simulate(r, {}).max_ratio);
       });
     for (auto& th : pool) th.join();
   }
-  state.counters["simulations_per_s"] =
-      benchmark::Counter(static_cast<double>(nt * per_thread) * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["simulations_per_s"] = benchmark::Counter(
+      static_cast<double>(nt * per_thread) * state.iterations(), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Throughput)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Throughput)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 void BM_DerivePaper11Multibody(benchmark::State& state) {
   const std::filesystem::path records = std::filesystem::path(RUNSAFE_SHARED_DIR) / "records";
   if (!std::filesystem::exists(records)) return state.SkipWithError("../shared/records not found");
   const auto model = multibody();
   if (!model) return state.SkipWithError("multibody plugin not built in");
-  const auto set = load_motion_set(std::filesystem::path(RUNSAFE_SOURCE_DIR) / "motion_sets/paper11.yaml");
-  const auto prepared =
-      prepare_motion_set(set, records, std::filesystem::path(RUNSAFE_SOURCE_DIR) / "ground_classes");
+  const auto set =
+      load_motion_set(std::filesystem::path(RUNSAFE_SOURCE_DIR) / "motion_sets/paper11.yaml");
+  const auto prepared = prepare_motion_set(
+      set, records, std::filesystem::path(RUNSAFE_SOURCE_DIR) / "ground_classes");
   std::vector<Motion> motions;
   std::vector<std::string> labels;
   for (const auto& m : prepared.motions) {
@@ -113,7 +121,11 @@ void BM_DerivePaper11Multibody(benchmark::State& state) {
   state.counters["mean_cov_si"] = d.mean_si_cov;
   state.counters["mean_cov_pv"] = d.mean_pv_cov;
 }
-BENCHMARK(BM_DerivePaper11Multibody)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_DerivePaper11Multibody)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
 

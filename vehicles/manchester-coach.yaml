@@ -63,11 +63,11 @@ parameters:
     source: "per bogie, linear beyond the clearance: not in the Manchester set (not found)"
     alternatives: ["1.0e6", "2.0e7"]
   contact_stiffness:
-    value: 1.0e9
+    value: 3.0e8
     unit: N/m
     status: assumption
-    source: "linear normal wheel/rail stiffness per wheel, the order of a linearised Hertz contact at about 55 kN (Zhai's constant, unverified recollection); a tensionless penalty spring as in Dinh et al. (summarised in Nonlinear Dyn. 2016)"
-    alternatives: ["3.0e8", "1.0e8", "Hertz N = K d^1.5"]
+    source: "linear normal wheel/rail stiffness per wheel, a tensionless penalty spring as in Dinh et al. (summarised in Nonlinear Dyn. 2016); below a linearised Hertz contact (about 1e9 N/m at 55 kN with Zhai's constant, unverified) to allow a 2 ms step: with 1e9 N/m and a 1 ms step the sinusoidal limit amplitudes at 0.3-4 Hz change by less than 0.4 % (docs/vehicle-models.md 5.4)"
+    alternatives: ["1.0e9 (linearised Hertz)", "1.0e8", "Hertz N = K d^1.5"]
   contact_damping_ratio:
     value: 0.1
     unit: "-"
@@ -99,16 +99,16 @@ parameters:
     source: "S1002 flange height (unverified recollection); the flange is a vertical wall in the wheel frame (Miura et al., JSCE 1997, vertical wheel flanges)"
     alternatives: ["0.030", "0.025"]
   flange_stiffness:
-    value: 1.0e9
+    value: 3.0e8
     unit: N/m
     status: assumption
     source: "lateral flange/rail contact stiffness per wheel, taken equal to the tread contact stiffness"
-    alternatives: ["1.46e7 (Cooperrider deadband spring, unverified)", "1.0e8"]
+    alternatives: ["1.0e9", "1.46e7 (Cooperrider deadband spring, unverified)", "1.0e8"]
   creep_coefficient:
     value: 1.0e7
     unit: N
     status: assumption
-    source: "Kalker linear theory lateral coefficient f22 = G c^2 C22 at the static wheel load: G = 82 GPa (CONTACT Manchester example), C22 = 3.67 (Kalker's table at a/b = 1, nu = 0.25, via OpenVSD), c^2 = 3.4e-5 m2 from a circular Hertz contact (E = 207 GPa, nu = 0.27 per OpenVSD, effective radius sqrt(0.46 x 0.30 m) with an unverified 300 mm rail head radius) -> 1.03e7 N; scaled with (N/N0)^(2/3)"
+    source: "Kalker linear theory lateral coefficient f22 = G c^2 C22 at the static wheel load: G = 82 GPa (CONTACT Manchester example), C22 = 3.67 (Kalker's table at a/b = 1, nu = 0.25, via OpenVSD), c^2 = 3.4e-5 m2 from a circular Hertz contact (E = 207 GPa, nu = 0.27 per OpenVSD, effective radius sqrt(0.46 x 0.30 m) with an unverified 300 mm rail head radius) -> 1.03e7 N, kept constant (the growth of the contact area with the load is neglected; the force saturates at mu N)"
     alternatives: ["5.0e6", "2.0e7"]
   friction_coefficient:
     value: 0.3
@@ -125,4 +125,4 @@ parameters:
   lift_limit: {value: 0.025, unit: m, status: sourced, source: "Luo 2008 §3.3: 25 mm vertical wheel/rail displacement"}
   lateral_limit: {value: 0.070, unit: m, status: sourced, source: "Luo 2008 §3.2 and Fig. 4: +-70 mm lateral wheel tread centre/rail displacement"}
   gravity: {value: 9.80665, unit: m/s2, status: sourced, source: "standard gravity"}
-  max_step: {value: 1.0e-3, unit: s, status: numerical, source: "largest RK4 step; the criteria change by < 0.5 % from 2 ms to 0.125 ms (test \"the peaks converge with the step\", docs/vehicle-models.md)"}
+  max_step: {value: 2.0e-3, unit: s, status: numerical, source: "largest RK4 step; the criteria change by < 0.5 % from 2 ms to 0.125 ms (test \"the peaks converge with the step\", docs/vehicle-models.md)"}

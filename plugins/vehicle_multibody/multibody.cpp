@@ -347,8 +347,9 @@ MbVector MultibodyModel::forces(const MbVector& q, const MbVector& v, double ua,
                  vcz = v[W + 1] + v[W + 2] * G.rx;  // wheel material at crown
     auto tangential = [&](double N, double tx, double tz) {
       if (f22_ <= 0.0 || mu <= 0.0 || N <= 0.0) return;
-      const double f = f22_ * std::cbrt((N / nwheels_) / n0_wheel_ * (N / nwheels_) / n0_wheel_);
-      const double F = creep(f, tx * vcx + tz * vcz, V, mu, N);
+      // Kalker's coefficient at the static load (its growth with the contact area is neglected;
+      // the saturation at μN bounds the force as the wheel unloads)
+      const double F = creep(f22_, tx * vcx + tz * vcz, V, mu, N);
       Q[W] += F * tx;
       Q[W + 1] += F * tz;
       Q[W + 2] += G.rx * F * tz - G.rz * F * tx;

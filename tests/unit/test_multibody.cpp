@@ -3,10 +3,12 @@
 // the rigid limit against rigid-rocking, the quasi-static effective CG height, the sinusoidal
 // limit curve's shape, the vehicle file reader and the plugin interface.
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <stdexcept>
@@ -311,6 +313,7 @@ TEST_CASE("energy is conserved without dampers and contact loss, to RK4's order"
 
 TEST_CASE("the peaks converge with the step, also with contact loss and flange contact") {
   MultibodyParameters p = coach();
+  const double default_step = p.max_step;
   // 0.3 Hz near the lift limit: the wheel lifts, lands and the flange touches several times
   const RailMotion r = sine(2.15, 0.3, 0.01, 40.0);
   std::vector<double> lift, lat;
@@ -337,10 +340,10 @@ TEST_CASE("the peaks converge with the step, also with contact loss and flange c
     text += fmt::format(" h={:g} ms: lift {:.4f} mm, lateral {:.4f} mm;", steps[i] * 1e3,
                         lift[i] * 1e3, lat[i] * 1e3);
   WARN("step convergence (0.3 Hz, 2.15 m/s2, 40 s):" << text);
-  // the default step (1 ms) is within 1 % of the finest step, and 2 ms within 2 %
-  CHECK(std::abs(lift[1] - ref_l) < 0.01 * ref_l);
-  CHECK(std::abs(lat[1] - ref_y) < 0.01 * ref_y);
-  CHECK(std::abs(lift[0] - ref_l) < 0.02 * ref_l);
+  // the default step (2 ms) is within 1 % of the finest step
+  CHECK(default_step == 2e-3);
+  CHECK(std::abs(lift[0] - ref_l) < 0.01 * ref_l);
+  CHECK(std::abs(lat[0] - ref_y) < 0.01 * ref_y);
 }
 
 TEST_CASE(
@@ -434,4 +437,34 @@ TEST_CASE("multibody through the plugin interface: criteria, early stop, thread 
   t.join();
   CHECK(other.max_ratio == full.max_ratio);
   CHECK_THROWS_AS(model->simulate(RailMotion{{1.0}, {}, {}, 0.01}, {}), std::invalid_argument);
+}
+
+TEST_CASE("runsafe simulate writes histories, the figure and the cross-section sketch") {
+  const auto dir =
+      std::filesystem::temp_directory_path() / fmt::format("runsafe-sim-{}", ::getpid());
+  std::filesystem::create_directories(dir);
+  const std::string prefix = (dir / "sim").string();
+  const std::string cmd = fmt::format(
+      "\"{}\" simulate --vehicle multibody --ground G3 --teq 0.8 --scale 1.5 "
+      "--out \"{}\" > \"{}\" 2>&1",
+      RUNSAFE_CLI, prefix, (dir / "out.txt").string());
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  std::ifstream csv(prefix + ".csv");
+  std::string header;
+  std::getline(csv, header);
+  CHECK(header.rfind("time_s,rail_acceleration_mps2,rail_displacement_m,car_body_roll_rad", 0) ==
+        0);
+  std::size_t rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  CHECK(rows > 1000);
+  std::ifstream svg(prefix + ".svg"), sec(prefix + "-section.svg");
+  const std::string s((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  CHECK(s.find("limit 25") != std::string::npos);  // the lift limit is drawn [mm]
+  CHECK(s.find("limit -70") != std::string::npos);
+  CHECK(sec.good());
+  // bad input: both sources, or neither
+  const std::string bad =
+      fmt::format("\"{}\" simulate --teq 0.8 --out \"{}\" > /dev/null 2>&1", RUNSAFE_CLI, prefix);
+  CHECK(std::system(bad.c_str()) != 0);
+  std::filesystem::remove_all(dir);
 }
