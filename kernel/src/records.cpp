@@ -100,6 +100,25 @@ void check_component(const Motion& m, const std::string& fmt_name, const RecordO
 
 }  // namespace
 
+namespace {
+// Every NIED, PEER, JMA, COSMOS and eqsig file ends its data with a line break. Without one, the
+// file was cut, possibly inside its last value ("2906" -> "29" still matches the declared count
+// and silently changes the record): refused, with the last line named.
+void require_final_line_break(std::string_view bytes, const std::string& fmt_name, const std::string& name) {
+  // eqsig txt files are written without a final line break (eqsig test motion): not checked.
+  if (fmt_name == "plain" || fmt_name == "eqsig-txt" || bytes.empty()) return;
+  std::size_t end = bytes.size();
+  while (end > 0 && (bytes[end - 1] == '\x1a' || bytes[end - 1] == ' ' || bytes[end - 1] == '\t')) --end;
+  if (end > 0 && (bytes[end - 1] == '\n' || bytes[end - 1] == '\r')) return;
+  std::size_t lines = 1;
+  for (char c : bytes) lines += c == '\n';
+  throw InputError(name, lines,
+                   fmt::format("{}: the file ends inside its last line (no line break after the data): "
+                               "a truncated file, possibly cut inside its last value",
+                               fmt_name));
+}
+}  // namespace
+
 std::vector<std::string> record_formats() {
   std::vector<std::string> v;
   for (const auto& r : kReaders) v.emplace_back(r.name);
@@ -144,6 +163,7 @@ Motion parse_record(std::string_view file_bytes, std::string_view name_view, con
   for (const auto& r : kReaders) {
     if (fmt_name != r.name) continue;
     Motion m = r.parse(bytes, name, options);
+    require_final_line_break(bytes, fmt_name, name);  // after the reader's own, more specific checks
     if (bytes.size() != file_bytes.size()) m.provenance().sha256 = sha256_hex(file_bytes);
     if (!component_from_caller(m, fmt_name, options)) check_component(m, fmt_name, options, name);
     return m;

@@ -643,3 +643,47 @@ TEST_CASE("minor: an id starting with = + - @ is neutralised in the CSV output")
   CHECK(out.find(",=HYPERLINK") == std::string::npos);
   CHECK(out.find(",\"=HYPERLINK") == std::string::npos);
 }
+
+// ---------------------------------------------------------------------------------------------
+// D8, D9, D13: record strictness
+// ---------------------------------------------------------------------------------------------
+
+TEST_CASE("D9: a record cut inside its last value is refused (the counts still match)") {
+  std::string knet = slurp(test::source_path("tests/fuzz/corpus/knet/knet.NS"));
+  REQUIRE(knet.back() == '\n');
+  CHECK_NOTHROW(parse_record(knet, "knet.NS"));
+  knet.resize(knet.size() - 2);  // "... 8\n" -> "... " : the last value is cut
+  CHECK_THROWS_WITH(parse_record(knet, "cut.NS"), Catch::Contains("cut.NS:") && Catch::Contains("truncated"));
+  std::string peer = peer_at2_of_demo("0.01");
+  peer.resize(peer.size() - 6);  // "5.5243" of "5.52437E-05": a value in g, 1e5 times too large
+  CHECK_THROWS_WITH(parse_record(peer, "cut.AT2"), Catch::Contains("truncated"));
+}
+
+TEST_CASE("D13: a negative or overflowing K-NET scale factor is a located error") {
+  const std::string knet = slurp(test::source_path("tests/fuzz/corpus/knet/knet.NS"));
+  for (const char* sf : {"3920(gal)/-6170801", "-3920(gal)/6170801", "1e308(gal)/1e-308"}) {
+    std::string k = knet;
+    const auto at = k.find("3920(gal)/6170801");
+    REQUIRE(at != std::string::npos);
+    k.replace(at, std::string("3920(gal)/6170801").size(), sf);
+    INFO(sf);
+    CHECK_THROWS_WITH(parse_record(k, "k.NS"), Catch::Contains("k.NS:14:") && Catch::Contains("Scale Factor"));
+  }
+}
+
+TEST_CASE("D8: a design-motion CSV's huge '# samples:' is a located error before any allocation") {
+  const fs::path d = scratch("samples");
+  const Motion m = demo_motion();
+  write_motion_csv(d / "m.csv", m, {{"note", "test"}});
+  const std::string good = slurp(d / "m.csv");
+  const auto at = good.find(fmt::format("# samples: {}", m.size()));
+  REQUIRE(at != std::string::npos);
+  for (const char* n : {"1e12", "4e18", "1e300"}) {
+    std::string bad = good;
+    bad.replace(at, fmt::format("# samples: {}", m.size()).size(), std::string("# samples: ") + n);
+    write(d / "bad.csv", bad);
+    INFO(n);
+    CHECK_THROWS_AS(read_motion_csv(d / "bad.csv"), InputError);
+    CHECK_THROWS_WITH(read_motion_csv(d / "bad.csv"), Catch::Contains("bad.csv:") && Catch::Contains("samples"));
+  }
+}

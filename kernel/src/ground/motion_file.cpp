@@ -1,11 +1,13 @@
 // The runsafe design-motion CSV: "# key: value" header lines, a column header, then t,a rows.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include "runsafe/confine.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/ground.hpp"
 #include "runsafe/output_file.hpp"
@@ -42,7 +44,9 @@ std::string MotionFileHeader::get(const std::string& key) const {
 }
 
 Motion read_motion_csv(const std::filesystem::path& file, MotionFileHeader* header_out) {
+  require_regular_file(file, kMaxTraceBytes, "design-motion");
   note_input_file(file);  // no output of this run may replace it
+  const std::uintmax_t file_bytes = std::filesystem::file_size(file);
   std::ifstream in(file, std::ios::binary);
   const std::string fname = file.string();
   if (!in) throw InputError(fname, 0, "cannot open the design-motion file");
@@ -83,6 +87,12 @@ Motion read_motion_csv(const std::filesystem::path& file, MotionFileHeader* head
                          fmt::format("header field 'samples' must be a whole number "
                                      "≥ 2, got \"{}\"",
                                      h.get("samples")));
+      // Capped before the cast (1e300 would be undefined behaviour) and before any allocation:
+      // no more samples than the file has bytes / 4 ("0,0\n" is the shortest data line).
+      if (n > static_cast<double>(std::max<std::uintmax_t>(file_bytes / 4, 2)))
+        throw InputError(fname, lineno,
+                         fmt::format("header field 'samples' = {} is more than a file of {} bytes can hold",
+                                     h.get("samples"), file_bytes));
       expected = static_cast<long long>(n);
       if (trim(line) != kColumns)
         throw InputError(

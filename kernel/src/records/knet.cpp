@@ -109,10 +109,11 @@ Motion parse_knet(std::string_view bytes, const std::string& name, const RecordO
                                  printable(sf)));
   const auto num = to_double(trim(std::string_view(sf).substr(0, gal)));
   const auto den = to_double(trim(std::string_view(sf).substr(gal + 6)));
-  if (!num || !den || *den == 0.0 || !(*num > 0.0))
+  // Both > 0 (a negative denominator would silently negate the record) and a finite quotient.
+  if (!num || !den || !(*den > 0.0) || !(*num > 0.0) || !std::isfinite(*num / *den) || !(*num / *den > 0.0))
     throw InputError(name, 14,
-                     fmt::format("K-NET: Scale Factor: expected \"<num>(gal)/<den>\" with numbers > 0, "
-                                 "got \"{}\"",
+                     fmt::format("K-NET: Scale Factor: expected \"<num>(gal)/<den>\" with numbers > 0 "
+                                 "and a finite quotient, got \"{}\"",
                                  printable(sf)));
   const double scale = *num / *den;
   std::optional<double> header_max;
