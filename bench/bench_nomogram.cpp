@@ -36,7 +36,7 @@ const Data& data() {
         const auto& lvl = c.level("L1");
         if (!lvl.motions.empty()) x.classes.push_back(lvl.load_motions());
       }
-      x.def = ResponseDefinition::of(engine.editions().at(engine.editions().default_edition()));
+      x.def = engine.editions().at(engine.editions().default_edition()).response;
       if (x.classes.empty()) x.why = "no shipped ground class has L1 design motions yet";
     } catch (const std::exception& e) {
       x.why = e.what();

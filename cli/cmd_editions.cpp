@@ -24,7 +24,7 @@ int list(const EditionsArgs& a) {
   fmt::print("editions in {}\n", c.directory().string());
   for (const auto& e : c.editions())
     fmt::print("{} {:<28} {:>5} {:>3} {:<14} {}\n", e.id == c.default_edition() ? "*" : " ", e.id,
-               e.year, to_string(e.index), e.plugin_name, e.title);
+               e.year, e.response.symbol(), e.plugin_name, e.title);
   if (!c.default_edition().empty()) fmt::print("(* default edition, from {})\n", c.defaults_file().filename().string());
   return 0;
 }
@@ -36,12 +36,11 @@ int show(const EditionsArgs& a) {
              e.title, e.document, e.publisher, e.year);
   fmt::print("file         {}\nsha256       {}\n", e.file.string(), e.file_sha256);
   fmt::print("plugin       {} (>= {})\nindex        {}\n", e.plugin_name, e.plugin_min_version,
-             to_string(e.index));
-  if (e.index == IndexKind::SI) fmt::print("SI           {}\n", e.si.describe());
-  fmt::print("structure    h = {}\ncombination  {}\nT_eq range   [{}, {}] s\n", e.structure_damping,
-             to_string(e.combination), e.teq_min, e.teq_max);
+             e.response.symbol());
+  fmt::print("response     {}\n", e.response.describe());
+  fmt::print("combination  {}\nT_eq range   [{}, {}] s\n", to_string(e.combination), e.teq_min, e.teq_max);
   fmt::print("clauses      response: {}\n             limit: {}\n             verdict: {}\n",
-             e.clause_response, e.clause_limit, e.clause_verdict);
+             e.clause("response"), e.clause("limit"), e.clause("verdict"));
   fmt::print("limit        {}\n", nlohmann::json::parse(e.limit_json).dump(2));
   fmt::print("assumptions\n");
   for (const auto& x : e.assumptions) {

@@ -13,7 +13,7 @@ class PvTable final : public Provision {
     if (config.index != "PV")
       throw std::invalid_argument("index: the pv-table plugin compares PV, the edition says '" +
                                   config.index + "'");
-    table_.configure(plugin_common::parse_block(config.limit_json), "cm/s");
+    table_.configure(plugin_common::parse_block(config.limit_json), config.unit);
   }
   LimitEvaluation limit(double teq_s) const override { return table_.evaluate(teq_s, "PV_L"); }
   std::pair<double, double> teq_range() const override { return table_.range(); }

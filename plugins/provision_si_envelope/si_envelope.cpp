@@ -14,8 +14,8 @@ class SiEnvelope final : public Provision {
     if (config.index != "SI")
       throw std::invalid_argument("index: the si-envelope plugin compares SI, the edition says '" +
                                   config.index + "'");
-    const std::string unit = config.si.normalisation == "none" ? "cm" : "cm/s";
-    table_.configure(plugin_common::parse_block(config.limit_json), unit);
+    // The unit comes from the kernel's response definition (the table must be in the same unit).
+    table_.configure(plugin_common::parse_block(config.limit_json), config.unit);
   }
   LimitEvaluation limit(double teq_s) const override { return table_.evaluate(teq_s, "SI_L"); }
   std::pair<double, double> teq_range() const override { return table_.range(); }

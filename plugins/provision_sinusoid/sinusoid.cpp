@@ -51,6 +51,9 @@ class Sinusoid final : public Provision {
     if (config.index != "SI")
       throw std::invalid_argument("index: the si-sinusoid plugin compares SI, the edition says '" +
                                   config.index + "'");
+    if (config.input_highpass_hz > 0.0)
+      throw std::invalid_argument("response.input_filter: the si-sinusoid closed form is the SI of the "
+                                  "unfiltered crest sinusoid; give input_filter: none");
     si_ = config.si;
     if (si_.spectrum != "PSV" && si_.spectrum != "SV")
       throw std::invalid_argument("si_definition.spectrum: must be PSV or SV for the closed form");
@@ -91,8 +94,7 @@ class Sinusoid final : public Provision {
     const std::string mode = pc::text(pc::required(b, "", "sinusoid_si"), "sinusoid_si");
     if (mode != "steady-state") pc::fail("sinusoid_si", "only 'steady-state' is implemented");
     unit_ = pc::text(pc::required(b, "", "unit"), "unit");
-    const std::string expected = si_.normalisation == "none" ? "cm" : "cm/s";
-    if (unit_ != expected) pc::fail("unit", "must be '" + expected + "' for this SI normalisation");
+    if (unit_ != config.unit) pc::fail("unit", "must be '" + config.unit + "' for this SI definition");
     source_ = pc::text(pc::required(b, "", "source"), "source");
   }
 

@@ -214,9 +214,11 @@ TEST_CASE("derivation on sinusoids reproduces the si-sinusoid edition for the sa
   ProvisionConfig cfg;
   cfg.edition_id = ed.id;
   cfg.index = "SI";
-  cfg.si = {spectrum_kind_name(ed.si.spectrum), ed.si.damping, ed.si.t1, ed.si.t2, ed.si.step,
-            ed.si.normalisation == SiNormalisation::per_range ? "per_range" : "none", ed.si.rule};
-  cfg.structure_damping = ed.structure_damping;
+  cfg.unit = ed.response.unit();
+  const SiDefinition& si = ed.response.si;
+  cfg.si = {spectrum_kind_name(si.spectrum), si.damping, si.t1, si.t2, si.step,
+            si.normalisation == SiNormalisation::per_range ? "per_range" : "none", si.rule};
+  cfg.structure_damping = ed.response.structure_damping;
   cfg.limit_json = ed.limit_json;
   prov->configure(cfg);
 
@@ -260,7 +262,7 @@ TEST_CASE("derivation on sinusoids reproduces the si-sinusoid edition for the sa
     const Motion crest(a, dt);
     const auto lim = find_limit_magnification(crest.samples(), dt, overturn, so);
     REQUIRE(lim.status == "ok");
-    const double si_l = lim.k * spectral_intensity(crest, ed.si).display_value();
+    const double si_l = lim.k * spectral_intensity(crest, ed.response.si).display_value();
     const double old = prov->limit(teq).value;
     const double dev = (si_l - old) / old;
     const double ratio = w / q.p_rad_s;
@@ -339,7 +341,7 @@ TEST_CASE("the shipped derived editions re-derive to the same values") {
     REQUIRE_FALSE(command.empty());
     const auto dir = temp_dir(name);
     const auto out = dir / (name + ".yaml");
-    const bool pv = shipped.index == IndexKind::PV;
+    const bool pv = shipped.response.index == IndexKind::PV;
     const std::string cmd = std::string(RUNSAFE_CLI) + " derive --motions " +
                             test::source_path("motion_sets/paper11.yaml").string() +
                             " --vehicle rigid-rocking --builtin-plugins --records " RUNSAFE_SHARED_DIR

@@ -66,12 +66,12 @@ TEST_CASE("the shipped editions load, with a default that exists") {
   }
   const Edition& old = c.at("rtri-1999-si-sinusoid");
   CHECK(old.plugin_name == "si-sinusoid");
-  CHECK(old.si.damping == 0.05);
-  CHECK(old.si.spectrum == SpectrumKind::PSV);
-  CHECK(old.si.normalisation == SiNormalisation::per_range);
-  CHECK(old.si.t1 == 0.1);
-  CHECK(old.si.t2 == 2.5);
-  CHECK(std::string(old.si.display_unit()) == "cm/s");
+  CHECK(old.response.si.damping == 0.05);
+  CHECK(old.response.si.spectrum == SpectrumKind::PSV);
+  CHECK(old.response.si.normalisation == SiNormalisation::per_range);
+  CHECK(old.response.si.t1 == 0.1);
+  CHECK(old.response.si.t2 == 2.5);
+  CHECK(std::string(old.response.si.display_unit()) == "cm/s");
   // Each default SI choice is recorded as an assumption.
   for (const char* id : {"si-damping", "si-spectrum", "si-range", "si-normalisation"}) {
     INFO(id);
@@ -97,7 +97,7 @@ TEST_CASE("fixture editions load and are labelled as fixtures") {
   CHECK(c.ids() == std::vector<std::string>{"fixture-pv-table", "fixture-si-envelope"});
   CHECK(c.default_edition() == "fixture-si-envelope");
   for (const auto& e : c.editions()) CHECK_THAT(e.title, Catch::Contains("TEST FIXTURE"));
-  CHECK(c.at("fixture-pv-table").index == IndexKind::PV);
+  CHECK(c.at("fixture-pv-table").response.index == IndexKind::PV);
   CHECK(c.at("fixture-pv-table").combination == Combination::mean);
   CHECK_THROWS_WITH(c.at("nope"), Catch::Contains("fixture-pv-table"));
 }
@@ -133,6 +133,26 @@ TEST_CASE("validation names file, line and field") {
   }
   SECTION("inconsistent SI definition") {
     CHECK_THAT(error_of(replace(good, "step_s: 0.01", "step_s: 0.7")), Catch::Contains("si_definition"));
+  }
+  SECTION("response block: every field checked, with its line") {
+    const std::string st = "structure: {damping: 0.05}";
+    CHECK_NOTHROW(load_edition(write_edition(
+        "r.yaml", replace(good, st, st + "\nresponse: {input_filter: none, unit: cm/s}"))));
+    CHECK_THAT(error_of(replace(good, st, st + "\nresponse: {unit: cm}")),
+               Catch::Contains(":14: response.unit: is 'cm' but this definition gives SI in 'cm/s'"));
+    CHECK_THAT(error_of(replace(good, st, st + "\nresponse: {pv_baseline: mean}")),
+               Catch::Contains("response.pv_baseline: applies to PV only"));
+    CHECK_THAT(error_of(replace(good, st, st + "\nresponse: {input_filter: {highpass_hz: 0.1, order: 2.5}}")),
+               Catch::Contains("response.input_filter.order: must be a whole number"));
+    CHECK_THAT(error_of(replace(good, st, st + "\nresponse: {input_filter: {highpass_hz: 0.1}}")),
+               Catch::Contains("response.input_filter.order: missing"));
+    CHECK_THAT(error_of(replace(good, st, st + "\nresponse: {input_filter: lowpass}")),
+               Catch::Contains("response.input_filter: must be none or {highpass_hz, order}"));
+    CHECK_THAT(error_of(replace(good, st, st + "\nresponse: {filter: none}")),
+               Catch::Contains("response.filter: unknown key"));
+    const Edition e = load_edition(write_edition(
+        "r2.yaml", replace(good, st, st + "\nresponse: {input_filter: {highpass_hz: 0.2, order: 2}}")));
+    CHECK(e.response.input_filter == InputFilter{0.2, 2});
   }
   SECTION("bad range and version") {
     CHECK_THAT(error_of(replace(good, "teq_range_s: [0.2, 2.0]", "teq_range_s: [2.0, 0.2]")),

@@ -2,6 +2,7 @@
 // not-applicable and error verdicts, deterministic trace JSON and its replay.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -12,6 +13,7 @@
 #include "runsafe/ground.hpp"
 #include "runsafe/hash.hpp"
 #include "runsafe/si.hpp"
+#include "runsafe/signal.hpp"
 #include "test_support.hpp"
 
 using namespace runsafe;
@@ -182,23 +184,142 @@ TEST_CASE("a plugin that rejects the edition's limit data gives an error naming 
   fs::remove_all(dir);
 }
 
-TEST_CASE("the engine never branches on the edition id: a renamed edition gives the same numbers") {
-  const fs::path dir = fs::temp_directory_path() / "runsafe_test_engine_renamed";
+namespace {
+
+// A copy of the SI fixture edition with `from` replaced by `to`, alone in a fresh directory.
+fs::path edited_fixture(const std::string& dir_name, const std::string& from, const std::string& to) {
+  const fs::path dir = fs::temp_directory_path() / (dir_name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ifstream in(kFixtures / "fixture-si-envelope.yaml");
   std::string text{std::istreambuf_iterator<char>(in), {}};
-  fs::copy_file(kFixtures / "fixture-si-envelope.yaml", dir / "a.yaml");
-  text.replace(text.find("id: fixture-si-envelope"), 23, "id: some-other-name");
-  std::ofstream(dir / "b.yaml") << text;
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+  std::ofstream(dir / "edited.yaml") << text;
+  return dir;
+}
+
+// `text` without its // comments (the rule is about code, not about examples in comments).
+std::string code_only(const std::string& text) {
+  std::string out;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t eol = text.find('\n', pos);
+    if (eol == std::string::npos) eol = text.size();
+    std::string line = text.substr(pos, eol - pos);
+    const auto c = line.find("//");
+    if (c != std::string::npos) line.erase(c);
+    out += line + "\n";
+    pos = eol + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the kernel never branches on an edition: no edition id or plugin name appears in its code") {
+  // Every id the project ships or tests with, and every plugin name it builds.
+  std::vector<std::string> names;
+  for (const fs::path& dir : {kProvisions, kFixtures}) {
+    const EditionCatalog catalog = EditionCatalog::load(dir);
+    for (const auto& e : catalog.editions()) {
+      names.push_back(e.id);
+      names.push_back(e.plugin_name);
+    }
+  }
+  PluginRegistry reg;
+  reg.add_builtins();
+  for (const auto& p : reg.plugins()) names.push_back(p.info().name);
+  REQUIRE(std::find(names.begin(), names.end(), "rtri-2006-si-envelope") != names.end());
+  REQUIRE(std::find(names.begin(), names.end(), "rigid-rocking") != names.end());
+
+  std::size_t files = 0;
+  for (const auto& f : fs::recursive_directory_iterator(fs::path(RUNSAFE_SOURCE_DIR) / "kernel")) {
+    if (!f.is_regular_file()) continue;
+    const std::string ext = f.path().extension().string();
+    if (ext != ".cpp" && ext != ".hpp" && ext != ".in" && ext != ".txt") continue;
+    ++files;
+    std::ifstream in(f.path());
+    const std::string code = code_only({std::istreambuf_iterator<char>(in), {}});
+    for (const auto& n : names) {
+      INFO(f.path().string() << " names '" << n << "' outside a comment");
+      CHECK(code.find(n) == std::string::npos);
+    }
+  }
+  CHECK(files > 30);  // the scan saw the kernel
+}
+
+TEST_CASE("an edition is checked with the response definition it declares (input filter)") {
+  const fs::path dir = edited_fixture("runsafe_test_engine_filtered", "structure: {damping: 0.05}",
+                                      "structure: {damping: 0.05}\n"
+                                      "response: {input_filter: {highpass_hz: 0.1, order: 4}, unit: cm/s}");
+  EngineOptions o = options();
+  o.provisions_dir = dir;
+  Engine filtered(o), plain(options());
+  const Verdict f = filtered.assess(class_request("fixture-si-envelope", 0.8));
+  const Verdict p = plain.assess(class_request("fixture-si-envelope", 0.8));
+  INFO(f.message);
+  REQUIRE(f.trace.motions.size() == 2);
+  const auto motions = filtered.ground()->at("GT").level("L1").load_motions();
+  ResponseDefinition def = filtered.editions().at("fixture-si-envelope").response;
+  REQUIRE(def.input_filter.enabled());
+  for (std::size_t i = 0; i < 2; ++i) {
+    const CrestResponse cr = crest_response(motions[i], {0.8, 0.05});
+    const Motion hp = highpass_butterworth(cr.absolute_acceleration, 0.1, 4);
+    CHECK(f.trace.motions[i].response == SiEvaluator(def.si, hp.dt())(hp.samples()).display_value());
+    CHECK(f.trace.motions[i].response != p.trace.motions[i].response);
+  }
+  // The trace says how the response was computed.
+  const TraceStep& rs = f.trace.steps.at(3);
+  REQUIRE(rs.id == "response");
+  CHECK_THAT(rs.description, Catch::Contains("high-pass 0.1 Hz"));
+  CHECK(std::any_of(rs.inputs.begin(), rs.inputs.end(),
+                    [](const TraceQuantity& q) { return q.name == "input_highpass_hz" && q.value == 0.1; }));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("an edition whose validity range exceeds its limit data is refused at bind time") {
+  // The fixture's table covers 0.2–2.0 s; a validity range up to 2.5 s would promise limits
+  // the data does not have.
+  const fs::path dir =
+      edited_fixture("runsafe_test_engine_range", "teq_range_s: [0.2, 2.0]", "teq_range_s: [0.2, 2.5]");
   EngineOptions o = options();
   o.provisions_dir = dir;
   Engine engine(o);
-  const Verdict a = engine.assess(class_request("fixture-si-envelope", 0.9));
-  const Verdict b = engine.assess(class_request("some-other-name", 0.9));
-  CHECK(a.response == b.response);
-  CHECK(a.limit == b.limit);
-  CHECK(a.status == b.status);
+  CHECK_THROWS_WITH(engine.provision("fixture-si-envelope"),
+                    Catch::Contains("edited.yaml:") && Catch::Contains("teq_range_s: [0.2, 2.5] s exceeds") &&
+                        Catch::Contains("[0.2, 2] s") && Catch::Contains("si-envelope"));
+  const Verdict v = engine.assess(class_request("fixture-si-envelope", 0.8));
+  CHECK(v.status == VerdictStatus::error);
+  CHECK_THAT(v.message, Catch::Contains("never extrapolated"));
+  fs::remove_all(dir);
+  // A range inside the data binds (and the shipped editions all bind).
+  Engine shipped([] {
+    EngineOptions s = options();
+    s.provisions_dir = kProvisions;
+    return s;
+  }());
+  for (const auto& id : shipped.editions().ids()) CHECK_NOTHROW(shipped.provision(id));
+}
+
+TEST_CASE("clauses per trace step: given ones are used, the others keep their old clause") {
+  const fs::path dir = edited_fixture(
+      "runsafe_test_engine_clauses",
+      "clauses: {response: \"fixture clause R\", limit: \"fixture clause L\", verdict: \"fixture clause V\"}",
+      "clauses: {response: \"fixture clause R\", limit: \"fixture clause L\", verdict: \"fixture clause V\",\n"
+      "          request: \"fixture clause Q\", combination: \"fixture clause C\"}");
+  EngineOptions o = options();
+  o.provisions_dir = dir;
+  Engine edited(o), plain(options());
+  const Verdict e = edited.assess(class_request("fixture-si-envelope", 0.8));
+  const Verdict p = plain.assess(class_request("fixture-si-envelope", 0.8));
+  std::vector<std::string> ce, cp;
+  for (const auto& s : e.trace.steps) ce.push_back(s.clause);
+  for (const auto& s : p.trace.steps) cp.push_back(s.clause);
+  const std::string id = "fixture-si-envelope: fixture clause ";
+  CHECK(ce == std::vector<std::string>{id + "Q", id + "L", id + "L", id + "R", id + "C", id + "V"});
+  CHECK(cp == std::vector<std::string>{id + "V", id + "L", id + "L", id + "R", id + "R", id + "V"});
   fs::remove_all(dir);
 }
 

@@ -53,6 +53,7 @@ ProvisionConfig config(const std::string& index, const nlohmann::json& limit) {
   ProvisionConfig c;
   c.edition_id = "test";
   c.index = index;
+  c.unit = "cm/s";  // the kernel's unit for PV and per-range SI
   c.limit_json = limit.dump();
   return c;
 }
@@ -127,7 +128,7 @@ TEST_CASE("broken plugins are reported, through both paths") {
       PluginRegistry reg;
       const auto& rep = path.load(reg);
       CHECK(rep.status == PluginLoadStatus::abi_mismatch);
-      CHECK_THAT(rep.message, Catch::Contains("got 9999") && Catch::Contains("expected 1"));
+      CHECK_THAT(rep.message, Catch::Contains("got 9999") && Catch::Contains("expected " + std::to_string(kPluginAbiVersion)));
       CHECK(reg.plugins().empty());
     }
   }

@@ -7,7 +7,8 @@
 ///   3. limit magnification k: the smallest factor at which the vehicle's governing criterion ratio
 ///      reaches 1, by a geometric scan (bracket) and bisection; non-monotonic ratios are detected
 ///      and reported, never hidden;
-///   4. SI_L = k·SI(crest) and PV_L = k·PV(crest) (SI and PV are linear in the input).
+///   4. SI_L = k·SI(crest) and PV_L = k·PV(crest) (SI and PV are linear in the input), SI and PV
+///      through ResponseEvaluator under DeriveOptions::response() (the engine's computation).
 /// The limit curve is the lower envelope over the motions at each T_eq; mean, coefficient of
 /// variation and the governing motion are reported too. The vehicle enters as a callback, so the
 /// kernel does not depend on any vehicle plugin. Results do not depend on the thread count.
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "runsafe/motion.hpp"
+#include "runsafe/response.hpp"
 #include "runsafe/si.hpp"
 #include "runsafe/signal.hpp"
 
@@ -135,6 +137,10 @@ struct DeriveOptions {
   unsigned threads = 2;                    ///< worker threads (results do not depend on it)
   /// Called after each (motion, T_eq) point, from worker threads (serialised by the kernel).
   std::function<void(std::size_t done, std::size_t total)> progress;
+  /// The response definition of `index` these options compute SI_L / PV_L with (the one the
+  /// derived edition declares): si, structure_damping, pv_baseline, and the input filter
+  /// {highpass_hz, highpass_order} when si_from_filtered.
+  ResponseDefinition response(IndexKind index) const;
 };
 
 /// One (motion, T_eq) point.

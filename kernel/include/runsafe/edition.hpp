@@ -8,19 +8,9 @@
 #include <utility>
 #include <vector>
 
-#include "runsafe/si.hpp"
+#include "runsafe/response.hpp"
 
 namespace runsafe {
-
-/// The response index an edition compares.
-enum class IndexKind { SI, PV };
-/// "SI" / "PV".
-const char* to_string(IndexKind k) noexcept;
-
-/// How a ground class's several design motions are combined into one response.
-enum class Combination { mean, max };
-/// "mean" / "max".
-const char* to_string(Combination c) noexcept;
 
 /// One recorded assumption and its alternatives.
 struct EditionAssumption {
@@ -38,19 +28,30 @@ struct Edition {
   int year = 0;
   std::string plugin_name;         ///< provision plugin that evaluates it
   std::string plugin_min_version;  ///< minimum plugin version "MAJOR.MINOR.PATCH"
-  IndexKind index = IndexKind::SI;
-  SiDefinition si;                 ///< SI definition (also used for nothing else when index = PV)
-  double structure_damping = 0.05;
+  /// How the response index is computed: `index`, `si_definition`, `structure.damping` and the
+  /// `response:` block (input filter, PV baseline) of the file. Its `si.name` is the edition id.
+  ResponseDefinition response;
   Combination combination = Combination::max;
   double teq_min = 0.0, teq_max = 0.0;  ///< validity range [s]; outside → not applicable
-  std::string clause_response, clause_limit, clause_verdict;  ///< edition-scoped clause references
+  std::size_t teq_range_line = 0;       ///< line of `teq_range_s` (for messages)
+  /// Clause reference per trace step (request, validity, limit, response, combination, verdict).
+  /// The file gives `clauses: {response, limit, verdict}` and may give the other steps too; a step
+  /// it leaves out takes the clause it has always shown: request → verdict, validity → limit,
+  /// combination → response.
+  std::map<std::string, std::string> clauses;
   std::string limit_json;          ///< the plugin-specific `limit:` block as JSON text
   std::size_t limit_line = 0;      ///< line of the `limit:` block (for plugin messages)
   std::vector<EditionAssumption> assumptions;
   std::vector<std::pair<std::string, std::string>> provenance;  ///< key → value (non-scalars as JSON)
   std::filesystem::path file;      ///< the file it was read from
   std::string file_sha256;         ///< SHA-256 of that file
+
+  /// The clause of trace step `step` (one of kClauseSteps); throws Error for another step.
+  const std::string& clause(const std::string& step) const;
 };
+
+/// The trace steps that carry a clause, in trace order.
+inline constexpr const char* kClauseSteps[] = {"request", "validity", "limit", "response", "combination", "verdict"};
 
 /// Reads and validates one edition file. Throws InputError(file, line, "field: what").
 Edition load_edition(const std::filesystem::path& file);

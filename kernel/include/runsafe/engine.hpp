@@ -22,7 +22,6 @@
 namespace runsafe {
 
 class GroundCatalog;
-class SiEvaluator;
 
 /// Where the engine finds its plugins and data.
 struct EngineOptions {
@@ -90,7 +89,18 @@ class Engine {
  private:
   struct Bound;
   struct Cache;
+  struct Assessment;  // the state one assessment's steps share (engine.cpp)
   Verdict assess_impl(const AssessmentRequest& request, Trace& trace);
+  // One function per trace step, in trace order (kSteps in engine.cpp). Each returns its step;
+  // a step that decides the verdict (not applicable) sets it in the Assessment, and the steps
+  // after it do not run. Errors are thrown (assess() turns them into an error verdict).
+  TraceStep request_step(Assessment& a);
+  TraceStep validity_step(Assessment& a);
+  TraceStep limit_step(Assessment& a);
+  TraceStep response_step(Assessment& a);
+  TraceStep combination_step(Assessment& a);
+  TraceStep verdict_step(Assessment& a);
+  void load_motions(Assessment& a);
 
   EngineOptions options_;
   PluginRegistry plugins_;

@@ -6,11 +6,10 @@
 ///   Nomogram n = build_nomogram(engine, {.editions = {}, .level = "L1"});
 ///   write(nomogram_svg(n)); write(nomogram_csv(n));
 ///
-/// Every value comes from the same numerics as Engine::assess: the limit from the edition's bound
+/// Every value comes from the same code as Engine::assess: the limit from the edition's bound
 /// provision (only inside the edition's validity range, never extrapolated), the response from
-/// crest_response() + SiEvaluator (or peak_velocity() for PV editions) under the edition's
-/// definition, combined by the edition's rule. A curve point therefore equals, bit for bit, the
-/// response `runsafe check` reports at that T_eq.
+/// ResponseEvaluator under the edition's response definition, combined by runsafe::combine().
+/// A curve point therefore equals, bit for bit, the response `runsafe check` reports at that T_eq.
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -19,6 +18,7 @@
 
 #include "runsafe/edition.hpp"
 #include "runsafe/motion.hpp"
+#include "runsafe/response.hpp"
 
 namespace runsafe {
 
@@ -29,21 +29,6 @@ class Engine;
 /// Error unless 0 < first ≤ last and step > 0.
 std::vector<double> teq_grid(double first, double last, double step);
 
-/// How a response index is computed for one edition (the part of an edition the response
-/// depends on); editions with equal definitions share their response curves.
-struct ResponseDefinition {
-  IndexKind index = IndexKind::SI;
-  SiDefinition si;                 ///< used when index == SI (its `name` label is cleared)
-  double structure_damping = 0.05;
-  /// Definition of `e` (its index, SI definition and structure damping).
-  static ResponseDefinition of(const Edition& e);
-  /// Display unit of the index ("cm/s", or "cm" for an un-normalised SI).
-  std::string unit() const;
-  /// One line, e.g. "SI = 1/2.4 · ∫ ... ; structure h = 0.05".
-  std::string describe() const;
-  bool operator==(const ResponseDefinition&) const = default;
-};
-
 /// Responses of several motions over a T_eq grid: values[m][i] for motion m at teq[i], in unit.
 struct MotionResponses {
   std::vector<double> teq;
@@ -51,15 +36,15 @@ struct MotionResponses {
   std::string unit;
 };
 
-/// Computes the response of each motion at each T_eq under `def`. One SiEvaluator per distinct
-/// dt is shared by all threads; `threads` = 0 uses std::thread::hardware_concurrency(). The
+/// Computes the response of each motion at each T_eq under `def` (ResponseEvaluator, the
+/// engine's computation). One evaluator per distinct dt is shared by all threads; `threads` = 0 uses std::thread::hardware_concurrency(). The
 /// result does not depend on the thread count (each value is computed by the same code alone).
 MotionResponses compute_motion_responses(std::span<const Motion> motions,
                                          const ResponseDefinition& def,
                                          std::span<const double> teq, unsigned threads = 0);
 
-/// Combines per-motion values (values[m][i]) by `rule` into one value per T_eq, with the same
-/// arithmetic as the engine (max_element, or left-to-right sum divided by the count).
+/// Combines per-motion values (values[m][i]) by `rule` into one value per T_eq through
+/// runsafe::combine(), the engine's rule.
 std::vector<double> combine_responses(const std::vector<std::vector<double>>& values,
                                       Combination rule);
 

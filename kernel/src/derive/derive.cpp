@@ -12,13 +12,22 @@
 #include <thread>
 #include <time.h>
 
-#include "runsafe/crest.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/spectrum.hpp"
 
 namespace runsafe {
 
 std::vector<double> default_teq_grid() { return period_grid(0.1, 2.5, 0.05); }
+
+ResponseDefinition DeriveOptions::response(IndexKind index) const {
+  ResponseDefinition r;
+  r.index = index;
+  r.si = si;
+  r.structure_damping = structure_damping;
+  if (si_from_filtered) r.input_filter = InputFilter{highpass_hz, highpass_order};
+  r.pv_baseline = pv_baseline;
+  return r;
+}
 
 LimitSearch find_limit_magnification(std::span<const double> input, double dt,
                                      const VehicleRatioFn& vehicle, const LimitSearchOptions& o) {
@@ -119,7 +128,6 @@ Derivation derive_limits(const std::vector<Motion>& motions, const std::vector<s
       throw Error(fmt::format("derive: T_eq grid must be positive and increasing (entry {})", j));
   if (!(options.structure_damping >= 0.0 && options.structure_damping < 1.0))
     throw Error("derive: structure damping must be in [0, 1)");
-  options.si.validate();
   if (options.threads == 0) options.threads = 1;
 
   Derivation d;
@@ -128,9 +136,14 @@ Derivation derive_limits(const std::vector<Motion>& motions, const std::vector<s
   const std::size_t nt = d.teq.size(), total = motions.size() * nt;
   d.points.resize(total);
 
-  std::map<double, SiEvaluator> evaluators;  // one oscillator bank per distinct dt, shared
+  // SI and PV of the crest through the response definitions the edition will declare; one
+  // evaluator (oscillator bank) per distinct dt, shared read-only by the workers.
+  const ResponseDefinition si_def = options.response(IndexKind::SI);
+  const ResponseDefinition pv_def = options.response(IndexKind::PV);
+  ResponseEvaluatorCache evaluators;
+  std::map<double, std::pair<const ResponseEvaluator*, const ResponseEvaluator*>> index_of;  // dt → SI, PV
   for (const auto& m : motions)
-    if (!evaluators.count(m.dt())) evaluators.emplace(m.dt(), SiEvaluator(options.si, m.dt()));
+    index_of.emplace(m.dt(), std::pair{&evaluators.get(si_def, m.dt()), &evaluators.get(pv_def, m.dt())});
 
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
@@ -148,16 +161,16 @@ Derivation derive_limits(const std::vector<Motion>& motions, const std::vector<s
         const std::size_t mi = t / nt, j = t % nt;
         const Motion& g = motions[mi];
         const double a = thread_cpu();
-        const CrestResponse crest = crest_response(g, {d.teq[j], options.structure_damping});
+        const CrestResponse crest = si_def.crest(g, d.teq[j]);
         const Motion input = highpass_butterworth(crest.absolute_acceleration, options.highpass_hz,
                                                   options.highpass_order);
         const double b = thread_cpu();
-        const Motion& index_input = options.si_from_filtered ? input : crest.absolute_acceleration;
         DerivePoint p;
         p.motion = mi;
         p.teq = d.teq[j];
-        p.si_crest = evaluators.at(g.dt())(index_input.samples()).value_si;
-        p.pv_crest = peak_velocity(index_input, options.pv_baseline).value_mps;
+        const auto& [si_ev, pv_ev] = index_of.at(g.dt());
+        p.si_crest = si_ev->index_of_crest(crest.absolute_acceleration);  // base units (m/s or m)
+        p.pv_crest = pv_ev->index_of_crest(crest.absolute_acceleration);
         const double c = thread_cpu();
         const LimitSearch s = find_limit_magnification(input.samples(), g.dt(), vehicle, options.search);
         const double e = thread_cpu();

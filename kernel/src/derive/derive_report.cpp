@@ -23,9 +23,10 @@ std::string join_numbers(const std::vector<double>& v, const char* fmtspec) {
   return s;
 }
 
+// Round-trip numbers: the loader must read back exactly the definition the limit was derived with.
 std::string si_text(const SiDefinition& si) {
   return fmt::format(
-      "{{spectrum: {}, damping: {:g}, t1_s: {:g}, t2_s: {:g}, step_s: {:g},\n"
+      "{{spectrum: {}, damping: {}, t1_s: {}, t2_s: {}, step_s: {},\n"
       "                normalisation: {}, rule: {}}}",
       spectrum_kind_name(si.spectrum), si.damping, si.t1, si.t2, si.step,
       si.normalisation == SiNormalisation::per_range ? "per_range" : "none", si.rule);
@@ -43,7 +44,8 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
                               "edition (shrink the T_eq grid or check the vehicle)", r.teq));
     values.push_back((pv ? r.pv_min : r.si_min) * 100.0);  // m/s → cm/s (or m → cm)
   }
-  const std::string unit = pv ? "cm/s" : d.options.si.display_unit();
+  const ResponseDefinition def = d.options.response(pv ? IndexKind::PV : IndexKind::SI);
+  const std::string unit = def.unit();
   const std::string quantity = pv ? "PV_L" : "SI_L";
   const std::string source = fmt::format(
       "derived by runsafe derive (engine {}) with the {} vehicle model and motion set '{}': lower "
@@ -66,7 +68,12 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
   y += fmt::format("plugin: {{name: {}, min_version: \"{}\"}}\n", info.plugin_name, info.plugin_min_version);
   y += fmt::format("index: {}\n", info.index);
   y += fmt::format("si_definition: {}\n", si_text(d.options.si));
-  y += fmt::format("structure: {{damping: {:g}}}\n", d.options.structure_damping);
+  y += fmt::format("structure: {{damping: {}}}\n", def.structure_damping);
+  y += fmt::format("response: {{input_filter: {}{}, unit: {}}}\n",
+                   def.input_filter.enabled()
+                       ? fmt::format("{{highpass_hz: {}, order: {}}}", def.input_filter.highpass_hz, def.input_filter.order)
+                       : std::string("none"),
+                   pv ? fmt::format(", pv_baseline: {}", baseline_name(def.pv_baseline)) : std::string(), unit);
   y += "combination: max\n";
   y += fmt::format("teq_range_s: [{:g}, {:g}]\n", d.teq.front(), d.teq.back());
   y += "clauses:\n";
@@ -120,6 +127,7 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
   y += "provenance:\n";
   auto prov = [&](const std::string& k, const std::string& v) { y += fmt::format("  {}: {}\n", k, q(v)); };
   prov("command", info.command_line);
+  prov("response_definition", def.canonical());  // checked against the declared one at load
   prov("engine_version", info.engine_version);
   prov("vehicle", fmt::format("{} {}", info.vehicle_name, info.vehicle_version));
   prov("vehicle_description", info.vehicle_description);
@@ -190,7 +198,8 @@ std::string derivation_svg(const Derivation& d) {
                        x0, Y(v), x0 + pw, x0 - 4, Y(v) + 4, v);
     for (double c = 0; c <= 1.0 + 1e-9; c += 0.2)
       s += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#c00\">{:.1f}</text>\n", x0 + pw + 4, Yc(c) + 4, c);
-    const std::string unit = pv ? "cm/s" : d.options.si.display_unit();
+    const ResponseDefinition def = d.options.response(pv ? IndexKind::PV : IndexKind::SI);
+  const std::string unit = def.unit();
     s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">Equivalent natural period T_eq (s)</text>\n", x0 + pw / 2, H - 8);
     s += fmt::format("<text x=\"{}\" y=\"{}\" font-weight=\"bold\">({}) {} ({}) per motion, envelope (black), CoV (red, right axis)</text>\n",
                      x0, mt - 10, pv ? "b" : "a", pv ? "PV_L" : "SI_L", unit);

@@ -17,9 +17,6 @@
 
 namespace runsafe {
 
-const char* to_string(IndexKind k) noexcept { return k == IndexKind::SI ? "SI" : "PV"; }
-const char* to_string(Combination c) noexcept { return c == Combination::mean ? "mean" : "max"; }
-
 namespace {
 
 std::string join(std::initializer_list<std::string_view> parts) {
@@ -111,12 +108,108 @@ int compare_versions(const std::string& a, const std::string& b) {
   return 0;
 }
 
+namespace {
+
+// The response definition: index, si_definition, structure.damping and the optional response:
+// block (input_filter, pv_baseline, unit). Defaults keep files written before the block valid.
+void read_response_definition(const Reader& r, const YAML::Node& root, Edition& e) {
+  ResponseDefinition& d = e.response;
+  try {
+    d.index = parse_index_kind(r.str(root["index"], "index"));
+  } catch (const Error& x) {
+    r.fail(root["index"], "index", x.what());
+  }
+
+  const YAML::Node si = root["si_definition"];
+  const std::set<std::string> si_keys{"spectrum", "damping", "t1_s", "t2_s", "step_s",
+                                      "normalisation", "rule"};
+  r.keys(si, "si_definition", si_keys, si_keys);
+  d.si.name = e.id;
+  const std::string kind = r.str(si["spectrum"], "si_definition.spectrum");
+  if (kind == "PSV") d.si.spectrum = SpectrumKind::PSV;
+  else if (kind == "SV") d.si.spectrum = SpectrumKind::SV;
+  else r.fail(si["spectrum"], "si_definition.spectrum", join({"must be PSV or SV, got '", kind, "'"}));
+  d.si.damping = r.num(si["damping"], "si_definition.damping");
+  d.si.t1 = r.num(si["t1_s"], "si_definition.t1_s");
+  d.si.t2 = r.num(si["t2_s"], "si_definition.t2_s");
+  d.si.step = r.num(si["step_s"], "si_definition.step_s");
+  const std::string norm = r.str(si["normalisation"], "si_definition.normalisation");
+  if (norm == "none") d.si.normalisation = SiNormalisation::none;
+  else if (norm == "per_range") d.si.normalisation = SiNormalisation::per_range;
+  else r.fail(si["normalisation"], "si_definition.normalisation",
+              join({"must be none or per_range, got '", norm, "'"}));
+  d.si.rule = r.str(si["rule"], "si_definition.rule");
+  try {
+    d.si.validate();
+  } catch (const Error& x) {
+    r.fail(si, "si_definition", x.what());
+  }
+
+  const YAML::Node st = root["structure"];
+  r.keys(st, "structure", {"damping"}, {"damping"});
+  d.structure_damping = r.num(st["damping"], "structure.damping");
+  if (!(d.structure_damping >= 0.0 && d.structure_damping < 1.0))
+    r.fail(st["damping"], "structure.damping", "must be in [0, 1)");
+
+  const YAML::Node rs = root["response"];
+  if (!rs) return;
+  r.keys(rs, "response", {"input_filter", "pv_baseline", "unit"}, {});
+  if (const YAML::Node f = rs["input_filter"]) {
+    if (f.IsScalar()) {
+      if (f.Scalar() != "none")
+        r.fail(f, "response.input_filter", join({"must be none or {highpass_hz, order}, got '", f.Scalar(), "'"}));
+    } else {
+      r.keys(f, "response.input_filter", {"highpass_hz", "order"}, {"highpass_hz", "order"});
+      d.input_filter.highpass_hz = r.num(f["highpass_hz"], "response.input_filter.highpass_hz");
+      if (!(d.input_filter.highpass_hz > 0.0))
+        r.fail(f["highpass_hz"], "response.input_filter.highpass_hz", "must be > 0 (or write input_filter: none)");
+      const double order = r.num(f["order"], "response.input_filter.order");
+      if (order != std::floor(order) || order < 1 || order > 16)
+        r.fail(f["order"], "response.input_filter.order", "must be a whole number in [1, 16]");
+      d.input_filter.order = static_cast<int>(order);
+    }
+  }
+  if (const YAML::Node b = rs["pv_baseline"]) {
+    const std::string name = r.str(b, "response.pv_baseline");
+    try {
+      d.pv_baseline = parse_baseline(name);
+    } catch (const Error& x) {
+      r.fail(b, "response.pv_baseline", x.what());
+    }
+    if (d.index != IndexKind::PV && d.pv_baseline != Baseline::none)
+      r.fail(b, "response.pv_baseline", "applies to PV only; this edition's index is SI");
+  }
+  if (const YAML::Node u = rs["unit"]) {
+    const std::string unit = r.str(u, "response.unit");
+    if (unit != d.unit())
+      r.fail(u, "response.unit", join({"is '", unit, "' but this definition gives ", d.symbol(), " in '",
+                                       d.unit(), "'"}));
+  }
+}
+
+// provenance.response_definition: the definition the limit data was derived with (written by
+// `runsafe derive`). Checking with another definition would compare unlike quantities.
+void check_derived_response(const Reader& r, const YAML::Node& recorded, const ResponseDefinition& declared) {
+  if (!recorded) return;
+  const std::string text = r.str(recorded, "provenance.response_definition");
+  if (text == declared.canonical()) return;
+  std::string what = "the limit was derived with a different response definition than the one this edition "
+                     "is checked with (derived vs declared:";
+  for (const auto& line : canonical_differences(text, declared.canonical()))
+    what.append(" ").append(line).append(";");
+  what.append(" recorded: '").append(text).append("'); re-derive the edition, or declare the definition it "
+                                                  "was derived with");
+  r.fail(recorded, "provenance.response_definition", what);
+}
+
+}  // namespace
+
 Edition load_edition(const std::filesystem::path& file) {
   const Reader r(file.string());
   const YAML::Node root = load_yaml(file);
   r.keys(root, "", {"schema", "id", "title", "document", "publisher", "year", "plugin", "index",
-                    "si_definition", "structure", "combination", "teq_range_s", "clauses", "limit",
-                    "assumptions", "provenance"},
+                    "si_definition", "structure", "response", "combination", "teq_range_s", "clauses",
+                    "limit", "assumptions", "provenance"},
          {"schema", "id", "title", "document", "publisher", "year", "plugin", "index",
           "si_definition", "structure", "combination", "teq_range_s", "clauses", "limit",
           "assumptions"});
@@ -145,41 +238,7 @@ Edition load_edition(const std::filesystem::path& file) {
     r.fail(plugin["min_version"], "plugin.min_version", x.what());
   }
 
-  const std::string index = r.str(root["index"], "index");
-  if (index == "SI") e.index = IndexKind::SI;
-  else if (index == "PV") e.index = IndexKind::PV;
-  else r.fail(root["index"], "index", join({"must be SI or PV, got '", index, "'"}));
-
-  const YAML::Node si = root["si_definition"];
-  const std::set<std::string> si_keys{"spectrum", "damping", "t1_s", "t2_s", "step_s",
-                                      "normalisation", "rule"};
-  r.keys(si, "si_definition", si_keys, si_keys);
-  e.si.name = e.id;
-  const std::string kind = r.str(si["spectrum"], "si_definition.spectrum");
-  if (kind == "PSV") e.si.spectrum = SpectrumKind::PSV;
-  else if (kind == "SV") e.si.spectrum = SpectrumKind::SV;
-  else r.fail(si["spectrum"], "si_definition.spectrum", join({"must be PSV or SV, got '", kind, "'"}));
-  e.si.damping = r.num(si["damping"], "si_definition.damping");
-  e.si.t1 = r.num(si["t1_s"], "si_definition.t1_s");
-  e.si.t2 = r.num(si["t2_s"], "si_definition.t2_s");
-  e.si.step = r.num(si["step_s"], "si_definition.step_s");
-  const std::string norm = r.str(si["normalisation"], "si_definition.normalisation");
-  if (norm == "none") e.si.normalisation = SiNormalisation::none;
-  else if (norm == "per_range") e.si.normalisation = SiNormalisation::per_range;
-  else r.fail(si["normalisation"], "si_definition.normalisation",
-              join({"must be none or per_range, got '", norm, "'"}));
-  e.si.rule = r.str(si["rule"], "si_definition.rule");
-  try {
-    e.si.validate();
-  } catch (const Error& x) {
-    r.fail(si, "si_definition", x.what());
-  }
-
-  const YAML::Node st = root["structure"];
-  r.keys(st, "structure", {"damping"}, {"damping"});
-  e.structure_damping = r.num(st["damping"], "structure.damping");
-  if (!(e.structure_damping >= 0.0 && e.structure_damping < 1.0))
-    r.fail(st["damping"], "structure.damping", "must be in [0, 1)");
+  read_response_definition(r, root, e);
 
   const std::string comb = r.str(root["combination"], "combination");
   if (comb == "mean") e.combination = Combination::mean;
@@ -191,14 +250,19 @@ Edition load_edition(const std::filesystem::path& file) {
     r.fail(range, "teq_range_s", "must be a list [min, max] in seconds");
   e.teq_min = r.num(range[0], "teq_range_s[0]");
   e.teq_max = r.num(range[1], "teq_range_s[1]");
+  e.teq_range_line = Reader::line(range);
   if (!(e.teq_min > 0.0 && e.teq_max > e.teq_min))
     r.fail(range, "teq_range_s", "needs 0 < min < max");
 
   const YAML::Node cl = root["clauses"];
-  r.keys(cl, "clauses", {"response", "limit", "verdict"}, {"response", "limit", "verdict"});
-  e.clause_response = r.str(cl["response"], "clauses.response");
-  e.clause_limit = r.str(cl["limit"], "clauses.limit");
-  e.clause_verdict = r.str(cl["verdict"], "clauses.verdict");
+  r.keys(cl, "clauses", std::set<std::string>(std::begin(kClauseSteps), std::end(kClauseSteps)),
+         {"response", "limit", "verdict"});
+  for (const char* step : kClauseSteps)
+    if (cl[step]) e.clauses[step] = r.str(cl[step], join({"clauses.", step}));
+  // Steps without their own clause show the one they always showed (traces stay unchanged).
+  for (const auto& [step, from] : {std::pair{"request", "verdict"}, std::pair{"validity", "limit"},
+                                   std::pair{"combination", "response"}})
+    if (!e.clauses.count(step)) e.clauses[step] = e.clauses.at(from);
 
   const YAML::Node limit = root["limit"];
   if (!limit.IsMap()) r.fail(limit, "limit", "must be a map (the plugin's parameters)");
@@ -230,8 +294,15 @@ Edition load_edition(const std::filesystem::path& file) {
       e.provenance.emplace_back(it->first.as<std::string>(),
                                 v.IsScalar() ? v.Scalar() : to_json(v).dump());
     }
+    check_derived_response(r, pv["response_definition"], e.response);
   }
   return e;
+}
+
+const std::string& Edition::clause(const std::string& step) const {
+  const auto it = clauses.find(step);
+  if (it == clauses.end()) throw Error(join({"edition '", id, "': no clause for trace step '", step, "'"}));
+  return it->second;
 }
 
 EditionCatalog EditionCatalog::load(const std::filesystem::path& dir) {

@@ -5,13 +5,11 @@
 #include <algorithm>
 #include <cstring>
 #include <fmt/format.h>
-#include <numeric>
 
-#include "runsafe/crest.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/ground.hpp"
 #include "runsafe/hash.hpp"
-#include "runsafe/si.hpp"
+#include "runsafe/response.hpp"
 #include "runsafe/version.hpp"
 
 namespace runsafe {
@@ -99,8 +97,40 @@ struct Engine::Cache {
     std::vector<Motion> motions;
   };
   std::map<std::string, Motions> motions;                 // class|level
-  std::map<std::string, std::vector<double>> responses;   // class|level|def|teq
-  std::map<std::string, std::unique_ptr<SiEvaluator>> evaluators;  // def|dt
+  std::map<std::string, std::vector<double>> responses;   // class|level|definition|teq
+  ResponseEvaluatorCache evaluators;                      // definition|dt
+};
+
+// What the steps of one assessment share. Each step reads what the earlier ones left here and
+// adds its own results (a new step adds its fields here and one entry to kSteps).
+struct Engine::Assessment {
+  Assessment(const AssessmentRequest& r, Trace& t) : request(r), trace(t) {}
+  const AssessmentRequest& request;
+  Trace& trace;
+  Verdict verdict;
+  bool decided = false;  // a step decided the verdict; the later steps do not run
+  const Edition* edition = nullptr;
+  const Plugin* plugin = nullptr;
+  const Provision* provision = nullptr;
+  std::string unit;                            // the response definition's display unit
+  LimitEvaluation limit;                       // limit step
+  std::vector<const Motion*> motions;          // response step: the motions assessed
+  std::vector<std::string> labels;
+  std::vector<std::pair<std::string, std::string>> files;  // per motion: file name, SHA-256
+  std::string class_key;                       // "class|level" (empty for a user motion)
+  std::vector<double> values;                  // response step: per motion, in `unit`
+  TraceStep response;                          // response step (its outputs feed the combination)
+  double combined = 0.0;                       // combination step
+
+  const ResponseDefinition& definition() const { return edition->response; }
+  const char* symbol() const { return edition->response.symbol(); }
+  // "<edition id>: <clause>" for a trace step.
+  std::string clause(const std::string& step) const { return join({edition->id, ": ", edition->clause(step)}); }
+  void decide(VerdictStatus status, std::string message) {
+    verdict.status = status;
+    verdict.message = std::move(message);
+    decided = true;
+  }
 };
 
 Engine::Engine(EngineOptions options) : options_(std::move(options)), cache_(std::make_unique<Cache>()) {
@@ -130,6 +160,7 @@ const Provision& Engine::provision(const std::string& edition_id) {
   auto it = bound_.find(edition_id);
   if (it != bound_.end()) return *it->second->provision;
   const Edition& e = editions_.at(edition_id);
+  const ResponseDefinition& def = e.response;
   const Plugin* p = plugins_.find(e.plugin_name, "provision");
   if (!p)
     throw Error(join({"edition '", e.id, "' needs the provision plugin '", e.plugin_name,
@@ -137,9 +168,9 @@ const Provision& Engine::provision(const std::string& edition_id) {
   if (compare_versions(p->info().version, e.plugin_min_version) < 0)
     throw Error(join({"edition '", e.id, "' needs plugin '", e.plugin_name, "' >= ",
                       e.plugin_min_version, ", loaded version is ", p->info().version}));
-  if (p->info().index != to_string(e.index))
+  if (p->info().index != def.symbol())
     throw InputError(e.file.string(), 0,
-                     join({"index: ", to_string(e.index), " does not match plugin '", e.plugin_name,
+                     join({"index: ", def.symbol(), " does not match plugin '", e.plugin_name,
                            "' which compares ", p->info().index}));
   auto b = std::make_unique<Bound>();
   b->edition = &e;
@@ -147,15 +178,29 @@ const Provision& Engine::provision(const std::string& edition_id) {
   b->provision = p->create_provision();
   ProvisionConfig cfg;
   cfg.edition_id = e.id;
-  cfg.index = to_string(e.index);
-  cfg.si = to_plugin(e.si);
-  cfg.structure_damping = e.structure_damping;
+  cfg.index = def.symbol();
+  cfg.unit = def.unit();
+  cfg.si = to_plugin(def.si);
+  cfg.structure_damping = def.structure_damping;
+  cfg.input_highpass_hz = def.input_filter.enabled() ? def.input_filter.highpass_hz : 0.0;
+  cfg.input_highpass_order = def.input_filter.enabled() ? def.input_filter.order : 0;
+  cfg.pv_baseline = baseline_name(def.pv_baseline);
   cfg.limit_json = e.limit_json;
   try {
     b->provision->configure(cfg);
   } catch (const std::exception& x) {
     throw InputError(e.file.string(), e.limit_line, x.what());
   }
+  // The validity range must lie inside what the limit data covers: inside teq_range_s the
+  // engine promises a limit, and the limit is never extrapolated.
+  const auto [lo, hi] = call_plugin(join({"plugin '", e.plugin_name, "': teq_range"}),
+                                    [&] { return b->provision->teq_range(); });
+  if (!(e.teq_min >= lo && e.teq_max <= hi))
+    throw InputError(e.file.string(), e.teq_range_line,
+                     fmt::format("teq_range_s: [{}, {}] s exceeds the T_eq range [{}, {}] s that plugin "
+                                 "'{}' covers with this edition's limit data; the limit is never "
+                                 "extrapolated (narrow teq_range_s or extend the limit data)",
+                                 e.teq_min, e.teq_max, lo, hi, e.plugin_name));
   const Provision& ref = *b->provision;
   bound_.emplace(edition_id, std::move(b));
   return ref;
@@ -186,8 +231,24 @@ Verdict Engine::assess(const AssessmentRequest& request) {
 }
 
 Verdict Engine::assess_impl(const AssessmentRequest& req, Trace& trace) {
-  Verdict v;
-  // Request: resolve the defaults first so the trace records what was actually assessed.
+  // The trace steps, in order.
+  using StepFn = TraceStep (Engine::*)(Assessment&);
+  static constexpr StepFn kSteps[] = {&Engine::request_step,  &Engine::validity_step,
+                                      &Engine::limit_step,    &Engine::response_step,
+                                      &Engine::combination_step, &Engine::verdict_step};
+  Assessment a(req, trace);
+  for (StepFn step : kSteps) {
+    trace.steps.push_back((this->*step)(a));
+    if (a.decided) break;
+  }
+  return a.verdict;
+}
+
+// Request: resolves the defaults first so the trace records what was actually assessed, finds
+// the edition and binds it to its plugin.
+TraceStep Engine::request_step(Assessment& a) {
+  const AssessmentRequest& req = a.request;
+  Trace& trace = a.trace;
   TraceRequest& tr = trace.request;
   tr.edition = req.edition.empty() ? editions_.default_edition() : req.edition;
   tr.teq_s = req.teq_s;
@@ -207,174 +268,168 @@ Verdict Engine::assess_impl(const AssessmentRequest& req, Trace& trace) {
     throw Error("no edition given and no default edition (provisions/defaults.yaml)");
 
   const Edition& e = editions_.at(tr.edition);
-  v.index = e.index;
+  a.edition = &e;
+  const ResponseDefinition& def = a.definition();
+  a.verdict.index = def.index;
   trace.edition_title = e.title;
   trace.edition_sha256 = e.file_sha256;
   trace.combination = to_string(e.combination);
-  if (e.index == IndexKind::SI) trace.si_definition = e.si.describe();
+  trace.si_definition = def.trace_si_definition();
   trace.data_files.push_back({"edition", base_name(e.file.string()), e.file_sha256});
   // defaults.yaml only chose the edition; the trace records the resolved id, so a replay with
   // the explicit id is the same assessment (defaults.yaml is not a data file of the result).
-  for (const auto& a : e.assumptions) {
+  for (const auto& x : e.assumptions) {
     std::string alt;
-    for (const auto& x : a.alternatives) alt += (alt.empty() ? "" : " | ") + x;
-    trace.assumptions.push_back(join({a.id, ": ", a.text, " (alternatives: ", alt, ")"}));
+    for (const auto& y : x.alternatives) alt += (alt.empty() ? "" : " | ") + y;
+    trace.assumptions.push_back(join({x.id, ": ", x.text, " (alternatives: ", alt, ")"}));
   }
-  const std::string unit = e.index == IndexKind::SI ? e.si.display_unit() : "cm/s";
-  v.unit = unit;
-  auto clause = [&](const std::string& c) { return join({e.id, ": ", c}); };
+  a.unit = def.unit();
+  a.verdict.unit = a.unit;
 
-  const Provision& prov = provision(e.id);
-  const Plugin& plugin = *bound_.at(e.id)->plugin;
+  a.provision = &provision(e.id);
+  a.plugin = bound_.at(e.id)->plugin;
+  const Plugin& plugin = *a.plugin;
   trace.plugin = {plugin.info().name, plugin.info().version, plugin.info().kind, plugin.info().index,
                   plugin.abi_version(), plugin.abi_tag(), plugin.builtin(),
                   plugin.builtin() ? plugin.source() : base_name(plugin.source()), plugin.file_sha256()};
 
-  TraceStep rq{"request", clause(e.clause_verdict),
-               tr.user_motion ? join({"Edition ", e.id, "; user ground motion ", tr.motion_source})
-                              : join({"Edition ", e.id, "; ground class ", tr.ground_class, ", level ",
-                                      tr.level}),
-               {{"T_eq", tr.teq_s, "s"}, {"structure_damping", e.structure_damping, "1"}},
-               {},
-               {}};
-  trace.steps.push_back(rq);
+  return {"request", a.clause("request"),
+          tr.user_motion ? join({"Edition ", e.id, "; user ground motion ", tr.motion_source})
+                         : join({"Edition ", e.id, "; ground class ", tr.ground_class, ", level ", tr.level}),
+          {{"T_eq", tr.teq_s, "s"}, {"structure_damping", def.structure_damping, "1"}},
+          {},
+          {}};
+}
 
-  // Validity range of the edition (never extrapolated).
-  const bool in_range = tr.teq_s >= e.teq_min && tr.teq_s <= e.teq_max;
-  trace.steps.push_back({"validity", clause(e.clause_limit),
-                         "T_eq must lie in the edition's validity range",
-                         {{"T_eq", tr.teq_s, "s"}, {"teq_min", e.teq_min, "s"}, {"teq_max", e.teq_max, "s"}},
-                         {{"applicable", in_range ? 1.0 : 0.0, "1"}},
-                         {}});
-  if (!in_range) {
-    v.status = VerdictStatus::not_applicable;
-    v.message = join({"T_eq = ", fmt_num(tr.teq_s), " s is outside the validity range of ",
-                      e.id, " [", fmt_num(e.teq_min), ", ", fmt_num(e.teq_max),
-                      "] s; the limit is never extrapolated"});
-    return v;
-  }
+// Validity range of the edition (never extrapolated).
+TraceStep Engine::validity_step(Assessment& a) {
+  const Edition& e = *a.edition;
+  const double teq = a.trace.request.teq_s;
+  const bool in_range = teq >= e.teq_min && teq <= e.teq_max;
+  if (!in_range)
+    a.decide(VerdictStatus::not_applicable,
+             join({"T_eq = ", fmt_num(teq), " s is outside the validity range of ", e.id, " [",
+                   fmt_num(e.teq_min), ", ", fmt_num(e.teq_max), "] s; the limit is never extrapolated"}));
+  return {"validity", a.clause("validity"), "T_eq must lie in the edition's validity range",
+          {{"T_eq", teq, "s"}, {"teq_min", e.teq_min, "s"}, {"teq_max", e.teq_max, "s"}},
+          {{"applicable", in_range ? 1.0 : 0.0, "1"}},
+          {}};
+}
 
-  // Limit (plugin code: exceptions become Error at this boundary).
-  const LimitEvaluation lim = call_plugin(join({"plugin '", plugin.info().name, "': limit"}),
-                                          [&] { return prov.limit(tr.teq_s); });
-  TraceStep ls{"limit", clause(e.clause_limit), lim.description, to_trace(lim.inputs), {}, lim.warnings};
+// Limit (plugin code: exceptions become Error at this boundary).
+TraceStep Engine::limit_step(Assessment& a) {
+  const double teq = a.trace.request.teq_s;
+  const std::string& name = a.plugin->info().name;
+  a.limit = call_plugin(join({"plugin '", name, "': limit"}), [&] { return a.provision->limit(teq); });
+  const LimitEvaluation& lim = a.limit;
+  TraceStep ls{"limit", a.clause("limit"), lim.description, to_trace(lim.inputs), {}, lim.warnings};
   for (const auto& q : to_trace(lim.intermediates)) ls.outputs.push_back(q);
   if (!lim.applicable) {
     ls.outputs.push_back({"applicable", 0.0, "1"});
-    trace.steps.push_back(ls);
-    v.status = VerdictStatus::not_applicable;
-    v.message = lim.reason;
-    return v;
+    a.decide(VerdictStatus::not_applicable, lim.reason);
+    return ls;
   }
-  if (lim.unit != unit)
-    throw Error(join({"plugin '", plugin.info().name, "' returned a limit in '", lim.unit,
-                      "' but the edition's index is in '", unit, "'"}));
-  ls.outputs.push_back({e.index == IndexKind::SI ? "SI_L" : "PV_L", lim.value, unit});
-  trace.steps.push_back(ls);
+  if (lim.unit != a.unit)
+    throw Error(join({"plugin '", name, "' returned a limit in '", lim.unit,
+                      "' but the edition's index is in '", a.unit, "'"}));
+  ls.outputs.push_back({join({a.symbol(), "_L"}), lim.value, a.unit});
+  return ls;
+}
 
-  // Motions: the class's design motions (hash-verified, cached) or the user motion.
-  std::vector<const Motion*> motions;
-  std::vector<std::string> labels;
-  std::vector<std::pair<std::string, std::string>> files;  // per motion: file name, SHA-256
-  std::string class_key;
+// Motions: the class's design motions (hash-verified, cached) or the user motion.
+void Engine::load_motions(Assessment& a) {
+  const TraceRequest& tr = a.trace.request;
   if (tr.user_motion) {
-    motions.push_back(&*req.motion);
-    labels.push_back(tr.motion_source.empty() ? "user motion" : tr.motion_source);
-    files.emplace_back(tr.motion_source, tr.motion_samples_sha256);
-    trace.data_files.push_back({"user-motion", tr.motion_source, tr.motion_file_sha256});
-  } else {
-    if (!ground_) throw Error(join({"no ground classes available: ", ground_error_}));
-    class_key = join({tr.ground_class, "|", tr.level});
-    auto it = cache_->motions.find(class_key);
-    if (it == cache_->motions.end()) {
-      Cache::Motions cm;
-      cm.cls = &ground_->at(tr.ground_class);
-      cm.level = &cm.cls->level(tr.level);
-      cm.motions = cm.level->load_motions();
-      it = cache_->motions.emplace(class_key, std::move(cm)).first;
-    }
-    const auto& cm = it->second;
-    trace.data_files.push_back({"ground-class", base_name(cm.cls->file.string()), cm.cls->file_sha256});
-    for (std::size_t i = 0; i < cm.motions.size(); ++i) {
-      const auto& ref = cm.level->motions.at(i);
-      trace.data_files.push_back({"design-motion", base_name(ref.file.string()), ref.sha256});
-      motions.push_back(&cm.motions[i]);
-      labels.push_back(ref.label);
-      files.emplace_back(base_name(ref.file.string()), ref.sha256);
-    }
-    if (motions.empty()) throw Error(join({"ground class ", tr.ground_class, " level ", tr.level,
-                                           " has no design motions"}));
+    a.motions.push_back(&*a.request.motion);
+    a.labels.push_back(tr.motion_source.empty() ? "user motion" : tr.motion_source);
+    a.files.emplace_back(tr.motion_source, tr.motion_samples_sha256);
+    a.trace.data_files.push_back({"user-motion", tr.motion_source, tr.motion_file_sha256});
+    return;
   }
+  if (!ground_) throw Error(join({"no ground classes available: ", ground_error_}));
+  a.class_key = join({tr.ground_class, "|", tr.level});
+  auto it = cache_->motions.find(a.class_key);
+  if (it == cache_->motions.end()) {
+    Cache::Motions cm;
+    cm.cls = &ground_->at(tr.ground_class);
+    cm.level = &cm.cls->level(tr.level);
+    cm.motions = cm.level->load_motions();
+    it = cache_->motions.emplace(a.class_key, std::move(cm)).first;
+  }
+  const auto& cm = it->second;
+  a.trace.data_files.push_back({"ground-class", base_name(cm.cls->file.string()), cm.cls->file_sha256});
+  for (std::size_t i = 0; i < cm.motions.size(); ++i) {
+    const auto& ref = cm.level->motions.at(i);
+    a.trace.data_files.push_back({"design-motion", base_name(ref.file.string()), ref.sha256});
+    a.motions.push_back(&cm.motions[i]);
+    a.labels.push_back(ref.label);
+    a.files.emplace_back(base_name(ref.file.string()), ref.sha256);
+  }
+  if (a.motions.empty())
+    throw Error(join({"ground class ", tr.ground_class, " level ", tr.level, " has no design motions"}));
+}
 
-  // Response per motion under the edition's definition.
-  const std::string def_key =
-      e.index == IndexKind::SI ? join({"SI|", e.si.describe(), "|h=", bits_key(e.structure_damping)})
-                               : join({"PV|none|h=", bits_key(e.structure_damping)});
-  const std::string resp_key = join({class_key, "|", def_key, "|", bits_key(tr.teq_s)});
-  std::vector<double> values;
+// Response per motion under the edition's response definition (cached per class, level,
+// definition and T_eq; a user motion is never cached).
+TraceStep Engine::response_step(Assessment& a) {
+  load_motions(a);
+  const TraceRequest& tr = a.trace.request;
+  const ResponseDefinition& def = a.definition();
+  const std::string resp_key = join({a.class_key, "|", def.canonical(), "|", bits_key(tr.teq_s)});
+  const bool cacheable = !tr.user_motion && options_.cache_responses;
   auto cached = cache_->responses.find(resp_key);
-  if (!tr.user_motion && options_.cache_responses && cached != cache_->responses.end()) {
-    values = cached->second;
+  if (cacheable && cached != cache_->responses.end()) {
+    a.values = cached->second;
   } else {
-    const StructureModel structure{tr.teq_s, e.structure_damping};
-    for (const Motion* m : motions) {
-      const CrestResponse cr = crest_response(*m, structure);
-      if (e.index == IndexKind::SI) {
-        const std::string ek = join({e.si.describe(), "|", bits_key(m->dt())});
-        auto ev = cache_->evaluators.find(ek);
-        if (ev == cache_->evaluators.end())
-          ev = cache_->evaluators.emplace(ek, std::make_unique<SiEvaluator>(e.si, m->dt())).first;
-        values.push_back((*ev->second)(cr.absolute_acceleration.samples()).display_value());
-      } else {
-        values.push_back(peak_velocity(cr.absolute_acceleration, Baseline::none).value_mps * 100.0);
-      }
-    }
-    if (!tr.user_motion && options_.cache_responses) cache_->responses[resp_key] = values;
+    for (const Motion* m : a.motions) a.values.push_back(cache_->evaluators.get(def, m->dt())(*m, tr.teq_s));
+    if (cacheable) cache_->responses[resp_key] = a.values;
   }
-  const std::string sym = e.index == IndexKind::SI ? "SI" : "PV";
-  TraceStep rs{"response", clause(e.clause_response),
-               e.index == IndexKind::SI
-                   ? join({"SI of the crest absolute acceleration (SDOF T_eq, h = structure damping) "
-                           "under ", e.si.describe()})
-                   : std::string("PV: peak absolute crest velocity (trapezoid integral of the crest "
-                                 "absolute acceleration, no baseline correction)"),
-               {{"T_eq", tr.teq_s, "s"}, {"structure_damping", e.structure_damping, "1"}},
+  TraceStep rs{"response", a.clause("response"), def.trace_description(),
+               {{"T_eq", tr.teq_s, "s"}, {"structure_damping", def.structure_damping, "1"}},
                {},
                {}};
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    rs.outputs.push_back({join({sym, "[", labels[i], "]"}), values[i], unit});
-    trace.motions.push_back({labels[i], files[i].first, files[i].second, values[i], unit});
+  if (def.input_filter.enabled()) {  // only non-default definitions add inputs (old traces unchanged)
+    rs.inputs.push_back({"input_highpass_hz", def.input_filter.highpass_hz, "Hz"});
+    rs.inputs.push_back({"input_highpass_order", static_cast<double>(def.input_filter.order), "1"});
   }
-  trace.steps.push_back(rs);
+  for (std::size_t i = 0; i < a.values.size(); ++i) {
+    rs.outputs.push_back({join({a.symbol(), "[", a.labels[i], "]"}), a.values[i], a.unit});
+    a.trace.motions.push_back({a.labels[i], a.files[i].first, a.files[i].second, a.values[i], a.unit});
+  }
+  a.response = rs;
+  return rs;
+}
 
-  double combined = 0.0;
-  if (e.combination == Combination::max)
-    combined = *std::max_element(values.begin(), values.end());
-  else
-    combined = std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
-  trace.steps.push_back({"combination", clause(e.clause_response),
-                         join({"The ", std::to_string(values.size()), " motion responses combined by ",
-                               to_string(e.combination)}),
-                         rs.outputs,
-                         {{sym, combined, unit}},
-                         {}});
+// Combination of the motions' responses by the edition's rule.
+TraceStep Engine::combination_step(Assessment& a) {
+  const Combination rule = a.edition->combination;
+  a.combined = combine(a.values, rule);
+  return {"combination", a.clause("combination"),
+          join({"The ", std::to_string(a.values.size()), " motion responses combined by ", to_string(rule)}),
+          a.response.outputs,
+          {{a.symbol(), a.combined, a.unit}},
+          {}};
+}
 
+// Verdict: pass if the combined response does not exceed the limit.
+TraceStep Engine::verdict_step(Assessment& a) {
+  const std::string sym = a.symbol();
+  const double limit = a.limit.value, combined = a.combined;
+  Verdict& v = a.verdict;
   v.response = combined;
-  v.limit = lim.value;
-  v.utilisation = combined / lim.value;
-  v.margin = lim.value - combined;
-  v.status = combined <= lim.value ? VerdictStatus::pass : VerdictStatus::fail;
-  v.message = join({sym, " = ", fmt_num(combined), " ", unit,
-                    v.status == VerdictStatus::pass ? " <= " : " > ", sym, "_L = ",
-                    fmt_num(lim.value), " ", unit});
-  trace.steps.push_back({"verdict", clause(e.clause_verdict),
-                         join({"pass if ", sym, " <= ", sym, "_L"}),
-                         {{sym, combined, unit}, {join({sym, "_L"}), lim.value, unit}},
-                         {{"utilisation", v.utilisation, "1"},
-                          {"margin", v.margin, unit},
-                          {"pass", v.status == VerdictStatus::pass ? 1.0 : 0.0, "1"}},
-                         {}});
-  return v;
+  v.limit = limit;
+  v.utilisation = combined / limit;
+  v.margin = limit - combined;
+  v.status = combined <= limit ? VerdictStatus::pass : VerdictStatus::fail;
+  v.message = join({sym, " = ", fmt_num(combined), " ", a.unit, v.status == VerdictStatus::pass ? " <= " : " > ",
+                    sym, "_L = ", fmt_num(limit), " ", a.unit});
+  a.decided = true;
+  return {"verdict", a.clause("verdict"), join({"pass if ", sym, " <= ", sym, "_L"}),
+          {{sym, combined, a.unit}, {join({sym, "_L"}), limit, a.unit}},
+          {{"utilisation", v.utilisation, "1"},
+           {"margin", v.margin, a.unit},
+           {"pass", v.status == VerdictStatus::pass ? 1.0 : 0.0, "1"}},
+          {}};
 }
 
 AssessmentRequest request_from_trace(const Trace& t, std::optional<Motion> motion) {

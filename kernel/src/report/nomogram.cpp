@@ -8,14 +8,12 @@
 #include <fmt/format.h>
 #include <map>
 #include <memory>
-#include <numeric>
 #include <thread>
 
-#include "runsafe/crest.hpp"
 #include "runsafe/engine.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/ground.hpp"
-#include "runsafe/si.hpp"
+#include "runsafe/response.hpp"
 #include "svg_chart.hpp"
 
 namespace runsafe {
@@ -41,26 +39,6 @@ std::vector<double> teq_grid(double first, double last, double step) {
   return g;
 }
 
-ResponseDefinition ResponseDefinition::of(const Edition& e) {
-  ResponseDefinition d;
-  d.index = e.index;
-  d.si = e.si;
-  d.si.name.clear();  // a label only: editions differing just by it share their curves
-  d.structure_damping = e.structure_damping;
-  return d;
-}
-
-std::string ResponseDefinition::unit() const {
-  return index == IndexKind::SI ? si.display_unit() : "cm/s";
-}
-
-std::string ResponseDefinition::describe() const {
-  if (index == IndexKind::SI)
-    return fmt::format("{}; crest SDOF h = {}", si.describe(), structure_damping);
-  return fmt::format("PV = peak absolute crest velocity (no baseline correction); crest SDOF h = {}",
-                     structure_damping);
-}
-
 MotionResponses compute_motion_responses(std::span<const Motion> motions,
                                          const ResponseDefinition& def,
                                          std::span<const double> teq, unsigned threads) {
@@ -72,16 +50,10 @@ MotionResponses compute_motion_responses(std::span<const Motion> motions,
   for (double t : teq)
     if (!(t > 0.0) || !std::isfinite(t)) throw Error(fmt::format("T_eq must be > 0, got {}", t));
 
-  // One evaluator per distinct dt, shared read-only by all workers (SiEvaluator is const-callable).
-  std::map<double, std::shared_ptr<const SiEvaluator>> evaluators;
-  std::vector<const SiEvaluator*> ev(motions.size(), nullptr);
-  if (def.index == IndexKind::SI) {
-    for (std::size_t m = 0; m < motions.size(); ++m) {
-      auto& p = evaluators[motions[m].dt()];
-      if (!p) p = std::make_shared<const SiEvaluator>(def.si, motions[m].dt());
-      ev[m] = p.get();
-    }
-  }
+  // One evaluator per distinct dt, shared read-only by all workers (const-callable).
+  ResponseEvaluatorCache evaluators;
+  std::vector<const ResponseEvaluator*> ev(motions.size(), nullptr);
+  for (std::size_t m = 0; m < motions.size(); ++m) ev[m] = &evaluators.get(def, motions[m].dt());
   const std::size_t cells = motions.size() * teq.size();
   unsigned n = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
   n = static_cast<unsigned>(std::min<std::size_t>(n, cells));
@@ -91,11 +63,7 @@ MotionResponses compute_motion_responses(std::span<const Motion> motions,
     try {
       for (std::size_t c = next++; c < cells; c = next++) {
         const std::size_t m = c / teq.size(), i = c % teq.size();
-        // Exactly the engine's computation (engine.cpp, "Response per motion").
-        const CrestResponse cr = crest_response(motions[m], StructureModel{teq[i], def.structure_damping});
-        out.values[m][i] = def.index == IndexKind::SI
-                               ? (*ev[m])(cr.absolute_acceleration.samples()).display_value()
-                               : peak_velocity(cr.absolute_acceleration, Baseline::none).value_mps * 100.0;
+        out.values[m][i] = (*ev[m])(motions[m], teq[i]);  // the engine's computation
       }
     } catch (const std::exception& e) {
       errors[w] = e.what();
@@ -121,9 +89,7 @@ std::vector<double> combine_responses(const std::vector<std::vector<double>>& va
   std::vector<double> col(values.size());
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t m = 0; m < values.size(); ++m) col[m] = values[m].at(i);
-    out[i] = rule == Combination::max
-                 ? *std::max_element(col.begin(), col.end())
-                 : std::accumulate(col.begin(), col.end(), 0.0) / static_cast<double>(col.size());
+    out[i] = combine(col, rule);
   }
   return out;
 }
@@ -146,16 +112,16 @@ Nomogram build_nomogram(Engine& engine, const NomogramOptions& o) {
   const std::vector<std::string> ids = o.editions.empty() ? cat.ids() : o.editions;
   for (const auto& id : ids) {
     const Edition& e = cat.at(id);  // throws listing the known ids
-    if (e.index != o.index) {
-      n.notes.push_back(fmt::format("edition {} compares {}, not {}: not drawn", e.id, to_string(e.index),
+    if (e.response.index != o.index) {
+      n.notes.push_back(fmt::format("edition {} compares {}, not {}: not drawn", e.id, e.response.symbol(),
                                     to_string(o.index)));
       continue;
     }
-    const std::string u = ResponseDefinition::of(e).unit();
+    const std::string u = e.response.unit();
     if (n.unit.empty()) n.unit = u;
     if (u != n.unit) {
       n.notes.push_back(fmt::format("edition {} gives {} in {}, the axis is in {}: not drawn", e.id,
-                                    to_string(e.index), u, n.unit));
+                                    e.response.symbol(), u, n.unit));
       continue;
     }
     eds.push_back(&e);
@@ -171,7 +137,7 @@ Nomogram build_nomogram(Engine& engine, const NomogramOptions& o) {
     L.edition = e->id;
     L.title = e->title;
     L.unit = n.unit;
-    L.clause = e->clause_limit;
+    L.clause = e->clause("limit");
     const Plugin* p = engine.plugins().find(e->plugin_name, "provision");
     if (p) L.plugin = p->info().name + " " + p->info().version;
     L.teq_min = e->teq_min;
@@ -212,7 +178,7 @@ Nomogram build_nomogram(Engine& engine, const NomogramOptions& o) {
     };
     std::vector<DefGroup> groups;
     for (const Edition* e : eds) {
-      const ResponseDefinition d = ResponseDefinition::of(*e);
+      const ResponseDefinition& d = e->response;
       auto g = std::find_if(groups.begin(), groups.end(), [&](const DefGroup& x) { return x.def == d; });
       if (g == groups.end()) g = groups.insert(groups.end(), DefGroup{d, {}});
       auto r = std::find_if(g->rules.begin(), g->rules.end(),

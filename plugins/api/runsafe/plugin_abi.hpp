@@ -26,7 +26,7 @@ namespace runsafe {
 
 /// Version of the host↔plugin contract. Bump on any change of an exported signature, of
 /// PluginInfo, or of an interface/struct in provision_api.hpp / vehicle_api.hpp.
-inline constexpr unsigned kPluginAbiVersion = 1;
+inline constexpr unsigned kPluginAbiVersion = 2;  // 2: ProvisionConfig carries the response definition's unit, input filter, PV baseline
 
 #define RUNSAFE_ABI_STR2(x) #x
 #define RUNSAFE_ABI_STR(x) RUNSAFE_ABI_STR2(x)

@@ -35,12 +35,17 @@ struct ProvisionSiDefinition {
   std::string rule = "trapezoid";        ///< integration rule
 };
 
-/// What the kernel hands a provision when an edition is bound to it.
+/// What the kernel hands a provision when an edition is bound to it: the edition's response
+/// definition (kernel: runsafe::ResponseDefinition) and its limit data.
 struct ProvisionConfig {
   std::string edition_id;         ///< for messages only: a plugin never branches on it
   std::string index;              ///< "SI" or "PV" (the edition's index)
+  std::string unit;               ///< unit of the response and so of the limit ("cm/s", or "cm" for an un-normalised SI)
   ProvisionSiDefinition si;       ///< the edition's SI definition
   double structure_damping = 0.05;
+  double input_highpass_hz = 0.0; ///< crest acceleration high-passed before the index (0: unfiltered)
+  int input_highpass_order = 0;   ///< its Butterworth order (0 when unfiltered)
+  std::string pv_baseline = "none";  ///< baseline before integrating the crest to velocity (PV)
   std::string limit_json;         ///< the edition's `limit:` block as JSON text
 };
 
