@@ -69,6 +69,8 @@ struct ResponseDefinition {
   void validate() const;
   /// "SI" or "PV" (the symbol in traces and messages).
   const char* symbol() const noexcept { return to_string(index); }
+  /// Longest period the index integrates over [s]: the SI's t2, 0 for PV (no band).
+  double band_end_s() const noexcept { return index == IndexKind::SI ? si.t2 : 0.0; }
   /// Display unit of the value: "cm/s", or "cm" for an un-normalised SI.
   std::string unit() const;
   /// One line for figures, e.g. "SI = 1/2.4 · ∫ ... [cm/s]; crest SDOF h = 0.05".

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fmt/format.h>
 
+#include "fail_closed.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/ground.hpp"
 #include "runsafe/hash.hpp"
@@ -118,6 +119,7 @@ struct Engine::Assessment {
   std::vector<std::string> labels;
   std::vector<std::pair<std::string, std::string>> files;  // per motion: file name, SHA-256
   std::string class_key;                       // "class|level" (empty for a user motion)
+  std::vector<std::string> motion_warnings;    // e.g. a user motion short for the index's band
   std::vector<double> values;                  // response step: per motion, in `unit`
   TraceStep response;                          // response step (its outputs feed the combination)
   double combined = 0.0;                       // combination step
@@ -332,6 +334,7 @@ TraceStep Engine::limit_step(Assessment& a) {
   if (lim.unit != a.unit)
     throw Error(join({"plugin '", name, "' returned a limit in '", lim.unit,
                       "' but the edition's index is in '", a.unit, "'"}));
+  engine_detail::check_limit(lim, name, teq, a.symbol());
   ls.outputs.push_back({join({a.symbol(), "_L"}), lim.value, a.unit});
   return ls;
 }
@@ -340,6 +343,9 @@ TraceStep Engine::limit_step(Assessment& a) {
 void Engine::load_motions(Assessment& a) {
   const TraceRequest& tr = a.trace.request;
   if (tr.user_motion) {
+    a.motion_warnings = engine_detail::check_user_motion(
+        *a.request.motion, tr.motion_source.empty() ? "user motion" : tr.motion_source, tr.teq_s,
+        a.definition().band_end_s());
     a.motions.push_back(&*a.request.motion);
     a.labels.push_back(tr.motion_source.empty() ? "user motion" : tr.motion_source);
     a.files.emplace_back(tr.motion_source, tr.motion_samples_sha256);
@@ -384,10 +390,11 @@ TraceStep Engine::response_step(Assessment& a) {
     for (const Motion* m : a.motions) a.values.push_back(cache_->evaluators.get(def, m->dt())(*m, tr.teq_s));
     if (cacheable) cache_->responses[resp_key] = a.values;
   }
+  engine_detail::check_responses(a.values, a.labels, a.symbol(), a.unit);
   TraceStep rs{"response", a.clause("response"), def.trace_description(),
                {{"T_eq", tr.teq_s, "s"}, {"structure_damping", def.structure_damping, "1"}},
                {},
-               {}};
+               a.motion_warnings};
   if (def.input_filter.enabled()) {  // only non-default definitions add inputs (old traces unchanged)
     rs.inputs.push_back({"input_highpass_hz", def.input_filter.highpass_hz, "Hz"});
     rs.inputs.push_back({"input_highpass_order", static_cast<double>(def.input_filter.order), "1"});
