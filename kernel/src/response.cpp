@@ -7,8 +7,10 @@
 #include <cmath>
 #include <numeric>
 #include <utility>
+#include <vector>
 
 #include "runsafe/error.hpp"
+#include "sdof_internal.hpp"
 
 namespace runsafe {
 
@@ -167,6 +169,19 @@ double ResponseEvaluator::index_of_crest(const Motion& crest_acceleration) const
 }
 
 double ResponseEvaluator::base_value(const Motion& ground, double teq_s) const {
+  if (def_.index == IndexKind::SI && !def_.input_filter.enabled()) {
+    // Hot path (nomogram, derive: thousands of cells per thread): only the crest acceleration is
+    // needed, written into a per-thread buffer, with the same arithmetic as crest_response(), so
+    // the value is bit for bit the one of the general path below.
+    if (ground.dt() != dt_)
+      throw Error(fmt::format(
+          "response evaluator: built for dt = {} s, given a motion with dt = {} s", dt_,
+          ground.dt()));
+    thread_local std::vector<double> crest;
+    crest.resize(ground.size());
+    sdof_absolute_acceleration(ground.samples(), ground.dt(), teq_s, def_.structure_damping, crest);
+    return (*si_)(crest).value_si;
+  }
   return index_of_crest(def_.crest(ground, teq_s).absolute_acceleration);
 }
 

@@ -11,6 +11,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "runsafe/error.hpp"
+#include "sdof_internal.hpp"
 
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -220,6 +221,16 @@ void run_history(KernelPath p, const double* a, std::size_t n, const double* c, 
   }
 }
 
+void run_history_acc(KernelPath p, const double* a, std::size_t n, const double* c, double* acc) {
+  switch (concrete(p)) {
+#ifdef RUNSAFE_HAVE_X86_PATHS
+    case KernelPath::x86_64_v4: v4::history_acc(a, n, c, acc); return;
+    case KernelPath::x86_64_v3: v3::history_acc(a, n, c, acc); return;
+#endif
+    default: scalar::history_acc(a, n, c, acc); return;
+  }
+}
+
 void fill(double* c, const SdofCoefficients& s) {
   c[A11] = s.a11;
   c[A12] = s.a12;
@@ -260,6 +271,16 @@ KernelPath resolved_kernel_path() {
   const Resolved& r = resolved();
   if (!r.error.empty()) throw Error(r.error);
   return r.path;
+}
+
+void sdof_absolute_acceleration(std::span<const double> ground, double dt, double period,
+                                double damping, std::span<double> out, KernelPath path) {
+  if (out.size() != ground.size())
+    throw Error("sdof_absolute_acceleration: output size differs from the record's");
+  if (ground.empty()) return;
+  double c[kCoefs];
+  fill(c, sdof_coefficients(period, damping, dt));
+  run_history_acc(path, ground.data(), ground.size(), c, out.data());
 }
 
 SdofHistory sdof_response(const Motion& ground, double period, double damping, KernelPath path) {

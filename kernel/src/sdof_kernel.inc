@@ -147,3 +147,19 @@ void history(const double* a, std::size_t n, const double* c, double* u, double*
     acc[i + 1] = -std::fma(c[W2], x, c[CV] * y);
   }
 }
+
+// The absolute-acceleration history alone: the same operations as history().
+void history_acc(const double* a, std::size_t n, const double* c, double* acc) {
+  acc[0] = 0.0;
+  if (n < 2) return;
+  double y1 = (-c[B1U]) * a[0], y2 = (-c[B1V]) * a[0];
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double g0 = a[i], g1 = a[i + 1];
+    const double n1 = std::fma(c[A11], y1, std::fma(c[A12], y2, c[FU] * g0));
+    const double n2 = std::fma(c[A21], y1, std::fma(c[A22], y2, c[FV] * g0));
+    y1 = n1;
+    y2 = n2;
+    const double x = std::fma(c[B1U], g1, n1), y = std::fma(c[B1V], g1, n2);
+    acc[i + 1] = -std::fma(c[W2], x, c[CV] * y);
+  }
+}

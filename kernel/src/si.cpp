@@ -3,6 +3,8 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
+#include <span>
+#include <vector>
 
 #include "runsafe/error.hpp"
 #include "runsafe/sdof.hpp"
@@ -98,7 +100,11 @@ SiEvaluator::SiEvaluator(SiDefinition def, double dt) : def_(std::move(def)), dt
 
 SiResult SiEvaluator::operator()(std::span<const double> acceleration) const {
   const std::size_t m = periods_.size();
-  std::vector<double> s(m);
+  // Per-thread scratch for the peaks: hot callers (nomogram workers) evaluate thousands of SIs
+  // per thread, and a fresh vector each time would be an allocation per call.
+  thread_local std::vector<double> scratch;
+  scratch.resize(m);
+  const std::span<double> s(scratch.data(), m);
   if (def_.spectrum == SpectrumKind::PSV)
     bank_->peaks(acceleration, s, {}, {});
   else
