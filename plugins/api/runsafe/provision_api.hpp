@@ -2,8 +2,9 @@
 /// \file provision_api.hpp  The only header a provision plugin includes (besides plugin_abi.hpp).
 ///
 /// A provision plugin computes the *limit* of one edition: SI_L(T_eq) or PV_L(T_eq). The kernel
-/// computes the *response* (SI or PV of the crest, under the edition's definition), combines the
-/// design motions and forms the verdict, so every plugin is judged by the same numerics.
+/// computes the *response* (SI or PV of the crest, under the edition's response definition,
+/// runsafe/response.hpp), combines the design motions and forms the verdict, so every plugin is
+/// judged by the same numerics. The limit must be in ProvisionConfig::unit.
 /// Only std:: types and the plain structs below cross the boundary; exceptions thrown by plugin
 /// code are caught by the kernel at the boundary and turned into runsafe::Error.
 ///
@@ -79,7 +80,9 @@ class RUNSAFE_PLUGIN_VISIBLE Provision {
   /// The limit at `teq_s`. Outside the data's range: applicable = false (the kernel reports
   /// not_applicable); never extrapolated.
   virtual LimitEvaluation limit(double teq_s) const = 0;
-  /// The T_eq range the configured data covers [s] (first, second).
+  /// The T_eq range the configured data covers [s] (first, second). Called once after
+  /// configure(): the kernel refuses an edition whose `teq_range_s` exceeds it (a method that
+  /// covers every period returns {0, +inf}).
   virtual std::pair<double, double> teq_range() const = 0;
 };
 
