@@ -1,6 +1,6 @@
 #pragma once
-// The one strict YAML loader of every data file (editions, defaults, ground classes, motion sets,
-// vehicle files): before a node tree is built, the parser's event stream is checked, so that
+// The one strict YAML loader of every data file (editions, defaults, ground classes, motion sets;
+// the rules live in plugins/common/strict_yaml.hpp, shared with the vehicle plugin's files): before a node tree is built, the parser's event stream is checked, so that
 // - a duplicate key is an error naming both lines (yaml-cpp 0.7 keeps both silently),
 // - anchors and aliases are refused (an alias bomb fails on its first anchor, in bounded memory),
 // - a complex (non-scalar) key is refused, and only one document is allowed,
@@ -13,14 +13,13 @@
 #include <filesystem>
 #include <string>
 
+#include "../../plugins/common/strict_yaml.hpp"
+
 namespace runsafe::detail {
 
-/// Largest YAML data file read [bytes].
-inline constexpr std::size_t kMaxYamlBytes = 16u << 20;
-/// Deepest nesting of maps and sequences.
-inline constexpr std::size_t kMaxYamlDepth = 64;
-/// Most nodes (scalars, maps, sequences) in one file.
-inline constexpr std::size_t kMaxYamlNodes = 1'000'000;
+using plugin_common::kMaxYamlBytes;
+using plugin_common::kMaxYamlDepth;
+using plugin_common::kMaxYamlNodes;
 
 /// Parses YAML text strictly (see above); `name` stands for the file in messages.
 YAML::Node parse_yaml_strict(const std::string& text, const std::string& name);

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "../common/strict_yaml.hpp"
 #include "multibody.hpp"
 
 #ifndef RUNSAFE_SOURCE_VEHICLES_DIR
@@ -88,11 +89,8 @@ std::string scalar(const std::string& name, const YAML::Node& n, const std::stri
 
 VehicleFile parse_vehicle_file(const std::string& text, const std::string& name) {
   YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(fmt::format("{}:{}: not YAML: {}", name, e.mark.line + 1, e.msg));
-  }
+  // The kernel's strict rules: duplicate keys, anchors/aliases, complex keys, UTF-8, size caps.
+  root = plugin_common::parse_strict_yaml(text, name);
   if (!root.IsMap()) throw std::invalid_argument(name + ": expected a YAML mapping");
   VehicleFile vf;
   vf.file = name;

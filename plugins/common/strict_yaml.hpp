@@ -1,0 +1,230 @@
+#pragma once
+// The strict YAML rules of every runsafe data file, header-only so that the kernel (editions,
+// ground classes, motion sets) and plugins that read their own data files (vehicles/*.yaml)
+// apply the same ones: before a node tree is built, the parser's event stream is checked, so
+// - a duplicate key is an error naming both lines (yaml-cpp 0.7 keeps both silently),
+// - anchors and aliases are refused (an alias bomb fails on its first anchor, in bounded memory),
+// - a complex (non-scalar) key is refused, and only one document is allowed,
+// - nesting depth, node count and size are capped (docs/security.md),
+// - the text is valid UTF-8 (a leading byte-order mark is skipped).
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cstddef>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+namespace runsafe::plugin_common {
+
+/// Largest YAML data file read [bytes].
+inline constexpr std::size_t kMaxYamlBytes = 16u << 20;
+/// Deepest nesting of maps and sequences.
+inline constexpr std::size_t kMaxYamlDepth = 64;
+/// Most nodes (scalars, maps, sequences) in one file.
+inline constexpr std::size_t kMaxYamlNodes = 1'000'000;
+
+/// A violation: what() is "name:line: what"; the parts are kept for callers that format their own.
+class YamlStrictError : public std::invalid_argument {
+ public:
+  YamlStrictError(std::string name, std::size_t line, std::string what)
+      : std::invalid_argument(format(name, line, what)), name_(std::move(name)), line_(line), what_(std::move(what)) {}
+  const std::string& name() const noexcept { return name_; }
+  std::size_t line() const noexcept { return line_; }
+  const std::string& message() const noexcept { return what_; }
+
+ private:
+  static std::string format(const std::string& n, std::size_t l, const std::string& w) {
+    std::string s = n;
+    if (l > 0) s.append(":").append(std::to_string(l));
+    return s.append(": ").append(w);
+  }
+  std::string name_;
+  std::size_t line_;
+  std::string what_;
+};
+
+inline std::size_t yaml_line(const YAML::Mark& m) { return m.line >= 0 ? static_cast<std::size_t>(m.line) + 1 : 0; }
+
+/// Concatenates (a tiny stand-in for fmt, which plugins need not link): "{}" is replaced in order.
+template <typename... A>
+std::string yaml_cat(std::string_view pattern, const A&... args) {
+  std::ostringstream os;
+  const std::string parts[] = {[](const auto& a) {
+    std::ostringstream s;
+    s << a;
+    return s.str();
+  }(args)...};
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pattern.size(); ++i) {
+    if (pattern[i] == '{' && i + 1 < pattern.size() && pattern[i + 1] == '}' && k < sizeof...(A)) {
+      os << parts[k++];
+      ++i;
+    } else {
+      os << pattern[i];
+    }
+  }
+  return os.str();
+}
+
+/// At most 40 characters, bytes outside printable ASCII as \xHH.
+inline std::string yaml_excerpt(std::string_view s) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string o;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (i == 40) return o + "...";
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x20 && c < 0x7f) o += static_cast<char>(c);
+    else o.append("\\x").append(1, hex[c >> 4]).append(1, hex[c & 15]);
+  }
+  return o;
+}
+
+/// Offset of the first byte that is not valid UTF-8 (RFC 3629), or npos.
+inline std::size_t first_invalid_utf8(std::string_view s) noexcept {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  for (std::size_t i = 0; i < s.size();) {
+    const unsigned char c = b(i);
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t n = 0;
+    unsigned char lo = 0x80, hi = 0xBF;
+    if (c >= 0xC2 && c <= 0xDF) n = 2;
+    else if (c == 0xE0) n = 3, lo = 0xA0;
+    else if ((c >= 0xE1 && c <= 0xEC) || c == 0xEE || c == 0xEF) n = 3;
+    else if (c == 0xED) n = 3, hi = 0x9F;  // no UTF-16 surrogates
+    else if (c == 0xF0) n = 4, lo = 0x90;
+    else if (c >= 0xF1 && c <= 0xF3) n = 4;
+    else if (c == 0xF4) n = 4, hi = 0x8F;  // not above U+10FFFF
+    else return i;
+    if (i + n > s.size() || b(i + 1) < lo || b(i + 1) > hi) return i;
+    for (std::size_t k = 2; k < n; ++k)
+      if (b(i + k) < 0x80 || b(i + k) > 0xBF) return i;
+    i += n;
+  }
+  return std::string_view::npos;
+}
+
+/// Checks a parser event stream; throws YamlStrictError on the first violation.
+class StrictChecker : public YAML::EventHandler {
+ public:
+  explicit StrictChecker(const std::string& name) : name_(name) {}
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1) fail(mark, "only one YAML document per file is allowed (found a second '---')");
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { node(mark, anchor, nullptr); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    fail(mark, "aliases (*name) are not allowed in runsafe data files; write the value out");
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                const std::string& value) override {
+    node(mark, anchor, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    open(mark, anchor, false);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    open(mark, anchor, true);
+  }
+  void OnMapEnd() override { close(); }
+  void OnAnchor(const YAML::Mark& mark, const std::string& anchor_name) override {
+    fail(mark, yaml_cat("anchors (&{}) are not allowed in runsafe data files; write the value out",
+                           yaml_excerpt(anchor_name)));
+  }
+
+ private:
+  struct Frame {
+    bool map = false;
+    bool expect_key = true;
+    std::unordered_map<std::string, std::size_t> keys;  // key → line of its first occurrence
+  };
+
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& what) const {
+    throw YamlStrictError(name_, yaml_line(mark), what);
+  }
+  void count(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    if (anchor != YAML::NullAnchor)
+      fail(mark, "anchors (&name) are not allowed in runsafe data files; write the value out");
+    if (++nodes_ > kMaxYamlNodes)
+      fail(mark, yaml_cat("more than {} YAML nodes; the file is too large to be a data file", kMaxYamlNodes));
+  }
+  // A scalar or null (`value` null for a null node).
+  void node(const YAML::Mark& mark, YAML::anchor_t anchor, const std::string* value) {
+    count(mark, anchor);
+    if (stack_.empty()) return;
+    Frame& f = stack_.back();
+    if (!f.map) return;
+    if (!f.expect_key) {
+      f.expect_key = true;
+      return;
+    }
+    const std::string key = value ? *value : std::string("~");
+    const auto [it, fresh] = f.keys.emplace(key, yaml_line(mark));
+    if (!fresh)
+      fail(mark, yaml_cat("{}: duplicate key (first at line {}); each key may appear once",
+                             yaml_excerpt(key), it->second));
+    f.expect_key = false;
+  }
+  void open(const YAML::Mark& mark, YAML::anchor_t anchor, bool map) {
+    count(mark, anchor);
+    if (!stack_.empty() && stack_.back().map && stack_.back().expect_key)
+      fail(mark, "complex keys (a list or map used as a key, '? ...') are not allowed; keys are plain text");
+    if (stack_.size() >= kMaxYamlDepth)
+      fail(mark, yaml_cat("nested deeper than {} levels", kMaxYamlDepth));
+    Frame f;
+    f.map = map;
+    stack_.push_back(std::move(f));
+  }
+  void close() {
+    if (!stack_.empty()) stack_.pop_back();
+    if (!stack_.empty() && stack_.back().map) stack_.back().expect_key = true;
+  }
+
+  const std::string& name_;
+  std::vector<Frame> stack_;
+  std::size_t documents_ = 0, nodes_ = 0;
+};
+
+
+/// Parses YAML text strictly; `name` stands for the file in messages. Throws YamlStrictError.
+inline YAML::Node parse_strict_yaml(std::string_view text, const std::string& name) {
+  if (text.size() > kMaxYamlBytes)
+    throw YamlStrictError(name, 0, yaml_cat("the file has {} bytes, more than the {} allowed for a YAML data file",
+                                            text.size(), kMaxYamlBytes));
+  if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  const std::size_t bad = first_invalid_utf8(text);
+  if (bad != std::string_view::npos) {
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i < bad; ++i) {
+      if (text[i] == '\n') ++line, col = 1;
+      else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++col;
+    }
+    throw YamlStrictError(name, line, yaml_cat("not valid UTF-8 (byte 0x{} at column {}); save the file as UTF-8",
+                                               yaml_excerpt(text.substr(bad, 1)).substr(2), col));
+  }
+  const std::string body(text);
+  try {
+    {
+      std::istringstream in(body);
+      YAML::Parser parser(in);
+      StrictChecker checker(name);
+      while (parser.HandleNextDocument(checker)) {
+      }
+    }
+    return YAML::Load(body);
+  } catch (const YAML::Exception& e) {
+    throw YamlStrictError(name, yaml_line(e.mark), "not valid YAML: " + e.msg);
+  }
+}
+
+}  // namespace runsafe::plugin_common
