@@ -1,16 +1,19 @@
 #!/usr/bin/env bash
-# Builds the record-reader fuzzers with clang + libFuzzer (ASan, UBSan) in a separate build dir
-# and runs each for a bounded time on the seed corpus in tests/fuzz/corpus/<format>/.
+# Builds the fuzzers with clang + libFuzzer (ASan, UBSan) in a separate build dir and runs each for
+# a bounded time: the record readers on tests/fuzz/corpus/<format>/, the other parsers on
+# tests/fuzz/corpus/<parser>/ plus the shipped data files of their kind (copied into the working
+# corpus at run time, so the tree keeps one copy).
 #   FUZZ_SECONDS  seconds per fuzzer (default 20)
 #   FUZZ_BUILD    build dir (default <repo>/build-fuzz)
 #   FUZZ_TARGETS  space-separated subset of: peer-at2 knet jma-csv cosmos-v2 eqsig-txt plain auto
+#                 batch-csv motion-csv trace-json edition-yaml ground-yaml motion-set-yaml
 #   CXX           clang++ to use (default clang++-14, else clang++)
 # Exits non-zero when a fuzzer finds a crash (the reproducer is kept under $FUZZ_BUILD/artifacts).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${FUZZ_BUILD:-$here/build-fuzz}"
 seconds="${FUZZ_SECONDS:-20}"
-targets="${FUZZ_TARGETS:-peer-at2 knet jma-csv cosmos-v2 eqsig-txt plain auto}"
+targets="${FUZZ_TARGETS:-peer-at2 knet jma-csv cosmos-v2 eqsig-txt plain auto batch-csv motion-csv trace-json edition-yaml ground-yaml motion-set-yaml}"
 cxx="${CXX:-$(command -v clang++-14 || command -v clang++ || true)}"
 [[ -n "$cxx" ]] || { echo "fuzz.sh: clang++ not found" >&2; exit 2; }
 
@@ -29,10 +32,20 @@ for t in $targets; do
   work="$build/corpus/$t"          # grows while fuzzing; the seeds in the tree stay untouched
   art="$build/artifacts/$t/"
   mkdir -p "$work" "$art"
+  extra=()
+  [[ -d "$seeds" ]] && extra=("$seeds")
+  # Shipped files of the parser's kind seed it too (libFuzzer cuts them to -max_len).
+  case "$t" in
+    batch-csv) cp "$here"/tests/data/batch/*.csv "$work"/ ;;
+    motion-csv) cp "$here"/ground_classes/motions/G3_L1_1.csv "$work"/ ;;
+    edition-yaml) cp "$here"/provisions/*.yaml "$here"/tests/data/editions/*.yaml "$work"/ ;;
+    ground-yaml) cp "$here"/ground_classes/*.yaml "$work"/ ;;
+    motion-set-yaml) cp "$here"/motion_sets/*.yaml "$work"/ ;;
+  esac
   echo "== fuzz $t for ${seconds}s"
   if ! UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
        "$exe" -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
-              -artifact_prefix="$art" -print_final_stats=1 "$work" "$seeds" \
+              -artifact_prefix="$art" -print_final_stats=1 "$work" "${extra[@]}" \
               >"$build/fuzz_$t.log" 2>&1; then
     echo "!! fuzz $t FAILED (log: $build/fuzz_$t.log, reproducer in $art)" >&2
     grep -E "ERROR|SUMMARY|Test unit written" "$build/fuzz_$t.log" | head -5 >&2 || true

@@ -1,4 +1,5 @@
-# libFuzzer targets for the record readers (one per format, plus "auto" for detection).
+# libFuzzer targets for the record readers (one per format, plus "auto" for detection) and for the
+# other parsers (batch CSV, design-motion CSV, trace JSON, edition / ground-class / motion-set YAML).
 # Only built with clang and -DRUNSAFE_FUZZ=ON (scripts/fuzz.sh does this in its own build dir);
 # with RUNSAFE_FUZZ OFF, the normal GCC build, this file does nothing.
 option(RUNSAFE_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz.sh)" OFF)
@@ -15,6 +16,17 @@ foreach(format IN LISTS RUNSAFE_FUZZ_FORMATS)
   string(REPLACE "-" "_" id ${format})
   add_executable(fuzz_${id} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_record.cpp)
   target_compile_definitions(fuzz_${id} PRIVATE RUNSAFE_FUZZ_FORMAT="${format}")
+  target_compile_options(fuzz_${id} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_${id} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_${id} PRIVATE runsafe::kernel runsafe_warnings)
+  add_dependencies(runsafe_fuzzers fuzz_${id})
+endforeach()
+
+set(RUNSAFE_FUZZ_PARSERS batch-csv motion-csv trace-json edition-yaml ground-yaml motion-set-yaml)
+foreach(parser IN LISTS RUNSAFE_FUZZ_PARSERS)
+  string(REPLACE "-" "_" id ${parser})
+  add_executable(fuzz_${id} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_parsers.cpp)
+  target_compile_definitions(fuzz_${id} PRIVATE RUNSAFE_FUZZ_PARSER="${parser}")
   target_compile_options(fuzz_${id} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_${id} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(fuzz_${id} PRIVATE runsafe::kernel runsafe_warnings)

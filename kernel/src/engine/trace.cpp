@@ -112,7 +112,7 @@ Trace trace_from_json(const std::string& text) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e99999
     throw Error(std::string("trace: not valid JSON: ") + e.what());
   }
   Trace t;
@@ -134,7 +134,11 @@ Trace trace_from_json(const std::string& text) {
     t.request.motion_file_sha256 = str(m, "file_sha256", "request.motion");
     t.request.motion_samples_sha256 = str(m, "samples_sha256", "request.motion");
     t.request.motion_dt = num(m, "dt_s", "request.motion");
-    t.request.motion_samples = static_cast<std::size_t>(num(m, "samples", "request.motion"));
+    const double samples = num(m, "samples", "request.motion");
+    // Range-checked before the cast (a huge or negative double would be undefined behaviour).
+    if (!(samples >= 0.0 && samples <= 1e15 && samples == std::floor(samples)))
+      throw Error("trace: field 'request.motion.samples' must be a whole number of samples");
+    t.request.motion_samples = static_cast<std::size_t>(samples);
   }
   t.request_sha256 = str(j, "request_sha256", "");
   const auto& v = field(j, "verdict", "");
@@ -162,7 +166,10 @@ Trace trace_from_json(const std::string& text) {
   t.plugin.version = str(p, "version", "plugin");
   t.plugin.kind = str(p, "kind", "plugin");
   t.plugin.index = str(p, "index", "plugin");
-  t.plugin.abi_version = static_cast<unsigned>(num(p, "abi_version", "plugin"));
+  const double abi = num(p, "abi_version", "plugin");
+  if (!(abi >= 0.0 && abi <= 4294967295.0 && abi == std::floor(abi)))
+    throw Error("trace: field 'plugin.abi_version' must be a whole number");
+  t.plugin.abi_version = static_cast<unsigned>(abi);
   t.plugin.abi_tag = str(p, "abi_tag", "plugin");
   t.plugin.builtin = field(p, "builtin", "plugin").get<bool>();
   t.plugin.file = str(p, "file", "plugin");

@@ -1,0 +1,86 @@
+// libFuzzer targets for the parsers other than the record readers (RUNSAFE_FUZZ_PARSER, set per
+// executable by CMake): batch CSV, design-motion CSV, trace JSON, and the edition, ground-class
+// and motion-set YAML loaders. Contract checked: the parser returns or throws runsafe::Error (the
+// CLI turns anything else into exit 4, "internal error"); a crash or sanitizer report is a bug.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "runsafe/batch.hpp"
+#include "runsafe/derive.hpp"
+#include "runsafe/edition.hpp"
+#include "runsafe/error.hpp"
+#include "runsafe/ground.hpp"
+#include "runsafe/trace.hpp"
+
+#ifndef RUNSAFE_FUZZ_PARSER
+#error "RUNSAFE_FUZZ_PARSER must name the parser under test"
+#endif
+
+namespace {
+
+const std::string kParser = RUNSAFE_FUZZ_PARSER;
+
+// The file-based loaders read a path: one scratch file per process, rewritten for every input.
+const std::filesystem::path& scratch_file() {
+  static const std::filesystem::path p = [] {
+    const auto dir = std::filesystem::temp_directory_path() / ("runsafe_fuzz_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    // Ground classes must be named after their id; G3 is the id of the seeds.
+    return dir / (kParser == "ground-yaml" ? "G3.yaml" : "input.data");
+  }();
+  return p;
+}
+
+void write_scratch(const std::string& bytes) {
+  std::ofstream out(scratch_file(), std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+void run(const std::string& bytes) {
+  if (kParser == "batch-csv") {
+    const runsafe::BatchInput in = runsafe::parse_batch_csv(bytes);
+    std::size_t last = 0;
+    for (const auto& r : in.rows) {
+      if (!(r.teq_s > 0.0) || !std::isfinite(r.teq_s) || r.line <= last) std::abort();
+      last = r.line;
+    }
+  } else if (kParser == "motion-csv") {
+    write_scratch(bytes);
+    const runsafe::Motion m = runsafe::read_motion_csv(scratch_file());
+    if (m.size() < 2 || !(m.dt() > 0.0)) std::abort();
+    for (double x : m.samples())
+      if (!std::isfinite(x)) std::abort();
+  } else if (kParser == "trace-json") {
+    const runsafe::Trace t = runsafe::trace_from_json(bytes);
+    (void)runsafe::to_json(t);  // whatever was accepted can be written back
+  } else if (kParser == "edition-yaml") {
+    write_scratch(bytes);
+    (void)runsafe::load_edition(scratch_file());
+  } else if (kParser == "ground-yaml") {
+    write_scratch(bytes);
+    (void)runsafe::GroundCatalog::load_file(scratch_file());
+  } else if (kParser == "motion-set-yaml") {
+    write_scratch(bytes);
+    (void)runsafe::load_motion_set(scratch_file());
+  } else {
+    std::abort();
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  try {
+    run(std::string(reinterpret_cast<const char*>(data), size));
+  } catch (const runsafe::Error&) {
+    // expected for malformed input (InputError names file and line)
+  }
+  return 0;
+}
