@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
@@ -15,6 +16,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "runsafe/demo.hpp"
 #include "runsafe/derive.hpp"
@@ -27,6 +29,7 @@
 #include "runsafe/plain_text.hpp"
 #include "runsafe/plausibility.hpp"
 #include "runsafe/text.hpp"
+#include "runsafe/trace.hpp"
 #include "runsafe/records.hpp"
 #include "../../plugins/common/limit_block.hpp"
 #include "test_support.hpp"
@@ -53,12 +56,27 @@ void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::i
 // fmt rather than "'" + s + "'": GCC 12 flags the chained operator+ with a false -Wrestrict.
 std::string q(const fs::path& p) { return fmt::format("'{}'", p.string()); }
 
-// A fresh scratch directory per test case and process (ctest runs cases in parallel).
+// A fresh scratch directory per test case and process (ctest runs cases in parallel), removed
+// when the process ends.
 fs::path scratch(const std::string& name) {
+  struct Cleanup {
+    std::vector<fs::path> dirs;
+    pid_t owner = ::getpid();
+    ~Cleanup() {
+      if (::getpid() != owner) return;  // a forked child leaves the parent's files alone
+      std::error_code ec;
+      for (const auto& d : dirs) {
+        fs::permissions(d, fs::perms::all, ec);
+        fs::remove_all(d, ec);
+      }
+    }
+  };
+  static Cleanup cleanup;
   const fs::path d = fs::path(RUNSAFE_BINARY_DIR) / "tests" / "safety_tmp" /
                      fmt::format("{}_{}", name, ::getpid());
   fs::remove_all(d);
   fs::create_directories(d);
+  cleanup.dirs.push_back(d);
   return d;
 }
 
@@ -686,4 +704,24 @@ TEST_CASE("D8: a design-motion CSV's huge '# samples:' is a located error before
     CHECK_THROWS_AS(read_motion_csv(d / "bad.csv"), InputError);
     CHECK_THROWS_WITH(read_motion_csv(d / "bad.csv"), Catch::Contains("bad.csv:") && Catch::Contains("samples"));
   }
+}
+
+TEST_CASE("minor: SIGTERM during a batch leaves no temporary or lock file") {
+  // Catch2 owns SIGTERM in this process, so the CLI is run (and stopped) instead.
+  const fs::path d = scratch("sigterm");
+  std::string csv = "id,T_eq,ground_class\n";
+  for (int i = 0; i < 20000; ++i) csv += fmt::format("s{},{},G3\n", i, 0.2 + 1e-4 * i);  // distinct: slow
+  write(d / "in.csv", csv);
+  const std::string cmd = fmt::format("timeout -s TERM 2 '{}' batch --builtin-plugins -q {} --out-csv {} 2>/dev/null",
+                                      RUNSAFE_CLI, q(d / "in.csv"), q(d / "x.csv"));
+  const int st = std::system(cmd.c_str());
+  INFO("status " << st);
+  CHECK((WIFEXITED(st) && WEXITSTATUS(st) == 124));  // stopped by the signal, not finished
+  CHECK(leftovers(d).empty());
+  CHECK_FALSE(fs::exists(d / "x.csv"));
+}
+
+TEST_CASE("minor: trace_from_json turns every JSON exception into a runsafe::Error") {
+  CHECK_THROWS_AS(trace_from_json("{\"schema\": 1e99999}"), Error);
+  CHECK_THROWS_AS(trace_from_json("[1, 2"), Error);
 }
