@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include "runsafe/edition.hpp"
@@ -24,7 +25,8 @@ std::string read(const fs::path& p) {
 
 // Writes `text` into a fresh directory and returns the file path.
 fs::path write_edition(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "runsafe_test_edition";
+  // One directory per process: ctest runs cases (and other checkouts their suites) in parallel.
+  const fs::path dir = fs::temp_directory_path() / ("runsafe_test_edition_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path f = dir / name;
   std::ofstream(f) << text;

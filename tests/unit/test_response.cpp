@@ -1,6 +1,8 @@
 // The response definition: the one computation of an edition's response index, its exact text,
 // the combination rule, and the derived-edition check (an edition is checked with the definition
 // its limit was derived with).
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -185,7 +187,9 @@ Derivation small_derivation(bool filtered, bool pv) {
 }
 
 fs::path write_derived(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "runsafe_test_response";
+  // One directory per process: ctest runs cases (and other checkouts their suites) in parallel.
+  const fs::path dir =
+      fs::temp_directory_path() / ("runsafe_test_response_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path f = dir / name;
   std::ofstream(f) << text;
