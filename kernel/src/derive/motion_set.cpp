@@ -27,7 +27,24 @@ bool is_hex64(const std::string& s) {
 
 }  // namespace
 
+namespace {
+MotionSet load_motion_set_unchecked(const std::filesystem::path& file);
+}  // namespace
+
 MotionSet load_motion_set(const std::filesystem::path& file) {
+  // Whatever yaml-cpp throws on odd input becomes a located InputError (exit 3),
+  // never an "internal error" (exit 4).
+  try {
+    return load_motion_set_unchecked(file);
+  } catch (const Error&) {
+    throw;
+  } catch (const YAML::Exception& e) {
+    throw InputError(file.string(), e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0, e.msg);
+  }
+}
+
+namespace {
+MotionSet load_motion_set_unchecked(const std::filesystem::path& file) {
   const std::string name = file.string();
   if (!std::filesystem::is_regular_file(file)) throw InputError(name, 0, "motion set not found");
   YAML::Node root;
@@ -103,6 +120,7 @@ MotionSet load_motion_set(const std::filesystem::path& file) {
   }
   return set;
 }
+}  // namespace
 
 PreparedSet prepare_motion_set(const MotionSet& set, const std::filesystem::path& records_dir,
                                const std::filesystem::path& ground_dir) {

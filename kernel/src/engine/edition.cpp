@@ -198,7 +198,26 @@ void check_derived_response(const Reader& r, const YAML::Node& recorded, const R
 
 }  // namespace
 
+namespace {
+Edition load_edition_unchecked(const std::filesystem::path& file);
+}  // namespace
+
 Edition load_edition(const std::filesystem::path& file) {
+  // Whatever yaml-cpp or nlohmann throws on odd input becomes a located InputError (exit 3),
+  // never an "internal error" (exit 4).
+  try {
+    return load_edition_unchecked(file);
+  } catch (const Error&) {
+    throw;
+  } catch (const YAML::Exception& e) {
+    throw InputError(file.string(), e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0, e.msg);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string(), 0, e.what());
+  }
+}
+
+namespace {
+Edition load_edition_unchecked(const std::filesystem::path& file) {
   const Reader r(file.string());
   const YAML::Node root = load_yaml(file);
   r.keys(root, "", {"schema", "id", "title", "document", "publisher", "year", "plugin", "index",
@@ -292,6 +311,7 @@ Edition load_edition(const std::filesystem::path& file) {
   }
   return e;
 }
+}  // namespace
 
 const std::string& Edition::clause(const std::string& step) const {
   const auto it = clauses.find(step);
