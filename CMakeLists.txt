@@ -75,6 +75,11 @@ if(RUNSAFE_INSTALL)
   install(DIRECTORY provisions/ DESTINATION ${RUNSAFE_INSTALL_DATA_DIR}/provisions
           FILES_MATCHING PATTERN "*.yaml")
   install(DIRECTORY ground_classes/ DESTINATION ${RUNSAFE_INSTALL_DATA_DIR}/ground_classes)
+  # The motion set keeps its relative record paths (../data/records/) when installed, and the
+  # shipped third-party data travels with its manifest, licences and attribution.
+  install(DIRECTORY motion_sets/ DESTINATION ${RUNSAFE_INSTALL_DATA_DIR}/motion_sets)
+  install(DIRECTORY data/ DESTINATION ${RUNSAFE_INSTALL_DATA_DIR}/data)
+  install(FILES LICENSE NOTICE DESTINATION ${RUNSAFE_INSTALL_DATA_DIR})
   install(EXPORT runsafeTargets NAMESPACE runsafe:: DESTINATION ${RUNSAFE_INSTALL_CMAKE_DIR})
   configure_package_config_file(cmake/runsafeConfig.cmake.in
     ${PROJECT_BINARY_DIR}/runsafeConfig.cmake INSTALL_DESTINATION ${RUNSAFE_INSTALL_CMAKE_DIR}

@@ -17,14 +17,10 @@ using namespace runsafe;
 namespace {
 
 void BM_DerivePaper11(benchmark::State& state) {
-  const std::filesystem::path records = std::filesystem::path(RUNSAFE_SHARED_DIR) / "records";
-  if (!std::filesystem::exists(records)) {
-    state.SkipWithError("../shared/records not found");
-    return;
-  }
+  // the shipped set and its shipped records (paths relative to the motion-set file)
   const auto set = load_motion_set(std::filesystem::path(RUNSAFE_SOURCE_DIR) / "motion_sets/paper11.yaml");
   const auto prepared =
-      prepare_motion_set(set, records, std::filesystem::path(RUNSAFE_SOURCE_DIR) / "ground_classes");
+      prepare_motion_set(set, {}, std::filesystem::path(RUNSAFE_SOURCE_DIR) / "ground_classes");
   std::vector<Motion> motions;
   std::vector<std::string> labels;
   for (const auto& m : prepared.motions) {

@@ -34,7 +34,7 @@ const std::vector<double>* kobe() {
   if (!tried) {
     tried = true;
     const std::filesystem::path p =
-        std::filesystem::path(RUNSAFE_SHARED_DIR) / "records/kobe1995_jma_kobe_ns/kob.ns";
+        std::filesystem::path(RUNSAFE_SOURCE_DIR) / "data/records/kobe1995_jma_kobe_ns/kob.ns";
     if (std::filesystem::exists(p)) {
       const Motion m = read_plain_text(p, {});
       a.assign(m.samples().begin(), m.samples().end());
@@ -104,7 +104,7 @@ void BM_BankWithSetup_30k(benchmark::State& st) {  // includes computing the 241
 
 void BM_ScalarLoop_KobeNS(benchmark::State& st) {
   const auto* a = kobe();
-  if (!a) return st.SkipWithError("../shared/records absent: JMA Kobe NS not found");
+  if (!a) return st.SkipWithError("data/records/kobe1995_jma_kobe_ns/kob.ns not found");
   std::vector<double> sd(grid().size());
   for (auto _ : st) {
     scalar_spectrum(*a, 0.02, sd);
@@ -115,7 +115,7 @@ void BM_ScalarLoop_KobeNS(benchmark::State& st) {
 
 void BM_Bank_KobeNS(benchmark::State& st) {
   const auto* a = kobe();
-  if (!a) return st.SkipWithError("../shared/records absent: JMA Kobe NS not found");
+  if (!a) return st.SkipWithError("data/records/kobe1995_jma_kobe_ns/kob.ns not found");
   const OscillatorBank bank(grid(), 0.05, 0.02);
   std::vector<double> d(grid().size()), v(d.size()), s(d.size());
   for (auto _ : st) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -25,7 +26,8 @@ struct DeriveArgs {
   std::string motions;
   std::string vehicle = "rigid-rocking";
   std::string vehicle_config = "{}";
-  std::string records = "/work/shared/records";
+  std::string records;           // empty: record paths are relative to the motion-set file
+  std::string edition_template;  // empty: the motion set's edition_template
   std::string out;
   std::string index = "si";
   std::string id, title, csv, report;
@@ -68,6 +70,19 @@ int run(const DeriveArgs& a) {
   if (!model) throw Error(fmt::format("vehicle '{}': create_vehicle returned nothing", a.vehicle));
 
   const MotionSet set = load_motion_set(a.motions);
+  // The standard's identity, the clauses and the provision plugin of each index are data: the
+  // edition template named by the motion set (or --template), never literals here.
+  const std::filesystem::path template_file = !a.edition_template.empty()
+                                                  ? std::filesystem::path(a.edition_template)
+                                                  : set.edition_template;
+  if (template_file.empty())
+    throw Error(
+        fmt::format("{}: the motion set names no edition_template and --template is not given; an "
+                    "edition needs a template (document, publisher, year, clauses, plugin per "
+                    "index; docs/authoring-editions.md \"Derived editions\")",
+                    a.motions));
+  const EditionTemplate tmpl = load_edition_template(template_file);
+  const EditionTarget& target = tmpl.target(a.index);
   const auto ground_dir =
       a.engine.ground_dir.empty() ? GroundCatalog::default_directory() : std::filesystem::path(a.engine.ground_dir);
   const PreparedSet prepared = prepare_motion_set(set, a.records, ground_dir);
@@ -80,11 +95,13 @@ int run(const DeriveArgs& a) {
   for (const auto& m : prepared.motions) {
     motions.push_back(m.motion);
     labels.push_back(m.entry.label);
-    info.motions.push_back({m.entry.label,
-                            m.entry.kind == "record" ? m.entry.file
-                                                     : fmt::format("{} {} motion {}", m.entry.ground_class,
-                                                                   m.entry.level, m.entry.motion_index),
-                            m.sha256, m.entry.stands_in_for});
+    info.motions.push_back(
+        {m.entry.label,
+         m.entry.kind == "record"
+             ? m.entry.file + (m.entry.component.empty() ? "" : " component " + m.entry.component)
+             : fmt::format("{} {} motion {}", m.entry.ground_class, m.entry.level,
+                           m.entry.motion_index),
+         m.sha256, m.entry.stands_in_for});
   }
 
   DeriveOptions o;
@@ -116,7 +133,26 @@ int run(const DeriveArgs& a) {
 
   info.edition_id = !a.id.empty() ? a.id : std::filesystem::path(a.out).stem().string();
   info.index = pv ? "PV" : "SI";
-  info.plugin_name = pv ? "pv-table" : "si-envelope";
+  info.plugin_name = target.plugin;
+  info.plugin_min_version = target.plugin_min_version;
+  info.edition_template = tmpl;
+  {
+    // one sentence for the corrections actually applied (per entry of the set)
+    std::vector<std::string> kinds;
+    for (const auto& m : prepared.motions) {
+      const std::string k = fmt::format("{} removed, scaled to PGA {:g} gal",
+                                        m.entry.baseline == "none"   ? "nothing"
+                                        : m.entry.baseline == "mean" ? "its mean"
+                                                                     : "its linear trend",
+                                        m.entry.normalise_pga_gal);
+      if (std::find(kinds.begin(), kinds.end(), k) == kinds.end()) kinds.push_back(k);
+    }
+    info.normalisation =
+        kinds.size() == 1 ? "every motion: " + kinds.front() : "per motion (see the set): ";
+    if (kinds.size() > 1)
+      for (std::size_t i = 0; i < kinds.size(); ++i)
+        info.normalisation += (i ? "; " : "") + kinds[i];
+  }
   info.title = !a.title.empty() ? a.title
                                 : fmt::format("{} envelope derived by runsafe ({} vehicle, motion set {})",
                                               pv ? "PV_L" : "SI_L", a.vehicle, set.id);
@@ -158,10 +194,17 @@ const Registrar reg("derive", 40, [](CLI::App& app, int& exit_code) {
   c->add_option("--vehicle", args->vehicle, "vehicle-model plugin")->capture_default_str();
   c->add_option("--vehicle-config", args->vehicle_config, "vehicle parameter overrides as a JSON object")
       ->capture_default_str();
-  c->add_option("--records", args->records, "directory the manifest's record paths are relative to")
-      ->capture_default_str();
+  c->add_option("--records", args->records,
+                "directory the manifest's record paths are relative to (default: the motion-set "
+                "file's folder)");
   c->add_option("--out", args->out, "edition file to write")->required();
-  c->add_option("--index", args->index, "si (edition for si-envelope) or pv (for pv-table)")->capture_default_str();
+  c->add_option(
+      "--template", args->edition_template,
+      "edition template (document, publisher, year, clauses, plugin per index; default: the "
+      "motion set's edition_template)");
+  c->add_option("--index", args->index,
+                "si or pv: the target of the edition template (its plugin and clauses)")
+      ->capture_default_str();
   c->add_option("--id", args->id, "edition id (default: the --out file name without extension)");
   c->add_option("--title", args->title, "edition title");
   c->add_option("--csv", args->csv, "per-motion table (default: <out>.csv)");
@@ -183,7 +226,6 @@ const Registrar reg("derive", 40, [](CLI::App& app, int& exit_code) {
     for (const auto& s : {std::pair<std::string, std::string>{"--motions", args->motions},
                           {"--vehicle", args->vehicle},
                           {"--vehicle-config", args->vehicle_config},
-                          {"--records", args->records},
                           {"--index", args->index},
                           {"--out", args->out}})
       args->command_line += " " + s.first + " " + (s.second.find_first_of(" {\"") == std::string::npos
@@ -192,6 +234,9 @@ const Registrar reg("derive", 40, [](CLI::App& app, int& exit_code) {
     auto quote = [](const std::string& v) {
       return v.find_first_of(" {\"'") == std::string::npos ? v : "\"" + v + "\"";
     };
+    if (!args->records.empty()) args->command_line += " --records " + quote(args->records);
+    if (!args->edition_template.empty())
+      args->command_line += " --template " + quote(args->edition_template);
     if (!args->id.empty()) args->command_line += " --id " + args->id;
     if (!args->title.empty()) args->command_line += " --title " + quote(args->title);
     if (!args->csv.empty()) args->command_line += " --csv " + args->csv;

@@ -86,8 +86,14 @@ int list(const GroundsArgs& a) {
       lv += fmt::format("{}{} ({} motions)", lv.empty() ? "" : ", ", l.id, l.motions.size());
     std::cout << fmt::format("  {:<4} {:<40} {}\n", g.id, g.name, lv);
   }
-  std::cout
-      << "not shipped: G6, G7 and level L2-I (formulas unavailable; see docs/ground-classes.md)\n";
+  // what the standard has but the data does not: from the directory's index.yaml
+  std::string missing;
+  for (const auto& n : cat.classes_not_shipped()) missing += (missing.empty() ? "" : ", ") + n.id;
+  for (const auto& n : cat.levels_not_shipped())
+    missing += (missing.empty() ? "level " : ", level ") + n.id;
+  if (!missing.empty())
+    std::cout << fmt::format("not shipped: {} (values unavailable; see {}/index.yaml)\n", missing,
+                             cat.directory().string());
   return 0;
 }
 

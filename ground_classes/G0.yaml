@@ -4,14 +4,14 @@
 schema: runsafe-ground-class/1
 id: G0
 name: 'Ground class G0'
-description: 'Ground class G0 of the 2012 Seismic Design standard (spectra only). The class definition (T_g band) is not part of this file; the only description available to this project is an unverified recollection (rock; domain-facts.md §4.3, tagged [U]) - consult the standard to classify a site.'
+description: 'Ground class G0 of the 2012 Seismic Design standard (spectra only). The class definition (T_g band) is not part of this file; the only description available to this project is an unverified recollection (rock; docs/sources.md §2, unverified) - consult the standard to classify a site.'
 standard: 'RTRI (ed.), Design Standards for Railway Structures and Commentary (Seismic Design), 2012 edition (H24 耐震標準), Maruzen, Sept. 2012, ISBN 978-4-621-08587-5; notified by MLIT July 2012'
-source: 'Third-party transcription: VB.NET class CalculationCase (functions GetL1地震動, GetL22地震動) of a public Japanese RC-viaduct checking program, repository not identified; its comments cite H24 耐震標準 付属表 7.7.1 (p.271), 付属図 7.9.3 (p.278), 解説図 6.4.6 (p.47). Recorded in ../shared/reference/domain-facts.md §4.1 (confidence M; the branches are continuous, which supports the transcription).'
+source: 'Third-party transcription: VB.NET class CalculationCase (functions GetL1地震動, GetL22地震動) of a public Japanese RC-viaduct checking program, repository not identified; its comments cite H24 耐震標準 付属表 7.7.1 (p.271), 付属図 7.9.3 (p.278), 解説図 6.4.6 (p.47). Recorded, with every value, in docs/sources.md §2 (confidence M; the branches are continuous, which supports the transcription).'
 status: unverified against the printed standard
 levels:
   - id: L1
     description: 'Level 1 design seismic motion (L1): elastic acceleration response spectrum'
-    source: 'domain-facts.md §4.1, L1 table, row G0 (transcribed function GetL1地震動). Damping 0.05 is an assumption: the transcription does not state it (presumably 5 %, the damping of the design spectra of the standard); no alternative value is known.'
+    source: 'docs/sources.md §2, L1 table, row G0 (transcribed function GetL1地震動). Damping 0.05 is an assumption: the transcription does not state it (presumably 5 %, the damping of the design spectra of the standard); no alternative value is known.'
     spectrum:
       damping: 0.05
       unit: gal
@@ -21,11 +21,11 @@ levels:
       tc: 1.4
       falling: {coefficient: 280, exponent: -1}
       sources:
-        rising: '460·T^0.44 gal: domain-facts.md §4.1, L1 table, row G0'
-        tb: '0.1506 s: derived, not transcribed. The transcription switches branches at 0.2 s, but 460·T^0.44 reaches the 200 gal plateau at T = (200/460)^(1/0.44) = 0.1506 s, so with 0.2 s the spectrum would rise above the plateau to 225 gal at 0.2 s and then drop 11 % to 200 gal (a jump). Every other class has tb = (plateau/coefficient)^(1/0.44) to 0.1 %, so we take the 0.2 s switch for a program slip (domain-facts.md §4.1 [I]) and use 0.1506 s. Alternative if the printed standard says 0.2 s: coefficient 405.9 (= 200/0.2^0.44), which lowers the rising branch by 12 %. Effect of our choice vs the transcription as written: Sa is 200 gal instead of 200-225 gal for 0.1506 s < T < 0.2 s.'
-        plateau: '200 gal: domain-facts.md §4.1, L1 table, row G0'
-        tc: '1.4 s: domain-facts.md §4.1, L1 table, row G0'
-        falling: '280/T gal (exponent -1): domain-facts.md §4.1, L1 table, row G0'
+        rising: '460·T^0.44 gal: docs/sources.md §2, L1 table, row G0'
+        tb: '0.1506 s: derived, not transcribed. The transcription switches branches at 0.2 s, but 460·T^0.44 reaches the 200 gal plateau at T = (200/460)^(1/0.44) = 0.1506 s, so with 0.2 s the spectrum would rise above the plateau to 225 gal at 0.2 s and then drop 11 % to 200 gal (a jump). Every other class has tb = (plateau/coefficient)^(1/0.44) to 0.1 %, so we take the 0.2 s switch for a program slip (docs/sources.md §2 [I]) and use 0.1506 s. Alternative if the printed standard says 0.2 s: coefficient 405.9 (= 200/0.2^0.44), which lowers the rising branch by 12 %. Effect of our choice vs the transcription as written: Sa is 200 gal instead of 200-225 gal for 0.1506 s < T < 0.2 s.'
+        plateau: '200 gal: docs/sources.md §2, L1 table, row G0'
+        tc: '1.4 s: docs/sources.md §2, L1 table, row G0'
+        falling: '280/T gal (exponent -1): docs/sources.md §2, L1 table, row G0'
     generated_by: 'runsafe motions generate --ground G0 --level L1 --count 3 --seed 1 --out ground_classes/motions'
     seed: 1
     motions:
@@ -34,7 +34,7 @@ levels:
       - {label: G0-L1-3, file: motions/G0_L1_3.csv, sha256: a7f9a64bd24072c5d2c03cfb02c73f19e745c171dc3796b5bd787537c6de3a97}
   - id: L2-II
     description: 'Level 2 design seismic motion, Spectrum II (inland near-source earthquake): elastic acceleration response spectrum'
-    source: 'domain-facts.md §4.1, L2 Spectrum II table, row G0 (transcribed function GetL22地震動). Damping 0.05 is an assumption: the transcription does not state it; no alternative value is known.'
+    source: 'docs/sources.md §2, L2 Spectrum II table, row G0 (transcribed function GetL22地震動). Damping 0.05 is an assumption: the transcription does not state it; no alternative value is known.'
     spectrum:
       damping: 0.05
       unit: gal
@@ -42,9 +42,9 @@ levels:
       tc: 0.5
       falling: {coefficient: 750, exponent: -1.137}
       sources:
-        plateau: '1650 gal for T < 0.5 s (no rising branch: the plateau starts at T = 0): domain-facts.md §4.1, L2 Spectrum II table, row G0'
-        tc: '0.5 s: domain-facts.md §4.1, L2 Spectrum II table, row G0'
-        falling: '750·T^-1.137 gal: domain-facts.md §4.1, L2 Spectrum II table, row G0'
+        plateau: '1650 gal for T < 0.5 s (no rising branch: the plateau starts at T = 0): docs/sources.md §2, L2 Spectrum II table, row G0'
+        tc: '0.5 s: docs/sources.md §2, L2 Spectrum II table, row G0'
+        falling: '750·T^-1.137 gal: docs/sources.md §2, L2 Spectrum II table, row G0'
     generated_by: 'runsafe motions generate --ground G0 --level L2-II --count 3 --seed 2 --out ground_classes/motions'
     seed: 2
     motions:

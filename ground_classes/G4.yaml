@@ -4,14 +4,14 @@
 schema: runsafe-ground-class/1
 id: G4
 name: 'Ground class G4'
-description: 'Ground class G4 of the 2012 Seismic Design standard (spectra only). The class definition (T_g band) is not part of this file; the only description available to this project is an unverified recollection (ordinary to soft ground, T_g 0.5-0.75 s; domain-facts.md §4.3, tagged [U]) - consult the standard to classify a site.'
+description: 'Ground class G4 of the 2012 Seismic Design standard (spectra only). The class definition (T_g band) is not part of this file; the only description available to this project is an unverified recollection (ordinary to soft ground, T_g 0.5-0.75 s; docs/sources.md §2, unverified) - consult the standard to classify a site.'
 standard: 'RTRI (ed.), Design Standards for Railway Structures and Commentary (Seismic Design), 2012 edition (H24 耐震標準), Maruzen, Sept. 2012, ISBN 978-4-621-08587-5; notified by MLIT July 2012'
-source: 'Third-party transcription: VB.NET class CalculationCase (functions GetL1地震動, GetL22地震動) of a public Japanese RC-viaduct checking program, repository not identified; its comments cite H24 耐震標準 付属表 7.7.1 (p.271), 付属図 7.9.3 (p.278), 解説図 6.4.6 (p.47). Recorded in ../shared/reference/domain-facts.md §4.1 (confidence M; the branches are continuous, which supports the transcription).'
+source: 'Third-party transcription: VB.NET class CalculationCase (functions GetL1地震動, GetL22地震動) of a public Japanese RC-viaduct checking program, repository not identified; its comments cite H24 耐震標準 付属表 7.7.1 (p.271), 付属図 7.9.3 (p.278), 解説図 6.4.6 (p.47). Recorded, with every value, in docs/sources.md §2 (confidence M; the branches are continuous, which supports the transcription).'
 status: unverified against the printed standard
 levels:
   - id: L1
     description: 'Level 1 design seismic motion (L1): elastic acceleration response spectrum'
-    source: 'domain-facts.md §4.1, L1 table, row G4 (transcribed function GetL1地震動). Damping 0.05 is an assumption: the transcription does not state it (presumably 5 %, the damping of the design spectra of the standard); no alternative value is known.'
+    source: 'docs/sources.md §2, L1 table, row G4 (transcribed function GetL1地震動). Damping 0.05 is an assumption: the transcription does not state it (presumably 5 %, the damping of the design spectra of the standard); no alternative value is known.'
     spectrum:
       damping: 0.05
       unit: gal
@@ -21,11 +21,11 @@ levels:
       tc: 1.4
       falling: {coefficient: 518, exponent: -1}
       sources:
-        rising: '681·T^0.44 gal: domain-facts.md §4.1, L1 table, row G4'
-        tb: '0.25 s: domain-facts.md §4.1, L1 table, row G4'
-        plateau: '370 gal: domain-facts.md §4.1, L1 table, row G4'
-        tc: '1.4 s: domain-facts.md §4.1, L1 table, row G4'
-        falling: '518/T gal (exponent -1): domain-facts.md §4.1, L1 table, row G4'
+        rising: '681·T^0.44 gal: docs/sources.md §2, L1 table, row G4'
+        tb: '0.25 s: docs/sources.md §2, L1 table, row G4'
+        plateau: '370 gal: docs/sources.md §2, L1 table, row G4'
+        tc: '1.4 s: docs/sources.md §2, L1 table, row G4'
+        falling: '518/T gal (exponent -1): docs/sources.md §2, L1 table, row G4'
     generated_by: 'runsafe motions generate --ground G4 --level L1 --count 3 --seed 401 --out ground_classes/motions'
     seed: 401
     motions:
@@ -34,7 +34,7 @@ levels:
       - {label: G4-L1-3, file: motions/G4_L1_3.csv, sha256: ffc2a8b25bff5a926b40b0e0638700046c9ca16699dd32d0933e406f5b03f9bb}
   - id: L2-II
     description: 'Level 2 design seismic motion, Spectrum II (inland near-source earthquake): elastic acceleration response spectrum'
-    source: 'domain-facts.md §4.1, L2 Spectrum II table, row G4 (transcribed function GetL22地震動). Damping 0.05 is an assumption: the transcription does not state it; no alternative value is known.'
+    source: 'docs/sources.md §2, L2 Spectrum II table, row G4 (transcribed function GetL22地震動). Damping 0.05 is an assumption: the transcription does not state it; no alternative value is known.'
     spectrum:
       damping: 0.05
       unit: gal
@@ -44,11 +44,11 @@ levels:
       tc: 1.1
       falling: {coefficient: 2006.02, exponent: -1.137}
       sources:
-        rising: '3561.46·T^0.65 gal: domain-facts.md §4.1, L2 Spectrum II table, row G4'
-        tb: '0.35 s: domain-facts.md §4.1, L2 Spectrum II table, row G4'
-        plateau: '1800 gal: domain-facts.md §4.1, L2 Spectrum II table, row G4'
-        tc: '1.1 s: domain-facts.md §4.1, L2 Spectrum II table, row G4'
-        falling: '2006.02·T^-1.137 gal: domain-facts.md §4.1, L2 Spectrum II table, row G4'
+        rising: '3561.46·T^0.65 gal: docs/sources.md §2, L2 Spectrum II table, row G4'
+        tb: '0.35 s: docs/sources.md §2, L2 Spectrum II table, row G4'
+        plateau: '1800 gal: docs/sources.md §2, L2 Spectrum II table, row G4'
+        tc: '1.1 s: docs/sources.md §2, L2 Spectrum II table, row G4'
+        falling: '2006.02·T^-1.137 gal: docs/sources.md §2, L2 Spectrum II table, row G4'
     generated_by: 'runsafe motions generate --ground G4 --level L2-II --count 3 --seed 402 --out ground_classes/motions'
     seed: 402
     motions:

@@ -1,54 +1,58 @@
-# The 11-motion set of Luo (2008) Table 3.1, rebuilt from the records we have. The paper's own
-# records (JMA Kushiro 1993, Urawa 1994, JMA Kobe EW) are not publicly available here
-# (../shared/records/README.md "Asked for but not found"), so each entry names the paper motion
-# it stands in for and why it is the closest available. Records are read from a records directory
-# (runsafe derive --records DIR, default /work/shared/records) and verified by SHA-256 (computed
-# with `sha256sum` on the files of ../shared/records). Design motions come from the shipped
-# ground classes (ground_classes/); they are `optional: true` so the set still loads before the
-# design motions exist — a derivation then reports them as skipped.
+# The 11-motion set of Luo (2008) Table 3.1, rebuilt from records the project ships. The paper's
+# own records (JMA Kushiro 1993, Urawa 1994, JMA Kobe EW) are not publicly available, so each
+# entry names the paper motion it stands in for and why it is the closest available.
+# Record paths are relative to this file (they point into ../data/records/, whose MANIFEST.yaml
+# gives each file's source, licence, agency terms and SHA-256); `runsafe derive --records DIR`
+# reads them relative to DIR instead. Every record is verified by its SHA-256 on load.
+# Four records of the first version of this set (K-NET AOM008 EW, KiK-net TKYH12 NS/EW, Chi-Chi
+# TCU068-090) cannot be redistributed (NIED data-use rules; GPL-3.0) and were replaced by shipped
+# records of the closest character: see `why` and data/records/README.md "Motion-set replacements".
+# Design motions come from the shipped ground classes (ground_classes/); they are
+# `optional: true` so the set still loads without them (a derivation then reports them skipped).
 # Every motion: mean removed, then scaled to PGA 100 gal (paper §3.1).
 schema: runsafe-motion-set/1
 id: paper11
 title: "Stand-ins for the 11 motions of Luo (2008) Table 3.1"
-description: "8 recorded motions (subduction, distant, near-source Kobe, Chi-Chi) + L1-G3, L1-G5, L2-G3 design motions"
+description: "8 shipped records (subduction, small event, large crustal event, near-source Kobe, near-field El Centro) + L1-G3, L1-G5, L2-G3 design motions"
 normalise_pga_gal: 100
+edition_template: rtri-2006.template.yaml
 motions:
   - label: hachinohe-ns
     kind: record
-    file: tokachioki1968_hachinohe_ns/HACHNS.dat
+    file: ../data/records/tokachioki1968_hachinohe_ns/HACHNS.dat
     format: plain
     units: gal
     component: NS
     sha256: 68af422dae52e668471313025dfbbbcebe782b8147afcf9770b0af531314a860
     stands_in_for: "Kushiro-oki 1993, JMA Kushiro NS"
     why: "1968 Tokachi-oki (M7.9) at Hachinohe: a large subduction-zone event off Hokkaido/Tohoku with a long duration, the character the paper gives Kushiro-oki (deep, long duration); JMA Kushiro 1993 is not available"
-  - label: aom008-ew
+  - label: chinohills-brea-090
     kind: record
-    file: knet_aomori2018_aom008/AOM0081801241951.EW
-    format: auto
+    file: ../data/records/chinohills2008_peer_ngawest2/RSN8884_14383980_13873090.AT2
+    format: peer-at2
     component: EW
-    sha256: 6a394fe1664d09dca61b28c548099c1d8c48cb571b9780b338f555597b8b6e10
+    sha256: bc66319682fde37dcb6694a4fd3142cb6dacbd8fec0bf1871e7960174a5c58c8
     stands_in_for: "Kushiro-oki 1993, JMA Kushiro EW"
-    why: "2018 Aomori-ken Toho-oki (M6.2, depth 30 km) at K-NET AOM008: an offshore subduction-zone event in the same region whose small magnitude gives the short-period-dominated content the paper notes for Kushiro EW; much weaker and shorter than the original"
-  - label: tkyh12-ns
+    why: "replaces K-NET AOM008 EW (NIED files may not be redistributed). 2008 Chino Hills (M5.4) at Brea, PEER NGA-West2 RSN8884, 090: a small event whose 5 % spectrum peaks at 0.2-0.3 s and decays beyond 0.5 s, the short-period-dominated content the paper notes for Kushiro EW and that AOM008 EW had; not a subduction-zone event, and much shorter than the original"
+  - label: yonago-ns
     kind: record
-    file: kiknet_tohoku2011_tkyh12/TKYH121103111446.NS2
-    format: auto
+    file: ../data/records/jmacsv_tottori2000_yonago/AA06EA01.csv
+    format: jma-csv
     component: NS
-    sha256: 78e513fc88fb6f540b40443cb0fb96e0b8dd159b2674ddafab50e56e37cdf0de
+    sha256: 6071cef71b51db92fbe2a4a9e593a296109eb8724a10161a12d8aff2aebcb916
     stands_in_for: "Hokkaido-Toho-oki 1994, Urawa NS"
-    why: "2011 Tohoku (M9.0) recorded far from the source at KiK-net TKYH12 (Tokyo, surface): a large distant earthquake, as Urawa was for Hokkaido-Toho-oki"
-  - label: tkyh12-ew
+    why: "replaces KiK-net TKYH12 NS (NIED files may not be redistributed). 2000 Tottori-ken Seibu (M7.3) at JMA Yonago: a large event with the broad 0.3-1 s spectral plateau TKYH12 had; no large distant record (as Urawa was) is shippable, so the distance character is not kept"
+  - label: yonago-ew
     kind: record
-    file: kiknet_tohoku2011_tkyh12/TKYH121103111446.EW2
-    format: auto
+    file: ../data/records/jmacsv_tottori2000_yonago/AA06EA01.csv
+    format: jma-csv
     component: EW
-    sha256: 553080409433c005e1fae5c57696b6e8edfdd4f8aeb87a97c6c2c729f7a97123
+    sha256: 6071cef71b51db92fbe2a4a9e593a296109eb8724a10161a12d8aff2aebcb916
     stands_in_for: "Hokkaido-Toho-oki 1994, Urawa EW"
-    why: "second horizontal component of the same distant large-event record"
+    why: "replaces KiK-net TKYH12 EW: second horizontal component of the same JMA Yonago record"
   - label: kobe-jma-ns
     kind: record
-    file: kobe1995_jma_kobe_ns/kob.ns
+    file: ../data/records/kobe1995_jma_kobe_ns/kob.ns
     format: plain
     units: gal
     component: NS
@@ -57,7 +61,7 @@ motions:
     why: "the same record (JMA Kobe Marine Observatory NS, 818 gal)"
   - label: takatori-ns
     kind: record
-    file: kobe1995_jr_takatori_ns/takatori.NS
+    file: ../data/records/kobe1995_jr_takatori_ns/takatori.NS
     format: plain
     units: gal
     component: NS
@@ -66,22 +70,21 @@ motions:
     why: "JMA Kobe EW is not available; JR Takatori NS is a near-source Kobe record with the large-velocity, ~1 s pulse character the paper describes"
   - label: fukiai-ns
     kind: record
-    file: kobe1995_osakagas_fukiai_ns/G_FUKIAI.ns
+    file: ../data/records/kobe1995_osakagas_fukiai_ns/G_FUKIAI.ns
     format: plain
     units: gal
     component: NS
     sha256: da836e7fb76e789cc3ce8cc72d8662a72c39dfa5c803d651529e19b7150ce3f5
     stands_in_for: "Hyogoken-nanbu 1995 near-source motion (second Kobe stand-in)"
     why: "Osaka Gas Fukiai NS: another near-source Kobe record, so that the near-source class keeps two members besides JMA Kobe NS; raw record (end velocity 19 cm/s), mean removed"
-  - label: tcu068-ew
+  - label: elcentro-rsn6-270
     kind: record
-    file: chichi1999_tcu068_ew/Chi-Chi_1999_TCU068-090.csv
-    format: plain
-    units: g
-    component: "090"
-    sha256: dc9f932a9e383e2e766cea992d36b887ba80facf113e5c816c48c635b3cc7b93
+    file: ../data/records/elcentro1940_rsn6_peer/RSN6_IMPVALL.I_I-ELC270-hor2.AT2
+    format: peer-at2
+    component: EW
+    sha256: c64bce3216ffc252fc6b0dd425a7d5fc62623d8e897c4a30f194c2af16fb082f
     stands_in_for: "Taiwan Chi-Chi 1999, TCU068"
-    why: "the same station (TCU068, 090 = EW component, PEER/SLAMMER version)"
+    why: "replaces pySLAMMER's TCU068-090 (GPL-3.0, not shipped in this MIT project). 1940 Imperial Valley (M6.9) at El Centro Array #9, 270 (PEER NGA-West2 RSN6): a near-field record of a large crustal event whose 5 % PSV stays high at 2-3 s, the long-period content TCU068 brings to the set; it has no fling step and far less long-period energy than TCU068"
   - label: L1-G3
     kind: design
     ground_class: G3
@@ -105,4 +108,4 @@ motions:
     motion: 0
     optional: true
     stands_in_for: "L2 Spectrum G3 design motions (the paper lists two, Spectrum I and II)"
-    why: "only L2 Spectrum II (near-source) is available (L2 Spectrum I formulas not found, domain-facts §4.1); one motion stands for both"
+    why: "only L2 Spectrum II (near-source) is available (the L2 Spectrum I formulas were not found, docs/sources.md); one motion stands for both"

@@ -1,6 +1,6 @@
 # Old sinusoidal-wave SI limit of the 1999 Seismic Design standard — a RECONSTRUCTION of the
 # method (rocking threshold of a crest sinusoid, seed paper Eq. 2.4), NOT the printed curve,
-# whose numbers were not found (domain-facts §3). Every vehicle number below is either sourced
+# whose numbers were not found (docs/sources.md §4). Every vehicle number below is either sourced
 # (with its confidence) or marked "assumption" with alternatives. Schema: docs/authoring-editions.md.
 schema: runsafe-edition/1
 id: rtri-1999-si-sinusoid
@@ -23,12 +23,12 @@ limit:
   gravity: {value: 9.80665, unit: m/s^2, status: sourced,
             source: "standard acceleration of gravity (3rd CGPM, 1901)"}
   b: {value: 0.75, unit: m, status: sourced,
-      source: "half the wheel-rail contact span for standard gauge (1435 mm); LOW confidence: public train-bridge script (btrack=0.75), domain-facts §2.2"}
+      source: "half the wheel-rail contact span for standard gauge (1435 mm); LOW confidence: public train-bridge script (btrack=0.75), docs/sources.md §3"}
   hg_star:
     value: 1.5
     unit: m
     status: assumption
-    source: "assumption: effective CG height h_g* of a Shinkansen car (h_g, I0, M not found, domain-facts §2.2); the value of the illustrative example in domain-facts §2.1"
+    source: "assumption: effective CG height h_g* of a Shinkansen car (h_g, I0, M not found, docs/sources.md §3); the value of the illustrative example in docs/sources.md §3"
     alternatives: ["h_g* = 1.20 to 1.25 x h_g (seed paper §2.1) with the car's measured h_g",
                    "h_g* = 1.875 m (1.25 x 1.5 m, the rigid-rocking plugin's default)", "h_g* = 1.25 m"]
   i0_over_m:
@@ -36,7 +36,7 @@ limit:
     unit: m^2
     status: assumption
     derivation: "I0/M = R*^2 = h_g*^2 + b^2 = 1.5^2 + 0.75^2 (mass lumped at R*, so p^2 = g/R*)"
-    source: "assumption: I0 = M*R*^2 (domain-facts §2.1 derived check); roll inertia and mass not found"
+    source: "assumption: I0 = M*R*^2 (derived check, docs/sources.md §3); roll inertia and mass not found"
     alternatives: ["I0 = M*r_g^2 about the centre C with the car body's roll radius of gyration r_g",
                    "inertia about the pivot O of a uniform car-body box (the rigid-rocking plugin's default)"]
   alpha_rule: ratio
@@ -72,5 +72,5 @@ assumptions:
     text: "several design motions of a ground class combine by their maximum (conservative)"
     alternatives: ["mean of the design motions"]
 provenance:
-  written_by: "runsafe developers (plugin-kernel issue 4), by hand from domain-facts §2.1-2.2"
+  written_by: "runsafe developers, by hand from the sources in docs/sources.md §1, §3 and §4"
   method: "seed paper Eq. 2.4: A = g*alpha*sqrt(1+(omega/p)^2); SI of A*sin(omega t), closed-form steady state"

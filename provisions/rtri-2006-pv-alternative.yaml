@@ -1,7 +1,7 @@
 # PV_L derived by `runsafe derive` — a curve computed by this engine with the rigid-rocking vehicle
 # model and the motion set paper11, NOT the curve printed in the standard (whose numbers were
 # not available). Lower envelope over the motions at each T_eq. Regenerate with:
-#   runsafe derive --motions motion_sets/paper11.yaml --vehicle rigid-rocking --vehicle-config '{}' --records /work/shared/records --index pv --out provisions/rtri-2006-pv-alternative.yaml --id rtri-2006-pv-alternative --title "PV_L alternative index derived by runsafe: rigid-rocking vehicle, motion set paper11 - not from the printed standard" --csv docs/derived/rtri-2006-pv-alternative.csv --report docs/derived/rtri-2006-pv-alternative-report.md --teq-min 0.1 --teq-max 2.5 --teq-step 0.05
+#   runsafe derive --motions motion_sets/paper11.yaml --vehicle rigid-rocking --vehicle-config '{}' --index pv --out provisions/rtri-2006-pv-alternative.yaml --id rtri-2006-pv-alternative --title "PV_L alternative index derived by runsafe: rigid-rocking vehicle, motion set paper11 - not from the printed standard" --csv docs/derived/rtri-2006-pv-alternative.csv --report docs/derived/rtri-2006-pv-alternative-report.md --teq-min 0.1 --teq-max 2.5 --teq-step 0.05
 schema: runsafe-edition/1
 id: rtri-2006-pv-alternative
 title: "PV_L alternative index derived by runsafe: rigid-rocking vehicle, motion set paper11 - not from the printed standard"
@@ -21,37 +21,38 @@ clauses:
   verdict: "Displacement Limits (2006), clause TBD: running safety holds if PV <= PV_L"
 limit:
   teq_s: [0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95, 1, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3, 1.35, 1.4, 1.45, 1.5, 1.55, 1.6, 1.65, 1.7, 1.75, 1.8, 1.85, 1.9, 1.95, 2, 2.05, 2.1, 2.15, 2.2, 2.25, 2.3, 2.35, 2.4, 2.45, 2.5]
-  values: [47.1668, 42.3935, 42.6886, 42.8304, 39.759, 29.4857, 33.7891, 35.163, 40.1274, 37.0983, 42.0227, 45.6495, 50.1117, 54.8605, 54.5387, 60.8484, 67.2717, 69.8832, 72.8845, 75.8223, 77.2414, 76.1814, 83.3968, 90.4576, 94.4643, 96.3841, 95.1978, 99.2328, 106.247, 111.948, 116.173, 117.238, 117.126, 116.048, 118.812, 119.64, 124.397, 135.639, 136.578, 139.669, 139.501, 149.686, 151.343, 151.535, 153.998, 155.819, 155.649, 159.581, 158.829]
+  values: [49.8272, 48.8859, 50.2711, 38.1878, 41.2455, 28.7024, 28.6343, 33.4478, 37.2538, 40.3694, 44.6199, 47.3129, 49.531, 53.5297, 57.9124, 66.6683, 62.8022, 70.8294, 71.0481, 72.7788, 76.4057, 81.1409, 83.85, 83.2289, 82.904, 88.4969, 93.5701, 97.0921, 97.6227, 99.5495, 93.809, 90.7841, 91.8632, 92.6761, 93.1274, 101.16, 115.714, 125.452, 129.83, 130.195, 128.115, 130.925, 131.655, 138.258, 134.504, 128.929, 131.356, 124.597, 121.22]
   unit: cm/s
   interpolation: linear
-  source: "derived by runsafe derive (engine 0.1.0) with the rigid-rocking vehicle model and motion set 'paper11': lower envelope over 11 motions of PV_L = k x PV(crest), k the limit magnification of the vehicle simulation (Luo 2008 Fig. 6 procedure); NOT read from the printed standard"
+  source: "derived by runsafe derive (engine 0.1.0) with the rigid-rocking vehicle model and motion set 'paper11': lower envelope over 11 motions of PV_L = k x PV(crest), k the limit magnification of the vehicle simulation (Luo 2008 Fig. 6 procedure); NOT read from the printed 2006 standard"
 assumptions:
   - id: derived-curve
-    text: "PV_L is derived by this engine with the rigid-rocking vehicle model and the motion set 'paper11' (stand-ins for the paper's Table 3.1 motions), not read from the printed 2006 standard"
-    alternatives: ["digitise the printed Displacement-Limits curve", "derive with the 58-DOF vehicle model of the paper"]
+    text: "PV_L is derived by this engine with the rigid-rocking vehicle model and the motion set 'paper11', not read from the printed 2006 standard"
+    alternatives: ["digitise the printed Displacement-Limits curve", "derive with the 58-DOF vehicle model of Luo 2008"]
   - id: envelope
     text: "the limit is the lower envelope (minimum) over the motions at each T_eq"
     alternatives: ["mean over the motions", "mean minus one standard deviation"]
   - id: vehicle-criterion
     text: "the limit magnification is where the vehicle's governing criterion ratio first reaches 1 (rigid-rocking (nonlinear Eq. 2.1): h_g*=1.875 m, b=0.75 m, alpha*=0.3805 rad, R*=2.019 m, p=1.849 rad/s, restitution=0.8057, onset 3.923 m/s2, lift limit 0.025 m); scan factor 1.1, bisection to 0.0001"
-    alternatives: ["lateral wheel/rail displacement 70 mm with a multi-body model (paper Fig. 5)"]
+    alternatives: ["lateral wheel/rail displacement 70 mm with a multi-body model (Luo 2008 Fig. 5)"]
   - id: vehicle-input
     text: "vehicle input: crest absolute acceleration high-passed at 0.1 Hz (zero-phase Butterworth order 4); PV computed from the unfiltered crest acceleration"
     alternatives: ["causal filter", "index from the high-passed crest"]
   - id: normalisation
-    text: "every motion scaled to PGA 100 gal after removing its mean (paper §3.1)"
+    text: "every motion: its mean removed, scaled to PGA 100 gal (Luo 2008 §3.1)"
     alternatives: ["no baseline correction", "linear detrending"]
   - id: pv-definition
     text: "PV = peak absolute crest velocity, trapezoid integral, baseline none"
     alternatives: ["baseline-corrected integration"]
 provenance:
-  command: "runsafe derive --motions motion_sets/paper11.yaml --vehicle rigid-rocking --vehicle-config '{}' --records /work/shared/records --index pv --out provisions/rtri-2006-pv-alternative.yaml --id rtri-2006-pv-alternative --title \"PV_L alternative index derived by runsafe: rigid-rocking vehicle, motion set paper11 - not from the printed standard\" --csv docs/derived/rtri-2006-pv-alternative.csv --report docs/derived/rtri-2006-pv-alternative-report.md --teq-min 0.1 --teq-max 2.5 --teq-step 0.05"
+  command: "runsafe derive --motions motion_sets/paper11.yaml --vehicle rigid-rocking --vehicle-config '{}' --index pv --out provisions/rtri-2006-pv-alternative.yaml --id rtri-2006-pv-alternative --title \"PV_L alternative index derived by runsafe: rigid-rocking vehicle, motion set paper11 - not from the printed standard\" --csv docs/derived/rtri-2006-pv-alternative.csv --report docs/derived/rtri-2006-pv-alternative-report.md --teq-min 0.1 --teq-max 2.5 --teq-step 0.05"
   engine_version: "0.1.0"
+  edition_template: "rtri-2006.template.yaml (sha256 1089f6264ca1e83425f73c09d03a9c51040d05399784d1ea29f90940deb4b40b)"
   vehicle: "rigid-rocking 1.0.0"
   vehicle_description: "rigid-rocking (nonlinear Eq. 2.1): h_g*=1.875 m, b=0.75 m, alpha*=0.3805 rad, R*=2.019 m, p=1.849 rad/s, restitution=0.8057, onset 3.923 m/s2, lift limit 0.025 m"
-  vehicle_param_h_g: "1.5 m (assumption: CG height of the car above rail level: no public RTRI value found (domain-facts §2.2, [NF]); 1.5 m chosen as a round representative value)"
+  vehicle_param_h_g: "1.5 m (assumption: CG height of the car above rail level: no public RTRI value found (docs/sources.md §3); 1.5 m chosen as a round representative value)"
   vehicle_param_hg_factor: "1.25 - (sourced: Luo 2008 §2.1: the suspension raises the effective CG height by 20-25 %)"
-  vehicle_param_b: "0.75 m (sourced: half span of the wheel-rail contact points, standard gauge: 0.75 m (domain-facts §2.2, low-confidence public source))"
+  vehicle_param_b: "0.75 m (sourced: half span of the wheel-rail contact points, standard gauge: 0.75 m (docs/sources.md §3, low-confidence public source))"
   vehicle_param_body_width: "3.4 m (assumption: uniform-box stand-in for the car body's roll inertia (I_C = M(w²+H²)/12); the roll inertia and mass of RTRI's vehicles are not public)"
   vehicle_param_body_height: "3 m (assumption: height of that uniform box (centred on the CG))"
   vehicle_param_inertia_about_pivot: "1 bool (assumption: 1: I in Eq. 2.1 about the pivot O (I_C + M R*², rigid-body mechanics); 0: about the CG C as the paper's text says)"
@@ -64,23 +65,23 @@ provenance:
   vehicle_param_onset_acceleration: "3.92266 m/s2 (derived: g tan α* (Eq. 2.1 at φ = 0))"
   vehicle_param_max_step: "0.0005 s (numerical: RK4 step bound (convergence test))"
   vehicle_param_rest_velocity: "1e-05 rad/s (numerical: landing with |φ̇⁺| below this ends the rocking (avoids Zeno chatter))"
-  motion_set: "paper11 (paper11.yaml, sha256 1949e589770e2d6d9bcef7fb4b72d0d3c1f60df3eb01efcfab85ab2cf5697720)"
-  motion_01: "hachinohe-ns: tokachioki1968_hachinohe_ns/HACHNS.dat sha256 68af422dae52e668471313025dfbbbcebe782b8147afcf9770b0af531314a860 (stands in for Kushiro-oki 1993, JMA Kushiro NS)"
-  motion_02: "aom008-ew: knet_aomori2018_aom008/AOM0081801241951.EW sha256 6a394fe1664d09dca61b28c548099c1d8c48cb571b9780b338f555597b8b6e10 (stands in for Kushiro-oki 1993, JMA Kushiro EW)"
-  motion_03: "tkyh12-ns: kiknet_tohoku2011_tkyh12/TKYH121103111446.NS2 sha256 78e513fc88fb6f540b40443cb0fb96e0b8dd159b2674ddafab50e56e37cdf0de (stands in for Hokkaido-Toho-oki 1994, Urawa NS)"
-  motion_04: "tkyh12-ew: kiknet_tohoku2011_tkyh12/TKYH121103111446.EW2 sha256 553080409433c005e1fae5c57696b6e8edfdd4f8aeb87a97c6c2c729f7a97123 (stands in for Hokkaido-Toho-oki 1994, Urawa EW)"
-  motion_05: "kobe-jma-ns: kobe1995_jma_kobe_ns/kob.ns sha256 23301e9ec6111d21a61017b97bbdccf942237a2e85895651e3ab749db13d2b3e (stands in for Hyogoken-nanbu 1995, Kobe-kaiyokisyoudai (JMA Kobe) NS)"
-  motion_06: "takatori-ns: kobe1995_jr_takatori_ns/takatori.NS sha256 643bac3f0e5a3a40641d4358ad5059695f51fb54512c39f588083ccd24d3d200 (stands in for Hyogoken-nanbu 1995, Kobe-kaiyokisyoudai (JMA Kobe) EW)"
-  motion_07: "fukiai-ns: kobe1995_osakagas_fukiai_ns/G_FUKIAI.ns sha256 da836e7fb76e789cc3ce8cc72d8662a72c39dfa5c803d651529e19b7150ce3f5 (stands in for Hyogoken-nanbu 1995 near-source motion (second Kobe stand-in))"
-  motion_08: "tcu068-ew: chichi1999_tcu068_ew/Chi-Chi_1999_TCU068-090.csv sha256 dc9f932a9e383e2e766cea992d36b887ba80facf113e5c816c48c635b3cc7b93 (stands in for Taiwan Chi-Chi 1999, TCU068)"
+  motion_set: "paper11 (paper11.yaml, sha256 8126f8f38267485a81497f0fcbce021a9566b2fbf578aaf1f1417746d94ddf5a)"
+  motion_01: "hachinohe-ns: ../data/records/tokachioki1968_hachinohe_ns/HACHNS.dat component NS sha256 68af422dae52e668471313025dfbbbcebe782b8147afcf9770b0af531314a860 (stands in for Kushiro-oki 1993, JMA Kushiro NS)"
+  motion_02: "chinohills-brea-090: ../data/records/chinohills2008_peer_ngawest2/RSN8884_14383980_13873090.AT2 component EW sha256 bc66319682fde37dcb6694a4fd3142cb6dacbd8fec0bf1871e7960174a5c58c8 (stands in for Kushiro-oki 1993, JMA Kushiro EW)"
+  motion_03: "yonago-ns: ../data/records/jmacsv_tottori2000_yonago/AA06EA01.csv component NS sha256 6071cef71b51db92fbe2a4a9e593a296109eb8724a10161a12d8aff2aebcb916 (stands in for Hokkaido-Toho-oki 1994, Urawa NS)"
+  motion_04: "yonago-ew: ../data/records/jmacsv_tottori2000_yonago/AA06EA01.csv component EW sha256 6071cef71b51db92fbe2a4a9e593a296109eb8724a10161a12d8aff2aebcb916 (stands in for Hokkaido-Toho-oki 1994, Urawa EW)"
+  motion_05: "kobe-jma-ns: ../data/records/kobe1995_jma_kobe_ns/kob.ns component NS sha256 23301e9ec6111d21a61017b97bbdccf942237a2e85895651e3ab749db13d2b3e (stands in for Hyogoken-nanbu 1995, Kobe-kaiyokisyoudai (JMA Kobe) NS)"
+  motion_06: "takatori-ns: ../data/records/kobe1995_jr_takatori_ns/takatori.NS component NS sha256 643bac3f0e5a3a40641d4358ad5059695f51fb54512c39f588083ccd24d3d200 (stands in for Hyogoken-nanbu 1995, Kobe-kaiyokisyoudai (JMA Kobe) EW)"
+  motion_07: "fukiai-ns: ../data/records/kobe1995_osakagas_fukiai_ns/G_FUKIAI.ns component NS sha256 da836e7fb76e789cc3ce8cc72d8662a72c39dfa5c803d651529e19b7150ce3f5 (stands in for Hyogoken-nanbu 1995 near-source motion (second Kobe stand-in))"
+  motion_08: "elcentro-rsn6-270: ../data/records/elcentro1940_rsn6_peer/RSN6_IMPVALL.I_I-ELC270-hor2.AT2 component EW sha256 c64bce3216ffc252fc6b0dd425a7d5fc62623d8e897c4a30f194c2af16fb082f (stands in for Taiwan Chi-Chi 1999, TCU068)"
   motion_09: "L1-G3: G3 L1 motion 0 sha256 88dfeee68f8cae17d32dd35d25ae324ea42b55f43106787a2acd15c9077335fd (stands in for L1-G3 design motion)"
   motion_10: "L1-G5: G5 L1 motion 0 sha256 2c0792e6f730b6fea2d8c0ce251ee158d770e1ac73ab81bf7b15ce818c25d6b7 (stands in for L1-G5 design motion)"
   motion_11: "L2-G3: G3 L2-II motion 0 sha256 b37b1b52d39bcc3a80e0c369edc011964dc070cf3c97b009439f5eaf54190f22 (stands in for L2 Spectrum G3 design motions (the paper lists two, Spectrum I and II))"
   teq_grid: "0.1 to 2.5 s, 49 values"
   structure: "linear SDOF, h = 0.05, exact piecewise-linear recurrence"
   search: "scan x1.1 from the quiet acceleration 3.92266 m/s2, bisection rel. tol 0.0001, probes above 1.02, 1.05, 1.1, 1.2, 1.5"
-  mean_cov_si_l: "0.1608"
-  mean_cov_pv_l: "0.2389"
-  non_monotonic_points: "81 of 539"
-  vehicle_simulations: "10111"
-  governing_motion: "0.1:aom008-ew, 0.15:tkyh12-ns, 0.2:tkyh12-ns, 0.25:tkyh12-ns, 0.3:tkyh12-ns, 0.35:tkyh12-ns, 0.4:aom008-ew, 0.45:aom008-ew, 0.5:aom008-ew, 0.55:aom008-ew, 0.6:aom008-ew, 0.65:aom008-ew, 0.7:aom008-ew, 0.75:aom008-ew, 0.8:aom008-ew, 0.85:aom008-ew, 0.9:aom008-ew, 0.95:aom008-ew, 1:aom008-ew, 1.05:aom008-ew, 1.1:aom008-ew, 1.15:aom008-ew, 1.2:aom008-ew, 1.25:aom008-ew, 1.3:aom008-ew, 1.35:aom008-ew, 1.4:kobe-jma-ns, 1.45:kobe-jma-ns, 1.5:kobe-jma-ns, 1.55:kobe-jma-ns, 1.6:kobe-jma-ns, 1.65:kobe-jma-ns, 1.7:kobe-jma-ns, 1.75:kobe-jma-ns, 1.8:kobe-jma-ns, 1.85:kobe-jma-ns, 1.9:kobe-jma-ns, 1.95:kobe-jma-ns, 2:takatori-ns, 2.05:takatori-ns, 2.1:takatori-ns, 2.15:takatori-ns, 2.2:takatori-ns, 2.25:takatori-ns, 2.3:takatori-ns, 2.35:takatori-ns, 2.4:takatori-ns, 2.45:takatori-ns, 2.5:takatori-ns"
+  mean_cov_si_l: "0.1798"
+  mean_cov_pv_l: "0.2020"
+  non_monotonic_points: "72 of 539"
+  vehicle_simulations: "10141"
+  governing_motion: "0.1:yonago-ns, 0.15:yonago-ns, 0.2:fukiai-ns, 0.25:chinohills-brea-090, 0.3:chinohills-brea-090, 0.35:chinohills-brea-090, 0.4:chinohills-brea-090, 0.45:chinohills-brea-090, 0.5:chinohills-brea-090, 0.55:chinohills-brea-090, 0.6:yonago-ns, 0.65:yonago-ns, 0.7:yonago-ns, 0.75:yonago-ns, 0.8:yonago-ns, 0.85:yonago-ns, 0.9:yonago-ns, 0.95:yonago-ns, 1:yonago-ns, 1.05:yonago-ns, 1.1:yonago-ns, 1.15:yonago-ns, 1.2:chinohills-brea-090, 1.25:chinohills-brea-090, 1.3:chinohills-brea-090, 1.35:chinohills-brea-090, 1.4:chinohills-brea-090, 1.45:chinohills-brea-090, 1.5:chinohills-brea-090, 1.55:chinohills-brea-090, 1.6:chinohills-brea-090, 1.65:chinohills-brea-090, 1.7:chinohills-brea-090, 1.75:chinohills-brea-090, 1.8:chinohills-brea-090, 1.85:chinohills-brea-090, 1.9:chinohills-brea-090, 1.95:chinohills-brea-090, 2:chinohills-brea-090, 2.05:chinohills-brea-090, 2.1:chinohills-brea-090, 2.15:chinohills-brea-090, 2.2:chinohills-brea-090, 2.25:chinohills-brea-090, 2.3:chinohills-brea-090, 2.35:chinohills-brea-090, 2.4:chinohills-brea-090, 2.45:chinohills-brea-090, 2.5:chinohills-brea-090"

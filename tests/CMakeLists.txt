@@ -4,13 +4,21 @@ include(Catch)
 # One Catch2 executable per component: tests/unit/test_<component>.cpp -> test_<component>.
 # Extra sources of a component may sit in tests/unit/<component>/ (globbed into that executable).
 set(RUNSAFE_TEST_SHARED_DIR "${RUNSAFE_SHARED_DIR}")
+
+# The Catch2 runner, compiled once: its main() turns skipped cases (RUNSAFE_SKIP in
+# support/test_support.hpp) into exit code 77, registered below as SKIP_RETURN_CODE.
+add_library(runsafe_test_main STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_main.cpp)
+target_link_libraries(runsafe_test_main PUBLIC Catch2::Catch2)
+target_include_directories(runsafe_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(runsafe_test_main PRIVATE
+  RUNSAFE_SHARED_DIR="${RUNSAFE_TEST_SHARED_DIR}" RUNSAFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 file(GLOB RUNSAFE_UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp")
 foreach(src IN LISTS RUNSAFE_UNIT_TESTS)
   get_filename_component(name ${src} NAME_WE)
   string(REPLACE "test_" "" component ${name})
   file(GLOB extra CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/${component}/*.cpp")
   add_executable(${name} ${src} ${extra})
-  target_link_libraries(${name} PRIVATE runsafe::kernel runsafe_warnings Catch2::Catch2WithMain
+  target_link_libraries(${name} PRIVATE runsafe::kernel runsafe_warnings runsafe_test_main
                                         Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE
@@ -19,7 +27,11 @@ foreach(src IN LISTS RUNSAFE_UNIT_TESTS)
     RUNSAFE_BINARY_DIR="${PROJECT_BINARY_DIR}"
     RUNSAFE_CLI="$<TARGET_FILE:runsafe>")
   add_dependencies(${name} runsafe)
-  catch_discover_tests(${name} TEST_PREFIX "${component}: ")
+  if(RUNSAFE_SANITIZE)
+    # heavy end-to-end cases (whole derivations) skip themselves under the sanitizer build
+    target_compile_definitions(${name} PRIVATE RUNSAFE_SANITIZE_BUILD=1)
+  endif()
+  catch_discover_tests(${name} TEST_PREFIX "${component}: " PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
 
 # Components with extra wiring (plugins, install consumer, fuzzers) add their own CMake here.

@@ -169,15 +169,15 @@ std::string RigidRockingModel::describe() const {
 std::vector<VehicleParameter> RigidRockingModel::parameters() const {
   std::vector<VehicleParameter> v;
   v.push_back({"h_g", "m", in_.hg_m, "assumption",
-               "CG height of the car above rail level: no public RTRI value found (domain-facts "
-               "§2.2, [NF]); 1.5 m chosen as a round representative value",
+               "CG height of the car above rail level: no public RTRI value found (docs/sources.md "
+               "§3); 1.5 m chosen as a round representative value",
                {"1.3", "1.7", "1.8"}});
   v.push_back({"hg_factor", "-", in_.hg_factor, "sourced",
                "Luo 2008 §2.1: the suspension raises the effective CG height by 20-25 %",
                {"1.20"}});
   v.push_back({"b", "m", in_.b_m, "sourced",
-               "half span of the wheel-rail contact points, standard gauge: 0.75 m (domain-facts "
-               "§2.2, low-confidence public source)",
+               "half span of the wheel-rail contact points, standard gauge: 0.75 m (docs/sources.md "
+               "§3, low-confidence public source)",
                {"0.7175 (half the 1435 mm gauge)", "0.56 (1067 mm gauge)"}});
   v.push_back({"body_width", "m", in_.body_width_m, "assumption",
                "uniform-box stand-in for the car body's roll inertia (I_C = M(w²+H²)/12); the "

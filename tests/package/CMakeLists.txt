@@ -21,6 +21,11 @@ add_test(NAME package.configure
                  "-DCMAKE_CXX_FLAGS=${RUNSAFE_CONSUMER_FLAGS}"
                  "-DCMAKE_EXE_LINKER_FLAGS=${RUNSAFE_CONSUMER_FLAGS}")
 add_test(NAME package.build COMMAND ${CMAKE_COMMAND} --build ${cbuild})
+# Installed data (editions, ground classes, motion sets, records) carry no absolute path.
+add_test(NAME package.data.relocatable
+         COMMAND ${CMAKE_COMMAND} -DDIR=${prefix}/share/runsafe -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DBINARY=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/scan_paths.cmake)
+set_tests_properties(package.data.relocatable PROPERTIES FIXTURES_REQUIRED runsafe_pkg_installed)
 add_test(NAME package.run.modules COMMAND ${cbuild}/runsafe_consumer modules)
 add_test(NAME package.run.builtin COMMAND ${cbuild}/runsafe_consumer builtin)
 set_tests_properties(package.install PROPERTIES FIXTURES_SETUP runsafe_pkg_installed)
@@ -28,6 +33,11 @@ set_tests_properties(package.configure PROPERTIES FIXTURES_REQUIRED runsafe_pkg_
                                                   FIXTURES_SETUP runsafe_pkg_configured)
 set_tests_properties(package.build PROPERTIES FIXTURES_REQUIRED runsafe_pkg_configured
                                               FIXTURES_SETUP runsafe_pkg_built)
-set_tests_properties(package.run.modules package.run.builtin PROPERTIES
-                     FIXTURES_REQUIRED runsafe_pkg_built
-                     PASS_REGULAR_EXPRESSION "verdict (pass|fail)")
+# The consumer's exit code decides (0: a decided verdict through the requested plugin path; 1: no
+# decided verdict; 4: the module run fell back to a built-in; 64: bad usage). No output regular
+# expression: under PASS_REGULAR_EXPRESSION CTest would ignore the exit code.
+add_test(NAME package.run.usage COMMAND ${cbuild}/runsafe_consumer no-such-mode)
+set_tests_properties(package.run.modules package.run.builtin package.run.usage PROPERTIES
+                     FIXTURES_REQUIRED runsafe_pkg_built)
+# A consumer that reports a usage error must fail: proves that the exit code is what is checked.
+set_tests_properties(package.run.usage PROPERTIES WILL_FAIL TRUE)

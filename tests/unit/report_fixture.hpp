@@ -21,6 +21,7 @@
 #include "runsafe/engine.hpp"
 #include "runsafe/ground.hpp"
 #include "runsafe/hash.hpp"
+#include "test_support.hpp"
 
 namespace runsafe::test {
 

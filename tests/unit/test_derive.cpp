@@ -1,21 +1,24 @@
 // Derivation of SI_L / PV_L (Fig. 6): limit search, linearity, thread independence, manifest
 // errors, the sinusoid cross-check against the si-sinusoid edition, and re-derivation of the
-// shipped editions (needs ../shared).
+// shipped editions by their recorded command on the shipped records (data/records/).
+#include <sys/wait.h>
+
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <regex>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "rigid_rocking.hpp"
 #include "runsafe/crest.hpp"
 #include "runsafe/derive.hpp"
 #include "runsafe/edition.hpp"
-#include "runsafe/hash.hpp"
 #include "runsafe/error.hpp"
+#include "runsafe/hash.hpp"
 #include "runsafe/plugin.hpp"
 #include "runsafe/provision_api.hpp"
 #include "runsafe/signal.hpp"
@@ -188,13 +191,12 @@ TEST_CASE("the shipped paper11 manifest is well-formed and its records match the
     CHECK_FALSE(e.why.empty());
     CHECK(e.normalise_pga_gal == 100.0);
   }
-  RUNSAFE_REQUIRE_SHARED();
-  const auto prepared = prepare_motion_set(set, std::filesystem::path(RUNSAFE_SHARED_DIR) / "records",
-                                           test::source_path("ground_classes"));
-  std::size_t records = 0;
-  for (const auto& e : set.entries) records += e.kind == "record";
-  CHECK(prepared.motions.size() + prepared.skipped.size() == set.entries.size());
-  CHECK(prepared.motions.size() >= records);
+  // Records are found relative to the manifest (data/records/) and all of them are shipped.
+  const auto prepared = prepare_motion_set(set, {}, test::source_path("ground_classes"));
+  CHECK(prepared.skipped.empty());
+  CHECK(prepared.motions.size() == set.entries.size());
+  for (const auto& e : set.entries)
+    if (e.kind == "record") CHECK_FALSE(std::filesystem::path(e.file).is_absolute());
   for (const auto& m : prepared.motions) CHECK(m.motion.pga() == Approx(1.0).epsilon(1e-12));
 }
 
@@ -272,9 +274,9 @@ TEST_CASE("derivation on sinusoids reproduces the si-sinusoid edition for the sa
   }
 }
 
-TEST_CASE("runsafe derive writes a loadable edition, CSV, report and SVG") {
-  RUNSAFE_REQUIRE_SHARED();
-  const auto dir = temp_dir("cli");
+namespace {
+/// A two-motion set in `dir` whose record paths are relative to the shipped data/records/.
+std::filesystem::path two_motion_set(const std::filesystem::path& dir) {
   const auto set = dir / "two.yaml";
   write(set,
         "schema: runsafe-motion-set/1\nid: two\ntitle: two\nmotions:\n"
@@ -284,17 +286,33 @@ TEST_CASE("runsafe derive writes a loadable edition, CSV, report and SVG") {
         "  - label: hachinohe\n    kind: record\n    file: tokachioki1968_hachinohe_ns/HACHNS.dat\n"
         "    units: gal\n    sha256: 68af422dae52e668471313025dfbbbcebe782b8147afcf9770b0af531314a860\n"
         "    stands_in_for: x\n    why: y\n");
+  return set;
+}
+std::string two_motion_command(const std::filesystem::path& set, const std::filesystem::path& out) {
+  return std::string(RUNSAFE_CLI) + " derive --motions " + set.string() +
+         " --vehicle rigid-rocking --builtin-plugins --records " +
+         test::source_path("data/records").string() + " --template " +
+         test::source_path("motion_sets/rtri-2006.template.yaml").string() + " --out " +
+         out.string() + " --teq-min 0.5 --teq-max 1.0 --teq-step 0.25 --quiet";
+}
+}  // namespace
+
+TEST_CASE("runsafe derive writes a loadable edition, CSV, report and SVG") {
+  const auto dir = temp_dir("cli");
+  const auto set = two_motion_set(dir);
   const auto out = dir / "ed.yaml";
-  const std::string cmd = std::string(RUNSAFE_CLI) + " derive --motions " + set.string() +
-                          " --vehicle rigid-rocking --builtin-plugins --records " RUNSAFE_SHARED_DIR
-                          "/records --out " + out.string() +
-                          " --teq-min 0.5 --teq-max 1.0 --teq-step 0.25 --quiet";
+  const std::string cmd = two_motion_command(set, out);
   REQUIRE(std::system(cmd.c_str()) == 0);
   const auto ed = load_edition(out);
   CHECK(ed.plugin_name == "si-envelope");
   const auto lim = nlohmann::json::parse(ed.limit_json);
   CHECK(lim["teq_s"].size() == 3);
-  CHECK_THAT(lim["source"].get<std::string>(), Catch::Contains("NOT read from the printed standard"));
+  CHECK_THAT(lim["source"].get<std::string>(),
+             Catch::Contains("NOT read from the printed 2006 standard"));
+  // identity, clauses and plugin come from the template, not from code
+  CHECK(ed.document ==
+        "Design Standards for Railway Structures and Commentary (Displacement Limits)");
+  CHECK(ed.year == 2006);
   CHECK(std::filesystem::exists(dir / "ed.csv"));
   CHECK(std::filesystem::exists(dir / "ed-report.md"));
   CHECK(std::filesystem::exists(dir / "ed-report.svg"));
@@ -302,19 +320,6 @@ TEST_CASE("runsafe derive writes a loadable edition, CSV, report and SVG") {
   for (const auto& [k, v] : ed.provenance)
     if (v.find("23301e9ec6111d21") != std::string::npos) has_hash = true;
   CHECK(has_hash);
-  // The same derivation through the plugin module (dlopen, only std:: types across) gives the
-  // same numbers as the built-in registry.
-  const auto module = std::filesystem::path(RUNSAFE_BINARY_DIR) / "lib/runsafe/plugins/runsafe_vehicle_rigid_rocking.so";
-  if (std::filesystem::exists(module)) {
-    const auto out3 = dir / "dyn.yaml";
-    std::string dyn = cmd;
-    dyn.replace(dyn.find("--builtin-plugins"), 17, "--no-builtin-plugins --plugin-dir " + module.parent_path().string());
-    dyn.replace(dyn.find(out.string()), out.string().size(), out3.string());
-    REQUIRE(std::system(dyn.c_str()) == 0);
-    CHECK(nlohmann::json::parse(load_edition(out3).limit_json)["values"] == lim["values"]);
-  } else {
-    WARN("plugin module not built (" << module << "): dynamic-load comparison not run");
-  }
   // bad input: exit code 3, nothing written
   const auto out2 = dir / "never.yaml";
   const std::string bad = std::string(RUNSAFE_CLI) + " derive --motions " + (dir / "nope.yaml").string() +
@@ -322,36 +327,127 @@ TEST_CASE("runsafe derive writes a loadable edition, CSV, report and SVG") {
   const int rc = std::system(bad.c_str());
   CHECK(WEXITSTATUS(rc) == 3);
   CHECK_FALSE(std::filesystem::exists(out2));
+  // no edition template (the set names none, no --template): refused, nothing written
+  std::string no_template = two_motion_command(set, out2);
+  const auto t = no_template.find(" --template ");
+  no_template.erase(t, no_template.find(" --out ") - t);
+  const int rc2 = std::system((no_template + " 2>/dev/null").c_str());
+  CHECK(WEXITSTATUS(rc2) == 3);
+  CHECK_FALSE(std::filesystem::exists(out2));
 }
 
-TEST_CASE("the shipped derived editions re-derive to the same values") {
-  RUNSAFE_REQUIRE_SHARED();
-  for (const std::string name : {"rtri-2006-si-envelope", "rtri-2006-pv-alternative"}) {
-    const auto shipped_file = test::source_path("provisions/" + name + ".yaml");
-    if (!std::filesystem::exists(shipped_file)) {
-      WARN("SKIPPED: " << shipped_file << " not shipped");
-      continue;
+TEST_CASE("runsafe derive through the plugin module gives the built-in registry's numbers") {
+  // dlopen of the vehicle module, only std:: types across the boundary
+  const auto module = std::filesystem::path(RUNSAFE_BINARY_DIR) /
+                      "lib/runsafe/plugins/runsafe_vehicle_rigid_rocking.so";
+  RUNSAFE_SKIP_UNLESS(std::filesystem::exists(module),
+                      "plugin module not built (" << module.string() << "): nothing to compare");
+  const auto dir = temp_dir("cli-module");
+  const auto set = two_motion_set(dir);
+  const auto out = dir / "builtin.yaml", out3 = dir / "dyn.yaml";
+  REQUIRE(std::system(two_motion_command(set, out).c_str()) == 0);
+  std::string dyn = two_motion_command(set, out3);
+  dyn.replace(dyn.find("--builtin-plugins"), 17,
+              "--no-builtin-plugins --plugin-dir " + module.parent_path().string());
+  REQUIRE(std::system(dyn.c_str()) == 0);
+  CHECK(nlohmann::json::parse(load_edition(out3).limit_json)["values"] ==
+        nlohmann::json::parse(load_edition(out).limit_json)["values"]);
+}
+
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// `a` and `b` have the same text and the same numbers: every non-numeric character equal, every
+/// number equal to within one unit of its last printed digit (integers exactly). A difference
+/// beyond that is reported with its line.
+void check_same_document(const std::string& a, const std::string& b, const std::string& what) {
+  static const std::regex number(R"([-+]?(\d+\.\d*|\.\d+|\d+)([eE][-+]?\d+)?)");
+  auto ia = std::sregex_iterator(a.begin(), a.end(), number),
+       ib = std::sregex_iterator(b.begin(), b.end(), number);
+  const std::sregex_iterator end;
+  std::size_t pa = 0, pb = 0, line = 1, numbers = 0;
+  for (; ia != end && ib != end; ++ia, ++ib) {
+    const auto& ma = *ia;
+    const auto& mb = *ib;
+    const std::string ta = a.substr(pa, static_cast<std::size_t>(ma.position()) - pa);
+    const std::string tb = b.substr(pb, static_cast<std::size_t>(mb.position()) - pb);
+    INFO(what << " line " << line << ": text '" << ta << "' vs '" << tb << "'");
+    REQUIRE(ta == tb);
+    line += static_cast<std::size_t>(std::count(ta.begin(), ta.end(), '\n'));
+    const std::string xa = ma.str(), xb = mb.str();
+    if (xa != xb) {
+      const auto dot = xa.find('.');
+      INFO(what << " line " << line << ": number " << xa << " vs " << xb);
+      REQUIRE(dot != std::string::npos);  // integers (counts, hashes' digits) must be equal
+      const auto e = xa.find_first_of("eE");
+      const std::size_t decimals = (e == std::string::npos ? xa.size() : e) - dot - 1;
+      const double unit =
+          std::pow(10.0, -static_cast<double>(decimals)) *
+          (e == std::string::npos ? 1.0 : std::pow(10.0, std::stod(xa.substr(e + 1))));
+      CHECK(std::abs(std::stod(xa) - std::stod(xb)) <= 1.0001 * unit);
     }
-    const auto shipped = load_edition(shipped_file);
-    std::string command;
-    for (const auto& [k, v] : shipped.provenance)
-      if (k == "command") command = v;
-    REQUIRE_FALSE(command.empty());
-    const auto dir = temp_dir(name);
-    const auto out = dir / (name + ".yaml");
-    const bool pv = shipped.index == IndexKind::PV;
-    const std::string cmd = std::string(RUNSAFE_CLI) + " derive --motions " +
-                            test::source_path("motion_sets/paper11.yaml").string() +
-                            " --vehicle rigid-rocking --builtin-plugins --records " RUNSAFE_SHARED_DIR
-                            "/records --ground-dir " + test::source_path("ground_classes").string() +
-                            " --index " + (pv ? "pv" : "si") + " --id " + name + " --out " + out.string() +
-                            " --quiet";
-    REQUIRE(std::system(cmd.c_str()) == 0);
-    const auto again = load_edition(out);
-    const auto a = nlohmann::json::parse(shipped.limit_json), b = nlohmann::json::parse(again.limit_json);
-    REQUIRE(a["values"].size() == b["values"].size());
-    CHECK(a["teq_s"] == b["teq_s"]);
-    for (std::size_t i = 0; i < a["values"].size(); ++i)
-      CHECK(b["values"][i].get<double>() == Approx(a["values"][i].get<double>()).epsilon(2e-6));
+    ++numbers;
+    pa = static_cast<std::size_t>(ma.position() + ma.length());
+    pb = static_cast<std::size_t>(mb.position() + mb.length());
   }
+  INFO(what << ": the documents differ after line " << line);
+  CHECK((ia == end && ib == end));
+  CHECK(a.substr(pa) == b.substr(pb));
+  CHECK(numbers > 0);
+}
+
+/// Runs the `provenance.command` recorded in a shipped edition exactly as written (from a scratch
+/// project root whose motion_sets/, data/ and ground_classes/ are the shipped ones) and compares
+/// every file it writes with the shipped one.
+void rederive(const std::string& name) {
+#ifdef RUNSAFE_SANITIZE_BUILD
+  RUNSAFE_SKIP(
+      "a full derivation (11 motions x 49 T_eq) is too slow under the sanitizers; the "
+      "Release suite runs it");
+#endif
+  const auto shipped_file = test::source_path("provisions/" + name + ".yaml");
+  REQUIRE(std::filesystem::exists(shipped_file));
+  const auto shipped = load_edition(shipped_file);
+  std::string command;
+  for (const auto& [k, v] : shipped.provenance)
+    if (k == "command") command = v;
+  INFO("recorded command: " << command);
+  REQUIRE(command.rfind("runsafe derive ", 0) == 0);
+  for (const char* bad : {"/work", "/home", "/tmp", "../shared", "/usr"})
+    CHECK(command.find(bad) == std::string::npos);
+  const auto root = temp_dir("rederive-" + name);
+  for (const char* d : {"motion_sets", "data", "ground_classes"})
+    std::filesystem::create_directory_symlink(test::source_path(d), root / d);
+  std::filesystem::create_directories(root / "provisions");
+  std::filesystem::create_directories(root / "docs/derived");
+  const std::string run = "cd '" + root.string() + "' && '" RUNSAFE_CLI "'" +
+                          command.substr(std::string("runsafe").size()) + " > /dev/null";
+  REQUIRE(std::system(run.c_str()) == 0);
+  // every file the command wrote (edition, CSV, report, SVG) equals the shipped one
+  std::size_t files = 0;
+  for (const char* d : {"provisions", "docs/derived"})
+    for (const auto& f : std::filesystem::directory_iterator(root / d)) {
+      const auto rel = std::filesystem::relative(f.path(), root);
+      INFO(rel.string());
+      REQUIRE(std::filesystem::exists(test::source_path(rel.string())));
+      check_same_document(slurp(test::source_path(rel.string())), slurp(f.path()), rel.string());
+      ++files;
+    }
+  CHECK(files == 4);
+}
+
+}  // namespace
+
+TEST_CASE("the shipped SI_L edition re-derives from its recorded command") {
+  rederive("rtri-2006-si-envelope");
+}
+
+TEST_CASE("the shipped PV_L edition re-derives from its recorded command") {
+  rederive("rtri-2006-pv-alternative");
 }

@@ -1,10 +1,15 @@
 // The engine: verdicts against independent computations, ground-class motions, combination,
 // not-applicable and error verdicts, deterministic trace JSON and its replay.
-#include <catch2/catch.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include "runsafe/crest.hpp"
 #include "runsafe/demo.hpp"
@@ -285,4 +290,129 @@ TEST_CASE("the shipped sinusoid reconstruction flags its assumed vehicle paramet
   for (const auto& s : v.trace.steps)
     for (const auto& w : s.warnings) warned = warned || w.find("assumption") != std::string::npos;
   CHECK(warned);  // the vehicle parameters are assumptions and the trace says so
+}
+
+namespace {
+
+// A ground class "GS" whose one design motion is a sinusoid A·sin(Ωt) (a cosine ramp of 60 s, then
+// 80 s steady), so that the crest response and its SI have a closed form.
+constexpr double kSineA = 40.0;                              // gal
+constexpr double kSineOmega = 2.0 * 3.14159265358979323846;  // rad/s (ground period 1 s)
+
+fs::path sine_ground_dir() {
+  struct TempDir {
+    fs::path path =
+        fs::temp_directory_path() / ("runsafe_test_engine_sine_" + std::to_string(::getpid()));
+    TempDir() { fs::remove_all(path); }
+    ~TempDir() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  };
+  static const TempDir temp;
+  const fs::path& dir = temp.path;
+  if (fs::exists(dir / "GS.yaml")) return dir;
+  fs::create_directories(dir / "motions");
+  const double dt = 0.01, ramp = 60.0, total = 140.0;
+  std::vector<double> a;
+  for (std::size_t i = 0; dt * static_cast<double>(i) < total; ++i) {
+    const double t = dt * static_cast<double>(i);
+    // a slow cosine ramp: near resonance (T = 0.9-1.1 s, h = 0.05) a 10 s ramp leaves beating
+    // transients of up to 10 % in the oscillator peaks; after 60 s they are below 0.2 %
+    const double w = t < ramp ? 0.5 * (1.0 - std::cos(3.14159265358979323846 * t / ramp)) : 1.0;
+    a.push_back(kSineA * w * std::sin(kSineOmega * t));
+  }
+  const fs::path f = dir / "motions" / "GS_L1_1.csv";
+  write_motion_csv(f, Motion(a, dt, AccelUnit::gal),
+                   {{"note", "TEST FIXTURE: sinusoid 40 gal, 1 s"}});
+  std::ofstream(dir / "GS.yaml")
+      << "schema: runsafe-ground-class/1\nid: GS\nname: 'TEST FIXTURE sinusoid'\ndescription: "
+         "'fixture'\n"
+         "standard: 'none'\nsource: 'test fixture'\nstatus: 'fixture'\nlevels:\n"
+         "  - id: L1\n    description: 'fixture level'\n    source: 'fixture'\n"
+         "    spectrum: {damping: 0.05, unit: gal, plateau: 350, tc: 1.4,\n"
+         "               falling: {coefficient: 490, exponent: -1},\n"
+         "               sources: {plateau: x, tc: x, falling: x}}\n"
+         "    motions:\n      - {label: S1, file: motions/GS_L1_1.csv, sha256: "
+      << sha256_file(f) << "}\n";
+  return dir;
+}
+
+/// Closed form, independent of the kernel: steady-state crest absolute acceleration amplitude of
+/// the structure SDOF (T_eq, h) under A·sin(Ωt) (|1 + ω²·H(Ω)| with the relative receptance H),
+/// then the SI of the edition (PSV, h = 0.05, 0.1-2.5 s, step 0.01, trapezoid, ÷ 2.4) of a sinusoid
+/// of that amplitude: PSV(T) = ω_n·B/√((ω_n² − Ω²)² + (2 h ω_n Ω)²). In cm/s for A in gal.
+double sine_si_closed_form(double teq) {
+  const double h = 0.05, w = 2.0 * 3.14159265358979323846 / teq, W = kSineOmega;
+  const double crest =
+      kSineA * std::sqrt((std::pow(w, 4) + std::pow(2 * h * w * W, 2)) /
+                         (std::pow(w * w - W * W, 2) + std::pow(2 * h * w * W, 2)));
+  double sum = 0.0, prev = 0.0;
+  for (int i = 0; i <= 240; ++i) {
+    const double wn = 2.0 * 3.14159265358979323846 / (0.1 + 0.01 * i);
+    const double psv =
+        wn * crest / std::sqrt(std::pow(wn * wn - W * W, 2) + std::pow(2 * h * wn * W, 2));
+    if (i > 0) sum += 0.5 * (prev + psv) * 0.01;
+    prev = psv;
+  }
+  return sum / 2.4;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "end to end: a sinusoidal ground motion passes at 0.5 s and fails at 1.0 s, as the closed form "
+    "says") {
+  // The closed form (also evaluated by a separate script when the test was written: 13.4986 and
+  // 101.843 cm/s) against the fixture table SI_L = 60 cm/s at 0.5 s and 80 cm/s at 1.0 s.
+  CHECK(sine_si_closed_form(0.5) == Approx(13.4986).epsilon(1e-5));
+  CHECK(sine_si_closed_form(1.0) == Approx(101.843).epsilon(1e-5));
+  EngineOptions o = options();
+  o.ground_dir = sine_ground_dir();
+  Engine engine(o);
+  AssessmentRequest r = class_request("fixture-si-envelope", 0.5);
+  r.ground_class = "GS";
+  const Verdict pass = engine.assess(r);
+  INFO(pass.message);
+  CHECK(pass.status == VerdictStatus::pass);
+  CHECK(pass.response == Approx(sine_si_closed_form(0.5)).epsilon(3e-3));
+  CHECK(pass.limit == Approx(60.0).epsilon(1e-14));
+  r.teq_s = 1.0;
+  const Verdict fail = engine.assess(r);
+  INFO(fail.message);
+  CHECK(fail.status == VerdictStatus::fail);
+  CHECK(fail.response == Approx(sine_si_closed_form(1.0)).epsilon(3e-3));
+  CHECK(fail.limit == Approx(80.0).epsilon(1e-14));
+  CHECK(fail.margin == Approx(80.0 - sine_si_closed_form(1.0)).epsilon(1e-2));
+  // The same through the command line: exit 0 for the pass, 1 for the fail.
+  const std::string base = std::string("'") + RUNSAFE_CLI +
+                           "' check --builtin-plugins --provisions '" + kFixtures.string() +
+                           "' --ground-dir '" + sine_ground_dir().string() +
+                           "' --edition fixture-si-envelope --ground GS --level L1 -q --teq ";
+  CHECK(WEXITSTATUS(std::system((base + "0.5 > /dev/null").c_str())) == 0);
+  CHECK(WEXITSTATUS(std::system((base + "1.0 > /dev/null").c_str())) == 1);
+}
+
+TEST_CASE(
+    "the README's default job on the shipped data: FAIL, SI 113.06 > SI_L 77.70 cm/s, exit 1") {
+  // `runsafe check --ground G3 --level L1 --teq 0.8` (README "main job"): the shipped G3 L1 design
+  // motions and the shipped default edition (rtri-2006-si-envelope, SI_L at 0.8 s = 77.6994 cm/s,
+  // a table value of provisions/rtri-2006-si-envelope.yaml). Pinned: a change of the data, the
+  // response or the verdict rule shows here.
+  const fs::path trace =
+      fs::temp_directory_path() / ("runsafe_readme_job_" + std::to_string(::getpid()) + ".json");
+  const std::string cmd = std::string("'") + RUNSAFE_CLI +
+                          "' check --ground G3 --level L1 --teq 0.8 --json '" + trace.string() +
+                          "' > /dev/null";
+  const int rc = std::system(cmd.c_str());
+  CHECK(WEXITSTATUS(rc) == 1);  // FAIL
+  std::ifstream in(trace);
+  REQUIRE(in);
+  const auto j = nlohmann::json::parse(in);
+  fs::remove(trace);
+  CHECK(j.at("edition").at("id") == "rtri-2006-si-envelope");
+  CHECK(j.at("verdict").at("status") == "fail");
+  CHECK(j.at("verdict").at("response").get<double>() == Approx(113.05894277009945).epsilon(1e-9));
+  CHECK(j.at("verdict").at("limit").get<double>() == Approx(77.6994).epsilon(1e-12));
+  CHECK(j.at("motions").size() == 3);
 }

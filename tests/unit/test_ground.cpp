@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -116,6 +117,15 @@ TEST_CASE("L2 is an alias of L2-II, L2-I, G6, G7 and unknown ids give clear erro
     CHECK(m.find("not in the shipped data") != std::string::npos);
     CHECK(m.find("RUNSAFE_GROUND_DIR") != std::string::npos);
   }
+  CHECK(cat.classes_not_shipped().size() == 2);
+  CHECK(cat.levels_not_shipped().size() == 1);
+  // The knowledge is data (ground_classes/index.yaml): a directory without an index knows no G6,
+  // and the kernel source names none of these ids.
+  const auto plain = GroundCatalog::load(test::source_path("tests/data/ground_ok"));
+  CHECK(message_of([&] { plain.at("G6"); }).find("unknown ground class 'G6'") != std::string::npos);
+  std::ifstream src(test::source_path("kernel/src/ground/ground.cpp"));
+  const std::string code((std::istreambuf_iterator<char>(src)), std::istreambuf_iterator<char>());
+  for (const char* id : {"\"G6\"", "\"G7\"", "\"L2-I\""}) CHECK(code.find(id) == std::string::npos);
   const std::string unk = message_of([&] { cat.at("G9"); });
   CHECK(unk.find("unknown ground class 'G9'") != std::string::npos);
   CHECK(message_of([&] { cat.at("G3").level("L3"); }).find("unknown level 'L3'") !=

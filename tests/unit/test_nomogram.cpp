@@ -162,7 +162,7 @@ TEST_CASE("nomogram refuses what it cannot draw", "[nomogram]") {
   CHECK(n.notes.size() >= 2);
 }
 
-TEST_CASE("runsafe nomogram writes SVG and CSV, rsvg renders it", "[nomogram][cli]") {
+TEST_CASE("runsafe nomogram writes SVG and CSV", "[nomogram][cli]") {
   Fixture fx;
   const auto svg = fx.root / "n.svg", csv = fx.root / "n.csv";
   auto r = test::run(fmt::format("{} nomogram {} --mark 0.8,6.5 --teq-step 0.05 --svg '{}' --csv '{}'", test::cli(),
@@ -178,25 +178,31 @@ TEST_CASE("runsafe nomogram writes SVG and CSV, rsvg renders it", "[nomogram][cl
   CHECK(r.code == 3);
   r = test::run(fmt::format("{} nomogram {}", test::cli(), fx.cli_data()));
   CHECK(r.code == 3);  // no output requested
-  if (std::filesystem::exists("/usr/bin/rsvg-convert")) {
-    const auto png = fx.root / "n.png";
-    r = test::run(fmt::format("rsvg-convert -o '{}' '{}'", png.string(), svg.string()));
-    REQUIRE(r.code == 0);
-    CHECK(std::filesystem::file_size(png) > 10000);
-  } else {
-    WARN("rsvg-convert not installed: SVG rendering not checked");
-  }
+}
+
+TEST_CASE("rsvg renders the nomogram SVG", "[nomogram][cli]") {
+  // optional tool (scripts/test.sh installs librsvg2-bin): a real skip when it is absent
+  RUNSAFE_SKIP_UNLESS(test::run("command -v rsvg-convert").code == 0,
+                      "rsvg-convert is not installed: SVG rendering not checked");
+  Fixture fx;
+  const auto svg = fx.root / "n.svg", png = fx.root / "n.png";
+  auto r = test::run(fmt::format("{} nomogram {} --mark 0.8,6.5 --teq-step 0.05 --svg '{}'",
+                                 test::cli(), fx.cli_data(), svg.string()));
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  r = test::run(fmt::format("rsvg-convert -o '{}' '{}'", png.string(), svg.string()));
+  REQUIRE(r.code == 0);
+  CHECK(std::filesystem::file_size(png) > 10000);
 }
 
 TEST_CASE("on the shipped data, a nomogram point equals runsafe check", "[nomogram][shipped]") {
   EngineOptions eo;
   eo.plugin_sources = PluginSources::builtin_only;
   Engine engine(eo);
+  // the shipped data has the G3 L1 design motions: no guard that could hide a regression
   const GroundCatalog* g = engine.ground();
-  if (!g || g->at("G3").level("L1").motions.empty()) {
-    WARN("the shipped G3 has no L1 design motions yet: check skipped");
-    return;
-  }
+  REQUIRE(g);
+  REQUIRE(g->at("G3").level("L1").motions.size() == 3);
   NomogramOptions o;
   o.ground_classes = {"G3"};
   o.teq_first = 0.5;

@@ -1,6 +1,8 @@
-// Strong-motion record readers: every shared record (dt, npts, PGA, metadata against the table in
-// ../shared/records/README.md) and a corpus of malformed inputs written here (never copies of the
-// shared records), each with the expected message and line.
+// Strong-motion record readers: every third-party record (dt, npts, PGA, metadata against the
+// source's own table, data/records/README.md) and a corpus of malformed inputs written here (never
+// copies of the records), each with the expected message and line. Shipped records
+// (data/records/) always run; records that may not be redistributed are read from ../shared and
+// their cases are CTest skips without it.
 #include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -19,6 +21,7 @@ using runsafe::AccelUnit;
 using runsafe::InputError;
 using runsafe::Motion;
 using runsafe::RecordOptions;
+using runsafe::test::record;
 using runsafe::test::shared_record;
 
 namespace {
@@ -43,9 +46,10 @@ struct Expect {
   bool signed_pga;
 };
 
-void check_record(const Expect& e, const RecordOptions& o = {}) {
+/// Checks a record against its table row; `shipped`: data/records/, else ../shared/records.
+void check_record(const Expect& e, const RecordOptions& o = {}, bool shipped = true) {
   INFO(e.file);
-  const auto path = shared_record(e.file);
+  const auto path = shipped ? record(e.file) : shared_record(e.file);
   const Motion m = runsafe::read_record(path, o);
   CHECK(runsafe::detect_record_format(path) == e.format);
   CHECK(m.provenance().format == e.format);
@@ -83,8 +87,7 @@ void expect_error(const std::string& text, const std::string& format, std::size_
 // ---------------------------------------------------------------------------------------------
 
 TEST_CASE("PEER AT2: NGA-West2 and old headers reproduce the README table") {
-  RUNSAFE_REQUIRE_SHARED();
-  const std::array<Expect, 8> recs = {{
+  const std::array<Expect, 7> recs = {{
       {"chinohills2008_peer_ngawest2/RSN8883_14383980_13849090.AT2", "peer-at2", 0.005, 16396,
        AccelUnit::g, 0.0957, 5e-5, false},
       {"chinohills2008_peer_ngawest2/RSN8883_14383980_13849360.AT2", "peer-at2", 0.005, 16396,
@@ -99,22 +102,32 @@ TEST_CASE("PEER AT2: NGA-West2 and old headers reproduce the README table") {
        AccelUnit::g, 0.2808, 5e-5, false},
       {"elcentro1940_rsn6_peer/RSN6_IMPVALL.I_I-ELC270-hor2.AT2", "peer-at2", 0.01, 5346,
        AccelUnit::g, 0.2107, 5e-5, false},
-      {"northridge1994_rsn1044_peer/RSN1044_DirRot2.AT2", "peer-at2", 0.02, 2000, AccelUnit::g,
-       0.6972, 5e-5, false},
   }};
   for (const auto& e : recs) check_record(e);
 }
 
-TEST_CASE("PEER AT2: metadata from line 2 and samples in m/s2 with g = 9.80665") {
+TEST_CASE("PEER AT2: RSN1044 (not redistributable) reproduces the README table") {
   RUNSAFE_REQUIRE_SHARED();
+  check_record({"northridge1994_rsn1044_peer/RSN1044_DirRot2.AT2", "peer-at2", 0.02, 2000,
+                AccelUnit::g, 0.6972, 5e-5, false},
+               {}, false);
+  // A rotated PEER record states no azimuth: a component request is refused, not guessed.
+  RecordOptions ns;
+  ns.component = "NS";
+  CHECK_THROWS_WITH(
+      runsafe::read_record(shared_record("northridge1994_rsn1044_peer/RSN1044_DirRot2.AT2"), ns),
+      Catch::Contains("the file does not state its component"));
+}
+
+TEST_CASE("PEER AT2: metadata from line 2 and samples in m/s2 with g = 9.80665") {
   const Motion m =
-      runsafe::read_record(shared_record("chinohills2008_peer_ngawest2/RSN8883_14383980_13849090.AT2"));
+      runsafe::read_record(record("chinohills2008_peer_ngawest2/RSN8883_14383980_13849090.AT2"));
   CHECK(m.provenance().station == "Anaheim - Lakeview & Riverdale");
   CHECK(m.provenance().component == "90");
   CHECK(m.provenance().event == "14383980, 7/29/2008");
   // First value of the file: 8.6900441E-08 g.
   CHECK(m.samples()[0] == Approx(8.6900441e-08 * 9.80665).epsilon(1e-12));
-  const Motion old = runsafe::read_record(shared_record("kobe1995_nishiakashi_090_peer/NIS090.AT2"));
+  const Motion old = runsafe::read_record(record("kobe1995_nishiakashi_090_peer/NIS090.AT2"));
   CHECK(old.provenance().station == "NISHI-AKASHI");
   CHECK(old.provenance().component == "090 (CUE)");
   CHECK(old.provenance().event == "KOBE 01/16/95 2046");
@@ -122,15 +135,13 @@ TEST_CASE("PEER AT2: metadata from line 2 and samples in m/s2 with g = 9.80665")
 }
 
 TEST_CASE("PEER AT2: component option is checked against the file's azimuth") {
-  RUNSAFE_REQUIRE_SHARED();
   RecordOptions o;
   o.component = "NS";
-  CHECK(runsafe::read_record(
-            shared_record("chinohills2008_peer_ngawest2/RSN8883_14383980_13849360.AT2"), o)
-            .size() == 16396);
+  CHECK(
+      runsafe::read_record(record("chinohills2008_peer_ngawest2/RSN8883_14383980_13849360.AT2"), o)
+          .size() == 16396);
   try {
-    runsafe::read_record(shared_record("chinohills2008_peer_ngawest2/RSN8883_14383980_13849090.AT2"),
-                         o);
+    runsafe::read_record(record("chinohills2008_peer_ngawest2/RSN8883_14383980_13849090.AT2"), o);
     FAIL("NS accepted for an azimuth-90 record");
   } catch (const InputError& e) {
     CHECK(std::string(e.what()).find("holds '90' (EW)") != std::string::npos);
@@ -215,6 +226,7 @@ std::string header_max_acc(const std::filesystem::path& p) {
 }
 }  // namespace
 
+// NIED K-NET/KiK-net files may not be redistributed (data/records/README.md): ../shared only.
 TEST_CASE("K-NET/KiK-net: README table, header Max. Acc. to 3 decimals, metadata") {
   RUNSAFE_REQUIRE_SHARED();
   struct K {
@@ -235,7 +247,8 @@ TEST_CASE("K-NET/KiK-net: README table, header Max. Acc. to 3 decimals, metadata
       {"kiknet_tohoku2011_tkyh12/TKYH121103111446.UD2", 30000, 65.46, 0.005, "TKYH12", "UD"},
   }};
   for (const auto& k : recs) {
-    check_record({k.file, "knet", 0.01, k.npts, AccelUnit::gal, k.pga_gal, k.tol, false});
+    check_record({k.file, "knet", 0.01, k.npts, AccelUnit::gal, k.pga_gal, k.tol, false}, {},
+                 false);
     const auto path = shared_record(k.file);
     const Motion m = runsafe::read_record(path);
     CHECK(fmt::format("{:.3f}", m.pga() * 100.0) == header_max_acc(path));
@@ -320,7 +333,6 @@ TEST_CASE("K-NET: malformed inputs are rejected with file, line and reason") {
 // ---------------------------------------------------------------------------------------------
 
 TEST_CASE("JMA csv: README table, components, metadata") {
-  RUNSAFE_REQUIRE_SHARED();
   struct J {
     const char* file;
     const char* comp;
@@ -338,20 +350,20 @@ TEST_CASE("JMA csv: README table, components, metadata") {
     RecordOptions o;
     o.component = j.comp;
     check_record({j.file, "jma-csv", 0.01, 30000, AccelUnit::gal, j.pga_gal, 0.05, true}, o);
-    const Motion m = runsafe::read_record(shared_record(j.file), o);
+    const Motion m = runsafe::read_record(record(j.file), o);
     CHECK(m.provenance().component == j.comp);
     CHECK(m.provenance().station == j.station);
     CHECK(m.provenance().event == std::string("initial time ") + j.time);
   }
   // Default component is NS.
-  const Motion d = runsafe::read_record(shared_record("jmacsv_tottori2000_yonago/AA06EA01.csv"));
+  const Motion d = runsafe::read_record(record("jmacsv_tottori2000_yonago/AA06EA01.csv"));
   CHECK(d.provenance().component == "NS");
   CHECK(signed_peak(d, AccelUnit::gal) == Approx(-280.2).margin(0.05));
   // Unknown component: clear error.
   RecordOptions bad;
   bad.component = "XY";
   try {
-    runsafe::read_record(shared_record("jmacsv_tottori2000_yonago/AA06EA01.csv"), bad);
+    runsafe::read_record(record("jmacsv_tottori2000_yonago/AA06EA01.csv"), bad);
     FAIL("unknown component accepted");
   } catch (const InputError& e) {
     CHECK(e.line() == 7);
@@ -402,10 +414,9 @@ TEST_CASE("JMA csv: malformed inputs are rejected with file, line and reason") {
 // ---------------------------------------------------------------------------------------------
 
 TEST_CASE("COSMOS V2: dt from real header #62, cm/s2, header peak reproduced") {
-  RUNSAFE_REQUIRE_SHARED();
   const char* f = "cosmos_v2_anchorage2018_akbmr/AKBMR--n.1000hyfh.BNZ.--.acc.V2c";
   check_record({f, "cosmos-v2", 0.005, 42000, AccelUnit::gal, -6.852, 0.0005, true});
-  const Motion m = runsafe::read_record(shared_record(f));
+  const Motion m = runsafe::read_record(record(f));
   // Text line 11: "Max =   -6.852 cm/sec2 at   76.215 sec"; real header #64 -6.851512.
   const auto v = m.samples_in(AccelUnit::gal);
   std::size_t imax = 0;
@@ -420,14 +431,11 @@ TEST_CASE("COSMOS V2: dt from real header #62, cm/s2, header peak reproduced") {
   RecordOptions ns, ud;
   ns.component = "NS";
   ud.component = "UD";
-  CHECK(runsafe::read_record(shared_record(f), ud).size() == 42000);
-  CHECK_THROWS_WITH(runsafe::read_record(shared_record(f), ns),
-                    Catch::EndsWith("cosmos-v2: component 'NS' requested, but this single-component "
-                                    "file holds 'UD'"));
-  // A rotated PEER record states no azimuth: a component request is refused, not guessed.
+  CHECK(runsafe::read_record(record(f), ud).size() == 42000);
   CHECK_THROWS_WITH(
-      runsafe::read_record(shared_record("northridge1994_rsn1044_peer/RSN1044_DirRot2.AT2"), ns),
-      Catch::Contains("the file does not state its component"));
+      runsafe::read_record(record(f), ns),
+      Catch::EndsWith("cosmos-v2: component 'NS' requested, but this single-component "
+                      "file holds 'UD'"));
 }
 
 namespace {
@@ -498,16 +506,9 @@ TEST_CASE("COSMOS V2: malformed inputs are rejected with file, line and reason")
 // plain text, pySLAMMER csv, eqsig txt
 // ---------------------------------------------------------------------------------------------
 
-TEST_CASE("plain and pySLAMMER csv: README table") {
-  RUNSAFE_REQUIRE_SHARED();
-  RecordOptions g, mps2, gal;
-  g.unit = AccelUnit::g;
-  mps2.unit = AccelUnit::mps2;
+TEST_CASE("plain: README table (shipped records)") {
+  RecordOptions gal;
   gal.unit = AccelUnit::gal;
-  check_record({"elcentro1940_ns_osm/elcentro_NS_trunc.dat", "plain", 0.02, 1560, AccelUnit::mps2,
-                3.128, 0.0005, false}, mps2);
-  check_record({"elcentro1940_ns_osm/elcentro_NS_full.dat", "plain", 0.02, 2688, AccelUnit::g,
-                0.3487, 0.00005, false}, g);
   check_record({"elcentro1940_ns_jp/ELCNNS.OUT", "plain", 0.02, 2048, AccelUnit::gal, 341.7, 0.05,
                 false}, gal);
   check_record({"kobe1995_jma_kobe_ns/kob.ns", "plain", 0.02, 2551, AccelUnit::gal, -818.0, 0.05,
@@ -522,32 +523,47 @@ TEST_CASE("plain and pySLAMMER csv: README table") {
                 -686.5, 0.05, true}, gal);
   check_record({"tokachioki1968_hachinohe_ns/HACHNS.dat", "plain", 0.01, 3600, AccelUnit::gal,
                 225.0, 0.05, false}, gal);
-  check_record({"impvalley1979_osm_seismosignal/Imperial_Valley.dat", "plain", 0.02, 1889,
-                AccelUnit::mps2, 5.997, 0.0005, false}, mps2);
-  // pySLAMMER csv: the unit comes from "# Time (s),Acceleration (g's)" without any option.
-  check_record({"kobe1995_takatori_090_peer/Kobe_1995_TAK-090.csv", "plain", 0.01, 4015,
-                AccelUnit::g, 0.6155, 0.00005, false});
-  check_record({"chichi1999_tcu068_ew/Chi-Chi_1999_TCU068-090.csv", "plain", 0.005, 13102,
-                AccelUnit::g, 0.5660, 0.00005, false});
-  const Motion m = runsafe::read_record(shared_record("kobe1995_takatori_090_peer/Kobe_1995_TAK-090.csv"));
-  CHECK(m.provenance().notes.find("values in g (from the header comment on line 2)") == 0);
   // Start times as in the files (t = dt for the two Japanese-practice files).
-  CHECK(runsafe::read_record(shared_record("tokachioki1968_hachinohe_ns/HACHNS.dat")).t0() ==
+  CHECK(runsafe::read_record(record("tokachioki1968_hachinohe_ns/HACHNS.dat")).t0() ==
         Approx(0.01));
 }
 
-TEST_CASE("eqsig txt: README table, refuses without a unit") {
+TEST_CASE("plain and pySLAMMER csv: README table (records that may not be redistributed)") {
   RUNSAFE_REQUIRE_SHARED();
+  RecordOptions g, mps2;
+  g.unit = AccelUnit::g;
+  mps2.unit = AccelUnit::mps2;
+  check_record({"elcentro1940_ns_osm/elcentro_NS_trunc.dat", "plain", 0.02, 1560, AccelUnit::mps2,
+                3.128, 0.0005, false},
+               mps2, false);
+  check_record({"elcentro1940_ns_osm/elcentro_NS_full.dat", "plain", 0.02, 2688, AccelUnit::g,
+                0.3487, 0.00005, false},
+               g, false);
+  check_record({"impvalley1979_osm_seismosignal/Imperial_Valley.dat", "plain", 0.02, 1889,
+                AccelUnit::mps2, 5.997, 0.0005, false},
+               mps2, false);
+  // pySLAMMER csv: the unit comes from "# Time (s),Acceleration (g's)" without any option.
+  check_record({"kobe1995_takatori_090_peer/Kobe_1995_TAK-090.csv", "plain", 0.01, 4015,
+                AccelUnit::g, 0.6155, 0.00005, false},
+               {}, false);
+  check_record({"chichi1999_tcu068_ew/Chi-Chi_1999_TCU068-090.csv", "plain", 0.005, 13102,
+                AccelUnit::g, 0.5660, 0.00005, false},
+               {}, false);
+  const Motion m = runsafe::read_record(shared_record("kobe1995_takatori_090_peer/Kobe_1995_TAK-090.csv"));
+  CHECK(m.provenance().notes.find("values in g (from the header comment on line 2)") == 0);
+}
+
+TEST_CASE("eqsig txt: README table, refuses without a unit") {
   RecordOptions mps2;
   mps2.unit = AccelUnit::mps2;
   check_record({"eqsig_test_motion/test_motion_dt0p01.txt", "eqsig-txt", 0.01, 4684,
                 AccelUnit::mps2, 1.41, 0.005, false}, mps2);
   mps2.component = "EW";
-  CHECK(runsafe::read_record(shared_record("eqsig_test_motion/test_motion_dt0p01.txt"), mps2)
+  CHECK(runsafe::read_record(record("eqsig_test_motion/test_motion_dt0p01.txt"), mps2)
             .provenance()
             .notes.find("component 'EW' as given by the caller") != std::string::npos);
   try {
-    runsafe::read_record(shared_record("eqsig_test_motion/test_motion_dt0p01.txt"));
+    runsafe::read_record(record("eqsig_test_motion/test_motion_dt0p01.txt"));
     FAIL("eqsig read without a unit");
   } catch (const InputError& e) {
     CHECK(std::string(e.what()).find("the file states no unit") != std::string::npos);
@@ -615,16 +631,18 @@ std::pair<int, std::string> run_cli(const std::string& args) {
 }
 }  // namespace
 
-TEST_CASE("CLI: spectrum reads an AT2 and a K-NET file with --format and --component") {
-  RUNSAFE_REQUIRE_SHARED();
-  const auto at2 = shared_record("chinohills2008_peer_ngawest2/RSN8883_14383980_13849360.AT2");
+TEST_CASE("CLI: spectrum reads an AT2 with --format and --component") {
+  const auto at2 = record("chinohills2008_peer_ngawest2/RSN8883_14383980_13849360.AT2");
   auto [rc, out] = run_cli(fmt::format("spectrum \"{}\" --format peer-at2 --component NS --json", at2.string()));
   INFO(out);
   CHECK(rc == 0);
   CHECK(out.find("\"format\": \"peer-at2\"") != std::string::npos);
   CHECK(out.find("\"samples\": 16396") != std::string::npos);
   CHECK(out.find(runsafe::sha256_file(at2)) != std::string::npos);
+}
 
+TEST_CASE("CLI: spectrum reads a K-NET file with --format and --component") {
+  RUNSAFE_REQUIRE_SHARED();
   const auto knet = shared_record("knet_aomori2018_aom008/AOM0081801241951.NS");
   auto [rc2, out2] = run_cli(fmt::format("spectrum \"{}\" --format knet --component NS", knet.string()));
   INFO(out2);

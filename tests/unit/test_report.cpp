@@ -80,7 +80,8 @@ TEST_CASE("a not-applicable trace still renders, without a check point", "[repor
   CHECK(html.find(v.trace.message.substr(0, 20)) != std::string::npos);
 }
 
-TEST_CASE("runsafe report: headless Chromium renders the verdict and the figure", "[report][cli]") {
+TEST_CASE("runsafe report writes HTML and Markdown with the verdict and the figure",
+          "[report][cli]") {
   Fixture fx;
   const auto trace = fx.root / "t.json", html = fx.root / "r.html", md = fx.root / "r.md";
   auto r = test::run(fmt::format("{} check {} --ground G3 --level L1 --teq 0.8 --json '{}' -q", test::cli(),
@@ -103,12 +104,24 @@ TEST_CASE("runsafe report: headless Chromium renders the verdict and the figure"
   r = test::run(fmt::format("{} report '{}' {} --html x.html", test::cli(), (fx.root / "none.json").string(),
                             fx.cli_data()));
   CHECK(r.code == 3);
+}
 
+TEST_CASE("runsafe report: headless Chromium renders the verdict and the figure (screenshot)",
+          "[report][cli]") {
+  // optional tool (scripts/test.sh installs chromium): a real skip when it is absent
   const char* chromium = "/usr/bin/chromium";
-  if (!std::filesystem::exists(chromium)) {
-    WARN("/usr/bin/chromium is absent (scripts/setup.sh installs it): screenshot check skipped");
-    return;
-  }
+  RUNSAFE_SKIP_UNLESS(
+      std::filesystem::exists(chromium),
+      "/usr/bin/chromium is absent (scripts/test.sh installs it): screenshot not checked");
+  Fixture fx;
+  const auto trace = fx.root / "t.json", html = fx.root / "r.html", md = fx.root / "r.md";
+  auto r = test::run(fmt::format("{} check {} --ground G3 --level L1 --teq 0.8 --json '{}' -q",
+                                 test::cli(), fx.cli_data(), trace.string()));
+  REQUIRE((r.code == 0 || r.code == 1));
+  const std::string word = r.code == 0 ? "PASS" : "FAIL";
+  r = test::run(fmt::format("{} report '{}' {} --html '{}' --md '{}'", test::cli(), trace.string(),
+                            fx.cli_data(), html.string(), md.string()));
+  REQUIRE(r.code == 0);
   const auto profile = fx.root / "chromium-profile";
   const std::string flags = fmt::format(
       "--headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking "

@@ -217,11 +217,10 @@ TEST_CASE("Fourier amplitude: a sinusoid peaks at its frequency, Parseval") {
 }
 
 TEST_CASE("PGA, PGV, PGD equal eqsig's unit-test values for its test motion") {
-  RUNSAFE_REQUIRE_SHARED();
   // peer-methods.md §B.6 row 7: PGA 1.41 m/s², PGV 0.26006 m/s, PGD 0.07278 m (raw trapezoid).
   RecordOptions o;
   o.unit = AccelUnit::mps2;
-  const Motion m = read_record(test::shared_record("eqsig_test_motion/test_motion_dt0p01.txt"), o);
+  const Motion m = read_record(test::record("eqsig_test_motion/test_motion_dt0p01.txt"), o);
   const auto d = displacement(m);
   const double v = pgv(m), pd = max_abs(d);
   INFO("PGA " << m.pga() << " PGV " << v << " PGD " << pd);

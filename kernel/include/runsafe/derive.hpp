@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -33,7 +34,7 @@ struct MotionSetEntry {
   std::string label;            ///< short unique label used in tables and plots
   std::string kind;             ///< "record" or "design"
   // kind = record
-  std::string file;             ///< path relative to the records directory
+  std::string file;             ///< path relative to the motion-set file (or to --records DIR)
   std::string format = "auto";  ///< read_record format
   std::string units;            ///< plain files: acceleration unit ("gal", "g", "m/s2"); empty: reader default
   std::string component;        ///< component ("NS", "EW", "090"); selects it in multi-component files, checked against single-component ones
@@ -59,7 +60,41 @@ struct MotionSet {
   std::vector<MotionSetEntry> entries;
   std::filesystem::path file;
   std::string file_sha256;
+  /// `edition_template:` resolved against the manifest's folder; empty when the set names none.
+  std::filesystem::path edition_template;
 };
+
+/// What a derivation target writes into the edition: the provision plugin that evaluates it and
+/// the clause texts (schema runsafe-edition-template/1, `targets.si` / `targets.pv`).
+struct EditionTarget {
+  std::string plugin;              ///< provision plugin name, e.g. "si-envelope"
+  std::string plugin_min_version;  ///< e.g. "1.0.0"
+  std::string clause_response, clause_limit, clause_verdict;
+};
+
+/// The identity and wording of the editions derived from a motion set: the standard's document,
+/// publisher, year, the method and its references, per index the plugin and the clauses. It is
+/// data next to the motion set (motion_sets/*.template.yaml), so that the kernel knows no
+/// standard (docs/authoring-editions.md "Derived editions").
+struct EditionTemplate {
+  std::string document, publisher;
+  int year = 0;
+  std::string method;    ///< cited in limit.source ("Luo 2008 Fig. 6 procedure")
+  std::string not_from;  ///< what the curve is not read from ("the printed 2006 standard")
+  std::string normalisation_source;  ///< reference of the PGA normalisation
+  std::vector<std::string> derived_curve_alternatives;
+  std::vector<std::string> vehicle_criterion_alternatives;
+  std::string reference_cov;  ///< the reference's CoV statement, quoted in the report
+  std::map<std::string, EditionTarget> targets;  ///< "si" / "pv"
+  std::filesystem::path file;
+  std::string file_sha256;
+  /// The target for `index` ("si" or "pv"); throws Error naming the template when it has none.
+  const EditionTarget& target(const std::string& index) const;
+};
+
+/// Reads an edition template (strict YAML: unknown keys, missing fields and bad values are
+/// InputErrors naming the file, line and field).
+EditionTemplate load_edition_template(const std::filesystem::path& file);
 
 /// Reads a motion-set manifest. Unknown keys, missing fields and bad values are InputErrors
 /// naming the file, line and field.
@@ -80,8 +115,10 @@ struct PreparedSet {
   std::vector<std::string> skipped;  ///< "label: reason" for optional entries not available
 };
 
-/// Reads, verifies (SHA-256) and normalises every entry. Records are looked up under
-/// `records_dir`; design motions in the ground-class catalog at `ground_dir`. A missing or
+/// Reads, verifies (SHA-256) and normalises every entry. Records are looked up relative to
+/// `records_dir`, or, when it is empty, relative to the folder of the motion-set file (so a
+/// shipped set finds the shipped records wherever the project lies); design motions in the
+/// ground-class catalog at `ground_dir`. A missing or
 /// mismatching required entry throws Error naming the entry; an optional one is skipped.
 PreparedSet prepare_motion_set(const MotionSet& set, const std::filesystem::path& records_dir,
                                const std::filesystem::path& ground_dir);
@@ -208,8 +245,10 @@ struct DeriveOutputInfo {
   std::string edition_id;        ///< e.g. "rtri-2006-si-envelope"
   std::string title;
   std::string index = "SI";      ///< "SI" (plugin si-envelope) or "PV" (plugin pv-table)
-  std::string plugin_name;       ///< provision plugin that evaluates the edition
+  std::string
+      plugin_name;  ///< provision plugin that evaluates the edition (from the template's target)
   std::string plugin_min_version = "1.0.0";
+  EditionTemplate edition_template;  ///< document, publisher, year, clauses and references
   std::string vehicle_name;      ///< "rigid-rocking"
   std::string vehicle_version;   ///< plugin version
   std::string vehicle_description;
@@ -217,6 +256,7 @@ struct DeriveOutputInfo {
   std::string motion_set_id, motion_set_file, motion_set_sha256;
   std::vector<DerivedMotionInfo> motions;  ///< in derivation order
   std::vector<std::string> skipped;        ///< optional entries not used, with reasons
+  std::string normalisation;               ///< how the motions were corrected and scaled (text)
   std::string command_line;
   std::string engine_version;
 };

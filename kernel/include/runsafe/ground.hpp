@@ -74,6 +74,14 @@ struct GroundLevel {
   std::vector<Motion> load_motions() const;
 };
 
+/// A class or level that the standard defines but the shipped data does not contain: listed in
+/// the ground-class directory's index.yaml with the reason, so that the refusal names it.
+struct NotShipped {
+  std::string id;      ///< "G6", "L2-I"
+  std::string name;    ///< what it is ("L2 Spectrum I (interplate)")
+  std::string reason;  ///< why it is not shipped
+};
+
 /// A ground class (G0 … G5 shipped).
 struct GroundClass {
   std::string id, name, description, source;
@@ -82,9 +90,11 @@ struct GroundClass {
   std::filesystem::path file;
   std::string file_sha256;
   std::vector<GroundLevel> levels;
+  /// Levels the standard defines but the data does not contain (from the directory's index.yaml).
+  std::vector<NotShipped> levels_not_shipped;
 
   /// The level `id` ("L1", "L2-II"; "L2" is an alias of "L2-II"). Throws Error for unknown levels
-  /// and for levels the standard defines but the data does not contain ("L2-I").
+  /// and, with the index's reason, for levels the standard defines but the data does not contain.
   const GroundLevel& level(const std::string& id) const;
   /// Level ids in file order.
   std::vector<std::string> level_ids() const;
@@ -96,16 +106,25 @@ std::string canonical_level_id(const std::string& id);
 /// All ground classes of one directory.
 class GroundCatalog {
  public:
-  /// Loads every *.yaml in `dir` (sorted by name). Throws InputError naming file, line and field
-  /// on the first malformed file. Checks that motion files exist and hashes are well-formed; the
-  /// hashes themselves are verified by GroundLevel::load_motions().
+  /// Loads every *.yaml in `dir` (sorted by name) except `index.yaml`, the directory's index of
+  /// what the standard defines but the data does not ship (schema runsafe-ground-index/1). Throws
+  /// InputError naming file, line and field on the first malformed file. Checks that motion files
+  /// exist and hashes are well-formed; the hashes themselves are verified by
+  /// GroundLevel::load_motions().
   static GroundCatalog load(const std::filesystem::path& dir);
   /// Loads one ground-class file (the same checks as load()).
   static GroundClass load_file(const std::filesystem::path& file);
   /// Class ids, sorted.
   std::vector<std::string> ids() const;
-  /// The class `id`. G6, G7 and unknown ids throw Error explaining how to supply a file.
+  /// The class `id`. Classes of the index's `not_shipped` list and unknown ids throw Error
+  /// explaining how to supply a file.
   const GroundClass& at(const std::string& id) const;
+  /// Classes the standard defines but the data does not ship (index.yaml; empty without one).
+  const std::vector<NotShipped>& classes_not_shipped() const noexcept {
+    return classes_not_shipped_;
+  }
+  /// Levels the standard defines but the data does not ship (index.yaml; empty without one).
+  const std::vector<NotShipped>& levels_not_shipped() const noexcept { return levels_not_shipped_; }
   /// All classes, sorted by id.
   const std::vector<GroundClass>& classes() const noexcept { return classes_; }
   /// Directory the catalog was loaded from.
@@ -117,6 +136,7 @@ class GroundCatalog {
  private:
   std::filesystem::path dir_;
   std::vector<GroundClass> classes_;
+  std::vector<NotShipped> classes_not_shipped_, levels_not_shipped_;
 };
 
 /// Header fields of a runsafe design-motion CSV ("# key: value" lines before the column header).

@@ -45,12 +45,14 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
   }
   const std::string unit = pv ? "cm/s" : d.options.si.display_unit();
   const std::string quantity = pv ? "PV_L" : "SI_L";
+  // Everything that names a standard or a paper comes from the edition template (data).
+  const EditionTemplate& tp = info.edition_template;
   const std::string source = fmt::format(
       "derived by runsafe derive (engine {}) with the {} vehicle model and motion set '{}': lower "
       "envelope over {} motions of {} = k x {}(crest), k the limit magnification of the vehicle "
-      "simulation (Luo 2008 Fig. 6 procedure); NOT read from the printed standard",
+      "simulation ({}); NOT read from {}",
       info.engine_version, info.vehicle_name, info.motion_set_id, d.labels.size(), quantity,
-      pv ? "PV" : "SI");
+      pv ? "PV" : "SI", tp.method, tp.not_from);
   std::string y;
   y += fmt::format(
       "# {} derived by `runsafe derive` — a curve computed by this engine with the {} vehicle\n"
@@ -60,9 +62,9 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
   y += "schema: runsafe-edition/1\n";
   y += fmt::format("id: {}\n", info.edition_id);
   y += fmt::format("title: {}\n", q(info.title));
-  y += "document: \"Design Standards for Railway Structures and Commentary (Displacement Limits)\"\n";
-  y += "publisher: \"Railway Technical Research Institute (RTRI)\"\n";
-  y += "year: 2006\n";
+  y += fmt::format("document: {}\n", q(tp.document));
+  y += fmt::format("publisher: {}\n", q(tp.publisher));
+  y += fmt::format("year: {}\n", tp.year);
   y += fmt::format("plugin: {{name: {}, min_version: \"{}\"}}\n", info.plugin_name, info.plugin_min_version);
   y += fmt::format("index: {}\n", info.index);
   y += fmt::format("si_definition: {}\n", si_text(d.options.si));
@@ -70,12 +72,10 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
   y += "combination: max\n";
   y += fmt::format("teq_range_s: [{:g}, {:g}]\n", d.teq.front(), d.teq.back());
   y += "clauses:\n";
-  y += fmt::format("  response: {}\n", q(fmt::format(
-      "Displacement Limits (2006), clause TBD: response {} of the structure crest", info.index)));
-  y += fmt::format("  limit: {}\n", q(fmt::format(
-      "Displacement Limits (2006), clause TBD: {} (derived by runsafe, not the printed curve)", quantity)));
-  y += fmt::format("  verdict: {}\n", q(fmt::format(
-      "Displacement Limits (2006), clause TBD: running safety holds if {} <= {}", info.index, quantity)));
+  const EditionTarget& target = tp.target(pv ? "pv" : "si");
+  y += fmt::format("  response: {}\n", q(target.clause_response));
+  y += fmt::format("  limit: {}\n", q(target.clause_limit));
+  y += fmt::format("  verdict: {}\n", q(target.clause_verdict));
   y += "limit:\n";
   y += fmt::format("  teq_s: [{}]\n", join_numbers(d.teq, "{:.4g}"));
   y += fmt::format("  values: [{}]\n", join_numbers(values, "{:.6g}"));
@@ -88,25 +88,30 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
     for (std::size_t i = 0; i < alts.size(); ++i) y += (i ? ", " : "") + q(alts[i]);
     y += "]\n";
   };
-  assumption("derived-curve",
-             fmt::format("{} is derived by this engine with the {} vehicle model and the motion set "
-                         "'{}' (stand-ins for the paper's Table 3.1 motions), not read from the "
-                         "printed 2006 standard", quantity, info.vehicle_name, info.motion_set_id),
-             {"digitise the printed Displacement-Limits curve", "derive with the 58-DOF vehicle model of the paper"});
+  assumption(
+      "derived-curve",
+      fmt::format("{} is derived by this engine with the {} vehicle model and the motion set "
+                  "'{}', not read from {}",
+                  quantity, info.vehicle_name, info.motion_set_id, tp.not_from),
+      tp.derived_curve_alternatives);
   assumption("envelope", "the limit is the lower envelope (minimum) over the motions at each T_eq",
              {"mean over the motions", "mean minus one standard deviation"});
-  assumption("vehicle-criterion",
-             fmt::format("the limit magnification is where the vehicle's governing criterion ratio "
-                         "first reaches 1 ({}); scan factor {:g}, bisection to {:g}",
-                         info.vehicle_description, d.options.search.scan_factor, d.options.search.rel_tol),
-             {"lateral wheel/rail displacement 70 mm with a multi-body model (paper Fig. 5)"});
+  assumption(
+      "vehicle-criterion",
+      fmt::format("the limit magnification is where the vehicle's governing criterion ratio "
+                  "first reaches 1 ({}); scan factor {:g}, bisection to {:g}",
+                  info.vehicle_description, d.options.search.scan_factor, d.options.search.rel_tol),
+      tp.vehicle_criterion_alternatives);
   assumption("vehicle-input",
              fmt::format("vehicle input: crest absolute acceleration high-passed at {:g} Hz "
                          "(zero-phase Butterworth order {}); {} computed from the {} crest acceleration",
                          d.options.highpass_hz, d.options.highpass_order, info.index,
                          d.options.si_from_filtered ? "high-passed" : "unfiltered"),
              {"causal filter", d.options.si_from_filtered ? "index from the unfiltered crest" : "index from the high-passed crest"});
-  assumption("normalisation", "every motion scaled to PGA 100 gal after removing its mean (paper §3.1)",
+  assumption("normalisation",
+             tp.normalisation_source.empty()
+                 ? info.normalisation
+                 : fmt::format("{} ({})", info.normalisation, tp.normalisation_source),
              {"no baseline correction", "linear detrending"});
   if (!pv)
     assumption("si-normalisation",
@@ -121,6 +126,8 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
   auto prov = [&](const std::string& k, const std::string& v) { y += fmt::format("  {}: {}\n", k, q(v)); };
   prov("command", info.command_line);
   prov("engine_version", info.engine_version);
+  prov("edition_template",
+       fmt::format("{} (sha256 {})", tp.file.filename().string(), tp.file_sha256));
   prov("vehicle", fmt::format("{} {}", info.vehicle_name, info.vehicle_version));
   prov("vehicle_description", info.vehicle_description);
   for (const auto& [k, v] : info.vehicle_parameters) prov("vehicle_param_" + k, v);
@@ -228,8 +235,10 @@ std::string derivation_report_markdown(const Derivation& d, const DeriveOutputIn
   const std::string unit = d.options.si.display_unit();
   std::string s = fmt::format("# Stability of SI_L and PV_L — motion set `{}`, vehicle `{}`\n\n",
                               info.motion_set_id, info.vehicle_name);
-  s += "Derived by `runsafe derive` (the paper's Fig. 6 procedure); these are this engine's numbers "
-       "with the named vehicle model, not the printed standard's.\n\n";
+  s += fmt::format(
+      "Derived by `runsafe derive` ({}); these are this engine's numbers with the named vehicle "
+      "model, not read from {}.\n\n",
+      info.edition_template.method, info.edition_template.not_from);
   s += fmt::format("Command: `{}`\n\n", info.command_line);
   s += fmt::format("- Vehicle: {}\n", info.vehicle_description);
   s += fmt::format("- SI definition: {}\n", d.options.si.describe());
@@ -237,15 +246,17 @@ std::string derivation_report_markdown(const Derivation& d, const DeriveOutputIn
                    d.options.structure_damping, d.options.highpass_hz, d.options.highpass_order);
   s += fmt::format("- T_eq grid: {:g}–{:g} s ({} values); {} motions; {} vehicle simulations\n",
                    d.teq.front(), d.teq.back(), d.teq.size(), d.labels.size(), d.vehicle_runs);
-  s += fmt::format("- **Mean coefficient of variation: SI_L {:.3f}, PV_L {:.3f}** (the paper, with its "
-                   "58-DOF model: about 0.1 for SI_L and 0.3–0.5 for PV_L). The model was not tuned to "
-                   "match.\n",
-                   d.mean_si_cov, d.mean_pv_cov);
+  s += fmt::format("- **Mean coefficient of variation: SI_L {:.3f}, PV_L {:.3f}**{}\n",
+                   d.mean_si_cov, d.mean_pv_cov,
+                   info.edition_template.reference_cov.empty()
+                       ? ""
+                       : fmt::format(" ({}). The model was not tuned to match.",
+                                     info.edition_template.reference_cov));
   s += fmt::format("- Non-monotonic limit searches: {} of {}; no limit found: {}\n", d.non_monotonic,
                    d.points.size(), d.no_limit);
-  s += fmt::format("- Time: {:.2f} s wall; CPU summed over threads: structure response {:.2f} s, SI/PV {:.2f} s, "
-                   "vehicle simulation {:.2f} s\n\n",
-                   d.timing.wall_s, d.timing.structure_s, d.timing.si_s, d.timing.vehicle_s);
+  // No timings here: the report is a shipped, regenerated file and must not change between runs
+  // (the command prints them; bench/bench_derive.cpp measures them).
+  s += "\n";
   s += fmt::format("![SI_L and PV_L per motion with CoV]({})\n\n", svg_name);
   s += "## Motions\n\n| # | label | source | stands in for |\n|---|---|---|---|\n";
   for (std::size_t i = 0; i < info.motions.size(); ++i)

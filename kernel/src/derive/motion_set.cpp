@@ -37,8 +37,10 @@ MotionSet load_motion_set(const std::filesystem::path& file) {
                      fmt::format("not valid YAML: {}", e.msg));
   }
   const Reader r(name);
-  r.keys(root, "", {"schema", "id", "title", "description", "normalise_pga_gal", "motions"},
-         {"schema", "id", "title", "motions"});
+  r.keys(
+      root, "",
+      {"schema", "id", "title", "description", "normalise_pga_gal", "edition_template", "motions"},
+      {"schema", "id", "title", "motions"});
   if (r.str(root["schema"], "schema") != "runsafe-motion-set/1")
     r.fail(root["schema"], "schema", "must be 'runsafe-motion-set/1'");
   MotionSet set;
@@ -47,6 +49,13 @@ MotionSet load_motion_set(const std::filesystem::path& file) {
   set.id = r.str(root["id"], "id");
   set.title = r.str(root["title"], "title");
   if (root["description"]) set.description = r.str(root["description"], "description");
+  if (root["edition_template"]) {
+    const std::filesystem::path t = r.str(root["edition_template"], "edition_template");
+    if (t.is_absolute())
+      r.fail(root["edition_template"], "edition_template",
+             "must be relative (to the motion-set file's folder)");
+    set.edition_template = file.parent_path() / t;
+  }
   double pga = 100.0;
   if (root["normalise_pga_gal"]) pga = r.num(root["normalise_pga_gal"], "normalise_pga_gal");
   const YAML::Node ms = root["motions"];
@@ -83,7 +92,7 @@ MotionSet load_motion_set(const std::filesystem::path& file) {
       if (!m["sha256"]) r.fail(m, where + ".sha256", "missing (kind: record)");
       e.file = r.str(m["file"], where + ".file");
       if (std::filesystem::path(e.file).is_absolute())
-        r.fail(m["file"], where + ".file", "must be relative to the records directory");
+        r.fail(m["file"], where + ".file", "must be relative (to the motion-set file's folder)");
       e.sha256 = r.str(m["sha256"], where + ".sha256");
       if (!is_hex64(e.sha256)) r.fail(m["sha256"], where + ".sha256", "must be 64 lower-case hex digits");
       if (m["format"]) e.format = r.str(m["format"], where + ".format");
@@ -114,6 +123,8 @@ PreparedSet prepare_motion_set(const MotionSet& set, const std::filesystem::path
   std::optional<GroundCatalog> catalog;
   std::string catalog_error;
   const std::string mfile = set.file.string();
+  // Records are relative to the manifest unless the caller names another directory.
+  const std::filesystem::path base = records_dir.empty() ? set.file.parent_path() : records_dir;
   for (const auto& e : set.entries) {
     auto unavailable = [&](const std::string& why) {
       if (!e.optional) throw InputError(mfile, e.line, fmt::format("motion '{}': {}", e.label, why));
@@ -122,10 +133,11 @@ PreparedSet prepare_motion_set(const MotionSet& set, const std::filesystem::path
     Motion raw({0.0, 0.0}, 1.0);
     std::string sha;
     if (e.kind == "record") {
-      const auto path = records_dir / e.file;
+      const auto path = base / e.file;
       if (!std::filesystem::is_regular_file(path)) {
-        unavailable(fmt::format("record {} not found (records directory {})", path.string(),
-                                records_dir.string()));
+        unavailable(fmt::format("record {} not found ({})", path.string(),
+                                records_dir.empty() ? "paths are relative to the motion-set file"
+                                                    : "records directory " + records_dir.string()));
         continue;
       }
       sha = sha256_file(path);

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <set>
 
+#include "../yaml_reader.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/hash.hpp"
 #include "runsafe/units.hpp"
@@ -56,13 +57,49 @@ std::string canonical_level_id(const std::string& id) {
 
 namespace {
 
-// Levels the 2012 standard defines but whose formulas this project does not have.
-bool known_but_missing_level(const std::string& id) {
-  return id == "L2-I";
+// What the standard defines but the data does not ship is data (index.yaml), not code.
+const NotShipped* find_not_shipped(const std::vector<NotShipped>& v, const std::string& id) {
+  for (const auto& n : v)
+    if (n.id == id) return &n;
+  return nullptr;
 }
-// Classes the standard defines but whose spectra this project does not have.
-bool known_but_missing_class(const std::string& id) {
-  return id == "G6" || id == "G7";
+
+constexpr const char* kIndexFile = "index.yaml";
+
+// Reads <dir>/index.yaml (schema runsafe-ground-index/1) if present: the classes and levels the
+// standard defines that the directory does not contain, each with its reason.
+void load_index(const std::filesystem::path& dir, std::vector<NotShipped>& classes,
+                std::vector<NotShipped>& levels) {
+  const auto file = dir / kIndexFile;
+  if (!std::filesystem::is_regular_file(file)) return;
+  const std::string name = file.string();
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(name);
+  } catch (const YAML::Exception& e) {
+    throw InputError(name, e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0,
+                     fmt::format("not valid YAML: {}", e.msg));
+  }
+  const detail::YamlReader r(name);
+  r.keys(root, "", {"schema", "standard", "not_shipped"}, {"schema", "not_shipped"});
+  if (r.str(root["schema"], "schema") != "runsafe-ground-index/1")
+    r.fail(root["schema"], "schema", "must be 'runsafe-ground-index/1'");
+  const YAML::Node ns = root["not_shipped"];
+  r.keys(ns, "not_shipped", {"classes", "levels"}, {});
+  auto list = [&](const char* key, std::vector<NotShipped>& out) {
+    const YAML::Node l = ns[key];
+    if (!l) return;
+    const std::string where = fmt::format("not_shipped.{}", key);
+    if (!l.IsSequence()) r.fail(l, where, "must be a list");
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      const std::string w = fmt::format("{}[{}]", where, i);
+      r.keys(l[i], w, {"id", "name", "reason"}, {"id", "name", "reason"});
+      out.push_back({r.str(l[i]["id"], w + ".id"), r.str(l[i]["name"], w + ".name"),
+                     r.str(l[i]["reason"], w + ".reason")});
+    }
+  };
+  list("classes", classes);
+  list("levels", levels);
 }
 
 constexpr const char* kHowToSupply =
@@ -308,6 +345,9 @@ GroundClass GroundCatalog::load_file(const std::filesystem::path& file) {
     }
     g.file = std::filesystem::absolute(file);
     g.file_sha256 = sha256_file(file);
+    std::vector<NotShipped> classes_unused;
+    load_index(file.parent_path().empty() ? "." : file.parent_path(), classes_unused,
+               g.levels_not_shipped);
     return g;
   } catch (const YAML::Exception& e) {  // e.g. a conversion yaml-cpp refuses
     throw InputError(file.string(),
@@ -321,10 +361,12 @@ GroundCatalog GroundCatalog::load(const std::filesystem::path& dir) {
         fmt::format("ground-class directory '{}' not found ({})", dir.string(), kHowToSupply));
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::directory_iterator(dir))
-    if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
+    if (e.is_regular_file() && e.path().extension() == ".yaml" && e.path().filename() != kIndexFile)
+      files.push_back(e.path());
   std::sort(files.begin(), files.end());
   GroundCatalog c;
   c.dir_ = dir;
+  load_index(dir, c.classes_not_shipped_, c.levels_not_shipped_);
   for (const auto& f : files) {
     GroundClass g = load_file(f);
     for (const auto& other : c.classes_)
@@ -348,12 +390,11 @@ const GroundClass& GroundCatalog::at(const std::string& id) const {
     if (g.id == id) return g;
   std::string known;
   for (const auto& g : classes_) known += (known.empty() ? "" : ", ") + g.id;
-  if (known_but_missing_class(id))
+  if (const NotShipped* n = find_not_shipped(classes_not_shipped_, id))
     throw Error(fmt::format(
-        "ground class {} is not in the shipped data ({}): the 2012 Seismic Design standard defines "
-        "it, but its spectra were not available to this project and are not invented. To use it, "
-        "{}. Classes available: {}",
-        id, dir_.string(), kHowToSupply, known));
+        "ground class {} ({}) is not in the shipped data ({}): {}. To use it, {}. Classes "
+        "available: {}",
+        id, n->name, dir_.string(), n->reason, kHowToSupply, known));
   throw Error(fmt::format("unknown ground class '{}' in {} (available: {}); to add a class, {}", id,
                           dir_.string(), known, kHowToSupply));
 }
@@ -371,14 +412,13 @@ const GroundLevel& GroundClass::level(const std::string& requested) const {
     if (l.id == want) return l;
   std::string known;
   for (const auto& l : levels) known += (known.empty() ? "" : ", ") + l.id;
-  if (known_but_missing_level(want))
+  if (const NotShipped* n = find_not_shipped(levels_not_shipped, want))
     throw Error(fmt::format(
-        "level {} (L2 Spectrum I, interplate) of {} is not in the shipped data ({}): its formulas "
-        "were not available to this project and are not invented. To use it, add a level with id "
+        "level {} ({}) of {} is not in the shipped data ({}): {}. To use it, add a level with id "
         "'{}' (schema: docs/ground-classes.md) to a copy of this file in a directory of your own "
         "and point runsafe at that directory (--grounds DIR, or the environment variable "
         "RUNSAFE_GROUND_DIR). Levels available: {}",
-        want, this->id, file.string(), want, known));
+        want, n->name, this->id, file.string(), n->reason, want, known));
   throw Error(
       fmt::format("unknown level '{}' of ground class {} (available: {}; 'L2' is an alias "
                   "of L2-II)",

@@ -7,6 +7,10 @@
 
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "modules";
+  if (mode != "modules" && mode != "builtin") {
+    std::cerr << "usage: runsafe_consumer [modules|builtin]\n";
+    return 64;
+  }
   runsafe::EngineOptions options;
   options.provisions_dir = std::string(RUNSAFE_DATA_DIR) + "/provisions";
   options.ground_dir = std::string(RUNSAFE_DATA_DIR) + "/ground_classes";
@@ -26,5 +30,6 @@ int main(int argc, char** argv) {
             << v.unit << ", utilisation " << v.utilisation << "\nverdict "
             << runsafe::to_string(v.status) << (v.message.empty() ? "" : ": ") << v.message << "\n";
   if (mode != "builtin" && v.trace.plugin.builtin) return 4;  // must have used the module
-  return runsafe::exit_code(v.status) <= 1 ? 0 : 1;
+  if (mode == "builtin" && !v.trace.plugin.builtin) return 4;  // must have used the built-in
+  return runsafe::exit_code(v.status) <= 1 ? 0 : 1;            // 0 only for a decided verdict
 }
