@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "../strict_yaml.hpp"
 #include "../yaml_reader.hpp"
 #include "runsafe/derive.hpp"
 #include "runsafe/error.hpp"
@@ -23,13 +24,7 @@ EditionTemplate load_edition_template(const std::filesystem::path& file) {
   const std::string name = file.string();
   if (!std::filesystem::is_regular_file(file))
     throw InputError(name, 0, "edition template not found");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(name);
-  } catch (const YAML::Exception& e) {
-    throw InputError(name, e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0,
-                     fmt::format("not valid YAML: {}", e.msg));
-  }
+  const YAML::Node root = detail::load_yaml_strict(file);  // the one strict loader
   const detail::YamlReader r(name);
   r.keys(
       root, "",

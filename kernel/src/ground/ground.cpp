@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <set>
 
+#include "../strict_yaml.hpp"
 #include "../yaml_reader.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/hash.hpp"
@@ -73,13 +74,7 @@ void load_index(const std::filesystem::path& dir, std::vector<NotShipped>& class
   const auto file = dir / kIndexFile;
   if (!std::filesystem::is_regular_file(file)) return;
   const std::string name = file.string();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(name);
-  } catch (const YAML::Exception& e) {
-    throw InputError(name, e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0,
-                     fmt::format("not valid YAML: {}", e.msg));
-  }
+  const YAML::Node root = detail::load_yaml_strict(file);  // the one strict loader
   const detail::YamlReader r(name);
   r.keys(root, "", {"schema", "standard", "not_shipped"}, {"schema", "not_shipped"});
   if (r.str(root["schema"], "schema") != "runsafe-ground-index/1")
@@ -301,15 +296,7 @@ GroundLevel read_level(const Reader& r, const YAML::Node& n, const std::string& 
 
 GroundClass GroundCatalog::load_file(const std::filesystem::path& file) {
   YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw InputError(file.string(), 0, "cannot open the ground-class file");
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string(),
-                     e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0,
-                     fmt::format("YAML syntax error: {}", e.msg));
-  }
+  root = detail::load_yaml_strict(file);  // duplicates, aliases, complex keys, size: refused
   Reader r(file);
   const std::string stem = file.stem().string();
   try {
