@@ -75,6 +75,8 @@ if(RUNSAFE_INSTALL)
   install(DIRECTORY provisions/ DESTINATION ${RUNSAFE_INSTALL_DATA_DIR}/provisions
           FILES_MATCHING PATTERN "*.yaml")
   install(DIRECTORY ground_classes/ DESTINATION ${RUNSAFE_INSTALL_DATA_DIR}/ground_classes)
+  install(DIRECTORY vehicles/ DESTINATION ${RUNSAFE_INSTALL_DATA_DIR}/vehicles
+          FILES_MATCHING PATTERN "*.yaml")
   # The motion set keeps its relative record paths (../data/records/) when installed, and the
   # shipped third-party data travels with its manifest, licences and attribution.
   install(DIRECTORY motion_sets/ DESTINATION ${RUNSAFE_INSTALL_DATA_DIR}/motion_sets)
