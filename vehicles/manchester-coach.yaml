@@ -2,7 +2,7 @@
 # multibody model (plugin "multibody"). Primary publication: S. Iwnicki (1998), Manchester
 # Benchmarks for Rail Vehicle Simulation, Vehicle System Dynamics 30(3-4):295-313,
 # DOI 10.1080/00423119808969454. The paper itself was not read; every value below comes from the
-# open transcriptions collected in the project's reference notes (vehicle-parameters.md §1.1):
+# open transcriptions recorded in docs/sources.md §7:
 #   OV = wangjianbin123/OpenVSD openvsdDlg.cpp (OnBnClickedButton6), a 3-D Manchester-like model;
 #   TT = DanielCanteroNTNU/TTB-2D TrainProp_Manchester_BenchMark.m (2-D vertical reduction);
 #   UM = a Universal Mechanism paper text "based on the Manchester benchmark vehicle";

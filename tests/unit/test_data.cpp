@@ -120,7 +120,7 @@ TEST_CASE("no shipped file holds an absolute path or cites a file outside the re
       "../shared",    "shared/reference",      "shared/records", "domain-facts",
       "peer-methods", "vehicle-parameters.md", "design-anchors", "seed-paper"};
   std::vector<fs::path> files;
-  for (const char* d : {"provisions", "ground_classes", "motion_sets", "docs", "data"})
+  for (const char* d : {"provisions", "ground_classes", "motion_sets", "docs", "data", "vehicles"})
     for (const auto& f : fs::recursive_directory_iterator(runsafe::test::source_path(d)))
       if (f.is_regular_file()) files.push_back(f.path());
   for (const char* f : {"README.md", "NOTICE", "LICENSE"})
