@@ -13,6 +13,7 @@ index: PV
 si_definition: {spectrum: PSV, damping: 0.05, t1_s: 0.1, t2_s: 2.5, step_s: 0.01,
                 normalisation: per_range, rule: trapezoid}
 structure: {damping: 0.05}
+response: {input_filter: none, pv_baseline: none, unit: cm/s}
 combination: max
 teq_range_s: [0.1, 2.5]
 clauses:
@@ -46,6 +47,7 @@ assumptions:
     alternatives: ["baseline-corrected integration"]
 provenance:
   command: "runsafe derive --motions motion_sets/paper11.yaml --vehicle rigid-rocking --vehicle-config '{}' --index pv --out provisions/rtri-2006-pv-alternative.yaml --id rtri-2006-pv-alternative --title \"PV_L alternative index derived by runsafe: rigid-rocking vehicle, motion set paper11 - not from the printed standard\" --csv docs/derived/rtri-2006-pv-alternative.csv --report docs/derived/rtri-2006-pv-alternative-report.md --teq-min 0.1 --teq-max 2.5 --teq-step 0.05"
+  response_definition: "index=PV; structure.damping=0.05; response.input_filter=none; response.pv_baseline=none; unit=cm/s"
   engine_version: "0.1.0"
   edition_template: "rtri-2006.template.yaml (sha256 1089f6264ca1e83425f73c09d03a9c51040d05399784d1ea29f90940deb4b40b)"
   vehicle: "rigid-rocking 1.0.0"

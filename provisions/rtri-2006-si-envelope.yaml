@@ -13,6 +13,7 @@ index: SI
 si_definition: {spectrum: PSV, damping: 0.05, t1_s: 0.1, t2_s: 2.5, step_s: 0.01,
                 normalisation: per_range, rule: trapezoid}
 structure: {damping: 0.05}
+response: {input_filter: none, unit: cm/s}
 combination: max
 teq_range_s: [0.1, 2.5]
 clauses:
@@ -46,6 +47,7 @@ assumptions:
     alternatives: ["no normalisation (SI in cm)", "relative-velocity spectrum SV"]
 provenance:
   command: "runsafe derive --motions motion_sets/paper11.yaml --vehicle rigid-rocking --vehicle-config '{}' --index si --out provisions/rtri-2006-si-envelope.yaml --id rtri-2006-si-envelope --title \"SI_L envelope (2006 Displacement Limits method) derived by runsafe: rigid-rocking vehicle, motion set paper11 - not the printed curve\" --csv docs/derived/rtri-2006-si-envelope.csv --report docs/derived/rtri-2006-si-envelope-report.md --teq-min 0.1 --teq-max 2.5 --teq-step 0.05"
+  response_definition: "index=SI; si_definition.spectrum=PSV; si_definition.damping=0.05; si_definition.t1_s=0.1; si_definition.t2_s=2.5; si_definition.step_s=0.01; si_definition.normalisation=per_range; si_definition.rule=trapezoid; structure.damping=0.05; response.input_filter=none; unit=cm/s"
   engine_version: "0.1.0"
   edition_template: "rtri-2006.template.yaml (sha256 1089f6264ca1e83425f73c09d03a9c51040d05399784d1ea29f90940deb4b40b)"
   vehicle: "rigid-rocking 1.0.0"
