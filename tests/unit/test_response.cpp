@@ -199,6 +199,8 @@ std::string derived_yaml(bool filtered, bool pv) {
   info.index = pv ? "PV" : "SI";
   info.plugin_name = pv ? "pv-table" : "si-envelope";
   info.command_line = "runsafe derive (test)";
+  // document, year and clauses come from an edition template (data, not code)
+  info.edition_template = load_edition_template(fs::path(RUNSAFE_SOURCE_DIR) / "motion_sets/rtri-2006.template.yaml");
   return derivation_edition_yaml(small_derivation(filtered, pv), info);
 }
 

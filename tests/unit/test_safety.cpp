@@ -421,7 +421,8 @@ TEST_CASE("D3: a duplicate key is an error naming both lines (a second values: l
   });
   const std::string e = load_error(p);
   INFO(e);
-  CHECK_THAT(e, Catch::Contains("rtri-2006-si-envelope.yaml:25: values: duplicate key (first at line 24)"));
+  // the line numbers of the shipped edition: `values:` is on line 25
+  CHECK_THAT(e, Catch::Contains("rtri-2006-si-envelope.yaml:26: values: duplicate key (first at line 25)"));
 
   const std::string top = load_error(provisions_with("dup_top", [](std::string& y) { y += "combination: max\n"; }));
   CHECK_THAT(top, Catch::Contains("combination: duplicate key (first at line"));

@@ -91,6 +91,10 @@ TEST_CASE("a tampered edition file is reported as a changed data file and change
     const auto at = text.find(from);
     REQUIRE(at != std::string::npos);
     text.replace(at, from.size(), "structure: {damping: 0.06}");
+    // a derived edition also records the definition it was derived with (checked at load):
+    // change it consistently, so the edition loads and only the numbers differ
+    if (const auto rd = text.find("structure.damping=0.05;"); rd != std::string::npos)
+      text.replace(rd, 23, "structure.damping=0.06;");
     test::write_file(file, text);
     EngineOptions o = fx.options();
     o.provisions_dir = dir;
