@@ -172,7 +172,7 @@ void BM_Bank_KobeNS(benchmark::State& st) {
 
 void BM_BankSdOnly_KobeNS(benchmark::State& st) {
   const auto* a = kobe();
-  if (!a) return st.SkipWithError("../shared/records absent: JMA Kobe NS not found");
+  if (!a) return st.SkipWithError("data/records/kobe1995_jma_kobe_ns/kob.ns not found");
   const OscillatorBank bank(grid(), 0.05, 0.02);
   std::vector<double> d(grid().size());
   for (auto _ : st) {
