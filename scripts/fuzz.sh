@@ -38,7 +38,7 @@ for t in $targets; do
   case "$t" in
     batch-csv) cp "$here"/tests/data/batch/*.csv "$work"/ ;;
     motion-csv) cp "$here"/ground_classes/motions/G3_L1_1.csv "$work"/ ;;
-    edition-yaml) cp "$here"/provisions/*.yaml "$here"/tests/data/editions/*.yaml "$work"/ ;;
+    edition-yaml) cp "$here"/provisions/*.yaml "$work"/ && cp "$here"/tests/data/editions/*.yaml "$work"/ ;;
     ground-yaml) cp "$here"/ground_classes/*.yaml "$work"/ ;;
     motion-set-yaml) cp "$here"/motion_sets/*.yaml "$work"/ ;;
   esac
