@@ -37,7 +37,7 @@ fs::path bench_ground_dir() {
   }
   std::ofstream(dir / "GB.yaml")
       << "schema: runsafe-ground-class/1\nid: GB\nname: 'benchmark'\ndescription: 'benchmark'\n"
-         "standard: 'none'\nsource: 'benchmark'\nstatus: 'benchmark'\nlevels:\n"
+         "standard: 'none'\nsource: 'benchmark'\nstatus: 'fixture'\nlevels:\n"
          "  - id: L1\n    description: 'benchmark'\n    source: 'benchmark'\n"
          "    spectrum: {damping: 0.05, unit: gal, plateau: 350, tc: 1.4,\n"
          "               falling: {coefficient: 490, exponent: -1},\n"

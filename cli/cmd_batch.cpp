@@ -81,7 +81,7 @@ int run(const BatchArgs& a) {
   // Without an output option the CSV goes to stdout.
   AtomicOut csv(a.out_csv.empty() && a.out_jsonl.empty() ? std::string("-") : a.out_csv);
   AtomicOut jsonl(a.out_jsonl);
-  if (csv) csv.write(batch_csv_header());
+  if (csv) csv.write(batch_csv_header(input.extra_columns));
   if (!a.trace_dir.empty()) std::filesystem::create_directories(a.trace_dir);
   std::set<std::string> traces_written;
 
@@ -100,9 +100,11 @@ int run(const BatchArgs& a) {
           append_batch_json_line(jsonl.buffer(), r);
           jsonl.flush_if_full();
         }
-        if (r.status == "invalid" && !a.quiet)
-          std::cerr << fmt::format("{}{}:{}: invalid row{}: {}\n", tty ? "\r\033[K" : "", a.input, r.line,
-                                   r.id.empty() ? "" : " '" + r.id + "'", r.message);
+        // Invalid rows and error rows alike are echoed, so the terminal says why, not just how many.
+        if ((r.status == "invalid" || r.status == "error") && !a.quiet)
+          std::cerr << fmt::format("{}{}:{}: {} row{}: {}\n", tty ? "\r\033[K" : "", a.input, r.line,
+                                   r.status == "invalid" ? "invalid" : "error", r.id.empty() ? "" : " '" + r.id + "'",
+                                   r.status == "invalid" ? r.message : r.entry->verdict.message);
         if (r.entry && !a.trace_dir.empty()) {
           const Trace& t = r.entry->verdict.trace;
           if (!t.request_sha256.empty() && traces_written.insert(t.request_sha256).second)

@@ -1,11 +1,13 @@
 // runsafe check: one structure (T_eq, ground class, level) against one edition; traced verdict.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iostream>
 
 #include "commands.hpp"
 #include "engine_options.hpp"
 #include "runsafe/records.hpp"
+#include "runsafe/summary.hpp"
 #include "runsafe/units.hpp"
 
 namespace runsafe::cli {
@@ -13,39 +15,74 @@ namespace {
 
 struct CheckArgs {
   EngineArgs engine;
-  std::string edition, ground, level, json, motion, motion_units, motion_format = "auto";
+  std::string edition, ground, level, json, motion, motion_units, motion_format = "auto", lang = "en";
   double teq = 0.0, motion_dt = 0.0;
+  int precision = 4;
   bool quiet = false;
 };
 
-void print_verdict(const Verdict& v) {
+void print_verdict(const Verdict& v, const DisplayOptions& d) {
   const Trace& t = v.trace;
   fmt::print("edition   {} — {}\n", t.request.edition, t.edition_title);
+  if (!t.edition_status.empty())
+    fmt::print("data      limit: {}{}\n", t.edition_status,
+               t.ground_status.empty() ? "" : fmt::format("; {} {} spectra: {}", t.request.ground_class,
+                                                          t.request.level, t.ground_status));
   if (t.request.user_motion)
-    fmt::print("structure T_eq = {} s, user motion {}\n", t.request.teq_s, t.request.motion_source);
+    fmt::print("structure T_eq = {} s, user motion {}\n", fmt::format("{}", t.request.teq_s),
+               t.request.motion_source);
   else
-    fmt::print("structure T_eq = {} s, ground class {}, level {}\n", t.request.teq_s,
+    fmt::print("structure T_eq = {} s, ground class {}, level {}\n", fmt::format("{}", t.request.teq_s),
                t.request.ground_class, t.request.level);
   if (!t.plugin.name.empty())
     fmt::print("plugin    {} {} ({}, ABI {})\n", t.plugin.name, t.plugin.version,
                t.plugin.builtin ? "built-in" : t.plugin.file, t.plugin.abi_version);
-  for (const auto& s : t.steps) {
-    fmt::print("  [{}] {}\n", s.id, s.clause);
-    for (const auto& q : s.outputs) fmt::print("      {:<28} {:>12.6g} {}\n", q.name, q.value, q.unit);
+  // Clause references once per edition: when none is known, say so once instead of per step.
+  const bool no_clauses = std::all_of(t.steps.begin(), t.steps.end(),
+                                      [](const TraceStep& s) { return clause_unknown(s.clause); });
+  if (no_clauses && !t.steps.empty()) fmt::print("clauses   not known (the edition gives no clause numbers)\n");
+  for (std::size_t i = 0; i < t.steps.size(); ++i) {
+    const auto& s = t.steps[i];
+    fmt::print("  {}. {}{}\n", i + 1, s.id, no_clauses ? std::string() : fmt::format(" — {}", s.clause));
+    for (const auto& q : s.outputs) fmt::print("      {:<28} {}\n", q.name, display_quantity(q, d));
     for (const auto& w : s.warnings) fmt::print("      warning: {}\n", w);
   }
   if (v.status == VerdictStatus::pass || v.status == VerdictStatus::fail) {
     const char* sym = t.index.c_str();
-    fmt::print("response  {} = {:.4g} {} ({} of {} motions)\n", sym, v.response, v.unit, t.combination,
-               t.motions.size());
-    fmt::print("limit     {}_L = {:.4g} {}\n", sym, v.limit, v.unit);
-    fmt::print("utilisation {:.3f}, margin {:.4g} {}\n", v.utilisation, v.margin, v.unit);
+    fmt::print("response  {} = {} {} ({} of {})\n", sym, display_number(v.response, d.precision), v.unit,
+               t.combination, plural(t.motions.size(), "motion"));
+    fmt::print("limit     {}_L = {} {}\n", sym, display_number(v.limit, d.precision), v.unit);
+    fmt::print("utilisation {}, margin {} {}\n", display_number(v.utilisation, d.precision),
+               display_number(v.margin, d.precision), v.unit);
   }
-  std::string verdict = to_string(v.status);
-  for (auto& c : verdict) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  fmt::print("verdict   {}{}{}\n", verdict, v.message.empty() ? "" : ": ", v.message);
-  fmt::print("trace     {} steps, {} data files, request sha256 {}\n", t.steps.size(),
-             t.data_files.size(), t.request_sha256.substr(0, 16));
+  fmt::print("verdict   {}\n", verdict_headline(t, d.lang));
+  if (!t.message.empty()) fmt::print("          {}\n", verdict_comparison(t, d));
+  fmt::print("trace     {}, {}, request sha256 {}\n", plural(t.steps.size(), "step"),
+             plural(t.data_files.size(), "data file"), t.request_sha256.substr(0, 16));
+}
+
+// The verdict summary in Japanese, in the standard's own terms (the step list stays English).
+void print_verdict_ja(const Verdict& v, const DisplayOptions& d) {
+  const Trace& t = v.trace;
+  fmt::print("走行安全性の照査  {} — {}\n", t.request.edition, t.edition_title);
+  if (t.request.user_motion)
+    fmt::print("等価固有周期      T_eq = {} s、サイト観測記録 {}\n", fmt::format("{}", t.request.teq_s),
+               t.request.motion_source);
+  else
+    fmt::print("等価固有周期      T_eq = {} s、地盤種別 {}、地震動レベル {}\n", fmt::format("{}", t.request.teq_s),
+               t.request.ground_class, t.request.level);
+  if (v.status == VerdictStatus::pass || v.status == VerdictStatus::fail) {
+    const bool si = t.index == "SI";
+    fmt::print("{}            {} {}（{}波の{}）\n", si ? "応答SI" : "応答PV", display_number(v.response, d.precision),
+               v.unit, t.motions.size(), t.combination == "max" ? "最大" : "平均");
+    fmt::print("{}            {} {}\n", si ? "限界SI" : "限界PV", display_number(v.limit, d.precision), v.unit);
+    fmt::print("照査値            {}（応答／限界）、余裕 {} {}\n", display_number(v.utilisation, d.precision),
+               display_number(v.margin, d.precision), v.unit);
+  }
+  fmt::print("照査結果          {}\n", verdict_headline(t, Language::ja));
+  if (!t.message.empty()) fmt::print("                  {}\n", verdict_comparison(t, d));
+  fmt::print("トレース          {} 手順、{} データファイル、request sha256 {}\n", t.steps.size(), t.data_files.size(),
+             t.request_sha256.substr(0, 16));
 }
 
 int run(const CheckArgs& a) {
@@ -66,9 +103,13 @@ int run(const CheckArgs& a) {
   }
   const Verdict v = engine.assess(r);
   if (!a.json.empty()) write_text_file(a.json, to_json(v.trace));
-  if (!a.quiet && a.json != "-") print_verdict(v);
+  const DisplayOptions d{a.precision, parse_language(a.lang)};
+  if (!a.quiet && a.json != "-") {
+    if (d.lang == Language::ja) print_verdict_ja(v, d);
+    else print_verdict(v, d);
+  }
   if (v.status == VerdictStatus::error && a.json != "-")
-    std::cerr << "runsafe: error: " << v.message << "\n";
+    std::cerr << error_line(v.message);
   return exit_code(v.status);
 }
 
@@ -86,6 +127,11 @@ const Registrar reg("check", 20, [](CLI::App& app, int& exit_code) {
   c->add_option("--motion-format", args->motion_format, "Record format of --motion (default auto)");
   c->add_option("--motion-units", args->motion_units, "Units of a plain-text --motion (gal, g, m/s2)");
   c->add_option("--motion-dt", args->motion_dt, "Time step of a one-column plain-text --motion [s]");
+  c->add_option("--precision", args->precision, "Significant digits of displayed numbers (default 4; the "
+                                               "JSON trace keeps full precision)")
+      ->check(CLI::Range(1, 17));
+  c->add_option("--lang", args->lang, "Language of the verdict summary: en (default) or ja")
+      ->check(CLI::IsMember({"en", "ja"}));
   c->add_flag("-q,--quiet", args->quiet, "No summary on stdout");
   args->engine.add(c);
   c->callback([args, &exit_code] { exit_code = run(*args); });

@@ -2,10 +2,12 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "engine_options.hpp"
+#include "runsafe/summary.hpp"
 
 namespace runsafe::cli {
 namespace {
@@ -14,6 +16,7 @@ struct CompareArgs {
   EngineArgs engine;
   std::string ground, level, json;
   double teq = 0.0;
+  int precision = 4;
 };
 
 int run(const CompareArgs& a) {
@@ -38,21 +41,41 @@ int run(const CompareArgs& a) {
     write_text_file(a.json, out);
   }
   if (a.json != "-") {
-    fmt::print("T_eq = {} s, ground class {}, level {}\n", a.teq, a.ground,
+    const DisplayOptions d{a.precision, Language::en};
+    fmt::print("T_eq = {} s, ground class {}, level {}\n", fmt::format("{}", a.teq), a.ground,
                a.level.empty() ? engine.editions().default_level() : a.level);
-    fmt::print("{:<28} {:>5} {:>4} {:>12} {:>12} {:>6} {:>8}  {}\n", "edition", "year", "idx",
-               "response", "limit", "unit", "util.", "verdict");
+    fmt::print("{:<28} {:>5} {:>10} {:>10} {:>5} {:>7}  {}\n", "edition", "index", "response", "limit", "unit",
+               "util.", "verdict");
+    std::set<std::string> vehicles, criteria, indices, kinds;
     for (const auto& v : verdicts) {
       const auto& t = v.trace;
+      const Edition& e = engine.editions().at(t.request.edition);
       const bool valued = v.status == VerdictStatus::pass || v.status == VerdictStatus::fail;
-      const std::string year = t.edition_title.empty() ? "" :
-          std::to_string(engine.editions().at(t.request.edition).year);
-      fmt::print("{:<28} {:>5} {:>4} {:>12} {:>12} {:>6} {:>8}  {}{}\n", t.request.edition, year,
-                 t.index, valued ? fmt::format("{:.4g}", v.response) : "-",
-                 valued ? fmt::format("{:.4g}", v.limit) : "-", v.unit,
-                 valued ? fmt::format("{:.3f}", v.utilisation) : "-", to_string(v.status),
-                 valued ? "" : ": " + v.message);
+      fmt::print("{:<28} {:>5} {:>10} {:>10} {:>5} {:>7}  {}{}\n", t.request.edition, to_string(e.index),
+                 valued ? display_number(v.response, d.precision) : "-",
+                 valued ? display_number(v.limit, d.precision) : "-", valued ? v.unit : "",
+                 valued ? display_number(v.utilisation, d.precision) : "-", verdict_headline(t, d.lang),
+                 valued ? std::string() : fmt::format(": {}", v.message));
+      const std::string what = e.basis_kind == "index-study"
+                                   ? fmt::format("index study of {} ({}), not part of any standard", e.year, e.document)
+                                   : fmt::format("{} standard ({})", e.year, e.document);
+      fmt::print("    {}; data: {}; vehicle: {}; criterion: {}\n", what, to_string(e.status),
+                 e.basis_vehicle.empty() ? "not stated" : e.basis_vehicle,
+                 e.basis_criterion.empty() ? "not stated" : e.basis_criterion);
+      vehicles.insert(e.basis_vehicle);
+      criteria.insert(e.basis_criterion);
+      indices.insert(to_string(e.index));
+      kinds.insert(e.basis_kind);
     }
+    std::vector<std::string> differ;
+    if (indices.size() > 1) differ.push_back("index");
+    if (vehicles.size() > 1) differ.push_back("vehicle model");
+    if (criteria.size() > 1) differ.push_back("vehicle criterion");
+    if (kinds.size() > 1) differ.push_back("kind (standard or index study)");
+    if (!differ.empty())
+      fmt::print("note: the rows differ in {}: their limits are not like for like, and the ratio of two "
+                 "limits says nothing about how much stricter one standard is\n",
+                 fmt::join(differ, ", "));
   }
   for (const auto& v : verdicts)
     if (v.status == VerdictStatus::error) return 3;
@@ -67,6 +90,8 @@ const Registrar reg("compare", 21, [](CLI::App& app, int& exit_code) {
   c->add_option("--level", args->level, "Seismic level: L1 (default), L2-II");
   c->add_option("--teq", args->teq, "Equivalent natural period T_eq [s]")->required();
   c->add_option("--json", args->json, "Write a JSON list of the traces to FILE ('-' = stdout)");
+  c->add_option("--precision", args->precision, "Significant digits of displayed numbers (default 4)")
+      ->check(CLI::Range(1, 17));
   args->engine.add(c);
   c->callback([args, &exit_code] { exit_code = run(*args); });
 });

@@ -1,10 +1,15 @@
 // runsafe editions list|show ID: the editions in the provisions directory.
 #include <fmt/format.h>
 
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "engine_options.hpp"
+#include "runsafe/hash.hpp"
 
 namespace runsafe::cli {
 namespace {
@@ -13,6 +18,144 @@ struct EditionsArgs {
   EngineArgs engine;
   std::string id;
 };
+
+// `runsafe editions import`: a digitised SI_L (or PV_L) curve plus its provenance → an edition.
+struct ImportArgs {
+  EngineArgs engine;
+  std::string csv, index = "SI", id, title, document, publisher = "Railway Technical Research Institute (RTRI)",
+                   figure, method, error, digitised_by, out, levels_source, clause_limit;
+  std::vector<std::string> levels{"L1"};
+  int year = 0;
+  bool force = false;
+};
+
+std::string q(const std::string& s) { return nlohmann::json(s).dump(); }  // a YAML double-quoted scalar
+
+// Reads "T_eq,value" rows (a header line and '#' comments allowed). Errors name file and line.
+void read_curve(const std::string& file, std::vector<double>& teq, std::vector<double>& val) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, 0, "cannot open the digitised curve");
+  std::string line;
+  std::size_t n = 0;
+  bool header_seen = false;
+  while (std::getline(in, line)) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::vector<std::string> f;
+    std::size_t pos = 0;
+    while (true) {
+      const auto c = line.find_first_of(",;\t", pos);
+      std::string x = line.substr(pos, c == std::string::npos ? std::string::npos : c - pos);
+      x.erase(0, x.find_first_not_of(' '));
+      x.erase(x.find_last_not_of(' ') + 1);
+      f.push_back(x);
+      if (c == std::string::npos) break;
+      pos = c + 1;
+    }
+    auto number = [&](const std::string& x, double& v) {
+      const auto r = std::from_chars(x.data(), x.data() + x.size(), v);
+      return r.ec == std::errc() && r.ptr == x.data() + x.size() && std::isfinite(v);
+    };
+    double t = 0.0, v = 0.0;
+    if (f.size() != 2)
+      throw InputError(file, n, fmt::format("expected 2 fields (T_eq [s], value), got {}", f.size()));
+    if (!number(f[0], t) || !number(f[1], v)) {
+      if (!header_seen && teq.empty()) {  // one header line, e.g. "T_eq_s,SI_L_cm_s"
+        header_seen = true;
+        continue;
+      }
+      throw InputError(file, n, fmt::format("expected two numbers (T_eq [s], value), got \"{}\"", line));
+    }
+    if (!(t > 0.0)) throw InputError(file, n, fmt::format("T_eq must be > 0 s, got {}", f[0]));
+    if (!(v > 0.0)) throw InputError(file, n, fmt::format("the limit value must be > 0, got {}", f[1]));
+    if (!teq.empty() && !(t > teq.back()))
+      throw InputError(file, n, fmt::format("T_eq must increase strictly: {} s after {} s", f[0], teq.back()));
+    teq.push_back(t);
+    val.push_back(v);
+  }
+  if (teq.size() < 2) throw InputError(file, 0, fmt::format("needs at least 2 points, found {}", teq.size()));
+}
+
+std::string numbers(const std::vector<double>& v) {
+  std::string o;
+  for (double x : v) o += (o.empty() ? "" : ", ") + fmt::format("{}", x);
+  return o;
+}
+
+int import_curve(const ImportArgs& a) {
+  if (a.index != "SI" && a.index != "PV") throw Error("editions import: --index must be SI or PV");
+  std::vector<double> teq, val;
+  read_curve(a.csv, teq, val);
+  const bool si = a.index == "SI";
+  const std::string quantity = si ? "SI_L" : "PV_L";
+  std::string levels;
+  for (const auto& l : a.levels) levels += (levels.empty() ? "" : ", ") + l;
+  const std::string source = fmt::format("digitised from {}, {} ({}); estimated error {}", a.document, a.figure,
+                                         a.method, a.error);
+  std::string y;
+  y += fmt::format("# {} digitised from the printed standard ({}, {}) with `runsafe editions import`.\n", quantity,
+                   a.document, a.figure);
+  y += "# Status digitised: verdicts on it are decided if the ground-class data is printed or digitised too.\n";
+  y += "schema: runsafe-edition/1\n";
+  y += fmt::format("id: {}\ntitle: {}\ndocument: {}\npublisher: {}\nyear: {}\n", a.id, q(a.title), q(a.document),
+                   q(a.publisher), a.year);
+  y += "status: digitised\n";
+  y += fmt::format("scope:\n  levels: [{}]\n  source: {}\n", levels, q(a.levels_source));
+  y += fmt::format("basis:\n  kind: standard\n");
+  y += fmt::format("plugin: {{name: {}, min_version: \"1.0.0\"}}\n", si ? "si-envelope" : "pv-table");
+  y += fmt::format("index: {}\n", a.index);
+  // The SI definition of the RSA editions (docs/authoring-editions.md); stated as an assumption.
+  y += "si_definition: {spectrum: PSV, damping: 0.05, t1_s: 0.1, t2_s: 2.5, step_s: 0.01,\n"
+       "                normalisation: per_range, rule: trapezoid}\n";
+  y += "structure: {damping: 0.05}\ncombination: max\n";
+  y += fmt::format("teq_range_s: [{}, {}]\n", teq.front(), teq.back());
+  const std::string clause = a.clause_limit.empty() ? a.document + ", clause not known" : a.clause_limit;
+  y += fmt::format("clauses:\n  response: {}\n  limit: {}\n  verdict: {}\n", q(fmt::format("{}: response {}", clause, a.index)),
+                   q(fmt::format("{}: {} ({})", clause, quantity, a.figure)),
+                   q(fmt::format("{}: running safety holds if {} <= {}", clause, a.index, quantity)));
+  y += fmt::format("limit:\n  teq_s: [{}]\n  values: [{}]\n  unit: cm/s\n  interpolation: linear\n  source: {}\n",
+                   numbers(teq), numbers(val), q(source));
+  y += "assumptions:\n";
+  y += "  - id: si-definition\n    text: \"the response index uses runsafe's RSA definition (PSV, h = 0.05, 0.1-2.5 s, "
+       "divided by 2.4 s, max over the design motions); check it against the standard's text\"\n"
+       "    alternatives: [\"edit si_definition and combination to the standard's definition\"]\n";
+  y += "  - id: interpolation\n    text: \"linear interpolation in T_eq between the digitised points\"\n"
+       "    alternatives: [\"log-log interpolation\", \"more digitised points\"]\n";
+  y += "provenance:\n";
+  y += fmt::format("  document: {}\n  figure: {}\n  method: {}\n  estimated_error: {}\n", q(a.document), q(a.figure),
+                   q(a.method), q(a.error));
+  if (!a.digitised_by.empty()) y += fmt::format("  digitised_by: {}\n", q(a.digitised_by));
+  y += fmt::format("  curve_file: {}\n  curve_sha256: {}\n  points: \"{}\"\n",
+                   q(std::filesystem::path(a.csv).filename().string()), sha256_file(a.csv), teq.size());
+
+  // Validated like any other edition: parsed by the strict loader and bound to its plugin, in a
+  // directory of its own, before the output file exists.
+  const std::filesystem::path out(a.out);
+  std::error_code ec;
+  if (std::filesystem::exists(out, ec) && !a.force)
+    throw Error(fmt::format("editions import: '{}' exists (give --force to replace it)", a.out));
+  const auto dir = std::filesystem::temp_directory_path() /
+                   fmt::format("runsafe-import-{}", std::hash<std::string>{}(a.out + y));
+  std::filesystem::create_directories(dir);
+  const auto probe = dir / (a.id + ".yaml");
+  write_text_file(probe.string(), y);
+  try {
+    EngineOptions o = a.engine.options();
+    o.provisions_dir = dir;
+    Engine engine(o);
+    engine.provision(a.id);
+  } catch (...) {
+    std::filesystem::remove_all(dir, ec);
+    throw;
+  }
+  std::filesystem::remove_all(dir, ec);
+  write_text_file(a.out, y);
+  fmt::print("wrote {}: edition {} ({} from {} points, T_eq {}–{} s, status digitised, levels {})\n", a.out, a.id,
+             quantity, teq.size(), teq.front(), teq.back(), levels);
+  return 0;
+}
 
 EditionCatalog catalog(const EngineArgs& a) {
   return EditionCatalog::load(a.provisions.empty() ? EditionCatalog::default_directory()
@@ -23,8 +166,8 @@ int list(const EditionsArgs& a) {
   const EditionCatalog c = catalog(a.engine);
   fmt::print("editions in {}\n", c.directory().string());
   for (const auto& e : c.editions())
-    fmt::print("{} {:<28} {:>5} {:>3} {:<14} {}\n", e.id == c.default_edition() ? "*" : " ", e.id,
-               e.year, to_string(e.index), e.plugin_name, e.title);
+    fmt::print("{} {:<28} {:>5} {:>3} {:<14} {:<13} {}\n", e.id == c.default_edition() ? "*" : " ", e.id,
+               e.year, to_string(e.index), e.plugin_name, to_string(e.status), e.title);
   if (!c.default_edition().empty()) fmt::print("(* default edition, from {})\n", c.defaults_file().filename().string());
   return 0;
 }
@@ -34,6 +177,12 @@ int show(const EditionsArgs& a) {
   const Edition& e = c.at(a.id);
   fmt::print("id           {}\ntitle        {}\ndocument     {}\npublisher    {}\nyear         {}\n", e.id,
              e.title, e.document, e.publisher, e.year);
+  std::string levels;
+  for (const auto& l : e.levels) levels += (levels.empty() ? "" : ", ") + l;
+  fmt::print("status       {}{}\nlevels       {} ({})\nbasis        {}{}{}\n", to_string(e.status),
+             design_grade(e.status) ? "" : " (verdicts on it are indicative)", levels, e.levels_source, e.basis_kind,
+             e.basis_vehicle.empty() ? std::string() : fmt::format("; vehicle: {}", e.basis_vehicle),
+             e.basis_criterion.empty() ? std::string() : fmt::format("; criterion: {}", e.basis_criterion));
   fmt::print("file         {}\nsha256       {}\n", e.file.string(), e.file_sha256);
   fmt::print("plugin       {} (>= {})\nindex        {}\n", e.plugin_name, e.plugin_min_version,
              to_string(e.index));
@@ -55,7 +204,7 @@ int show(const EditionsArgs& a) {
 
 const Registrar reg("editions", 22, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<EditionsArgs>();
-  auto* c = app.add_subcommand("editions", "List the editions or show one");
+  auto* c = app.add_subcommand("editions", "List the editions, show one, or import a digitised curve");
   c->require_subcommand(1);
   auto* l = c->add_subcommand("list", "List the editions (the default is starred)");
   auto* s = c->add_subcommand("show", "Show one edition: definition, limit data, assumptions");
@@ -64,6 +213,30 @@ const Registrar reg("editions", 22, [](CLI::App& app, int& exit_code) {
   args->engine.add(s);
   l->callback([args, &exit_code] { exit_code = list(*args); });
   s->callback([args, &exit_code] { exit_code = show(*args); });
+
+  auto ia = std::make_shared<ImportArgs>();
+  auto* im = c->add_subcommand("import", "Turn a digitised SI_L (or PV_L) curve (CSV: T_eq [s], value [cm/s]) and "
+                                         "its digitisation provenance into an edition file with status digitised "
+                                         "(validated like any other edition)");
+  im->add_option("curve", ia->csv, "CSV of the digitised points: T_eq [s], value [cm/s] (one header line allowed)")
+      ->required();
+  im->add_option("--out", ia->out, "Edition file to write (e.g. provisions/my-edition.yaml)")->required();
+  im->add_option("--id", ia->id, "Edition id ([a-z0-9._-]+)")->required();
+  im->add_option("--title", ia->title, "Edition title")->required();
+  im->add_option("--document", ia->document, "The printed document digitised (title, edition)")->required();
+  im->add_option("--year", ia->year, "Year of the document")->required();
+  im->add_option("--figure", ia->figure, "Figure or table digitised (e.g. 'Fig. 7.3.2')")->required();
+  im->add_option("--method", ia->method, "How it was digitised (tool, manual points, scan resolution)")->required();
+  im->add_option("--error", ia->error, "Estimated digitisation error (e.g. '±2 cm/s')")->required();
+  im->add_option("--levels-source", ia->levels_source, "Where the seismic levels of the check come from")->required();
+  im->add_option("--level", ia->levels, "Seismic level the edition applies to (repeatable; default L1)");
+  im->add_option("--index", ia->index, "SI (default) or PV")->check(CLI::IsMember({"SI", "PV"}));
+  im->add_option("--publisher", ia->publisher, "Publisher (default RTRI)");
+  im->add_option("--digitised-by", ia->digitised_by, "Who digitised it");
+  im->add_option("--clause", ia->clause_limit, "Clause reference of the limit (default: \"<document>, clause not known\")");
+  im->add_flag("--force", ia->force, "Replace an existing --out file");
+  ia->engine.add(im);
+  im->callback([ia, &exit_code] { exit_code = import_curve(*ia); });
 });
 
 }  // namespace

@@ -31,6 +31,7 @@ nlohmann::json level_json(const GroundLevel& l) {
   j["id"] = l.id;
   j["description"] = l.description;
   j["source"] = l.source;
+  j["status"] = to_string(l.status);
   j["formula"] = l.target.formula();
   j["damping"] = l.target.damping;
   j["max_corner_jump"] = l.target.max_corner_jump();
@@ -75,7 +76,7 @@ int list(const GroundsArgs& a) {
                    {"levels", g.level_ids()},
                    {"file", g.file.string()},
                    {"sha256", g.file_sha256},
-                   {"status", g.status}});
+                   {"status", to_string(g.status)}});
     std::cout << j.dump(2) << "\n";
     return 0;
   }
@@ -105,7 +106,7 @@ int show(const GroundsArgs& a) {
                         {"description", g.description},
                         {"standard", g.standard},
                         {"source", g.source},
-                        {"status", g.status},
+                        {"status", to_string(g.status)},
                         {"file", g.file.string()},
                         {"sha256", g.file_sha256}};
     j["levels"] = nlohmann::json::array();
@@ -115,7 +116,7 @@ int show(const GroundsArgs& a) {
   }
   std::cout << fmt::format("{} — {}\n{}\n", g.id, g.name, g.description);
   std::cout << fmt::format("standard: {}\nsource:   {}\nstatus:   {}\nfile:     {} (sha256 {})\n",
-                           g.standard, g.source, g.status, g.file.string(), g.file_sha256);
+                           g.standard, g.source, to_string(g.status), g.file.string(), g.file_sha256);
   for (const auto* l : lv) print_level(*l);
   return 0;
 }
@@ -125,9 +126,12 @@ const Registrar reg("grounds", 40, [](CLI::App& app, int& exit_code) {
   auto* c =
       app.add_subcommand("grounds", "Ground classes: target spectra, design motions, provenance");
   c->require_subcommand(1);
+  // One spelling across commands: --ground-dir, as in check, compare, nomogram, report, batch.
+  // It may stand before or after the subcommand (fallthrough).
   c->add_option(
-      "--grounds", args->dir,
+      "--ground-dir", args->dir,
       "directory of ground-class YAML files (default: $RUNSAFE_GROUND_DIR, else the shipped set)");
+  c->fallthrough();
   auto* l = c->add_subcommand("list", "list the ground classes and their levels");
   l->add_flag("--json", args->json, "print JSON");
   l->callback([args, &exit_code] { exit_code = list(*args); });
@@ -138,7 +142,7 @@ const Registrar reg("grounds", 40, [](CLI::App& app, int& exit_code) {
   s->callback([args, &exit_code] { exit_code = show(*args); });
   c->footer(
       "Examples:\n  runsafe grounds list\n  runsafe grounds show G3 --level L1\n"
-      "  runsafe grounds --grounds my_site/ show S1");
+      "  runsafe grounds show S1 --ground-dir my_site/");
 });
 
 }  // namespace

@@ -207,9 +207,12 @@ const Registrar reg("motions", 41, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<MotionsArgs>();
   auto* c = app.add_subcommand("motions", "Generate and check spectrum-compatible design motions");
   c->require_subcommand(1);
+  // One spelling across commands: --ground-dir, as in check, compare, nomogram, report, batch.
+  // It may stand before or after the subcommand (fallthrough).
   c->add_option(
-      "--grounds", args->dir,
+      "--ground-dir", args->dir,
       "directory of ground-class YAML files (default: $RUNSAFE_GROUND_DIR, else the shipped set)");
+  c->fallthrough();
   auto* g =
       c->add_subcommand("generate", "generate motions compatible with a class's target spectrum");
   g->add_option("--ground", args->ground, "ground class id")->required();

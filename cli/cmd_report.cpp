@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
 #include <iostream>
 
 #include "commands.hpp"
@@ -10,6 +13,7 @@
 #include "runsafe/nomogram.hpp"
 #include "runsafe/records.hpp"
 #include "runsafe/report.hpp"
+#include "runsafe/summary.hpp"
 #include "runsafe/units.hpp"
 
 namespace runsafe::cli {
@@ -20,18 +24,78 @@ namespace {
 
 struct ReportArgs {
   EngineArgs engine;
-  std::string trace, html, md, motion, motion_units, motion_format = "auto";
+  std::string trace, html, md, motion, motion_units, motion_format = "auto", lang = "en", title_file;
   std::vector<std::string> classes;
+  TitleBlock title;
   double motion_dt = 0.0;
   unsigned threads = 0;
+  int precision = 4;
   bool no_figure = false, no_verify = false, quiet = false;
 };
+
+// The title block from a small YAML file (keys as the options, e.g. `structure_id: VD-101`);
+// options given on the command line win.
+TitleBlock read_title_file(const std::string& file, TitleBlock given) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw InputError(file, 0, "cannot read the title-block file");
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0,
+                     "not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw InputError(file, 0, "expected a mapping of title-block fields");
+  const std::pair<const char*, std::string TitleBlock::*> keys[] = {
+      {"project", &TitleBlock::project},   {"structure_id", &TitleBlock::structure_id},
+      {"structure_name", &TitleBlock::structure_name}, {"engineer", &TitleBlock::engineer},
+      {"checker", &TitleBlock::checker},   {"date", &TitleBlock::date},
+      {"revision", &TitleBlock::revision}};
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    const std::string k = it->first.as<std::string>();
+    const YAML::Node v = it->second;
+    const auto line = static_cast<std::size_t>(it->first.Mark().line + 1);
+    const auto* hit = std::find_if(std::begin(keys), std::end(keys), [&](const auto& p) { return k == p.first; });
+    if (hit == std::end(keys))
+      throw InputError(file, line, fmt::format("{}: unknown key (expected project, structure_id, structure_name, "
+                                               "engineer, checker, date, revision)", k));
+    if (!v.IsScalar()) throw InputError(file, line, k + ": must be a text");
+    if ((given.*(hit->second)).empty()) given.*(hit->second) = v.Scalar();
+  }
+  return given;
+}
+
+std::optional<Motion> read_motion_option(const ReportArgs& a) {
+  if (a.motion.empty()) return std::nullopt;
+  RecordOptions ro;
+  ro.format = a.motion_format;
+  if (!a.motion_units.empty()) ro.unit = parse_accel_unit(a.motion_units);
+  if (a.motion_dt > 0.0) ro.dt = a.motion_dt;
+  return read_record(a.motion, ro);
+}
 
 int run(const ReportArgs& a) {
   if (a.html.empty() && a.md.empty()) throw Error("report: give --html FILE and/or --md FILE");
   const Trace t = read_trace_file(a.trace);
   Engine engine(a.engine.options());
   ReportContext ctx;
+  ctx.precision = a.precision;
+  ctx.lang = parse_language(a.lang);
+  ctx.title = a.title_file.empty() ? a.title : read_title_file(a.title_file, a.title);
+
+  // Replay first: what the page says on top depends on it.
+  if (!a.no_verify) {
+    try {
+      ctx.verify = verify_trace(engine, t, read_motion_option(a));
+    } catch (const std::exception& e) {
+      ctx.verify_error = fmt::format("replay not possible: {}", e.what());
+      if (t.request.user_motion && a.motion.empty()) ctx.verify_error += " (give the record with --motion)";
+    }
+  } else {
+    ctx.verify_error = "the report was made with --no-verify";
+  }
+  const bool self_consistent = trace_self_check(t).empty();
+  const bool reproduced = ctx.verify && ctx.verify->reproduced && self_consistent;
 
   // The figure: the trace's edition and level with the check point (computed with the data
   // installed now; the replay section says whether that data is the trace's).
@@ -43,14 +107,15 @@ int run(const ReportArgs& a) {
       o.level = t.request.level;
       o.ground_classes = a.classes;
       o.threads = a.threads;
-      if (t.status == "pass" || t.status == "fail") {
+      if ((t.status == "pass" || t.status == "fail") && self_consistent) {
         o.mark_teq = t.request.teq_s;
         o.mark_value = t.response;
-        o.mark_label = t.request.user_motion ? "this check (user motion)"
+        o.mark_label = t.request.user_motion ? "this check (site record)"
                                              : fmt::format("this check ({} {})", t.request.ground_class,
                                                            t.request.level);
       } else {
-        ctx.figure_notes.push_back(fmt::format("No check point: the verdict is {} ({}).", t.status, t.message));
+        ctx.figure_notes.push_back(fmt::format("No check point: the verdict is {} ({}).", t.status,
+                                               self_consistent ? t.message : trace_self_check(t)));
       }
       const Nomogram n = build_nomogram(engine, o);
       ctx.figure_svg = nomogram_svg(n);
@@ -59,21 +124,6 @@ int run(const ReportArgs& a) {
           "report was made; the point is the trace's recorded response.");
     } catch (const std::exception& e) {
       ctx.figure_notes.push_back(fmt::format("No figure: {}", e.what()));
-    }
-  }
-  if (!a.no_verify) {
-    try {
-      std::optional<Motion> motion;
-      if (!a.motion.empty()) {
-        RecordOptions ro;
-        ro.format = a.motion_format;
-        if (!a.motion_units.empty()) ro.unit = parse_accel_unit(a.motion_units);
-        if (a.motion_dt > 0.0) ro.dt = a.motion_dt;
-        motion = read_record(a.motion, ro);
-      }
-      ctx.verify = verify_trace(engine, t, std::move(motion));
-    } catch (const std::exception& e) {
-      ctx.figure_notes.push_back(fmt::format("Replay not possible: {}", e.what()));
     }
   }
   if (!a.html.empty()) write_text_file(a.html, report_html(t, ctx));
@@ -86,23 +136,29 @@ int run(const ReportArgs& a) {
     }
     write_text_file(a.md, report_markdown(t, ctx));
   }
+  const bool not_reproduced = !reproduced && (ctx.verify || !self_consistent);
   if (!a.quiet) {
-    std::cerr << fmt::format("report: verdict {}{}\n", t.status,
-                             ctx.verify ? (ctx.verify->reproduced ? ", replay reproduced"
-                                                                  : fmt::format(", replay NOT reproduced ({} differences)",
-                                                                                ctx.verify->differences.size()))
-                                        : "");
+    if (not_reproduced)
+      std::cerr << fmt::format("report: NOT REPRODUCED: {}; the report shows no verdict\n",
+                               ctx.verify && !ctx.verify->root_cause.empty() ? ctx.verify->root_cause
+                                                                             : trace_self_check(t));
+    else if (!reproduced)
+      std::cerr << fmt::format("report: recorded verdict {}, NOT VERIFIED ({})\n", verdict_headline(t), ctx.verify_error);
+    else
+      std::cerr << fmt::format("report: verdict {}, replay reproduced\n", verdict_headline(t));
     for (const auto& n : ctx.figure_notes)
-      if (n.rfind("No ", 0) == 0 || n.rfind("Replay", 0) == 0) std::cerr << "  note: " << n << "\n";
+      if (n.rfind("No ", 0) == 0) std::cerr << "  note: " << n << "\n";
   }
-  return 0;
+  // A report of a trace that does not reproduce is not a report of a verdict.
+  return not_reproduced ? 1 : 0;
 }
 
 const Registrar reg("report", 70, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ReportArgs>();
   auto* c = app.add_subcommand(
-      "report", "Audit report of a trace: self-contained HTML and/or Markdown with the nomogram, the "
-                "steps, values and hashes, and the replay result (exit 0 written, 3 error)");
+      "report", "Audit report of a trace: replays it, then writes self-contained HTML and/or Markdown with "
+                "the title block, the verdict, the nomogram, the steps, values and hashes (exit 0 written, 1 "
+                "written but the trace does not reproduce: no verdict shown, 3 error)");
   c->add_option("trace", args->trace, "Trace JSON written by `runsafe check --json`")->required();
   c->add_option("--html", args->html, "Write the HTML report to FILE ('-' = stdout)");
   c->add_option("--md", args->md, "Write the Markdown report to FILE (the figure goes to FILE's stem "
@@ -115,6 +171,19 @@ const Registrar reg("report", 70, [](CLI::App& app, int& exit_code) {
   c->add_option("--threads", args->threads, "Worker threads for the figure (default: all cores)");
   c->add_flag("--no-figure", args->no_figure, "Leave the nomogram out (faster)");
   c->add_flag("--no-verify", args->no_verify, "Leave the replay section out");
+  c->add_option("--project", args->title.project, "Title block: project");
+  c->add_option("--structure-id", args->title.structure_id, "Title block: structure id (e.g. VD-101)");
+  c->add_option("--structure-name", args->title.structure_name, "Title block: structure name");
+  c->add_option("--engineer", args->title.engineer, "Title block: engineer");
+  c->add_option("--checker", args->title.checker, "Title block: checker");
+  c->add_option("--date", args->title.date, "Title block: date (as it should be printed)");
+  c->add_option("--revision", args->title.revision, "Title block: revision");
+  c->add_option("--title-block", args->title_file, "Title block from a YAML file (keys project, structure_id, "
+                                                   "structure_name, engineer, checker, date, revision; options win)");
+  c->add_option("--precision", args->precision, "Significant digits of displayed numbers (default 4; the "
+                                               "trace keeps full precision)")
+      ->check(CLI::Range(1, 17));
+  c->add_option("--lang", args->lang, "Language of the report: en (default) or ja")->check(CLI::IsMember({"en", "ja"}));
   c->add_flag("-q,--quiet", args->quiet, "No summary on stderr");
   args->engine.add(c);
   c->callback([args, &exit_code] { exit_code = run(*args); });

@@ -126,11 +126,13 @@ int run(const SpectrumArgs& a) {
 const Registrar reg("spectrum", 10, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<SpectrumArgs>();
   auto* c = app.add_subcommand("spectrum", "PGA, PGV and SI of a record (or the built-in demo motion)");
-  c->add_option("file", args->file, "record file (plain text/CSV: t,a or one column with --dt); "
+  c->add_option("file", args->file, "record file (plain text/CSV: t,a or one column with --motion-dt); "
                                     "omit for the built-in demo motion");
-  c->add_option("--format", args->format, "record format (auto, plain, ...)")->capture_default_str();
-  c->add_option("--units", args->units, "acceleration unit of a plain file: gal, m/s2, g (default gal)");
-  auto* dt_opt = c->add_option("--dt", args->dt, "time step of a one-column file [s]");
+  // The same spellings as check/verify/report (--motion-*); the short forms stay accepted.
+  c->add_option("--motion-format,--format", args->format, "record format (auto, plain, ...)")->capture_default_str();
+  c->add_option("--motion-units,--units", args->units,
+                "acceleration unit of a file that states none: gal, m/s2, g (no default)");
+  auto* dt_opt = c->add_option("--motion-dt,--dt", args->dt, "time step of a one-column file [s]");
   c->add_option("--column", args->column, "0-based acceleration column of a plain file");
   c->add_option("--component", args->component, "component of a multi-component file (NS, EW, UD)");
   c->add_flag("--json", args->json, "print JSON with units and each SI's definition");
@@ -146,8 +148,8 @@ const Registrar reg("spectrum", 10, [](CLI::App& app, int& exit_code) {
   c->footer(
       "Examples:\n"
       "  runsafe spectrum                                  # built-in demo motion\n"
-      "  runsafe spectrum kob.ns --units gal --json\n"
-      "  runsafe spectrum acc.txt --dt 0.01 --units g --csv spectrum.csv\n"
+      "  runsafe spectrum kob.ns --motion-units gal --json\n"
+      "  runsafe spectrum acc.txt --motion-dt 0.01 --motion-units g --csv spectrum.csv\n"
       "  runsafe spectrum rec.csv --si-kind SV --si-damping 0.2 --si-norm range");
   c->callback([args, dt_opt, &exit_code] {
     args->dt_given = dt_opt->count() > 0;

@@ -10,6 +10,7 @@
 #include "engine_options.hpp"
 #include "runsafe/records.hpp"
 #include "runsafe/report.hpp"
+#include "runsafe/summary.hpp"
 #include "runsafe/units.hpp"
 
 namespace runsafe::cli {
@@ -35,7 +36,7 @@ struct VerifyArgs {
   EngineArgs engine;
   std::string trace, motion, motion_units, motion_format = "auto", json;
   double motion_dt = 0.0;
-  bool quiet = false;
+  bool quiet = false, detail = false;
 };
 
 int run(const VerifyArgs& a) {
@@ -53,16 +54,17 @@ int run(const VerifyArgs& a) {
   if (!a.json.empty()) write_text_file(a.json, to_json(r.replay));
   if (r.reproduced) {
     if (!a.quiet)
-      fmt::print("reproduced: {} ({} = {} {}, limit {} {}), {} steps, {} data files, every value and "
-                 "hash identical\n",
-                 r.replay.status, r.replay.index, r.replay.response, r.replay.unit, r.replay.limit,
-                 r.replay.unit, r.replay.steps.size(), r.replay.data_files.size());
+      fmt::print("reproduced: {} ({}), {}, {}, every value and hash identical\n", verdict_headline(r.replay),
+                 verdict_comparison(r.replay), plural(r.replay.steps.size(), "step"),
+                 plural(r.replay.data_files.size(), "data file"));
     return 0;
   }
   if (!a.quiet) {
-    fmt::print("NOT reproduced: {} difference(s) (recorded verdict {}, now {})\n", r.differences.size(),
-               recorded.status, r.replay.status);
-    for (const auto& d : r.differences) fmt::print("  - {}\n", d.describe());
+    // The root cause first, in words; then the consequences, numbered as in the report.
+    fmt::print("NOT reproduced: {}\n", r.root_cause);
+    fmt::print("  recorded verdict {}, replayed now {}; {}:\n", recorded.status, r.replay.status,
+               plural(r.differences.size(), "difference"));
+    for (const auto& d : r.differences) fmt::print("  - {}\n", d.describe(a.detail));
     if (r.replay.status == "error") fmt::print("  replay error: {}\n", r.replay.message);
   }
   return 1;
@@ -79,6 +81,8 @@ const Registrar reg("verify", 80, [](CLI::App& app, int& exit_code) {
   c->add_option("--motion-units", args->motion_units, "Units of a plain-text --motion (gal, g, m/s2)");
   c->add_option("--motion-dt", args->motion_dt, "Time step of a one-column plain-text --motion [s]");
   c->add_option("--json", args->json, "Write the replayed trace to FILE ('-' = stdout)");
+  c->add_flag("--detail", args->detail, "Also show each numeric difference bit by bit (absolute "
+                                        "difference, units in the last place, IEEE-754 bits)");
   c->add_flag("-q,--quiet", args->quiet, "No output; the exit code tells");
   args->engine.add(c);
   c->callback([args, &exit_code] { exit_code = run(*args); });

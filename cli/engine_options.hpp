@@ -2,6 +2,7 @@
 // Options shared by the assessment commands (check, compare, editions, plugins): where the engine
 // finds its plugins and data, plus small output helpers.
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -41,6 +42,28 @@ struct EngineArgs {
     return o;
   }
 };
+
+/// The CLI's own hint for a kernel message (kernel messages never name command-line options):
+/// e.g. a record without a unit → "give --motion-units gal, g or m/s2". Empty when none applies.
+inline std::string cli_hint(const std::string& message) {
+  if (message.find("states no unit") != std::string::npos)
+    return "give the record's unit with --motion-units gal, --motion-units g or --motion-units m/s2";
+  if (message.find("time step must be given") != std::string::npos)
+    return "give the time step with --motion-dt SECONDS";
+  if (message.find("ground-class directory") != std::string::npos) return "give the directory with --ground-dir DIR";
+  if (message.find("rise, strong-motion and decay") != std::string::npos) return "give --rise, --strong and --decay";
+  if (message.find("a motion is only given for traces of a user motion") != std::string::npos)
+    return "leave out --motion";
+  if (message.find("pass that motion to replay it") != std::string::npos) return "give the record with --motion FILE";
+  return {};
+}
+
+/// "runsafe: error: <message>" plus the CLI's hint, as printed on stderr.
+inline std::string error_line(const std::string& message) {
+  const std::string hint = cli_hint(message);
+  return hint.empty() ? fmt::format("runsafe: error: {}\n", message)
+                      : fmt::format("runsafe: error: {}\n  hint: {}\n", message, hint);
+}
 
 /// Writes `text` to `file` via a temporary file and a rename (nothing half-written); "-" = stdout.
 inline void write_text_file(const std::string& file, const std::string& text) {

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "engine_options.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/version.hpp"
 
@@ -30,7 +31,7 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 64;  // usage errors: 64 (EX_USAGE), distinct from verdict codes
   } catch (const runsafe::Error& e) {
-    std::cerr << "runsafe: error: " << e.what() << "\n";
+    std::cerr << error_line(e.what());
     return 3;
   } catch (const std::exception& e) {
     std::cerr << "runsafe: internal error: " << e.what() << "\n";

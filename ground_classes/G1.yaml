@@ -7,7 +7,7 @@ name: 'Ground class G1'
 description: 'Ground class G1 of the 2012 Seismic Design standard (spectra only). The class definition (T_g band) is not part of this file; the only description available to this project is an unverified recollection (bedrock (Vs about 400 m/s or more); domain-facts.md §4.3, tagged [U]) - consult the standard to classify a site.'
 standard: 'RTRI (ed.), Design Standards for Railway Structures and Commentary (Seismic Design), 2012 edition (H24 耐震標準), Maruzen, Sept. 2012, ISBN 978-4-621-08587-5; notified by MLIT July 2012'
 source: 'Third-party transcription: VB.NET class CalculationCase (functions GetL1地震動, GetL22地震動) of a public Japanese RC-viaduct checking program, repository not identified; its comments cite H24 耐震標準 付属表 7.7.1 (p.271), 付属図 7.9.3 (p.278), 解説図 6.4.6 (p.47). Recorded in ../shared/reference/domain-facts.md §4.1 (confidence M; the branches are continuous, which supports the transcription).'
-status: unverified against the printed standard
+status: transcribed-unverified   # closed list: docs/ground-classes.md
 levels:
   - id: L1
     description: 'Level 1 design seismic motion (L1): elastic acceleration response spectrum'

@@ -8,6 +8,14 @@ title: "Sinusoidal-wave SI limit (reconstruction of the old method, not the prin
 document: "Design Standards for Railway Structures and Commentary (Seismic Design)"
 publisher: "Railway Technical Research Institute (RTRI)"
 year: 1999
+status: reconstructed
+scope:
+  levels: [L1]
+  source: "seed paper (Luo 2008) §4: the nomogram's response-SI curves are computed with the L1 design motions of each ground class; JSCE Proc. Earthquake Eng. vol. 28 p. 131: railway structures are checked for running safety during L1 earthquakes (L1地震時); no source found extends the check to L2"
+basis:
+  kind: standard
+  vehicle: "rigid body on its wheels, h_g* 1.5 m, b 0.75 m (assumptions, see limit:)"
+  criterion: "rocking/overturning threshold of a crest sinusoid (seed paper Eq. 2.4)"
 plugin: {name: si-sinusoid, min_version: "1.0.0"}
 index: SI
 si_definition: {spectrum: PSV, damping: 0.05, t1_s: 0.1, t2_s: 2.5, step_s: 0.01,
@@ -16,9 +24,9 @@ structure: {damping: 0.05}
 combination: max
 teq_range_s: [0.1, 2.5]
 clauses:
-  response: "Seismic Design (1999), clause TBD: response SI of the structure crest (seed paper §2.2)"
-  limit: "Seismic Design (1999), clause TBD: sinusoidal-wave SI limit (reconstructed, seed paper §2.1 Eq. 2.4)"
-  verdict: "Seismic Design (1999), clause TBD: running safety holds if SI <= SI_L"
+  response: "Seismic Design (1999), clause not known: response SI of the structure crest (seed paper §2.2)"
+  limit: "Seismic Design (1999), clause not known: sinusoidal-wave SI limit (reconstructed, seed paper §2.1 Eq. 2.4)"
+  verdict: "Seismic Design (1999), clause not known: running safety holds if SI <= SI_L"
 limit:
   gravity: {value: 9.80665, unit: m/s^2, status: sourced,
             source: "standard acceleration of gravity (3rd CGPM, 1901)"}

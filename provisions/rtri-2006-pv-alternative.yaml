@@ -8,6 +8,14 @@ title: "PV_L alternative index derived by runsafe: rigid-rocking vehicle, motion
 document: "Design Standards for Railway Structures and Commentary (Displacement Limits)"
 publisher: "Railway Technical Research Institute (RTRI)"
 year: 2006
+status: derived
+scope:
+  levels: [L1]
+  source: "seed paper (Luo 2008) §4: the nomogram's response-SI curves are computed with the L1 design motions of each ground class; JSCE Proc. Earthquake Eng. vol. 28 p. 131: railway structures are checked for running safety during L1 earthquakes (L1地震時); no source found extends the check to L2"
+basis:
+  kind: index-study
+  vehicle: "rigid-rocking 1.0.0, h_g* 1.875 m, b 0.75 m"
+  criterion: "wheel lift 25 mm (rigid-rocking lift limit)"
 plugin: {name: pv-table, min_version: "1.0.0"}
 index: PV
 si_definition: {spectrum: PSV, damping: 0.05, t1_s: 0.1, t2_s: 2.5, step_s: 0.01,
@@ -16,9 +24,9 @@ structure: {damping: 0.05}
 combination: max
 teq_range_s: [0.1, 2.5]
 clauses:
-  response: "Displacement Limits (2006), clause TBD: response PV of the structure crest"
-  limit: "Displacement Limits (2006), clause TBD: PV_L (derived by runsafe, not the printed curve)"
-  verdict: "Displacement Limits (2006), clause TBD: running safety holds if PV <= PV_L"
+  response: "Displacement Limits (2006), clause not known: response PV of the structure crest"
+  limit: "Displacement Limits (2006), clause not known: PV_L (derived by runsafe, not the printed curve)"
+  verdict: "Displacement Limits (2006), clause not known: running safety holds if PV <= PV_L"
 limit:
   teq_s: [0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95, 1, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3, 1.35, 1.4, 1.45, 1.5, 1.55, 1.6, 1.65, 1.7, 1.75, 1.8, 1.85, 1.9, 1.95, 2, 2.05, 2.1, 2.15, 2.2, 2.25, 2.3, 2.35, 2.4, 2.45, 2.5]
   values: [47.1668, 42.3935, 42.6886, 42.8304, 39.759, 29.4857, 33.7891, 35.163, 40.1274, 37.0983, 42.0227, 45.6495, 50.1117, 54.8605, 54.5387, 60.8484, 67.2717, 69.8832, 72.8845, 75.8223, 77.2414, 76.1814, 83.3968, 90.4576, 94.4643, 96.3841, 95.1978, 99.2328, 106.247, 111.948, 116.173, 117.238, 117.126, 116.048, 118.812, 119.64, 124.397, 135.639, 136.578, 139.669, 139.501, 149.686, 151.343, 151.535, 153.998, 155.819, 155.649, 159.581, 158.829]

@@ -8,6 +8,14 @@ title: "SI_L envelope (2006 Displacement Limits method) derived by runsafe: rigi
 document: "Design Standards for Railway Structures and Commentary (Displacement Limits)"
 publisher: "Railway Technical Research Institute (RTRI)"
 year: 2006
+status: derived
+scope:
+  levels: [L1]
+  source: "seed paper (Luo 2008) §4: the nomogram's response-SI curves are computed with the L1 design motions of each ground class; JSCE Proc. Earthquake Eng. vol. 28 p. 131: railway structures are checked for running safety during L1 earthquakes (L1地震時); no source found extends the check to L2"
+basis:
+  kind: standard
+  vehicle: "rigid-rocking 1.0.0, h_g* 1.875 m, b 0.75 m"
+  criterion: "wheel lift 25 mm (rigid-rocking lift limit)"
 plugin: {name: si-envelope, min_version: "1.0.0"}
 index: SI
 si_definition: {spectrum: PSV, damping: 0.05, t1_s: 0.1, t2_s: 2.5, step_s: 0.01,
@@ -16,9 +24,9 @@ structure: {damping: 0.05}
 combination: max
 teq_range_s: [0.1, 2.5]
 clauses:
-  response: "Displacement Limits (2006), clause TBD: response SI of the structure crest"
-  limit: "Displacement Limits (2006), clause TBD: SI_L (derived by runsafe, not the printed curve)"
-  verdict: "Displacement Limits (2006), clause TBD: running safety holds if SI <= SI_L"
+  response: "Displacement Limits (2006), clause not known: response SI of the structure crest"
+  limit: "Displacement Limits (2006), clause not known: SI_L (derived by runsafe, not the printed curve)"
+  verdict: "Displacement Limits (2006), clause not known: running safety holds if SI <= SI_L"
 limit:
   teq_s: [0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95, 1, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3, 1.35, 1.4, 1.45, 1.5, 1.55, 1.6, 1.65, 1.7, 1.75, 1.8, 1.85, 1.9, 1.95, 2, 2.05, 2.1, 2.15, 2.2, 2.25, 2.3, 2.35, 2.4, 2.45, 2.5]
   values: [58.1907, 61.4518, 55.7789, 49.0747, 44.902, 28.5576, 33.9761, 48.4785, 53.2219, 53.7208, 71.3503, 72.5856, 76.1125, 86.5601, 87.0742, 97.1859, 107.88, 114.424, 117.75, 123.366, 138.192, 156.667, 171.692, 175.895, 173.038, 177.176, 186.707, 193.262, 195.876, 202.568, 206.397, 210.757, 220.007, 232.828, 251.722, 265.031, 270.79, 269.534, 262.8, 259.55, 265.159, 275.653, 265.827, 252.192, 244.053, 237.557, 232.111, 228.616, 224.266]

@@ -32,6 +32,7 @@ AccelUnit parse_accel_unit(std::string_view text) {
 Motion::Motion(std::vector<double> samples, double dt, AccelUnit unit, double t0,
                Provenance provenance)
     : a_(std::move(samples)), dt_(dt), t0_(t0), prov_(std::move(provenance)) {
+  if (prov_.unit.empty()) prov_.unit = std::string(unit_name(unit));
   const std::string where = prov_.source.empty() ? std::string("motion") : prov_.source;
   if (!std::isfinite(dt) || dt <= 0.0)
     throw Error(fmt::format("{}: time step dt must be a finite number > 0, got {}", where, dt));
@@ -58,6 +59,20 @@ double Motion::pga() const noexcept {
   double m = 0.0;
   for (double x : a_) m = std::max(m, std::abs(x));
   return m;
+}
+
+std::string pga_plausibility_warning(const Motion& m, const std::string& label) {
+  const double pga_gal = m.pga() * 100.0;
+  if (pga_gal >= kPlausiblePgaMinGal && pga_gal <= kPlausiblePgaMaxGal) return {};
+  const auto& p = m.provenance();
+  const std::string who = label.empty() ? (p.source.empty() ? std::string("the motion") : p.source) : label;
+  const std::string origin = p.unit_origin == "header"   ? "stated in the file"
+                             : p.unit_origin == "option" ? "given by the caller"
+                                                         : "of the motion";
+  return fmt::format("PGA {:.4g} gal of {} is outside the plausible range of a design check ({:g}-{:g} gal): "
+                     "check its unit (values read as {}, {})",
+                     pga_gal, who, kPlausiblePgaMinGal, kPlausiblePgaMaxGal, p.unit.empty() ? "m/s2" : p.unit,
+                     origin);
 }
 
 }  // namespace runsafe

@@ -110,7 +110,7 @@ Motion parse_plain_text(const std::string& text, const std::string& name,
       first_line = lineno;
       if (ncols > 2 && options.column < 0 && !options.dt)
         throw InputError(name, lineno,
-                         fmt::format("{} columns: expected 1 (acceleration, with --dt) or 2 (time, "
+                         fmt::format("{} columns: expected 1 (acceleration, with a given time step) or 2 (time, "
                                      "acceleration); choose the column explicitly",
                                      ncols));
     }
@@ -142,7 +142,7 @@ Motion parse_plain_text(const std::string& text, const std::string& name,
     }
   } else {
     if (!options.dt)
-      throw InputError(name, 0, "one-column record: the time step must be given (--dt)");
+      throw InputError(name, 0, "one-column record: the time step must be given");
     dt = *options.dt;
   }
   Provenance p;
@@ -154,7 +154,12 @@ Motion parse_plain_text(const std::string& text, const std::string& name,
                                        unit_name(unit), comment_unit_line)
                          : fmt::format("values in {}{}", unit_name(unit),
                                        options.detect_unit ? " (default; no unit in the file)" : "");
-  return Motion(std::move(a), dt, unit, t0, std::move(p));
+  Motion m(std::move(a), dt, unit, t0, std::move(p));  // validates dt and the samples first
+  if (!comment_unit && options.detect_unit && options.unit_required)
+    throw InputError(name, 0,
+                     "the file states no unit of its values (no header comment such as "
+                     "\"# t [s], acc [gal]\"); give the unit: gal, m/s2 or g");
+  return m;
 }
 
 Motion read_plain_text(const std::filesystem::path& file, const PlainTextOptions& options) {

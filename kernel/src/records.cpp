@@ -22,8 +22,10 @@ struct Reader {
 
 Motion parse_plain(std::string_view bytes, const std::string& name, const RecordOptions& options) {
   PlainTextOptions o;
+  // No silent default: a file that states no unit needs one from the caller.
   o.unit = options.unit.value_or(AccelUnit::gal);
   o.detect_unit = !options.unit.has_value();
+  o.unit_required = true;
   o.dt = options.dt;
   o.column = options.column;
   return parse_plain_text(std::string(bytes), name, o);
@@ -131,6 +133,10 @@ Motion parse_record(std::string_view bytes, std::string_view name_view, const Re
     if (fmt_name != r.name) continue;
     Motion m = r.parse(bytes, name, options);
     if (!component_from_caller(m, fmt_name, options)) check_component(m, fmt_name, options, name);
+    // Formats that carry their unit use it (a different requested unit is refused by the reader);
+    // plain and eqsig files take the caller's when given.
+    const bool caller_unit = (fmt_name == "plain" || fmt_name == "eqsig-txt") && options.unit.has_value();
+    m.provenance().unit_origin = caller_unit ? "option" : "header";
     return m;
   }
   throw Error(fmt::format("{}: unknown record format '{}' (supported: auto, {})", name, fmt_name,

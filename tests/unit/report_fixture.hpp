@@ -55,7 +55,7 @@ inline Motion synthetic_motion(double pga, double f0, double dt = 0.01, std::siz
     peak = std::max(peak, std::fabs(a[i]));
   }
   for (auto& v : a) v *= pga / peak;
-  return Motion(a, dt, AccelUnit::gal, 0.0, Provenance{"synthetic test motion", "test", "", "", "", "", ""});
+  return Motion(a, dt, AccelUnit::gal, 0.0, Provenance{"synthetic test motion", "test", "", "", "", "", "", "gal", ""});
 }
 
 // Writes <dir>/<id>.yaml with an L1 level of three synthetic motions; returns nothing.
@@ -77,7 +77,7 @@ name: 'Test class {0}'
 description: 'test fixture (synthetic), not a design ground class'
 standard: 'none (test fixture)'
 source: 'runsafe tests/unit/report_fixture.hpp'
-status: test fixture
+status: fixture
 levels:
   - id: L1
     description: 'test level'

@@ -140,17 +140,22 @@ TEST_CASE("batch rows with a motion file", "[batch]") {
   const auto gal = m.samples_in(AccelUnit::gal);
   for (std::size_t i = 0; i < gal.size(); ++i) rec += fmt::format("{:.4f} {:.6f}\n", 0.01 * static_cast<double>(i), gal[i]);
   test::write_file(fx.root / "site.txt", rec);
-  test::write_file(fx.root / "s.csv", "id,T_eq,ground_class,level,edition,motion\nA,0.8,,,,site.txt\nB,0.9,,,,nope.txt\n");
+  test::write_file(fx.root / "s.csv",
+                   "id,T_eq,ground_class,level,edition,motion,motion_units\nA,0.8,,,,site.txt,gal\nB,0.9,,,,nope.txt,gal\n"
+                   "C,0.8,,,,site.txt,\n");
   Engine engine(fx.options());
   BatchRunner runner(engine);
   std::vector<BatchResult> rs;
   runner.run(read_batch_csv(fx.root / "s.csv"), [&](const BatchResult& r) { rs.push_back(r); });
-  REQUIRE(rs.size() == 2);
+  REQUIRE(rs.size() == 3);
   INFO(rs[0].entry->verdict.message);
   CHECK((rs[0].status == "pass" || rs[0].status == "fail"));
   CHECK(rs[0].entry->verdict.trace.request.user_motion);
   CHECK(rs[1].status == "error");
   CHECK(rs[1].entry->verdict.message.find("nope.txt") != std::string::npos);
+  // No silent unit: the same file without motion_units is an error row naming the choices.
+  CHECK(rs[2].status == "error");
+  CHECK(rs[2].entry->verdict.message.find("states no unit") != std::string::npos);
 }
 
 TEST_CASE("runsafe batch: outputs, messages with line numbers, exit code", "[batch][cli]") {
@@ -183,4 +188,38 @@ TEST_CASE("runsafe batch: outputs, messages with line numbers, exit code", "[bat
   test::write_file(fx.root / "ok.csv", "id,T_eq,ground_class,level,edition\nA,0.05,G3,L1,rtri-1999-si-sinusoid\n");
   r = test::run(fmt::format("{} batch '{}' {} -q", test::cli(), (fx.root / "ok.csv").string(), fx.cli_data()));
   CHECK(r.code == 2);  // only a not-applicable row
+}
+
+TEST_CASE("batch: extra columns carried, ids matched case-insensitively with a note, error rows echoed",
+          "[batch][cli]") {
+  Fixture fx;
+  test::write_file(fx.root / "v.csv",
+                   "id,name,T_eq,ground_class,level,edition,remark\n"
+                   "VD-101,\"Sakura, P1-P4\",0.8,G3,L1,,first\n"
+                   "VD-109,Nara Girder 2,1.1,g3,l1,,lower case\n"
+                   "VD-111,Osaka Viaduct,0.9,G6,L1,,unknown class\n"
+                   "VD-120,Short row,0.8\n");
+  const auto csv = fx.root / "out.csv", jsonl = fx.root / "out.jsonl";
+  const auto r = test::run(fmt::format("{} batch '{}' {} --out-csv '{}' --out-jsonl '{}'", test::cli(),
+                                       (fx.root / "v.csv").string(), fx.cli_data(), csv.string(), jsonl.string()));
+  INFO(r.out);
+  // Error rows are echoed on stderr like invalid rows.
+  CHECK(r.out.find("v.csv:4: error row 'VD-111': ") != std::string::npos);
+  CHECK(r.out.find("v.csv:5: invalid row 'VD-120'") != std::string::npos);
+  const std::string out = test::read_file(csv);
+  INFO(out);
+  CHECK(out.substr(0, out.find('\n')).find(",note,name,remark") != std::string::npos);
+  CHECK(out.find(",\"Sakura, P1-P4\",first\n") != std::string::npos);
+  CHECK(out.find("ground class 'g3' read as G3; level 'l1' read as L1,Nara Girder 2,lower case") != std::string::npos);
+  CHECK(out.find(",Short row,\n") == std::string::npos);  // a short row cannot be split into columns
+  // Messages name data files relative to the data directory, never the absolute install path.
+  CHECK(out.find(fx.ground.string()) == std::string::npos);
+  CHECK(out.find("the ground-class directory") != std::string::npos);
+  const std::string jl = test::read_file(jsonl);
+  const auto first = nlohmann::json::parse(jl.substr(0, jl.find('\n')));
+  CHECK(first.at("columns").at("name") == "Sakura, P1-P4");
+  CHECK(first.at("indicative") == true);
+  const auto second = nlohmann::json::parse(jl.substr(jl.find('\n') + 1, jl.find('\n', jl.find('\n') + 1) - jl.find('\n') - 1));
+  CHECK((second.at("status") == "pass" || second.at("status") == "fail"));
+  CHECK(second.at("note") == "ground class 'g3' read as G3; level 'l1' read as L1");
 }

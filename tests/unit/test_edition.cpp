@@ -144,6 +144,17 @@ TEST_CASE("validation names file, line and field") {
     CHECK_THAT(error_of(replace(good, "alternatives: [\"none\"]", "alternatives: []")),
                Catch::Contains("assumptions[0].alternatives"));
   }
+  SECTION("data status: required, from the closed list") {
+    CHECK_THAT(error_of(replace(good, "status: fixture\n", "")), Catch::Contains("status: missing"));
+    CHECK_THAT(error_of(replace(good, "status: fixture", "status: official")),
+               Catch::Contains("status: must be one of printed, digitised, transcribed-unverified, "
+                               "reconstructed, derived, fixture, got 'official'"));
+  }
+  SECTION("scope: levels and their source are required") {
+    CHECK_THAT(error_of(replace(good, "levels: [L1]", "levels: []")), Catch::Contains("scope.levels: must be a non-empty list"));
+    CHECK_THAT(error_of(replace(good, "levels: [L1]", "levels: [L2]")), Catch::Contains("'L2' is ambiguous"));
+    CHECK_THAT(error_of(replace(good, "  source: \"test fixture\"\n", "")), Catch::Contains("scope.source: missing"));
+  }
   SECTION("wrong schema") {
     CHECK_THAT(error_of(replace(good, "runsafe-edition/1", "runsafe-edition/2")),
                Catch::Contains("schema: must be 'runsafe-edition/1'"));

@@ -286,3 +286,78 @@ TEST_CASE("the shipped sinusoid reconstruction flags its assumed vehicle paramet
     for (const auto& w : s.warnings) warned = warned || w.find("assumption") != std::string::npos;
   CHECK(warned);  // the vehicle parameters are assumptions and the trace says so
 }
+
+TEST_CASE("scope: a level the edition does not apply to is not applicable, with the reason") {
+  Engine engine(options());
+  AssessmentRequest r = class_request("fixture-si-envelope", 0.8);
+  r.level = "L2-II";
+  const Verdict v = engine.assess(r);
+  CHECK(v.status == VerdictStatus::not_applicable);
+  CHECK_THAT(v.message, Catch::Contains("level L2-II is outside the scope of fixture-si-envelope") &&
+                            Catch::Contains("applies to L1 only"));
+  CHECK(v.trace.edition_levels == std::vector<std::string>{"L1"});
+  // The shipped editions are L1-only, with the source of that choice in the file.
+  const EditionCatalog shipped = EditionCatalog::load(kProvisions);
+  for (const auto& e : shipped.editions()) {
+    INFO(e.id);
+    CHECK(e.levels == std::vector<std::string>{"L1"});
+    CHECK_THAT(e.levels_source, Catch::Contains("L1"));
+  }
+}
+
+TEST_CASE("data status: a verdict on anything but printed or digitised data is indicative, in words") {
+  Engine engine(options());
+  const Verdict v = engine.assess(class_request("fixture-si-envelope", 0.8));
+  REQUIRE((v.status == VerdictStatus::pass || v.status == VerdictStatus::fail));
+  CHECK(v.indicative);
+  CHECK(v.trace.indicative);
+  CHECK(v.trace.edition_status == "fixture");
+  CHECK(v.trace.ground_status == "fixture");
+  REQUIRE(v.indicative_reasons.size() == 2);
+  CHECK(v.indicative_reasons[0] == "limit is test data, not design data");
+  CHECK_THAT(v.indicative_reasons[1], Catch::Contains("GT L1 design spectrum is test data"));
+  const Trace back = trace_from_json(to_json(v.trace));
+  CHECK(back == v.trace);
+
+  // Every shipped edition is derived or reconstructed: indicative whatever the ground data.
+  EngineOptions o = options();
+  o.provisions_dir = kProvisions;
+  Engine shipped(o);
+  for (const auto& id : shipped.editions().ids()) {
+    INFO(id);
+    const Verdict s = shipped.assess(class_request(id, 0.8));
+    REQUIRE((s.status == VerdictStatus::pass || s.status == VerdictStatus::fail));
+    CHECK(s.indicative);
+    CHECK_THAT(s.indicative_reasons.at(0), Catch::Contains("limit derived by runsafe, not the printed standard") ||
+                                               Catch::Contains("limit reconstructed by runsafe"));
+  }
+}
+
+TEST_CASE("data status: a printed limit on printed spectra gives a decided (not indicative) verdict") {
+  const fs::path dir = fs::temp_directory_path() / ("runsafe_test_engine_printed_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "ed");
+  fs::create_directories(dir / "gr");
+  std::ifstream in(kFixtures / "fixture-si-envelope.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("status: fixture"), 15, "status: printed");
+  std::ofstream(dir / "ed" / "e.yaml") << text;
+  for (const auto& f : fs::directory_iterator(fixture_ground_dir())) fs::copy(f.path(), dir / "gr" / f.path().filename(), fs::copy_options::recursive);
+  std::string g;
+  {
+    std::ifstream gi(dir / "gr" / "GT.yaml");
+    g.assign((std::istreambuf_iterator<char>(gi)), std::istreambuf_iterator<char>());
+  }
+  g.replace(g.find("status: 'fixture'"), 17, "status: 'printed'");
+  std::ofstream(dir / "gr" / "GT.yaml") << g;
+  EngineOptions o = options();
+  o.provisions_dir = dir / "ed";
+  o.ground_dir = dir / "gr";
+  Engine engine(o);
+  const Verdict v = engine.assess(class_request("fixture-si-envelope", 0.8));
+  REQUIRE((v.status == VerdictStatus::pass || v.status == VerdictStatus::fail));
+  CHECK_FALSE(v.indicative);
+  CHECK(v.indicative_reasons.empty());
+  CHECK(v.trace.ground_status == "printed");
+  fs::remove_all(dir);
+}

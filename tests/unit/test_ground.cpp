@@ -47,7 +47,8 @@ TEST_CASE("shipped catalog: G0-G5 with L1 and L2-II, provenance flagged unverifi
   REQUIRE(cat.ids() == std::vector<std::string>{"G0", "G1", "G2", "G3", "G4", "G5"});
   for (const auto& g : cat.classes()) {
     INFO(g.id);
-    CHECK(g.status == "unverified against the printed standard");
+    CHECK(g.status == DataStatus::transcribed_unverified);
+    for (const auto& l : g.levels) CHECK(l.status == DataStatus::transcribed_unverified);
     CHECK(g.standard.find("2012") != std::string::npos);
     CHECK(g.file_sha256 == sha256_file(g.file));
     REQUIRE(g.level_ids() == std::vector<std::string>{"L1", "L2-II"});

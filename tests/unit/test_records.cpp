@@ -532,7 +532,7 @@ TEST_CASE("plain and pySLAMMER csv: README table") {
   const Motion m = runsafe::read_record(shared_record("kobe1995_takatori_090_peer/Kobe_1995_TAK-090.csv"));
   CHECK(m.provenance().notes.find("values in g (from the header comment on line 2)") == 0);
   // Start times as in the files (t = dt for the two Japanese-practice files).
-  CHECK(runsafe::read_record(shared_record("tokachioki1968_hachinohe_ns/HACHNS.dat")).t0() ==
+  CHECK(runsafe::read_record(shared_record("tokachioki1968_hachinohe_ns/HACHNS.dat"), gal).t0() ==
         Approx(0.01));
 }
 
@@ -554,15 +554,23 @@ TEST_CASE("eqsig txt: README table, refuses without a unit") {
   }
 }
 
-TEST_CASE("plain: unit from the header comment, default gal, explicit unit wins") {
+TEST_CASE("plain: unit from the header comment, no silent default, explicit unit wins") {
   const std::string csv = "# Time Series: synthetic\n# Time (s),Acceleration (g's)\n0.0,0.5\n0.01,-1.0\n";
-  CHECK(runsafe::parse_record(csv, "s.csv").pga() == Approx(9.80665));
+  const Motion h = runsafe::parse_record(csv, "s.csv");
+  CHECK(h.pga() == Approx(9.80665));
+  CHECK(h.provenance().unit == "g");
+  CHECK(h.provenance().unit_origin == "header");
   RecordOptions gal;
   gal.unit = AccelUnit::gal;
-  CHECK(runsafe::parse_record(csv, "s.csv", gal).pga() == Approx(0.01));
-  const Motion d = runsafe::parse_record("0 1\n0.01 2\n", "d.txt");
-  CHECK(d.pga() == Approx(0.02));
-  CHECK(d.provenance().notes.find("default; no unit in the file") != std::string::npos);
+  const Motion o = runsafe::parse_record(csv, "s.csv", gal);
+  CHECK(o.pga() == Approx(0.01));
+  CHECK(o.provenance().unit == "gal");
+  CHECK(o.provenance().unit_origin == "option");
+  // A file without a unit is refused, naming the choices (it used to be read as gal silently).
+  CHECK_THROWS_WITH(runsafe::parse_record("0 1\n0.01 2\n", "d.txt"),
+                    Catch::Contains("d.txt: the file states no unit of its values") &&
+                        Catch::Contains("gal, m/s2 or g"));
+  CHECK(runsafe::parse_record("0 1\n0.01 2\n", "d.txt", gal).pga() == Approx(0.02));
   CHECK(runsafe::parse_record("# t [s], acc [m/s2]\n0 1\n0.01 2\n", "m.txt").pga() == Approx(2.0));
 }
 

@@ -47,10 +47,19 @@ TEST_CASE("HTML report: verdict, figure, steps, clauses, values, hashes, no exte
   CHECK(html.find("Verdict: " + verdict_word(v.trace)) != std::string::npos);
   CHECK(html.find("<svg") != std::string::npos);
   CHECK(html.find("<?xml") == std::string::npos);  // the prolog is stripped when inlined
+  const bool no_clauses = std::all_of(v.trace.steps.begin(), v.trace.steps.end(),
+                                      [](const TraceStep& s) { return clause_unknown(s.clause); });
   for (const auto& s : v.trace.steps) {
     CHECK(html.find("<td>" + s.id + "</td>") != std::string::npos);
-    CHECK(html.find(esc(s.clause)) != std::string::npos);
+    // Clause references: once per edition when none is known, else per step.
+    CHECK((html.find(esc(s.clause)) != std::string::npos) == !no_clauses);
   }
+  if (no_clauses) CHECK(html.find("Clause references: not known") != std::string::npos);
+  CHECK(html.find("id=\"title-block\"") != std::string::npos);
+  CHECK(html.find("@page{size:A4") != std::string::npos);
+  CHECK(html.find("@media print") != std::string::npos);
+  // Displayed rounded to 4 significant digits; the round-trip value is kept as a title.
+  CHECK(html.find(">" + display_number(v.trace.response) + " " + v.trace.unit + "<") != std::string::npos);
   for (const auto& f : v.trace.data_files) CHECK(html.find(f.sha256) != std::string::npos);
   CHECK(html.find(v.trace.request_sha256) != std::string::npos);
   CHECK(html.find(v.trace.edition_sha256) != std::string::npos);
@@ -66,7 +75,7 @@ TEST_CASE("HTML report: verdict, figure, steps, clauses, values, hashes, no exte
                                                    .figure_notes = {}, .verify = ctx.verify});
   CHECK(md.find("**Verdict: " + verdict_word(v.trace) + "**") != std::string::npos);
   CHECK(md.find("![Nomogram with the check point](x.svg)") != std::string::npos);
-  CHECK(md.find("| # | Step | Clause |") != std::string::npos);
+  CHECK(md.find(no_clauses ? "| # | Step | Description |" : "| # | Step | Clause |") != std::string::npos);
   for (const auto& s : v.trace.steps) CHECK(md.find("| " + s.id + " |") != std::string::npos);
 }
 
@@ -75,7 +84,9 @@ TEST_CASE("a not-applicable trace still renders, without a check point", "[repor
   Engine engine(fx.options());
   const Verdict v = engine.assess(test::request("", "G3", "L1", 9.0));
   REQUIRE(v.status == VerdictStatus::not_applicable);
-  const std::string html = report_html(v.trace, {});
+  ReportContext ctx;
+  ctx.verify = verify_trace(engine, v.trace);
+  const std::string html = report_html(v.trace, ctx);
   CHECK(html.find("Verdict: NOT APPLICABLE") != std::string::npos);
   CHECK(html.find(v.trace.message.substr(0, 20)) != std::string::npos);
 }
@@ -123,4 +134,45 @@ TEST_CASE("runsafe report: headless Chromium renders the verdict and the figure"
   r = test::run(fmt::format("timeout 120 {} {} --dump-dom 'file://{}' 2>/dev/null", chromium, flags, html.string()), false);
   CHECK(r.out.find("Verdict: " + word) != std::string::npos);
   CHECK(r.out.find("<svg") != std::string::npos);
+}
+
+TEST_CASE("a forged trace gets no verdict badge but a NOT REPRODUCED banner on top, and report exits 1",
+          "[report][cli]") {
+  Fixture fx;
+  const auto trace = fx.root / "t.json", forged = fx.root / "forged.json", html = fx.root / "f.html";
+  auto r = test::run(fmt::format("{} check {} --ground G3 --level L1 --teq 0.8 --json '{}' -q", test::cli(),
+                                 fx.cli_data(), trace.string()));
+  REQUIRE((r.code == 0 || r.code == 1));
+  // Edit the verdict by hand, as a forger would: status and limit, nothing else.
+  std::string text = test::read_file(trace);
+  const std::string was = r.code == 0 ? "\"status\": \"pass\"" : "\"status\": \"fail\"";
+  const auto at = text.find(was);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, was.size(), r.code == 0 ? "\"status\": \"fail\"" : "\"status\": \"pass\"");
+  const auto lim = text.find("\"limit\": ");
+  REQUIRE(lim != std::string::npos);
+  text.replace(lim, text.find(',', lim) - lim, "\"limit\": 120");
+  test::write_file(forged, text);
+  r = test::run(fmt::format("{} report '{}' {} --html '{}' --no-figure", test::cli(), forged.string(), fx.cli_data(),
+                            html.string()));
+  INFO(r.out);
+  CHECK(r.code == 1);
+  const std::string page = test::read_file(html);
+  CHECK(page.find("id=\"verdict\"") == std::string::npos);  // no badge
+  CHECK(page.find("Verdict: PASS") == std::string::npos);
+  CHECK(page.find("Verdict: FAIL") == std::string::npos);
+  const auto banner = page.find("NOT REPRODUCED: the trace itself was edited");
+  REQUIRE(banner != std::string::npos);
+  CHECK(banner < page.find("<h2>"));  // on top, before the first section
+  // The untouched trace reproduces: exit 0, badge present, status banner above it.
+  r = test::run(fmt::format("{} report '{}' {} --html '{}' --no-figure --project 'Tokaido line' --structure-id VD-101 "
+                            "--engineer 'A. Sato'",
+                            test::cli(), trace.string(), fx.cli_data(), html.string()));
+  CHECK(r.code == 0);
+  const std::string ok = test::read_file(html);
+  CHECK(ok.find("id=\"verdict\"") != std::string::npos);
+  CHECK(ok.find("Tokaido line") != std::string::npos);
+  CHECK(ok.find("VD-101") != std::string::npos);
+  CHECK(ok.find("indicative") != std::string::npos);
+  CHECK(ok.find("id=\"status-banner\"") < ok.find("id=\"verdict\""));
 }

@@ -51,7 +51,10 @@ TEST_CASE("compare_traces finds a one-ulp value change and an edited request", "
   REQUIRE(d.size() == 1);
   CHECK(d[0].kind == "value");
   CHECK(d[0].field == "response");
-  CHECK(d[0].now.find("1 ulp") != std::string::npos);
+  CHECK(d[0].numeric);
+  CHECK(d[0].describe().find("ulp") == std::string::npos);         // plain words by default
+  CHECK(d[0].describe().find("units in the last place") == std::string::npos);
+  CHECK(d[0].describe(true).find("; 1 units in the last place apart") != std::string::npos);
 
   Trace edited = v.trace;
   edited.request.teq_s = edited.request.teq_s + 0.01;  // request changed, hash not updated
@@ -135,4 +138,55 @@ TEST_CASE("runsafe verify exit codes: 0 reproduced, 1 not reproduced, 3 error", 
   CHECK(r.code == 3);
   r = test::run(fmt::format("{} verify", test::cli()));
   CHECK(r.code == 64);
+}
+
+TEST_CASE("verify root cause: an edited edition entry is named with its T_eq and both values", "[verify]") {
+  Fixture fx;
+  Engine engine(fx.options());
+  // 0.8 s is a table point of the shipped default edition: the entry at 0.8 s is edited.
+  const Verdict v = engine.assess(test::request("", "G3", "L1", 0.8));
+  REQUIRE((v.status == VerdictStatus::pass || v.status == VerdictStatus::fail));
+  std::filesystem::path file;
+  const auto dir = copy_provisions(fx, engine, file);
+  std::string text = test::read_file(file);
+  const TraceStep* limit = nullptr;
+  for (const auto& s : v.trace.steps)
+    if (s.id == "limit") limit = &s;
+  REQUIRE(limit != nullptr);
+  REQUIRE(limit->inputs.size() == 2);  // a table point: T_eq[k], SI_L[k]
+  const std::string old_value = fmt::format("{}", limit->inputs[1].value);
+  const auto at = text.find(", " + old_value + ",");
+  REQUIRE(at != std::string::npos);
+  text.replace(at + 2, old_value.size(), "97.0742");
+  test::write_file(file, text);
+  EngineOptions o = fx.options();
+  o.provisions_dir = dir;
+  Engine now(o);
+  const VerifyResult r = verify_trace(now, v.trace);
+  CHECK_FALSE(r.reproduced);
+  CHECK(r.root_cause == fmt::format("edition file {} changed: SI_L at T_eq 0.8 s is 97.0742, the trace recorded {}",
+                                    file.filename().string(), old_value));
+  // Steps are numbered from 1, as in the report.
+  CHECK(std::any_of(r.differences.begin(), r.differences.end(),
+                    [](const TraceDifference& d) { return d.field.rfind("step 3 (limit)", 0) == 0; }));
+}
+
+TEST_CASE("verify root cause: an edited trace says so in words", "[verify]") {
+  Fixture fx;
+  Engine engine(fx.options());
+  const Verdict v = decided(engine);
+  Trace edited = v.trace;
+  edited.request.teq_s += 0.05;
+  VerifyResult r = verify_trace(engine, edited);
+  CHECK(r.root_cause == "the trace itself was edited: its request hash does not match its request");
+
+  Trace forged = v.trace;  // verdict summary changed by hand, steps left alone
+  forged.status = forged.status == "pass" ? "fail" : "pass";
+  forged.limit = 120.0;
+  CHECK_THAT(trace_self_check(forged), Catch::StartsWith("the trace itself was edited: its verdict summary "
+                                                          "does not match its own steps") &&
+                                          Catch::Contains("limit 120"));
+  r = verify_trace(engine, forged);
+  CHECK_THAT(r.root_cause, Catch::StartsWith("the trace itself was edited"));
+  CHECK(trace_self_check(v.trace).empty());
 }

@@ -3,7 +3,9 @@
 ///
 /// Input (docs/cli.md, "batch"): a header line naming the columns `id`, `T_eq` (or `teq_s`),
 /// `ground_class` (or `ground`), `level`, `edition` and optionally `motion` (a record file,
-/// relative to the CSV's directory); `level` and `edition` may be empty (defaults). Blank lines and
+/// relative to the CSV's directory) and `motion_units`; `level` and `edition` may be empty
+/// (defaults). Ground class and level are matched case-insensitively (`g3` → G3, with a note in
+/// the row). Any other column (a name, a note) is carried unchanged to the outputs. Blank lines and
 /// lines starting with '#' are ignored. Invalid rows are reported with their line number and do not
 /// stop the others.
 ///
@@ -30,6 +32,9 @@ struct BatchRow {
   double teq_s = 0.0;
   std::string ground_class, level, edition;
   std::string motion;    ///< record file as written in the CSV (empty: the class's design motions)
+  std::string motion_units;  ///< `motion_units` column: unit of a record that does not state its own
+  std::vector<std::string> extra;  ///< values of the columns runsafe does not read, carried to the outputs
+  std::string note;      ///< what the parser normalised ("ground class 'g3' read as G3")
 };
 
 /// A row that could not be read.
@@ -37,6 +42,7 @@ struct BatchInvalidRow {
   std::size_t line = 0;
   std::string id;       ///< if it could be read
   std::string message;  ///< "column T_eq: expected a number > 0, got "abc""
+  std::vector<std::string> extra;  ///< the carried columns, when the row could be split
 };
 
 /// A parsed batch file.
@@ -44,6 +50,7 @@ struct BatchInput {
   std::filesystem::path file;  ///< for messages and to resolve motion files
   std::vector<BatchRow> rows;
   std::vector<BatchInvalidRow> invalid;
+  std::vector<std::string> extra_columns;  ///< header names of the carried columns, in file order
 };
 
 /// Parses batch CSV text (RFC 4180 quoting). A missing header column is an InputError (nothing can
@@ -66,6 +73,9 @@ struct BatchResult {
   std::string status;  ///< "pass", "fail", "not_applicable", "error" or "invalid"
   std::shared_ptr<const BatchVerdict> entry;  ///< null for invalid rows
   std::string message;                        ///< invalid rows: why
+  std::string note;                           ///< the row's normalisation note, if any
+  const std::vector<std::string>* extra = nullptr;        ///< carried column values (may be null)
+  const std::vector<std::string>* extra_names = nullptr;  ///< their header names
 };
 
 /// Counts per status and the batch exit code.
@@ -91,15 +101,17 @@ class BatchRunner {
   void clear() { verdicts_.clear(); motions_.clear(); }
 
  private:
+  std::string relative_to_data_dirs(std::string message) const;
   Engine& engine_;
   std::unordered_map<std::string, std::shared_ptr<const BatchVerdict>> verdicts_;  // request key
   std::map<std::string, std::shared_ptr<const Motion>> motions_;    // motion file → motion
 };
 
-/// CSV header of batch_csv_line().
-std::string batch_csv_header();
+/// CSV header of batch_csv_line(), then the carried input columns.
+std::string batch_csv_header(const std::vector<std::string>& extra_columns = {});
 /// One result as a CSV line: line,id,status,edition,ground_class,level,T_eq_s,index,response,
-/// limit,unit,utilisation,margin,request_sha256,edition_sha256,message (round-trip numbers).
+/// limit,unit,utilisation,margin,request_sha256,edition_sha256,motion,message,indicative,
+/// indicative_reasons,note, then the carried input columns (round-trip numbers).
 std::string batch_csv_line(const BatchResult& r);
 /// Appends batch_csv_line(r) to `out` (no temporary strings: the batch hot path).
 void append_batch_csv_line(std::string& out, const BatchResult& r);

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "runsafe/data_status.hpp"
 #include "runsafe/si.hpp"
 
 namespace runsafe {
@@ -36,6 +37,13 @@ struct Edition {
   std::string document;
   std::string publisher;
   int year = 0;
+  DataStatus status = DataStatus::derived;  ///< how far the limit data can be trusted (`status:`)
+  std::vector<std::string> levels;  ///< seismic levels the edition applies to (`scope.levels`)
+  std::string levels_source;        ///< why those levels (`scope.source`)
+  /// What the limit stands on (`basis:`, optional): "standard" or "index-study" (a study of an
+  /// alternative index, not part of any standard), the vehicle model and the vehicle criterion.
+  std::string basis_kind = "standard";
+  std::string basis_vehicle, basis_criterion;  ///< empty: not stated
   std::string plugin_name;         ///< provision plugin that evaluates it
   std::string plugin_min_version;  ///< minimum plugin version "MAJOR.MINOR.PATCH"
   IndexKind index = IndexKind::SI;

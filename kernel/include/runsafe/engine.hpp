@@ -59,6 +59,10 @@ struct Verdict {
   double utilisation = 0.0;  ///< response / limit
   double margin = 0.0;       ///< limit − response, in `unit`
   std::string message;       ///< one line: why (not applicable / error reason, or the comparison)
+  /// A pass or fail on data that is not printed or digitised (derived limit, unverified spectra):
+  /// the verdict is indicative only, for the reasons listed (also in the trace).
+  bool indicative = false;
+  std::vector<std::string> indicative_reasons;
   Trace trace;
 };
 
@@ -91,6 +95,7 @@ class Engine {
   struct Bound;
   struct Cache;
   Verdict assess_impl(const AssessmentRequest& request, Trace& trace);
+  void record_data_status(Verdict& v, Trace& trace) const;
 
   EngineOptions options_;
   PluginRegistry plugins_;

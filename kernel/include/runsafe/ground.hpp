@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "runsafe/data_status.hpp"
 #include "runsafe/motion.hpp"
 
 namespace runsafe {
@@ -67,6 +68,7 @@ struct GroundLevel {
   std::string generated_by;  ///< exact command that produced the motions, if generated
   std::uint64_t seed = 0;    ///< generator seed recorded in the file (0 if none)
   std::string source;        ///< provenance of this level's coefficients
+  DataStatus status = DataStatus::transcribed_unverified;  ///< the level's own `status`, else the class's
   std::vector<std::pair<std::string, std::string>> coefficient_sources;  ///< field → source text
 
   /// Reads every design motion, verifying its SHA-256 first; throws Error naming the file on a
@@ -78,7 +80,7 @@ struct GroundLevel {
 struct GroundClass {
   std::string id, name, description, source;
   std::string standard;  ///< standard and edition the values come from
-  std::string status;    ///< verification status ("unverified against the printed standard")
+  DataStatus status = DataStatus::transcribed_unverified;  ///< `status:` of the file (closed list)
   std::filesystem::path file;
   std::string file_sha256;
   std::vector<GroundLevel> levels;

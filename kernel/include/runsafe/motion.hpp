@@ -18,6 +18,10 @@ struct Provenance {
   std::string event;        ///< event or origin time, if known
   std::string sha256;       ///< SHA-256 of the source file, hex; empty for computed motions
   std::string notes;        ///< processing applied (scaling, filtering), appended by the kernel
+  std::string unit;         ///< unit the values were given in ("gal", "g", "m/s2"; set on construction)
+  /// Where that unit came from: "header" (stated in the file), "option" (given by the caller for a
+  /// file that states none, or overriding a plain file's comment), or empty (computed motions).
+  std::string unit_origin;
 };
 
 /// Ground or crest acceleration sampled at a constant step, stored in m/s².
@@ -55,5 +59,16 @@ class Motion {
   double t0_;
   Provenance prov_;
 };
+
+/// The PGA range [gal] a motion used in a design check is expected to lie in (docs/records.md,
+/// "Plausible PGA"). It is runsafe's choice to catch unit mistakes (a record in m/s² read as gal
+/// is 100 times too weak, one in g read as gal about 1000 times), not a physical bound.
+inline constexpr double kPlausiblePgaMinGal = 50.0;
+inline constexpr double kPlausiblePgaMaxGal = 3000.0;
+
+/// A warning in words when the motion's PGA lies outside [kPlausiblePgaMinGal,
+/// kPlausiblePgaMaxGal], naming the unit the values were read in and where it came from; empty
+/// when the PGA is plausible.
+std::string pga_plausibility_warning(const Motion& motion, const std::string& label = {});
 
 }  // namespace runsafe

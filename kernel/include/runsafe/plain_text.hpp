@@ -16,6 +16,9 @@ struct PlainTextOptions {
   /// Take the unit from a header comment such as "# Time (s),Acceleration (g's)" when present
   /// (then `unit` is only the fallback); the unit used is stated in Provenance::notes.
   bool detect_unit = false;
+  /// With detect_unit: a file without a unit comment is an error (no silent default), instead of
+  /// being read in `unit`.
+  bool unit_required = false;
 };
 
 /// Parses plain text: lines starting with '#', '%' or '//' and blank lines are comments;

@@ -90,6 +90,13 @@ struct Trace {
   std::vector<TraceStep> steps;
   std::vector<TraceMotion> motions;
   std::vector<std::string> assumptions;  ///< "id: text (alternatives: a | b)"
+  // Data status (docs/authoring-editions.md, "Data status").
+  std::string edition_status;             ///< the edition's `status` ("derived", "printed", ...)
+  std::vector<std::string> edition_levels;  ///< seismic levels the edition applies to
+  std::string ground_status;              ///< status of the ground class level used (empty: none)
+  /// True when a decided verdict rests on data that is neither printed nor digitised.
+  bool indicative = false;
+  std::vector<std::string> indicative_reasons;  ///< why, in words ("limit derived by runsafe, ...")
   // Verdict summary (repeated from the Verdict so the JSON is self-contained).
   std::string status;           ///< "pass" | "fail" | "not_applicable" | "error"
   std::string index;            ///< "SI" | "PV"

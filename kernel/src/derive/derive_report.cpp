@@ -63,6 +63,18 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
   y += "document: \"Design Standards for Railway Structures and Commentary (Displacement Limits)\"\n";
   y += "publisher: \"Railway Technical Research Institute (RTRI)\"\n";
   y += "year: 2006\n";
+  // A curve computed here is `derived` (docs/authoring-editions.md, "Data status"): every verdict
+  // on it is indicative. The level scope is the check's, not the derivation's (which scales every
+  // motion to 100 gal): the running-safety SI check is an L1 check.
+  y += "status: derived\n";
+  y += fmt::format("basis:\n  kind: {}\n  vehicle: {}\n  criterion: {}\n", pv ? "index-study" : "standard",
+                   q(fmt::format("{} {}", info.vehicle_name, info.vehicle_version)),
+                   q("the vehicle model's governing criterion (see the assumption vehicle-criterion)"));
+  y += "scope:\n  levels: [L1]\n";
+  y += "  source: \"seed paper (Luo 2008) §4: the nomogram's response-SI curves are computed with the L1 "
+       "design motions of each ground class; JSCE Proc. Earthquake Eng. vol. 28 p. 131: railway structures "
+       "are checked for running safety during L1 earthquakes (L1地震時); no source found extends the check to "
+       "L2\"\n";
   y += fmt::format("plugin: {{name: {}, min_version: \"{}\"}}\n", info.plugin_name, info.plugin_min_version);
   y += fmt::format("index: {}\n", info.index);
   y += fmt::format("si_definition: {}\n", si_text(d.options.si));
@@ -71,11 +83,11 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
   y += fmt::format("teq_range_s: [{:g}, {:g}]\n", d.teq.front(), d.teq.back());
   y += "clauses:\n";
   y += fmt::format("  response: {}\n", q(fmt::format(
-      "Displacement Limits (2006), clause TBD: response {} of the structure crest", info.index)));
+      "Displacement Limits (2006), clause not known: response {} of the structure crest", info.index)));
   y += fmt::format("  limit: {}\n", q(fmt::format(
-      "Displacement Limits (2006), clause TBD: {} (derived by runsafe, not the printed curve)", quantity)));
+      "Displacement Limits (2006), clause not known: {} (derived by runsafe, not the printed curve)", quantity)));
   y += fmt::format("  verdict: {}\n", q(fmt::format(
-      "Displacement Limits (2006), clause TBD: running safety holds if {} <= {}", info.index, quantity)));
+      "Displacement Limits (2006), clause not known: running safety holds if {} <= {}", info.index, quantity)));
   y += "limit:\n";
   y += fmt::format("  teq_s: [{}]\n", join_numbers(d.teq, "{:.4g}"));
   y += fmt::format("  values: [{}]\n", join_numbers(values, "{:.6g}"));

@@ -114,10 +114,10 @@ int compare_versions(const std::string& a, const std::string& b) {
 Edition load_edition(const std::filesystem::path& file) {
   const Reader r(file.string());
   const YAML::Node root = load_yaml(file);
-  r.keys(root, "", {"schema", "id", "title", "document", "publisher", "year", "plugin", "index",
-                    "si_definition", "structure", "combination", "teq_range_s", "clauses", "limit",
-                    "assumptions", "provenance"},
-         {"schema", "id", "title", "document", "publisher", "year", "plugin", "index",
+  r.keys(root, "", {"schema", "id", "title", "document", "publisher", "year", "status", "scope", "basis",
+                    "plugin", "index", "si_definition", "structure", "combination", "teq_range_s", "clauses",
+                    "limit", "assumptions", "provenance"},
+         {"schema", "id", "title", "document", "publisher", "year", "status", "scope", "plugin", "index",
           "si_definition", "structure", "combination", "teq_range_s", "clauses", "limit",
           "assumptions"});
   if (r.str(root["schema"], "schema") != "runsafe-edition/1")
@@ -134,6 +134,34 @@ Edition load_edition(const std::filesystem::path& file) {
   if (year != std::floor(year) || year < 1900 || year > 2200)
     r.fail(root["year"], "year", "must be a four-digit year");
   e.year = static_cast<int>(year);
+
+  const std::string status = r.str(root["status"], "status");
+  const auto ds = parse_data_status(status);
+  if (!ds) r.fail(root["status"], "status", join({"must be one of ", data_status_names(), ", got '", status, "'"}));
+  e.status = *ds;
+
+  const YAML::Node scope = root["scope"];
+  r.keys(scope, "scope", {"levels", "source"}, {"levels", "source"});
+  const YAML::Node lv = scope["levels"];
+  if (!lv.IsSequence() || lv.size() == 0)
+    r.fail(lv, "scope.levels", "must be a non-empty list of seismic levels, e.g. [L1]");
+  for (std::size_t i = 0; i < lv.size(); ++i) {
+    const std::string w = join({"scope.levels[", std::to_string(i), "]"});
+    const std::string id = r.str(lv[i], w);
+    if (id == "L2") r.fail(lv[i], w, "'L2' is ambiguous: write L2-I or L2-II");
+    if (std::find(e.levels.begin(), e.levels.end(), id) != e.levels.end()) r.fail(lv[i], w, "duplicate level");
+    e.levels.push_back(id);
+  }
+  if (const YAML::Node b = root["basis"]) {
+    r.keys(b, "basis", {"kind", "vehicle", "criterion"}, {"kind"});
+    e.basis_kind = r.str(b["kind"], "basis.kind");
+    if (e.basis_kind != "standard" && e.basis_kind != "index-study")
+      r.fail(b["kind"], "basis.kind", join({"must be standard or index-study, got '", e.basis_kind, "'"}));
+    if (b["vehicle"]) e.basis_vehicle = r.str(b["vehicle"], "basis.vehicle");
+    if (b["criterion"]) e.basis_criterion = r.str(b["criterion"], "basis.criterion");
+  }
+  e.levels_source = r.str(scope["source"], "scope.source");
+  if (e.levels_source.empty()) r.fail(scope["source"], "scope.source", "must say where the scope comes from");
 
   const YAML::Node plugin = root["plugin"];
   r.keys(plugin, "plugin", {"name", "min_version"}, {"name", "min_version"});

@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "runsafe/crest.hpp"
+#include "runsafe/data_status.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/ground.hpp"
 #include "runsafe/hash.hpp"
@@ -180,9 +181,40 @@ Verdict Engine::assess(const AssessmentRequest& request) {
   trace.utilisation = v.utilisation;
   trace.margin = v.margin;
   trace.message = v.message;
+  record_data_status(v, trace);
   trace.request_sha256 = sha256_hex(request_json(trace.request));
   v.trace = std::move(trace);
   return v;
+}
+
+// The data status of what the verdict rests on: the edition's limit and, for the class's design
+// motions, the ground-class level's spectra. Anything but printed/digitised makes a decided
+// verdict indicative; the reasons are words an engineer can read on the verdict line.
+void Engine::record_data_status(Verdict& v, Trace& trace) const {
+  const auto& eds = editions_.editions();
+  const auto e = std::find_if(eds.begin(), eds.end(), [&](const Edition& x) { return x.id == trace.request.edition; });
+  if (e == eds.end()) return;
+  trace.edition_status = to_string(e->status);
+  trace.edition_levels = e->levels;
+  std::vector<std::string> reasons;
+  if (!design_grade(e->status)) reasons.push_back(limit_status_reason(e->status));
+  if (!trace.request.user_motion && ground_) {
+    const auto& cls = ground_->classes();
+    const auto g = std::find_if(cls.begin(), cls.end(), [&](const GroundClass& c) { return c.id == trace.request.ground_class; });
+    if (g != cls.end())
+      for (const auto& l : g->levels)
+        if (l.id == trace.request.level) {
+          trace.ground_status = to_string(l.status);
+          if (!design_grade(l.status))
+            reasons.push_back(spectrum_status_reason(l.status, g->id, l.id));
+        }
+  }
+  if (v.status == VerdictStatus::pass || v.status == VerdictStatus::fail) {
+    v.indicative = !reasons.empty();
+    v.indicative_reasons = reasons;
+    trace.indicative = v.indicative;
+    trace.indicative_reasons = std::move(reasons);
+  }
 }
 
 Verdict Engine::assess_impl(const AssessmentRequest& req, Trace& trace) {
@@ -239,13 +271,28 @@ Verdict Engine::assess_impl(const AssessmentRequest& req, Trace& trace) {
                {}};
   trace.steps.push_back(rq);
 
-  // Validity range of the edition (never extrapolated).
+  // Validity range of the edition (never extrapolated) and its scope of seismic levels.
   const bool in_range = tr.teq_s >= e.teq_min && tr.teq_s <= e.teq_max;
+  std::string levels;
+  for (const auto& l : e.levels) levels += (levels.empty() ? "" : ", ") + l;
+  const bool in_scope =
+      tr.user_motion || std::find(e.levels.begin(), e.levels.end(), tr.level) != e.levels.end();
+  std::vector<std::string> validity_warnings;
+  if (tr.user_motion)
+    validity_warnings.push_back(join({"the seismic level of a user motion is not known to runsafe; the edition "
+                                      "applies to ", levels, " motions only (", e.levels_source, ")"}));
   trace.steps.push_back({"validity", clause(e.clause_limit),
-                         "T_eq must lie in the edition's validity range",
+                         join({"T_eq must lie in the edition's validity range; the edition applies to seismic "
+                               "level(s) ", levels}),
                          {{"T_eq", tr.teq_s, "s"}, {"teq_min", e.teq_min, "s"}, {"teq_max", e.teq_max, "s"}},
-                         {{"applicable", in_range ? 1.0 : 0.0, "1"}},
-                         {}});
+                         {{"applicable", in_range && in_scope ? 1.0 : 0.0, "1"}},
+                         validity_warnings});
+  if (!in_scope) {
+    v.status = VerdictStatus::not_applicable;
+    v.message = join({"level ", tr.level, " is outside the scope of ", e.id, ", which applies to ", levels,
+                      " only (", e.levels_source, ")"});
+    return v;
+  }
   if (!in_range) {
     v.status = VerdictStatus::not_applicable;
     v.message = join({"T_eq = ", fmt_num(tr.teq_s), " s is outside the validity range of ",

@@ -79,7 +79,11 @@ std::string to_json(const Trace& t) {
   j["verdict"] = OJ{{"status", t.status},   {"index", t.index},
                     {"response", number(t.response)}, {"limit", number(t.limit)},
                     {"unit", t.unit},       {"utilisation", number(t.utilisation)},
-                    {"margin", number(t.margin)},     {"message", t.message}};
+                    {"margin", number(t.margin)},     {"message", t.message},
+                    {"indicative", t.indicative},     {"indicative_reasons", t.indicative_reasons}};
+  j["data_status"] = OJ{{"edition", t.edition_status},
+                        {"edition_levels", t.edition_levels},
+                        {"ground_class", t.ground_status}};
   j["edition"] = OJ{{"id", t.request.edition}, {"title", t.edition_title}, {"sha256", t.edition_sha256},
                     {"combination", t.combination}, {"si_definition", t.si_definition}};
   j["plugin"] = OJ{{"name", t.plugin.name},       {"version", t.plugin.version},
@@ -152,6 +156,20 @@ Trace trace_from_json(const std::string& text) {
   t.limit = opt_num("limit");
   t.utilisation = opt_num("utilisation");
   t.margin = opt_num("margin");
+  // Data status: absent in traces written before it existed (they read as "not indicative", and
+  // verify then reports the difference against the replay).
+  if (v.contains("indicative")) {
+    const auto& ind = v.at("indicative");
+    if (!ind.is_boolean()) throw Error("trace: field 'verdict.indicative' must be true or false");
+    t.indicative = ind.get<bool>();
+    t.indicative_reasons = strings(field(v, "indicative_reasons", "verdict"), "verdict.indicative_reasons");
+  }
+  if (j.contains("data_status")) {
+    const auto& ds = j.at("data_status");
+    t.edition_status = str(ds, "edition", "data_status");
+    t.edition_levels = strings(field(ds, "edition_levels", "data_status"), "data_status.edition_levels");
+    t.ground_status = str(ds, "ground_class", "data_status");
+  }
   const auto& e = field(j, "edition", "");
   t.edition_title = str(e, "title", "edition");
   t.edition_sha256 = str(e, "sha256", "edition");

@@ -80,7 +80,7 @@ Envelope default_envelope(const std::string& level_id) {
   if (id == "L2-II") return {2.0, 8.0, 30.0};
   throw Error(
       fmt::format("no default time envelope for level '{}' (defaults exist for L1 and "
-                  "L2-II); give --rise, --strong and --decay",
+                  "L2-II); give the envelope's rise, strong-motion and decay durations",
                   level_id));
 }
 

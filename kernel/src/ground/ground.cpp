@@ -67,7 +67,7 @@ bool known_but_missing_class(const std::string& id) {
 
 constexpr const char* kHowToSupply =
     "write a ground-class YAML file in the schema of docs/ground-classes.md into a directory of "
-    "your own and point runsafe at it (--grounds DIR, or the environment variable "
+    "your own and use it as the ground-class directory (or set the environment variable "
     "RUNSAFE_GROUND_DIR)";
 
 // Walks one YAML file, producing "file:line: context: message" errors.
@@ -211,18 +211,29 @@ TargetSpectrum read_spectrum(const Reader& r, const YAML::Node& n, const std::st
   return s;
 }
 
+DataStatus read_status(const Reader& r, const YAML::Node& n, const std::string& ctx) {
+  const std::string s = r.text(n, "status", ctx);
+  const auto ds = parse_data_status(s);
+  if (!ds)
+    r.fail(n["status"], ctx, fmt::format("'status' must be one of {}, got \"{}\"", data_status_names(), s));
+  return *ds;
+}
+
 bool is_hex64(const std::string& s) {
   return s.size() == 64 && std::all_of(s.begin(), s.end(), [](char c) {
            return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
          });
 }
 
-GroundLevel read_level(const Reader& r, const YAML::Node& n, const std::string& class_ctx) {
+GroundLevel read_level(const Reader& r, const YAML::Node& n, const std::string& class_ctx,
+                       DataStatus class_status) {
   GroundLevel lvl;
+  lvl.status = class_status;
   if (!n.IsMap()) r.fail(n, class_ctx, "each entry of 'levels' must be a mapping");
   lvl.id = r.text(n, "id", class_ctx + ": level");
   const std::string ctx = fmt::format("level {}", lvl.id);
-  r.keys(n, ctx, {"id", "description", "source", "spectrum", "motions", "generated_by", "seed"});
+  r.keys(n, ctx, {"id", "description", "source", "status", "spectrum", "motions", "generated_by", "seed"});
+  if (n["status"]) lvl.status = read_status(r, n, ctx);
   lvl.description = r.text(n, "description", ctx);
   lvl.source = r.text(n, "source", ctx);
   lvl.target = read_spectrum(r, r.required(n, "spectrum", ctx), ctx, lvl);
@@ -295,12 +306,12 @@ GroundClass GroundCatalog::load_file(const std::filesystem::path& file) {
     g.description = r.text(root, "description", ctx);
     g.standard = r.text(root, "standard", ctx);
     g.source = r.text(root, "source", ctx);
-    g.status = r.text(root, "status", ctx);
+    g.status = read_status(r, root, ctx);
     const YAML::Node lv = r.required(root, "levels", ctx);
     if (!lv.IsSequence() || lv.size() == 0) r.fail(lv, ctx, "'levels' must be a non-empty list");
     std::set<std::string> ids;
     for (const auto& l : lv) {
-      GroundLevel lvl = read_level(r, l, ctx);
+      GroundLevel lvl = read_level(r, l, ctx, g.status);
       if (lvl.id == "L2") r.fail(l["id"], ctx, "level id 'L2' is ambiguous: write L2-I or L2-II");
       if (!ids.insert(lvl.id).second)
         r.fail(l["id"], ctx, fmt::format("duplicate level '{}'", lvl.id));
@@ -376,7 +387,7 @@ const GroundLevel& GroundClass::level(const std::string& requested) const {
         "level {} (L2 Spectrum I, interplate) of {} is not in the shipped data ({}): its formulas "
         "were not available to this project and are not invented. To use it, add a level with id "
         "'{}' (schema: docs/ground-classes.md) to a copy of this file in a directory of your own "
-        "and point runsafe at that directory (--grounds DIR, or the environment variable "
+        "and use it as the ground-class directory (or set the environment variable "
         "RUNSAFE_GROUND_DIR). Levels available: {}",
         want, this->id, file.string(), want, known));
   throw Error(

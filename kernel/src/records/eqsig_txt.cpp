@@ -41,7 +41,7 @@ Motion parse_eqsig_txt(std::string_view bytes, const std::string& name, const Re
   if (!o.unit)
     throw InputError(name, 0,
                      "eqsig txt: the file states no unit; give the unit of the values "
-                     "(--units m/s2, gal or g)");
+                     "(m/s2, gal or g)");
   std::vector<double> a;
   a.reserve(safe_reserve(*npts, bytes.size(), 2));
   std::size_t last = 2;

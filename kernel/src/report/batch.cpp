@@ -13,7 +13,9 @@
 #include <sstream>
 
 #include "runsafe/error.hpp"
+#include "runsafe/ground.hpp"
 #include "runsafe/records.hpp"
+#include "runsafe/units.hpp"
 
 namespace runsafe {
 
@@ -21,6 +23,10 @@ namespace {
 
 std::string lower(std::string s) {
   for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+std::string upper(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return s;
 }
 
@@ -128,15 +134,21 @@ void render(BatchVerdict& bv, const BatchRow& row) {
   const TraceRequest& r = t.request;
   const bool d = decided(v);
   // CSV: status,edition,ground_class,level,T_eq_s,index,response,limit,unit,utilisation,margin,
-  //      request_sha256,edition_sha256,motion,message
+  //      request_sha256,edition_sha256,motion,message,indicative,indicative_reasons
+  std::string reasons;
+  for (const auto& x : v.indicative_reasons) reasons += (reasons.empty() ? "" : "; ") + x;
+  std::string jreasons = "[";
+  for (const auto& x : v.indicative_reasons) jreasons += (jreasons.size() > 1 ? "," : "") + jstr(x);
+  jreasons += ']';
   bv.csv_fields = fmt::format(
-      "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", to_string(v.status),
+      "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", to_string(v.status),
       csv_field(r.edition.empty() ? row.edition : r.edition),
       csv_field(r.user_motion ? std::string() : (r.ground_class.empty() ? row.ground_class : r.ground_class)),
       csv_field(r.user_motion ? std::string() : (r.level.empty() ? row.level : r.level)), jnum(row.teq_s),
       t.index.empty() ? std::string() : t.index, d ? cnum(v.response) : "", d ? cnum(v.limit) : "",
       d ? v.unit : "", d ? cnum(v.utilisation) : "", d ? cnum(v.margin) : "", t.request_sha256,
-      t.edition_sha256, csv_field(row.motion), csv_field(v.message));
+      t.edition_sha256, csv_field(row.motion), csv_field(v.message), d ? (v.indicative ? "yes" : "no") : "",
+      csv_field(reasons));
 
   std::string files = "[";
   for (const auto& f : t.data_files) {
@@ -156,6 +168,7 @@ void render(BatchVerdict& bv, const BatchRow& row) {
   bv.json_fields = fmt::format(
       "\"status\":{},\"request\":{{\"edition\":{},\"ground_class\":{},\"level\":{},\"teq_s\":{},\"motion\":{}}},"
       "\"index\":{},\"response\":{},\"limit\":{},\"unit\":{},\"utilisation\":{},\"margin\":{},\"message\":{},"
+      "\"indicative\":{},\"indicative_reasons\":{},"
       "\"trace\":{{\"schema\":{},\"engine_version\":{},\"request_sha256\":{},\"edition_sha256\":{},"
       "\"plugin\":{{\"name\":{},\"version\":{},\"builtin\":{},\"sha256\":{}}},\"data_files\":{},"
       "\"motion_samples_sha256\":{},\"replay\":{}}}",
@@ -164,7 +177,8 @@ void render(BatchVerdict& bv, const BatchRow& row) {
       r.user_motion ? "null" : jstr(r.level.empty() ? row.level : r.level), jnum(row.teq_s),
       row.motion.empty() ? "null" : jstr(row.motion), t.index.empty() ? "null" : jstr(t.index),
       d ? jnum(v.response) : "null", d ? jnum(v.limit) : "null", d ? jstr(v.unit) : "null",
-      d ? jnum(v.utilisation) : "null", d ? jnum(v.margin) : "null", jstr(v.message), jstr(t.schema),
+      d ? jnum(v.utilisation) : "null", d ? jnum(v.margin) : "null", jstr(v.message),
+      d ? (v.indicative ? "true" : "false") : "null", jreasons, jstr(t.schema),
       jstr(t.engine_version), jstr(t.request_sha256), jstr(t.edition_sha256), jstr(t.plugin.name),
       jstr(t.plugin.version), t.plugin.builtin ? "true" : "false", jstr(t.plugin.sha256), files,
       r.user_motion ? jstr(r.motion_samples_sha256) : "null", jstr(replay));
@@ -178,10 +192,11 @@ BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path&
   const std::string fname = file.string();
   std::vector<std::string> f;
   std::string why;
-  enum Col { c_id, c_teq, c_ground, c_level, c_edition, c_motion, c_count };
+  enum Col { c_id, c_teq, c_ground, c_level, c_edition, c_motion, c_units, c_count };
   int col[c_count];
   std::fill(std::begin(col), std::end(col), -1);
   std::size_t ncols = 0;
+  std::vector<std::size_t> extra_idx;
   bool have_header = false;
   std::size_t line_no = 0, pos = 0;
   while (pos <= text.size()) {
@@ -205,7 +220,12 @@ BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path&
         else if (h == "level") which = c_level;
         else if (h == "edition") which = c_edition;
         else if (h == "motion" || h == "motion_file") which = c_motion;
-        if (which < 0) continue;  // other columns (names, notes) are carried by the user, not read
+        else if (h == "motion_units") which = c_units;
+        if (which < 0) {  // other columns (names, notes): not read, carried to the outputs
+          extra_idx.push_back(i);
+          in.extra_columns.push_back(f[i]);
+          continue;
+        }
         if (col[which] >= 0)
           throw InputError(fname, line_no, fmt::format("header: column '{}' appears twice", f[i]));
         col[which] = static_cast<int>(i);
@@ -226,8 +246,11 @@ BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path&
     }
     BatchRow r;
     r.line = line_no;
-    auto bad = [&](std::string msg) { in.invalid.push_back({line_no, r.id, std::move(msg)}); };
-    if (!split_csv(line, f, why)) {
+    auto bad = [&](std::string msg) { in.invalid.push_back({line_no, r.id, std::move(msg), r.extra}); };
+    const bool split = split_csv(line, f, why);
+    if (split && f.size() == ncols)
+      for (std::size_t i : extra_idx) r.extra.push_back(f[i]);
+    if (!split) {
       bad(why);
     } else if (f.size() != ncols) {
       if (col[c_id] >= 0 && static_cast<std::size_t>(col[c_id]) < f.size()) r.id = f[col[c_id]];
@@ -239,6 +262,15 @@ BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path&
       r.level = get(col[c_level]);
       r.edition = get(col[c_edition]);
       r.motion = get(col[c_motion]);
+      r.motion_units = get(col[c_units]);
+      // Spreadsheets write g3 / l1: ids are matched case-insensitively, and the row says so.
+      const std::string g = upper(r.ground_class), lv = upper(r.level);
+      std::vector<std::string> notes;
+      if (g != r.ground_class) notes.push_back(fmt::format("ground class '{}' read as {}", r.ground_class, g));
+      if (lv != r.level) notes.push_back(fmt::format("level '{}' read as {}", r.level, lv));
+      r.ground_class = g;
+      r.level = lv;
+      r.note = fmt::format("{}", fmt::join(notes, "; "));
       const std::string teq = get(col[c_teq]);
       double v = 0.0;
       const auto res = std::from_chars(teq.data(), teq.data() + teq.size(), v);
@@ -269,6 +301,25 @@ BatchInput read_batch_csv(const std::filesystem::path& file) {
   return parse_batch_csv(ss.str(), file);
 }
 
+// Messages in a deliverable table name data files relative to their data directory, not by the
+// absolute path of the installation ("G3.yaml", "the ground-class directory").
+std::string BatchRunner::relative_to_data_dirs(std::string m) const {
+  auto replace_all = [&](const std::string& from, const std::string& to) {
+    if (from.empty()) return;
+    for (std::size_t p = m.find(from); p != std::string::npos; p = m.find(from, p + to.size())) m.replace(p, from.size(), to);
+  };
+  std::vector<std::pair<std::string, std::string>> dirs;
+  if (engine_.ground()) dirs.emplace_back(engine_.ground()->directory().string(), "the ground-class directory");
+  dirs.emplace_back(engine_.editions().directory().string(), "the edition directory");
+  for (auto& [d, name] : dirs) {
+    while (d.size() > 1 && d.back() == '/') d.pop_back();
+    replace_all(fmt::format("{}/", d), "");
+    replace_all(fmt::format("'{}'", d), name);
+    replace_all(d, name);
+  }
+  return m;
+}
+
 int BatchSummary::exit_code() const noexcept {
   if (fail) return 1;
   if (invalid || error || total() == 0) return 3;
@@ -289,17 +340,22 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
         ii < input.invalid.size() && (ri >= input.rows.size() || input.invalid[ii].line < input.rows[ri].line);
     res.entry.reset();
     res.message.clear();
+    res.note.clear();
+    res.extra_names = &input.extra_columns;
     if (take_invalid) {
       const auto& b = input.invalid[ii++];
       res.line = b.line;
       res.id = b.id;
       res.status = "invalid";
       res.message = b.message;
+      res.extra = &b.extra;
       ++s.invalid;
     } else {
       const BatchRow& row = input.rows[ri++];
       res.line = row.line;
       res.id = row.id;
+      res.note = row.note;
+      res.extra = &row.extra;
       key.clear();
       key += row.edition;
       key += '\x1f';
@@ -310,6 +366,8 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
       key += std::to_string(std::bit_cast<std::uint64_t>(row.teq_s));
       key += '\x1f';
       key += row.motion;
+      key += '\x1f';
+      key += row.motion_units;
       auto it = verdicts_.find(key);
       if (it == verdicts_.end()) {
         auto bv = std::make_shared<BatchVerdict>();
@@ -321,10 +379,14 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
         if (!row.motion.empty()) {
           const std::filesystem::path p =
               std::filesystem::path(row.motion).is_absolute() ? std::filesystem::path(row.motion) : base / row.motion;
-          auto mit = motions_.find(p.string());
+          const std::string mkey = p.string() + '\x1f' + row.motion_units;
+          auto mit = motions_.find(mkey);
           try {
-            if (mit == motions_.end())
-              mit = motions_.emplace(p.string(), std::make_shared<const Motion>(read_record(p, {}))).first;
+            if (mit == motions_.end()) {
+              RecordOptions ro;
+              if (!row.motion_units.empty()) ro.unit = parse_accel_unit(row.motion_units);
+              mit = motions_.emplace(mkey, std::make_shared<const Motion>(read_record(p, ro))).first;
+            }
             rq.motion = *mit->second;
           } catch (const std::exception& e) {
             bv->verdict.status = VerdictStatus::error;
@@ -335,6 +397,7 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
           rq.ground_class = row.ground_class;
         }
         if (ok) bv->verdict = engine_.assess(rq);
+        bv->verdict.message = relative_to_data_dirs(bv->verdict.message);
         ++s.assessed;
         render(*bv, row);
         it = verdicts_.emplace(key, std::move(bv)).first;
@@ -361,9 +424,14 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
   return s;
 }
 
-std::string batch_csv_header() {
-  return "line,id,status,edition,ground_class,level,T_eq_s,index,response,limit,unit,utilisation,margin,"
-         "request_sha256,edition_sha256,motion,message\n";
+std::string batch_csv_header(const std::vector<std::string>& extra_columns) {
+  std::string h = "line,id,status,edition,ground_class,level,T_eq_s,index,response,limit,unit,utilisation,margin,"
+                  "request_sha256,edition_sha256,motion,message,indicative,indicative_reasons,note";
+  for (const auto& c : extra_columns) {
+    h += ',';
+    h += csv_field(c);
+  }
+  return h + "\n";
 }
 
 void append_batch_csv_line(std::string& o, const BatchResult& r) {
@@ -377,6 +445,14 @@ void append_batch_csv_line(std::string& o, const BatchResult& r) {
     o += r.entry->csv_fields;
   else
     o += "invalid,,,,,,,,,,,,,," + csv_field(fmt::format("line {}: {}", r.line, r.message));
+  if (!r.entry) o += ",,";
+  o += ',';
+  if (!r.note.empty()) o += csv_field(r.note);
+  if (r.extra_names)
+    for (std::size_t i = 0; i < r.extra_names->size(); ++i) {
+      o += ',';
+      if (r.extra && i < r.extra->size()) o += csv_field((*r.extra)[i]);
+    }
   o += '\n';
 }
 
@@ -388,6 +464,16 @@ void append_batch_json_line(std::string& o, const BatchResult& r) {
     o += r.entry->json_fields;
   else
     o += "\"status\":\"invalid\",\"message\":" + jstr(fmt::format("line {}: {}", r.line, r.message));
+  if (!r.note.empty()) {
+    o += ",\"note\":";
+    o += jstr(r.note);
+  }
+  if (r.extra_names && !r.extra_names->empty() && r.extra && !r.extra->empty()) {
+    o += ",\"columns\":{";
+    for (std::size_t i = 0; i < r.extra_names->size() && i < r.extra->size(); ++i)
+      o += fmt::format("{}{}:{}", i ? "," : "", jstr((*r.extra_names)[i]), jstr((*r.extra)[i]));
+    o += '}';
+  }
   o += "}\n";
 }
 

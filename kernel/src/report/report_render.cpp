@@ -1,9 +1,15 @@
-// HTML and Markdown audit reports of one trace (no timestamps: same trace → same report).
+// HTML and Markdown audit reports of one trace (no timestamps: same trace → same report). The top
+// of the page is what a one-page printout must not get wrong: the title block, whether the trace
+// was reproduced (a trace that was not gets no verdict badge), and whether the verdict is only
+// indicative. Numbers are shown rounded; full precision stays in the trace JSON (and in the HTML
+// title attributes).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 
 #include "runsafe/report.hpp"
+#include "runsafe/summary.hpp"
 #include "svg_chart.hpp"
 
 namespace runsafe {
@@ -13,27 +19,20 @@ namespace {
 using report::xml_escape;
 
 std::string num(double v) { return fmt::format("{}", v); }  // round-trip, as in the trace
-std::string short_num(double v) { return fmt::format("{:.6g}", v); }
 
-std::string upper(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
+// English or Japanese (the standard's own terms).
+std::string W(Language l, const char* en, const char* ja) { return l == Language::ja ? ja : en; }
+
+std::string quantity_text(const TraceQuantity& q, const DisplayOptions& d) {
+  return fmt::format("{} = {}", q.name, display_quantity(q, d));
 }
 
-std::string status_text(const Trace& t) {
-  if (t.status == "pass") return "PASS";
-  if (t.status == "fail") return "FAIL";
-  if (t.status == "not_applicable") return "NOT APPLICABLE";
-  return upper(t.status);
-}
-
-std::string quantity_list(const std::vector<TraceQuantity>& qs, bool html) {
+std::string quantity_list(const std::vector<TraceQuantity>& qs, bool html, const DisplayOptions& d) {
   std::string o;
   for (const auto& q : qs) {
-    const std::string line = fmt::format("{} = {}{}{}", q.name, num(q.value), q.unit.empty() || q.unit == "1" ? "" : " ",
-                                         q.unit == "1" ? "" : q.unit);
+    const std::string line = quantity_text(q, d);
     if (html)
-      o += fmt::format("<div>{}</div>", xml_escape(line));
+      o += fmt::format("<div title=\"{}\">{}</div>", xml_escape(num(q.value)), xml_escape(line));
     else
       o += (o.empty() ? "" : "<br>") + line;
   }
@@ -60,38 +59,100 @@ std::string strip_prolog(const std::string& svg) {
 }
 
 struct Row {
-  std::string key, value;
+  std::string key, value, full;  // full: the round-trip value (HTML title), if different
 };
 
-std::vector<Row> request_rows(const Trace& t) {
-  const auto& r = t.request;
-  std::vector<Row> rows{{"Edition", r.edition + " — " + t.edition_title}};
-  if (r.user_motion) {
-    rows.push_back({"Ground motion", fmt::format("user motion {} (dt {} s, {} samples)", r.motion_source,
-                                                 num(r.motion_dt), r.motion_samples)});
-    rows.push_back({"Motion file SHA-256", r.motion_file_sha256.empty() ? "(none)" : r.motion_file_sha256});
-    rows.push_back({"Motion samples SHA-256", r.motion_samples_sha256});
+std::string join_list(const std::vector<std::string>& v, const char* sep = ", ") {
+  std::string o;
+  for (const auto& x : v) o += (o.empty() ? "" : sep) + x;
+  return o;
+}
+
+// The replay state of the report.
+struct Replay {
+  enum State { reproduced, not_reproduced, not_verified } state = not_verified;
+  std::string cause;  // root cause (not reproduced) or why not verified
+};
+
+Replay replay_state(const Trace& t, const ReportContext& c) {
+  Replay r;
+  const std::string self = trace_self_check(t);
+  if (c.verify) {
+    if (c.verify->reproduced && self.empty()) r.state = Replay::reproduced;
+    else {
+      r.state = Replay::not_reproduced;
+      r.cause = c.verify->root_cause.empty() ? self : c.verify->root_cause;
+    }
+  } else if (!self.empty()) {
+    r.state = Replay::not_reproduced;
+    r.cause = self;
   } else {
-    rows.push_back({"Ground class", r.ground_class});
-    rows.push_back({"Seismic level", r.level});
+    r.cause = c.verify_error.empty() ? "the report was made without a replay" : c.verify_error;
   }
-  rows.push_back({"T_eq", num(r.teq_s) + " s"});
-  rows.push_back({"Index", t.index});
-  rows.push_back({"Response definition", t.si_definition.empty() ? t.index : t.si_definition});
-  rows.push_back({"Combination of design motions", t.combination});
-  rows.push_back({"Request SHA-256", t.request_sha256});
-  rows.push_back({"Edition file SHA-256", t.edition_sha256});
-  rows.push_back({"Engine", "runsafe " + t.engine_version + ", trace schema " + t.schema});
+  return r;
+}
+
+std::vector<Row> title_rows(const ReportContext& c) {
+  const Language l = c.lang;
+  auto v = [&](const std::string& s) { return s.empty() ? W(l, "not given", "記載なし") : s; };
+  std::string structure = c.title.structure_id;
+  if (!c.title.structure_name.empty()) structure += (structure.empty() ? "" : " — ") + c.title.structure_name;
+  return {{W(l, "Project", "件名"), v(c.title.project), {}},
+          {W(l, "Structure", "構造物"), v(structure), {}},
+          {W(l, "Engineer", "設計者"), v(c.title.engineer), {}},
+          {W(l, "Checker", "照査者"), v(c.title.checker), {}},
+          {W(l, "Date", "日付"), v(c.title.date), {}},
+          {W(l, "Revision", "版"), v(c.title.revision), {}}};
+}
+
+std::vector<Row> request_rows(const Trace& t, const ReportContext& c) {
+  const Language l = c.lang;
+  const auto& r = t.request;
+  std::vector<Row> rows{{W(l, "Edition", "基準（版）"), r.edition + " — " + t.edition_title, {}}};
+  if (!t.edition_status.empty()) rows.push_back({W(l, "Data status of the limit", "限界値データの状態"), t.edition_status, {}});
+  if (!t.ground_status.empty())
+    rows.push_back({W(l, "Data status of the ground-class spectra", "地盤種別スペクトルの状態"), t.ground_status, {}});
+  if (!t.edition_levels.empty())
+    rows.push_back({W(l, "Seismic levels the edition applies to", "適用する地震動レベル"), join_list(t.edition_levels), {}});
+  if (r.user_motion) {
+    rows.push_back({W(l, "Ground motion", "地震動"),
+                    fmt::format("{} {} (dt {} s, {} samples)", W(l, "site record", "サイト観測記録"), r.motion_source,
+                                num(r.motion_dt), r.motion_samples),
+                    {}});
+    rows.push_back({"Motion file SHA-256", r.motion_file_sha256.empty() ? "(none)" : r.motion_file_sha256, {}});
+    rows.push_back({"Motion samples SHA-256", r.motion_samples_sha256, {}});
+  }
+  if (!r.ground_class.empty()) rows.push_back({W(l, "Ground class", "地盤種別"), r.ground_class, {}});
+  if (!r.level.empty()) rows.push_back({W(l, "Seismic level", "地震動レベル"), r.level, {}});
+  rows.push_back({W(l, "Equivalent natural period T_eq", "等価固有周期 T_eq"), num(r.teq_s) + " s", {}});
+  rows.push_back({W(l, "Index", "指標"), t.index, {}});
+  rows.push_back({W(l, "Response definition", "応答の定義"), t.si_definition.empty() ? t.index : t.si_definition, {}});
+  rows.push_back({r.user_motion ? W(l, "Combination of the motions", "地震動の組合せ")
+                                : W(l, "Combination of design motions", "設計地震動の組合せ"),
+                  t.combination, {}});
+  rows.push_back({"Request SHA-256", t.request_sha256, {}});
+  rows.push_back({"Edition file SHA-256", t.edition_sha256, {}});
+  rows.push_back({W(l, "Engine", "エンジン"), "runsafe " + t.engine_version + ", trace schema " + t.schema, {}});
   return rows;
 }
 
-std::vector<Row> verdict_rows(const Trace& t) {
-  std::vector<Row> rows{{"Verdict", status_text(t)}, {"Message", t.message}};
+std::vector<Row> verdict_rows(const Trace& t, const ReportContext& c, const Replay& rp) {
+  const Language l = c.lang;
+  const int p = c.precision;
+  const bool si = t.index == "SI";
+  std::vector<Row> rows;
+  rows.push_back({rp.state == Replay::reproduced ? W(l, "Verdict", "照査結果") : W(l, "Recorded verdict", "記録された照査結果"),
+                  verdict_headline(t, l), {}});
+  rows.push_back({W(l, "Comparison", "比較"), verdict_comparison(t, {p, l}), t.message});
   if (t.status == "pass" || t.status == "fail") {
-    rows.push_back({"Response " + t.index, short_num(t.response) + " " + t.unit + "  (" + num(t.response) + ")"});
-    rows.push_back({"Limit " + t.index + "_L", short_num(t.limit) + " " + t.unit + "  (" + num(t.limit) + ")"});
-    rows.push_back({"Utilisation", fmt::format("{:.4f}", t.utilisation)});
-    rows.push_back({"Margin (limit − response)", short_num(t.margin) + " " + t.unit});
+    rows.push_back({si ? W(l, "Response SI", "応答SI") : W(l, "Response PV", "応答PV"),
+                    display_number(t.response, p) + " " + t.unit, num(t.response)});
+    rows.push_back({si ? W(l, "Limit SI_L", "限界SI") : W(l, "Limit PV_L", "限界PV"),
+                    display_number(t.limit, p) + " " + t.unit, num(t.limit)});
+    rows.push_back({W(l, "Utilisation (response / limit)", "照査値（応答／限界）"), display_number(t.utilisation, p),
+                    num(t.utilisation)});
+    rows.push_back({W(l, "Margin (limit − response)", "余裕（限界 − 応答）"), display_number(t.margin, p) + " " + t.unit,
+                    num(t.margin)});
   }
   return rows;
 }
@@ -102,69 +163,117 @@ std::string plugin_text(const TracePlugin& p) {
                      p.abi_version, p.abi_tag, p.builtin ? "built-in " : "module ", p.file);
 }
 
-const char* kCss = R"(body{font-family:"DejaVu Sans",Arial,Helvetica,sans-serif;margin:24px;color:#111;max-width:1100px}
+std::string indicative_text(const Trace& t, Language l) {
+  return W(l, "Indicative only — ", "参考値のみ — ") + join_list(t.indicative_reasons, "; ") +
+         W(l, ". Not a verdict to the printed standard: load a printed or digitised limit and ground-class data "
+              "before using it for design.",
+           "。印刷された基準による照査結果ではない：設計に用いる前に、印刷版またはデジタイズした限界値と地盤種別データを読み込むこと。");
+}
+
+const char* kCss = R"(body{font-family:"DejaVu Sans","Noto Sans CJK JP",Arial,Helvetica,sans-serif;margin:24px;color:#111;max-width:1100px}
 h1{font-size:24px;margin-bottom:4px}h2{font-size:19px;margin-top:28px;border-bottom:1px solid #ccc}
-table{border-collapse:collapse;width:100%;font-size:13px}th,td{border:1px solid #bbb;padding:4px 6px;vertical-align:top;text-align:left}
+table{border-collapse:collapse;width:100%;font-size:13px}th,td{border:1px solid #bbb;padding:4px 6px;vertical-align:top;text-align:left;overflow-wrap:anywhere}
 th{background:#eee}td.k{width:230px;font-weight:bold}code,.hash{font-family:"DejaVu Sans Mono",monospace;font-size:12px;word-break:break-all}
 .verdict{font-size:22px;font-weight:bold;padding:10px 14px;border-radius:6px;display:inline-block;margin:8px 0}
 .pass{background:#d9f2d9;border:2px solid #2e7d32}.fail{background:#fbdada;border:2px solid #c62828}
 .na{background:#fff3cd;border:2px solid #b28704}.error{background:#eeeeee;border:2px solid #555}
-.warn{color:#a15c00}.small{font-size:12px;color:#444}figure{margin:12px 0}svg{max-width:100%;height:auto}
+.banner{font-size:16px;font-weight:bold;padding:10px 14px;margin:10px 0;border-radius:4px}
+.notrep{background:#c62828;color:#fff}.notver{background:#555;color:#fff}.indicative{background:#fff3cd;border:2px solid #b28704;color:#5c4400}
+.title td{font-size:14px}.warn{color:#a15c00}.small{font-size:12px;color:#444}figure{margin:12px 0}svg{max-width:100%;height:auto}
+@page{size:A4;margin:14mm 12mm}
+@media print{body{margin:0;max-width:none;font-size:10pt}h1{font-size:16pt}h2{font-size:12pt;page-break-after:avoid;break-after:avoid}
+table{font-size:8.5pt;page-break-inside:auto}tr,figure,.banner,.verdict{page-break-inside:avoid;break-inside:avoid}
+thead{display:table-header-group}td.k{width:38%}code,.hash{font-size:7.5pt}svg{max-height:150mm}}
 )";
 
 }  // namespace
 
 std::string report_html(const Trace& t, const ReportContext& c) {
+  const Language l = c.lang;
+  const DisplayOptions d{c.precision, l};
+  const Replay rp = replay_state(t, c);
   const std::string cls = t.status == "pass" ? "pass" : t.status == "fail" ? "fail"
                           : t.status == "not_applicable" ? "na" : "error";
   std::string o;
-  o += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  o += fmt::format("<title>runsafe audit report — {} — {}</title>\n", xml_escape(t.request.edition),
-                   status_text(t));
+  o += fmt::format("<!DOCTYPE html>\n<html lang=\"{}\">\n<head>\n<meta charset=\"utf-8\">\n", l == Language::ja ? "ja" : "en");
+  o += fmt::format("<title>runsafe {} — {} — {}</title>\n", W(l, "audit report", "監査報告書"), xml_escape(t.request.edition),
+                   rp.state == Replay::not_reproduced ? W(l, "NOT REPRODUCED", "再現されない") : verdict_word(t.status, l));
   o += "<style>\n" + std::string(kCss) + "</style>\n</head>\n<body>\n";
-  o += "<h1>Running-safety assessment — audit report</h1>\n";
-  o += fmt::format("<div class=\"small\">Edition {} · T_eq {} s · {}</div>\n", xml_escape(t.request.edition),
+  o += fmt::format("<h1>{}</h1>\n", W(l, "Running-safety assessment — audit report", "走行安全性の照査 — 監査報告書"));
+  o += fmt::format("<div class=\"small\">{} {} · T_eq {} s · {}</div>\n", W(l, "Edition", "基準"), xml_escape(t.request.edition),
                    num(t.request.teq_s),
-                   xml_escape(t.request.user_motion ? "user motion " + t.request.motion_source
-                                                    : "ground class " + t.request.ground_class + ", level " + t.request.level));
-  o += fmt::format("<div id=\"verdict\" class=\"verdict {}\">Verdict: {}</div>\n", cls, status_text(t));
-  o += fmt::format("<p id=\"verdict-message\">{}</p>\n", xml_escape(t.message));
-  o += "<table>\n";
-  for (const auto& r : verdict_rows(t))
+                   xml_escape(t.request.user_motion
+                                  ? W(l, "site record ", "サイト観測記録 ") + t.request.motion_source
+                                  : W(l, "ground class ", "地盤種別 ") + t.request.ground_class + ", " +
+                                        W(l, "level ", "レベル ") + t.request.level));
+  o += "<table id=\"title-block\" class=\"title\">\n";
+  for (const auto& r : title_rows(c))
     o += fmt::format("<tr><td class=\"k\">{}</td><td>{}</td></tr>\n", xml_escape(r.key), xml_escape(r.value));
   o += "</table>\n";
 
-  o += "<h2>Request</h2>\n<table>\n";
-  for (const auto& r : request_rows(t))
+  // What a printout must not get wrong, first.
+  if (rp.state == Replay::not_reproduced)
+    o += fmt::format("<div id=\"not-reproduced\" class=\"banner notrep\">{}: {}. {}</div>\n",
+                     W(l, "NOT REPRODUCED", "再現されない"), xml_escape(rp.cause),
+                     W(l, "This trace's verdict cannot be relied on; no verdict is shown.",
+                       "このトレースの照査結果は信頼できないため、照査結果を表示しない。"));
+  else if (rp.state == Replay::not_verified)
+    o += fmt::format("<div id=\"not-verified\" class=\"banner notver\">{}: {}.</div>\n",
+                     W(l, "NOT VERIFIED by replay", "再計算による検証なし"), xml_escape(rp.cause));
+  if (t.indicative)
+    o += fmt::format("<div id=\"status-banner\" class=\"banner indicative\">{}</div>\n", xml_escape(indicative_text(t, l)));
+  if (rp.state == Replay::reproduced)
+    o += fmt::format("<div id=\"verdict\" class=\"verdict {}\">{}: {}</div>\n", cls, W(l, "Verdict", "照査結果"),
+                     xml_escape(verdict_headline(t, l)));
+  if (rp.state != Replay::not_reproduced) {
+    o += "<table id=\"verdict-table\">\n";
+    for (const auto& r : verdict_rows(t, c, rp))
+      o += fmt::format("<tr><td class=\"k\">{}</td><td{}>{}</td></tr>\n", xml_escape(r.key),
+                       r.full.empty() ? "" : fmt::format(" title=\"{}\"", xml_escape(r.full)), xml_escape(r.value));
+    o += "</table>\n";
+  }
+
+  o += fmt::format("<h2>{}</h2>\n<table>\n", W(l, "Request", "照査条件"));
+  for (const auto& r : request_rows(t, c))
     o += fmt::format("<tr><td class=\"k\">{}</td><td{}>{}</td></tr>\n", xml_escape(r.key),
                      r.key.find("SHA-256") != std::string::npos ? " class=\"hash\"" : "", xml_escape(r.value));
   o += "</table>\n";
 
-  o += "<h2>Nomogram</h2>\n";
+  o += fmt::format("<h2>{}</h2>\n", W(l, "Nomogram", "ノモグラム"));
   if (!c.figure_svg.empty()) o += fmt::format("<figure>\n{}</figure>\n", strip_prolog(c.figure_svg));
   for (const auto& n : c.figure_notes) o += fmt::format("<p class=\"small\">{}</p>\n", xml_escape(n));
 
-  o += "<h2>Assessment steps</h2>\n<table>\n<tr><th>#</th><th>Step</th><th>Clause</th><th>Description</th>"
-       "<th>Inputs</th><th>Outputs (intermediate values, limit, margin)</th></tr>\n";
+  const bool no_clauses = std::all_of(t.steps.begin(), t.steps.end(), [](const TraceStep& s) { return clause_unknown(s.clause); });
+  o += fmt::format("<h2>{}</h2>\n", W(l, "Assessment steps", "照査の手順"));
+  if (no_clauses && !t.steps.empty())
+    o += fmt::format("<p class=\"small\">{} {}.</p>\n", W(l, "Clause references:", "条項:"),
+                     W(l, "not known (the edition gives no clause numbers)", "不明（版に条項番号の記載なし）"));
+  o += fmt::format("<table>\n<thead><tr><th>#</th><th>{}</th>{}<th>{}</th><th>{}</th><th>{}</th></tr></thead>\n",
+                   W(l, "Step", "手順"), no_clauses ? std::string() : fmt::format("<th>{}</th>", W(l, "Clause", "条項")),
+                   W(l, "Description", "説明"), W(l, "Inputs", "入力"),
+                   W(l, "Outputs (intermediate values, limit, margin)", "出力（中間値・限界・余裕）"));
   for (std::size_t i = 0; i < t.steps.size(); ++i) {
     const auto& s = t.steps[i];
-    std::string outs = quantity_list(s.outputs, true);
+    std::string outs = quantity_list(s.outputs, true, d);
     for (const auto& w : s.warnings) outs += fmt::format("<div class=\"warn\">warning: {}</div>", xml_escape(w));
-    o += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", i + 1,
-                     xml_escape(s.id), xml_escape(s.clause), xml_escape(s.description),
-                     quantity_list(s.inputs, true), outs);
+    o += fmt::format("<tr><td>{}</td><td>{}</td>{}<td>{}</td><td>{}</td><td>{}</td></tr>\n", i + 1, xml_escape(s.id),
+                     no_clauses ? std::string() : fmt::format("<td>{}</td>", xml_escape(s.clause)), xml_escape(s.description),
+                     quantity_list(s.inputs, true, d), outs);
   }
   o += "</table>\n";
 
   if (!t.motions.empty()) {
-    o += "<h2>Design motions</h2>\n<table>\n<tr><th>Label</th><th>File</th><th>SHA-256</th><th>Response</th></tr>\n";
+    o += fmt::format("<h2>{}</h2>\n<table>\n<thead><tr><th>{}</th><th>{}</th><th>SHA-256</th><th>{}</th></tr></thead>\n",
+                     t.request.user_motion ? W(l, "Site records", "サイト観測記録") : W(l, "Design motions", "設計地震動"),
+                     W(l, "Label", "名称"), W(l, "File", "ファイル"), W(l, "Response", "応答"));
     for (const auto& m : t.motions)
-      o += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"hash\">{}</td><td>{} {}</td></tr>\n",
+      o += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"hash\">{}</td><td title=\"{}\">{} {}</td></tr>\n",
                        xml_escape(m.label), xml_escape(m.file), xml_escape(m.sha256), num(m.response),
-                       xml_escape(m.unit));
+                       display_number(m.response, c.precision), xml_escape(m.unit));
     o += "</table>\n";
   }
-  o += "<h2>Data files and plugin</h2>\n<table>\n<tr><th>Role</th><th>File</th><th>SHA-256</th></tr>\n";
+  o += fmt::format("<h2>{}</h2>\n<table>\n<thead><tr><th>{}</th><th>{}</th><th>SHA-256</th></tr></thead>\n",
+                   W(l, "Data files and plugin", "データファイルとプラグイン"), W(l, "Role", "役割"), W(l, "File", "ファイル"));
   for (const auto& f : t.data_files)
     o += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"hash\">{}</td></tr>\n", xml_escape(f.role),
                      xml_escape(f.name), xml_escape(f.sha256.empty() ? "(none)" : f.sha256));
@@ -173,24 +282,29 @@ std::string report_html(const Trace& t, const ReportContext& c) {
                    xml_escape(t.plugin.sha256.empty() ? "(built-in: no module file)" : t.plugin.sha256));
   o += "</table>\n";
 
-  o += "<h2>Assumptions of the edition</h2>\n";
+  o += fmt::format("<h2>{}</h2>\n", W(l, "Assumptions of the edition", "版の仮定"));
   if (t.assumptions.empty()) o += "<p>(none recorded)</p>\n";
   else {
     o += "<ul>\n";
     for (const auto& a : t.assumptions) o += fmt::format("<li>{}</li>\n", xml_escape(a));
     o += "</ul>\n";
   }
-  if (c.verify) {
-    o += "<h2>Replay with the data installed now</h2>\n";
-    if (c.verify->reproduced)
-      o += "<p id=\"replay\"><b>reproduced</b>: verdict, every value (to the last bit) and every hash match.</p>\n";
-    else {
-      o += fmt::format("<p id=\"replay\"><b>not reproduced</b>: {} difference(s).</p>\n<table>\n"
-                       "<tr><th>Kind</th><th>Field</th><th>Recorded</th><th>Now</th></tr>\n",
-                       c.verify->differences.size());
-      for (const auto& d : c.verify->differences)
+  o += fmt::format("<h2>{}</h2>\n", W(l, "Replay with the data installed now", "現在のデータによる再計算"));
+  if (rp.state == Replay::reproduced)
+    o += fmt::format("<p id=\"replay\"><b>{}</b>: {}</p>\n", W(l, "reproduced", "再現された"),
+                     W(l, "verdict, every value (to the last bit) and every hash match.",
+                       "照査結果、すべての値（最後のビットまで）とハッシュが一致した。"));
+  else if (rp.state == Replay::not_verified)
+    o += fmt::format("<p id=\"replay\"><b>{}</b>: {}.</p>\n", W(l, "not verified", "未検証"), xml_escape(rp.cause));
+  else {
+    const std::size_t n = c.verify ? c.verify->differences.size() : 0;
+    o += fmt::format("<p id=\"replay\"><b>{}</b>: {}. {}</p>\n", W(l, "not reproduced", "再現されない"), xml_escape(rp.cause),
+                     n ? plural(n, "difference") + ":" : "");
+    if (n) {
+      o += "<table>\n<thead><tr><th>Kind</th><th>Field</th><th>Recorded</th><th>Now</th></tr></thead>\n";
+      for (const auto& x : c.verify->differences)
         o += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"hash\">{}</td><td class=\"hash\">{}</td></tr>\n",
-                         xml_escape(d.kind), xml_escape(d.field), xml_escape(d.recorded), xml_escape(d.now));
+                         xml_escape(x.kind), xml_escape(x.field), xml_escape(x.recorded), xml_escape(x.now));
       o += "</table>\n";
     }
   }
@@ -202,48 +316,77 @@ std::string report_html(const Trace& t, const ReportContext& c) {
 }
 
 std::string report_markdown(const Trace& t, const ReportContext& c) {
+  const Language l = c.lang;
+  const DisplayOptions d{c.precision, l};
+  const Replay rp = replay_state(t, c);
   std::string o;
-  o += "# Running-safety assessment — audit report\n\n";
-  o += fmt::format("**Verdict: {}** — {}\n\n", status_text(t), md(t.message));
+  o += fmt::format("# {}\n\n", W(l, "Running-safety assessment — audit report", "走行安全性の照査 — 監査報告書"));
   o += "| | |\n|---|---|\n";
-  for (const auto& r : verdict_rows(t)) o += fmt::format("| {} | {} |\n", md(r.key), md(r.value));
-  o += "\n## Request\n\n| | |\n|---|---|\n";
-  for (const auto& r : request_rows(t))
+  for (const auto& r : title_rows(c)) o += fmt::format("| {} | {} |\n", md(r.key), md(r.value));
+  o += "\n";
+  if (rp.state == Replay::not_reproduced)
+    o += fmt::format("> **{}: {}.** {}\n\n", W(l, "NOT REPRODUCED", "再現されない"), md(rp.cause),
+                     W(l, "This trace's verdict cannot be relied on; no verdict is shown.",
+                       "このトレースの照査結果は信頼できないため、照査結果を表示しない。"));
+  else if (rp.state == Replay::not_verified)
+    o += fmt::format("> **{}:** {}.\n\n", W(l, "NOT VERIFIED by replay", "再計算による検証なし"), md(rp.cause));
+  if (t.indicative) o += fmt::format("> **{}**\n\n", md(indicative_text(t, l)));
+  if (rp.state == Replay::reproduced)
+    o += fmt::format("**{}: {}** — {}\n\n", W(l, "Verdict", "照査結果"), md(verdict_headline(t, l)), md(verdict_comparison(t, d)));
+  if (rp.state != Replay::not_reproduced) {
+    o += "| | |\n|---|---|\n";
+    for (const auto& r : verdict_rows(t, c, rp)) o += fmt::format("| {} | {} |\n", md(r.key), md(r.value));
+  }
+  o += fmt::format("\n## {}\n\n| | |\n|---|---|\n", W(l, "Request", "照査条件"));
+  for (const auto& r : request_rows(t, c))
     o += fmt::format("| {} | {} |\n", md(r.key),
                      r.key.find("SHA-256") != std::string::npos ? fmt::format("`{}`", md(r.value)) : md(r.value));
-  o += "\n## Nomogram\n\n";
+  o += fmt::format("\n## {}\n\n", W(l, "Nomogram", "ノモグラム"));
   if (!c.figure_file.empty()) o += fmt::format("![Nomogram with the check point]({})\n\n", c.figure_file);
   for (const auto& n : c.figure_notes) o += fmt::format("_{}_\n\n", md(n));
-  o += "## Assessment steps\n\n| # | Step | Clause | Description | Inputs | Outputs |\n|---|---|---|---|---|---|\n";
+  const bool no_clauses = std::all_of(t.steps.begin(), t.steps.end(), [](const TraceStep& s) { return clause_unknown(s.clause); });
+  o += fmt::format("## {}\n\n", W(l, "Assessment steps", "照査の手順"));
+  if (no_clauses && !t.steps.empty())
+    o += fmt::format("{} {}.\n\n", W(l, "Clause references:", "条項:"),
+                     W(l, "not known (the edition gives no clause numbers)", "不明（版に条項番号の記載なし）"));
+  o += no_clauses ? "| # | Step | Description | Inputs | Outputs |\n|---|---|---|---|---|\n"
+                  : "| # | Step | Clause | Description | Inputs | Outputs |\n|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < t.steps.size(); ++i) {
     const auto& s = t.steps[i];
-    std::string outs = quantity_list(s.outputs, false);
+    std::string outs = quantity_list(s.outputs, false, d);
     for (const auto& w : s.warnings) outs += fmt::format("{}warning: {}", outs.empty() ? "" : "<br>", w);
-    o += fmt::format("| {} | {} | {} | {} | {} | {} |\n", i + 1, md(s.id), md(s.clause), md(s.description),
-                     md(quantity_list(s.inputs, false)), md(outs));
+    o += fmt::format("| {} | {} |{} {} | {} | {} |\n", i + 1, md(s.id), no_clauses ? std::string() : fmt::format(" {} |", md(s.clause)),
+                     md(s.description), md(quantity_list(s.inputs, false, d)), md(outs));
   }
   if (!t.motions.empty()) {
-    o += "\n## Design motions\n\n| Label | File | SHA-256 | Response |\n|---|---|---|---|\n";
+    o += fmt::format("\n## {}\n\n| Label | File | SHA-256 | Response |\n|---|---|---|---|\n",
+                     t.request.user_motion ? W(l, "Site records", "サイト観測記録") : W(l, "Design motions", "設計地震動"));
     for (const auto& m : t.motions)
-      o += fmt::format("| {} | {} | `{}` | {} {} |\n", md(m.label), md(m.file), m.sha256, num(m.response), m.unit);
+      o += fmt::format("| {} | {} | `{}` | {} {} |\n", md(m.label), md(m.file), m.sha256,
+                       display_number(m.response, c.precision), m.unit);
   }
-  o += "\n## Data files and plugin\n\n| Role | File | SHA-256 |\n|---|---|---|\n";
+  o += fmt::format("\n## {}\n\n| Role | File | SHA-256 |\n|---|---|---|\n", W(l, "Data files and plugin", "データファイルとプラグイン"));
   for (const auto& f : t.data_files)
     o += fmt::format("| {} | {} | `{}` |\n", md(f.role), md(f.name), f.sha256.empty() ? "(none)" : f.sha256);
   o += fmt::format("| provision plugin | {} | {} |\n", md(plugin_text(t.plugin)),
                    t.plugin.sha256.empty() ? "(built-in: no module file)" : fmt::format("`{}`", t.plugin.sha256));
-  o += "\n## Assumptions of the edition\n\n";
+  o += fmt::format("\n## {}\n\n", W(l, "Assumptions of the edition", "版の仮定"));
   if (t.assumptions.empty()) o += "(none recorded)\n";
   for (const auto& a : t.assumptions) o += fmt::format("- {}\n", md(a));
-  if (c.verify) {
-    o += "\n## Replay with the data installed now\n\n";
-    if (c.verify->reproduced)
-      o += "**reproduced**: verdict, every value (to the last bit) and every hash match.\n";
-    else {
-      o += fmt::format("**not reproduced**: {} difference(s).\n\n| Kind | Field | Recorded | Now |\n|---|---|---|---|\n",
-                       c.verify->differences.size());
-      for (const auto& d : c.verify->differences)
-        o += fmt::format("| {} | {} | {} | {} |\n", md(d.kind), md(d.field), md(d.recorded), md(d.now));
+  o += fmt::format("\n## {}\n\n", W(l, "Replay with the data installed now", "現在のデータによる再計算"));
+  if (rp.state == Replay::reproduced)
+    o += fmt::format("**{}**: {}\n", W(l, "reproduced", "再現された"),
+                     W(l, "verdict, every value (to the last bit) and every hash match.",
+                       "照査結果、すべての値（最後のビットまで）とハッシュが一致した。"));
+  else if (rp.state == Replay::not_verified)
+    o += fmt::format("**{}**: {}.\n", W(l, "not verified", "未検証"), md(rp.cause));
+  else {
+    const std::size_t n = c.verify ? c.verify->differences.size() : 0;
+    o += fmt::format("**{}**: {}.\n", W(l, "not reproduced", "再現されない"), md(rp.cause));
+    if (n) {
+      o += fmt::format("\n{}:\n\n| Kind | Field | Recorded | Now |\n|---|---|---|---|\n", plural(n, "difference"));
+      for (const auto& x : c.verify->differences)
+        o += fmt::format("| {} | {} | {} | {} |\n", md(x.kind), md(x.field), md(x.recorded), md(x.now));
     }
   }
   o += fmt::format("\n_Generated by runsafe report from trace `{}` (schema {}). Replay: `runsafe verify TRACE.json`._\n",

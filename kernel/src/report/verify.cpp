@@ -14,8 +14,19 @@
 
 namespace runsafe {
 
-std::string TraceDifference::describe() const {
-  return fmt::format("{} {}: recorded {} → now {}", kind, field, recorded, now);
+std::string TraceDifference::describe(bool detail) const {
+  std::string s = fmt::format("{}: recorded {} → now {}", field, recorded, now);
+  if (!numeric || !std::isfinite(recorded_value) || !std::isfinite(now_value)) return s;
+  if (recorded_value != 0.0)
+    s += fmt::format(" ({:+.4g} %)", 100.0 * (now_value - recorded_value) / std::fabs(recorded_value));
+  if (detail) {
+    s += fmt::format("; difference {:.6g}", now_value - recorded_value);
+    const auto ia = std::bit_cast<std::int64_t>(recorded_value), ib = std::bit_cast<std::int64_t>(now_value);
+    if ((ia < 0) == (ib < 0)) s += fmt::format("; {} units in the last place apart", ib > ia ? ib - ia : ia - ib);
+    s += fmt::format("; bits {:016x} → {:016x}", std::bit_cast<std::uint64_t>(recorded_value),
+                     std::bit_cast<std::uint64_t>(now_value));
+  }
+  return s;
 }
 
 namespace {
@@ -33,15 +44,11 @@ struct Differ {
   // Bit-for-bit: 0.1 + 0.2 vs 0.3 is a difference; so is −0 vs +0 (a changed computation).
   void number(const std::string& kind, const std::string& field, double a, double b) {
     if (std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b)) return;
-    std::string now = num_text(b);
-    if (std::isfinite(a) && std::isfinite(b)) {
-      const auto ia = std::bit_cast<std::int64_t>(a), ib = std::bit_cast<std::int64_t>(b);
-      const bool same_sign = (ia < 0) == (ib < 0);
-      now += fmt::format(" (Δ = {:.3g}", b - a);
-      if (same_sign) now += fmt::format(", {} ulp", ib > ia ? ib - ia : ia - ib);
-      now += ")";
-    }
-    out.push_back({kind, field, num_text(a), now});
+    TraceDifference d{kind, field, num_text(a), num_text(b)};
+    d.numeric = true;
+    d.recorded_value = a;
+    d.now_value = b;
+    out.push_back(std::move(d));
   }
   void quantities(const std::string& kind, const std::string& where, const std::vector<TraceQuantity>& a,
                   const std::vector<TraceQuantity>& b) {
@@ -137,13 +144,13 @@ std::vector<TraceDifference> compare_traces(const Trace& a, const Trace& b) {
   const std::size_t ns = std::max(a.steps.size(), b.steps.size());
   for (std::size_t i = 0; i < ns; ++i) {
     if (i >= a.steps.size() || i >= b.steps.size()) {
-      d.out.push_back({"step", fmt::format("steps[{}]", i), i < a.steps.size() ? a.steps[i].id : kAbsent,
+      d.out.push_back({"step", fmt::format("step {}", i + 1), i < a.steps.size() ? a.steps[i].id : kAbsent,
                        i < b.steps.size() ? b.steps[i].id : kAbsent});
       continue;
     }
     const auto& sa = a.steps[i];
     const auto& sb = b.steps[i];
-    const std::string w = fmt::format("steps[{}] {}", i, sa.id);
+    const std::string w = fmt::format("step {} ({})", i + 1, sa.id);  // numbered as in the report
     d.text("step", w + " id", sa.id, sb.id);
     d.text("step", w + " clause", sa.clause, sb.clause);
     d.text("step", w + " description", sa.description, sb.description);
@@ -155,13 +162,13 @@ std::vector<TraceDifference> compare_traces(const Trace& a, const Trace& b) {
   const std::size_t nm = std::max(a.motions.size(), b.motions.size());
   for (std::size_t i = 0; i < nm; ++i) {
     if (i >= a.motions.size() || i >= b.motions.size()) {
-      d.out.push_back({"motion", fmt::format("motions[{}]", i), i < a.motions.size() ? a.motions[i].label : kAbsent,
+      d.out.push_back({"motion", fmt::format("motion {}", i + 1), i < a.motions.size() ? a.motions[i].label : kAbsent,
                        i < b.motions.size() ? b.motions[i].label : kAbsent});
       continue;
     }
     const auto& ma = a.motions[i];
     const auto& mb = b.motions[i];
-    const std::string w = fmt::format("motions[{}] {}", i, ma.label);
+    const std::string w = fmt::format("motion {} ({})", i + 1, ma.label);
     d.text("motion", w + " label", ma.label, mb.label);
     d.text("motion", w + " file", ma.file, mb.file);
     d.text("motion", w + " sha256", ma.sha256, mb.sha256);
@@ -178,14 +185,136 @@ std::vector<TraceDifference> compare_traces(const Trace& a, const Trace& b) {
   d.number("value", "margin", a.margin, b.margin);
   d.text("verdict", "unit", a.unit, b.unit);
   d.text("verdict", "message", a.message, b.message);
+  d.text("data-status", "edition status", a.edition_status, b.edition_status);
+  d.strings("data-status", "edition levels", a.edition_levels, b.edition_levels);
+  d.text("data-status", "ground-class status", a.ground_status, b.ground_status);
+  d.text("verdict", "indicative", a.indicative ? "yes" : "no", b.indicative ? "yes" : "no");
+  d.strings("verdict", "indicative reasons", a.indicative_reasons, b.indicative_reasons);
   return d.out;
+}
+
+namespace {
+
+const TraceStep* find_step(const Trace& t, const std::string& id) {
+  for (const auto& s : t.steps)
+    if (s.id == id) return &s;
+  return nullptr;
+}
+const TraceQuantity* find_q(const std::vector<TraceQuantity>& qs, const std::string& name) {
+  for (const auto& q : qs)
+    if (q.name == name) return &q;
+  return nullptr;
+}
+std::string qty(double v, const std::string& unit) {
+  return unit.empty() || unit == "1" ? num_text(v) : fmt::format("{} {}", num_text(v), unit);
+}
+
+// The first limit-table entry that differs between the two limit steps, in words.
+std::string limit_change(const Trace& a, const Trace& b) {
+  const TraceStep* la = find_step(a, "limit");
+  const TraceStep* lb = find_step(b, "limit");
+  if (!la || !lb) return {};
+  // Table entries: "SI_L[14]" next to "T_eq[14]".
+  for (const auto& qa : la->inputs) {
+    const auto open = qa.name.find('[');
+    if (open == std::string::npos || qa.name.rfind("T_eq[", 0) == 0) continue;
+    const TraceQuantity* qb = find_q(lb->inputs, qa.name);
+    if (!qb || std::bit_cast<std::uint64_t>(qa.value) == std::bit_cast<std::uint64_t>(qb->value)) continue;
+    const TraceQuantity* tq = find_q(la->inputs, fmt::format("T_eq{}", qa.name.substr(open)));
+    return fmt::format("{}{} is {}, the trace recorded {}", qa.name.substr(0, open),
+                       tq ? fmt::format(" at T_eq {} s", num_text(tq->value)) : fmt::format(" (table entry {})", qa.name),
+                       num_text(qb->value), num_text(qa.value));
+  }
+  for (const auto& qa : la->outputs) {
+    const TraceQuantity* qb = find_q(lb->outputs, qa.name);
+    if (qb && std::bit_cast<std::uint64_t>(qa.value) != std::bit_cast<std::uint64_t>(qb->value))
+      return fmt::format("{} at T_eq {} s is {}, the trace recorded {}", qa.name, num_text(a.request.teq_s),
+                         qty(qb->value, qb->unit), qty(qa.value, qa.unit));
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string trace_self_check(const Trace& t) {
+  if (sha256_hex(request_json(t.request)) != t.request_sha256)
+    return "the trace itself was edited: its request hash does not match its request";
+  if (t.status != "pass" && t.status != "fail") return {};
+  const TraceStep* v = find_step(t, "verdict");
+  if (!v) return fmt::format("the trace itself was edited: it has a {} verdict but no verdict step", t.status);
+  std::vector<std::string> bad;
+  const std::string sym = t.index;
+  const TraceQuantity* r = find_q(v->inputs, sym);
+  const TraceQuantity* l = find_q(v->inputs, sym + "_L");
+  auto differs = [](const TraceQuantity* q, double x) {
+    return !q || std::bit_cast<std::uint64_t>(q->value) != std::bit_cast<std::uint64_t>(x);
+  };
+  if (differs(r, t.response))
+    bad.push_back(fmt::format("response {} (its steps: {})", num_text(t.response), r ? num_text(r->value) : "none"));
+  if (differs(l, t.limit))
+    bad.push_back(fmt::format("limit {} (its steps: {})", num_text(t.limit), l ? num_text(l->value) : "none"));
+  if (r && l) {
+    const std::string own = r->value <= l->value ? "pass" : "fail";
+    if (own != t.status) bad.push_back(fmt::format("status {} (its steps give {})", t.status, own));
+  }
+  if (differs(find_q(v->outputs, "utilisation"), t.utilisation)) bad.push_back("utilisation");
+  if (differs(find_q(v->outputs, "margin"), t.margin)) bad.push_back("margin");
+  if (bad.empty()) return {};
+  std::string list;
+  for (const auto& b : bad) list += (list.empty() ? "" : ", ") + b;
+  return fmt::format("the trace itself was edited: its verdict summary does not match its own steps: {}", list);
+}
+
+std::string root_cause(const Trace& a, const Trace& b, const std::vector<TraceDifference>& diffs) {
+  if (diffs.empty()) return {};
+  if (const std::string self = trace_self_check(a); !self.empty()) return self;
+  if (a.schema != b.schema) return fmt::format("the trace schema differs: {} recorded, {} now", a.schema, b.schema);
+  std::vector<std::string> causes;
+  if (a.engine_version != b.engine_version)
+    causes.push_back(fmt::format("runsafe changed: the trace was made with {}, this is {}", a.engine_version,
+                                 b.engine_version));
+  if (a.plugin.name != b.plugin.name || a.plugin.version != b.plugin.version || a.plugin.sha256 != b.plugin.sha256 ||
+      a.plugin.builtin != b.plugin.builtin)
+    causes.push_back(fmt::format("provision plugin changed: recorded {} {}{}, now {} {}{}", a.plugin.name,
+                                 a.plugin.version, a.plugin.builtin ? " (built-in)" : "", b.plugin.name,
+                                 b.plugin.version, b.plugin.builtin ? " (built-in)" : ""));
+  if (a.edition_sha256 != b.edition_sha256) {
+    std::string file = a.request.edition + ".yaml";
+    for (const auto& f : a.data_files)
+      if (f.role == "edition") file = f.name;
+    const std::string what = limit_change(a, b);
+    causes.push_back(fmt::format("edition file {} changed: {}", file,
+                                 what.empty() ? "its SHA-256 differs" : what));
+  }
+  // Ground-class and motion files, by name.
+  std::map<std::pair<std::string, std::string>, std::string> fb;
+  for (const auto& f : b.data_files) fb[{f.role, f.name}] = f.sha256;
+  for (const auto& f : a.data_files) {
+    if (f.role == "edition") continue;
+    const auto it = fb.find({f.role, f.name});
+    if (it == fb.end()) causes.push_back(fmt::format("{} file {} is no longer used", f.role, f.name));
+    else if (it->second != f.sha256) causes.push_back(fmt::format("{} file {} changed (its SHA-256 differs)", f.role, f.name));
+  }
+  if (a.status != b.status && a.status != "error" && b.status == "error")
+    causes.push_back(fmt::format("the replay gives an error: {}", b.message));
+  if (causes.empty()) {
+    // Same files and code: the computation itself gives other numbers (or the trace was edited
+    // in a field its hashes do not cover).
+    for (const auto& d : diffs)
+      if (d.kind == "value" || d.kind == "verdict" || d.kind == "request" || d.kind == "step")
+        return fmt::format("same data files and plugin, but the result differs: {}", d.describe());
+    return fmt::format("the trace differs from its replay: {}", diffs.front().describe());
+  }
+  std::string s;
+  for (const auto& c : causes) s += (s.empty() ? "" : "; ") + c;
+  return s;
 }
 
 VerifyResult verify_trace(Engine& engine, const Trace& recorded, std::optional<Motion> motion) {
   if (recorded.schema != kTraceSchema)
     throw Error(fmt::format("trace schema is '{}', this runsafe reads '{}'", recorded.schema, kTraceSchema));
   if (!recorded.request.user_motion && motion)
-    throw Error("the trace used the ground class's design motions; --motion is only for traces of a "
+    throw Error("the trace used the ground class's design motions; a motion is only given for traces of a "
                 "user motion");
   VerifyResult r;
   AssessmentRequest req = request_from_trace(recorded, std::move(motion));
@@ -197,6 +326,7 @@ VerifyResult verify_trace(Engine& engine, const Trace& recorded, std::optional<M
   r.replay = engine.assess(req).trace;
   r.differences = compare_traces(recorded, r.replay);
   r.reproduced = r.differences.empty();
+  r.root_cause = root_cause(recorded, r.replay, r.differences);
   return r;
 }
 

@@ -5,6 +5,10 @@ title: "TEST FIXTURE: tabulated PV_L (arbitrary numbers)"
 document: "none (test fixture)"
 publisher: "runsafe tests"
 year: 2006
+status: fixture
+scope:
+  levels: [L1]
+  source: "test fixture"
 plugin: {name: pv-table, min_version: "1.0.0"}
 index: PV
 si_definition: {spectrum: PSV, damping: 0.05, t1_s: 0.1, t2_s: 2.5, step_s: 0.01,

@@ -6,6 +6,10 @@ title: "TEST FIXTURE: tabulated SI_L envelope (arbitrary numbers)"
 document: "none (test fixture)"
 publisher: "runsafe tests"
 year: 2006
+status: fixture
+scope:
+  levels: [L1]
+  source: "test fixture"
 plugin: {name: si-envelope, min_version: "1.0.0"}
 index: SI
 si_definition: {spectrum: PSV, damping: 0.05, t1_s: 0.1, t2_s: 2.5, step_s: 0.01,

@@ -4,7 +4,7 @@ name: Test class
 description: minimal valid ground-class file; the malformed corpus changes one thing each
 standard: none (test data)
 source: test data
-status: test data
+status: fixture
 levels:
   - id: L2
     description: test level

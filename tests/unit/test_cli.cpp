@@ -1,0 +1,178 @@
+// The runsafe command line as an engineer reads it: verdict lines that say "indicative", plain
+// text (yes/no, no unit "1", plurals, display precision), scope, compare like with like.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+#include "report_fixture.hpp"
+#include "runsafe/edition.hpp"
+#include "runsafe/summary.hpp"
+
+using namespace runsafe;
+using runsafe::test::Fixture;
+
+namespace {
+std::string line_starting(const std::string& text, const std::string& prefix) {
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const auto e = text.find('\n', pos);
+    const std::string line = text.substr(pos, e == std::string::npos ? std::string::npos : e - pos);
+    if (line.rfind(prefix, 0) == 0) return line;
+    if (e == std::string::npos) break;
+    pos = e + 1;
+  }
+  return {};
+}
+}  // namespace
+
+TEST_CASE("display numbers: significant digits, no exponent, no trailing zeros", "[cli]") {
+  CHECK(display_number(113.05894277009945) == "113.1");
+  CHECK(display_number(87.0742) == "87.07");
+  CHECK(display_number(1.2984206891375338) == "1.298");
+  CHECK(display_number(-25.9847) == "-25.98");
+  CHECK(display_number(0.8) == "0.8");
+  CHECK(display_number(1234.56) == "1235");
+  CHECK(display_number(99.996) == "100");
+  CHECK(display_number(0.0) == "0");
+  CHECK(display_number(113.05894277009945, 6) == "113.059");
+  CHECK(plural(1, "motion") == "1 motion");
+  CHECK(plural(3, "motion") == "3 motions");
+  CHECK(display_quantity({"pass", 0.0, "1"}) == "no");
+  CHECK(display_quantity({"applicable", 1.0, "1"}) == "yes");
+  CHECK(display_quantity({"utilisation", 1.29842, "1"}) == "1.298");
+  CHECK(display_quantity({"SI_L", 87.0742, "cm/s"}) == "87.07 cm/s");
+}
+
+TEST_CASE("check: the verdict line says indicative in words; plain text throughout", "[cli]") {
+  Fixture fx;
+  const auto r = test::run(fmt::format("{} check {} --ground G3 --level L1 --teq 0.8", test::cli(), fx.cli_data()), false);
+  INFO(r.out);
+  REQUIRE((r.code == 0 || r.code == 1));
+  const std::string verdict = line_starting(r.out, "verdict");
+  CHECK_THAT(verdict, Catch::StartsWith(r.code == 0 ? "verdict   PASS — indicative: " : "verdict   FAIL — indicative: "));
+  CHECK_THAT(verdict, Catch::Contains("limit derived by runsafe, not the printed standard"));
+  CHECK_THAT(verdict, Catch::Contains("G3 L1 design spectrum is test data"));
+  // No programmer-speak: booleans, unit "1", plurals, 17-digit numbers.
+  CHECK(r.out.find(" 1 1\n") == std::string::npos);
+  CHECK(r.out.find("applicable                   yes") != std::string::npos);
+  CHECK(r.out.find(r.code == 0 ? "pass                         yes" : "pass                         no") != std::string::npos);
+  CHECK(r.out.find("of 3 motions") != std::string::npos);
+  CHECK(r.out.find("clause TBD") == std::string::npos);
+  CHECK(r.out.find("clauses   not known") != std::string::npos);
+  const std::string comparison = line_starting(r.out, "          SI = ");
+  REQUIRE(!comparison.empty());
+  CHECK(comparison.size() < 60);  // "SI = 113.1 cm/s > SI_L = 87.07 cm/s", not 17 digits
+  // --precision changes the display, not the trace.
+  const auto r6 = test::run(fmt::format("{} check {} --ground G3 --teq 0.8 --precision 6", test::cli(), fx.cli_data()), false);
+  CHECK(line_starting(r6.out, "limit").size() > line_starting(r.out, "limit").size());
+}
+
+TEST_CASE("check at a level outside the edition's scope is not applicable, with the reason", "[cli]") {
+  Fixture fx;
+  const auto r = test::run(fmt::format("{} check {} --ground G3 --level L2-II --teq 0.8", test::cli(), fx.cli_data()));
+  INFO(r.out);
+  CHECK(r.code == 2);
+  CHECK(r.out.find("NOT APPLICABLE") != std::string::npos);
+  CHECK(r.out.find("level L2-II is outside the scope of rtri-2006-si-envelope, which applies to L1 only") !=
+        std::string::npos);
+}
+
+TEST_CASE("compare: each row states its basis and data status; unlike rows get a note", "[cli]") {
+  Fixture fx;
+  const auto r = test::run(fmt::format("{} compare {} --ground G3 --teq 0.8", test::cli(), fx.cli_data()), false);
+  INFO(r.out);
+  CHECK(r.code == 0);
+  CHECK(r.out.find("index study of 2006") != std::string::npos);
+  CHECK(r.out.find("data: derived") != std::string::npos);
+  CHECK(r.out.find("data: reconstructed") != std::string::npos);
+  CHECK(r.out.find("criterion: wheel lift 25 mm") != std::string::npos);
+  CHECK(r.out.find("note: the rows differ in index, vehicle model, vehicle criterion") != std::string::npos);
+  CHECK(r.out.find("indicative") != std::string::npos);
+}
+
+TEST_CASE("verify: the first line states the root cause in words", "[cli]") {
+  Fixture fx;
+  const auto trace = fx.root / "t.json";
+  auto r = test::run(fmt::format("{} check {} --ground G3 --teq 0.8 --json '{}' -q", test::cli(), fx.cli_data(),
+                                 trace.string()));
+  REQUIRE((r.code == 0 || r.code == 1));
+  std::string text = test::read_file(trace);
+  const auto at = text.find("\"teq_s\": 0.8");
+  REQUIRE(at != std::string::npos);
+  text.replace(at, 12, "\"teq_s\": 0.85");
+  test::write_file(fx.root / "edited.json", text);
+  r = test::run(fmt::format("{} verify '{}' {}", test::cli(), (fx.root / "edited.json").string(), fx.cli_data()), false);
+  CHECK(r.code == 1);
+  CHECK_THAT(r.out, Catch::StartsWith("NOT reproduced: the trace itself was edited: its request hash does not "
+                                      "match its request\n"));
+  CHECK(r.out.find("ulp") == std::string::npos);
+  CHECK(r.out.find("steps[") == std::string::npos);
+  r = test::run(fmt::format("{} verify '{}' {} --detail", test::cli(), (fx.root / "edited.json").string(), fx.cli_data()),
+                false);
+  CHECK(r.out.find("units in the last place") != std::string::npos);
+}
+
+TEST_CASE("editions import: a digitised curve becomes an edition with status digitised", "[cli]") {
+  Fixture fx;
+  const auto dir = fx.root / "imported";
+  std::filesystem::create_directories(dir);
+  test::write_file(fx.root / "curve.csv", "T_eq_s,SI_L_cm_s\n0.1,40\n0.5,60\n1.0,90\n2.5,200\n");
+  const std::string common = fmt::format(
+      "--id my-si --title 'Digitised SI_L (test)' --document 'Displacement Limits (2006)' --year 2006 "
+      "--figure 'Fig. X (test)' --method 'manual points on a 300 dpi scan (test)' --error '2 cm/s (test)' "
+      "--levels-source 'test' --builtin-plugins");
+  auto r = test::run(fmt::format("{} editions import '{}' --out '{}' {}", test::cli(), (fx.root / "curve.csv").string(),
+                                 (dir / "my-si.yaml").string(), common));
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  const Edition e = load_edition(dir / "my-si.yaml");
+  CHECK(e.status == DataStatus::digitised);
+  CHECK(e.levels == std::vector<std::string>{"L1"});
+  CHECK(std::any_of(e.provenance.begin(), e.provenance.end(),
+                    [](const auto& kv) { return kv.first == "figure" && kv.second == "Fig. X (test)"; }));
+  // Validated like any other edition: a decreasing T_eq is refused with file and line, nothing written.
+  test::write_file(fx.root / "bad.csv", "0.1,40\n0.5,60\n0.4,90\n");
+  r = test::run(fmt::format("{} editions import '{}' --out '{}' {}", test::cli(), (fx.root / "bad.csv").string(),
+                            (dir / "bad.yaml").string(), common));
+  CHECK(r.code == 3);
+  CHECK(r.out.find("bad.csv:3: T_eq must increase strictly") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "bad.yaml"));
+  // A check on it: the limit is no longer a reason to be indicative (the fixture's spectra still are).
+  r = test::run(fmt::format("{} check --builtin-plugins --provisions '{}' --ground-dir '{}' --edition my-si --ground G3 "
+                            "--teq 0.8",
+                            test::cli(), dir.string(), fx.ground.string()),
+                false);
+  INFO(r.out);
+  REQUIRE((r.code == 0 || r.code == 1));
+  CHECK(r.out.find("data      limit: digitised") != std::string::npos);
+  CHECK(r.out.find("limit derived") == std::string::npos);
+  CHECK(r.out.find("indicative: G3 L1 design spectrum is test data") != std::string::npos);
+}
+
+TEST_CASE("a record without a unit is refused, naming the choices; the CLI adds its option", "[cli]") {
+  Fixture fx;
+  test::write_file(fx.root / "mps2.txt", "0 0.1\n0.01 3.1\n0.02 -2.0\n0.03 0.5\n");
+  const auto r = test::run(fmt::format("{} check {} --teq 0.8 --motion '{}'", test::cli(), fx.cli_data(),
+                                       (fx.root / "mps2.txt").string()));
+  INFO(r.out);
+  CHECK(r.code == 3);
+  CHECK(r.out.find("the file states no unit of its values") != std::string::npos);
+  CHECK(r.out.find("gal, m/s2 or g") != std::string::npos);
+  CHECK(r.out.find("hint: give the record's unit with --motion-units") != std::string::npos);
+  CHECK(r.out.find("verdict") == std::string::npos);  // no verdict at all
+}
+
+TEST_CASE("one spelling: --ground-dir for grounds and motions too; kernel messages name no option", "[cli]") {
+  Fixture fx;
+  auto r = test::run(fmt::format("{} grounds list --ground-dir '{}'", test::cli(), fx.ground.string()));
+  INFO(r.out);
+  CHECK(r.code == 0);
+  CHECK(r.out.find("G3") != std::string::npos);
+  r = test::run(fmt::format("{} grounds --ground-dir '{}' show G1", test::cli(), fx.ground.string()));
+  CHECK(r.code == 0);
+  r = test::run(fmt::format("{} grounds --grounds '{}' list", test::cli(), fx.ground.string()));
+  CHECK(r.code == 64);
+  r = test::run(fmt::format("{} check {} --ground G9 --teq 0.8", test::cli(), fx.cli_data()));
+  CHECK(r.code == 3);
+  CHECK(r.out.find("--grounds") == std::string::npos);
+}
