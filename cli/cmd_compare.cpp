@@ -14,12 +14,12 @@ namespace {
 
 struct CompareArgs {
   EngineArgs engine;
-  std::string ground, level, json;
-  double teq = 0.0;
+  std::string ground, level, json, teq;
   int precision = 4;
 };
 
 int run(const CompareArgs& a) {
+  const double teq = parse_period_option("--teq", a.teq);
   Engine engine(a.engine.options());
   std::vector<Verdict> verdicts;
   for (const auto& id : engine.editions().ids()) {
@@ -27,7 +27,7 @@ int run(const CompareArgs& a) {
     r.edition = id;
     r.ground_class = a.ground;
     r.level = a.level;
-    r.teq_s = a.teq;
+    r.teq_s = teq;
     verdicts.push_back(engine.assess(r));
   }
   if (!a.json.empty()) {
@@ -42,7 +42,7 @@ int run(const CompareArgs& a) {
   }
   if (a.json != "-") {
     const DisplayOptions d{a.precision, Language::en};
-    fmt::print("T_eq = {} s, ground class {}, level {}\n", fmt::format("{}", a.teq), a.ground,
+    fmt::print("T_eq = {} s, ground class {}, level {}\n", teq, a.ground,
                a.level.empty() ? engine.editions().default_level() : a.level);
     fmt::print("{:<28} {:>5} {:>10} {:>10} {:>5} {:>7}  {}\n", "edition", "index", "response", "limit", "unit",
                "util.", "verdict");

@@ -17,9 +17,10 @@
 #   <!-- /example -->
 #
 # Only lines starting with "$ " are kept; everything else in the block is the commands' output
-# (stdout and stderr, as a terminal shows them). The commands run in a scratch directory that links
-# the source tree's data folders (so they read as typed at the top of the tree; files they write
-# stay in the scratch directory), with the build's runsafe first on PATH. Outputs are
+# (stdout and stderr, as a terminal shows them). The commands run in a scratch directory holding
+# copies of provisions/ and docs/examples/ (so they read as typed at the top of the tree, and
+# whatever they write or edit stays in the scratch directory), with the build's runsafe first on
+# PATH. Outputs are
 # made machine-independent: the source tree's path is replaced by "." and wall times by "…".
 # RUNSAFE (the executable) and BUILD_DIR may be set.
 set -euo pipefail
@@ -37,8 +38,11 @@ scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
 mkdir -p "$scratch/bin" "$scratch/work"
 ln -s "$exe" "$scratch/bin/runsafe"
-# The commands are written as typed at the top of the source tree: the data they name is there.
-for d in provisions ground_classes motion_sets tests docs; do ln -s "$here/$d" "$scratch/work/$d"; done
+# The commands are written as typed at the top of the source tree: the files they name by a
+# relative path are copied there (copies, not links: an example may edit its copy).
+mkdir -p "$scratch/work/docs"
+cp -r "$here/provisions" "$scratch/work/provisions"
+cp -r "$here/docs/examples" "$scratch/work/docs/examples"
 
 # Runs one shown command line in the scratch directory; prints its output, normalised.
 run_one() {

@@ -59,7 +59,7 @@ TEST_CASE("HTML report: verdict, figure, steps, clauses, values, hashes, no exte
   CHECK(html.find("@page{size:A4") != std::string::npos);
   CHECK(html.find("@media print") != std::string::npos);
   // Displayed rounded to 4 significant digits; the round-trip value is kept as a title.
-  CHECK(html.find(">" + display_number(v.trace.response) + " " + v.trace.unit + "<") != std::string::npos);
+  CHECK(html.find(fmt::format(">{} {}<", display_number(v.trace.response), v.trace.unit)) != std::string::npos);
   for (const auto& f : v.trace.data_files) CHECK(html.find(f.sha256) != std::string::npos);
   CHECK(html.find(v.trace.request_sha256) != std::string::npos);
   CHECK(html.find(v.trace.edition_sha256) != std::string::npos);
@@ -71,9 +71,12 @@ TEST_CASE("HTML report: verdict, figure, steps, clauses, values, hashes, no exte
   CHECK(html.find("href=") == std::string::npos);
   CHECK(report_html(v.trace, ctx) == html);  // deterministic
 
-  const std::string md = report_markdown(v.trace, {.figure_svg = ctx.figure_svg, .figure_file = "x.svg",
-                                                   .figure_notes = {}, .verify = ctx.verify});
-  CHECK(md.find("**Verdict: " + verdict_word(v.trace) + "**") != std::string::npos);
+  ReportContext mctx;
+  mctx.figure_svg = ctx.figure_svg;
+  mctx.figure_file = "x.svg";
+  mctx.verify = ctx.verify;
+  const std::string md = report_markdown(v.trace, mctx);
+  CHECK(md.find(fmt::format("**Verdict: {} — indicative: ", verdict_word(v.trace))) != std::string::npos);
   CHECK(md.find("![Nomogram with the check point](x.svg)") != std::string::npos);
   CHECK(md.find(no_clauses ? "| # | Step | Description |" : "| # | Step | Clause |") != std::string::npos);
   for (const auto& s : v.trace.steps) CHECK(md.find("| " + s.id + " |") != std::string::npos);
