@@ -51,7 +51,7 @@ int run(const CompareArgs& a) {
       const auto& t = v.trace;
       const Edition& e = engine.editions().at(t.request.edition);
       const bool valued = v.status == VerdictStatus::pass || v.status == VerdictStatus::fail;
-      fmt::print("{:<28} {:>5} {:>10} {:>10} {:>5} {:>7}  {}{}\n", t.request.edition, to_string(e.index),
+      fmt::print("{:<28} {:>5} {:>10} {:>10} {:>5} {:>7}  {}{}\n", t.request.edition, e.response.symbol(),
                  valued ? display_number(v.response, d.precision) : "-",
                  valued ? display_number(v.limit, d.precision) : "-", valued ? v.unit : "",
                  valued ? display_number(v.utilisation, d.precision) : "-", verdict_headline(t, d.lang),
@@ -64,7 +64,7 @@ int run(const CompareArgs& a) {
                  e.basis_criterion.empty() ? "not stated" : e.basis_criterion);
       vehicles.insert(e.basis_vehicle);
       criteria.insert(e.basis_criterion);
-      indices.insert(to_string(e.index));
+      indices.insert(e.response.symbol());
       kinds.insert(e.basis_kind);
     }
     std::vector<std::string> differ;
