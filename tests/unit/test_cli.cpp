@@ -85,7 +85,7 @@ TEST_CASE("compare: each row states its basis and data status; unlike rows get a
   CHECK(r.out.find("index study of 2006") != std::string::npos);
   CHECK(r.out.find("data: derived") != std::string::npos);
   CHECK(r.out.find("data: reconstructed") != std::string::npos);
-  CHECK(r.out.find("criterion: wheel lift 25 mm") != std::string::npos);
+  CHECK(r.out.find("criterion: the vehicle model's governing criterion") != std::string::npos);
   CHECK(r.out.find("note: the rows differ in index, vehicle model, vehicle criterion") != std::string::npos);
   CHECK(r.out.find("indicative") != std::string::npos);
 }

@@ -439,7 +439,8 @@ TEST_CASE("D3: a duplicate key is an error naming both lines (a second values: l
   });
   const std::string e = load_error(p);
   INFO(e);
-  CHECK_THAT(e, Catch::Contains("rtri-2006-si-envelope.yaml:33: values: duplicate key (first at line 32)"));
+  // the line numbers of the shipped edition: `values:` is on line 33
+  CHECK_THAT(e, Catch::Contains("rtri-2006-si-envelope.yaml:34: values: duplicate key (first at line 33)"));
 
   const std::string top = load_error(provisions_with("dup_top", [](std::string& y) { y += "combination: max\n"; }));
   CHECK_THAT(top, Catch::Contains("combination: duplicate key (first at line"));
