@@ -20,13 +20,13 @@ targets:
     plugin: si-envelope
     min_version: "1.0.0"
     clauses:
-      response: "Displacement Limits (2006), clause TBD: response SI of the structure crest"
-      limit: "Displacement Limits (2006), clause TBD: SI_L (derived by runsafe, not the printed curve)"
-      verdict: "Displacement Limits (2006), clause TBD: running safety holds if SI <= SI_L"
+      response: "Displacement Limits (2006), clause not known: response SI of the structure crest"
+      limit: "Displacement Limits (2006), clause not known: SI_L (derived by runsafe, not the printed curve)"
+      verdict: "Displacement Limits (2006), clause not known: running safety holds if SI <= SI_L"
   pv:
     plugin: pv-table
     min_version: "1.0.0"
     clauses:
-      response: "Displacement Limits (2006), clause TBD: response PV of the structure crest"
-      limit: "Displacement Limits (2006), clause TBD: PV_L (derived by runsafe, not the printed curve)"
-      verdict: "Displacement Limits (2006), clause TBD: running safety holds if PV <= PV_L"
+      response: "Displacement Limits (2006), clause not known: response PV of the structure crest"
+      limit: "Displacement Limits (2006), clause not known: PV_L (derived by runsafe, not the printed curve)"
+      verdict: "Displacement Limits (2006), clause not known: running safety holds if PV <= PV_L"

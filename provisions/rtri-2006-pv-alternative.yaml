@@ -57,7 +57,7 @@ provenance:
   command: "runsafe derive --motions motion_sets/paper11.yaml --vehicle rigid-rocking --vehicle-config '{}' --index pv --out provisions/rtri-2006-pv-alternative.yaml --id rtri-2006-pv-alternative --title \"PV_L alternative index derived by runsafe: rigid-rocking vehicle, motion set paper11 - not from the printed standard\" --csv docs/derived/rtri-2006-pv-alternative.csv --report docs/derived/rtri-2006-pv-alternative-report.md --teq-min 0.1 --teq-max 2.5 --teq-step 0.05"
   response_definition: "index=PV; structure.damping=0.05; response.input_filter=none; response.pv_baseline=none; unit=cm/s"
   engine_version: "0.1.0"
-  edition_template: "rtri-2006.template.yaml (sha256 1089f6264ca1e83425f73c09d03a9c51040d05399784d1ea29f90940deb4b40b)"
+  edition_template: "rtri-2006.template.yaml (sha256 074e0d3f2f3192aba6ee324d3c0493e35ffe05f90e33f7eab7d26e83c1054581)"
   vehicle: "rigid-rocking 1.0.0"
   vehicle_description: "rigid-rocking (nonlinear Eq. 2.1): h_g*=1.875 m, b=0.75 m, alpha*=0.3805 rad, R*=2.019 m, p=1.849 rad/s, restitution=0.8057, onset 3.923 m/s2, lift limit 0.025 m"
   vehicle_param_h_g: "1.5 m (assumption: CG height of the car above rail level: no public RTRI value found (docs/sources.md §3); 1.5 m chosen as a round representative value)"

@@ -485,6 +485,8 @@ TEST_CASE("data status: a printed limit on printed spectra gives a decided (not 
   CHECK(v.indicative_reasons.empty());
   CHECK(v.trace.ground_status == "printed");
   fs::remove_all(dir);
+}
+
 namespace {
 
 // A ground class "GS" whose one design motion is a sinusoid A·sin(Ωt) (a cosine ramp of 60 s, then
