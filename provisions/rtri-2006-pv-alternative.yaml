@@ -8,6 +8,14 @@ title: "PV_L alternative index derived by runsafe: rigid-rocking vehicle, motion
 document: "Design Standards for Railway Structures and Commentary (Displacement Limits)"
 publisher: "Railway Technical Research Institute (RTRI)"
 year: 2006
+status: derived
+scope:
+  levels: [L1]
+  source: "seed paper (Luo 2008) §4: the nomogram's response-SI curves are computed with the L1 design motions of each ground class; JSCE Proc. Earthquake Eng. vol. 28 p. 131: railway structures are checked for running safety during L1 earthquakes (L1地震時); no source found extends the check to L2"
+basis:
+  kind: index-study
+  vehicle: "rigid-rocking 1.0.0"
+  criterion: "the vehicle model's governing criterion (see the assumption vehicle-criterion)"
 plugin: {name: pv-table, min_version: "1.0.0"}
 index: PV
 si_definition: {spectrum: PSV, damping: 0.05, t1_s: 0.1, t2_s: 2.5, step_s: 0.01,
@@ -17,9 +25,9 @@ response: {input_filter: none, pv_baseline: none, unit: cm/s}
 combination: max
 teq_range_s: [0.1, 2.5]
 clauses:
-  response: "Displacement Limits (2006), clause TBD: response PV of the structure crest"
-  limit: "Displacement Limits (2006), clause TBD: PV_L (derived by runsafe, not the printed curve)"
-  verdict: "Displacement Limits (2006), clause TBD: running safety holds if PV <= PV_L"
+  response: "Displacement Limits (2006), clause not known: response PV of the structure crest"
+  limit: "Displacement Limits (2006), clause not known: PV_L (derived by runsafe, not the printed curve)"
+  verdict: "Displacement Limits (2006), clause not known: running safety holds if PV <= PV_L"
 limit:
   teq_s: [0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95, 1, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3, 1.35, 1.4, 1.45, 1.5, 1.55, 1.6, 1.65, 1.7, 1.75, 1.8, 1.85, 1.9, 1.95, 2, 2.05, 2.1, 2.15, 2.2, 2.25, 2.3, 2.35, 2.4, 2.45, 2.5]
   values: [49.8272, 48.8859, 50.2711, 38.1878, 41.2455, 28.7024, 28.6343, 33.4478, 37.2538, 40.3694, 44.6199, 47.3129, 49.531, 53.5297, 57.9124, 66.6683, 62.8022, 70.8294, 71.0481, 72.7788, 76.4057, 81.1409, 83.85, 83.2289, 82.904, 88.4969, 93.5701, 97.0921, 97.6227, 99.5495, 93.809, 90.7841, 91.8632, 92.6761, 93.1274, 101.16, 115.714, 125.452, 129.83, 130.195, 128.115, 130.925, 131.655, 138.258, 134.504, 128.929, 131.356, 124.597, 121.22]
@@ -49,7 +57,7 @@ provenance:
   command: "runsafe derive --motions motion_sets/paper11.yaml --vehicle rigid-rocking --vehicle-config '{}' --index pv --out provisions/rtri-2006-pv-alternative.yaml --id rtri-2006-pv-alternative --title \"PV_L alternative index derived by runsafe: rigid-rocking vehicle, motion set paper11 - not from the printed standard\" --csv docs/derived/rtri-2006-pv-alternative.csv --report docs/derived/rtri-2006-pv-alternative-report.md --teq-min 0.1 --teq-max 2.5 --teq-step 0.05"
   response_definition: "index=PV; structure.damping=0.05; response.input_filter=none; response.pv_baseline=none; unit=cm/s"
   engine_version: "0.1.0"
-  edition_template: "rtri-2006.template.yaml (sha256 1089f6264ca1e83425f73c09d03a9c51040d05399784d1ea29f90940deb4b40b)"
+  edition_template: "rtri-2006.template.yaml (sha256 074e0d3f2f3192aba6ee324d3c0493e35ffe05f90e33f7eab7d26e83c1054581)"
   vehicle: "rigid-rocking 1.0.0"
   vehicle_description: "rigid-rocking (nonlinear Eq. 2.1): h_g*=1.875 m, b=0.75 m, alpha*=0.3805 rad, R*=2.019 m, p=1.849 rad/s, restitution=0.8057, onset 3.923 m/s2, lift limit 0.025 m"
   vehicle_param_h_g: "1.5 m (assumption: CG height of the car above rail level: no public RTRI value found (docs/sources.md §3); 1.5 m chosen as a round representative value)"

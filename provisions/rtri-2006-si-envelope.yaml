@@ -8,6 +8,14 @@ title: "SI_L envelope (2006 Displacement Limits method) derived by runsafe: rigi
 document: "Design Standards for Railway Structures and Commentary (Displacement Limits)"
 publisher: "Railway Technical Research Institute (RTRI)"
 year: 2006
+status: derived
+scope:
+  levels: [L1]
+  source: "seed paper (Luo 2008) §4: the nomogram's response-SI curves are computed with the L1 design motions of each ground class; JSCE Proc. Earthquake Eng. vol. 28 p. 131: railway structures are checked for running safety during L1 earthquakes (L1地震時); no source found extends the check to L2"
+basis:
+  kind: standard
+  vehicle: "rigid-rocking 1.0.0"
+  criterion: "the vehicle model's governing criterion (see the assumption vehicle-criterion)"
 plugin: {name: si-envelope, min_version: "1.0.0"}
 index: SI
 si_definition: {spectrum: PSV, damping: 0.05, t1_s: 0.1, t2_s: 2.5, step_s: 0.01,
@@ -17,9 +25,9 @@ response: {input_filter: none, unit: cm/s}
 combination: max
 teq_range_s: [0.1, 2.5]
 clauses:
-  response: "Displacement Limits (2006), clause TBD: response SI of the structure crest"
-  limit: "Displacement Limits (2006), clause TBD: SI_L (derived by runsafe, not the printed curve)"
-  verdict: "Displacement Limits (2006), clause TBD: running safety holds if SI <= SI_L"
+  response: "Displacement Limits (2006), clause not known: response SI of the structure crest"
+  limit: "Displacement Limits (2006), clause not known: SI_L (derived by runsafe, not the printed curve)"
+  verdict: "Displacement Limits (2006), clause not known: running safety holds if SI <= SI_L"
 limit:
   teq_s: [0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95, 1, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3, 1.35, 1.4, 1.45, 1.5, 1.55, 1.6, 1.65, 1.7, 1.75, 1.8, 1.85, 1.9, 1.95, 2, 2.05, 2.1, 2.15, 2.2, 2.25, 2.3, 2.35, 2.4, 2.45, 2.5]
   values: [42.6356, 35.0171, 45.1972, 28.1555, 37.1707, 27.5955, 31.9476, 36.0747, 40.2697, 47.1051, 56.3915, 62.442, 71.1264, 75.4395, 77.6994, 97.1859, 107.88, 114.424, 117.75, 123.366, 137.703, 144.223, 154.953, 169.121, 179.494, 187.153, 195.998, 204.405, 207.122, 206.143, 206.397, 209.134, 208.919, 209.13, 220.005, 218.44, 223.502, 231.136, 236.212, 239.743, 246.816, 253.805, 258.589, 252.192, 244.053, 237.557, 232.111, 228.616, 223.37]
@@ -49,7 +57,7 @@ provenance:
   command: "runsafe derive --motions motion_sets/paper11.yaml --vehicle rigid-rocking --vehicle-config '{}' --index si --out provisions/rtri-2006-si-envelope.yaml --id rtri-2006-si-envelope --title \"SI_L envelope (2006 Displacement Limits method) derived by runsafe: rigid-rocking vehicle, motion set paper11 - not the printed curve\" --csv docs/derived/rtri-2006-si-envelope.csv --report docs/derived/rtri-2006-si-envelope-report.md --teq-min 0.1 --teq-max 2.5 --teq-step 0.05"
   response_definition: "index=SI; si_definition.spectrum=PSV; si_definition.damping=0.05; si_definition.t1_s=0.1; si_definition.t2_s=2.5; si_definition.step_s=0.01; si_definition.normalisation=per_range; si_definition.rule=trapezoid; structure.damping=0.05; response.input_filter=none; unit=cm/s"
   engine_version: "0.1.0"
-  edition_template: "rtri-2006.template.yaml (sha256 1089f6264ca1e83425f73c09d03a9c51040d05399784d1ea29f90940deb4b40b)"
+  edition_template: "rtri-2006.template.yaml (sha256 074e0d3f2f3192aba6ee324d3c0493e35ffe05f90e33f7eab7d26e83c1054581)"
   vehicle: "rigid-rocking 1.0.0"
   vehicle_description: "rigid-rocking (nonlinear Eq. 2.1): h_g*=1.875 m, b=0.75 m, alpha*=0.3805 rad, R*=2.019 m, p=1.849 rad/s, restitution=0.8057, onset 3.923 m/s2, lift limit 0.025 m"
   vehicle_param_h_g: "1.5 m (assumption: CG height of the car above rail level: no public RTRI value found (docs/sources.md §3); 1.5 m chosen as a round representative value)"

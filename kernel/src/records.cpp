@@ -27,8 +27,10 @@ struct Reader {
 
 Motion parse_plain(std::string_view bytes, const std::string& name, const RecordOptions& options) {
   PlainTextOptions o;
+  // No silent default: a file that states no unit needs one from the caller.
   o.unit = options.unit.value_or(AccelUnit::gal);
   o.detect_unit = !options.unit.has_value();
+  o.unit_required = true;
   o.dt = options.dt;
   o.column = options.column;
   return parse_plain_text(std::string(bytes), name, o);
@@ -166,6 +168,10 @@ Motion parse_record(std::string_view file_bytes, std::string_view name_view, con
     require_final_line_break(bytes, fmt_name, name);  // after the reader's own, more specific checks
     if (bytes.size() != file_bytes.size()) m.provenance().sha256 = sha256_hex(file_bytes);
     if (!component_from_caller(m, fmt_name, options)) check_component(m, fmt_name, options, name);
+    // Formats that carry their unit use it (a different requested unit is refused by the reader);
+    // plain and eqsig files take the caller's when given.
+    const bool caller_unit = (fmt_name == "plain" || fmt_name == "eqsig-txt") && options.unit.has_value();
+    m.provenance().unit_origin = caller_unit ? "option" : "header";
     return m;
   }
   throw Error(fmt::format("{}: unknown record format '{}' (supported: auto, {})", name, fmt_name,

@@ -141,7 +141,7 @@ TEST_CASE("validation names file, line and field") {
     CHECK_NOTHROW(load_edition(write_edition(
         "r.yaml", replace(good, st, st + "\nresponse: {input_filter: none, unit: cm/s}"))));
     CHECK_THAT(error_of(replace(good, st, st + "\nresponse: {unit: cm}")),
-               Catch::Contains(":14: response.unit: is 'cm' but this definition gives SI in 'cm/s'"));
+               Catch::Contains(":18: response.unit: is 'cm' but this definition gives SI in 'cm/s'"));
     CHECK_THAT(error_of(replace(good, st, st + "\nresponse: {pv_baseline: mean}")),
                Catch::Contains("response.pv_baseline: applies to PV only"));
     CHECK_THAT(error_of(replace(good, st, st + "\nresponse: {input_filter: {highpass_hz: 0.1, order: 2.5}}")),
@@ -165,6 +165,17 @@ TEST_CASE("validation names file, line and field") {
   SECTION("assumptions need alternatives") {
     CHECK_THAT(error_of(replace(good, "alternatives: [\"none\"]", "alternatives: []")),
                Catch::Contains("assumptions[0].alternatives"));
+  }
+  SECTION("data status: required, from the closed list") {
+    CHECK_THAT(error_of(replace(good, "status: fixture\n", "")), Catch::Contains("status: missing"));
+    CHECK_THAT(error_of(replace(good, "status: fixture", "status: official")),
+               Catch::Contains("status: must be one of printed, digitised, transcribed-unverified, "
+                               "reconstructed, derived, fixture, got 'official'"));
+  }
+  SECTION("scope: levels and their source are required") {
+    CHECK_THAT(error_of(replace(good, "levels: [L1]", "levels: []")), Catch::Contains("scope.levels: must be a non-empty list"));
+    CHECK_THAT(error_of(replace(good, "levels: [L1]", "levels: [L2]")), Catch::Contains("'L2' is ambiguous"));
+    CHECK_THAT(error_of(replace(good, "  source: \"test fixture\"\n", "")), Catch::Contains("scope.source: missing"));
   }
   SECTION("wrong schema") {
     CHECK_THAT(error_of(replace(good, "runsafe-edition/1", "runsafe-edition/2")),

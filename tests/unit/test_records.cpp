@@ -527,7 +527,7 @@ TEST_CASE("plain: README table (shipped records)") {
   check_record({"tokachioki1968_hachinohe_ns/HACHNS.dat", "plain", 0.01, 3600, AccelUnit::gal,
                 225.0, 0.05, false}, gal);
   // Start times as in the files (t = dt for the two Japanese-practice files).
-  CHECK(runsafe::read_record(record("tokachioki1968_hachinohe_ns/HACHNS.dat")).t0() ==
+  CHECK(runsafe::read_record(record("tokachioki1968_hachinohe_ns/HACHNS.dat"), gal).t0() ==
         Approx(0.01));
 }
 
@@ -573,15 +573,23 @@ TEST_CASE("eqsig txt: README table, refuses without a unit") {
   }
 }
 
-TEST_CASE("plain: unit from the header comment, default gal, explicit unit wins") {
+TEST_CASE("plain: unit from the header comment, no silent default, explicit unit wins") {
   const std::string csv = "# Time Series: synthetic\n# Time (s),Acceleration (g's)\n0.0,0.5\n0.01,-1.0\n";
-  CHECK(runsafe::parse_record(csv, "s.csv").pga() == Approx(9.80665));
+  const Motion h = runsafe::parse_record(csv, "s.csv");
+  CHECK(h.pga() == Approx(9.80665));
+  CHECK(h.provenance().unit == "g");
+  CHECK(h.provenance().unit_origin == "header");
   RecordOptions gal;
   gal.unit = AccelUnit::gal;
-  CHECK(runsafe::parse_record(csv, "s.csv", gal).pga() == Approx(0.01));
-  const Motion d = runsafe::parse_record("0 1\n0.01 2\n", "d.txt");
-  CHECK(d.pga() == Approx(0.02));
-  CHECK(d.provenance().notes.find("default; no unit in the file") != std::string::npos);
+  const Motion o = runsafe::parse_record(csv, "s.csv", gal);
+  CHECK(o.pga() == Approx(0.01));
+  CHECK(o.provenance().unit == "gal");
+  CHECK(o.provenance().unit_origin == "option");
+  // A file without a unit is refused, naming the choices (it used to be read as gal silently).
+  CHECK_THROWS_WITH(runsafe::parse_record("0 1\n0.01 2\n", "d.txt"),
+                    Catch::Contains("d.txt: the file states no unit of its values") &&
+                        Catch::Contains("gal, m/s2 or g"));
+  CHECK(runsafe::parse_record("0 1\n0.01 2\n", "d.txt", gal).pga() == Approx(0.02));
   CHECK(runsafe::parse_record("# t [s], acc [m/s2]\n0 1\n0.01 2\n", "m.txt").pga() == Approx(2.0));
 }
 
@@ -677,6 +685,8 @@ TEST_CASE("fuzz seed corpus: every seed is a valid record of its format") {
       o.format = fmt_name;
       if (fmt_name == "eqsig-txt" || f.path().filename() == "eqsig.txt") o.unit = AccelUnit::mps2;
       if (f.path().filename() == "one_col.txt") o.dt = 0.01;
+      // Plain seeds without a unit comment need the unit from the caller (no silent default).
+      if (f.path().filename() == "one_col.txt" || f.path().filename() == "two_col.txt") o.unit = AccelUnit::gal;
       // parse_record, like the fuzzer: some synthetic seeds use a dt outside read_record's
       // plausible range (K-NET at 4 Hz), which read_record refuses by design.
       std::ifstream in(f.path(), std::ios::binary);

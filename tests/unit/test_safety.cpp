@@ -439,8 +439,8 @@ TEST_CASE("D3: a duplicate key is an error naming both lines (a second values: l
   });
   const std::string e = load_error(p);
   INFO(e);
-  // the line numbers of the shipped edition: `values:` is on line 25
-  CHECK_THAT(e, Catch::Contains("rtri-2006-si-envelope.yaml:26: values: duplicate key (first at line 25)"));
+  // the line numbers of the shipped edition: `values:` is on line 33
+  CHECK_THAT(e, Catch::Contains("rtri-2006-si-envelope.yaml:34: values: duplicate key (first at line 33)"));
 
   const std::string top = load_error(provisions_with("dup_top", [](std::string& y) { y += "combination: max\n"; }));
   CHECK_THAT(top, Catch::Contains("combination: duplicate key (first at line"));
@@ -487,7 +487,7 @@ TEST_CASE("D7: a complex key and an out-of-range version are located input error
     REQUIRE(at != std::string::npos);
     y.replace(at, std::string("min_version: \"1.0.0").size(), "min_version: \"99999999999999999999.0.0");
   }));
-  CHECK_THAT(mv, Catch::Contains("rtri-2006-si-envelope.yaml:11: plugin.min_version: malformed version"));
+  CHECK_THAT(mv, Catch::Contains("rtri-2006-si-envelope.yaml:19: plugin.min_version: malformed version"));
 }
 
 TEST_CASE("D6: text that is not UTF-8 in an edition is a located input error") {
