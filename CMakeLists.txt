@@ -38,6 +38,9 @@ option(RUNSAFE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitize
 if(RUNSAFE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12 at -O1 with ASan reports false -Wmaybe-uninitialized inside libstdc++'s <regex>
+  # (std::function moves in regex_automaton.h); only the sanitizer build turns it off.
+  target_compile_options(runsafe_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
 
 # Where the shipped data lives in the build tree; installed data goes under share/runsafe.
