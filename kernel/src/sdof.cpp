@@ -103,8 +103,14 @@ struct Ops {
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
 
+// GCC takes a target for a region with push_options; clang ignores that pragma and needs its
+// own region attribute (it also applies it to the loop's lambdas, which are functions too).
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2,fma,bmi,bmi2,lzcnt,movbe,popcnt,f16c"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx2,fma,bmi,bmi2,lzcnt,movbe,popcnt,f16c")
+#endif
 namespace v3 {
 struct Ops {
   using V = __m256d;
@@ -121,10 +127,18 @@ struct Ops {
 };
 #include "sdof_kernel.inc"
 }  // namespace v3
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
 
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx512f,avx512dq,avx512vl,avx512bw,avx512cd,avx2,fma,bmi,bmi2,lzcnt,movbe,popcnt,f16c"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx512dq,avx512vl,avx512bw,avx512cd,avx2,fma,bmi,bmi2,lzcnt,movbe,popcnt,f16c")
+#endif
 namespace v4 {
 struct Ops {
   using V = __m512d;
@@ -141,7 +155,11 @@ struct Ops {
 };
 #include "sdof_kernel.inc"
 }  // namespace v4
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
 #pragma GCC diagnostic pop
 #endif
 
