@@ -43,8 +43,11 @@ if(RUNSAFE_SANITIZE)
   target_compile_options(runsafe_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
 
-# Where the shipped data lives in the build tree; installed data goes under share/runsafe.
-set(RUNSAFE_SOURCE_DATA_DIR "${PROJECT_SOURCE_DIR}")
+# The build-tree marker: a binary of this build tree (CLI, tests, benches, modules) finds the
+# shipped data of the source tree through this file (runsafe/paths.hpp); nothing of the build or
+# source tree is compiled into the kernel, so an installed library carries no such path.
+file(WRITE ${PROJECT_BINARY_DIR}/runsafe-build-tree.txt
+     "# runsafe build tree (read by kernel/src/paths.cpp)\nsource=${PROJECT_SOURCE_DIR}\n")
 set(RUNSAFE_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder with third-party reference records")
 
 add_subdirectory(kernel)

@@ -34,7 +34,7 @@ void BM_DerivePaper11(benchmark::State& state) {
     state.SkipWithError("rigid-rocking plugin not built in");
     return;
   }
-  const std::shared_ptr<const VehicleModel> model = p->function<CreateVehicleFn>(kAliasCreateVehicle)("{}");
+  const std::shared_ptr<const VehicleModel> model = p->create_vehicle("{}");
   DeriveOptions o;
   o.si.normalisation = SiNormalisation::per_range;
   o.threads = static_cast<unsigned>(state.range(0));

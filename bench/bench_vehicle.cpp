@@ -26,7 +26,7 @@ std::shared_ptr<const VehicleModel> multibody() {
   }();
   const Plugin* p = reg.find("multibody", "vehicle");
   if (!p) return nullptr;
-  return p->function<CreateVehicleFn>(kAliasCreateVehicle)("{}");
+  return p->create_vehicle("{}");
 }
 
 RailMotion sine40() {

@@ -63,11 +63,13 @@ int run(const DeriveArgs& a) {
     throw Error(fmt::format("--vehicle: no vehicle plugin named '{}' (available: {})", a.vehicle,
                             known.empty() ? "none" : known));
   }
-  auto* factory = plugin->function<CreateVehicleFn>(kAliasCreateVehicle);
-  if (!factory) throw Error(fmt::format("plugin '{}' exports no create_vehicle", a.vehicle));
-  std::shared_ptr<const VehicleModel> model = call_plugin(
-      fmt::format("vehicle '{}' (--vehicle-config)", a.vehicle), [&] { return factory(a.vehicle_config); });
-  if (!model) throw Error(fmt::format("vehicle '{}': create_vehicle returned nothing", a.vehicle));
+  std::shared_ptr<const VehicleModel> model = [&]() -> std::shared_ptr<const VehicleModel> {
+    try {
+      return plugin->create_vehicle(a.vehicle_config);
+    } catch (const Error& e) {
+      throw Error(fmt::format("{} (--vehicle-config)", e.what()));
+    }
+  }();
 
   const MotionSet set = load_motion_set(a.motions);
   // The standard's identity, the clauses and the provision plugin of each index are data: the

@@ -245,7 +245,11 @@ int run(const SimulateArgs& a) {
   std::string section;
   if (a.vehicle == "multibody") {
     const auto model = call_plugin("vehicle 'multibody' (--vehicle-config)",
-                                   [&] { return make_multibody_model(a.vehicle_config); });
+                                   [&] {
+                                     return make_multibody_model(
+                                         a.vehicle_config,
+                                         resolve_data_directory(DataKind::vehicles).path.string());
+                                   });
     MultibodyRunOptions o;
     o.keep_histories = true;
     const MultibodyRun r = call_plugin("vehicle 'multibody'", [&] { return model->run(rail, o); });
@@ -307,10 +311,7 @@ int run(const SimulateArgs& a) {
     if (eo.plugin_sources != PluginSources::dynamic_only) registry.add_builtins();
     const Plugin* plugin = registry.find(a.vehicle, "vehicle");
     if (!plugin) throw Error(fmt::format("--vehicle: no vehicle plugin named '{}'", a.vehicle));
-    auto* factory = plugin->function<CreateVehicleFn>(kAliasCreateVehicle);
-    if (!factory) throw Error(fmt::format("plugin '{}' exports no create_vehicle", a.vehicle));
-    std::shared_ptr<const VehicleModel> model = call_plugin(
-        fmt::format("vehicle '{}'", a.vehicle), [&] { return factory(a.vehicle_config); });
+    std::shared_ptr<const VehicleModel> model = plugin->create_vehicle(a.vehicle_config);
     VehicleRunOptions o;
     o.keep_histories = true;
     const VehicleResult r =

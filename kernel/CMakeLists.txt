@@ -18,5 +18,10 @@ target_compile_definitions(runsafe_kernel PRIVATE BOOST_DLL_USE_STD_FS)
 # instruction-set paths and not in others); fused multiply-adds are written out where wanted.
 target_compile_options(runsafe_kernel PRIVATE -ffp-contract=off)
 
+# The install layout, compiled into the one source of the data-location policy (runsafe/paths.hpp);
+# nothing of the build or source tree is compiled in.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "RUNSAFE_INSTALL_PREFIX=\"${CMAKE_INSTALL_PREFIX}\";RUNSAFE_INSTALL_BINDIR=\"${CMAKE_INSTALL_BINDIR}\";RUNSAFE_INSTALL_LIBDIR=\"${CMAKE_INSTALL_LIBDIR}\";RUNSAFE_INSTALL_DATADIR=\"${CMAKE_INSTALL_DATADIR}\"")
+
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/include/runsafe/version.hpp @ONLY)

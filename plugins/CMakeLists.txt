@@ -9,7 +9,7 @@ target_include_directories(runsafe_plugin_api INTERFACE
 target_compile_features(runsafe_plugin_api INTERFACE cxx_std_20)
 
 # Plugins built in this tree land where an installed tree keeps them (lib/runsafe/plugins), so the
-# kernel can find them from the build tree too (the path is compiled in, see kernel/CMakeLists.txt).
+# kernel finds them from the build tree too (through the marker file, see the top CMakeLists.txt).
 set(RUNSAFE_BUILD_PLUGIN_DIR "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/runsafe/plugins"
     CACHE INTERNAL "Plugin modules in the build tree")
 set(RUNSAFE_INSTALL_PLUGIN_DIR "${CMAKE_INSTALL_LIBDIR}/runsafe/plugins"
@@ -86,6 +86,5 @@ target_link_libraries(runsafe_builtin_plugins PUBLIC runsafe::plugin_api PRIVATE
 # The kernel uses the plugin API types in its public headers and links the built-in registry, so
 # embedders get the plugins without dlopen. The search paths are compiled into one kernel source.
 target_link_libraries(runsafe_kernel PUBLIC runsafe::plugin_api runsafe::builtin_plugins)
-set_source_files_properties(${PROJECT_SOURCE_DIR}/kernel/src/engine/plugin_paths.cpp
-  TARGET_DIRECTORY runsafe_kernel PROPERTIES COMPILE_DEFINITIONS
-  "RUNSAFE_BUILD_PLUGIN_DIR=\"${RUNSAFE_BUILD_PLUGIN_DIR}\";RUNSAFE_INSTALL_PLUGIN_DIR=\"${RUNSAFE_INSTALL_PLUGIN_DIR}\";RUNSAFE_INSTALL_PREFIX=\"${CMAKE_INSTALL_PREFIX}\";RUNSAFE_INSTALL_DATA_REL=\"${CMAKE_INSTALL_DATADIR}/runsafe\"")
+# The build tree's plugin directory reaches the kernel only through the build-tree marker file.
+file(APPEND ${PROJECT_BINARY_DIR}/runsafe-build-tree.txt "plugins=${RUNSAFE_BUILD_PLUGIN_DIR}\n")

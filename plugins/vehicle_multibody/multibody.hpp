@@ -73,10 +73,6 @@ VehicleFile load_vehicle_file(const std::filesystem::path& path);
 /// The same from YAML text (`name` is used in messages).
 VehicleFile parse_vehicle_file(const std::string& text, const std::string& name);
 
-/// Where the shipped vehicle files live: $RUNSAFE_VEHICLES_DIR, else <exe>/../share/runsafe/
-/// vehicles, else the source tree's vehicles/ (build tree), else the install data dir.
-std::filesystem::path default_vehicles_directory();
-
 /// Contact state of one wheel (side s = +1 right, −1 left).
 struct MbWheel {
   double lift = 0;        ///< vertical gap between tread and rail crown [m] (> 0: lifted)
@@ -160,7 +156,9 @@ class MultibodyModel final : public VehicleModel {
 };
 
 /// Parses config JSON: {"vehicle_file": path | "vehicle_yaml": text, <parameter>: number ...};
-/// without a file the default vehicles/manchester-coach.yaml is used.
-std::unique_ptr<MultibodyModel> make_multibody_model(const std::string& config_json);
+/// without a file, <vehicles_dir>/manchester-coach.yaml is used (the host's vehicles directory,
+/// runsafe/paths.hpp; empty: a file must be given).
+std::unique_ptr<MultibodyModel> make_multibody_model(const std::string& config_json,
+                                                     const std::string& vehicles_dir);
 
 }  // namespace runsafe

@@ -16,8 +16,9 @@ runsafe::PluginInfo plugin_info() {
       ""};
 }
 
-std::unique_ptr<runsafe::VehicleModel> create_vehicle(const std::string& config_json) {
-  return runsafe::make_multibody_model(config_json);
+std::unique_ptr<runsafe::VehicleModel> create_vehicle(const std::string& config_json,
+                                                      const std::string& vehicles_dir) {
+  return runsafe::make_multibody_model(config_json, vehicles_dir);
 }
 
 }  // namespace runsafe_multibody

@@ -14,13 +14,6 @@
 #include "../common/strict_yaml.hpp"
 #include "multibody.hpp"
 
-#ifndef RUNSAFE_SOURCE_VEHICLES_DIR
-#define RUNSAFE_SOURCE_VEHICLES_DIR ""
-#endif
-#ifndef RUNSAFE_INSTALL_VEHICLES_DIR
-#define RUNSAFE_INSTALL_VEHICLES_DIR ""
-#endif
-
 namespace runsafe {
 namespace {
 
@@ -198,20 +191,8 @@ VehicleFile load_vehicle_file(const std::filesystem::path& path) {
   return parse_vehicle_file(ss.str(), path.filename().string());
 }
 
-std::filesystem::path default_vehicles_directory() {
-  if (const char* env = std::getenv("RUNSAFE_VEHICLES_DIR"); env && *env) return env;
-  std::error_code ec;
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const auto p = exe.parent_path().parent_path() / "share" / "runsafe" / "vehicles";
-    if (std::filesystem::is_directory(p, ec)) return p;
-  }
-  const std::filesystem::path src = RUNSAFE_SOURCE_VEHICLES_DIR;
-  if (!src.empty() && std::filesystem::is_directory(src, ec)) return src;
-  return RUNSAFE_INSTALL_VEHICLES_DIR;
-}
-
-std::unique_ptr<MultibodyModel> make_multibody_model(const std::string& config_json) {
+std::unique_ptr<MultibodyModel> make_multibody_model(const std::string& config_json,
+                                                     const std::string& vehicles_dir) {
   nlohmann::json j = nlohmann::json::object();
   if (!config_json.empty()) {
     try {
@@ -235,7 +216,11 @@ std::unique_ptr<MultibodyModel> make_multibody_model(const std::string& config_j
       throw std::invalid_argument("multibody: 'vehicle_yaml' must be a string");
     vf = parse_vehicle_file(j["vehicle_yaml"].get<std::string>(), "vehicle_yaml");
   } else {
-    vf = load_vehicle_file(default_vehicles_directory() / "manchester-coach.yaml");
+    // The host resolves the vehicles directory (runsafe/paths.hpp); the plugin has no policy.
+    if (vehicles_dir.empty())
+      throw std::invalid_argument(
+          "multibody: no vehicle file given and the host named no vehicles directory");
+    vf = load_vehicle_file(std::filesystem::path(vehicles_dir) / "manchester-coach.yaml");
   }
   for (const auto& [key, v] : j.items()) {
     if (key == "vehicle_file" || key == "vehicle_yaml") continue;

@@ -15,7 +15,8 @@ runsafe::PluginInfo plugin_info() {
           ""};
 }
 
-std::unique_ptr<runsafe::VehicleModel> create_vehicle(const std::string& config_json) {
+std::unique_ptr<runsafe::VehicleModel> create_vehicle(const std::string& config_json,
+                                                      const std::string& /*vehicles_dir*/) {
   return std::make_unique<runsafe::RigidRockingModel>(
       runsafe::parse_rigid_rocking_config(config_json));
 }

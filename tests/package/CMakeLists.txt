@@ -26,6 +26,11 @@ add_test(NAME package.data.relocatable
          COMMAND ${CMAKE_COMMAND} -DDIR=${prefix}/share/runsafe -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DBINARY=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/scan_paths.cmake)
 set_tests_properties(package.data.relocatable PROPERTIES FIXTURES_REQUIRED runsafe_pkg_installed)
+# The installed CLI, run with no options and no environment, finds everything under its prefix.
+add_test(NAME package.installed_paths
+         COMMAND ${CMAKE_COMMAND} -DPREFIX=${prefix} -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DBINARY=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_paths.cmake)
+set_tests_properties(package.installed_paths PROPERTIES FIXTURES_REQUIRED runsafe_pkg_installed)
 add_test(NAME package.run.modules COMMAND ${cbuild}/runsafe_consumer modules)
 add_test(NAME package.run.builtin COMMAND ${cbuild}/runsafe_consumer builtin)
 set_tests_properties(package.install PROPERTIES FIXTURES_SETUP runsafe_pkg_installed)

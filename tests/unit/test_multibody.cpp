@@ -23,6 +23,7 @@ using std::numbers::pi;
 namespace {
 
 const std::string kFile = std::string(RUNSAFE_SOURCE_DIR) + "/vehicles/manchester-coach.yaml";
+std::string vehicles_dir() { return std::string(RUNSAFE_SOURCE_DIR) + "/vehicles"; }
 
 MultibodyParameters coach() {
   return load_vehicle_file(kFile).values;
@@ -174,9 +175,9 @@ TEST_CASE("vehicle files: bad input names the file, line and field") {
   expect("schema: runsafe-vehicle/1", "schema: x", "schema must be");
   expect("  gravity: {value: 9.80665, unit: m/s2, status: sourced, source: \"standard gravity\"}\n",
          "", "missing parameter 'gravity'");
-  CHECK_THROWS_WITH(make_multibody_model(R"({"car_body_mass": -1})"),
+  CHECK_THROWS_WITH(make_multibody_model(R"({"car_body_mass": -1})", vehicles_dir()),
                     Catch::Contains("'car_body_mass' must be > 0"));
-  CHECK_THROWS_WITH(make_multibody_model(R"({"nonsense": 1})"),
+  CHECK_THROWS_WITH(make_multibody_model(R"({"nonsense": 1})", vehicles_dir()),
                     Catch::Contains("unknown parameter"));
 }
 
@@ -418,7 +419,7 @@ TEST_CASE(
 }
 
 TEST_CASE("multibody through the plugin interface: criteria, early stop, thread safety") {
-  const auto model = make_multibody_model("{}");
+  const auto model = make_multibody_model("{}", vehicles_dir());
   CHECK(model->name() == "multibody");
   const RailMotion r = sine(3.0, 1.0, 0.01, 10.0);
   const VehicleResult full = model->simulate(r, {});

@@ -77,8 +77,8 @@ class EditionCatalog {
   /// Loads every *.yaml of `dir` (sorted). defaults.yaml names the default edition and level.
   /// Throws InputError on the first malformed file and Error on a duplicate id.
   static EditionCatalog load(const std::filesystem::path& dir);
-  /// $RUNSAFE_PROVISIONS_DIR, else <exe>/../share/runsafe/provisions if it exists, else the source
-  /// tree's provisions/ if it exists (build tree), else <install data dir>/provisions.
+  /// The edition directory of the data-location policy (runsafe/paths.hpp,
+  /// resolve_data_directory(DataKind::editions)).
   static std::filesystem::path default_directory();
 
   /// Ids, sorted.

@@ -131,8 +131,8 @@ class GroundCatalog {
   const std::vector<GroundClass>& classes() const noexcept { return classes_; }
   /// Directory the catalog was loaded from.
   const std::filesystem::path& directory() const noexcept { return dir_; }
-  /// $RUNSAFE_GROUND_DIR if set, else <kSourceDataDir>/ground_classes if it exists (build tree),
-  /// else <kInstallDataDir>/ground_classes.
+  /// The ground-class directory of the data-location policy (runsafe/paths.hpp,
+  /// resolve_data_directory(DataKind::ground_classes)).
   static std::filesystem::path default_directory();
 
  private:

@@ -11,8 +11,10 @@
 #include <vector>
 
 #include "runsafe/error.hpp"
+#include "runsafe/paths.hpp"
 #include "runsafe/plugin_abi.hpp"
 #include "runsafe/provision_api.hpp"
+#include "runsafe/vehicle_api.hpp"
 
 namespace runsafe {
 
@@ -66,6 +68,12 @@ class Plugin {
   }
   /// A new provision instance (kind "provision"). Exceptions from plugin code become Error.
   std::unique_ptr<Provision> create_provision() const;
+  /// A new vehicle model (kind "vehicle") from `config_json` (parameter overrides, "{}" for the
+  /// defaults); the model reads its data files from the vehicles directory of the data-location
+  /// policy (`vehicles_dir`, empty: resolve_data_directory(DataKind::vehicles)). Exceptions from
+  /// plugin code become Error.
+  std::unique_ptr<VehicleModel> create_vehicle(const std::string& config_json,
+                                               const std::filesystem::path& vehicles_dir = {}) const;
 
  private:
   PluginInfo info_;
@@ -108,14 +116,11 @@ class PluginRegistry {
   const std::vector<PluginLoadReport>& reports() const noexcept { return reports_; }
 
   /// The directories searched for modules, in order, existing ones only, without duplicates:
-  /// `explicit_dirs`, then $RUNSAFE_PLUGIN_PATH (':'-separated), then <exe>/../lib/runsafe/plugins,
-  /// <install prefix>/lib/runsafe/plugins, and the build tree's plugin directory.
+  /// the data-location policy's plugin directories (runsafe/paths.hpp,
+  /// resolve_plugin_directories): `explicit_dirs`, $RUNSAFE_PLUGIN_PATH (':'-separated), then
+  /// one default location (relative to the binary, the build tree, or the install prefix).
   static std::vector<std::filesystem::path> search_path(
       const std::vector<std::filesystem::path>& explicit_dirs = {});
-  /// The build tree's plugin directory (compiled in).
-  static std::filesystem::path build_directory();
-  /// <install prefix>/lib/runsafe/plugins (compiled in).
-  static std::filesystem::path install_directory();
 
  private:
   const PluginLoadReport& check_and_add(PluginLoadReport report, Plugin::Lookup lookup,
@@ -123,9 +128,6 @@ class PluginRegistry {
   std::vector<Plugin> plugins_;
   std::vector<PluginLoadReport> reports_;
 };
-
-/// Directory of the running executable (empty if unknown).
-std::filesystem::path executable_directory();
 
 template <class F>
 auto call_plugin(const std::string& what, F&& fn) -> decltype(fn()) {

@@ -13,8 +13,7 @@
 #include "../strict_yaml.hpp"
 #include "../yaml_reader.hpp"
 #include "runsafe/hash.hpp"
-#include "runsafe/plugin.hpp"
-#include "runsafe/version.hpp"
+#include "runsafe/paths.hpp"
 
 namespace runsafe {
 
@@ -393,16 +392,7 @@ EditionCatalog EditionCatalog::load(const std::filesystem::path& dir) {
 }
 
 std::filesystem::path EditionCatalog::default_directory() {
-  if (const char* env = std::getenv("RUNSAFE_PROVISIONS_DIR")) return env;
-  std::error_code ec;
-  const auto exe = executable_directory();
-  if (!exe.empty()) {
-    auto p = exe.parent_path() / "share" / "runsafe" / "provisions";
-    if (std::filesystem::is_directory(p, ec)) return p;
-  }
-  const auto src = std::filesystem::path(kSourceDataDir) / "provisions";
-  if (std::filesystem::is_directory(src, ec)) return src;
-  return std::filesystem::path(kInstallDataDir) / "provisions";
+  return resolve_data_directory(DataKind::editions).path;
 }
 
 std::vector<std::string> EditionCatalog::ids() const {

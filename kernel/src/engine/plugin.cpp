@@ -41,6 +41,17 @@ std::unique_ptr<Provision> Plugin::create_provision() const {
   return p;
 }
 
+std::unique_ptr<VehicleModel> Plugin::create_vehicle(const std::string& config_json,
+                                                    const std::filesystem::path& vehicles_dir) const {
+  auto* factory = function<CreateVehicleFn>(kAliasCreateVehicle);
+  if (info_.kind != "vehicle" || factory == nullptr)
+    throw Error("plugin '" + info_.name + "' is not a vehicle plugin");
+  const std::string dir = resolve_data_directory(DataKind::vehicles, vehicles_dir).path.string();
+  auto m = call_plugin("vehicle '" + info_.name + "'", [&] { return factory(config_json, dir); });
+  if (!m) throw Error("vehicle '" + info_.name + "': create_vehicle returned nothing");
+  return m;
+}
+
 namespace {
 
 // Libraries are never unloaded: a process-lifetime list (deliberately leaked at exit, so no

@@ -16,8 +16,8 @@
 #include "runsafe/confine.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/hash.hpp"
+#include "runsafe/paths.hpp"
 #include "runsafe/units.hpp"
-#include "runsafe/version.hpp"
 
 namespace runsafe {
 
@@ -403,10 +403,7 @@ const GroundClass& GroundCatalog::at(const std::string& id) const {
 }
 
 std::filesystem::path GroundCatalog::default_directory() {
-  if (const char* env = std::getenv("RUNSAFE_GROUND_DIR"); env && *env) return env;
-  const std::filesystem::path src = std::filesystem::path(kSourceDataDir) / "ground_classes";
-  if (std::filesystem::is_directory(src)) return src;
-  return std::filesystem::path(kInstallDataDir) / "ground_classes";
+  return resolve_data_directory(DataKind::ground_classes).path;
 }
 
 const GroundLevel& GroundClass::level(const std::string& requested) const {

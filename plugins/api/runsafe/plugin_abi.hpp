@@ -26,7 +26,9 @@ namespace runsafe {
 
 /// Version of the host↔plugin contract. Bump on any change of an exported signature, of
 /// PluginInfo, or of an interface/struct in provision_api.hpp / vehicle_api.hpp.
-inline constexpr unsigned kPluginAbiVersion = 2;  // 2: ProvisionConfig carries the response definition's unit, input filter, PV baseline
+// 2: ProvisionConfig carries the response definition's unit, input filter, PV baseline
+// 3: create_vehicle receives the host's vehicles directory
+inline constexpr unsigned kPluginAbiVersion = 3;
 
 #define RUNSAFE_ABI_STR2(x) #x
 #define RUNSAFE_ABI_STR(x) RUNSAFE_ABI_STR2(x)

@@ -2,8 +2,10 @@
 /// \file vehicle_api.hpp  The vehicle-model plugin interface: rail motion in, derailment criteria out.
 ///
 /// A vehicle plugin (kind "vehicle", see plugin_abi.hpp) exports, besides the common aliases,
-///   `create_vehicle` : `std::unique_ptr<runsafe::VehicleModel> (const std::string& config_json)`
-/// where `config_json` is a JSON object of parameter overrides ("{}" for the defaults). Unknown
+///   `create_vehicle` : `std::unique_ptr<runsafe::VehicleModel> (const std::string& config_json,
+///                                                               const std::string& vehicles_dir)`
+/// where `config_json` is a JSON object of parameter overrides ("{}" for the defaults) and
+/// `vehicles_dir` the host's vehicle-data directory (runsafe/paths.hpp; a plugin looks nowhere else). Unknown
 /// parameter names and out-of-range values throw std::invalid_argument naming the parameter.
 /// Only std:: types cross the boundary (both sides must agree on kPluginAbiTag).
 #include <cstddef>
@@ -95,6 +97,7 @@ class RUNSAFE_PLUGIN_VISIBLE VehicleModel {
 };
 
 /// Signature of the `create_vehicle` factory alias.
-using CreateVehicleFn = std::unique_ptr<VehicleModel>(const std::string& config_json);
+using CreateVehicleFn = std::unique_ptr<VehicleModel>(const std::string& config_json,
+                                                      const std::string& vehicles_dir);
 
 }  // namespace runsafe

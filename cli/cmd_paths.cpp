@@ -1,0 +1,62 @@
+// runsafe paths: where each kind of data is looked up, and which rule of the one data-location
+// policy (runsafe/paths.hpp) chose it.
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "engine_options.hpp"
+#include "runsafe/paths.hpp"
+
+namespace runsafe::cli {
+namespace {
+
+struct PathsArgs {
+  EngineArgs engine;
+  std::string vehicles_dir;
+  bool json = false;
+};
+
+int run(const PathsArgs& a) {
+  const EngineOptions o = a.engine.options();
+  struct Row {
+    DataKind kind;
+    ResolvedPath where;
+  };
+  std::vector<Row> rows{{DataKind::editions, resolve_data_directory(DataKind::editions, o.provisions_dir)},
+                        {DataKind::ground_classes, resolve_data_directory(DataKind::ground_classes, o.ground_dir)},
+                        {DataKind::vehicles, resolve_data_directory(DataKind::vehicles, a.vehicles_dir)}};
+  for (auto& r : resolve_plugin_directories(o.plugin_dirs)) rows.push_back({DataKind::plugins, std::move(r)});
+  if (a.json) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::array();
+    for (const auto& r : rows)
+      j.push_back({{"kind", to_string(r.kind)},
+                   {"path", r.where.path.string()},
+                   {"rule", to_string(r.where.rule)},
+                   {"why", r.where.why},
+                   {"exists", r.where.exists}});
+    fmt::print("{}\n", j.dump(2));
+    return 0;
+  }
+  fmt::print("binary    {}\n", kernel_binary().string());
+  for (const auto& r : rows) {
+    fmt::print("{:<15} {}{}\n", to_string(r.kind), r.where.path.string(),
+               r.where.exists ? "" : "  (does not exist)");
+    fmt::print("{:<15} rule: {} ({})\n", "", to_string(r.where.rule), r.where.why);
+  }
+  return 0;
+}
+
+const Registrar reg("paths", 24, [](CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<PathsArgs>();
+  auto* c = app.add_subcommand(
+      "paths", "Where editions, ground classes, vehicles and plugins are looked up, and why");
+  c->add_flag("--json", args->json, "Report as JSON (a list of {kind, path, rule, why, exists})");
+  c->add_option("--vehicles-dir", args->vehicles_dir,
+                "Vehicle-data directory (default: $RUNSAFE_VEHICLES_DIR, else the shipped vehicles/)");
+  args->engine.add(c);
+  c->callback([args, &exit_code] { exit_code = run(*args); });
+});
+
+}  // namespace
+}  // namespace runsafe::cli
