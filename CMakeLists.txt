@@ -69,12 +69,14 @@ if(RUNSAFE_INSTALL)
   include(CMakePackageConfigHelpers)
   set(RUNSAFE_INSTALL_DATA_DIR "${CMAKE_INSTALL_DATADIR}/runsafe")
   set(RUNSAFE_INSTALL_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/runsafe")
-  install(TARGETS runsafe_kernel runsafe_plugin_api runsafe_builtin_plugins runsafe_warnings
+  # runsafe_warnings is not exported (CLI11 style): it is our build's policy, not a consumer's.
+  install(TARGETS runsafe_kernel runsafe_plugin_api runsafe_builtin_plugins
           EXPORT runsafeTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
           INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(DIRECTORY kernel/include/runsafe plugins/api/runsafe DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  install(DIRECTORY kernel/include/runsafe plugins/api/runsafe plugins/builtin/runsafe
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
           FILES_MATCHING PATTERN "*.hpp")
   install(FILES ${PROJECT_BINARY_DIR}/kernel/include/runsafe/version.hpp
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/runsafe)

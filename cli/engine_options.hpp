@@ -14,6 +14,7 @@
 #include "runsafe/engine.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/output_file.hpp"
+#include "runsafe/plugin_guard.hpp"
 
 namespace runsafe::cli {
 
@@ -23,6 +24,7 @@ struct EngineArgs {
   std::string ground_dir;
   bool builtin_only = false;
   bool no_builtin = false;
+  std::string plugin_timeout;
 
   void add(CLI::App* c) {
     c->add_option("--plugin-dir", plugin_dirs, "Extra plugin directory (searched first; repeatable)");
@@ -32,6 +34,9 @@ struct EngineArgs {
                                               "else the shipped ground_classes/)");
     c->add_flag("--builtin-plugins", builtin_only, "Use only the built-in plugins (no dlopen)");
     c->add_flag("--no-builtin-plugins", no_builtin, "Use only plugin modules (no built-in fallback)");
+    c->add_option("--plugin-timeout", plugin_timeout,
+                  "Seconds one plugin call may take; a longer one ends the command with exit 4 "
+                  "naming the plugin (default 0: no limit; docs/plugins.md)");
   }
   EngineOptions options() const {
     EngineOptions o;
@@ -42,6 +47,14 @@ struct EngineArgs {
     o.plugin_sources = builtin_only ? PluginSources::builtin_only
                        : no_builtin ? PluginSources::dynamic_only
                                     : PluginSources::dynamic_then_builtin;
+    if (!plugin_timeout.empty()) {
+      double s = -1.0;
+      const auto res = std::from_chars(plugin_timeout.data(), plugin_timeout.data() + plugin_timeout.size(), s);
+      if (res.ec != std::errc() || res.ptr != plugin_timeout.data() + plugin_timeout.size() ||
+          !std::isfinite(s) || s < 0.0)
+        throw Error("--plugin-timeout: expected a number of seconds >= 0, got \"" + plugin_timeout + "\"");
+      set_plugin_call_timeout(s);  // the watchdog of the process guards (main.cpp)
+    }
     return o;
   }
 };

@@ -1,11 +1,14 @@
 // runsafe: command-line front end of the running-safety engine.
 #include <algorithm>
+#include <cstdio>
 #include <fmt/format.h>
 #include <iostream>
 
 #include "commands.hpp"
 #include "engine_options.hpp"
+#include "runsafe/builtin_plugins.hpp"
 #include "runsafe/error.hpp"
+#include "runsafe/plugin_guard.hpp"
 #include "runsafe/version.hpp"
 
 namespace runsafe::cli {
@@ -15,7 +18,24 @@ std::vector<Command>& registry() {
 }
 }  // namespace runsafe::cli
 
+namespace {
+int run(int argc, char** argv);
+}  // namespace
+
 int main(int argc, char** argv) {
+  // The kernel links no plugin: the CLI brings the built-ins (LLVM's InitializeAllTargets()).
+  runsafe::initialize_builtin_plugins();
+  // A plugin that calls exit(), crashes or hangs ends the command with exit 4 naming it, never
+  // with a pass or exit 0 (runsafe/plugin_guard.hpp, docs/plugins.md).
+  runsafe::install_process_guards(4);
+  const int rc = run(argc, argv);
+  std::fflush(stdout);
+  runsafe::mark_process_complete();
+  return rc;
+}
+
+namespace {
+int run(int argc, char** argv) {
   using namespace runsafe::cli;
   CLI::App app{"runsafe — running safety of railway vehicles on structures during earthquakes\n"
                "(SI-based check of RTRI's Displacement Limits standard; see docs/)"};
@@ -39,3 +59,4 @@ int main(int argc, char** argv) {
   }
   return exit_code;
 }
+}  // namespace

@@ -10,8 +10,10 @@ target_include_directories(runsafe_kernel PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# runsafe_warnings only in the build interface: it is not exported, and the installed static
+# kernel must not name it (package.installed_paths checks the export file).
 target_link_libraries(runsafe_kernel
-  PRIVATE runsafe_warnings Eigen3::Eigen yaml-cpp OpenSSL::Crypto nlohmann_json::nlohmann_json
+  PRIVATE $<BUILD_INTERFACE:runsafe_warnings> Eigen3::Eigen yaml-cpp OpenSSL::Crypto nlohmann_json::nlohmann_json
           fmt::fmt Boost::headers ${CMAKE_DL_LIBS})
 target_compile_definitions(runsafe_kernel PRIVATE BOOST_DLL_USE_STD_FS)
 # Reproducible floating point: the compiler never fuses a*b+c on its own (it would do so in some

@@ -55,19 +55,25 @@ endfunction()
 file(GLOB RUNSAFE_PLUGIN_DIRS CONFIGURE_DEPENDS LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt")
 foreach(f IN LISTS RUNSAFE_PLUGIN_DIRS)
   get_filename_component(d ${f} DIRECTORY)
+  # The deliberately broken plugins exist for the tests only.
+  if(d MATCHES "/test_[^/]*$" AND NOT RUNSAFE_BUILD_TESTS)
+    continue()
+  endif()
   add_subdirectory(${d})
 endforeach()
 
-# The built-in registry: a generated table of every registered plugin's alias table, compiled with
-# the plugins' object files into one static library (no dlopen, no -rdynamic).
+# The built-in registry: a generated table of every registered plugin's descriptor function,
+# compiled with the plugins' object files into one static library (no dlopen, no -rdynamic). The
+# kernel does not link it: programs do (CLI, tests, benches, embedders), and call
+# runsafe::initialize_builtin_plugins() (runsafe/builtin_plugins.hpp) once.
 get_property(ids GLOBAL PROPERTY RUNSAFE_BUILTIN_PLUGIN_IDS)
 list(SORT ids)
 set(decls "")
 set(entries "")
 set(objs "")
 foreach(id IN LISTS ids)
-  string(APPEND decls "const ::runsafe::BuiltinPlugin& ${id}();\n")
-  string(APPEND entries "      &runsafe_builtin::${id}(),\n")
+  string(APPEND decls "const ::runsafe::PluginDescriptor* ${id}();\n")
+  string(APPEND entries "      {\"${id}\", &runsafe_builtin::${id}},\n")
   list(APPEND objs $<TARGET_OBJECTS:runsafe_builtin_${id}>)
 endforeach()
 configure_file(builtin_registry.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_registry.cpp @ONLY)
@@ -81,10 +87,14 @@ get_property(links GLOBAL PROPERTY RUNSAFE_BUILTIN_PLUGIN_LINKS)
 if(links)
   list(REMOVE_DUPLICATES links)
 endif()
-target_link_libraries(runsafe_builtin_plugins PUBLIC runsafe::plugin_api PRIVATE $<BUILD_INTERFACE:runsafe_warnings> ${links})
+target_include_directories(runsafe_builtin_plugins PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/builtin>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The registry calls the kernel's register_builtin_plugins(); the warnings reach only our build.
+target_link_libraries(runsafe_builtin_plugins PUBLIC runsafe::plugin_api runsafe::kernel
+                                              PRIVATE $<BUILD_INTERFACE:runsafe_warnings> ${links})
 
-# The kernel uses the plugin API types in its public headers and links the built-in registry, so
-# embedders get the plugins without dlopen. The search paths are compiled into one kernel source.
-target_link_libraries(runsafe_kernel PUBLIC runsafe::plugin_api runsafe::builtin_plugins)
+# The kernel uses the plugin API types in its public headers; it links no plugin.
+target_link_libraries(runsafe_kernel PUBLIC runsafe::plugin_api)
 # The build tree's plugin directory reaches the kernel only through the build-tree marker file.
 file(APPEND ${PROJECT_BINARY_DIR}/runsafe-build-tree.txt "plugins=${RUNSAFE_BUILD_PLUGIN_DIR}\n")

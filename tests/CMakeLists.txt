@@ -8,7 +8,8 @@ set(RUNSAFE_TEST_SHARED_DIR "${RUNSAFE_SHARED_DIR}")
 # The Catch2 runner, compiled once: its main() turns skipped cases (RUNSAFE_SKIP in
 # support/test_support.hpp) into exit code 77, registered below as SKIP_RETURN_CODE.
 add_library(runsafe_test_main STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_main.cpp)
-target_link_libraries(runsafe_test_main PUBLIC Catch2::Catch2)
+# The test main registers the built-in plugins (runsafe::initialize_builtin_plugins()).
+target_link_libraries(runsafe_test_main PUBLIC Catch2::Catch2 runsafe::builtin_plugins)
 target_include_directories(runsafe_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(runsafe_test_main PRIVATE
   RUNSAFE_SHARED_DIR="${RUNSAFE_TEST_SHARED_DIR}" RUNSAFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -18,7 +19,7 @@ foreach(src IN LISTS RUNSAFE_UNIT_TESTS)
   string(REPLACE "test_" "" component ${name})
   file(GLOB extra CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/${component}/*.cpp")
   add_executable(${name} ${src} ${extra})
-  target_link_libraries(${name} PRIVATE runsafe::kernel runsafe_warnings runsafe_test_main
+  target_link_libraries(${name} PRIVATE runsafe::kernel runsafe::builtin_plugins runsafe_warnings runsafe_test_main
                                         Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE

@@ -22,13 +22,10 @@ class PvTable final : public Provision {
   plugin_common::TableLimit table_;
 };
 
-PluginInfo info() {
-  return {"provision", "pv-table", "1.0.0",
-          "Tabulated PV_L(T_eq) limit on the crest's peak absolute velocity", "PV"};
-}
-
 std::unique_ptr<Provision> create() { return std::make_unique<PvTable>(); }
 
 }  // namespace
 
-RUNSAFE_DEFINE_PLUGIN(info, create_provision, create)
+RUNSAFE_PROVISION_PLUGIN("pv-table", "1.0.0",
+                         "Tabulated PV_L(T_eq) limit on the crest's peak absolute velocity",
+                         "PV", create)

@@ -24,13 +24,10 @@ class SiEnvelope final : public Provision {
   plugin_common::TableLimit table_;
 };
 
-PluginInfo info() {
-  return {"provision", "si-envelope", "1.0.0",
-          "Tabulated SI_L(T_eq) envelope (nomogram line), linear or log-log interpolation", "SI"};
-}
-
 std::unique_ptr<Provision> create() { return std::make_unique<SiEnvelope>(); }
 
 }  // namespace
 
-RUNSAFE_DEFINE_PLUGIN(info, create_provision, create)
+RUNSAFE_PROVISION_PLUGIN("si-envelope", "1.0.0",
+                         "Tabulated SI_L(T_eq) envelope (nomogram line), linear or log-log interpolation",
+                         "SI", create)

@@ -158,13 +158,10 @@ class Sinusoid final : public Provision {
   double rstar_ = 0.0, p_ = 0.0, alpha_ = 0.0;
 };
 
-PluginInfo info() {
-  return {"provision", "si-sinusoid", "1.0.0",
-          "Old sinusoidal-wave SI limit, reconstructed from the rocking threshold (Eq. 2.4)", "SI"};
-}
-
 std::unique_ptr<Provision> create() { return std::make_unique<Sinusoid>(); }
 
 }  // namespace
 
-RUNSAFE_DEFINE_PLUGIN(info, create_provision, create)
+RUNSAFE_PROVISION_PLUGIN("si-sinusoid", "1.0.0",
+                         "Old sinusoidal-wave SI limit, reconstructed from the rocking threshold (Eq. 2.4)",
+                         "SI", create)

@@ -1,12 +1,16 @@
-# Deliberately broken plugins for the contract tests (tests/unit/test_plugins.cpp): modules in
-# test-plugins/ and object libraries for the built-in path; neither is installed nor shipped.
-foreach(p wrong_abi missing_entry throwing_factory)
+# Deliberately broken plugins for the contract and guard tests (tests/unit/test_plugins.cpp,
+# test_plugin_guard.cpp): modules in test-plugins/ and object libraries for the built-in path;
+# never installed nor shipped, only built with RUNSAFE_BUILD_TESTS (plugins/CMakeLists.txt).
+set(RUNSAFE_TEST_BROKEN wrong_abi old_abi missing_entry no_entry throwing_factory throwing_limit
+                        exit_in_limit crash_in_limit hang_in_limit)
+set(objs "")
+set(mods "")
+foreach(p IN LISTS RUNSAFE_TEST_BROKEN)
   runsafe_add_plugin(test_${p} TEST SOURCES ${p}.cpp)
+  list(APPEND objs $<TARGET_OBJECTS:runsafe_builtin_test_${p}>)
+  list(APPEND mods runsafe_test_${p})
 endforeach()
-# A library with the three built-in variants for the tests.
-add_library(runsafe_test_broken_builtin STATIC $<TARGET_OBJECTS:runsafe_builtin_test_wrong_abi>
-            $<TARGET_OBJECTS:runsafe_builtin_test_missing_entry>
-            $<TARGET_OBJECTS:runsafe_builtin_test_throwing_factory>)
+# A library with the built-in variants for the tests.
+add_library(runsafe_test_broken_builtin STATIC ${objs})
 target_link_libraries(runsafe_test_broken_builtin PUBLIC runsafe::plugin_api)
-add_custom_target(runsafe_test_plugins DEPENDS runsafe_test_wrong_abi runsafe_test_missing_entry
-                                               runsafe_test_throwing_factory)
+add_custom_target(runsafe_test_plugins DEPENDS ${mods})

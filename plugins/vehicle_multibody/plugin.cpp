@@ -3,18 +3,9 @@
 #include <string>
 
 #include "multibody.hpp"
-#include "runsafe/plugin_abi.hpp"
 #include "runsafe/vehicle_api.hpp"
 
 namespace runsafe_multibody {
-
-runsafe::PluginInfo plugin_info() {
-  return {
-      "vehicle", "multibody", "1.0.0",
-      "planar car body + bogie + wheelset with primary/secondary suspension, unilateral conical "
-      "tread contact, flange wall and saturated creep (25 mm lift and 70 mm lateral criteria)",
-      ""};
-}
 
 std::unique_ptr<runsafe::VehicleModel> create_vehicle(const std::string& config_json,
                                                       const std::string& vehicles_dir) {
@@ -23,5 +14,7 @@ std::unique_ptr<runsafe::VehicleModel> create_vehicle(const std::string& config_
 
 }  // namespace runsafe_multibody
 
-RUNSAFE_DEFINE_PLUGIN(runsafe_multibody::plugin_info, create_vehicle,
-                      runsafe_multibody::create_vehicle)
+RUNSAFE_VEHICLE_PLUGIN("multibody", "1.0.0",
+                       "planar car body + bogie + wheelset with primary/secondary suspension, unilateral conical "
+                       "tread contact, flange wall and saturated creep (25 mm lift and 70 mm lateral criteria)",
+                       runsafe_multibody::create_vehicle)

@@ -3,17 +3,9 @@
 #include <string>
 
 #include "rigid_rocking.hpp"
-#include "runsafe/plugin_abi.hpp"
 #include "runsafe/vehicle_api.hpp"
 
 namespace runsafe_rigid_rocking {
-
-runsafe::PluginInfo plugin_info() {
-  return {"vehicle", "rigid-rocking", "1.0.0",
-          "rigid car body rocking about a wheel-rail contact point (Luo 2008 Eq. 2.1, full "
-          "nonlinear, pivot-switch impact loss, 25 mm wheel-lift limit)",
-          ""};
-}
 
 std::unique_ptr<runsafe::VehicleModel> create_vehicle(const std::string& config_json,
                                                       const std::string& /*vehicles_dir*/) {
@@ -23,5 +15,7 @@ std::unique_ptr<runsafe::VehicleModel> create_vehicle(const std::string& config_
 
 }  // namespace runsafe_rigid_rocking
 
-RUNSAFE_DEFINE_PLUGIN(runsafe_rigid_rocking::plugin_info, create_vehicle,
-                      runsafe_rigid_rocking::create_vehicle)
+RUNSAFE_VEHICLE_PLUGIN("rigid-rocking", "1.0.0",
+                       "rigid car body rocking about a wheel-rail contact point (Luo 2008 Eq. 2.1, full "
+                       "nonlinear, pivot-switch impact loss, 25 mm wheel-lift limit)",
+                       runsafe_rigid_rocking::create_vehicle)

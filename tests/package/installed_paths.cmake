@@ -1,7 +1,9 @@
 # Runs the INSTALLED `runsafe paths --json` with no options and no RUNSAFE_* environment and fails
 # unless it exits 0 and every directory it reports exists and lies under the install prefix; also
-# fails when the installed version.hpp names the source or build tree. Usage:
+# fails when the installed version.hpp names the source or build tree, or the export file names
+# runsafe_warnings or links the built-in plugins into runsafe::kernel. Usage:
 #   cmake -DPREFIX=<prefix> -DSOURCE=<source dir> -DBINARY=<build dir> -P installed_paths.cmake
+cmake_policy(VERSION 3.25)
 set(cli "${PREFIX}/bin/runsafe")
 if(NOT EXISTS "${cli}")
   message(FATAL_ERROR "no installed CLI at ${cli}")
@@ -46,5 +48,23 @@ foreach(p "${SOURCE}" "${BINARY}")
   string(FIND "${version}" "${p}" at)
   if(NOT at EQUAL -1)
     message(FATAL_ERROR "installed version.hpp names ${p}")
+  endif()
+endforeach()
+# The project's warning flags are its own build policy: the installed package must not export them.
+file(GLOB exports "${PREFIX}/lib*/cmake/runsafe/runsafeTargets*.cmake")
+if(NOT exports)
+  message(FATAL_ERROR "no installed runsafeTargets*.cmake under ${PREFIX}")
+endif()
+foreach(f IN LISTS exports)
+  file(READ "${f}" text)
+  string(FIND "${text}" "runsafe_warnings" at)
+  if(NOT at EQUAL -1)
+    message(FATAL_ERROR "${f} exports runsafe_warnings")
+  endif()
+  # The kernel links no plugin: only runsafe::builtin_plugins carries the built-ins.
+  string(REGEX MATCH "set_target_properties\\(runsafe::kernel[^)]*\\)" kernel_props "${text}")
+  string(FIND "${kernel_props}" "builtin_plugins" at)
+  if(NOT at EQUAL -1)
+    message(FATAL_ERROR "${f}: runsafe::kernel links the built-in plugins: ${kernel_props}")
   endif()
 endforeach()

@@ -6,7 +6,13 @@ if(TARGET test_plugins)
     RUNSAFE_TEST_PLUGIN_DIR="${RUNSAFE_TEST_PLUGIN_DIR}"
     RUNSAFE_BUILD_PLUGIN_DIR="${RUNSAFE_BUILD_PLUGIN_DIR}")
   add_dependencies(test_plugins runsafe_test_plugins runsafe_provision_sinusoid
-                   runsafe_provision_si_envelope runsafe_provision_pv_table)
+                   runsafe_provision_si_envelope runsafe_provision_pv_table
+                   runsafe_vehicle_rigid_rocking)
+endif()
+# The guard tests run the CLI on the deliberately broken modules.
+if(TARGET test_plugin_guard)
+  target_compile_definitions(test_plugin_guard PRIVATE RUNSAFE_TEST_PLUGIN_DIR="${RUNSAFE_TEST_PLUGIN_DIR}")
+  add_dependencies(test_plugin_guard runsafe_test_plugins)
 endif()
 foreach(t test_engine test_edition)
   if(TARGET ${t})

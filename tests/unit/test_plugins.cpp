@@ -8,14 +8,18 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "runsafe/builtin_plugins.hpp"
 #include "runsafe/plugin.hpp"
 #include "runsafe/si.hpp"
 #include "test_support.hpp"
 
 namespace runsafe_builtin {
-const runsafe::BuiltinPlugin& test_wrong_abi();
-const runsafe::BuiltinPlugin& test_missing_entry();
-const runsafe::BuiltinPlugin& test_throwing_factory();
+const runsafe::PluginDescriptor* test_wrong_abi();
+const runsafe::PluginDescriptor* test_old_abi();
+const runsafe::PluginDescriptor* test_missing_entry();
+const runsafe::PluginDescriptor* test_no_entry();
+const runsafe::PluginDescriptor* test_throwing_factory();
+const runsafe::PluginDescriptor* test_throwing_limit();
 }  // namespace runsafe_builtin
 
 using namespace runsafe;
@@ -39,11 +43,17 @@ struct Path {
 };
 
 std::vector<Path> both_paths(const std::string& id, bool test_plugin,
-                             const BuiltinPlugin& (*test_builtin)() = nullptr) {
+                             PluginDescriptorFn* test_builtin = nullptr) {
   const fs::path file = (test_plugin ? kTestPluginDir : kPluginDir) / ("runsafe_" + id + ".so");
   return {{"module", [file](PluginRegistry& r) -> const PluginLoadReport& { return r.load_file(file); }},
           {"builtin", [id, test_builtin](PluginRegistry& r) -> const PluginLoadReport& {
-             const BuiltinPlugin* b = test_builtin ? &test_builtin() : builtin(id);
+             // Static storage: the registry keeps a pointer to the entry.
+             static std::vector<std::unique_ptr<BuiltinPlugin>> entries;
+             const BuiltinPlugin* b = builtin(id);
+             if (test_builtin) {
+               entries.push_back(std::make_unique<BuiltinPlugin>(BuiltinPlugin{"test", test_builtin}));
+               b = entries.back().get();
+             }
              REQUIRE(b != nullptr);
              return r.add_builtin(*b);
            }}};
@@ -143,6 +153,22 @@ TEST_CASE("broken plugins are reported, through both paths") {
       CHECK(reg.plugins().empty());
     }
   }
+  SECTION("a plugin of the old (ABI 1-3) handshake is an ABI mismatch naming its version") {
+    PluginRegistry reg;
+    const auto& rep = reg.load_file(kTestPluginDir / "runsafe_test_old_abi.so");
+    CHECK(rep.status == PluginLoadStatus::abi_mismatch);
+    CHECK_THAT(rep.message, Catch::Contains("got 3") && Catch::Contains("older host"));
+  }
+  SECTION("no descriptor entry: not a runsafe plugin") {
+    for (const auto& path : both_paths("test_no_entry", true, &runsafe_builtin::test_no_entry)) {
+      INFO(path.name);
+      PluginRegistry reg;
+      const auto& rep = path.load(reg);
+      CHECK(rep.status == PluginLoadStatus::missing_entry);
+      CHECK_THAT(rep.message, Catch::Contains("runsafe_plugin_descriptor"));
+      CHECK(reg.plugins().empty());
+    }
+  }
   SECTION("throwing factory: failed to initialise, exception caught at the boundary") {
     for (const auto& path :
          both_paths("test_throwing_factory", true, &runsafe_builtin::test_throwing_factory)) {
@@ -154,6 +180,49 @@ TEST_CASE("broken plugins are reported, through both paths") {
       CHECK(reg.plugins().empty());
     }
   }
+}
+
+TEST_CASE("exceptions inside a plugin come back as status + message, through both paths") {
+  for (const auto& path : both_paths("test_throwing_limit", true, &runsafe_builtin::test_throwing_limit)) {
+    INFO(path.name);
+    PluginRegistry reg;
+    const auto& rep = path.load(reg);
+    REQUIRE(rep.status == PluginLoadStatus::loaded);
+    auto prov = reg.plugins().front().create_provision();
+    ProvisionConfig c;
+    c.limit_json = R"({"refuse": true})";
+    // std::invalid_argument thrown in the plugin: the same type and message on the host side.
+    CHECK_THROWS_AS(prov->configure(c), std::invalid_argument);
+    CHECK_THROWS_WITH(prov->configure(c), "limit.refuse: deliberately refused by test-throwing-limit");
+    c.limit_json = "{}";
+    CHECK_NOTHROW(prov->configure(c));
+    // A non-standard exception (throw 42) never unwinds into the host either.
+    CHECK_THROWS_WITH(prov->limit(0.8), Catch::Contains("unknown exception from plugin code"));
+    CHECK_THROWS_WITH(call_plugin("plugin 'test-throwing-limit': limit", [&] { return prov->limit(0.8); }),
+                      "plugin 'test-throwing-limit': limit: unknown exception from plugin code");
+  }
+}
+
+TEST_CASE("the descriptor: one entry, plain data, kind functions present") {
+  PluginRegistry reg;
+  REQUIRE(reg.load_file(kPluginDir / "runsafe_provision_si_envelope.so").status == PluginLoadStatus::loaded);
+  const PluginDescriptor& d = reg.plugins().front().descriptor();
+  CHECK(d.abi_version == kPluginAbiVersion);
+  CHECK(d.size == sizeof(PluginDescriptor));
+  CHECK(std::string(d.kind) == "provision");
+  CHECK(std::string(d.name) == "si-envelope");
+  CHECK(d.provision != nullptr);
+  CHECK(d.vehicle == nullptr);
+  CHECK(std::string(reg.plugins().front().label()).find("runsafe_provision_si_envelope.so") != std::string::npos);
+  PluginRegistry vreg;
+  REQUIRE(vreg.load_file(kPluginDir / "runsafe_vehicle_rigid_rocking.so").status == PluginLoadStatus::loaded);
+  const Plugin& v = vreg.plugins().front();
+  CHECK(v.descriptor().vehicle != nullptr);
+  auto model = v.create_vehicle("{}");
+  CHECK(model->name() == "rigid-rocking");
+  CHECK_FALSE(model->parameters().empty());
+  CHECK_THROWS_AS(v.create_vehicle(R"({"no_such_parameter": 1})"), Error);
+  CHECK_THROWS_WITH(v.create_provision(), Catch::Contains("not a provision plugin"));
 }
 
 TEST_CASE("not found and could-not-open carry the reason") {

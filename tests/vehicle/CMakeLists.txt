@@ -1,5 +1,5 @@
 # The vehicle and derivation tests use the vehicle model classes directly (their objects come
-# with the kernel's built-in plugin registry); they only need the headers.
+# with runsafe::builtin_plugins, which every test links); they only need the headers.
 foreach(t test_vehicle test_derive test_multibody)
   if(TARGET ${t})
     target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/plugins/vehicle_rigid_rocking

@@ -144,7 +144,14 @@ Engine::Engine(EngineOptions options) : options_(std::move(options)), cache_(std
     }
     for (const auto& d : PluginRegistry::search_path(options_.plugin_dirs)) plugins_.load_directory(d);
   }
-  if (options_.plugin_sources != PluginSources::dynamic_only) plugins_.add_builtins();
+  if (options_.plugin_sources != PluginSources::dynamic_only) {
+    if (options_.plugin_sources == PluginSources::builtin_only && registered_builtin_plugins().empty())
+      throw Error(
+          "PluginSources::builtin_only, but no built-in plugin is registered: link "
+          "runsafe::builtin_plugins and call runsafe::initialize_builtin_plugins() once "
+          "(runsafe/builtin_plugins.hpp)");
+    plugins_.add_builtins();
+  }
   editions_ = EditionCatalog::load(options_.provisions_dir.empty() ? EditionCatalog::default_directory()
                                                                   : options_.provisions_dir);
   try {

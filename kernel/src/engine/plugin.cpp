@@ -1,4 +1,5 @@
-// The plugin kernel: Boost.DLL loading with a per-plugin report, ABI handshake, built-in registry.
+// The plugin kernel: Boost.DLL loading with a per-plugin report, the descriptor checks, the
+// built-in table, and the host objects whose calls go through a plugin's trampolines.
 #include <vector>  // before boost/dll (1.74 bug with BOOST_DLL_USE_STD_FS)
 
 #include <dlfcn.h>
@@ -7,9 +8,11 @@
 #include <boost/dll/shared_library.hpp>
 #include <cstring>
 #include <mutex>
+#include <stdexcept>
 
 #include "runsafe/hash.hpp"
 #include "runsafe/plugin.hpp"
+#include "runsafe/plugin_guard.hpp"
 
 namespace runsafe {
 
@@ -26,30 +29,174 @@ const char* to_string(PluginLoadStatus s) noexcept {
   return "?";
 }
 
-Plugin::Plugin(PluginInfo info, std::string source, bool builtin, std::string file_sha256,
-               unsigned abi_version, std::string abi_tag, Lookup lookup)
-    : info_(std::move(info)), source_(std::move(source)), builtin_(builtin),
-      sha256_(std::move(file_sha256)), abi_version_(abi_version), abi_tag_(std::move(abi_tag)),
-      lookup_(std::move(lookup)) {}
+namespace {
+
+std::mutex& builtin_mutex() {
+  static auto* m = new std::mutex();
+  return *m;
+}
+std::vector<const BuiltinPlugin*>& builtin_table() {
+  static auto* t = new std::vector<const BuiltinPlugin*>();
+  return *t;
+}
+
+// A failed trampoline call becomes an exception on the host side, with the plugin's message:
+// std::invalid_argument when the plugin refused its input (as the plugin code threw it).
+void check(std::int32_t rc, const PluginStatus& st) {
+  if (rc == kPluginOk) return;
+  const std::string msg(st.message, strnlen(st.message, sizeof st.message));
+  if (rc == kPluginInvalidArgument) throw std::invalid_argument(msg);
+  throw std::runtime_error(msg.empty() ? "plugin call failed (status " + std::to_string(rc) + ")" : msg);
+}
+
+// A provision of the host: owns the plugin's handle, calls its trampolines.
+class HostProvision final : public Provision {
+ public:
+  HostProvision(const ProvisionFunctions& f, void* handle, std::shared_ptr<const std::string> label)
+      : f_(f), handle_(handle), label_(std::move(label)) {}
+  ~HostProvision() override {
+    PluginCallScope scope(label_->c_str(), "destroy");
+    f_.destroy(handle_);
+  }
+  HostProvision(const HostProvision&) = delete;
+  HostProvision& operator=(const HostProvision&) = delete;
+  void configure(const ProvisionConfig& config) override {
+    PluginStatus st{};
+    std::int32_t rc = 0;
+    {
+      PluginCallScope scope(label_->c_str(), "configure");
+      rc = f_.configure(handle_, &config, &st);
+    }
+    check(rc, st);
+  }
+  LimitEvaluation limit(double teq_s) const override {
+    PluginStatus st{};
+    LimitEvaluation out;
+    std::int32_t rc = 0;
+    {
+      PluginCallScope scope(label_->c_str(), "limit");
+      rc = f_.limit(handle_, teq_s, &out, &st);
+    }
+    check(rc, st);
+    return out;
+  }
+  std::pair<double, double> teq_range() const override {
+    PluginStatus st{};
+    std::pair<double, double> r{0.0, 0.0};
+    std::int32_t rc = 0;
+    {
+      PluginCallScope scope(label_->c_str(), "teq_range");
+      rc = f_.teq_range(handle_, &r.first, &r.second, &st);
+    }
+    check(rc, st);
+    return r;
+  }
+
+ private:
+  const ProvisionFunctions& f_;
+  void* handle_;
+  std::shared_ptr<const std::string> label_;
+};
+
+// A vehicle model of the host: owns the plugin's handle; its description is read once.
+class HostVehicle final : public VehicleModel {
+ public:
+  HostVehicle(const VehicleFunctions& f, void* handle, std::shared_ptr<const std::string> label)
+      : f_(f), handle_(handle), label_(std::move(label)) {
+    PluginStatus st{};
+    std::int32_t rc = 0;
+    {
+      PluginCallScope scope(label_->c_str(), "describe");
+      rc = f_.describe(handle_, &description_, &st);
+    }
+    if (rc != kPluginOk) {
+      f_.destroy(handle_);
+      check(rc, st);
+    }
+  }
+  ~HostVehicle() override {
+    PluginCallScope scope(label_->c_str(), "destroy");
+    f_.destroy(handle_);
+  }
+  HostVehicle(const HostVehicle&) = delete;
+  HostVehicle& operator=(const HostVehicle&) = delete;
+  std::string name() const override { return description_.name; }
+  std::string describe() const override { return description_.description; }
+  std::vector<VehicleParameter> parameters() const override { return description_.parameters; }
+  bool needs_velocity() const override { return description_.needs_velocity; }
+  bool needs_displacement() const override { return description_.needs_displacement; }
+  VehicleResult simulate(const RailMotion& rail, const VehicleRunOptions& options) const override {
+    PluginStatus st{};
+    VehicleResult out;
+    std::int32_t rc = 0;
+    {
+      PluginCallScope scope(label_->c_str(), "simulate");
+      rc = f_.simulate(handle_, &rail, &options, &out, &st);
+    }
+    check(rc, st);
+    return out;
+  }
+
+ private:
+  const VehicleFunctions& f_;
+  void* handle_;
+  std::shared_ptr<const std::string> label_;
+  VehicleDescription description_;
+};
+
+}  // namespace
+
+void register_builtin_plugins(const std::vector<const BuiltinPlugin*>& plugins) {
+  std::lock_guard<std::mutex> lock(builtin_mutex());
+  auto& t = builtin_table();
+  for (const BuiltinPlugin* p : plugins)
+    if (p && std::find(t.begin(), t.end(), p) == t.end()) t.push_back(p);
+}
+
+std::vector<const BuiltinPlugin*> registered_builtin_plugins() {
+  std::lock_guard<std::mutex> lock(builtin_mutex());
+  return builtin_table();
+}
+
+Plugin::Plugin(const PluginDescriptor& descriptor, PluginInfo info, std::string source, bool builtin,
+               std::string file_sha256)
+    : descriptor_(&descriptor), info_(std::move(info)), source_(std::move(source)), builtin_(builtin),
+      sha256_(std::move(file_sha256)),
+      label_(std::make_shared<const std::string>("plugin '" + info_.name + "' (" + source_ + ")")) {}
 
 std::unique_ptr<Provision> Plugin::create_provision() const {
-  auto* factory = function<ProvisionFactory>(kAliasCreateProvision);
-  if (info_.kind != "provision" || factory == nullptr)
+  const ProvisionFunctions* f = descriptor_->provision;
+  if (info_.kind != "provision" || f == nullptr)
     throw Error("plugin '" + info_.name + "' is not a provision plugin");
-  auto p = call_plugin("plugin '" + info_.name + "': create_provision", [&] { return factory(); });
-  if (!p) throw Error("plugin '" + info_.name + "': create_provision returned nothing");
-  return p;
+  PluginStatus st{};
+  void* handle = nullptr;
+  std::int32_t rc = 0;
+  {
+    PluginCallScope scope(label(), "create_provision");
+    rc = f->create(&handle, &st);
+  }
+  call_plugin("plugin '" + info_.name + "': create_provision", [&] { check(rc, st); });
+  if (!handle) throw Error("plugin '" + info_.name + "': create_provision returned nothing");
+  return std::make_unique<HostProvision>(*f, handle, label_);
 }
 
 std::unique_ptr<VehicleModel> Plugin::create_vehicle(const std::string& config_json,
                                                     const std::filesystem::path& vehicles_dir) const {
-  auto* factory = function<CreateVehicleFn>(kAliasCreateVehicle);
-  if (info_.kind != "vehicle" || factory == nullptr)
+  const VehicleFunctions* f = descriptor_->vehicle;
+  if (info_.kind != "vehicle" || f == nullptr)
     throw Error("plugin '" + info_.name + "' is not a vehicle plugin");
   const std::string dir = resolve_data_directory(DataKind::vehicles, vehicles_dir).path.string();
-  auto m = call_plugin("vehicle '" + info_.name + "'", [&] { return factory(config_json, dir); });
-  if (!m) throw Error("vehicle '" + info_.name + "': create_vehicle returned nothing");
-  return m;
+  PluginStatus st{};
+  void* handle = nullptr;
+  std::int32_t rc = 0;
+  {
+    PluginCallScope scope(label(), "create_vehicle");
+    rc = f->create(config_json.c_str(), dir.c_str(), &handle, &st);
+  }
+  call_plugin("vehicle '" + info_.name + "'", [&] { check(rc, st); });
+  if (!handle) throw Error("vehicle '" + info_.name + "': create_vehicle returned nothing");
+  return call_plugin("vehicle '" + info_.name + "'",
+                     [&] { return std::make_unique<HostVehicle>(*f, handle, label_); });
 }
 
 namespace {
@@ -65,50 +212,66 @@ std::mutex& permanent_mutex() {
   return *m;
 }
 
+// The alias of the ABI 1–3 handshake: a plugin that exports it is older than this host.
+constexpr const char* kOldAliasAbiVersion = "runsafe_abi_version";
+
 }  // namespace
 
 const PluginLoadReport& PluginRegistry::load_file(const std::filesystem::path& file) {
   PluginLoadReport rep;
   rep.source = file.string();
-  std::error_code fec;
-  if (!std::filesystem::exists(file, fec)) {
-    rep.status = PluginLoadStatus::not_found;
-    rep.message = "no such file";
+  auto finish = [&](PluginLoadStatus s, std::string msg) -> const PluginLoadReport& {
+    rep.status = s;
+    rep.message = std::move(msg);
     reports_.push_back(std::move(rep));
     return reports_.back();
-  }
+  };
+  std::error_code fec;
+  if (!std::filesystem::exists(file, fec)) return finish(PluginLoadStatus::not_found, "no such file");
   boost::dll::shared_library* lib = nullptr;
   {
     std::lock_guard<std::mutex> lock(permanent_mutex());
     boost::dll::shared_library l;
     std::error_code ec;
     ::dlerror();  // clear
-    l.load(std::filesystem::absolute(file), ec, boost::dll::load_mode::rtld_now);
+    {
+      // The module's static constructors run inside dlopen: a crash or exit there names the file.
+      const std::string what = "plugin file '" + rep.source + "'";
+      PluginCallScope scope(what.c_str(), "dlopen");
+      l.load(std::filesystem::absolute(file), ec, boost::dll::load_mode::rtld_now);
+    }
     if (ec) {
       const char* dl = ::dlerror();  // Boost's error_code overload leaves the dlerror text set
-      rep.status = PluginLoadStatus::open_failed;
-      rep.message = dl ? std::string(dl) : ec.message();
-      reports_.push_back(std::move(rep));
-      return reports_.back();
+      return finish(PluginLoadStatus::open_failed, dl ? std::string(dl) : ec.message());
     }
     lib = new boost::dll::shared_library(std::move(l));
     permanent_libraries().push_back(lib);
   }
-  auto lookup = [lib](std::string_view alias) -> const void* {
-    const std::string name(alias);
-    if (!lib->has(name)) return nullptr;
-    return lib->get<const void*>(name);  // the alias variable stores the exported address
-  };
   std::string sha;
   try {
     sha = sha256_file(file);
   } catch (const std::exception& e) {
-    rep.status = PluginLoadStatus::open_failed;
-    rep.message = e.what();
-    reports_.push_back(std::move(rep));
-    return reports_.back();
+    return finish(PluginLoadStatus::open_failed, e.what());
   }
-  return check_and_add(std::move(rep), lookup, false, std::move(sha));
+  if (!lib->has(kAliasPluginDescriptor)) {
+    if (lib->has(kOldAliasAbiVersion)) {
+      // An ABI 1–3 plugin: its version function returns a C type, safe to call.
+      const unsigned got = lib->get_alias<unsigned()>(kOldAliasAbiVersion)();
+      return finish(PluginLoadStatus::abi_mismatch,
+                    "wrong ABI version: got " + std::to_string(got) + " (a plugin built for an older "
+                    "host, without a descriptor), expected " + std::to_string(kPluginAbiVersion));
+    }
+    return finish(PluginLoadStatus::missing_entry,
+                  std::string("plugin entry point '") + kAliasPluginDescriptor + "' not found in '" +
+                      rep.source + "'. Is this a runsafe plugin?");
+  }
+  const PluginDescriptor* d = nullptr;
+  {
+    const std::string what = "plugin file '" + rep.source + "'";
+    PluginCallScope scope(what.c_str(), kAliasPluginDescriptor);
+    d = lib->get_alias<PluginDescriptorFn>(kAliasPluginDescriptor)();
+  }
+  return check_and_add(std::move(rep), d, false, std::move(sha));
 }
 
 void PluginRegistry::load_directory(const std::filesystem::path& dir) {
@@ -127,20 +290,19 @@ void PluginRegistry::load_directory(const std::filesystem::path& dir) {
 const PluginLoadReport& PluginRegistry::add_builtin(const BuiltinPlugin& plugin) {
   PluginLoadReport rep;
   rep.source = std::string("builtin:") + plugin.id;
-  const BuiltinPlugin* p = &plugin;
-  auto lookup = [p](std::string_view alias) -> const void* {
-    for (std::size_t i = 0; i < p->alias_count; ++i)
-      if (alias == p->aliases[i].name) return p->aliases[i].address;
-    return nullptr;
-  };
-  return check_and_add(std::move(rep), lookup, true, {});
+  const PluginDescriptor* d = nullptr;
+  if (plugin.descriptor) {
+    PluginCallScope scope(rep.source.c_str(), kAliasPluginDescriptor);
+    d = plugin.descriptor();
+  }
+  return check_and_add(std::move(rep), d, true, {});
 }
 
 void PluginRegistry::add_builtins() {
-  for (const BuiltinPlugin* p : builtin_plugins()) add_builtin(*p);
+  for (const BuiltinPlugin* p : registered_builtin_plugins()) add_builtin(*p);
 }
 
-const PluginLoadReport& PluginRegistry::check_and_add(PluginLoadReport rep, Plugin::Lookup lookup,
+const PluginLoadReport& PluginRegistry::check_and_add(PluginLoadReport rep, const PluginDescriptor* d,
                                                       bool builtin, std::string sha256) {
   auto finish = [&](PluginLoadStatus s, std::string msg) -> const PluginLoadReport& {
     rep.status = s;
@@ -148,54 +310,48 @@ const PluginLoadReport& PluginRegistry::check_and_add(PluginLoadReport rep, Plug
     reports_.push_back(std::move(rep));
     return reports_.back();
   };
-  auto missing = [&](const char* alias) -> const PluginLoadReport& {
+  if (!d)
     return finish(PluginLoadStatus::missing_entry,
-                  std::string("plugin entry point '") + alias + "' not found in '" + rep.source +
-                      "'. Is this a runsafe plugin?");
-  };
-  using VersionFn = unsigned();
-  using TagFn = const char*();
-  using InfoFn = PluginInfo();
-  const void* v = lookup(kAliasAbiVersion);
-  if (!v) return missing(kAliasAbiVersion);
-  const unsigned got = reinterpret_cast<VersionFn*>(const_cast<void*>(v))();
-  if (got != kPluginAbiVersion)
+                  std::string("the plugin's entry '") + kAliasPluginDescriptor + "' of '" + rep.source +
+                      "' returned no descriptor");
+  // The version first: only a plugin of this ABI may be read any further.
+  if (d->abi_version != kPluginAbiVersion)
     return finish(PluginLoadStatus::abi_mismatch,
-                  "wrong ABI version: got " + std::to_string(got) + ", expected " +
+                  "wrong ABI version: got " + std::to_string(d->abi_version) + ", expected " +
                       std::to_string(kPluginAbiVersion));
-  const void* t = lookup(kAliasAbiTag);
-  if (!t) return missing(kAliasAbiTag);
-  const char* tag_c = reinterpret_cast<TagFn*>(const_cast<void*>(t))();
-  const std::string tag = tag_c ? tag_c : "";
+  if (d->size != sizeof(PluginDescriptor))
+    return finish(PluginLoadStatus::abi_mismatch,
+                  "wrong descriptor size: got " + std::to_string(d->size) + " bytes, expected " +
+                      std::to_string(sizeof(PluginDescriptor)));
+  const std::string tag = d->abi_tag ? d->abi_tag : "";
   if (tag != kPluginAbiTag)
     return finish(PluginLoadStatus::abi_mismatch, "wrong ABI tag: got '" + tag + "', expected '" +
                                                       std::string(kPluginAbiTag) + "'");
-  const void* i = lookup(kAliasPluginInfo);
-  if (!i) return missing(kAliasPluginInfo);
-  try {
-    rep.info = reinterpret_cast<InfoFn*>(const_cast<void*>(i))();
-  } catch (const std::exception& e) {
-    return finish(PluginLoadStatus::init_failed, std::string("runsafe_plugin_info threw: ") + e.what());
-  } catch (...) {
-    return finish(PluginLoadStatus::init_failed, "runsafe_plugin_info threw");
-  }
+  auto str = [](const char* s) { return std::string(s ? s : ""); };
+  rep.info = {str(d->kind), str(d->name), str(d->version), str(d->description), str(d->index)};
   if (rep.info.name.empty()) return finish(PluginLoadStatus::init_failed, "plugin has no name");
   if (rep.info.kind != "provision" && rep.info.kind != "vehicle")
     return finish(PluginLoadStatus::init_failed,
                   "unknown plugin kind '" + rep.info.kind + "' (expected provision or vehicle)");
-  const std::string factory = "create_" + rep.info.kind;
-  if (!lookup(factory)) return missing(factory.c_str());
-  if (rep.info.kind == "provision") {
-    if (rep.info.index != "SI" && rep.info.index != "PV")
-      return finish(PluginLoadStatus::init_failed,
-                    "provision index must be SI or PV, got '" + rep.info.index + "'");
-  }
+  const bool provision = rep.info.kind == "provision";
+  const bool complete =
+      provision ? d->provision && d->provision->create && d->provision->destroy &&
+                      d->provision->configure && d->provision->limit && d->provision->teq_range
+                : d->vehicle && d->vehicle->create && d->vehicle->destroy && d->vehicle->describe &&
+                      d->vehicle->simulate;
+  if (!complete)
+    return finish(PluginLoadStatus::missing_entry,
+                  "the descriptor of '" + rep.source + "' lacks the " + rep.info.kind +
+                      " functions (create_" + rep.info.kind + ", …)");
+  if (provision && rep.info.index != "SI" && rep.info.index != "PV")
+    return finish(PluginLoadStatus::init_failed,
+                  "provision index must be SI or PV, got '" + rep.info.index + "'");
   if (find(rep.info.name, rep.info.kind))
     return finish(PluginLoadStatus::duplicate, "a plugin named '" + rep.info.name +
                                                    "' is already loaded; this one is not used");
-  Plugin plugin(rep.info, rep.source, builtin, std::move(sha256), got, tag, std::move(lookup));
-  if (rep.info.kind == "provision") {
-    // Smoke-test the factory once so a throwing factory is reported at load time.
+  Plugin plugin(*d, rep.info, rep.source, builtin, std::move(sha256));
+  if (provision) {
+    // Smoke-test the factory once so a failing factory is reported at load time.
     try {
       plugin.create_provision();
     } catch (const std::exception& e) {

@@ -1,34 +1,50 @@
 #pragma once
-/// \file plugin_abi.hpp  What every runsafe plugin (provision or vehicle model) shares with the host.
+/// \file plugin_abi.hpp  The host↔plugin boundary shared by every runsafe plugin (provision or
+/// vehicle model). See docs/plugins.md for the contract.
 ///
-/// A plugin library exports, by Boost.DLL alias (hidden visibility: plain symbols are not exported),
-///   - `runsafe_abi_version`  : `unsigned ()`          — must equal kPluginAbiVersion;
-///   - `runsafe_abi_tag`      : `const char* ()`       — compiler / standard-library ABI, must equal
-///                                                      kPluginAbiTag (Boost.DLL gives no ABI guarantee);
-///   - `runsafe_plugin_info`  : `runsafe::PluginInfo ()` — kind, name, version, description, index;
-///   - one kind-specific factory: `create_provision` (kind "provision", see provision_api.hpp) or
-///     `create_vehicle` (kind "vehicle", see vehicle_api.hpp).
-/// The first two return C types only, so the host can read them before trusting the ABI.
+/// A plugin library exports exactly one entry, by Boost.DLL alias (hidden visibility: no plain
+/// symbol is exported):
+///   `runsafe_plugin_descriptor` : `const runsafe::PluginDescriptor* ()`
+/// returning a plain C-layout descriptor with static storage: ABI version (first member, read
+/// before anything else), descriptor size, ABI tag, kind, name, version, description, index and
+/// the kind's table of function pointers (ProvisionFunctions / VehicleFunctions).
+///
+/// Nothing unwinds across the boundary: every function of the tables is a `noexcept` trampoline,
+/// generated on the plugin side by RUNSAFE_PROVISION_PLUGIN / RUNSAFE_VEHICLE_PLUGIN, that calls
+/// the plugin's C++ object and turns any exception into a status code plus message
+/// (PluginStatus). The host turns a failed status back into an exception on its side.
+/// The payload structs the functions exchange (ProvisionConfig, LimitEvaluation, RailMotion,
+/// VehicleResult, VehicleDescription, …) hold std::string / std::vector: host and plugin must
+/// agree on the toolchain ABI (kPluginAbiTag), and tests/unit/test_plugin_abi.cpp pins their
+/// layout against the ABI version.
 ///
 /// The same plugin source is compiled twice (LLVM's LINK_INTO_TOOLS pattern):
-///   - as a MODULE with RUNSAFE_PLUGIN_MODULE defined → RUNSAFE_DEFINE_PLUGIN emits the aliases;
-///   - into the built-in registry with RUNSAFE_PLUGIN_BUILTIN_ID=<id> defined → the macro emits a
-///     function `runsafe_builtin::<id>()` returning a table of the same aliases, no dlopen needed.
+///   - as a MODULE with RUNSAFE_PLUGIN_MODULE defined → the macro exports the alias;
+///   - into the built-in registry with RUNSAFE_PLUGIN_BUILTIN_ID=<id> defined → the macro defines
+///     `runsafe_builtin::<id>()` returning the same descriptor, no dlopen needed.
 /// CMake does both through `runsafe_add_plugin()` (plugins/CMakeLists.txt).
 #include <cstddef>
-#include <string>
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <stdexcept>
 
 #if defined(RUNSAFE_PLUGIN_MODULE)
 #include <boost/dll/alias.hpp>
 #endif
 
+/// Keeps type info (RTTI, vtables) visible under -fvisibility=hidden.
+#define RUNSAFE_PLUGIN_VISIBLE __attribute__((visibility("default")))
+
 namespace runsafe {
 
-/// Version of the host↔plugin contract. Bump on any change of an exported signature, of
-/// PluginInfo, or of an interface/struct in provision_api.hpp / vehicle_api.hpp.
+/// Version of the host↔plugin contract. Bump on any change of the descriptor, a function table,
+/// PluginStatus, or a payload struct of provision_api.hpp / vehicle_api.hpp; then record the new
+/// layout in tests/unit/test_plugin_abi.cpp (which fails until you do).
 // 2: ProvisionConfig carries the response definition's unit, input filter, PV baseline
 // 3: create_vehicle receives the host's vehicles directory
-inline constexpr unsigned kPluginAbiVersion = 3;
+// 4: one exported descriptor with noexcept trampolines (status + message, no unwinding)
+inline constexpr std::uint32_t kPluginAbiVersion = 4;
 
 #define RUNSAFE_ABI_STR2(x) #x
 #define RUNSAFE_ABI_STR(x) RUNSAFE_ABI_STR2(x)
@@ -46,68 +62,127 @@ inline constexpr unsigned kPluginAbiVersion = 3;
 #else
 #define RUNSAFE_ABI_STDLIB "unknown-stdlib"
 #endif
+#if defined(_GLIBCXX_DEBUG)
+#define RUNSAFE_ABI_DEBUG ";glibcxx-debug"  // changes the layout of every std container
+#else
+#define RUNSAFE_ABI_DEBUG ""
+#endif
 
 /// Toolchain ABI tag, e.g. "gcc-12;libstdc++-cxx11abi1". Host and plugin must agree exactly.
-inline constexpr const char* kPluginAbiTag = RUNSAFE_ABI_COMPILER ";" RUNSAFE_ABI_STDLIB;
+inline constexpr const char* kPluginAbiTag = RUNSAFE_ABI_COMPILER ";" RUNSAFE_ABI_STDLIB RUNSAFE_ABI_DEBUG;
 
-/// Alias names (the only symbol names the host looks up).
-inline constexpr const char* kAliasAbiVersion = "runsafe_abi_version";
-inline constexpr const char* kAliasAbiTag = "runsafe_abi_tag";
-inline constexpr const char* kAliasPluginInfo = "runsafe_plugin_info";
+/// The one alias a plugin exports.
+inline constexpr const char* kAliasPluginDescriptor = "runsafe_plugin_descriptor";
 
-/// Metadata every plugin reports.
-struct PluginInfo {
-  std::string kind;         ///< "provision" or "vehicle"; selects the factory alias create_<kind>
-  std::string name;         ///< unique plugin name, e.g. "si-envelope" (editions refer to it)
-  std::string version;      ///< semantic version "MAJOR.MINOR.PATCH" of the plugin's method
-  std::string description;  ///< one line
-  std::string index;        ///< provisions: "SI" or "PV" (the index compared); empty otherwise
+/// Return codes of the boundary functions.
+enum PluginStatusCode : std::int32_t {
+  kPluginOk = 0,
+  kPluginInvalidArgument = 1,  ///< the plugin refused its input (std::invalid_argument)
+  kPluginFailure = 2,          ///< any other exception inside the plugin
 };
 
-/// The exported functions shared by every plugin (inline: identical in every plugin and the host).
-inline unsigned plugin_abi_version() noexcept { return kPluginAbiVersion; }
-inline const char* plugin_abi_tag() noexcept { return kPluginAbiTag; }
-
-/// One exported alias of a built-in plugin: the name and the address Boost.DLL would export.
-struct BuiltinAlias {
-  const char* name;
-  const void* address;
+/// What a failed boundary call reports: the code and a NUL-terminated message (truncated).
+struct PluginStatus {
+  std::int32_t code;
+  char message[1020];
 };
-/// A built-in plugin: its id and its alias table (static storage).
+
+struct ProvisionConfig;
+struct LimitEvaluation;
+struct RailMotion;
+struct VehicleRunOptions;
+struct VehicleResult;
+struct VehicleDescription;
+
+/// The functions of a provision plugin. A handle is the plugin's object; the host owns it from
+/// create() until destroy(). limit() and teq_range() may run concurrently after configure().
+struct ProvisionFunctions {
+  std::int32_t (*create)(void** handle, PluginStatus* status);
+  void (*destroy)(void* handle);
+  std::int32_t (*configure)(void* handle, const ProvisionConfig* config, PluginStatus* status);
+  std::int32_t (*limit)(const void* handle, double teq_s, LimitEvaluation* out, PluginStatus* status);
+  std::int32_t (*teq_range)(const void* handle, double* first, double* second, PluginStatus* status);
+};
+
+/// The functions of a vehicle-model plugin. `config_json`: parameter overrides ("{}" for the
+/// defaults); `vehicles_dir`: the host's vehicle-data directory (runsafe/paths.hpp).
+/// simulate() may run concurrently.
+struct VehicleFunctions {
+  std::int32_t (*create)(const char* config_json, const char* vehicles_dir, void** handle,
+                         PluginStatus* status);
+  void (*destroy)(void* handle);
+  std::int32_t (*describe)(const void* handle, VehicleDescription* out, PluginStatus* status);
+  std::int32_t (*simulate)(const void* handle, const RailMotion* rail, const VehicleRunOptions* options,
+                           VehicleResult* out, PluginStatus* status);
+};
+
+/// The descriptor a plugin returns (static storage, never freed).
+struct PluginDescriptor {
+  std::uint32_t abi_version;   ///< kPluginAbiVersion the plugin was built with (read first)
+  std::uint32_t size;          ///< sizeof(PluginDescriptor) as the plugin saw it
+  const char* abi_tag;         ///< kPluginAbiTag of the plugin's toolchain
+  const char* kind;            ///< "provision" or "vehicle"
+  const char* name;            ///< unique plugin name, e.g. "si-envelope" (editions refer to it)
+  const char* version;         ///< semantic version "MAJOR.MINOR.PATCH" of the plugin's method
+  const char* description;     ///< one line
+  const char* index;           ///< provisions: "SI" or "PV"; "" otherwise
+  const ProvisionFunctions* provision;  ///< kind "provision", else nullptr
+  const VehicleFunctions* vehicle;      ///< kind "vehicle", else nullptr
+};
+
+/// Signature of the exported entry.
+using PluginDescriptorFn = const PluginDescriptor*();
+
+/// A built-in plugin: its id and its descriptor function (same source as the module).
 struct BuiltinPlugin {
   const char* id;
-  const BuiltinAlias* aliases;
-  std::size_t alias_count;
+  PluginDescriptorFn* descriptor;
 };
 
+namespace plugin_detail {
+
+/// Records a failure in `status` (message truncated to fit) and returns `code`.
+inline std::int32_t fail(PluginStatus* status, std::int32_t code, const char* message) noexcept {
+  if (status) {
+    status->code = code;
+    std::snprintf(status->message, sizeof status->message, "%s", message ? message : "");
+  }
+  return code;
+}
+
+/// Runs `f` (plugin code); an exception becomes a status, never unwinds into the host.
+template <class F>
+std::int32_t guarded(PluginStatus* status, F&& f) noexcept {
+  try {
+    f();
+    if (status) {
+      status->code = kPluginOk;
+      status->message[0] = '\0';
+    }
+    return kPluginOk;
+  } catch (const std::invalid_argument& e) {
+    return fail(status, kPluginInvalidArgument, e.what());
+  } catch (const std::exception& e) {
+    return fail(status, kPluginFailure, e.what());
+  } catch (...) {
+    return fail(status, kPluginFailure, "unknown exception from plugin code");
+  }
+}
+
+}  // namespace plugin_detail
 }  // namespace runsafe
 
-#define RUNSAFE_ABI_ADDR(fn) reinterpret_cast<const void*>(&(fn))
-
-/// Defines the plugin's exports. INFO_FN: `runsafe::PluginInfo ()`; FACTORY_ALIAS: the kind's
-/// factory alias name (create_provision / create_vehicle); FACTORY_FN: the factory function.
-/// Both functions must be namespace-scope names (they may live in an anonymous namespace).
+/// Exports DESCRIPTOR_FN (a namespace-scope `const runsafe::PluginDescriptor* ()`) as the plugin's
+/// one entry: the Boost.DLL alias for a module, `runsafe_builtin::<id>()` for the built-in build.
 #if defined(RUNSAFE_PLUGIN_MODULE)
-#define RUNSAFE_DEFINE_PLUGIN(INFO_FN, FACTORY_ALIAS, FACTORY_FN)        \
-  BOOST_DLL_ALIAS(::runsafe::plugin_abi_version, runsafe_abi_version) \
-  BOOST_DLL_ALIAS(::runsafe::plugin_abi_tag, runsafe_abi_tag)         \
-  BOOST_DLL_ALIAS(INFO_FN, runsafe_plugin_info)                       \
-  BOOST_DLL_ALIAS(FACTORY_FN, FACTORY_ALIAS)
+#define RUNSAFE_EXPORT_PLUGIN_DESCRIPTOR(DESCRIPTOR_FN) \
+  BOOST_DLL_ALIAS(DESCRIPTOR_FN, runsafe_plugin_descriptor)
 #elif defined(RUNSAFE_PLUGIN_BUILTIN_ID)
-#define RUNSAFE_DEFINE_PLUGIN(INFO_FN, FACTORY_ALIAS, FACTORY_FN)                                  \
-  namespace runsafe_builtin {                                                                   \
-  const ::runsafe::BuiltinPlugin& RUNSAFE_PLUGIN_BUILTIN_ID() {                                 \
-    static const ::runsafe::BuiltinAlias aliases[] = {                                          \
-        {::runsafe::kAliasAbiVersion, RUNSAFE_ABI_ADDR(::runsafe::plugin_abi_version)},         \
-        {::runsafe::kAliasAbiTag, RUNSAFE_ABI_ADDR(::runsafe::plugin_abi_tag)},                 \
-        {::runsafe::kAliasPluginInfo, RUNSAFE_ABI_ADDR(INFO_FN)},                               \
-        {#FACTORY_ALIAS, RUNSAFE_ABI_ADDR(FACTORY_FN)}};                                        \
-    static const ::runsafe::BuiltinPlugin plugin{RUNSAFE_ABI_STR(RUNSAFE_PLUGIN_BUILTIN_ID),    \
-                                                 aliases, 4};                                   \
-    return plugin;                                                                              \
-  }                                                                                             \
+#define RUNSAFE_EXPORT_PLUGIN_DESCRIPTOR(DESCRIPTOR_FN)                      \
+  namespace runsafe_builtin {                                             \
+  const ::runsafe::PluginDescriptor* RUNSAFE_PLUGIN_BUILTIN_ID() { return DESCRIPTOR_FN(); } \
   }
 #else  // the host includes this header too; only plugin sources may expand the macro
-#define RUNSAFE_DEFINE_PLUGIN(INFO_FN, FACTORY_ALIAS, FACTORY_FN) \
+#define RUNSAFE_EXPORT_PLUGIN_DESCRIPTOR(DESCRIPTOR_FN) \
   static_assert(false, "build plugins with runsafe_add_plugin() (plugins/CMakeLists.txt)");
 #endif

@@ -15,15 +15,7 @@
 
 #include "runsafe/plugin_abi.hpp"
 
-#ifndef RUNSAFE_PLUGIN_VISIBLE
-/// Keeps type info (RTTI, exceptions, vtables) visible under -fvisibility=hidden.
-#define RUNSAFE_PLUGIN_VISIBLE __attribute__((visibility("default")))
-#endif
-
 namespace runsafe {
-
-/// Factory alias name of vehicle plugins.
-inline constexpr const char* kAliasCreateVehicle = "create_vehicle";
 
 /// Lateral motion of the rail at the structure crest, uniformly sampled.
 /// Acceleration is always required; velocity and displacement only where a model says it needs
@@ -78,6 +70,15 @@ struct VehicleParameter {
   std::vector<std::string> alternatives;  ///< other plausible values (for assumptions)
 };
 
+/// What a vehicle model says about itself (VehicleFunctions::describe).
+struct VehicleDescription {
+  std::string name;                          ///< VehicleModel::name()
+  std::string description;                   ///< VehicleModel::describe()
+  std::vector<VehicleParameter> parameters;  ///< VehicleModel::parameters()
+  bool needs_velocity = false;
+  bool needs_displacement = false;
+};
+
 /// A vehicle model. Implementations are immutable after construction, so simulate() may be
 /// called concurrently from several threads.
 class RUNSAFE_PLUGIN_VISIBLE VehicleModel {
@@ -96,8 +97,59 @@ class RUNSAFE_PLUGIN_VISIBLE VehicleModel {
   virtual VehicleResult simulate(const RailMotion& rail, const VehicleRunOptions& options) const = 0;
 };
 
-/// Signature of the `create_vehicle` factory alias.
+/// Signature of a vehicle plugin's factory (plugin side; the host calls VehicleFunctions).
 using CreateVehicleFn = std::unique_ptr<VehicleModel>(const std::string& config_json,
                                                       const std::string& vehicles_dir);
 
+namespace plugin_detail {
+
+/// The noexcept trampolines of a vehicle plugin (VehicleFunctions), around its factory.
+template <CreateVehicleFn* Factory>
+struct VehicleTrampolines {
+  static std::int32_t create(const char* config_json, const char* vehicles_dir, void** handle,
+                             PluginStatus* status) noexcept {
+    return guarded(status, [&] {
+      std::unique_ptr<VehicleModel> m =
+          Factory(config_json ? config_json : "", vehicles_dir ? vehicles_dir : "");
+      if (!m) throw std::runtime_error("the vehicle factory returned nothing");
+      *handle = m.release();
+    });
+  }
+  static void destroy(void* handle) noexcept { delete static_cast<VehicleModel*>(handle); }
+  static std::int32_t describe(const void* handle, VehicleDescription* out, PluginStatus* status) noexcept {
+    return guarded(status, [&] {
+      const auto* m = static_cast<const VehicleModel*>(handle);
+      out->name = m->name();
+      out->description = m->describe();
+      out->parameters = m->parameters();
+      out->needs_velocity = m->needs_velocity();
+      out->needs_displacement = m->needs_displacement();
+    });
+  }
+  static std::int32_t simulate(const void* handle, const RailMotion* rail,
+                               const VehicleRunOptions* options, VehicleResult* out,
+                               PluginStatus* status) noexcept {
+    return guarded(status,
+                   [&] { *out = static_cast<const VehicleModel*>(handle)->simulate(*rail, *options); });
+  }
+  static constexpr VehicleFunctions table{&create, &destroy, &describe, &simulate};
+};
+
+}  // namespace plugin_detail
 }  // namespace runsafe
+
+/// Defines and exports the descriptor of a vehicle plugin (at namespace scope, once per plugin).
+/// NAME, VERSION, DESCRIPTION: string literals; FACTORY: a CreateVehicleFn.
+#define RUNSAFE_VEHICLE_PLUGIN(NAME, VERSION, DESCRIPTION, FACTORY)                             \
+  namespace {                                                                                  \
+  const ::runsafe::PluginDescriptor* runsafe_plugin_descriptor_fn() {                          \
+    static constexpr ::runsafe::PluginDescriptor descriptor{                                   \
+        ::runsafe::kPluginAbiVersion, sizeof(::runsafe::PluginDescriptor),                     \
+        ::runsafe::kPluginAbiTag,     "vehicle",                                               \
+        NAME,                         VERSION,                                                 \
+        DESCRIPTION,                  "",                                                      \
+        nullptr,                      &::runsafe::plugin_detail::VehicleTrampolines<&FACTORY>::table}; \
+    return &descriptor;                                                                        \
+  }                                                                                            \
+  }                                                                                            \
+  RUNSAFE_EXPORT_PLUGIN_DESCRIPTOR(runsafe_plugin_descriptor_fn)

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <string>
 
+#include <runsafe/builtin_plugins.hpp>
 #include <runsafe/demo.hpp>
 #include <runsafe/engine.hpp>
 
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
     std::cerr << "usage: runsafe_consumer [modules|builtin]\n";
     return 64;
   }
+  runsafe::initialize_builtin_plugins();  // the kernel links no plugin: built-ins are opt-in
   runsafe::EngineOptions options;
   options.provisions_dir = std::string(RUNSAFE_DATA_DIR) + "/provisions";
   options.ground_dir = std::string(RUNSAFE_DATA_DIR) + "/ground_classes";

@@ -1,0 +1,137 @@
+// Plugin guards (issue 10): a plugin that calls exit(0), crashes (SIGSEGV) or hangs must never
+// make `check` or `batch` report a pass or exit 0. The CLI runs the deliberately broken modules
+// of plugins/test_broken/ through an edition that names them; it must exit 4 and name the plugin
+// and its file, and write no output.
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "test_support.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int rc = -1;
+  std::string out, err;
+  double seconds = 0.0;
+};
+
+fs::path work_dir() {
+  const fs::path d = fs::path(RUNSAFE_BINARY_DIR) / "tests" / "plugin_guard_tmp";
+  fs::create_directories(d);
+  return d;
+}
+
+// `env` (e.g. "ASAN_OPTIONS=handle_segv=0") and the CLI with `args`, bounded by timeout(1) so a
+// guard that fails cannot hang the suite.
+// `tag` names the case's files: CTest runs the cases in parallel processes.
+Run run_cli(const std::string& tag, const std::string& args, const std::string& env = {}) {
+  const fs::path err = work_dir() / (tag + ".stderr.txt");
+  const std::string cmd = fmt::format("env {} timeout -k 5 60 '{}' {} 2>'{}'", env, RUNSAFE_CLI, args, err.string());
+  Run r;
+  const auto t0 = std::chrono::steady_clock::now();
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int st = pclose(p);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  std::ifstream e(err);
+  std::stringstream ss;
+  ss << e.rdbuf();
+  r.err = ss.str();
+  return r;
+}
+
+// An edition directory whose default edition uses the provision plugin `plugin` (the fixture
+// si-envelope edition with the plugin replaced).
+fs::path editions_for(const std::string& tag, const std::string& plugin) {
+  const fs::path dir = work_dir() / ("editions-" + tag);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ifstream in(fs::path(RUNSAFE_SOURCE_DIR) / "tests/data/editions/fixture-si-envelope.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string y = ss.str();
+  const std::string from = "plugin: {name: si-envelope, min_version: \"1.0.0\"}";
+  REQUIRE(y.find(from) != std::string::npos);
+  y.replace(y.find(from), from.size(), "plugin: {name: " + plugin + ", min_version: \"0.0.1\"}");
+  std::ofstream(dir / "guard.yaml") << y;
+  std::ofstream(dir / "defaults.yaml")
+      << "schema: runsafe-defaults/1\ndefault_edition: fixture-si-envelope\ndefault_level: L1\n";
+  return dir;
+}
+
+std::string check_args(const std::string& tag, const std::string& plugin, const std::string& extra = {}) {
+  return fmt::format("check --plugin-dir '{}' --provisions '{}' --ground G3 --level L1 --teq 0.8 {}",
+                     RUNSAFE_TEST_PLUGIN_DIR, editions_for(tag, plugin).string(), extra);
+}
+
+void check_named(const Run& r, const std::string& plugin, const std::string& what) {
+  INFO("exit " << r.rc << "\nstdout: " << r.out << "\nstderr: " << r.err);
+  CHECK(r.rc == 4);
+  CHECK(r.out.find("PASS") == std::string::npos);
+  CHECK(r.err.find("plugin '" + plugin + "'") != std::string::npos);
+  CHECK(r.err.find("runsafe_test_" + std::string(plugin == "test-exit-in-limit" ? "exit"
+                                                  : plugin == "test-crash-in-limit" ? "crash"
+                                                                                    : "hang") +
+                   "_in_limit.so") != std::string::npos);
+  CHECK(r.err.find(what) != std::string::npos);
+  CHECK(r.err.find("in limit()") != std::string::npos);
+}
+
+}  // namespace
+
+TEST_CASE("control: the same edition with a working plugin passes through the guards") {
+  const Run r = run_cli("control", fmt::format("check --provisions '{}' --ground G3 --level L1 --teq 0.8",
+                                               editions_for("control", "si-envelope").string()));
+  INFO(r.err);
+  CHECK(r.rc <= 1);  // a decided verdict
+  CHECK(r.err.find("no result was produced") == std::string::npos);
+}
+
+TEST_CASE("a plugin that calls exit(0) in limit: check exits 4 naming it, never 0") {
+  check_named(run_cli("exit", check_args("exit", "test-exit-in-limit")), "test-exit-in-limit", "exit() called");
+}
+
+TEST_CASE("a plugin that calls exit(0): batch exits 4 and writes no output") {
+  const fs::path dir = work_dir() / "batch-exit";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "in.csv") << "id,T_eq,ground_class,level,edition\nA,0.8,G3,L1,\nB,1.0,G3,L1,\n";
+  const Run r = run_cli("batch-exit",
+                        fmt::format("batch '{}' --out-csv '{}' --plugin-dir '{}' --provisions '{}' -q",
+                                    (dir / "in.csv").string(), (dir / "out.csv").string(), RUNSAFE_TEST_PLUGIN_DIR,
+                                    editions_for("batch-exit", "test-exit-in-limit").string()));
+  check_named(r, "test-exit-in-limit", "exit() called");
+  CHECK_FALSE(fs::exists(dir / "out.csv"));
+}
+
+TEST_CASE("a plugin that segfaults in limit: check exits 4 naming it and the signal") {
+  // ASan installs its own SIGSEGV handler; the guard under test is the CLI's (docs/plugins.md).
+  check_named(run_cli("crash", check_args("crash", "test-crash-in-limit"), "ASAN_OPTIONS=handle_segv=0"),
+              "test-crash-in-limit", "SIGSEGV");
+}
+
+TEST_CASE("a plugin that hangs in limit: --plugin-timeout ends check with exit 4 naming it") {
+  const Run r = run_cli("hang", check_args("hang", "test-hang-in-limit", "--plugin-timeout 1"));
+  check_named(r, "test-hang-in-limit", "plugin timeout");
+  CHECK(r.seconds < 30.0);
+}
+
+TEST_CASE("--plugin-timeout must be a number of seconds >= 0") {
+  const Run r = run_cli("bad-timeout", check_args("bad-timeout", "si-envelope", "--plugin-timeout=-1"));
+  CHECK(r.rc == 3);
+  CHECK(r.err.find("--plugin-timeout") != std::string::npos);
+}
