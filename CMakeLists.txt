@@ -51,6 +51,29 @@ add_subdirectory(kernel)
 add_subdirectory(plugins)
 add_subdirectory(cli)
 
+# The Python package (python/, docs/python.md), built with pybind11 against Debian's interpreter
+# (/usr/bin/python3 has numpy, pytest and dask; a pyenv python3 on PATH may not). Off by default in
+# the sanitizer build: CPython loading an ASan-instrumented extension needs the ASan runtime
+# preloaded (LD_PRELOAD), which the test would then have to fake; its pytest entry is a stated skip.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the runsafe package")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+set(RUNSAFE_PYTHON_DEFAULT OFF)
+if(pybind11_FOUND AND NOT RUNSAFE_SANITIZE)
+  set(RUNSAFE_PYTHON_DEFAULT ON)
+endif()
+option(RUNSAFE_PYTHON "Build the Python package runsafe (pybind11)" ${RUNSAFE_PYTHON_DEFAULT})
+if(RUNSAFE_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "RUNSAFE_PYTHON=ON needs pybind11 (Debian pybind11-dev) and Python 3 headers (python3-dev)")
+  endif()
+  add_subdirectory(python)
+endif()
+
 if(RUNSAFE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

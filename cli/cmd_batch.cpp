@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +22,7 @@ namespace {
 struct BatchArgs {
   EngineArgs engine;
   std::string input, out_csv, out_jsonl, trace_dir;
+  std::string rows;  // "A:B": only rows A..B-1 (a row block, docs/scaling.md)
   bool quiet = false, no_progress = false, motion_anywhere = false;
 };
 
@@ -49,13 +52,39 @@ class BatchOut {
   std::string buf_;
 };
 
+// "A:B", "A:" (to the end) or ":B" of --rows: 0-based, B exclusive, rows valid or invalid in file order.
+std::pair<std::size_t, std::size_t> parse_rows(const std::string& text) {
+  const auto colon = text.find(':');
+  auto number = [&](std::string_view v, std::size_t fallback) {
+    if (v.empty()) return fallback;
+    std::size_t n = 0;
+    if (std::from_chars(v.data(), v.data() + v.size(), n).ptr != v.data() + v.size())
+      throw Error(fmt::format("--rows: expected A:B (0-based rows, B exclusive, e.g. 0:1000), got \"{}\"", text));
+    return n;
+  };
+  if (colon == std::string::npos)
+    throw Error(fmt::format("--rows: expected A:B (0-based rows, B exclusive, e.g. 0:1000), got \"{}\"", text));
+  const std::string_view t(text);
+  const auto r = std::pair{number(t.substr(0, colon), 0), number(t.substr(colon + 1), SIZE_MAX)};
+  if (r.first > r.second) throw Error(fmt::format("--rows {}: the first row is after the last", text));
+  return r;
+}
+
 int run(const BatchArgs& a) {
-  const BatchInput input = read_batch_csv(a.input);
+  BatchInput input = read_batch_csv(a.input);
+  // A row block writes exactly its lines of the whole run's outputs; only the block that starts at
+  // row 0 writes the CSV header, so the blocks concatenated in order are the whole output.
+  bool header = true;
+  if (!a.rows.empty()) {
+    const auto [begin, end] = parse_rows(a.rows);
+    input = slice_batch_input(input, begin, end);
+    header = begin == 0;
+  }
   Engine engine(a.engine.options());
   // Without an output option the CSV goes to stdout.
   BatchOut csv(a.out_csv.empty() && a.out_jsonl.empty() ? std::string("-") : a.out_csv);
   BatchOut jsonl(a.out_jsonl);
-  if (csv) csv.write(batch_csv_header(input.extra_columns));
+  if (csv && header) csv.write(batch_csv_header(input.extra_columns));
   if (!a.trace_dir.empty()) std::filesystem::create_directories(a.trace_dir);
   std::set<std::string> traces_written;
 
@@ -128,6 +157,11 @@ const Registrar reg("batch", 90, [](CLI::App& app, int& exit_code) {
   c->add_flag("--allow-motion-outside", args->motion_anywhere,
               "Let the motion column name files outside the CSV's directory (absolute paths, ../, "
               "symbolic links); by default they are refused");
+  c->add_option("--rows", args->rows,
+                "Only rows A..B-1 (0-based, valid and invalid rows in file order; A: or :B open-ended): "
+                "a row block whose output lines are exactly those of the whole run (the CSV header only "
+                "in the block starting at 0), so blocks concatenated in order equal the whole output")
+      ->type_name("A:B");
   c->add_flag("--no-progress", args->no_progress, "No progress bar (it is shown only on a terminal)");
   c->add_flag("-q,--quiet", args->quiet, "No progress, no messages; the exit code tells");
   args->engine.add(c);

@@ -59,6 +59,14 @@ BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path&
 /// Reads and parses a batch file. Throws InputError if it cannot be read.
 BatchInput read_batch_csv(const std::filesystem::path& file);
 
+/// Rows of a batch, valid and invalid, counted in file order: the unit of a row block.
+std::size_t batch_row_count(const BatchInput& input) noexcept;
+/// The rows [begin, end) of `input` in file order (valid and invalid alike; `end` is clipped to
+/// batch_row_count()). Each row keeps its line number, so running the blocks [0, a), [a, b), …
+/// and concatenating their output lines in block order gives exactly the output of the whole
+/// file (verdicts do not depend on the other rows; docs/scaling.md). Throws Error if begin > end.
+BatchInput slice_batch_input(const BatchInput& input, std::size_t begin, std::size_t end);
+
 /// A verdict shared by every row with the same request, with its output fields rendered once.
 struct BatchVerdict {
   Verdict verdict;

@@ -19,6 +19,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "runsafe/motion.hpp"
@@ -233,6 +234,26 @@ std::vector<double> default_teq_grid();
 /// Runs the derivation on normalised ground motions.
 Derivation derive_limits(const std::vector<Motion>& motions, const std::vector<std::string>& labels,
                          const VehicleRatioFn& vehicle, DeriveOptions options);
+
+/// Checks what derive_limits() checks (motions, labels, vehicle, T_eq grid, damping) and fills the
+/// defaults in `options` (the T_eq grid, threads ≥ 1); throws Error.
+void validate_derive_inputs(const std::vector<Motion>& motions, const std::vector<std::string>& labels,
+                            const VehicleRatioFn& vehicle, DeriveOptions& options);
+
+/// The points (motion index, T_eq index) of `which`, in that order, computed on options.threads
+/// threads; `options` must have passed validate_derive_inputs(). Each point depends only on its
+/// motion, its T_eq and the options, so the points of any work unit equal those of the whole run
+/// bit for bit (derive_job.hpp). CPU times are added to `timing` when given.
+std::vector<DerivePoint> derive_points(const std::vector<Motion>& motions, const VehicleRatioFn& vehicle,
+                                       const DeriveOptions& options,
+                                       const std::vector<std::pair<std::size_t, std::size_t>>& which,
+                                       DeriveTiming* timing = nullptr);
+
+/// A derivation from all its points, motion-major (points[m·teq.size() + j]): envelope, CoVs and
+/// counts, exactly as derive_limits() computes them. Throws Error if a point is missing or out of
+/// place.
+Derivation assemble_derivation(const std::vector<std::string>& labels, DeriveOptions options,
+                               std::vector<DerivePoint> points, DeriveTiming timing = {});
 
 }  // namespace runsafe
 

@@ -117,8 +117,8 @@ double thread_cpu() {
 }
 }  // namespace
 
-Derivation derive_limits(const std::vector<Motion>& motions, const std::vector<std::string>& labels,
-                         const VehicleRatioFn& vehicle, DeriveOptions options) {
+void validate_derive_inputs(const std::vector<Motion>& motions, const std::vector<std::string>& labels,
+                            const VehicleRatioFn& vehicle, DeriveOptions& options) {
   if (motions.empty()) throw Error("derive: the motion set is empty");
   if (labels.size() != motions.size()) throw Error("derive: one label per motion is required");
   if (!vehicle) throw Error("derive: no vehicle model");
@@ -129,28 +129,38 @@ Derivation derive_limits(const std::vector<Motion>& motions, const std::vector<s
   if (!(options.structure_damping >= 0.0 && options.structure_damping < 1.0))
     throw Error("derive: structure damping must be in [0, 1)");
   if (options.threads == 0) options.threads = 1;
+}
 
-  Derivation d;
-  d.labels = labels;
-  d.teq = options.teq;
-  const std::size_t nt = d.teq.size(), total = motions.size() * nt;
-  d.points.resize(total);
+std::vector<DerivePoint> derive_points(const std::vector<Motion>& motions, const VehicleRatioFn& vehicle,
+                                       const DeriveOptions& options,
+                                       const std::vector<std::pair<std::size_t, std::size_t>>& which,
+                                       DeriveTiming* timing) {
+  const std::size_t total = which.size();
+  for (const auto& [mi, j] : which)
+    if (mi >= motions.size() || j >= options.teq.size())
+      throw Error(fmt::format("derive: point (motion {}, T_eq index {}) outside the {} motions x {} T_eq",
+                              mi, j, motions.size(), options.teq.size()));
+  std::vector<DerivePoint> points(total);
 
   // SI and PV of the crest through the response definitions the edition will declare; one
-  // evaluator (oscillator bank) per distinct dt, shared read-only by the workers.
+  // evaluator (oscillator bank) per distinct dt, shared read-only by the workers. A point depends
+  // only on its motion, its T_eq and the options (never on which other points are computed with
+  // it), so any split of the points into work units gives the same numbers.
   const ResponseDefinition si_def = options.response(IndexKind::SI);
   const ResponseDefinition pv_def = options.response(IndexKind::PV);
   ResponseEvaluatorCache evaluators;
   std::map<double, std::pair<const ResponseEvaluator*, const ResponseEvaluator*>> index_of;  // dt → SI, PV
-  for (const auto& m : motions)
-    index_of.emplace(m.dt(), std::pair{&evaluators.get(si_def, m.dt()), &evaluators.get(pv_def, m.dt())});
+  for (const auto& [mi, j] : which) {
+    const double dt = motions[mi].dt();
+    if (!index_of.count(dt)) index_of.emplace(dt, std::pair{&evaluators.get(si_def, dt), &evaluators.get(pv_def, dt)});
+  }
 
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::exception_ptr error;
   std::mutex mu;
   std::size_t done = 0;
-  const auto t_start = Clock::now();
+  DeriveTiming sum;
 
   auto worker = [&] {
     DeriveTiming local;
@@ -158,16 +168,17 @@ Derivation derive_limits(const std::vector<Motion>& motions, const std::vector<s
       const std::size_t t = next.fetch_add(1);
       if (t >= total || failed) break;
       try {
-        const std::size_t mi = t / nt, j = t % nt;
+        const auto [mi, j] = which[t];
         const Motion& g = motions[mi];
+        const double teq = options.teq[j];
         const double a = thread_cpu();
-        const CrestResponse crest = si_def.crest(g, d.teq[j]);
+        const CrestResponse crest = si_def.crest(g, teq);
         const Motion input = highpass_butterworth(crest.absolute_acceleration, options.highpass_hz,
                                                   options.highpass_order);
         const double b = thread_cpu();
         DerivePoint p;
         p.motion = mi;
-        p.teq = d.teq[j];
+        p.teq = teq;
         const auto& [si_ev, pv_ev] = index_of.at(g.dt());
         p.si_crest = si_ev->index_of_crest(crest.absolute_acceleration);  // base units (m/s or m)
         p.pv_crest = pv_ev->index_of_crest(crest.absolute_acceleration);
@@ -181,7 +192,7 @@ Derivation derive_limits(const std::vector<Motion>& motions, const std::vector<s
         p.vehicle_runs = s.vehicle_runs;
         p.si_limit = s.k * p.si_crest;
         p.pv_limit = s.k * p.pv_crest;
-        d.points[t] = std::move(p);
+        points[t] = std::move(p);
         local.structure_s += b - a;
         local.si_s += c - b;
         local.vehicle_s += e - c;
@@ -196,11 +207,11 @@ Derivation derive_limits(const std::vector<Motion>& motions, const std::vector<s
       }
     }
     std::lock_guard<std::mutex> lock(mu);
-    d.timing.structure_s += local.structure_s;
-    d.timing.si_s += local.si_s;
-    d.timing.vehicle_s += local.vehicle_s;
+    sum.structure_s += local.structure_s;
+    sum.si_s += local.si_s;
+    sum.vehicle_s += local.vehicle_s;
   };
-  const unsigned nthreads = static_cast<unsigned>(std::min<std::size_t>(options.threads, total));
+  const unsigned nthreads = static_cast<unsigned>(std::min<std::size_t>(std::max(options.threads, 1u), total));
   if (nthreads <= 1) {
     worker();
   } else {
@@ -209,7 +220,27 @@ Derivation derive_limits(const std::vector<Motion>& motions, const std::vector<s
     for (auto& th : pool) th.join();
   }
   if (error) std::rethrow_exception(error);
-  d.timing.wall_s = seconds(t_start, Clock::now());
+  if (timing) {
+    timing->structure_s += sum.structure_s;
+    timing->si_s += sum.si_s;
+    timing->vehicle_s += sum.vehicle_s;
+  }
+  return points;
+}
+
+Derivation assemble_derivation(const std::vector<std::string>& labels, DeriveOptions options,
+                               std::vector<DerivePoint> points, DeriveTiming timing) {
+  Derivation d;
+  d.labels = labels;
+  d.teq = options.teq;
+  const std::size_t nt = d.teq.size(), nm = labels.size();
+  if (points.size() != nm * nt)
+    throw Error(fmt::format("derive: {} points for {} motions x {} T_eq", points.size(), nm, nt));
+  for (std::size_t t = 0; t < points.size(); ++t)
+    if (points[t].motion != t / nt || points[t].teq != d.teq[t % nt])
+      throw Error(fmt::format("derive: point {} is not motion {} at T_eq = {:g} s", t, t / nt, d.teq[t % nt]));
+  d.points = std::move(points);
+  d.timing = timing;
 
   // Envelope and stability statistics per T_eq (sample CoV, n − 1).
   double si_cov_sum = 0.0, pv_cov_sum = 0.0;
@@ -218,7 +249,7 @@ Derivation derive_limits(const std::vector<Motion>& motions, const std::vector<s
     EnvelopeRow row;
     row.teq = d.teq[j];
     std::vector<std::size_t> ok;
-    for (std::size_t m = 0; m < motions.size(); ++m)
+    for (std::size_t m = 0; m < nm; ++m)
       if (d.at(m, j).status != "no-limit") ok.push_back(m);
     row.n = ok.size();
     if (!ok.empty()) {
@@ -260,6 +291,19 @@ Derivation derive_limits(const std::vector<Motion>& motions, const std::vector<s
   d.options = std::move(options);
   d.options.progress = nullptr;
   return d;
+}
+
+Derivation derive_limits(const std::vector<Motion>& motions, const std::vector<std::string>& labels,
+                         const VehicleRatioFn& vehicle, DeriveOptions options) {
+  validate_derive_inputs(motions, labels, vehicle, options);
+  std::vector<std::pair<std::size_t, std::size_t>> all;  // motion-major, as Derivation::points
+  for (std::size_t m = 0; m < motions.size(); ++m)
+    for (std::size_t j = 0; j < options.teq.size(); ++j) all.emplace_back(m, j);
+  const auto t_start = Clock::now();
+  DeriveTiming timing;
+  std::vector<DerivePoint> points = derive_points(motions, vehicle, options, all, &timing);
+  timing.wall_s = seconds(t_start, Clock::now());
+  return assemble_derivation(labels, std::move(options), std::move(points), timing);
 }
 
 }  // namespace runsafe

@@ -364,6 +364,32 @@ int BatchSummary::exit_code() const noexcept {
   return 0;
 }
 
+std::size_t batch_row_count(const BatchInput& input) noexcept {
+  return input.rows.size() + input.invalid.size();
+}
+
+BatchInput slice_batch_input(const BatchInput& input, std::size_t begin, std::size_t end) {
+  if (begin > end) throw Error(fmt::format("batch rows {}:{}: the first row is after the last", begin, end));
+  BatchInput out;
+  out.file = input.file;
+  out.extra_columns = input.extra_columns;
+  // The same merge by line number as BatchRunner::run, counting positions.
+  std::size_t ri = 0, ii = 0, pos = 0;
+  while ((ri < input.rows.size() || ii < input.invalid.size()) && pos < end) {
+    const bool take_invalid =
+        ii < input.invalid.size() && (ri >= input.rows.size() || input.invalid[ii].line < input.rows[ri].line);
+    if (take_invalid) {
+      if (pos >= begin) out.invalid.push_back(input.invalid[ii]);
+      ++ii;
+    } else {
+      if (pos >= begin) out.rows.push_back(input.rows[ri]);
+      ++ri;
+    }
+    ++pos;
+  }
+  return out;
+}
+
 BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(const BatchResult&)>& on_result,
                               const std::function<void(std::size_t, std::size_t)>& on_progress) {
   BatchSummary s;
