@@ -3,7 +3,7 @@
 #
 # Run from the top of the source tree after a build (`./scripts/build.sh`):
 #
-#     PYTHONPATH=build/python /usr/bin/python3 docs/examples/python_example.py
+#     PYTHONPATH=build/python python3 docs/examples/python_example.py   # Debian's system python3
 #
 # Each `# %%` cell also runs on its own in Jupyter or VS Code. Outputs go to $RUNSAFE_EXAMPLE_OUT
 # (default: a temporary folder). The test python/tests/test_example.py runs this file, so it stays true.

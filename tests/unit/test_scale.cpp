@@ -38,6 +38,7 @@ const std::filesystem::path kTwo = test::source_path("tests/data/derive/two.yaml
 DeriveJobSpec two_spec(const std::string& out, double teq_max = 1.0) {
   DeriveJobSpec s;
   s.motions = kTwo;
+  s.vehicle = "rigid-rocking";
   s.out = out;
   s.teq_min = 0.5;
   s.teq_max = teq_max;

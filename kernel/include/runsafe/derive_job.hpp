@@ -31,7 +31,7 @@ namespace runsafe {
 /// The options of one derivation (those of `runsafe derive`, docs/cli.md).
 struct DeriveJobSpec {
   std::filesystem::path motions;            ///< motion-set manifest
-  std::string vehicle = "rigid-rocking";    ///< vehicle-model plugin
+  std::string vehicle;                      ///< vehicle-model plugin name (required)
   std::string vehicle_config = "{}";        ///< parameter overrides (JSON object)
   std::filesystem::path records;            ///< empty: record paths relative to the manifest
   std::filesystem::path edition_template;   ///< empty: the motion set's edition_template

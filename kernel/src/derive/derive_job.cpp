@@ -157,6 +157,7 @@ DeriveJob::DeriveJob(DeriveJobSpec spec) : impl_(std::make_unique<Impl>()) {
   if (a.index != "si" && a.index != "pv")
     throw Error(fmt::format("--index must be 'si' or 'pv', got '{}'", a.index));
   const bool pv = a.index == "pv";
+  if (a.vehicle.empty()) throw Error("--vehicle: no vehicle model named (e.g. --vehicle NAME; runsafe plugins lists them)");
 
   // The vehicle plugin: modules on the search path first, built-ins fill in.
   const EngineOptions& eo = a.engine;
