@@ -50,6 +50,13 @@ set(RUNSAFE_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder with
 add_subdirectory(kernel)
 add_subdirectory(plugins)
 add_subdirectory(cli)
+# The C API, librunsafe_c.so (runsafe::c; capi/). C is enabled here: language settings are
+# directory-scoped and the C test programs live under tests/.
+option(RUNSAFE_BUILD_C_API "Build the C API (librunsafe_c.so, target runsafe::c)" ON)
+if(RUNSAFE_BUILD_C_API)
+  enable_language(C)
+  add_subdirectory(capi)
+endif()
 
 if(RUNSAFE_BUILD_TESTS)
   enable_testing()

@@ -41,3 +41,26 @@ set_tests_properties(package.run.modules package.run.builtin package.run.usage P
                      FIXTURES_REQUIRED runsafe_pkg_built)
 # A consumer that reports a usage error must fail: proves that the exit code is what is checked.
 set_tests_properties(package.run.usage PROPERTIES WILL_FAIL TRUE)
+
+# The C API from the installed tree (capi/, docs/embedding.md): a C-only project with
+# find_package(runsafe COMPONENTS c) builds the docs example and runs it on the installed data.
+if(TARGET runsafe_c)
+  set(cbuild_c ${CMAKE_CURRENT_BINARY_DIR}/consumer-c-build)
+  add_test(NAME package.c.configure
+           COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer_c -B ${cbuild_c}
+                   -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
+                   -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
+                   -DRUNSAFE_C_EXAMPLE=${PROJECT_SOURCE_DIR}/docs/examples/embed.c
+                   "-DCMAKE_C_FLAGS=${RUNSAFE_CONSUMER_FLAGS}"
+                   "-DCMAKE_EXE_LINKER_FLAGS=${RUNSAFE_CONSUMER_FLAGS}")
+  add_test(NAME package.c.build COMMAND ${CMAKE_COMMAND} --build ${cbuild_c})
+  # exit 0 (pass) or 1 (fail): a decided verdict on the installed editions and ground classes
+  add_test(NAME package.c.run
+           COMMAND ${CMAKE_COMMAND} -DEXES=${cbuild_c}/runsafe_consumer_c -DDATA=${prefix}/share/runsafe
+                   -P ${PROJECT_SOURCE_DIR}/tests/capi/run_example.cmake)
+  set_tests_properties(package.c.configure PROPERTIES FIXTURES_REQUIRED runsafe_pkg_installed
+                                                      FIXTURES_SETUP runsafe_pkg_c_configured)
+  set_tests_properties(package.c.build PROPERTIES FIXTURES_REQUIRED runsafe_pkg_c_configured
+                                                  FIXTURES_SETUP runsafe_pkg_c_built)
+  set_tests_properties(package.c.run PROPERTIES FIXTURES_REQUIRED runsafe_pkg_c_built)
+endif()
