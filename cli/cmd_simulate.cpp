@@ -311,7 +311,8 @@ int run(const SimulateArgs& a) {
     if (eo.plugin_sources != PluginSources::dynamic_only) registry.add_builtins();
     const Plugin* plugin = registry.find(a.vehicle, "vehicle");
     if (!plugin) throw Error(fmt::format("--vehicle: no vehicle plugin named '{}'", a.vehicle));
-    std::shared_ptr<const VehicleModel> model = plugin->create_vehicle(a.vehicle_config);
+    std::shared_ptr<const VehicleModel> model = call_plugin(
+        fmt::format("vehicle '{}'", a.vehicle), [&] { return plugin->create_vehicle(a.vehicle_config); });
     VehicleRunOptions o;
     o.keep_histories = true;
     const VehicleResult r =

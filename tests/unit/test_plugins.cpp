@@ -221,7 +221,8 @@ TEST_CASE("the descriptor: one entry, plain data, kind functions present") {
   auto model = v.create_vehicle("{}");
   CHECK(model->name() == "rigid-rocking");
   CHECK_FALSE(model->parameters().empty());
-  CHECK_THROWS_AS(v.create_vehicle(R"({"no_such_parameter": 1})"), Error);
+  CHECK_THROWS_AS(v.create_vehicle(R"({"no_such_parameter": 1})"), std::invalid_argument);
+  CHECK_THROWS_WITH(v.create_vehicle(R"({"no_such_parameter": 1})"), Catch::Contains("unknown parameter"));
   CHECK_THROWS_WITH(v.create_provision(), Catch::Contains("not a provision plugin"));
 }
 

@@ -83,8 +83,10 @@ class Plugin {
   std::unique_ptr<Provision> create_provision() const;
   /// A new vehicle model (kind "vehicle") from `config_json` (parameter overrides, "{}" for the
   /// defaults); the model reads its data files from the vehicles directory of the data-location
-  /// policy (`vehicles_dir`, empty: resolve_data_directory(DataKind::vehicles)). Failures as for
-  /// create_provision.
+  /// policy (`vehicles_dir`, empty: resolve_data_directory(DataKind::vehicles)). A failure inside
+  /// the plugin (e.g. an unknown parameter) comes back as the plugin's std::invalid_argument /
+  /// std::runtime_error with its message, for the caller to put in context (call_plugin); Error
+  /// if the plugin is not a vehicle model.
   std::unique_ptr<VehicleModel> create_vehicle(const std::string& config_json,
                                                const std::filesystem::path& vehicles_dir = {}) const;
 

@@ -193,10 +193,9 @@ std::unique_ptr<VehicleModel> Plugin::create_vehicle(const std::string& config_j
     PluginCallScope scope(label(), "create_vehicle");
     rc = f->create(config_json.c_str(), dir.c_str(), &handle, &st);
   }
-  call_plugin("vehicle '" + info_.name + "'", [&] { check(rc, st); });
+  check(rc, st);  // the plugin's own exception type and message (callers add their context)
   if (!handle) throw Error("vehicle '" + info_.name + "': create_vehicle returned nothing");
-  return call_plugin("vehicle '" + info_.name + "'",
-                     [&] { return std::make_unique<HostVehicle>(*f, handle, label_); });
+  return std::make_unique<HostVehicle>(*f, handle, label_);
 }
 
 namespace {
