@@ -130,7 +130,7 @@ TEST_CASE("a plugin that hangs in limit: --plugin-timeout ends check with exit 4
   CHECK(r.seconds < 30.0);
 }
 
-TEST_CASE("--plugin-timeout must be a number of seconds >= 0") {
+TEST_CASE("the plugin timeout option takes a number of seconds >= 0") {
   const Run r = run_cli("bad-timeout", check_args("bad-timeout", "si-envelope", "--plugin-timeout=-1"));
   CHECK(r.rc == 3);
   CHECK(r.err.find("--plugin-timeout") != std::string::npos);
