@@ -325,6 +325,12 @@ class Engine:
     def default_edition(self) -> str:
         return self._e.default_edition()
 
+    def batch_block(self, csv: PathLike, begin: int, end: int, *, allow_motion_outside: bool = False) -> dict:
+        """One batch row block on this engine (its response cache carries over to later blocks):
+        see :func:`runsafe.batch_block`."""
+        with self._lock:
+            return self._e.batch_rows(os.fspath(csv), int(begin), int(end), bool(allow_motion_outside))
+
 
 _default_engine: Optional[Engine] = None
 _default_lock = threading.Lock()

@@ -22,7 +22,7 @@ import os
 import threading
 from typing import Optional
 
-from . import BatchResult, DeriveJob, DeriveResult, PathLike, _engine_args, _runsafe, batch_row_count, derive_spec
+from . import BatchResult, DeriveJob, DeriveResult, Engine, PathLike, _engine_args, _runsafe, batch_row_count, derive_spec
 
 __all__ = ["derive", "batch", "derive_unit", "batch_block"]
 
@@ -49,9 +49,20 @@ def derive_unit(spec_json: str, unit, identity: str) -> str:
     return job.run_unit(int(m), int(a), int(b))
 
 
+@functools.lru_cache(maxsize=4)
+def _engine(engine_json: str) -> Engine:
+    # One engine per worker process and engine options: later blocks reuse its loaded data and
+    # response cache (the verdicts are the same bits either way; the engine serialises its calls).
+    e = json.loads(engine_json)
+    return Engine(provisions_dir=e["provisions_dir"], ground_dir=e["ground_dir"], plugin_dirs=e["plugin_dirs"],
+                  plugins=e["plugins"])
+
+
 def batch_block(csv: str, begin: int, end: int, allow_outside: bool, engine: dict) -> dict:
     """Task: one batch row block [begin, end) on a worker."""
-    return _runsafe.batch_rows(csv, int(begin), int(end), bool(allow_outside), **engine)
+    with _jobs_lock:
+        eng = _engine(json.dumps(engine, sort_keys=True))
+    return eng.batch_block(csv, begin, end, allow_motion_outside=allow_outside)
 
 
 def _gather(client, futures, progress: bool):

@@ -166,6 +166,40 @@ py::dict verdict_dict(const Verdict& v) {
   return d;
 }
 
+/// Runs rows [begin, end) of a batch file on `engine`; returns the CSV lines, JSON lines and status
+/// counts of exactly those rows (the slices of the whole run's outputs, batch.hpp slice_batch_input).
+/// The caller holds the engine exclusively; the GIL is released (only kernel objects are touched).
+py::dict run_batch_rows(Engine& engine, const std::string& csv, std::size_t begin, std::size_t end,
+                        bool allow_outside) {
+  std::string out_csv, out_jsonl;
+  BatchSummary s;
+  std::vector<std::string> extra;
+  std::size_t rows = 0;
+  {
+    py::gil_scoped_release release;
+    const BatchInput whole = read_batch_csv(csv);
+    rows = batch_row_count(whole);
+    extra = whole.extra_columns;
+    const BatchInput input = slice_batch_input(whole, begin, end);
+    BatchRunner runner(engine);
+    runner.allow_motion_outside(allow_outside);
+    s = runner.run(input, [&](const BatchResult& r) {
+      append_batch_csv_line(out_csv, r);
+      append_batch_json_line(out_jsonl, r);
+    });
+  }
+  py::dict d;
+  d["csv"] = py::bytes(out_csv);
+  d["jsonl"] = py::bytes(out_jsonl);
+  d["header"] = batch_csv_header(extra);
+  d["rows"] = rows;
+  d["counts"] = py::dict(py::arg("pass") = s.pass, py::arg("fail") = s.fail,
+                         py::arg("not_applicable") = s.not_applicable, py::arg("error") = s.error,
+                         py::arg("invalid") = s.invalid);
+  d["assessed"] = s.assessed;
+  return d;
+}
+
 /// The engine as Python sees it: one kernel Engine, assess() with the GIL held (an Engine is not
 /// safe for concurrent assess() calls, and the GIL serialises them).
 class PyEngine {
@@ -197,44 +231,21 @@ class PyEngine {
     return l;
   }
   std::string default_edition() const { return engine_.editions().default_edition(); }
+  /// A row block on this engine: its response cache carries over to the next block.
+  py::dict batch_rows(const std::string& csv, std::size_t begin, std::size_t end, bool allow_outside) {
+    return run_batch_rows(engine_, csv, begin, end, allow_outside);
+  }
 
  private:
   Engine engine_;
 };
 
-/// Runs rows [begin, end) of a batch file; returns the CSV lines, JSON lines and status counts of
-/// exactly those rows (the slices of the whole run's outputs, see batch.hpp BatchSlice).
+/// run_batch_rows() on an engine of its own.
 py::dict batch_rows(const std::string& csv, std::size_t begin, std::size_t end, bool allow_outside,
                     const std::vector<std::string>& plugin_dirs, const std::string& plugin_sources,
                     const std::string& provisions_dir, const std::string& ground_dir) {
-  std::string out_csv, out_jsonl;
-  BatchSummary s;
-  std::vector<std::string> extra;
-  std::size_t rows = 0;
-  {
-    py::gil_scoped_release release;  // only kernel objects of this call are touched
-    const BatchInput whole = read_batch_csv(csv);
-    rows = batch_row_count(whole);
-    extra = whole.extra_columns;
-    const BatchInput input = slice_batch_input(whole, begin, end);
-    Engine engine(engine_options(plugin_dirs, plugin_sources, provisions_dir, ground_dir));
-    BatchRunner runner(engine);
-    runner.allow_motion_outside(allow_outside);
-    s = runner.run(input, [&](const BatchResult& r) {
-      append_batch_csv_line(out_csv, r);
-      append_batch_json_line(out_jsonl, r);
-    });
-  }
-  py::dict d;
-  d["csv"] = py::bytes(out_csv);
-  d["jsonl"] = py::bytes(out_jsonl);
-  d["header"] = batch_csv_header(extra);
-  d["rows"] = rows;
-  d["counts"] = py::dict(py::arg("pass") = s.pass, py::arg("fail") = s.fail,
-                         py::arg("not_applicable") = s.not_applicable, py::arg("error") = s.error,
-                         py::arg("invalid") = s.invalid);
-  d["assessed"] = s.assessed;
-  return d;
+  Engine engine(engine_options(plugin_dirs, plugin_sources, provisions_dir, ground_dir));
+  return run_batch_rows(engine, csv, begin, end, allow_outside);
 }
 
 int batch_exit_code(std::size_t pass, std::size_t fail, std::size_t na, std::size_t error, std::size_t invalid) {
@@ -400,7 +411,9 @@ PYBIND11_MODULE(_runsafe, m) {
            py::arg("motion"))
       .def("editions", &PyEngine::editions)
       .def("ground_classes", &PyEngine::ground_classes)
-      .def("default_edition", &PyEngine::default_edition);
+      .def("default_edition", &PyEngine::default_edition)
+      .def("batch_rows", &PyEngine::batch_rows, py::arg("csv"), py::arg("begin"), py::arg("end"),
+           py::arg("allow_outside"));
 
   m.def("batch_rows", &batch_rows, py::arg("csv"), py::arg("begin"), py::arg("end"), py::arg("allow_outside"),
         py::arg("plugin_dirs"), py::arg("plugins"), py::arg("provisions_dir"), py::arg("ground_dir"));

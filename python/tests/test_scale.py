@@ -23,6 +23,15 @@ def test_batch_equals_cli(cli, src, tmp):
     assert blk.csv == csv.read_text() and blk.jsonl == jsonl.read_text() and blk.rows == 5
 
 
+def test_blocks_on_one_engine_equal_the_whole_batch(cli, src, tmp):
+    csv = tmp / "v.csv"
+    cli("batch", src / BATCH, "--out-csv", csv, "-q", ok=(0, 1, 2, 3))
+    e = runsafe.Engine()
+    n = runsafe.batch_row_count(src / BATCH)
+    blocks = [e.batch_block(src / BATCH, a, a + 3) for a in range(0, n, 3)]  # the cache carries over
+    assert runsafe.BatchResult(blocks[0]["header"], blocks).csv == csv.read_text()
+
+
 def test_derive_units_equal_cli(cli, src, tmp):
     cli("derive", "--motions", src / TWO, "--builtin-plugins", "--teq-min", "0.5", "--teq-max", "1.0",
         "--teq-step", "0.25", "--quiet", "--out", tmp / "ed.yaml")
