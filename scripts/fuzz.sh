@@ -6,14 +6,14 @@
 #   FUZZ_SECONDS  seconds per fuzzer (default 20)
 #   FUZZ_BUILD    build dir (default <repo>/build-fuzz)
 #   FUZZ_TARGETS  space-separated subset of: peer-at2 knet jma-csv cosmos-v2 eqsig-txt plain auto
-#                 batch-csv motion-csv trace-json edition-yaml ground-yaml motion-set-yaml
+#                 batch-csv motion-csv trace-json derive-part-json edition-yaml ground-yaml motion-set-yaml
 #   CXX           clang++ to use (default clang++-14, else clang++)
 # Exits non-zero when a fuzzer finds a crash (the reproducer is kept under $FUZZ_BUILD/artifacts).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${FUZZ_BUILD:-$here/build-fuzz}"
 seconds="${FUZZ_SECONDS:-20}"
-targets="${FUZZ_TARGETS:-peer-at2 knet jma-csv cosmos-v2 eqsig-txt plain auto batch-csv motion-csv trace-json edition-yaml ground-yaml motion-set-yaml}"
+targets="${FUZZ_TARGETS:-peer-at2 knet jma-csv cosmos-v2 eqsig-txt plain auto batch-csv motion-csv trace-json derive-part-json edition-yaml ground-yaml motion-set-yaml}"
 cxx="${CXX:-$(command -v clang++-14 || command -v clang++ || true)}"
 [[ -n "$cxx" ]] || { echo "fuzz.sh: clang++ not found" >&2; exit 2; }
 

@@ -22,7 +22,7 @@ foreach(format IN LISTS RUNSAFE_FUZZ_FORMATS)
   add_dependencies(runsafe_fuzzers fuzz_${id})
 endforeach()
 
-set(RUNSAFE_FUZZ_PARSERS batch-csv motion-csv trace-json edition-yaml ground-yaml motion-set-yaml)
+set(RUNSAFE_FUZZ_PARSERS batch-csv motion-csv trace-json derive-part-json edition-yaml ground-yaml motion-set-yaml)
 foreach(parser IN LISTS RUNSAFE_FUZZ_PARSERS)
   string(REPLACE "-" "_" id ${parser})
   add_executable(fuzz_${id} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_parsers.cpp)

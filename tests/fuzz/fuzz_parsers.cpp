@@ -1,5 +1,5 @@
 // libFuzzer targets for the parsers other than the record readers (RUNSAFE_FUZZ_PARSER, set per
-// executable by CMake): batch CSV, design-motion CSV, trace JSON, and the edition, ground-class
+// executable by CMake): batch CSV, design-motion CSV, trace JSON, derive parts (JSON), and the edition, ground-class
 // and motion-set YAML loaders. Contract checked: the parser returns or throws runsafe::Error (the
 // CLI turns anything else into exit 4, "internal error"); a crash or sanitizer report is a bug.
 #include <unistd.h>
@@ -14,6 +14,7 @@
 
 #include "runsafe/batch.hpp"
 #include "runsafe/derive.hpp"
+#include "runsafe/derive_job.hpp"
 #include "runsafe/edition.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/ground.hpp"
@@ -60,6 +61,9 @@ void run(const std::string& bytes) {
   } else if (kParser == "trace-json") {
     const runsafe::Trace t = runsafe::trace_from_json(bytes);
     (void)runsafe::to_json(t);  // whatever was accepted can be written back
+  } else if (kParser == "derive-part-json") {
+    const runsafe::DerivePart p = runsafe::derive_part_from_json(bytes);
+    (void)runsafe::derive_part_json(p);  // whatever was accepted can be written back (or an Error)
   } else if (kParser == "edition-yaml") {
     write_scratch(bytes);
     (void)runsafe::load_edition(scratch_file());

@@ -134,6 +134,22 @@ TEST_CASE("a derive merge refuses gaps, overlaps and parts of another job") {
   CHECK_THAT(message(foreign), Catch::Contains("part 1 was computed for another job"));
   CHECK_THROWS_AS(job.run_units({{2, 0, 1}}), Error);
   CHECK_THROWS_AS(derive_part_from_json("{\"schema\": \"x\"}", "p.json"), InputError);
+  // a part from another host is read field by field: no wrapped counts, no strings for numbers
+  std::string good = derive_part_json(parts[0]);
+  CHECK(derive_part_from_json(good).points.size() == 2);
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    const auto at = t.find(from);
+    REQUIRE(at != std::string::npos);
+    return t.replace(at, from.size(), to);
+  };
+  CHECK_THROWS_WITH(derive_part_from_json(with("\"motions\": 2", "\"motions\": -2"), "p.json"),
+                    Catch::Contains("p.json") && Catch::Contains("'motions' must be a count"));
+  CHECK_THROWS_WITH(derive_part_from_json(with("\"motions\": 2", "\"motions\": 2.5"), "p.json"),
+                    Catch::Contains("'motions' must be a count"));
+  CHECK_THROWS_WITH(derive_part_from_json(with("\"teq\": 0.5", "\"teq\": \"0.5\""), "p.json"),
+                    Catch::Contains("'teq' must be a number"));
+  CHECK_THROWS_WITH(derive_part_from_json("[1, 2", "p.json"), Catch::Contains("not a derive part (JSON)"));
   // the identity does not depend on where or how the outputs go, nor on the thread count
   auto s = two_spec("elsewhere/other.yaml");
   s.index = "pv";

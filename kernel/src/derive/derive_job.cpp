@@ -96,39 +96,58 @@ DerivePart derive_part_from_json(const std::string& text, const std::string& nam
   } catch (const json::exception& e) {
     throw InputError(name, 0, fmt::format("not a derive part (JSON): {}", e.what()));
   }
-  try {
-    if (!j.is_object() || j.value("schema", "") != "runsafe-derive-part/1")
-      throw InputError(name, 0, "not a derive part: expected \"schema\": \"runsafe-derive-part/1\"");
-    DerivePart p;
-    p.job = j.at("job").get<std::string>();
-    p.motions = j.at("motions").get<std::size_t>();
-    p.teq_count = j.at("teq_count").get<std::size_t>();
-    for (const auto& u : j.at("units")) {
-      if (!u.is_array() || u.size() != 3) throw InputError(name, 0, "units: expected [motion, teq_begin, teq_end]");
-      p.units.push_back({u[0].get<std::size_t>(), u[1].get<std::size_t>(), u[2].get<std::size_t>()});
-    }
-    for (const auto& q : j.at("points")) {
-      DerivePoint d;
-      d.motion = q.at("motion").get<std::size_t>();
-      d.teq = q.at("teq").get<double>();
-      d.k = q.at("k").get<double>();
-      d.si_crest = q.at("si_crest").get<double>();
-      d.pv_crest = q.at("pv_crest").get<double>();
-      d.si_limit = q.at("si_limit").get<double>();
-      d.pv_limit = q.at("pv_limit").get<double>();
-      d.crest_peak = q.at("crest_peak").get<double>();
-      d.status = q.at("status").get<std::string>();
-      d.note = q.at("note").get<std::string>();
-      d.vehicle_runs = q.at("vehicle_runs").get<std::size_t>();
-      p.points.push_back(std::move(d));
-    }
-    const auto& t = j.at("timing");
-    p.timing = {t.at("structure_s").get<double>(), t.at("si_s").get<double>(), t.at("vehicle_s").get<double>(),
-                t.at("wall_s").get<double>()};
-    return p;
-  } catch (const json::exception& e) {
-    throw InputError(name, 0, fmt::format("malformed derive part: {}", e.what()));
+  // Typed reads: a part comes from another host, so every field is checked before conversion
+  // (a negative or fractional count must not wrap or truncate silently).
+  auto field = [&](const json& o, const char* key) -> const json& {
+    if (!o.is_object() || !o.contains(key)) throw InputError(name, 0, fmt::format("derive part: '{}' is missing", key));
+    return o.at(key);
+  };
+  auto count = [&](const json& v, const char* key) {
+    if (!v.is_number_unsigned()) throw InputError(name, 0, fmt::format("derive part: '{}' must be a count >= 0", key));
+    return v.get<std::size_t>();
+  };
+  auto number = [&](const json& o, const char* key) {
+    const json& v = field(o, key);
+    if (!v.is_number()) throw InputError(name, 0, fmt::format("derive part: '{}' must be a number", key));
+    return v.get<double>();
+  };
+  auto text_of = [&](const json& o, const char* key) {
+    const json& v = field(o, key);
+    if (!v.is_string()) throw InputError(name, 0, fmt::format("derive part: '{}' must be a string", key));
+    return v.get<std::string>();
+  };
+  if (!j.is_object() || !j.contains("schema") || j.at("schema") != "runsafe-derive-part/1")
+    throw InputError(name, 0, "not a derive part: expected \"schema\": \"runsafe-derive-part/1\"");
+  DerivePart p;
+  p.job = text_of(j, "job");
+  p.motions = count(field(j, "motions"), "motions");
+  p.teq_count = count(field(j, "teq_count"), "teq_count");
+  const json& units = field(j, "units");
+  if (!units.is_array()) throw InputError(name, 0, "derive part: 'units' must be a list");
+  for (const auto& u : units) {
+    if (!u.is_array() || u.size() != 3) throw InputError(name, 0, "derive part: a unit must be [motion, teq_begin, teq_end]");
+    p.units.push_back({count(u[0], "units"), count(u[1], "units"), count(u[2], "units")});
   }
+  const json& points = field(j, "points");
+  if (!points.is_array()) throw InputError(name, 0, "derive part: 'points' must be a list");
+  for (const auto& q : points) {
+    DerivePoint d;
+    d.motion = count(field(q, "motion"), "motion");
+    d.teq = number(q, "teq");
+    d.k = number(q, "k");
+    d.si_crest = number(q, "si_crest");
+    d.pv_crest = number(q, "pv_crest");
+    d.si_limit = number(q, "si_limit");
+    d.pv_limit = number(q, "pv_limit");
+    d.crest_peak = number(q, "crest_peak");
+    d.status = text_of(q, "status");
+    d.note = text_of(q, "note");
+    d.vehicle_runs = count(field(q, "vehicle_runs"), "vehicle_runs");
+    p.points.push_back(std::move(d));
+  }
+  const json& t = field(j, "timing");
+  p.timing = {number(t, "structure_s"), number(t, "si_s"), number(t, "vehicle_s"), number(t, "wall_s")};
+  return p;
 }
 
 // ---------------------------------------------------------------------------------------------
