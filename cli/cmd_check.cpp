@@ -47,6 +47,10 @@ void print_verdict(const Verdict& v, const DisplayOptions& d) {
     for (const auto& q : s.outputs) fmt::print("      {:<28} {}\n", q.name, display_quantity(q, d));
     for (const auto& w : s.warnings) fmt::print("      warning: {}\n", w);
   }
+  // Every motion the verdict used, with what it was: a unit slip shows as an odd PGA here.
+  for (const auto& m : t.motions)
+    if (const std::string desc = motion_description(m, d); !desc.empty())
+      fmt::print("motion    {}{}: {}\n", m.label, m.file.empty() || m.file == m.label ? "" : " (" + m.file + ")", desc);
   if (v.status == VerdictStatus::pass || v.status == VerdictStatus::fail) {
     const char* sym = t.index.c_str();
     fmt::print("response  {} = {} {} ({} of {})\n", sym, display_number(v.response, d.precision), v.unit,

@@ -176,3 +176,23 @@ TEST_CASE("one spelling: --ground-dir for grounds and motions too; kernel messag
   CHECK(r.code == 3);
   CHECK(r.out.find("--grounds") == std::string::npos);
 }
+
+TEST_CASE("check shows every motion it used: PGA, dt, duration, samples, unit and its origin", "[cli]") {
+  Fixture fx;
+  const auto g = test::run(fmt::format("{} check {} --ground G3 --teq 0.8", test::cli(), fx.cli_data()), false);
+  INFO(g.out);
+  const std::string first = line_starting(g.out, "motion    ");
+  CHECK_THAT(first, Catch::Contains("PGA ") && Catch::Contains(" gal, dt ") && Catch::Contains("samples)") &&
+                        Catch::Contains("read in gal (stated in the file)"));
+  // A record in m/s2 declared as gal: 100 times too weak, and the output says so next to the verdict.
+  std::string rec;
+  for (int i = 0; i < 2000; ++i) rec += fmt::format("{} {}\n", i * 0.01, 3.0 * std::sin(0.05 * i));
+  test::write_file(fx.root / "mps2.txt", rec);
+  const auto r = test::run(fmt::format("{} check {} --teq 0.8 --motion '{}' --motion-units gal", test::cli(),
+                                       fx.cli_data(), (fx.root / "mps2.txt").string()), false);
+  INFO(r.out);
+  REQUIRE((r.code == 0 || r.code == 1));
+  CHECK_THAT(line_starting(r.out, "motion    "), Catch::Contains("PGA 3 gal") && Catch::Contains("2000 samples") &&
+                                                     Catch::Contains("read in gal (given by the user)"));
+  CHECK(r.out.find("warning: PGA 3 gal of mps2.txt is outside the plausible range") != std::string::npos);
+}

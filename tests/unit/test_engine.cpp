@@ -611,3 +611,64 @@ TEST_CASE(
   CHECK(j.at("verdict").at("limit").get<double>() == Approx(77.6994).epsilon(1e-12));
   CHECK(j.at("motions").size() == 3);
 }
+
+TEST_CASE("every motion a verdict used is traced with PGA, dt, duration, samples and unit origin") {
+  Engine engine(options());
+  const Verdict v = engine.assess(class_request("fixture-si-envelope", 0.8));
+  INFO(v.message);
+  REQUIRE(v.trace.motions.size() == 2);
+  const auto motions = engine.ground()->at("GT").level("L1").load_motions();
+  for (std::size_t i = 0; i < 2; ++i) {
+    const TraceMotion& m = v.trace.motions[i];
+    double pga = 0.0;
+    for (double x : motions[i].samples()) pga = std::max(pga, std::abs(x));
+    CHECK(m.pga_gal == pga * 100.0);
+    CHECK(m.dt_s == motions[i].dt());
+    CHECK(m.samples == motions[i].size());
+    CHECK(m.duration_s == motions[i].dt() * static_cast<double>(motions[i].size() - 1));
+    CHECK(m.input_unit == "gal");       // the design-motion CSV's column header
+    CHECK(m.unit_origin == "header");
+  }
+  CHECK(v.trace.motions[1].pga_gal == Approx(1.6 * v.trace.motions[0].pga_gal).epsilon(1e-12));
+  // The description survives the JSON round trip; a trace written before it still reads.
+  const std::string j = to_json(v.trace);
+  CHECK(trace_from_json(j).motions == v.trace.motions);
+  auto old = nlohmann::json::parse(j);
+  for (auto& m : old["motions"])
+    for (const char* k : {"pga_gal", "dt_s", "duration_s", "samples", "input_unit", "unit_origin"}) m.erase(k);
+  const Trace back = trace_from_json(old.dump());
+  CHECK(back.motions.at(0).samples == 0);
+  CHECK(back.motions.at(0).response == v.trace.motions[0].response);
+  // Half a description is a damaged trace, not an old one.
+  auto half = nlohmann::json::parse(j);
+  half["motions"][0].erase("pga_gal");
+  CHECK_THROWS_WITH(trace_from_json(half.dump()), Catch::Contains("motions.pga_gal"));
+}
+
+TEST_CASE("a user motion whose PGA is implausible for a design check is flagged, the verdict kept") {
+  Engine engine(options());
+  AssessmentRequest r;
+  r.edition = "fixture-si-envelope";
+  r.teq_s = 0.8;
+  // The demo motion's m/s2 values read as if they were gal: 100 times too weak.
+  const Motion demo = demo_motion();
+  std::vector<double> s(demo.samples().begin(), demo.samples().end());
+  Provenance p;
+  p.source = "slip.txt";
+  p.unit_origin = "option";
+  r.motion = Motion(s, demo.dt(), AccelUnit::gal, 0.0, p);
+  const Verdict weak = engine.assess(r);
+  INFO(weak.message);
+  REQUIRE((weak.status == VerdictStatus::pass || weak.status == VerdictStatus::fail));
+  const auto& rs = weak.trace.steps.at(3);
+  REQUIRE(rs.id == "response");
+  REQUIRE(rs.warnings.size() >= 1);
+  CHECK_THAT(rs.warnings.back(), Catch::Contains("outside the plausible range") && Catch::Contains("gal") &&
+                                     Catch::Contains("given by the caller"));
+  CHECK(weak.trace.motions.at(0).input_unit == "gal");
+  CHECK(weak.trace.motions.at(0).unit_origin == "option");
+  // The same samples in their own unit are plausible: no PGA warning.
+  r.motion = demo_motion();
+  const Verdict ok = engine.assess(r);
+  for (const auto& w : ok.trace.steps.at(3).warnings) CHECK_THAT(w, !Catch::Contains("plausible range"));
+}

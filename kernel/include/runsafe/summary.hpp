@@ -39,6 +39,9 @@ std::string verdict_headline(const Trace& trace, Language lang = Language::en);
 /// The comparison at display precision: "SI = 113.1 cm/s > SI_L = 87.07 cm/s"; for a verdict that
 /// is not decided, the trace's message.
 std::string verdict_comparison(const Trace& trace, const DisplayOptions& o = {});
+/// The record a motion was, in one line: "PGA 243.1 gal, dt 0.01 s, 40.95 s (4,096 samples), read in
+/// gal (stated in the file)"; empty for a trace written before motions were described.
+std::string motion_description(const TraceMotion& motion, const DisplayOptions& o = {});
 /// True when a clause reference carries no clause number ("clause TBD", "clause not known").
 bool clause_unknown(const std::string& clause);
 

@@ -72,6 +72,14 @@ struct TraceMotion {
   std::string sha256;
   double response = 0.0;
   std::string unit;
+  // What the motion was, so a reader can see a unit slip at a glance (absent in traces written
+  // before they were added: samples == 0 then).
+  double pga_gal = 0.0;        ///< peak absolute acceleration [gal]
+  double dt_s = 0.0;           ///< time step [s]
+  double duration_s = 0.0;     ///< (samples - 1) * dt [s]
+  std::size_t samples = 0;     ///< number of samples
+  std::string input_unit;      ///< unit the values were read in ("gal", "g", "m/s2")
+  std::string unit_origin;     ///< "header", "option" or empty (computed / generated motions)
   bool operator==(const TraceMotion&) const = default;
 };
 

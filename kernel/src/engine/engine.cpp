@@ -444,8 +444,19 @@ TraceStep Engine::response_step(Assessment& a) {
     rs.inputs.push_back({"input_highpass_order", static_cast<double>(def.input_filter.order), "1"});
   }
   for (std::size_t i = 0; i < a.values.size(); ++i) {
+    const Motion& m = *a.motions[i];
     rs.outputs.push_back({join({a.symbol(), "[", a.labels[i], "]"}), a.values[i], a.unit});
-    a.trace.motions.push_back({a.labels[i], a.files[i].first, a.files[i].second, a.values[i], a.unit});
+    TraceMotion tm{a.labels[i], a.files[i].first, a.files[i].second, a.values[i], a.unit};
+    tm.pga_gal = m.pga() * 100.0;
+    tm.dt_s = m.dt();
+    tm.duration_s = m.duration();
+    tm.samples = m.size();
+    tm.input_unit = m.provenance().unit.empty() ? "m/s2" : m.provenance().unit;
+    tm.unit_origin = m.provenance().unit_origin;
+    a.trace.motions.push_back(std::move(tm));
+    // A PGA far outside a design check's range is most often a unit slip: say so where the
+    // verdict is read (output, trace, report), without changing the verdict.
+    if (const std::string w = pga_plausibility_warning(m, a.labels[i]); !w.empty()) rs.warnings.push_back(w);
   }
   a.response = rs;
   return rs;

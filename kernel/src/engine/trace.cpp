@@ -106,7 +106,10 @@ std::string to_json(const Trace& t) {
   OJ motions = OJ::array();
   for (const auto& m : t.motions)
     motions.push_back(OJ{{"label", m.label}, {"file", m.file}, {"sha256", m.sha256},
-                         {"response", number(m.response)}, {"unit", m.unit}});
+                         {"response", number(m.response)}, {"unit", m.unit},
+                         {"pga_gal", number(m.pga_gal)}, {"dt_s", number(m.dt_s)},
+                         {"duration_s", number(m.duration_s)}, {"samples", m.samples},
+                         {"input_unit", m.input_unit}, {"unit_origin", m.unit_origin}});
   j["motions"] = motions;
   j["assumptions"] = t.assumptions;
   return j.dump(2) + "\n";
@@ -205,9 +208,23 @@ Trace trace_from_json(const std::string& text) {
     st.warnings = strings(field(s, "warnings", "steps"), "steps.warnings");
     t.steps.push_back(std::move(st));
   }
-  for (const auto& m : field(j, "motions", ""))
-    t.motions.push_back({str(m, "label", "motions"), str(m, "file", "motions"), str(m, "sha256", "motions"),
-                         num(m, "response", "motions"), str(m, "unit", "motions")});
+  for (const auto& m : field(j, "motions", "")) {
+    TraceMotion tm{str(m, "label", "motions"), str(m, "file", "motions"), str(m, "sha256", "motions"),
+                   num(m, "response", "motions"), str(m, "unit", "motions")};
+    // The record description was added without a schema change: all of it or none of it.
+    if (m.is_object() && m.contains("samples")) {
+      tm.pga_gal = num(m, "pga_gal", "motions");
+      tm.dt_s = num(m, "dt_s", "motions");
+      tm.duration_s = num(m, "duration_s", "motions");
+      const double n = num(m, "samples", "motions");
+      if (!(n >= 0.0 && n <= 9007199254740992.0 && n == std::floor(n)))
+        throw Error("trace: field 'motions.samples' must be a whole number");
+      tm.samples = static_cast<std::size_t>(n);
+      tm.input_unit = str(m, "input_unit", "motions");
+      tm.unit_origin = str(m, "unit_origin", "motions");
+    }
+    t.motions.push_back(std::move(tm));
+  }
   t.assumptions = strings(field(j, "assumptions", ""), "assumptions");
   return t;
 }

@@ -125,6 +125,7 @@ Motion read_motion_csv(const std::filesystem::path& file, MotionFileHeader* head
   p.source = fname;
   p.format = kFormat;
   p.notes = h.get("generator").empty() ? "" : "generated: " + h.get("generator");
+  p.unit_origin = "header";  // the column header names the unit (t_s,acc_gal)
   if (header_out) *header_out = h;
   return Motion(std::move(a), dt, AccelUnit::gal, 0.0, std::move(p));
 }

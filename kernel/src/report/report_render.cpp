@@ -263,13 +263,14 @@ std::string report_html(const Trace& t, const ReportContext& c) {
   o += "</table>\n";
 
   if (!t.motions.empty()) {
-    o += fmt::format("<h2>{}</h2>\n<table>\n<thead><tr><th>{}</th><th>{}</th><th>SHA-256</th><th>{}</th></tr></thead>\n",
+    o += fmt::format("<h2>{}</h2>\n<table>\n<thead><tr><th>{}</th><th>{}</th><th>{}</th><th>SHA-256</th><th>{}</th></tr></thead>\n",
                      t.request.user_motion ? W(l, "Site records", "サイト観測記録") : W(l, "Design motions", "設計地震動"),
-                     W(l, "Label", "名称"), W(l, "File", "ファイル"), W(l, "Response", "応答"));
+                     W(l, "Label", "名称"), W(l, "File", "ファイル"), W(l, "Record", "記録"), W(l, "Response", "応答"));
     for (const auto& m : t.motions)
-      o += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"hash\">{}</td><td title=\"{}\">{} {}</td></tr>\n",
-                       xml_escape(m.label), xml_escape(m.file), xml_escape(m.sha256), num(m.response),
-                       display_number(m.response, c.precision), xml_escape(m.unit));
+      o += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td class=\"hash\">{}</td><td title=\"{}\">{} {}</td></tr>\n",
+                       xml_escape(m.label), xml_escape(m.file), xml_escape(motion_description(m, d)),
+                       xml_escape(m.sha256), num(m.response), display_number(m.response, c.precision),
+                       xml_escape(m.unit));
     o += "</table>\n";
   }
   o += fmt::format("<h2>{}</h2>\n<table>\n<thead><tr><th>{}</th><th>{}</th><th>SHA-256</th></tr></thead>\n",
@@ -359,11 +360,11 @@ std::string report_markdown(const Trace& t, const ReportContext& c) {
                      md(s.description), md(quantity_list(s.inputs, false, d)), md(outs));
   }
   if (!t.motions.empty()) {
-    o += fmt::format("\n## {}\n\n| Label | File | SHA-256 | Response |\n|---|---|---|---|\n",
+    o += fmt::format("\n## {}\n\n| Label | File | Record | SHA-256 | Response |\n|---|---|---|---|---|\n",
                      t.request.user_motion ? W(l, "Site records", "サイト観測記録") : W(l, "Design motions", "設計地震動"));
     for (const auto& m : t.motions)
-      o += fmt::format("| {} | {} | `{}` | {} {} |\n", md(m.label), md(m.file), m.sha256,
-                       display_number(m.response, c.precision), m.unit);
+      o += fmt::format("| {} | {} | {} | `{}` | {} {} |\n", md(m.label), md(m.file), md(motion_description(m, d)),
+                       m.sha256, display_number(m.response, c.precision), m.unit);
   }
   o += fmt::format("\n## {}\n\n| Role | File | SHA-256 |\n|---|---|---|\n", W(l, "Data files and plugin", "データファイルとプラグイン"));
   for (const auto& f : t.data_files)

@@ -38,6 +38,21 @@ std::string display_number(double v, int significant) {
   return s;
 }
 
+std::string motion_description(const TraceMotion& m, const DisplayOptions& o) {
+  if (m.samples == 0) return {};
+  const bool ja = o.lang == Language::ja;
+  const std::string origin = m.unit_origin == "header"   ? (ja ? "ファイルの記載" : "stated in the file")
+                             : m.unit_origin == "option" ? (ja ? "利用者の指定" : "given by the user")
+                                                         : (ja ? "生成時" : "as generated");
+  if (ja)
+    return fmt::format("最大加速度 {} gal、dt {} s、継続時間 {} s（{} 点）、単位 {}（{}）", display_number(m.pga_gal, o.precision),
+                       display_number(m.dt_s, o.precision), display_number(m.duration_s, o.precision), m.samples,
+                       m.input_unit, origin);
+  return fmt::format("PGA {} gal, dt {} s, {} s ({}), read in {} ({})", display_number(m.pga_gal, o.precision),
+                     display_number(m.dt_s, o.precision), display_number(m.duration_s, o.precision),
+                     plural(m.samples, "sample"), m.input_unit, origin);
+}
+
 namespace {
 bool is_boolean(const TraceQuantity& q) {
   return q.unit == "bool" || ((q.name == "applicable" || q.name == "pass") && q.unit == "1");
