@@ -29,8 +29,9 @@ void print_verdict(const Verdict& v, const DisplayOptions& d) {
                t.ground_status.empty() ? "" : fmt::format("; {} {} spectra: {}", t.request.ground_class,
                                                           t.request.level, t.ground_status));
   if (t.request.user_motion)
-    fmt::print("structure T_eq = {} s, user motion {}\n", fmt::format("{}", t.request.teq_s),
-               t.request.motion_source);
+    fmt::print("structure T_eq = {} s, user motion {}{}{}\n", fmt::format("{}", t.request.teq_s),
+               t.request.motion_source, t.request.level.empty() ? "" : ", level " + t.request.level,
+               t.request.ground_class.empty() ? "" : ", site ground class " + t.request.ground_class);
   else
     fmt::print("structure T_eq = {} s, ground class {}, level {}\n", fmt::format("{}", t.request.teq_s),
                t.request.ground_class, t.request.level);

@@ -672,3 +672,36 @@ TEST_CASE("a user motion whose PGA is implausible for a design check is flagged,
   const Verdict ok = engine.assess(r);
   for (const auto& w : ok.trace.steps.at(3).warnings) CHECK_THAT(w, !Catch::Contains("plausible range"));
 }
+
+TEST_CASE("a user motion keeps the ground class and level given with it; the level decides the scope") {
+  Engine engine(options());
+  AssessmentRequest r;
+  r.edition = "fixture-si-envelope";
+  r.teq_s = 0.8;
+  r.motion = demo_motion();
+  // No level given: decided, with a warning that the level is not known.
+  const Verdict unknown = engine.assess(r);
+  REQUIRE((unknown.status == VerdictStatus::pass || unknown.status == VerdictStatus::fail));
+  CHECK_THAT(unknown.trace.steps.at(1).warnings.at(0), Catch::Contains("not known to runsafe"));
+  CHECK(unknown.trace.request.level.empty());
+  // Level and site class given: kept in the trace, no warning, the same numbers.
+  r.level = "L1";
+  r.ground_class = "G3";
+  const Verdict given = engine.assess(r);
+  REQUIRE(given.status == unknown.status);
+  CHECK(given.response == unknown.response);
+  CHECK(given.trace.request.level == "L1");
+  CHECK(given.trace.request.ground_class == "G3");
+  CHECK(given.trace.steps.at(1).warnings.empty());
+  CHECK_THAT(given.trace.steps.at(0).description, Catch::Contains("site ground class G3 (recorded"));
+  // They replay from the trace.
+  const AssessmentRequest back = request_from_trace(trace_from_json(to_json(given.trace)), demo_motion());
+  CHECK(back.level == "L1");
+  CHECK(back.ground_class == "G3");
+  CHECK(to_json(engine.assess(back).trace) == to_json(given.trace));
+  // A level outside the edition's scope is not applicable, as for design motions.
+  r.level = "L2-II";
+  const Verdict l2 = engine.assess(r);
+  CHECK(l2.status == VerdictStatus::not_applicable);
+  CHECK_THAT(l2.message, Catch::Contains("level L2-II is outside the scope"));
+}

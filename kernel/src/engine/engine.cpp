@@ -294,6 +294,10 @@ TraceStep Engine::request_step(Assessment& a) {
     tr.motion_samples_sha256 = motion_samples_sha256(m);
     tr.motion_dt = m.dt();
     tr.motion_samples = m.size();
+    // What the caller said of the site is kept: the level decides the edition's scope, the
+    // ground class is recorded for the reader (the motion replaces the class's design motions).
+    tr.ground_class = req.ground_class;
+    tr.level = req.level.empty() ? std::string() : canonical_level_id(req.level);
   } else {
     tr.ground_class = req.ground_class;
     tr.level = canonical_level_id(req.level.empty() ? editions_.default_level() : req.level);
@@ -328,7 +332,12 @@ TraceStep Engine::request_step(Assessment& a) {
                   plugin.builtin() ? plugin.source() : base_name(plugin.source()), plugin.file_sha256()};
 
   return {"request", a.clause("request"),
-          tr.user_motion ? join({"Edition ", e.id, "; user ground motion ", tr.motion_source})
+          tr.user_motion ? join({"Edition ", e.id, "; user ground motion ", tr.motion_source,
+                                 tr.level.empty() ? "" : join({" at level ", tr.level}),
+                                 tr.ground_class.empty()
+                                     ? ""
+                                     : join({"; site ground class ", tr.ground_class,
+                                             " (recorded; the user motion replaces its design motions)"})})
                          : join({"Edition ", e.id, "; ground class ", tr.ground_class, ", level ", tr.level}),
           {{"T_eq", tr.teq_s, "s"}, {"structure_damping", def.structure_damping, "1"}},
           {},
@@ -343,10 +352,14 @@ TraceStep Engine::validity_step(Assessment& a) {
   const bool in_range = teq >= e.teq_min && teq <= e.teq_max;
   std::string levels;
   for (const auto& l : e.levels) levels += (levels.empty() ? "" : ", ") + l;
-  const bool in_scope = tr.user_motion || std::find(e.levels.begin(), e.levels.end(), tr.level) != e.levels.end();
+  // A user motion's level is known only when the caller states it; then it is checked like a
+  // design motion's.
+  const bool level_unknown = tr.user_motion && tr.level.empty();
+  const bool in_scope = level_unknown || std::find(e.levels.begin(), e.levels.end(), tr.level) != e.levels.end();
   std::vector<std::string> warnings;
-  if (tr.user_motion)
-    warnings.push_back(join({"the seismic level of a user motion is not known to runsafe; the edition applies to ",
+  if (level_unknown)
+    warnings.push_back(join({"the seismic level of a user motion is not known to runsafe (none was given); the "
+                             "edition applies to ",
                              levels, " motions only (", e.levels_source, ")"}));
   if (!in_scope)
     a.decide(VerdictStatus::not_applicable, join({"level ", tr.level, " is outside the scope of ", e.id,
@@ -446,7 +459,12 @@ TraceStep Engine::response_step(Assessment& a) {
   for (std::size_t i = 0; i < a.values.size(); ++i) {
     const Motion& m = *a.motions[i];
     rs.outputs.push_back({join({a.symbol(), "[", a.labels[i], "]"}), a.values[i], a.unit});
-    TraceMotion tm{a.labels[i], a.files[i].first, a.files[i].second, a.values[i], a.unit};
+    TraceMotion tm;
+    tm.label = a.labels[i];
+    tm.file = a.files[i].first;
+    tm.sha256 = a.files[i].second;
+    tm.response = a.values[i];
+    tm.unit = a.unit;
     tm.pga_gal = m.pga() * 100.0;
     tm.dt_s = m.dt();
     tm.duration_s = m.duration();
@@ -505,10 +523,9 @@ AssessmentRequest request_from_trace(const Trace& t, std::optional<Motion> motio
     if (motion_samples_sha256(*motion) != t.request.motion_samples_sha256)
       throw Error("the given motion's samples differ from the trace's (samples SHA-256 mismatch)");
     r.motion = std::move(motion);
-  } else {
-    r.ground_class = t.request.ground_class;
-    r.level = t.request.level;
   }
+  r.ground_class = t.request.ground_class;
+  r.level = t.request.level;
   return r;
 }
 

@@ -209,8 +209,12 @@ Trace trace_from_json(const std::string& text) {
     t.steps.push_back(std::move(st));
   }
   for (const auto& m : field(j, "motions", "")) {
-    TraceMotion tm{str(m, "label", "motions"), str(m, "file", "motions"), str(m, "sha256", "motions"),
-                   num(m, "response", "motions"), str(m, "unit", "motions")};
+    TraceMotion tm;
+    tm.label = str(m, "label", "motions");
+    tm.file = str(m, "file", "motions");
+    tm.sha256 = str(m, "sha256", "motions");
+    tm.response = num(m, "response", "motions");
+    tm.unit = str(m, "unit", "motions");
     // The record description was added without a schema change: all of it or none of it.
     if (m.is_object() && m.contains("samples")) {
       tm.pga_gal = num(m, "pga_gal", "motions");
