@@ -158,9 +158,19 @@ py::dict verdict_dict(const Verdict& v) {
   d["ground_status"] = t.ground_status;
   d["combination"] = t.combination;
   py::list motions;
-  for (const auto& mo : t.motions)
-    motions.append(py::dict(py::arg("label") = mo.label, py::arg("file") = mo.file, py::arg("sha256") = mo.sha256,
-                            py::arg("response") = mo.response, py::arg("unit") = mo.unit));
+  for (const auto& mo : t.motions) {
+    py::dict m(py::arg("label") = mo.label, py::arg("file") = mo.file, py::arg("sha256") = mo.sha256,
+               py::arg("response") = mo.response, py::arg("unit") = mo.unit);
+    if (mo.samples > 0) {  // the record's description, as in the trace JSON
+      m["pga_gal"] = mo.pga_gal;
+      m["dt_s"] = mo.dt_s;
+      m["duration_s"] = mo.duration_s;
+      m["samples"] = mo.samples;
+      m["input_unit"] = mo.input_unit;
+      m["unit_origin"] = mo.unit_origin;
+    }
+    motions.append(m);
+  }
   d["motions"] = motions;
   d["trace_json"] = to_json(t);
   return d;
