@@ -49,6 +49,7 @@ set(RUNSAFE_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder with
 
 add_subdirectory(kernel)
 add_subdirectory(plugins)
+add_subdirectory(serve)
 add_subdirectory(cli)
 
 if(RUNSAFE_BUILD_TESTS)

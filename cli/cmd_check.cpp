@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <iostream>
 
+#include "command_core.hpp"
 #include "commands.hpp"
 #include "engine_options.hpp"
 #include "runsafe/records.hpp"
@@ -20,70 +21,6 @@ struct CheckArgs {
   int precision = 4;
   bool quiet = false;
 };
-
-void print_verdict(const Verdict& v, const DisplayOptions& d) {
-  const Trace& t = v.trace;
-  fmt::print("edition   {} — {}\n", t.request.edition, t.edition_title);
-  if (!t.edition_status.empty())
-    fmt::print("data      limit: {}{}\n", t.edition_status,
-               t.ground_status.empty() ? "" : fmt::format("; {} {} spectra: {}", t.request.ground_class,
-                                                          t.request.level, t.ground_status));
-  if (t.request.user_motion)
-    fmt::print("structure T_eq = {} s, user motion {}\n", fmt::format("{}", t.request.teq_s),
-               t.request.motion_source);
-  else
-    fmt::print("structure T_eq = {} s, ground class {}, level {}\n", fmt::format("{}", t.request.teq_s),
-               t.request.ground_class, t.request.level);
-  if (!t.plugin.name.empty())
-    fmt::print("plugin    {} {} ({}, ABI {})\n", t.plugin.name, t.plugin.version,
-               t.plugin.builtin ? "built-in" : t.plugin.file, t.plugin.abi_version);
-  // Clause references once per edition: when none is known, say so once instead of per step.
-  const bool no_clauses = std::all_of(t.steps.begin(), t.steps.end(),
-                                      [](const TraceStep& s) { return clause_unknown(s.clause); });
-  if (no_clauses && !t.steps.empty()) fmt::print("clauses   not known (the edition gives no clause numbers)\n");
-  for (std::size_t i = 0; i < t.steps.size(); ++i) {
-    const auto& s = t.steps[i];
-    fmt::print("  {}. {}{}\n", i + 1, s.id, no_clauses ? std::string() : fmt::format(" — {}", s.clause));
-    for (const auto& q : s.outputs) fmt::print("      {:<28} {}\n", q.name, display_quantity(q, d));
-    for (const auto& w : s.warnings) fmt::print("      warning: {}\n", w);
-  }
-  if (v.status == VerdictStatus::pass || v.status == VerdictStatus::fail) {
-    const char* sym = t.index.c_str();
-    fmt::print("response  {} = {} {} ({} of {})\n", sym, display_number(v.response, d.precision), v.unit,
-               t.combination, plural(t.motions.size(), "motion"));
-    fmt::print("limit     {}_L = {} {}\n", sym, display_number(v.limit, d.precision), v.unit);
-    fmt::print("utilisation {}, margin {} {}\n", display_number(v.utilisation, d.precision),
-               display_number(v.margin, d.precision), v.unit);
-  }
-  fmt::print("verdict   {}\n", verdict_headline(t, d.lang));
-  if (!t.message.empty()) fmt::print("          {}\n", verdict_comparison(t, d));
-  fmt::print("trace     {}, {}, request sha256 {}\n", plural(t.steps.size(), "step"),
-             plural(t.data_files.size(), "data file"), t.request_sha256.substr(0, 16));
-}
-
-// The verdict summary in Japanese, in the standard's own terms (the step list stays English).
-void print_verdict_ja(const Verdict& v, const DisplayOptions& d) {
-  const Trace& t = v.trace;
-  fmt::print("走行安全性の照査  {} — {}\n", t.request.edition, t.edition_title);
-  if (t.request.user_motion)
-    fmt::print("等価固有周期      T_eq = {} s、サイト観測記録 {}\n", fmt::format("{}", t.request.teq_s),
-               t.request.motion_source);
-  else
-    fmt::print("等価固有周期      T_eq = {} s、地盤種別 {}、地震動レベル {}\n", fmt::format("{}", t.request.teq_s),
-               t.request.ground_class, t.request.level);
-  if (v.status == VerdictStatus::pass || v.status == VerdictStatus::fail) {
-    const bool si = t.index == "SI";
-    fmt::print("{}            {} {}（{}波の{}）\n", si ? "応答SI" : "応答PV", display_number(v.response, d.precision),
-               v.unit, t.motions.size(), t.combination == "max" ? "最大" : "平均");
-    fmt::print("{}            {} {}\n", si ? "限界SI" : "限界PV", display_number(v.limit, d.precision), v.unit);
-    fmt::print("照査値            {}（応答／限界）、余裕 {} {}\n", display_number(v.utilisation, d.precision),
-               display_number(v.margin, d.precision), v.unit);
-  }
-  fmt::print("照査結果          {}\n", verdict_headline(t, Language::ja));
-  if (!t.message.empty()) fmt::print("                  {}\n", verdict_comparison(t, d));
-  fmt::print("トレース          {} 手順、{} データファイル、request sha256 {}\n", t.steps.size(), t.data_files.size(),
-             t.request_sha256.substr(0, 16));
-}
 
 int run(const CheckArgs& a) {
   const double teq = parse_period_option("--teq", a.teq);
@@ -106,8 +43,7 @@ int run(const CheckArgs& a) {
   if (!a.json.empty()) write_text_file(a.json, to_json(v.trace));
   const DisplayOptions d{a.precision, parse_language(a.lang)};
   if (!a.quiet && a.json != "-") {
-    if (d.lang == Language::ja) print_verdict_ja(v, d);
-    else print_verdict(v, d);
+    fmt::print("{}", verdict_summary(v, d));
   }
   if (v.status == VerdictStatus::error && a.json != "-")
     std::cerr << error_line(v.message);

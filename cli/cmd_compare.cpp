@@ -5,6 +5,7 @@
 #include <set>
 #include <nlohmann/json.hpp>
 
+#include "command_core.hpp"
 #include "commands.hpp"
 #include "engine_options.hpp"
 #include "runsafe/summary.hpp"
@@ -21,25 +22,8 @@ struct CompareArgs {
 int run(const CompareArgs& a) {
   const double teq = parse_period_option("--teq", a.teq);
   Engine engine(a.engine.options());
-  std::vector<Verdict> verdicts;
-  for (const auto& id : engine.editions().ids()) {
-    AssessmentRequest r;
-    r.edition = id;
-    r.ground_class = a.ground;
-    r.level = a.level;
-    r.teq_s = teq;
-    verdicts.push_back(engine.assess(r));
-  }
-  if (!a.json.empty()) {
-    std::string out = "[\n";
-    for (std::size_t i = 0; i < verdicts.size(); ++i) {
-      std::string t = to_json(verdicts[i].trace);
-      while (!t.empty() && t.back() == '\n') t.pop_back();
-      out += t + (i + 1 < verdicts.size() ? ",\n" : "\n");
-    }
-    out += "]\n";
-    write_text_file(a.json, out);
-  }
+  const std::vector<Verdict> verdicts = compare_editions(engine, a.ground, a.level, teq);
+  if (!a.json.empty()) write_text_file(a.json, traces_json_array(verdicts));
   if (a.json != "-") {
     const DisplayOptions d{a.precision, Language::en};
     fmt::print("T_eq = {} s, ground class {}, level {}\n", teq, a.ground,

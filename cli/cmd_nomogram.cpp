@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "command_core.hpp"
 #include "commands.hpp"
 #include "engine_options.hpp"
 #include "runsafe/nomogram.hpp"
@@ -22,33 +23,13 @@ struct NomogramArgs {
   bool per_motion = false, quiet = false;
 };
 
-// "TEQ,VALUE" → the two numbers (a clear message otherwise).
-std::pair<double, double> parse_mark(const std::string& s) {
-  const auto comma = s.find(',');
-  double a = 0, b = 0;
-  std::size_t ia = 0, ib = 0;
-  try {
-    if (comma == std::string::npos) throw std::invalid_argument("no comma");
-    const std::string sa = s.substr(0, comma), sb = s.substr(comma + 1);
-    a = std::stod(sa, &ia);
-    b = std::stod(sb, &ib);
-    if (ia != sa.size() || ib != sb.size()) throw std::invalid_argument("trailing text");
-  } catch (const std::exception&) {
-    throw Error(fmt::format("--mark: expected TEQ,VALUE (e.g. 0.8,12.5), got \"{}\"", s));
-  }
-  if (!(a > 0.0) || !(b >= 0.0)) throw Error(fmt::format("--mark: T_eq must be > 0 and the value >= 0, got \"{}\"", s));
-  return {a, b};
-}
-
 int run(const NomogramArgs& a) {
   if (a.svg.empty() && a.csv.empty()) throw Error("nomogram: give --svg FILE and/or --csv FILE");
   NomogramOptions o;
   o.editions = a.editions;
   o.ground_classes = a.classes;
   o.level = a.level;
-  if (a.index == "SI") o.index = IndexKind::SI;
-  else if (a.index == "PV") o.index = IndexKind::PV;
-  else throw Error(fmt::format("--index: expected SI or PV, got \"{}\"", a.index));
+  o.index = parse_index(a.index);
   o.teq_first = a.teq_min;
   o.teq_last = a.teq_max;
   o.teq_step = a.teq_step;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <iostream>
 
+#include "command_core.hpp"
 #include "commands.hpp"
 #include "engine_options.hpp"
 #include "runsafe/nomogram.hpp"
@@ -83,49 +84,15 @@ int run(const ReportArgs& a) {
   ctx.lang = parse_language(a.lang);
   ctx.title = a.title_file.empty() ? a.title : read_title_file(a.title_file, a.title);
 
-  // Replay first: what the page says on top depends on it.
-  if (!a.no_verify) {
-    try {
-      ctx.verify = verify_trace(engine, t, read_motion_option(a));
-    } catch (const std::exception& e) {
-      ctx.verify_error = fmt::format("replay not possible: {}", e.what());
-      if (t.request.user_motion && a.motion.empty()) ctx.verify_error += " (give the record with --motion)";
-    }
-  } else {
-    ctx.verify_error = "the report was made with --no-verify";
-  }
+  ReportSetup setup;
+  setup.classes = a.classes;
+  setup.threads = a.threads;
+  setup.no_figure = a.no_figure;
+  setup.no_verify = a.no_verify;
+  setup.motion_given = !a.motion.empty();
+  add_replay_and_figure(engine, t, [&a] { return read_motion_option(a); }, setup, ctx);
   const bool self_consistent = trace_self_check(t).empty();
   const bool reproduced = ctx.verify && ctx.verify->reproduced && self_consistent;
-
-  // The figure: the trace's edition and level with the check point (computed with the data
-  // installed now; the replay section says whether that data is the trace's).
-  if (!a.no_figure) {
-    try {
-      NomogramOptions o;
-      o.editions = {t.request.edition};
-      o.index = t.index == "PV" ? IndexKind::PV : IndexKind::SI;
-      o.level = t.request.level;
-      o.ground_classes = a.classes;
-      o.threads = a.threads;
-      if ((t.status == "pass" || t.status == "fail") && self_consistent) {
-        o.mark_teq = t.request.teq_s;
-        o.mark_value = t.response;
-        o.mark_label = t.request.user_motion ? "this check (site record)"
-                                             : fmt::format("this check ({} {})", t.request.ground_class,
-                                                           t.request.level);
-      } else {
-        ctx.figure_notes.push_back(fmt::format("No check point: the verdict is {} ({}).", t.status,
-                                               self_consistent ? t.message : trace_self_check(t)));
-      }
-      const Nomogram n = build_nomogram(engine, o);
-      ctx.figure_svg = nomogram_svg(n);
-      ctx.figure_notes.push_back(
-          "The curves are computed with the editions, plugins and design motions installed when the "
-          "report was made; the point is the trace's recorded response.");
-    } catch (const std::exception& e) {
-      ctx.figure_notes.push_back(fmt::format("No figure: {}", e.what()));
-    }
-  }
   if (!a.html.empty()) write_text_file(a.html, report_html(t, ctx));
   if (!a.md.empty()) {
     if (!ctx.figure_svg.empty() && a.md != "-") {

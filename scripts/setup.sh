@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages runsafe needs, only those that are missing (idempotent).
 set -euo pipefail
 pkgs=(cmake g++ make libeigen3-dev libyaml-cpp-dev libboost-dev catch2 libbenchmark-dev
-      libcli11-dev nlohmann-json3-dev libfmt-dev libssl-dev zlib1g-dev)
+      libcli11-dev nlohmann-json3-dev libfmt-dev libssl-dev zlib1g-dev libcpp-httplib-dev pkgconf)
 pkgs+=("$@")  # callers add what only they need (the test suite: chromium, librsvg2-bin)
 missing=()
 for p in "${pkgs[@]}"; do

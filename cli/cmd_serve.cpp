@@ -1,0 +1,84 @@
+// runsafe serve: the engine as an HTTP/JSON service with the nomogram page (serve/, docs/http-api.md).
+#include <fmt/format.h>
+
+#include <atomic>
+#include <csignal>
+#include <ctime>
+#include <iostream>
+#include <pthread.h>
+#include <thread>
+
+#include "commands.hpp"
+#include "engine_options.hpp"
+#include "runsafe/serve/server.hpp"
+
+namespace runsafe::cli {
+namespace {
+
+struct ServeArgs {
+  EngineArgs engine;
+  std::string bind = "127.0.0.1";
+  int port = 8080;
+  serve::ServerOptions server;
+};
+
+int run(ServeArgs& a) {
+  serve::ServerOptions o = a.server;
+  o.engine = a.engine.options();
+  // SIGINT/SIGTERM are taken by one thread (sigwait) that stops the server: every thread the
+  // server starts inherits the blocked mask.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  serve::Server server(o);
+  const int port = server.bind(a.bind, a.port);
+  const std::string host = a.bind.find(':') != std::string::npos ? "[" + a.bind + "]" : a.bind;
+  fmt::print("runsafe serve: http://{}:{}/\n", host, port);
+  if (serve::is_loopback(a.bind))
+    fmt::print("  bound to {} (loopback): reachable from this machine only; --bind ADDRESS to change\n", a.bind);
+  else
+    fmt::print("  WARNING: bound to {}: reachable from other machines; there is no authentication and no TLS\n",
+               a.bind);
+  const auto& so = server.options();
+  fmt::print("  {} worker(s), {} waiting at most; body <= {} bytes, record <= {} bytes, time limit {} s; "
+             "Ctrl-C stops\n",
+             so.workers, so.max_queued, so.max_body_bytes, so.max_record_bytes, so.time_limit_s);
+  std::fflush(stdout);
+  std::atomic<bool> done{false};
+  std::thread waiter([&] {
+    const timespec tick{0, 200 * 1000 * 1000};
+    while (!done) {
+      if (sigtimedwait(&stop_signals, nullptr, &tick) > 0) {
+        server.stop();
+        return;
+      }
+    }
+  });
+  const bool ok = server.listen();
+  done = true;
+  waiter.join();
+  if (!ok) throw Error(fmt::format("serve: listening on {}:{} failed", a.bind, port));
+  fmt::print("runsafe serve: stopped\n");
+  return 0;
+}
+
+const Registrar reg("serve", 80, [](CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<ServeArgs>();
+  auto* c = app.add_subcommand("serve", "Serve the engine over HTTP: JSON API (check, compare, nomogram, report, "
+                                        "editions, grounds, health) and the nomogram page at / (docs/http-api.md)");
+  c->add_option("--port", args->port, "TCP port (default 8080; 0 = any free port)")->check(CLI::Range(0, 65535));
+  c->add_option("--bind", args->bind, "Address to listen on (default 127.0.0.1, loopback only)");
+  c->add_option("--workers", args->server.workers, "Concurrent assessments (default: the number of cores)");
+  c->add_option("--max-queue", args->server.max_queued, "Assessments waiting for a worker before 503 (default 64)");
+  c->add_option("--max-body", args->server.max_body_bytes, "Largest request body in bytes (default 8 MiB)");
+  c->add_option("--max-record", args->server.max_record_bytes, "Largest uploaded record in bytes (default 4 MiB)");
+  c->add_option("--time-limit", args->server.time_limit_s, "Seconds a request may take before 503 (default 30)")
+      ->check(CLI::PositiveNumber);
+  args->engine.add(c);
+  c->callback([args, &exit_code] { exit_code = run(*args); });
+});
+
+}  // namespace
+}  // namespace runsafe::cli

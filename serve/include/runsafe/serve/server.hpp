@@ -1,0 +1,69 @@
+#pragma once
+/// \file server.hpp  `runsafe serve`: the engine as an HTTP/JSON service and a self-contained
+/// nomogram page (docs/http-api.md). Every result is the CLI's: the same kernel calls and the
+/// same helpers (cli/command_core.hpp), the same trace JSON bit for bit.
+///
+///   runsafe::serve::Server server(options);          // loads one Engine per worker
+///   const int port = server.bind("127.0.0.1", 0);    // 0: a free port
+///   server.listen();                                 // blocks until stop()
+///
+/// Everything is bounded: body size, uploaded record size and samples, nomogram grid, concurrent
+/// assessments (a worker pool; a full queue answers 503 with Retry-After), time per request.
+/// No path from a request is ever opened: data directories are fixed when the server starts.
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "runsafe/engine.hpp"
+
+namespace runsafe::serve {
+
+/// Limits and resources of a server.
+struct ServerOptions {
+  EngineOptions engine;                    ///< data and plugins (fixed for the server's life)
+  unsigned workers = 0;                    ///< assessment workers, one Engine each (0: cores, ≥ 1)
+  std::size_t max_queued = 64;             ///< assessments waiting for a worker; more → 503
+  unsigned http_threads = 32;              ///< connection threads
+  std::size_t max_pending_connections = 256;  ///< accepted connections waiting for a thread
+  std::size_t max_body_bytes = 8u << 20;   ///< request body; larger → 413
+  std::size_t max_record_bytes = 4u << 20; ///< uploaded record text (field `motion`); larger → 413
+  std::size_t max_record_samples = 1000000;  ///< samples of an uploaded record; more → 413
+  std::size_t max_grid_points = 2000;      ///< T_eq points of one nomogram request; more → 400
+  double time_limit_s = 30.0;              ///< per request: wait for the result at most this long → 503
+  int retry_after_s = 1;                   ///< Retry-After of a 503
+  std::size_t nomogram_cache = 32;         ///< nomograms kept (curves; a new mark is redrawn only)
+  std::size_t clear_cache_every = 4096;    ///< a worker drops its engine's response cache after so many jobs
+  /// Test hook: runs on the worker thread before each job (e.g. to hold a worker busy).
+  std::function<void()> before_job;
+};
+
+/// The HTTP server. Not copyable; stop() may be called from any thread.
+class Server {
+ public:
+  /// Loads one Engine per worker (throws Error when the data cannot be loaded).
+  explicit Server(ServerOptions options);
+  ~Server();
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  /// Binds to `host`:`port` (port 0: a free port); returns the port, or throws Error.
+  int bind(const std::string& host, int port);
+  /// Serves until stop(); returns false when the listening socket failed.
+  bool listen();
+  /// Stops listening and returns from listen() (pending requests finish).
+  void stop();
+  /// True while listen() runs.
+  bool running() const;
+  /// The options in force (workers resolved).
+  const ServerOptions& options() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// True for a loopback address ("127.x.y.z", "::1", "localhost").
+bool is_loopback(const std::string& host);
+
+}  // namespace runsafe::serve

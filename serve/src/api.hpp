@@ -1,0 +1,86 @@
+#pragma once
+// Request parsing and response bodies of the HTTP API (docs/http-api.md): JSON fields to the
+// same kernel requests the CLI builds from its options, and the CLI's outputs back.
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "command_core.hpp"
+#include "runsafe/engine.hpp"
+#include "runsafe/nomogram.hpp"
+#include "runsafe/records.hpp"
+#include "runsafe/report.hpp"
+#include "worker_pool.hpp"
+
+namespace runsafe::serve {
+
+/// An error with its HTTP status and class ("usage", "input", "too_large", ...): thrown by the
+/// parsers, turned into the JSON error body by error_reply().
+struct ApiError {
+  int status;
+  std::string kind;
+  std::string message;
+};
+
+/// {"error": {"status", "class", "cli_exit_code" (when the CLI has one), "message"}} plus
+/// `extra` members (raw JSON text, e.g. "\"trace\": {...}").
+Reply error_reply(int status, const std::string& kind, const std::string& message, const std::string& extra = {});
+
+/// Limits the parsers enforce.
+struct ApiLimits {
+  std::size_t max_record_bytes = 0, max_record_samples = 0, max_grid_points = 0;
+};
+
+/// A parsed /api/check (or /api/report) request; the record is parsed on the worker.
+struct CheckInput {
+  AssessmentRequest request;                ///< without the motion
+  std::optional<std::string> motion_text;   ///< the uploaded record
+  std::string motion_name = "upload";
+  RecordOptions motion_options;
+  // /api/report only
+  TitleBlock title;
+  Language lang = Language::en;
+  int precision = 4;
+  cli::ReportSetup report;
+};
+
+/// Parses the body of /api/check (`report` = false) or /api/report (true). Throws ApiError.
+CheckInput parse_check(const std::string& body, const ApiLimits& limits, bool report);
+/// Reads the uploaded record from memory, as `runsafe check --motion` reads the file (the same
+/// plausibility check of the time step). Throws runsafe::Error / ApiError (samples limit).
+std::optional<Motion> read_uploaded_motion(const CheckInput& in, const ApiLimits& limits);
+
+/// The /api/check answer for a verdict: 200 with the trace JSON (pass, fail), 422 (not
+/// applicable) or 400 (error verdict) with the error and the trace. `summary` adds the CLI's
+/// verdict text, headline and governing motion around the trace.
+Reply check_reply(const Verdict& v, bool summary);
+
+/// A parsed /api/compare request.
+struct CompareInput {
+  std::string ground, level;
+  double teq = 0.0;
+};
+CompareInput parse_compare(const std::string& body);
+/// 200 with the CLI's JSON list, or 400 with the first error and the list.
+Reply compare_reply(const std::vector<Verdict>& verdicts);
+
+/// A parsed /api/nomogram request.
+struct NomogramInput {
+  NomogramOptions options;   ///< threads and mark not set
+  std::optional<std::pair<double, double>> mark;
+  std::string mark_label;
+  std::string format = "json";  ///< json | svg | csv
+  std::string cache_key;        ///< the options that determine the curves
+};
+NomogramInput parse_nomogram(const std::string& body, const ApiLimits& limits);
+/// The nomogram's data as JSON (limits, responses, mark, notes).
+std::string nomogram_json(const Nomogram& n);
+
+/// GET /api/editions and /api/grounds bodies.
+std::string editions_json(const Engine& engine);
+std::string grounds_json(const Engine& engine);
+
+}  // namespace runsafe::serve
