@@ -49,8 +49,8 @@ class Fields {
       : where_(std::move(where)), accepted_(std::move(accepted)) {
     try {
       j_ = json::parse(body);
-    } catch (const json::parse_error& e) {
-      // nlohmann's message names the byte offset and what it expected.
+    } catch (const json::exception& e) {
+      // nlohmann's message names the byte offset and what it expected (or the number that overflows).
       throw ApiError{400, "usage", fmt::format("{}: the body is not valid JSON: {}", where_, e.what())};
     }
     if (!j_.is_object())
@@ -127,7 +127,8 @@ class Fields {
     if (!v->is_number())
       throw usage(fmt::format("field \"{}\" must be a number (T_eq [s]), got {}", name, type_name(*v)));
     const double d = v->get<double>();
-    if (!std::isfinite(d) || !(d > 0.0)) return input_period(name, v->dump());
+    if (!std::isfinite(d)) return input_period(name, fmt::format("{}", d));  // defensive: JSON numbers are finite
+    if (!(d > 0.0)) return input_period(name, v->dump());
     return d;
   }
   const json& root() const { return j_; }

@@ -362,6 +362,9 @@ struct Server::Impl {
       send(res, error_reply(500, "internal", "internal error: " + what));
     });
     http.set_payload_max_length(opt.max_body_bytes);
+    // Headers and body go out in separate writes: without TCP_NODELAY, Nagle's algorithm and the
+    // client's delayed ACK add ~40 ms to every keep-alive answer.
+    http.set_tcp_nodelay(true);
     http.set_read_timeout(5, 0);
     http.set_write_timeout(5, 0);
     http.set_keep_alive_timeout(5);

@@ -9,10 +9,13 @@
 #include <atomic>
 #include <chrono>
 #include <future>
+#include <iostream>
 #include <thread>
 
 #include "report_fixture.hpp"
+#include "runsafe/summary.hpp"
 #include "runsafe/serve/server.hpp"
+#include "serve/chromium_driver.hpp"
 #include "serve/serve_test_support.hpp"
 
 using nlohmann::json;
@@ -267,6 +270,7 @@ TEST_CASE("bad requests get a clear JSON error and the server goes on answering"
       {"/api/check", R"({"ground_class": "G3", "teq_s": 0})", 400, "input", "expected a period in s > 0"},
       {"/api/check", R"({"ground_class": "G3", "teq": "NaN"})", 400, "input", "teq: expected a period in s > 0, got \"NaN\""},
       {"/api/check", R"({"ground_class": "G3", "teq_s": true})", 400, "usage", "must be a number"},
+      {"/api/check", R"({"ground_class": "G3", "teq_s": 1e999})", 400, "usage", "not valid JSON"},
       {"/api/check", R"({"ground_class": "G3", "ground": "G1", "teq_s": 0.8})", 400, "usage", "not both"},
       {"/api/check", R"({"teq_s": 0.8})", 400, "usage", "give \"ground_class\""},
       {"/api/check", R"({"ground_class": "G3", "teq_s": 0.8, "motion_dt": 0.01})", 400, "usage", "only for an uploaded record"},
@@ -289,7 +293,7 @@ TEST_CASE("bad requests get a clear JSON error and the server goes on answering"
     const auto r = c.Post(k.path, k.body, "application/json");
     const json e = error_of(r);
     CHECK(r->status == k.status);
-    CHECK(e["class"] == k.cls);
+    if (!k.cls.empty()) CHECK(e["class"] == k.cls);
     CHECK(e["message"].get<std::string>().find(k.says) != std::string::npos);
     CHECK(fx.healthy());
   }
@@ -406,4 +410,153 @@ TEST_CASE("runsafe serve prints its URL, says it is bound to loopback, and stops
   }
   CHECK(text.find("runsafe serve: stopped") != std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+namespace {
+
+// The drawn check point of the page's figure: the SVG circle of radius 7 (svg_chart.cpp), its
+// centre in CSS pixels of the viewport.
+const char* kMarkCentre = R"(( () => {
+  const c = document.querySelector('#figure svg circle[r="7"]');
+  if (!c) return null;
+  const b = c.getBoundingClientRect();
+  return [b.left + b.width / 2, b.top + b.height / 2];
+})())";
+
+bool red_near(const runsafe::test::Image& img, double x, double y) {
+  // the mark's fill #d62728
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const auto p = img.at(static_cast<int>(x) + dx, static_cast<int>(y) + dy);
+      if (std::abs(p[0] - 214) < 30 && std::abs(p[1] - 39) < 30 && std::abs(p[2] - 40) < 30) return true;
+    }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("the page in headless Chromium: change T_eq and ground class, read the verdict, the drawn point moves",
+          "[serve][chromium]") {
+  const char* chromium = "/usr/bin/chromium";
+  RUNSAFE_SKIP_UNLESS(std::filesystem::exists(chromium),
+                      "/usr/bin/chromium is absent (scripts/test.sh installs it): the page is not checked");
+  ServeFixture fx;
+  auto api = fx.client();
+  const auto dir = runsafe::test::temp_dir("serve-page");
+  runsafe::test::Chromium browser(chromium, dir / "profile", 1280, 1500);
+  const std::string s = browser.open(fmt::format("http://127.0.0.1:{}/?teq=0.5&ground=G3", fx.port));
+  const char* ready = "!!document.body && document.body.dataset.state === 'ready'";
+  // Ready, and showing the result of this request (not the previous one).
+  auto shown = [&](const std::string& ground, const std::string& teq) {
+    return fmt::format("!!document.body && document.body.dataset.state === 'ready' && "
+                       "document.getElementById('status').textContent"
+                       ".startsWith('T_eq {} s, {} ')", teq, ground);
+  };
+  REQUIRE(browser.wait_for(s, ready, 180));
+
+  // What the page says is what the API says for the same request (the CLI's words).
+  auto expect = [&](const std::string& ground, double teq) {
+    const json req = {{"ground_class", ground}, {"teq_s", teq}};
+    const auto r = api.Post("/api/check?view=summary", req.dump(), "application/json");
+    REQUIRE(r);
+    const json j = json::parse(r->body);
+    INFO(ground << " " << teq);
+    CHECK(browser.eval(s, "document.getElementById('headline').textContent") ==
+          "verdict: " + j["headline"].get<std::string>());
+    const std::string word = runsafe::verdict_word(j["trace"]["verdict"]["status"].get<std::string>());
+    CHECK(browser.eval(s, "document.getElementById('verdict-word').textContent") == word);
+    CHECK(browser.eval(s, "document.getElementById('teq').value").get<std::string>() == fmt::format("{}", teq));
+    if (j["trace"]["verdict"]["indicative"].get<bool>())
+      CHECK(browser.eval(s, "document.getElementById('indicative').textContent").get<std::string>().find("Indicative") == 0);
+    CHECK(browser.eval(s, "document.getElementById('governing').textContent").get<std::string>().find(
+              j["governing_motion"]["label"].get<std::string>()) != std::string::npos);
+  };
+  expect("G3", 0.5);
+  const json p1 = browser.eval(s, kMarkCentre);
+  REQUIRE(p1.is_array());
+  const auto shot1 = runsafe::test::decode_png(browser.screenshot(s));
+  CHECK(red_near(shot1, p1[0], p1[1]));  // the point is drawn where the DOM says
+
+  // Type a new T_eq (the input's change event, as after typing and Enter).
+  browser.eval(s, "(() => { const e = document.getElementById('teq'); e.value = '1.6'; "
+                  "e.dispatchEvent(new Event('change')); return true; })()");
+  REQUIRE(browser.wait_for(s, shown("G3", "1.6"), 180));
+  expect("G3", 1.6);
+  const json p2 = browser.eval(s, kMarkCentre);
+  REQUIRE(p2.is_array());
+  CHECK(p2[0].get<double>() > p1[0].get<double>() + 100);  // 0.5 s → 1.6 s: to the right
+  const auto shot2 = runsafe::test::decode_png(browser.screenshot(s));
+  CHECK(red_near(shot2, p2[0], p2[1]));
+  CHECK(!red_near(shot2, p1[0], p1[1]));  // and no longer where it was
+
+  // Another ground class: a new curve, the point at another height.
+  browser.eval(s, "(() => { const e = document.getElementById('ground'); e.value = 'G1'; "
+                  "e.dispatchEvent(new Event('change')); return true; })()");
+  REQUIRE(browser.wait_for(s, shown("G1", "1.6"), 180));
+  expect("G1", 1.6);
+  const json p3 = browser.eval(s, kMarkCentre);
+  REQUIRE(p3.is_array());
+  CHECK(p3[1].get<double>() != p2[1].get<double>());
+  const auto shot3 = runsafe::test::decode_png(browser.screenshot(s));
+  CHECK(red_near(shot3, p3[0], p3[1]));
+
+  // Drag: the slider's input events (one request after the pause).
+  browser.eval(s, "(() => { const e = document.getElementById('teq-range'); for (const v of ['1.0', '0.9', '0.8']) "
+                  "{ e.value = v; e.dispatchEvent(new Event('input')); } return true; })()");
+  REQUIRE(browser.wait_for(s, shown("G1", "0.8"), 180));
+  expect("G1", 0.8);
+  // The downloads are there, and the page asked nothing of another origin (CSP: connect-src 'self').
+  CHECK(browser.eval(s, "!!document.getElementById('dl-trace') && !!document.getElementById('dl-report')") == true);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("bounded load on loopback: 2,000 requests from 16 clients, every answer the CLI's", "[serve][load]") {
+  ServerOptions o = ServeFixture::default_options();
+  o.workers = 0;  // the cores
+  ServeFixture fx(o);
+  // 20 distinct requests (two classes, ten periods); each answer is checked against the CLI's.
+  std::vector<std::string> bodies, expected;
+  for (const char* g : {"G1", "G3"})
+    for (int k = 1; k <= 10; ++k) {
+      const std::string teq = fmt::format("{}", 0.25 * k);
+      bodies.push_back(json{{"ground_class", g}, {"teq_s", std::stod(teq)}}.dump());
+      const auto r = cli(fmt::format("check --ground {} --teq {} --json -", g, teq));
+      REQUIRE(r.code <= 2);
+      expected.push_back(r.out);
+    }
+  constexpr int kClients = 16, kPerClient = 125;  // 2,000 requests
+  std::vector<std::vector<double>> latency(kClients);
+  std::atomic<int> wrong{0}, failed{0};
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::thread> clients;
+  for (int c = 0; c < kClients; ++c)
+    clients.emplace_back([&, c] {
+      auto client = fx.client();  // one keep-alive connection per client
+      client.set_keep_alive(true);
+      client.set_tcp_nodelay(true);
+      for (int i = 0; i < kPerClient; ++i) {
+        const std::size_t k = static_cast<std::size_t>(c * 7 + i * 3) % bodies.size();
+        const auto a = std::chrono::steady_clock::now();
+        const auto r = client.Post("/api/check", bodies[k], "application/json");
+        latency[static_cast<std::size_t>(c)].push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
+        if (!r) ++failed;
+        else if (r->status == 200 ? r->body != expected[k] : json::parse(r->body)["trace"] != json::parse(expected[k]))
+          ++wrong;
+      }
+    });
+  for (auto& t : clients) t.join();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<double> all;
+  for (const auto& l : latency) all.insert(all.end(), l.begin(), l.end());
+  std::sort(all.begin(), all.end());
+  REQUIRE(all.size() == static_cast<std::size_t>(kClients * kPerClient));
+  CHECK(failed == 0);
+  CHECK(wrong == 0);
+  CHECK(fx.healthy());
+  const double p50 = all[all.size() / 2], p99 = all[all.size() * 99 / 100];
+  std::cout << fmt::format("load: {} requests from {} clients in {:.2f} s: {:.0f} requests/s, p50 {:.2f} ms, "
+                           "p99 {:.2f} ms ({} workers)\n",
+                           all.size(), kClients, wall, static_cast<double>(all.size()) / wall, p50, p99,
+                           fx.server->options().workers);
 }
