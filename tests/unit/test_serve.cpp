@@ -313,7 +313,7 @@ TEST_CASE("bad requests get a clear JSON error and the server goes on answering"
   CHECK(fx.healthy());
 }
 
-TEST_CASE("a full worker queue answers 503 with Retry-After; a slow request hits the time limit", "[serve]") {
+TEST_CASE("a full worker queue answers 503 with Retry-After and the server recovers", "[serve]") {
   std::mutex m;
   std::condition_variable cv;
   bool hold = true, entered = false;
