@@ -49,6 +49,7 @@ set(RUNSAFE_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder with
 
 add_subdirectory(kernel)
 add_subdirectory(plugins)
+add_subdirectory(serve)
 add_subdirectory(cli)
 # The C API, librunsafe_c.so (runsafe::c; capi/). C is enabled here: language settings are
 # directory-scoped and the C test programs live under tests/.
