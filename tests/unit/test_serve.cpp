@@ -505,8 +505,32 @@ TEST_CASE("the page in headless Chromium: change T_eq and ground class, read the
                   "{ e.value = v; e.dispatchEvent(new Event('input')); } return true; })()");
   REQUIRE(browser.wait_for(s, shown("G1", "0.8"), 180));
   expect("G1", 0.8);
-  // The downloads are there, and the page asked nothing of another origin (CSP: connect-src 'self').
-  CHECK(browser.eval(s, "!!document.getElementById('dl-trace') && !!document.getElementById('dl-report')") == true);
+  // The downloads: what the buttons hand to the browser is the CLI's trace and the CLI's report.
+  auto download = [&](const std::string& button) {
+    return browser.eval(s, fmt::format(R"((async () => {{
+      window.__dl = null;
+      let blob = null;
+      const click = HTMLAnchorElement.prototype.click, url = URL.createObjectURL;
+      URL.createObjectURL = (b) => {{ blob = b; return url(b); }};
+      HTMLAnchorElement.prototype.click = function () {{ window.__dl = {{name: this.download}}; }};
+      document.getElementById('{}').click();
+      for (let i = 0; i < 3000 && !window.__dl; ++i) await new Promise((r) => setTimeout(r, 50));
+      HTMLAnchorElement.prototype.click = click;
+      URL.createObjectURL = url;
+      if (!window.__dl || !blob) return null;
+      return {{name: window.__dl.name, text: await blob.text()}};
+    }})())", button), 240);
+  };
+  const auto trace_file = dir / "t.json";
+  REQUIRE(cli(fmt::format("check --ground G1 --teq 0.8 --json '{}' -q", trace_file.string())).code <= 2);
+  const json t = download("dl-trace");
+  REQUIRE(t.is_object());
+  CHECK(t["name"] == "runsafe-trace.json");
+  CHECK(t["text"] == runsafe::test::read_file(trace_file));
+  const json h = download("dl-report");
+  REQUIRE(h.is_object());
+  CHECK(h["name"] == "runsafe-report.html");
+  CHECK(h["text"] == cli(fmt::format("report '{}' --ground G1 --html - -q", trace_file.string())).out);
   std::filesystem::remove_all(dir);
 }
 
