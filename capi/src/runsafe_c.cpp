@@ -139,6 +139,16 @@ runsafe_status check_assess_args(const char* where, runsafe_engine* e, double te
   return RUNSAFE_OK;
 }
 
+// The int in an enum-typed object that a C caller filled. C allows any int there; in C++ a value
+// outside the enumerators' range is undefined behaviour on load, so the bytes are copied instead.
+template <class E>
+int enum_bits(const E* e) {
+  static_assert(sizeof(E) == sizeof(int), "C enums are int-sized");
+  int v = 0;
+  std::memcpy(&v, e, sizeof v);
+  return v;
+}
+
 std::string str_or_empty(const char* s) { return s == nullptr ? std::string() : std::string(s); }
 
 template <class T, class Get>
@@ -181,7 +191,7 @@ runsafe_status runsafe_version(int* major, int* minor, int* patch, const char** 
 }
 
 const char* runsafe_status_name(runsafe_status status) {
-  switch (status) {
+  switch (enum_bits(&status)) {
     case RUNSAFE_OK: return "ok";
     case RUNSAFE_E_NULL: return "null argument";
     case RUNSAFE_E_INVALID: return "invalid argument";
@@ -194,7 +204,7 @@ const char* runsafe_status_name(runsafe_status status) {
 }
 
 const char* runsafe_verdict_name(runsafe_verdict verdict) {
-  switch (verdict) {
+  switch (enum_bits(&verdict)) {
     case RUNSAFE_VERDICT_PASS: return "pass";
     case RUNSAFE_VERDICT_FAIL: return "fail";
     case RUNSAFE_VERDICT_NOT_APPLICABLE: return "not_applicable";
@@ -204,7 +214,7 @@ const char* runsafe_verdict_name(runsafe_verdict verdict) {
 }
 
 const char* runsafe_data_status_name(runsafe_data_status status) {
-  switch (status) {
+  switch (enum_bits(&status)) {
     case RUNSAFE_DATA_NONE: return "none";
     case RUNSAFE_DATA_PRINTED: return runsafe::to_string(runsafe::DataStatus::printed);
     case RUNSAFE_DATA_DIGITISED: return runsafe::to_string(runsafe::DataStatus::digitised);
@@ -247,13 +257,14 @@ runsafe_status runsafe_engine_create(const runsafe_engine_options* options, runs
           return fail(RUNSAFE_E_NULL, where, "options->plugin_dirs[" + std::to_string(i) + "] is NULL");
         o.plugin_dirs.emplace_back(options->plugin_dirs[i]);
       }
-      switch (options->plugin_sources) {
+      const int sources = enum_bits(&options->plugin_sources);
+      switch (sources) {
         case RUNSAFE_PLUGINS_DYNAMIC_THEN_BUILTIN: o.plugin_sources = runsafe::PluginSources::dynamic_then_builtin; break;
         case RUNSAFE_PLUGINS_BUILTIN_ONLY: o.plugin_sources = runsafe::PluginSources::builtin_only; break;
         case RUNSAFE_PLUGINS_DYNAMIC_ONLY: o.plugin_sources = runsafe::PluginSources::dynamic_only; break;
         default:
           return fail(RUNSAFE_E_INVALID, where,
-                      "options->plugin_sources is " + std::to_string(static_cast<int>(options->plugin_sources)) +
+                      "options->plugin_sources is " + std::to_string(sources) +
                           ", expected RUNSAFE_PLUGINS_DYNAMIC_THEN_BUILTIN, _BUILTIN_ONLY or _DYNAMIC_ONLY");
       }
       o.provisions_dir = str_or_empty(options->provisions_dir);

@@ -455,6 +455,7 @@ static void test_errors(void) {
   CHECK_OK(runsafe_engine_options_init(&o));
   o.plugin_sources = (runsafe_plugin_sources)7;
   CHECK(runsafe_engine_create(&o, &bad) == RUNSAFE_E_INVALID);
+  CHECK(contains(runsafe_last_error(), "options->plugin_sources is 7"));
   CHECK_OK(runsafe_engine_options_init(&o));
   o.plugin_dir_count = 1;
   CHECK(runsafe_engine_create(&o, &bad) == RUNSAFE_E_NULL);
@@ -485,6 +486,8 @@ static void test_errors(void) {
   CHECK(strcmp(runsafe_verdict_name(RUNSAFE_VERDICT_NOT_APPLICABLE), "not_applicable") == 0);
   CHECK(strcmp(runsafe_data_status_name(RUNSAFE_DATA_TRANSCRIBED_UNVERIFIED), "transcribed-unverified") == 0);
   CHECK(strcmp(runsafe_data_status_name(RUNSAFE_DATA_NONE), "none") == 0);
+  CHECK(strcmp(runsafe_verdict_name((runsafe_verdict)42), "unknown") == 0);
+  CHECK(strcmp(runsafe_data_status_name((runsafe_data_status)-7), "unknown") == 0);
   runsafe_engine_destroy(e);
 }
 
