@@ -32,8 +32,9 @@ inline std::string verdict_summary_en(const Verdict& v, const DisplayOptions& d)
                      t.ground_status.empty() ? "" : fmt::format("; {} {} spectra: {}", t.request.ground_class,
                                                                 t.request.level, t.ground_status));
   if (t.request.user_motion)
-    o += fmt::format("structure T_eq = {} s, user motion {}\n", fmt::format("{}", t.request.teq_s),
-                     t.request.motion_source);
+    o += fmt::format("structure T_eq = {} s, user motion {}{}{}\n", fmt::format("{}", t.request.teq_s),
+                     t.request.motion_source, t.request.level.empty() ? "" : ", level " + t.request.level,
+                     t.request.ground_class.empty() ? "" : ", site ground class " + t.request.ground_class);
   else
     o += fmt::format("structure T_eq = {} s, ground class {}, level {}\n", fmt::format("{}", t.request.teq_s),
                      t.request.ground_class, t.request.level);
@@ -50,6 +51,11 @@ inline std::string verdict_summary_en(const Verdict& v, const DisplayOptions& d)
     for (const auto& q : s.outputs) o += fmt::format("      {:<28} {}\n", q.name, display_quantity(q, d));
     for (const auto& w : s.warnings) o += fmt::format("      warning: {}\n", w);
   }
+  // Every motion the verdict used, with what it was: a unit slip shows as an odd PGA here.
+  for (const auto& m : t.motions)
+    if (const std::string desc = motion_description(m, d); !desc.empty())
+      o += fmt::format("motion    {}{}: {}\n", m.label, m.file.empty() || m.file == m.label ? "" : " (" + m.file + ")",
+                       desc);
   if (v.status == VerdictStatus::pass || v.status == VerdictStatus::fail) {
     const char* sym = t.index.c_str();
     o += fmt::format("response  {} = {} {} ({} of {})\n", sym, display_number(v.response, d.precision), v.unit,
