@@ -17,7 +17,9 @@ targets="${FUZZ_TARGETS:-peer-at2 knet jma-csv cosmos-v2 eqsig-txt plain auto ba
 cxx="${CXX:-$(command -v clang++-14 || command -v clang++ || true)}"
 [[ -n "$cxx" ]] || { echo "fuzz.sh: clang++ not found" >&2; exit 2; }
 
-san="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+# The oscillator kernel's vector paths are not what the fuzzers exercise: scalar only keeps the
+# instrumented build short (the bit-identical paths are tested by test_sdof in the other builds).
+san="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -DRUNSAFE_SCALAR_ONLY"
 cmake -S "$here" -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DCMAKE_CXX_FLAGS="$san" -DRUNSAFE_FUZZ=ON -DRUNSAFE_BUILD_TESTS=ON -DRUNSAFE_BUILD_BENCH=OFF \
       -DRUNSAFE_INSTALL=OFF >/dev/null

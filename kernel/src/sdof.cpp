@@ -96,7 +96,9 @@ struct Ops {
 #include "sdof_kernel.inc"
 }  // namespace scalar
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// RUNSAFE_SCALAR_ONLY leaves the vector paths out (the fuzz build: the parsers are its target, and
+// the instrumented vector code is the slowest file of the tree to compile).
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(RUNSAFE_SCALAR_ONLY)
 #define RUNSAFE_HAVE_X86_PATHS 1
 // Vector-typed helpers are internal and always inlined, so the psABI note GCC emits for them
 // (passing AVX vectors without AVX enabled by default) does not apply.
