@@ -40,7 +40,14 @@ if(RUNSAFE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
   # GCC 12 at -O1 with ASan reports false -Wmaybe-uninitialized inside libstdc++'s <regex>
   # (std::function moves in regex_automaton.h); only the sanitizer build turns it off.
-  target_compile_options(runsafe_warnings INTERFACE -Wno-maybe-uninitialized)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(runsafe_warnings INTERFACE -Wno-maybe-uninitialized)
+  else()
+    # clang links UBSan's C++ part (vptr checks in the C++ libraries) and libstdc++ only when its
+    # driver links C++; the C programs of the C API tests need both too.
+    add_link_options($<$<LINK_LANGUAGE:C>:-fsanitize-link-c++-runtime>)
+    set(CMAKE_C_STANDARD_LIBRARIES "${CMAKE_C_STANDARD_LIBRARIES} -lstdc++")
+  endif()
 endif()
 
 # The build-tree marker: a binary of this build tree (CLI, tests, benches, modules) finds the

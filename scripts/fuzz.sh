@@ -1,28 +1,23 @@
 #!/usr/bin/env bash
-# Builds the fuzzers with clang + libFuzzer (ASan, UBSan) in a separate build dir and runs each for
-# a bounded time: the record readers on tests/fuzz/corpus/<format>/, the other parsers on
-# tests/fuzz/corpus/<parser>/ plus the shipped data files of their kind (copied into the working
-# corpus at run time, so the tree keeps one copy).
+# Runs each libFuzzer target (ASan, UBSan) for a bounded time: the record readers on
+# tests/fuzz/corpus/<format>/, the other parsers on tests/fuzz/corpus/<parser>/ plus the shipped
+# data files of their kind (copied into the working corpus at run time, so the tree keeps one copy).
+# The targets live in the clang sanitizer build of scripts/sanitize.sh (same directory, same
+# flags: after that script has run, nothing is rebuilt here).
 #   FUZZ_SECONDS  seconds per fuzzer (default 20)
-#   FUZZ_BUILD    build dir (default <repo>/build-fuzz)
+#   FUZZ_BUILD    build dir (default $SANITIZE_BUILD, else <repo>/build-asan)
 #   FUZZ_TARGETS  space-separated subset of: peer-at2 knet jma-csv cosmos-v2 eqsig-txt plain auto
 #                 batch-csv motion-csv trace-json derive-part-json edition-yaml ground-yaml motion-set-yaml
 #   CXX           clang++ to use (default clang++-14, else clang++)
 # Exits non-zero when a fuzzer finds a crash (the reproducer is kept under $FUZZ_BUILD/artifacts).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${FUZZ_BUILD:-$here/build-fuzz}"
+# shellcheck source=lib/sanitized-build.sh
+. "$here/scripts/lib/sanitized-build.sh"
+build="${FUZZ_BUILD:-${SANITIZE_BUILD:-$here/build-asan}}"
 seconds="${FUZZ_SECONDS:-20}"
 targets="${FUZZ_TARGETS:-peer-at2 knet jma-csv cosmos-v2 eqsig-txt plain auto batch-csv motion-csv trace-json derive-part-json edition-yaml ground-yaml motion-set-yaml}"
-cxx="${CXX:-$(command -v clang++-14 || command -v clang++ || true)}"
-[[ -n "$cxx" ]] || { echo "fuzz.sh: clang++ not found" >&2; exit 2; }
-
-# The oscillator kernel's vector paths are not what the fuzzers exercise: scalar only keeps the
-# instrumented build short (the bit-identical paths are tested by test_sdof in the other builds).
-san="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -DRUNSAFE_SCALAR_ONLY"
-cmake -S "$here" -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DCMAKE_CXX_FLAGS="$san" -DRUNSAFE_FUZZ=ON -DRUNSAFE_BUILD_TESTS=ON -DRUNSAFE_BUILD_BENCH=OFF \
-      -DRUNSAFE_INSTALL=OFF >/dev/null
+configure_sanitized "$build"
 fuzzers=()
 for t in $targets; do fuzzers+=("fuzz_${t//-/_}"); done
 cmake --build "$build" -j"${JOBS:-2}" --target "${fuzzers[@]}"

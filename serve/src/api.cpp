@@ -210,7 +210,8 @@ CheckInput parse_check(const std::string& body, const ApiLimits& limits, bool re
           {"checker", &TitleBlock::checker},   {"date", &TitleBlock::date},
           {"revision", &TitleBlock::revision}};
       for (const auto& [k, v] : t->items()) {
-        const auto* hit = std::find_if(std::begin(keys), std::end(keys), [&](const auto& p) { return k == p.first; });
+        const std::string& key = k;  // clang 14 cannot capture a structured binding in a lambda
+        const auto* hit = std::find_if(std::begin(keys), std::end(keys), [&](const auto& p) { return key == p.first; });
         if (hit == std::end(keys))
           throw f.usage(fmt::format("title: unknown key \"{}\" (expected project, structure_id, structure_name, "
                                     "engineer, checker, date, revision)", k));

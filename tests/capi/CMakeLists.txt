@@ -40,7 +40,12 @@ target_link_libraries(capi_example_c99 PRIVATE runsafe::c)
 configure_file(${example} ${CMAKE_CURRENT_BINARY_DIR}/embed_cxx17.cpp COPYONLY)
 add_executable(capi_example_cxx17 ${CMAKE_CURRENT_BINARY_DIR}/embed_cxx17.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cxx17_header.cpp)
 set_target_properties(capi_example_cxx17 PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-target_compile_options(capi_example_cxx17 PRIVATE -Wall -Wextra -Wpedantic -Werror -Wold-style-cast -Wzero-as-null-pointer-constant)
+target_compile_options(capi_example_cxx17 PRIVATE -Wall -Wextra -Wpedantic -Werror -Wold-style-cast)
+# GCC checks the header for a literal 0 used as a null pointer; clang also flags the example's
+# own NULL (its stddef.h expands it to __null), which is correct C and C++.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(capi_example_cxx17 PRIVATE -Wzero-as-null-pointer-constant)
+endif()
 target_link_libraries(capi_example_cxx17 PRIVATE runsafe::c)
 # Both builds must give a decided verdict (exit 0 pass, 1 fail) and print the same lines.
 add_test(NAME "capi: docs example as C99 and as C++17"

@@ -50,6 +50,14 @@ set_tests_properties(package.run.usage PROPERTIES WILL_FAIL TRUE)
 # The C API from the installed tree (capi/, docs/embedding.md): a C-only project with
 # find_package(runsafe COMPONENTS c) builds the docs example and runs it on the installed data.
 if(TARGET runsafe_c)
+  set(RUNSAFE_CONSUMER_C_LINK_FLAGS "${RUNSAFE_CONSUMER_FLAGS}")
+  set(RUNSAFE_CONSUMER_C_LIBS "")
+  if(RUNSAFE_SANITIZE AND CMAKE_C_COMPILER_ID MATCHES "Clang")
+    # as for the in-tree C programs (top-level CMakeLists.txt): UBSan's C++ part and libstdc++
+    # (in the flags, not only the libraries: CMake's own compiler check links with the flags)
+    string(APPEND RUNSAFE_CONSUMER_C_LINK_FLAGS " -fsanitize-link-c++-runtime -Wl,--no-as-needed -lstdc++")
+    set(RUNSAFE_CONSUMER_C_LIBS "-lstdc++")
+  endif()
   set(cbuild_c ${CMAKE_CURRENT_BINARY_DIR}/consumer-c-build)
   add_test(NAME package.c.configure
            COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer_c -B ${cbuild_c}
@@ -57,7 +65,8 @@ if(TARGET runsafe_c)
                    -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
                    -DRUNSAFE_C_EXAMPLE=${PROJECT_SOURCE_DIR}/docs/examples/embed.c
                    "-DCMAKE_C_FLAGS=${RUNSAFE_CONSUMER_FLAGS}"
-                   "-DCMAKE_EXE_LINKER_FLAGS=${RUNSAFE_CONSUMER_FLAGS}")
+                   "-DCMAKE_EXE_LINKER_FLAGS=${RUNSAFE_CONSUMER_C_LINK_FLAGS}"
+                   "-DCMAKE_C_STANDARD_LIBRARIES=${RUNSAFE_CONSUMER_C_LIBS}")
   add_test(NAME package.c.build COMMAND ${CMAKE_COMMAND} --build ${cbuild_c})
   # exit 0 (pass) or 1 (fail): a decided verdict on the installed editions and ground classes
   add_test(NAME package.c.run
