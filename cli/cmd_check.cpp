@@ -7,6 +7,7 @@
 #include "command_core.hpp"
 #include "commands.hpp"
 #include "engine_options.hpp"
+#include "motion_args.hpp"
 #include "runsafe/records.hpp"
 #include "runsafe/summary.hpp"
 #include "runsafe/units.hpp"
@@ -16,8 +17,8 @@ namespace {
 
 struct CheckArgs {
   EngineArgs engine;
-  std::string edition, ground, level, json, motion, motion_units, motion_format = "auto", teq, lang = "en";
-  double motion_dt = 0.0;
+  MotionArgs motions;
+  std::string edition, ground, level, json, teq, lang = "en";
   int precision = 4;
   bool quiet = false;
 };
@@ -30,12 +31,9 @@ int run(const CheckArgs& a) {
   r.ground_class = a.ground;
   r.level = a.level;
   r.teq_s = teq;
-  if (!a.motion.empty()) {
-    RecordOptions o;
-    o.format = a.motion_format;
-    if (!a.motion_units.empty()) o.unit = parse_accel_unit(a.motion_units);
-    if (a.motion_dt > 0.0) o.dt = a.motion_dt;
-    r.motion = read_record(a.motion, o);
+  const auto rule = a.motions.combination();
+  if (a.motions.given()) {
+    MotionArgs::apply(r, a.motions.read(), rule);
   } else if (a.ground.empty()) {
     throw Error("check: give --ground CLASS (e.g. G3) or --motion FILE");
   }
@@ -60,10 +58,7 @@ const Registrar reg("check", 20, [](CLI::App& app, int& exit_code) {
   c->add_option("--level", args->level, "Seismic level: L1 (default), L2-II");
   c->add_option("--teq", args->teq, "Equivalent natural period T_eq [s]")->required();
   c->add_option("--json", args->json, "Write the trace JSON to FILE ('-' = stdout)");
-  c->add_option("--motion", args->motion, "A ground-motion record instead of the class's design motions");
-  c->add_option("--motion-format", args->motion_format, "Record format of --motion (default auto)");
-  c->add_option("--motion-units", args->motion_units, "Units of a plain-text --motion (gal, g, m/s2)");
-  c->add_option("--motion-dt", args->motion_dt, "Time step of a one-column plain-text --motion [s]");
+  args->motions.add(c, true);
   c->add_option("--precision", args->precision, "Significant digits of displayed numbers (default 4; the "
                                                "JSON trace keeps full precision)")
       ->check(CLI::Range(1, 17));

@@ -1,6 +1,7 @@
 // runsafe compare: one structure through every edition, side by side.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 #include <set>
 #include <nlohmann/json.hpp>
@@ -8,6 +9,7 @@
 #include "command_core.hpp"
 #include "commands.hpp"
 #include "engine_options.hpp"
+#include "motion_args.hpp"
 #include "runsafe/summary.hpp"
 
 namespace runsafe::cli {
@@ -15,19 +17,39 @@ namespace {
 
 struct CompareArgs {
   EngineArgs engine;
+  MotionArgs motions;
   std::string ground, level, json, teq;
   int precision = 4;
 };
 
 int run(const CompareArgs& a) {
   const double teq = parse_period_option("--teq", a.teq);
+  const auto rule = a.motions.combination();
+  if (!a.motions.given() && a.ground.empty()) throw Error("compare: give --ground CLASS (e.g. G3) or --motion FILE");
+  const std::vector<Motion> motions = a.motions.read();
   Engine engine(a.engine.options());
-  const std::vector<Verdict> verdicts = compare_editions(engine, a.ground, a.level, teq);
+  const std::vector<Verdict> verdicts = compare_editions(engine, a.ground, a.level, teq, motions, rule);
   if (!a.json.empty()) write_text_file(a.json, traces_json_array(verdicts));
   if (a.json != "-") {
     const DisplayOptions d{a.precision, Language::en};
-    fmt::print("T_eq = {} s, ground class {}, level {}\n", teq, a.ground,
-               a.level.empty() ? engine.editions().default_level() : a.level);
+    if (motions.empty()) {
+      fmt::print("T_eq = {} s, ground class {}, level {}\n", teq, a.ground,
+                 a.level.empty() ? engine.editions().default_level() : a.level);
+    } else {
+      std::vector<std::string> names;
+      for (const auto& v : verdicts.front().trace.motions) names.push_back(v.label);
+      if (names.empty())
+        for (const auto& f : a.motions.files) names.push_back(std::filesystem::path(f).filename().string());
+      fmt::print("T_eq = {} s, {} {}{}{}{}\n", teq, motions.size() == 1 ? "site record" : "site records",
+                 fmt::join(names, ", "),
+                 motions.size() > 1 ? fmt::format(" (combined by {})", rule ? to_string(*rule) : "each edition's rule")
+                                    : std::string(),
+                 a.level.empty() ? ", level not given" : ", level " + a.level,
+                 a.ground.empty() ? "" : ", site ground class " + a.ground);
+      for (const auto& m : verdicts.front().trace.motions)
+        if (const std::string desc = motion_description(m, d); !desc.empty())
+          fmt::print("motion    {}: {}\n", m.label, desc);
+    }
     fmt::print("{:<28} {:>5} {:>10} {:>10} {:>5} {:>7}  {}\n", "edition", "index", "response", "limit", "unit",
                "util.", "verdict");
     std::set<std::string> vehicles, criteria, indices, kinds;
@@ -70,12 +92,13 @@ const Registrar reg("compare", 21, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<CompareArgs>();
   auto* c = app.add_subcommand("compare", "Run one structure through every edition side by side "
                                           "(exit 0, or 3 if any edition errs)");
-  c->add_option("--ground", args->ground, "Ground class (G0 ... G5)")->required();
+  c->add_option("--ground", args->ground, "Ground class (G0 ... G5); with --motion, the site's class (recorded)");
   c->add_option("--level", args->level, "Seismic level: L1 (default), L2-II");
   c->add_option("--teq", args->teq, "Equivalent natural period T_eq [s]")->required();
   c->add_option("--json", args->json, "Write a JSON list of the traces to FILE ('-' = stdout)");
   c->add_option("--precision", args->precision, "Significant digits of displayed numbers (default 4)")
       ->check(CLI::Range(1, 17));
+  args->motions.add(c, true);
   args->engine.add(c);
   c->callback([args, &exit_code] { exit_code = run(*args); });
 });

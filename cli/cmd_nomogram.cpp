@@ -3,12 +3,15 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "command_core.hpp"
 #include "commands.hpp"
 #include "engine_options.hpp"
+#include "motion_args.hpp"
+#include "runsafe/ground.hpp"
 #include "runsafe/nomogram.hpp"
 
 namespace runsafe::cli {
@@ -16,6 +19,7 @@ namespace {
 
 struct NomogramArgs {
   EngineArgs engine;
+  MotionArgs motions;
   std::vector<std::string> editions, classes;
   std::string level, mark, mark_label, svg, csv, index = "SI";
   double teq_min = 0.05, teq_max = 3.0, teq_step = 0.01;
@@ -41,9 +45,20 @@ int run(const NomogramArgs& a) {
     o.mark_teq = t;
     o.mark_value = v;
   }
+  // Site records: their own curve; the classes' design-motion curves only when asked for.
+  const auto rule = a.motions.combination();
+  const std::vector<Motion> motions = a.motions.read();
+  if (!motions.empty()) o.class_curves = !a.classes.empty();
   Engine engine(a.engine.options());
   const auto t0 = std::chrono::steady_clock::now();
-  const Nomogram n = build_nomogram(engine, o);
+  Nomogram n = build_nomogram(engine, o);
+  if (!motions.empty()) {
+    if (!o.class_curves) n.level = a.level.empty() ? std::string() : canonical_level_id(a.level);
+    std::vector<std::string> labels;
+    for (const auto& m : motions) labels.push_back(std::filesystem::path(m.provenance().source).filename().string());
+    add_site_curves(n, engine, o, motions, labels, rule);
+    if (o.mark_label.empty() && o.mark_teq) n.mark_label = "check point (site record)";
+  }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!a.svg.empty()) write_text_file(a.svg, nomogram_svg(n));
   if (!a.csv.empty()) write_text_file(a.csv, nomogram_csv(n));
@@ -79,6 +94,7 @@ const Registrar reg("nomogram", 60, [](CLI::App& app, int& exit_code) {
   c->add_option("--threads", args->threads, "Worker threads (default: all cores; results do not "
                                             "depend on it)");
   c->add_flag("--per-motion", args->per_motion, "Also draw each design motion's curve (thin, dotted)");
+  args->motions.add(c, true, "whose own response curve is drawn (the classes' curves then only with --ground)");
   c->add_flag("-q,--quiet", args->quiet, "No summary on stderr");
   args->engine.add(c);
   c->callback([args, &exit_code] { exit_code = run(*args); });

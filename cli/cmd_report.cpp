@@ -11,6 +11,7 @@
 #include "command_core.hpp"
 #include "commands.hpp"
 #include "engine_options.hpp"
+#include "motion_args.hpp"
 #include "runsafe/nomogram.hpp"
 #include "runsafe/records.hpp"
 #include "runsafe/report.hpp"
@@ -25,10 +26,10 @@ namespace {
 
 struct ReportArgs {
   EngineArgs engine;
-  std::string trace, html, md, motion, motion_units, motion_format = "auto", lang = "en", title_file;
+  MotionArgs motions;
+  std::string trace, html, md, lang = "en", title_file;
   std::vector<std::string> classes;
   TitleBlock title;
-  double motion_dt = 0.0;
   unsigned threads = 0;
   int precision = 4;
   bool no_figure = false, no_verify = false, quiet = false;
@@ -66,15 +67,6 @@ TitleBlock read_title_file(const std::string& file, TitleBlock given) {
   return given;
 }
 
-std::optional<Motion> read_motion_option(const ReportArgs& a) {
-  if (a.motion.empty()) return std::nullopt;
-  RecordOptions ro;
-  ro.format = a.motion_format;
-  if (!a.motion_units.empty()) ro.unit = parse_accel_unit(a.motion_units);
-  if (a.motion_dt > 0.0) ro.dt = a.motion_dt;
-  return read_record(a.motion, ro);
-}
-
 int run(const ReportArgs& a) {
   if (a.html.empty() && a.md.empty()) throw Error("report: give --html FILE and/or --md FILE");
   const Trace t = read_trace_file(a.trace);
@@ -89,8 +81,9 @@ int run(const ReportArgs& a) {
   setup.threads = a.threads;
   setup.no_figure = a.no_figure;
   setup.no_verify = a.no_verify;
-  setup.motion_given = !a.motion.empty();
-  add_replay_and_figure(engine, t, [&a] { return read_motion_option(a); }, setup, ctx);
+  setup.motion_given = a.motions.given();
+  add_replay_and_figure(engine, t, std::function<std::vector<Motion>()>([&a] { return a.motions.read(); }), setup,
+                        ctx);
   const bool self_consistent = trace_self_check(t).empty();
   const bool reproduced = ctx.verify && ctx.verify->reproduced && self_consistent;
   if (!a.html.empty()) write_text_file(a.html, report_html(t, ctx));
@@ -130,11 +123,9 @@ const Registrar reg("report", 70, [](CLI::App& app, int& exit_code) {
   c->add_option("--html", args->html, "Write the HTML report to FILE ('-' = stdout)");
   c->add_option("--md", args->md, "Write the Markdown report to FILE (the figure goes to FILE's stem "
                                   "+ .nomogram.svg)");
-  c->add_option("--ground", args->classes, "Ground classes drawn in the figure (default: all)")->delimiter(',');
-  c->add_option("--motion", args->motion, "The user ground motion of the trace (for the replay section)");
-  c->add_option("--motion-format", args->motion_format, "Record format of --motion (default auto)");
-  c->add_option("--motion-units", args->motion_units, "Units of a plain-text --motion (gal, g, m/s2)");
-  c->add_option("--motion-dt", args->motion_dt, "Time step of a one-column plain-text --motion [s]");
+  c->add_option("--ground", args->classes, "Ground classes drawn in the figure (default: all; for a trace of "
+                                           "site records none, only the records' own curve)")->delimiter(',');
+  args->motions.add(c, false, "of the trace (for the replay and the site record's own response curve)");
   c->add_option("--threads", args->threads, "Worker threads for the figure (default: all cores)");
   c->add_flag("--no-figure", args->no_figure, "Leave the nomogram out (faster)");
   c->add_flag("--no-verify", args->no_verify, "Leave the replay section out");

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "engine_options.hpp"
+#include "motion_args.hpp"
 #include "runsafe/records.hpp"
 #include "runsafe/report.hpp"
 #include "runsafe/summary.hpp"
@@ -36,23 +37,16 @@ namespace {
 
 struct VerifyArgs {
   EngineArgs engine;
-  std::string trace, motion, motion_units, motion_format = "auto", json;
-  double motion_dt = 0.0;
+  MotionArgs motions;
+  std::string trace, json;
   bool quiet = false, detail = false;
 };
 
 int run(const VerifyArgs& a) {
   const Trace recorded = read_trace_file(a.trace);
-  std::optional<Motion> motion;
-  if (!a.motion.empty()) {
-    RecordOptions o;
-    o.format = a.motion_format;
-    if (!a.motion_units.empty()) o.unit = parse_accel_unit(a.motion_units);
-    if (a.motion_dt > 0.0) o.dt = a.motion_dt;
-    motion = read_record(a.motion, o);
-  }
+  std::vector<Motion> motions = a.motions.read();
   Engine engine(a.engine.options());
-  const VerifyResult r = verify_trace(engine, recorded, std::move(motion));
+  const VerifyResult r = verify_trace(engine, recorded, std::move(motions));
   if (!a.json.empty()) write_text_file(a.json, to_json(r.replay));
   if (r.reproduced) {
     if (!a.quiet)
@@ -78,10 +72,7 @@ const Registrar reg("verify", 80, [](CLI::App& app, int& exit_code) {
       "verify", "Replay a trace with the data and plugins installed now: exit 0 reproduced (verdict, "
                 "values to the last bit and hashes match), 1 not reproduced (differences listed), 3 error");
   c->add_option("trace", args->trace, "Trace JSON written by `runsafe check --json`")->required();
-  c->add_option("--motion", args->motion, "The user ground motion the trace was computed with");
-  c->add_option("--motion-format", args->motion_format, "Record format of --motion (default auto)");
-  c->add_option("--motion-units", args->motion_units, "Units of a plain-text --motion (gal, g, m/s2)");
-  c->add_option("--motion-dt", args->motion_dt, "Time step of a one-column plain-text --motion [s]");
+  args->motions.add(c, false, "the trace was computed with");
   c->add_option("--json", args->json, "Write the replayed trace to FILE ('-' = stdout)");
   c->add_flag("--detail", args->detail, "Also show each numeric difference bit by bit (absolute "
                                         "difference, units in the last place, IEEE-754 bits)");

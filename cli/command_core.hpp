@@ -32,8 +32,14 @@ inline std::string verdict_summary_en(const Verdict& v, const DisplayOptions& d)
                      t.ground_status.empty() ? "" : fmt::format("; {} {} spectra: {}", t.request.ground_class,
                                                                 t.request.level, t.ground_status));
   if (t.request.user_motion)
-    o += fmt::format("structure T_eq = {} s, user motion {}{}{}\n", fmt::format("{}", t.request.teq_s),
-                     t.request.motion_source, t.request.level.empty() ? "" : ", level " + t.request.level,
+    o += fmt::format("structure T_eq = {} s, user motion{} {}{}{}\n", fmt::format("{}", t.request.teq_s),
+                     t.request.more_motions.empty() ? "" : "s",
+                     [&] {
+                       std::string names = t.request.motion_source;
+                       for (const auto& m : t.request.more_motions) names += ", " + m.source;
+                       return names;
+                     }(),
+                     t.request.level.empty() ? "" : ", level " + t.request.level,
                      t.request.ground_class.empty() ? "" : ", site ground class " + t.request.ground_class);
   else
     o += fmt::format("structure T_eq = {} s, ground class {}, level {}\n", fmt::format("{}", t.request.teq_s),
@@ -71,19 +77,85 @@ inline std::string verdict_summary_en(const Verdict& v, const DisplayOptions& d)
   return o;
 }
 
+/// Japanese name of a data status (the closed list of docs/authoring-editions.md).
+inline std::string data_status_ja(const std::string& s) {
+  if (s == "printed") return "印刷された基準";
+  if (s == "digitised") return "基準の図からデジタイズ";
+  if (s == "transcribed-unverified") return "第三者による転記（未照合）";
+  if (s == "reconstructed") return "runsafe による再構成";
+  if (s == "derived") return "runsafe による導出";
+  if (s == "fixture") return "試験用データ";
+  return s;
+}
+
+/// The verdict message of an undecided verdict in Japanese, rebuilt from the trace (the engine's
+/// English message when the case is not one of the scope / validity-range cases).
+inline std::string message_ja(const Trace& t) {
+  if (t.status != "not_applicable") return t.message;
+  const auto& lv = t.edition_levels;
+  if (!t.request.level.empty() && !lv.empty() && std::find(lv.begin(), lv.end(), t.request.level) == lv.end())
+    return fmt::format("地震動レベル {} は {} の適用範囲外（適用する地震動レベル: {}）", t.request.level, t.request.edition,
+                       fmt::join(lv, "、"));
+  for (const auto& s : t.steps)
+    if (s.id == "validity") {
+      double lo = 0, hi = 0;
+      for (const auto& q : s.inputs) {
+        if (q.name == "teq_min") lo = q.value;
+        if (q.name == "teq_max") hi = q.value;
+      }
+      if (hi > 0 && (t.request.teq_s < lo || t.request.teq_s > hi))
+        return fmt::format("等価固有周期 T_eq = {} s は {} の適用範囲 [{}, {}] s の外（限界値は外挿しない）",
+                           t.request.teq_s, t.request.edition, lo, hi);
+    }
+  return t.message;
+}
+
+/// A step warning in Japanese where runsafe knows the case (the PGA plausibility warning, rebuilt
+/// from the motion), else the English text marked as such.
+inline std::string warning_ja(const Trace& t, const std::string& w) {
+  for (const auto& m : t.motions)
+    if (w.rfind("PGA ", 0) == 0 && w.find(" of " + m.label + " is outside") != std::string::npos)
+      return fmt::format("{} の最大加速度 {} gal は設計照査として妥当な範囲（{:g}〜{:g} gal）の外：単位を確認すること"
+                         "（読み取り単位 {}、{}）",
+                         m.label, display_number(m.pga_gal, 4), kPlausiblePgaMinGal, kPlausiblePgaMaxGal,
+                         m.input_unit,
+                         m.unit_origin == "header"   ? "ファイルの記載"
+                         : m.unit_origin == "option" ? "利用者の指定"
+                                                     : "生成時");
+  if (w.rfind("the seismic level of a user motion is not known", 0) == 0)
+    return fmt::format("観測記録の地震動レベルが指定されていない（--level）。この版は {} の地震動にのみ適用する",
+                       fmt::join(t.edition_levels, "、"));
+  return "(英語) " + w;
+}
+
 /// The same summary in Japanese, in the standard's own terms (`runsafe check --lang ja`).
 inline std::string verdict_summary_ja(const Verdict& v, const DisplayOptions& d) {
   const Trace& t = v.trace;
+  const bool si = t.index != "PV";
   std::string o;
   o += fmt::format("走行安全性の照査  {} — {}\n", t.request.edition, t.edition_title);
-  if (t.request.user_motion)
-    o += fmt::format("等価固有周期      T_eq = {} s、サイト観測記録 {}\n", fmt::format("{}", t.request.teq_s),
-                     t.request.motion_source);
-  else
+  if (!t.edition_status.empty())
+    o += fmt::format("データの状態      {}: {}{}\n", si ? "限界SI" : "限界PV", data_status_ja(t.edition_status),
+                     t.ground_status.empty()
+                         ? ""
+                         : fmt::format("、地盤種別 {} {} の設計スペクトル: {}", t.request.ground_class, t.request.level,
+                                       data_status_ja(t.ground_status)));
+  if (t.request.user_motion) {
+    std::string names = t.request.motion_source;
+    for (const auto& m : t.request.more_motions) names += "、" + m.source;
+    o += fmt::format("等価固有周期      T_eq = {} s、サイト観測記録 {}{}{}\n", fmt::format("{}", t.request.teq_s), names,
+                     t.request.level.empty() ? "" : "、地震動レベル " + t.request.level,
+                     t.request.ground_class.empty() ? "" : "、サイトの地盤種別 " + t.request.ground_class);
+  } else {
     o += fmt::format("等価固有周期      T_eq = {} s、地盤種別 {}、地震動レベル {}\n",
                      fmt::format("{}", t.request.teq_s), t.request.ground_class, t.request.level);
+  }
+  for (const auto& s : t.steps)
+    for (const auto& w : s.warnings) o += fmt::format("  注意: {}\n", warning_ja(t, w));
+  for (const auto& m : t.motions)
+    if (const std::string desc = motion_description(m, d); !desc.empty())
+      o += fmt::format("{}  {}: {}\n", t.request.user_motion ? "観測記録" : "設計地震動", m.label, desc);
   if (v.status == VerdictStatus::pass || v.status == VerdictStatus::fail) {
-    const bool si = t.index == "SI";
     o += fmt::format("{}            {} {}（{}波の{}）\n", si ? "応答SI" : "応答PV",
                      display_number(v.response, d.precision), v.unit, t.motions.size(),
                      t.combination == "max" ? "最大" : "平均");
@@ -92,7 +164,9 @@ inline std::string verdict_summary_ja(const Verdict& v, const DisplayOptions& d)
                      display_number(v.margin, d.precision), v.unit);
   }
   o += fmt::format("照査結果          {}\n", verdict_headline(t, Language::ja));
-  if (!t.message.empty()) o += fmt::format("                  {}\n", verdict_comparison(t, d));
+  if (!t.message.empty())
+    o += fmt::format("                  {}\n", t.status == "pass" || t.status == "fail" ? verdict_comparison(t, d)
+                                                                                     : message_ja(t));
   o += fmt::format("トレース          {} 手順、{} データファイル、request sha256 {}\n", t.steps.size(),
                    t.data_files.size(), t.request_sha256.substr(0, 16));
   return o;
@@ -104,8 +178,11 @@ inline std::string verdict_summary(const Verdict& v, const DisplayOptions& d) {
 }
 
 /// `runsafe compare`: the structure through every edition of the catalog, in id order.
+/// With `motions`, the structure under that set of site records (combined by `rule`, else by each
+/// edition's rule) instead of the class's design motions.
 inline std::vector<Verdict> compare_editions(Engine& engine, const std::string& ground, const std::string& level,
-                                             double teq) {
+                                             double teq, const std::vector<Motion>& motions = {},
+                                             std::optional<Combination> rule = {}) {
   std::vector<Verdict> verdicts;
   for (const auto& id : engine.editions().ids()) {
     AssessmentRequest r;
@@ -113,6 +190,11 @@ inline std::vector<Verdict> compare_editions(Engine& engine, const std::string& 
     r.ground_class = ground;
     r.level = level;
     r.teq_s = teq;
+    if (!motions.empty()) {
+      r.motion = motions.front();
+      r.more_motions.assign(motions.begin() + 1, motions.end());
+      r.combination = rule;
+    }
     verdicts.push_back(engine.assess(r));
   }
   return verdicts;
@@ -169,15 +251,26 @@ struct ReportSetup {
 /// left to the caller). `motion` reads the trace's user motion, if any (inside the replay: a record
 /// that cannot be read is a "replay not possible" note, not an error).
 inline void add_replay_and_figure(Engine& engine, const Trace& t,
-                                  const std::function<std::optional<Motion>()>& motion, const ReportSetup& s,
+                                  const std::function<std::vector<Motion>()>& read_motions, const ReportSetup& s,
                                   ReportContext& ctx) {
+  // The user motions of the trace (for the replay and for the site record's own curve).
+  std::vector<Motion> motions;
+  std::string motion_error;
+  try {
+    if (read_motions) motions = read_motions();
+  } catch (const std::exception& e) {
+    motion_error = e.what();
+  }
+  const bool several = !t.request.more_motions.empty();
   // Replay first: what the page says on top depends on it.
   if (!s.no_verify) {
     try {
-      ctx.verify = verify_trace(engine, t, motion ? motion() : std::nullopt);
+      if (!motion_error.empty()) throw Error(motion_error);
+      ctx.verify = verify_trace(engine, t, motions);
     } catch (const std::exception& e) {
       ctx.verify_error = fmt::format("replay not possible: {}", e.what());
-      if (t.request.user_motion && !s.motion_given) ctx.verify_error += " (give the record with --motion)";
+      if (t.request.user_motion && !s.motion_given)
+        ctx.verify_error += several ? " (give every record of the set with --motion)" : " (give the record with --motion)";
     }
   } else {
     ctx.verify_error = "the report was made with --no-verify";
@@ -193,25 +286,79 @@ inline void add_replay_and_figure(Engine& engine, const Trace& t,
       o.level = t.request.level;
       o.ground_classes = s.classes;
       o.threads = s.threads;
+      // A site record's report draws the record's own curve, never the classes' curves as if they
+      // were the user's (those only when asked for with --ground).
+      const bool site = t.request.user_motion;
+      if (site) o.class_curves = !s.classes.empty();
       if ((t.status == "pass" || t.status == "fail") && self_consistent) {
         o.mark_teq = t.request.teq_s;
         o.mark_value = t.response;
-        o.mark_label = t.request.user_motion ? "this check (site record)"
-                                             : fmt::format("this check ({} {})", t.request.ground_class,
-                                                           t.request.level);
+        o.mark_label = site ? (several ? "this check (site records)" : "this check (site record)")
+                            : fmt::format("this check ({} {})", t.request.ground_class, t.request.level);
       } else {
         ctx.figure_notes.push_back(fmt::format("No check point: the verdict is {} ({}).", t.status,
                                                self_consistent ? t.message : trace_self_check(t)));
       }
-      const Nomogram n = build_nomogram(engine, o);
+      Nomogram n = build_nomogram(engine, o);
+      if (site) {
+        n.level = t.request.level;  // empty when the user stated none
+        // Only the trace's own records (matched by their samples hash) make its curve.
+        std::vector<Motion> own;
+        std::vector<std::string> labels;
+        std::vector<std::string> want{t.request.motion_samples_sha256};
+        for (const auto& m : t.request.more_motions) want.push_back(m.samples_sha256);
+        for (const auto& m : motions)
+          if (std::find(want.begin(), want.end(), motion_samples_sha256(m)) != want.end()) own.push_back(m);
+        if (!own.empty() && own.size() == want.size()) {
+          for (const auto& m : t.motions) labels.push_back(m.label);
+          if (labels.size() != own.size()) {
+            labels.clear();
+            for (const auto& m : own) labels.push_back(m.provenance().source);
+          }
+          // In the trace's order, so the labels match.
+          std::vector<Motion> ordered;
+          for (const auto& h : want)
+            for (const auto& m : own)
+              if (motion_samples_sha256(m) == h) {
+                ordered.push_back(m);
+                break;
+              }
+          std::optional<Combination> rule;
+          if (t.combination == "mean") rule = Combination::mean;
+          if (t.combination == "max") rule = Combination::max;
+          add_site_curves(n, engine, o, ordered, labels, rule);
+        } else {
+          ctx.figure_notes.push_back(several ? "No site-record curve: give every record of the set with --motion "
+                                               "to draw their response over T_eq."
+                                             : "No site-record curve: give the record with --motion to draw its "
+                                               "response over T_eq.");
+        }
+      }
       ctx.figure_svg = nomogram_svg(n);
       ctx.figure_notes.push_back(
-          "The curves are computed with the editions, plugins and design motions installed when the "
-          "report was made; the point is the trace's recorded response.");
+          site ? "The curves are computed with the editions and plugins installed when the report was made and "
+                 "the site record(s) given; the point is the trace's recorded response."
+               : "The curves are computed with the editions, plugins and design motions installed when the "
+                 "report was made; the point is the trace's recorded response.");
     } catch (const std::exception& e) {
       ctx.figure_notes.push_back(fmt::format("No figure: {}", e.what()));
     }
   }
+}
+
+/// The same with at most one user motion (the form `runsafe serve` uses).
+inline void add_replay_and_figure(Engine& engine, const Trace& t,
+                                  const std::function<std::optional<Motion>()>& motion, const ReportSetup& s,
+                                  ReportContext& ctx) {
+  add_replay_and_figure(
+      engine, t,
+      std::function<std::vector<Motion>()>([&motion]() {
+        std::vector<Motion> v;
+        if (motion)
+          if (auto m = motion()) v.push_back(std::move(*m));
+        return v;
+      }),
+      s, ctx);
 }
 
 }  // namespace runsafe::cli

@@ -71,6 +71,9 @@ inline std::string cli_hint(const std::string& message) {
   if (message.find("a motion is only given for traces of a user motion") != std::string::npos)
     return "leave out --motion";
   if (message.find("pass that motion to replay it") != std::string::npos) return "give the record with --motion FILE";
+  if (message.find("pass every one to replay it") != std::string::npos ||
+      message.find("are not the trace's set of") != std::string::npos)
+    return "give every record of the set, each with --motion FILE (in any order)";
   return {};
 }
 

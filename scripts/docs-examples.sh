@@ -43,6 +43,8 @@ ln -s "$exe" "$scratch/bin/runsafe"
 mkdir -p "$scratch/work/docs"
 cp -r "$here/provisions" "$scratch/work/provisions"
 cp -r "$here/docs/examples" "$scratch/work/docs/examples"
+mkdir -p "$scratch/work/data"
+cp -r "$here/data/records" "$scratch/work/data/records"
 
 # Runs one shown command line in the scratch directory; prints its output, normalised.
 run_one() {

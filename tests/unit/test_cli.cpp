@@ -196,3 +196,169 @@ TEST_CASE("check shows every motion it used: PGA, dt, duration, samples, unit an
                                                      Catch::Contains("read in gal (given by the user)"));
   CHECK(r.out.find("warning: PGA 3 gal of mps2.txt is outside the plausible range") != std::string::npos);
 }
+
+namespace {
+// The number after `"key": ` at the first occurrence of `key` in `json` (round-trip precision).
+double json_number(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\": ");
+  REQUIRE(at != std::string::npos);
+  return std::stod(json.substr(at + key.size() + 4));
+}
+// A two-column plain-text record (time s, acceleration gal) of a synthetic motion; read with
+// --motion-units gal.
+std::string fixture_record(const Fixture& fx, int k) {
+  const Motion m = test::synthetic_motion(120.0 + 40.0 * k, 0.7 + 0.3 * k);
+  std::string text;
+  const auto s = m.samples();
+  for (std::size_t i = 0; i < s.size(); ++i) text += fmt::format("{} {}\n", static_cast<double>(i) * m.dt(), s[i] * 100.0);
+  const auto file = fx.root / fmt::format("G3-L1-{}.csv", k);
+  test::write_file(file, text);
+  return file.string();
+}
+// The options of one record: the file and its unit.
+std::string mo(const std::string& file) { return fmt::format("--motion '{}' --motion-units gal", file); }
+}  // namespace
+
+TEST_CASE("check --motion is repeatable: a set of site records combined by max or --combine mean, traced and replayed",
+          "[cli][motions]") {
+  Fixture fx;
+  const std::string a = fixture_record(fx, 1), b = fixture_record(fx, 2);
+  auto check = [&](const std::string& motions, const std::string& json, bool merge = false) {
+    return test::run(fmt::format("{} check {} --teq 0.8 --level L1 --ground G3 {} --json '{}'", test::cli(),
+                                 fx.cli_data(), motions, (fx.root / json).string()),
+                     merge);
+  };
+  const auto ra = check(mo(a), "a.json");
+  const auto rb = check(mo(b), "b.json");
+  REQUIRE((ra.code == 0 || ra.code == 1));
+  REQUIRE((rb.code == 0 || rb.code == 1));
+  const double sa = json_number(test::read_file(fx.root / "a.json"), "response");
+  const double sb = json_number(test::read_file(fx.root / "b.json"), "response");
+  // A one-motion trace is what it was before sets existed (no new request fields).
+  CHECK(test::read_file(fx.root / "a.json").find("more_motions") == std::string::npos);
+
+  const auto rmax = check(mo(a) + " " + mo(b), "max.json");
+  INFO(rmax.out);
+  REQUIRE((rmax.code == 0 || rmax.code == 1));
+  const std::string tmax = test::read_file(fx.root / "max.json");
+  const double both[] = {sa, sb};
+  CHECK(json_number(tmax, "response") == combine(both, Combination::max));
+  CHECK(rmax.out.find("(max of 2 motions)") != std::string::npos);
+  CHECK(rmax.out.find("user motions G3-L1-1.csv, G3-L1-2.csv, level L1, site ground class G3") != std::string::npos);
+  // Every motion of the set is shown and traced with what it was.
+  CHECK(rmax.out.find("motion    G3-L1-1.csv: PGA ") != std::string::npos);
+  CHECK(rmax.out.find("motion    G3-L1-2.csv: PGA ") != std::string::npos);
+  CHECK(tmax.find("\"more_motions\"") != std::string::npos);
+  CHECK(tmax.find("\"ground_class\": \"G3\"") != std::string::npos);
+  CHECK(tmax.find("\"level\": \"L1\"") != std::string::npos);
+
+  const auto rmean = check(mo(a) + " " + mo(b) + " --combine mean", "mean.json");
+  REQUIRE((rmean.code == 0 || rmean.code == 1));
+  const std::string tmean = test::read_file(fx.root / "mean.json");
+  CHECK(json_number(tmean, "response") == combine(both, Combination::mean));
+  CHECK(tmean.find("\"combination\": \"mean\"") != std::string::npos);
+  CHECK(rmean.out.find("(mean of 2 motions)") != std::string::npos);
+
+  // verify and report replay the set, whatever order the records are given in.
+  auto r = test::run(fmt::format("{} verify '{}' {} {} {}", test::cli(),
+                                 (fx.root / "mean.json").string(), fx.cli_data(), mo(b), mo(a)));
+  INFO(r.out);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::StartsWith("reproduced: "));
+  r = test::run(fmt::format("{} verify '{}' {} {}", test::cli(), (fx.root / "mean.json").string(),
+                            fx.cli_data(), mo(a)));
+  CHECK(r.code == 3);
+  CHECK(r.out.find("no given motion has the samples of G3-L1-2.csv") != std::string::npos);
+  r = test::run(fmt::format("{} report '{}' {} {} {} --html '{}' --no-figure", test::cli(),
+                            (fx.root / "mean.json").string(), fx.cli_data(), mo(a), mo(b), (fx.root / "mean.html").string()));
+  CHECK(r.code == 0);
+  CHECK(r.out.find("replay reproduced") != std::string::npos);
+  // --combine is for a set of site records only.
+  r = test::run(fmt::format("{} check {} --teq 0.8 --ground G3 --combine mean", test::cli(), fx.cli_data()));
+  CHECK(r.code == 3);
+  CHECK(r.out.find("the design motions of a ground class are combined by the edition's rule") != std::string::npos);
+}
+
+TEST_CASE("compare and nomogram take --motion: the site records' own response, not the classes'", "[cli][motions]") {
+  Fixture fx;
+  const std::string a = fixture_record(fx, 1), b = fixture_record(fx, 3);
+  auto r = test::run(fmt::format("{} compare {} --teq 0.8 {} {}", test::cli(), fx.cli_data(), mo(a), mo(b)),
+                     false);
+  INFO(r.out);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::StartsWith("T_eq = 0.8 s, site records G3-L1-1.csv, G3-L1-3.csv (combined by each "
+                                      "edition's rule), level not given"));
+  CHECK(r.out.find("rtri-2006-si-envelope") != std::string::npos);
+  // The nomogram's site curve at T_eq 0.8 is the check's response there, to the last bit.
+  const auto one = test::run(fmt::format("{} check {} --teq 0.8 {} --json '{}'", test::cli(), fx.cli_data(),
+                                         mo(a), (fx.root / "one.json").string()));
+  REQUIRE((one.code == 0 || one.code == 1));
+  const double si = json_number(test::read_file(fx.root / "one.json"), "response");
+  r = test::run(fmt::format("{} nomogram {} --editions rtri-2006-si-envelope {} --teq-min 0.5 --teq-max 1.0 "
+                            "--teq-step 0.1 --csv '{}' --svg '{}' -q",
+                            test::cli(), fx.cli_data(), mo(a), (fx.root / "n.csv").string(), (fx.root / "n.svg").string()));
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  const std::string csv = test::read_file(fx.root / "n.csv");
+  CHECK(csv.find(fmt::format("SI,rtri-2006-si-envelope,site,,max,0.8,{},cm/s\n", si)) != std::string::npos);
+  CHECK(csv.find(",G1,") == std::string::npos);  // no class curve drawn as if it were the user's
+  CHECK(csv.find(",G3,") == std::string::npos);
+  const std::string svg = test::read_file(fx.root / "n.svg");
+  CHECK(svg.find("site record G3-L1-1.csv") != std::string::npos);
+  CHECK(svg.find("design motions;") == std::string::npos);
+}
+
+TEST_CASE("the report of a site record draws the record's own curve over T_eq and names it a site record",
+          "[cli][motions]") {
+  Fixture fx;
+  const std::string a = fixture_record(fx, 2);
+  auto r = test::run(fmt::format("{} check {} --teq 0.8 --level L1 {} --json '{}'", test::cli(),
+                                 fx.cli_data(), mo(a), (fx.root / "t.json").string()));
+  REQUIRE((r.code == 0 || r.code == 1));
+  r = test::run(fmt::format("{} report '{}' {} {} --html '{}' --threads 1", test::cli(),
+                            (fx.root / "t.json").string(), fx.cli_data(), mo(a), (fx.root / "r.html").string()));
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  const std::string html = test::read_file(fx.root / "r.html");
+  CHECK(html.find("site record G3-L1-2.csv") != std::string::npos);      // the record's own curve
+  CHECK(html.find("this check (site record)") != std::string::npos);
+  CHECK(html.find("G1 L1: max of") == std::string::npos);                // no class curve
+  CHECK(html.find("G3 L1: max of") == std::string::npos);
+  CHECK(html.find("Site records") != std::string::npos);
+  CHECK(html.find("Design motions") == std::string::npos);
+  CHECK(html.find("Combination of design motions") == std::string::npos);
+}
+
+TEST_CASE("lang ja: the indicative reasons and the verdict summary in the standard's terms", "[cli][ja]") {
+  Fixture fx;
+  auto r = test::run(fmt::format("{} check {} --ground G3 --level L1 --teq 0.8 --lang ja", test::cli(), fx.cli_data()),
+                     false);
+  INFO(r.out);
+  REQUIRE((r.code == 0 || r.code == 1));
+  const std::string verdict = line_starting(r.out, "照査結果");
+  CHECK_THAT(verdict, Catch::Contains("参考値"));
+  CHECK_THAT(verdict, Catch::Contains("限界SIは runsafe が導出した値で、印刷された基準の値ではない"));
+  CHECK_THAT(verdict, Catch::Contains("地盤種別 G3 の L1 設計スペクトルは試験用データ"));
+  CHECK(verdict.find("derived") == std::string::npos);
+  CHECK(verdict.find("test data") == std::string::npos);
+  CHECK(r.out.find("等価固有周期") != std::string::npos);
+  CHECK(r.out.find("応答SI") != std::string::npos);
+  CHECK(r.out.find("限界SI") != std::string::npos);
+  CHECK(r.out.find("走行安全性の照査") != std::string::npos);
+  CHECK(r.out.find("データの状態      限界SI: runsafe による導出") != std::string::npos);
+  // Not applicable: the reason in Japanese too.
+  r = test::run(fmt::format("{} check {} --ground G3 --level L2-II --teq 0.8 --lang ja", test::cli(), fx.cli_data()),
+                false);
+  CHECK(r.code == 2);
+  CHECK(r.out.find("地震動レベル L2-II は rtri-2006-si-envelope の適用範囲外") != std::string::npos);
+  CHECK(r.out.find("outside the scope") == std::string::npos);
+  // The report in Japanese carries the same words on its badge.
+  r = test::run(fmt::format("{} check {} --ground G3 --level L1 --teq 0.8 --json '{}' -q", test::cli(), fx.cli_data(),
+                            (fx.root / "t.json").string()));
+  r = test::run(fmt::format("{} report '{}' {} --lang ja --no-figure --html '{}'", test::cli(),
+                            (fx.root / "t.json").string(), fx.cli_data(), (fx.root / "r.html").string()));
+  REQUIRE(r.code == 0);
+  const std::string html = test::read_file(fx.root / "r.html");
+  CHECK(html.find("限界SIは runsafe が導出した値") != std::string::npos);
+  CHECK(html.find("limit derived by runsafe") == std::string::npos);
+}

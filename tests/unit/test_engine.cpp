@@ -705,3 +705,59 @@ TEST_CASE("a user motion keeps the ground class and level given with it; the lev
   CHECK(l2.status == VerdictStatus::not_applicable);
   CHECK_THAT(l2.message, Catch::Contains("level L2-II is outside the scope"));
 }
+
+TEST_CASE("a set of user motions: every motion assessed and traced, combined by the chosen rule, replayed") {
+  Engine engine(options());
+  const Motion a = demo_motion();
+  std::vector<double> s(a.samples().begin(), a.samples().end());
+  for (auto& x : s) x *= 0.7;
+  Provenance p = a.provenance();
+  p.source = "weaker.csv";
+  const Motion b(s, a.dt(), AccelUnit::mps2, 0.0, p);
+  AssessmentRequest one;
+  one.edition = "fixture-si-envelope";
+  one.teq_s = 0.8;
+  one.level = "L1";
+  one.motion = b;
+  const double rb = engine.assess(one).response;
+  one.motion = a;
+  const Verdict va = engine.assess(one);
+  const double ra = va.response;
+  REQUIRE(ra != rb);
+  AssessmentRequest set = one;
+  set.more_motions = {b};
+  const Verdict vmax = engine.assess(set);
+  REQUIRE((vmax.status == VerdictStatus::pass || vmax.status == VerdictStatus::fail));
+  const double both[] = {ra, rb};
+  CHECK(vmax.response == combine(both, Combination::max));
+  CHECK(vmax.trace.motions.size() == 2);
+  CHECK(vmax.trace.motions.at(1).label == "weaker.csv");
+  CHECK(vmax.trace.motions.at(1).samples == b.size());
+  CHECK(vmax.trace.motions.at(1).pga_gal == b.pga() * 100.0);
+  CHECK(vmax.trace.request.more_motions.size() == 1);
+  CHECK(vmax.trace.request.combination.empty());  // the edition's rule: not written
+  set.combination = Combination::mean;
+  const Verdict vmean = engine.assess(set);
+  CHECK(vmean.response == combine(both, Combination::mean));
+  CHECK(vmean.trace.combination == "mean");
+  CHECK(vmean.trace.request.combination == "mean");
+  // The JSON round-trips and replays with the motions in any order; a missing one is named.
+  const Trace back = trace_from_json(to_json(vmean.trace));
+  CHECK(to_json(back) == to_json(vmean.trace));
+  CHECK(to_json(engine.assess(request_from_trace(back, std::vector<Motion>{b, a})).trace) == to_json(vmean.trace));
+  CHECK_THROWS_WITH(request_from_trace(back, std::vector<Motion>{a}), Catch::Contains("weaker.csv"));
+  CHECK_THROWS_WITH(request_from_trace(back, a), Catch::Contains("pass every one"));
+  // A one-motion trace is unchanged by sets: no new fields.
+  CHECK(to_json(va.trace).find("more_motions") == std::string::npos);
+  CHECK(to_json(va.trace).find("\"combination\": \"max\"") != std::string::npos);  // edition block only
+  // A rule is only chosen for user motions.
+  AssessmentRequest cls;
+  cls.edition = "fixture-si-envelope";
+  cls.ground_class = "GT";
+  cls.level = "L1";
+  cls.teq_s = 0.8;
+  cls.combination = Combination::mean;
+  const Verdict e = engine.assess(cls);
+  CHECK(e.status == VerdictStatus::error);
+  CHECK_THAT(e.message, Catch::Contains("only chosen for a set of user motions"));
+}

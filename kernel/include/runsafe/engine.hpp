@@ -39,6 +39,13 @@ struct AssessmentRequest {
   std::string level;         ///< empty: the default level ("L1")
   double teq_s = 0.0;        ///< equivalent natural period T_eq [s]
   std::optional<Motion> motion;  ///< a user ground motion instead of the class's design motions
+  /// Further user motions of a site set (only with `motion`): every motion of the set is assessed
+  /// and their responses are combined by `combination`, the rule the engine uses for a ground
+  /// class's design motions.
+  std::vector<Motion> more_motions;
+  /// How a set of user motions is combined; empty: the edition's rule. Only with a user motion
+  /// (the design motions of a ground class are always combined by the edition's rule).
+  std::optional<Combination> combination;
 };
 
 /// Verdict status.
@@ -120,6 +127,10 @@ class Engine {
 /// `motion` whose samples hash matches the trace's, or a class-based trace is replayed as is.
 /// Throws Error if the trace needs a motion and none (or a different one) is given.
 AssessmentRequest request_from_trace(const Trace& trace, std::optional<Motion> motion = {});
+/// The same for a trace of a set of user motions: `motions` must hold every motion of the set (in
+/// any order; each is matched to the trace's by its samples SHA-256), no other. Throws Error
+/// naming the motions that are missing or not the trace's.
+AssessmentRequest request_from_trace(const Trace& trace, std::vector<Motion> motions);
 /// SHA-256 of a motion's samples (IEEE-754 little-endian bytes) and dt, as recorded in traces.
 std::string motion_samples_sha256(const Motion& motion);
 

@@ -68,6 +68,9 @@ struct NomogramResponse {
   std::vector<double> teq;
   std::vector<double> combined;          ///< combined[i] at teq[i]
   std::vector<std::vector<double>> per_motion;
+  /// True for the curve of site records (user motions, add_site_curves()): drawn and named as
+  /// "site record", never as a ground class's design motions; ground_class is then empty.
+  bool site_records = false;
 };
 
 /// Options of build_nomogram().
@@ -81,6 +84,8 @@ struct NomogramOptions {
   std::optional<double> mark_teq, mark_value;  ///< a marked check point (both or none)
   std::string mark_label;             ///< legend text of the mark (default "check point")
   bool per_motion_curves = false;     ///< also draw each design motion's curve (thin)
+  /// False: no ground class's curve at all (a nomogram of site records only, add_site_curves()).
+  bool class_curves = true;
 };
 
 /// A complete nomogram.
@@ -101,6 +106,14 @@ struct Nomogram {
 /// note. Throws Error if an explicitly named edition is unknown, if no edition of the index
 /// remains, or if no ground class has motions and no limit line exists.
 Nomogram build_nomogram(Engine& engine, const NomogramOptions& options);
+
+/// Adds the response curve of a set of site records (user motions) over the nomogram's T_eq grid:
+/// for each drawn edition's response definition, every motion's response (compute_motion_responses,
+/// the engine's computation) combined by `rule` (empty: the edition's rule) through
+/// combine_responses(). A point at T_eq therefore equals the response `runsafe check --motion ...`
+/// reports there. `labels` name the motions (file names). Throws Error on an empty set.
+void add_site_curves(Nomogram& n, Engine& engine, const NomogramOptions& options, std::span<const Motion> motions,
+                     const std::vector<std::string>& labels, std::optional<Combination> rule = {});
 
 /// The nomogram as a self-contained SVG document (no scripts, no external references), sized
 /// for A4 (width 1000 user units; fonts ≥ 13 px).

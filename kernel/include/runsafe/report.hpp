@@ -60,6 +60,9 @@ struct VerifyResult {
 /// with a user motion needs that motion (its samples hash must match). Throws Error when the
 /// trace cannot be replayed at all (user motion missing or different).
 VerifyResult verify_trace(Engine& engine, const Trace& recorded, std::optional<Motion> motion = {});
+/// The same for a trace of a set of user motions: `motions` holds every motion of the set, in any
+/// order (request_from_trace matches them by samples SHA-256).
+VerifyResult verify_trace(Engine& engine, const Trace& recorded, std::vector<Motion> motions);
 
 /// The title block of a report (every field optional; an empty one prints as "not given").
 struct TitleBlock {

@@ -36,6 +36,9 @@ std::string verdict_word(const std::string& status, Language lang = Language::en
 /// The verdict in one line: "FAIL", or "FAIL — indicative: limit derived by runsafe, not the
 /// printed standard; G3 L1 design spectrum ..." when the trace is indicative.
 std::string verdict_headline(const Trace& trace, Language lang = Language::en);
+/// One of the trace's indicative reasons in `lang`: in Japanese, the standard's terms (限界SI,
+/// 地盤種別, 設計スペクトル) for the engine's reasons; a reason it does not know stays as written.
+std::string indicative_reason(const Trace& trace, const std::string& reason, Language lang);
 /// The comparison at display precision: "SI = 113.1 cm/s > SI_L = 87.07 cm/s"; for a verdict that
 /// is not decided, the trace's message.
 std::string verdict_comparison(const Trace& trace, const DisplayOptions& o = {});

@@ -31,6 +31,16 @@ struct TraceStep {
   bool operator==(const TraceStep&) const = default;
 };
 
+/// One further user motion of a site set (the first one is in TraceRequest's motion_* fields).
+struct TraceUserMotion {
+  std::string source;          ///< provenance source (file name)
+  std::string file_sha256;     ///< SHA-256 of its source file (if any)
+  std::string samples_sha256;  ///< SHA-256 of the samples (IEEE-754 LE bytes) and dt
+  double dt = 0.0;
+  std::size_t samples = 0;
+  bool operator==(const TraceUserMotion&) const = default;
+};
+
 /// What was asked (enough to replay).
 struct TraceRequest {
   std::string edition;        ///< resolved edition id
@@ -43,6 +53,12 @@ struct TraceRequest {
   std::string motion_samples_sha256;  ///< user motion: SHA-256 of the samples (IEEE-754 LE bytes)
   double motion_dt = 0.0;
   std::size_t motion_samples = 0;
+  /// User motion set: the second and further motions (JSON "more_motions", written only when
+  /// there are any, so a one-motion trace is unchanged).
+  std::vector<TraceUserMotion> more_motions;
+  /// User motions: the combination rule asked for when it is not the edition's (JSON
+  /// "combination", written only then); empty: the edition's rule.
+  std::string combination;
   bool operator==(const TraceRequest&) const = default;
 };
 

@@ -57,6 +57,19 @@ std::string bits_key(double v) {
   return std::to_string(u);
 }
 
+Combination parse_combination(const std::string& s) {
+  if (s == "max") return Combination::max;
+  if (s == "mean") return Combination::mean;
+  throw Error(join({"combination: expected max or mean, got \"", s, "\""}));
+}
+
+// The user motions of a request by name: "kob.ns", or "a.csv, b.csv" for a set.
+std::string user_motion_names(const TraceRequest& tr) {
+  std::string s = tr.motion_source;
+  for (const auto& m : tr.more_motions) s += ", " + m.source;
+  return s;
+}
+
 ProvisionSiDefinition to_plugin(const SiDefinition& d) {
   ProvisionSiDefinition p;
   p.spectrum = spectrum_kind_name(d.spectrum);
@@ -120,6 +133,7 @@ struct Engine::Assessment {
   std::vector<std::string> labels;
   std::vector<std::pair<std::string, std::string>> files;  // per motion: file name, SHA-256
   std::string class_key;                       // "class|level" (empty for a user motion)
+  Combination rule = Combination::max;         // how the motions are combined (request step)
   std::vector<std::string> motion_warnings;    // e.g. a user motion short for the index's band
   std::vector<double> values;                  // response step: per motion, in `unit`
   TraceStep response;                          // response step (its outputs feed the combination)
@@ -301,6 +315,9 @@ TraceStep Engine::request_step(Assessment& a) {
     tr.motion_samples_sha256 = motion_samples_sha256(m);
     tr.motion_dt = m.dt();
     tr.motion_samples = m.size();
+    for (const Motion& x : req.more_motions)
+      tr.more_motions.push_back({base_name(x.provenance().source), x.provenance().sha256, motion_samples_sha256(x),
+                                 x.dt(), x.size()});
     // What the caller said of the site is kept: the level decides the edition's scope, the
     // ground class is recorded for the reader (the motion replaces the class's design motions).
     tr.ground_class = req.ground_class;
@@ -311,6 +328,12 @@ TraceStep Engine::request_step(Assessment& a) {
   }
   if (tr.edition.empty())
     throw Error("no edition given and no default edition (provisions/defaults.yaml)");
+  if (!tr.user_motion && !req.more_motions.empty())
+    throw Error("further user motions were given without a first one (AssessmentRequest::motion)");
+  if (!tr.user_motion && req.combination)
+    throw Error(join({"a combination rule (", to_string(*req.combination),
+                      ") is only chosen for a set of user motions; the design motions of a ground class are "
+                      "combined by the edition's rule"}));
 
   const Edition& e = editions_.at(tr.edition);
   a.edition = &e;
@@ -318,7 +341,11 @@ TraceStep Engine::request_step(Assessment& a) {
   a.verdict.index = def.index;
   trace.edition_title = e.title;
   trace.edition_sha256 = e.file_sha256;
-  trace.combination = to_string(e.combination);
+  // A set of user motions may be combined by another rule than the edition's; the request records
+  // it only then, so a trace with the edition's rule reads as before.
+  a.rule = req.combination.value_or(e.combination);
+  if (tr.user_motion && a.rule != e.combination) tr.combination = to_string(a.rule);
+  trace.combination = to_string(a.rule);
   trace.si_definition = def.trace_si_definition();
   trace.data_files.push_back({"edition", base_name(e.file.string()), e.file_sha256});
   // defaults.yaml only chose the edition; the trace records the resolved id, so a replay with
@@ -339,12 +366,16 @@ TraceStep Engine::request_step(Assessment& a) {
                   plugin.builtin() ? plugin.source() : base_name(plugin.source()), plugin.file_sha256()};
 
   return {"request", a.clause("request"),
-          tr.user_motion ? join({"Edition ", e.id, "; user ground motion ", tr.motion_source,
+          tr.user_motion ? join({"Edition ", e.id,
+                                 tr.more_motions.empty() ? "; user ground motion " : "; user ground motions ",
+                                 user_motion_names(tr),
                                  tr.level.empty() ? "" : join({" at level ", tr.level}),
                                  tr.ground_class.empty()
                                      ? ""
                                      : join({"; site ground class ", tr.ground_class,
-                                             " (recorded; the user motion replaces its design motions)"})})
+                                             tr.more_motions.empty()
+                                                 ? " (recorded; the user motion replaces its design motions)"
+                                                 : " (recorded; the user motions replace its design motions)"})})
                          : join({"Edition ", e.id, "; ground class ", tr.ground_class, ", level ", tr.level}),
           {{"T_eq", tr.teq_s, "s"}, {"structure_damping", def.structure_damping, "1"}},
           {},
@@ -407,13 +438,30 @@ TraceStep Engine::limit_step(Assessment& a) {
 void Engine::load_motions(Assessment& a) {
   const TraceRequest& tr = a.trace.request;
   if (tr.user_motion) {
-    a.motion_warnings = engine_detail::check_user_motion(
-        *a.request.motion, tr.motion_source.empty() ? "user motion" : tr.motion_source, tr.teq_s,
-        a.definition().band_end_s());
-    a.motions.push_back(&*a.request.motion);
-    a.labels.push_back(tr.motion_source.empty() ? "user motion" : tr.motion_source);
-    a.files.emplace_back(tr.motion_source, tr.motion_samples_sha256);
-    a.trace.data_files.push_back({"user-motion", tr.motion_source, tr.motion_file_sha256});
+    // The motions of the set in the order given; each is checked like a single one, and the
+    // warnings of a set name the motion they are about.
+    std::vector<const Motion*> ms{&*a.request.motion};
+    std::vector<TraceUserMotion> us{{tr.motion_source, tr.motion_file_sha256, tr.motion_samples_sha256,
+                                     tr.motion_dt, tr.motion_samples}};
+    for (std::size_t i = 0; i < a.request.more_motions.size(); ++i) {
+      ms.push_back(&a.request.more_motions[i]);
+      us.push_back(tr.more_motions.at(i));
+    }
+    const bool set = ms.size() > 1;
+    for (std::size_t i = 0; i < ms.size(); ++i) {
+      std::string label = us[i].source.empty() ? "user motion" : us[i].source;
+      // Two records of the same file name (from two folders) must stay apart in the trace.
+      if (std::count(a.labels.begin(), a.labels.end(), label) ||
+          std::count_if(us.begin(), us.begin() + static_cast<std::ptrdiff_t>(i),
+                        [&](const TraceUserMotion& u) { return u.source == us[i].source; }))
+        label += join({" #", std::to_string(i + 1)});
+      for (auto& w : engine_detail::check_user_motion(*ms[i], label, tr.teq_s, a.definition().band_end_s()))
+        a.motion_warnings.push_back(set ? join({label, ": ", w}) : w);
+      a.motions.push_back(ms[i]);
+      a.labels.push_back(label);
+      a.files.emplace_back(us[i].source, us[i].samples_sha256);
+      a.trace.data_files.push_back({"user-motion", us[i].source, us[i].file_sha256});
+    }
     return;
   }
   if (!ground_) throw Error(join({"no ground classes available: ", ground_error_}));
@@ -489,7 +537,7 @@ TraceStep Engine::response_step(Assessment& a) {
 
 // Combination of the motions' responses by the edition's rule.
 TraceStep Engine::combination_step(Assessment& a) {
-  const Combination rule = a.edition->combination;
+  const Combination rule = a.rule;
   a.combined = combine(a.values, rule);
   return {"combination", a.clause("combination"),
           join({"The ", std::to_string(a.values.size()), " motion responses combined by ", to_string(rule)}),
@@ -531,8 +579,69 @@ AssessmentRequest request_from_trace(const Trace& t, std::optional<Motion> motio
       throw Error("the given motion's samples differ from the trace's (samples SHA-256 mismatch)");
     r.motion = std::move(motion);
   }
+  if (!t.request.more_motions.empty())
+    throw Error(join({"the trace used a set of ", std::to_string(t.request.more_motions.size() + 1),
+                      " user motions (", user_motion_names(t.request), "); pass every one to replay it"}));
   r.ground_class = t.request.ground_class;
   r.level = t.request.level;
+  if (!t.request.combination.empty()) r.combination = parse_combination(t.request.combination);
+  return r;
+}
+
+AssessmentRequest request_from_trace(const Trace& t, std::vector<Motion> motions) {
+  if (!t.request.user_motion) {
+    if (!motions.empty())
+      throw Error("a motion is only given for traces of a user motion; this trace used the design motions of "
+                  "its ground class");
+    return request_from_trace(t, std::optional<Motion>{});
+  }
+  std::vector<TraceUserMotion> want{{t.request.motion_source, t.request.motion_file_sha256,
+                                     t.request.motion_samples_sha256, t.request.motion_dt, t.request.motion_samples}};
+  want.insert(want.end(), t.request.more_motions.begin(), t.request.more_motions.end());
+  if (motions.empty())
+    throw Error(join({"the trace used ", want.size() == 1 ? "a user motion (" : "a set of user motions (",
+                      user_motion_names(t.request), "); pass ", want.size() == 1 ? "that motion" : "every one",
+                      " to replay it"}));
+  // Match by samples hash, whatever order the motions were given in.
+  std::vector<std::string> hashes;
+  for (const auto& m : motions) hashes.push_back(motion_samples_sha256(m));
+  std::vector<bool> used(motions.size(), false);
+  std::vector<Motion> ordered;
+  std::vector<std::string> missing;
+  for (const auto& w : want) {
+    std::size_t k = 0;
+    while (k < motions.size() && (used[k] || hashes[k] != w.samples_sha256)) ++k;
+    if (k == motions.size()) {
+      missing.push_back(w.source);
+      continue;
+    }
+    used[k] = true;
+    ordered.push_back(motions[k]);
+  }
+  std::vector<std::string> extra;
+  for (std::size_t k = 0; k < motions.size(); ++k)
+    if (!used[k]) extra.push_back(base_name(motions[k].provenance().source));
+  if (!missing.empty() || !extra.empty()) {
+    std::string why;
+    auto list = [](const std::vector<std::string>& v) {
+      std::string o;
+      for (const auto& x : v) o += (o.empty() ? "" : ", ") + (x.empty() ? std::string("(unnamed)") : x);
+      return o;
+    };
+    if (want.size() == 1 && motions.size() == 1)
+      throw Error("the given motion's samples differ from the trace's (samples SHA-256 mismatch)");
+    if (!missing.empty()) why += join({"no given motion has the samples of ", list(missing)});
+    if (!extra.empty()) why += join({why.empty() ? "" : "; ", "not motions of the trace (samples SHA-256 differ): ", list(extra)});
+    throw Error(join({"the given motions are not the trace's set of ", std::to_string(want.size()), ": ", why}));
+  }
+  AssessmentRequest r;
+  r.edition = t.request.edition;
+  r.teq_s = t.request.teq_s;
+  r.motion = std::move(ordered.front());
+  for (std::size_t i = 1; i < ordered.size(); ++i) r.more_motions.push_back(std::move(ordered[i]));
+  r.ground_class = t.request.ground_class;
+  r.level = t.request.level;
+  if (!t.request.combination.empty()) r.combination = parse_combination(t.request.combination);
   return r;
 }
 

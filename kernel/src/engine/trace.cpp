@@ -31,6 +31,19 @@ OJ request_obj(const TraceRequest& r) {
                      {"samples_sha256", r.motion_samples_sha256},
                      {"dt_s", number(r.motion_dt)},
                      {"samples", r.motion_samples}};
+    // Only for a set of motions / a rule that is not the edition's: a one-motion trace (and its
+    // request hash) stays what it was before sets existed.
+    if (!r.more_motions.empty()) {
+      OJ more = OJ::array();
+      for (const auto& m : r.more_motions)
+        more.push_back(OJ{{"source", m.source},
+                          {"file_sha256", m.file_sha256},
+                          {"samples_sha256", m.samples_sha256},
+                          {"dt_s", number(m.dt)},
+                          {"samples", m.samples}});
+      j["more_motions"] = more;
+    }
+    if (!r.combination.empty()) j["combination"] = r.combination;
   }
   return j;
 }
@@ -64,6 +77,15 @@ std::vector<std::string> strings(const nlohmann::json& a, const std::string& whe
     out.push_back(s.get<std::string>());
   }
   return out;
+}
+
+// A whole number of samples, range-checked before the cast (a huge or negative double would be
+// undefined behaviour).
+std::size_t sample_count(const nlohmann::json& m, const std::string& where) {
+  const double samples = num(m, "samples", where);
+  if (!(samples >= 0.0 && samples <= 1e15 && samples == std::floor(samples)))
+    throw Error("trace: field '" + where + ".samples' must be a whole number of samples");
+  return static_cast<std::size_t>(samples);
 }
 
 }  // namespace
@@ -141,11 +163,25 @@ Trace trace_from_json(const std::string& text) {
     t.request.motion_file_sha256 = str(m, "file_sha256", "request.motion");
     t.request.motion_samples_sha256 = str(m, "samples_sha256", "request.motion");
     t.request.motion_dt = num(m, "dt_s", "request.motion");
-    const double samples = num(m, "samples", "request.motion");
-    // Range-checked before the cast (a huge or negative double would be undefined behaviour).
-    if (!(samples >= 0.0 && samples <= 1e15 && samples == std::floor(samples)))
-      throw Error("trace: field 'request.motion.samples' must be a whole number of samples");
-    t.request.motion_samples = static_cast<std::size_t>(samples);
+    t.request.motion_samples = sample_count(m, "request.motion");
+    if (r.contains("more_motions")) {
+      const auto& more = r.at("more_motions");
+      if (!more.is_array() || more.empty())
+        throw Error("trace: field 'request.more_motions' must be a non-empty list");
+      for (std::size_t i = 0; i < more.size(); ++i) {
+        const std::string where = "request.more_motions[" + std::to_string(i) + "]";
+        const auto& x = more[i];
+        t.request.more_motions.push_back({str(x, "source", where), str(x, "file_sha256", where),
+                                          str(x, "samples_sha256", where), num(x, "dt_s", where),
+                                          sample_count(x, where)});
+      }
+    }
+    if (r.contains("combination")) {
+      t.request.combination = str(r, "combination", "request");
+      if (t.request.combination != "max" && t.request.combination != "mean")
+        throw Error("trace: field 'request.combination' must be \"max\" or \"mean\", got \"" +
+                    t.request.combination + "\"");
+    }
   }
   t.request_sha256 = str(j, "request_sha256", "");
   const auto& v = field(j, "verdict", "");

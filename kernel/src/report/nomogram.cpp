@@ -168,7 +168,9 @@ Nomogram build_nomogram(Engine& engine, const NomogramOptions& o) {
 
   // Response curves: per ground class × distinct response definition, combined per rule.
   const GroundCatalog* ground = engine.ground();
-  if (!ground) {
+  if (!o.class_curves) {
+    // a nomogram of site records: the caller adds their curves (add_site_curves)
+  } else if (!ground) {
     n.notes.push_back("no ground classes: " + engine.ground_error());
   } else {
     const std::vector<std::string> classes = o.ground_classes.empty() ? ground->ids() : o.ground_classes;
@@ -240,9 +242,31 @@ const char* kLimitDashes[] = {"", "12 6", "4 4", "12 4 3 4"};
 std::string nomogram_svg(const Nomogram& n) {
   report::Chart c;
   const std::string sym = to_string(n.index);
-  c.title = fmt::format("Nomogram: response {0} and limit {0}_L vs equivalent natural period (level {1})",
-                        sym, n.level);
-  c.subtitle = "Structure crest SDOF response to the ground class's design motions; check: response ≤ limit at T_eq";
+  const bool any_site = std::any_of(n.responses.begin(), n.responses.end(),
+                                    [](const NomogramResponse& r) { return r.site_records; });
+  const bool any_class = std::any_of(n.responses.begin(), n.responses.end(),
+                                     [](const NomogramResponse& r) { return !r.site_records; });
+  const bool site_set = std::any_of(n.responses.begin(), n.responses.end(), [](const NomogramResponse& r) {
+    return r.site_records && r.per_motion.size() > 1;
+  });
+  if (!any_site) {
+    c.title = fmt::format("Nomogram: response {0} and limit {0}_L vs equivalent natural period (level {1})",
+                          sym, n.level);
+    c.subtitle = "Structure crest SDOF response to the ground class's design motions; check: response ≤ limit at T_eq";
+  } else {
+    // A site record is not a design motion: its curve is named as what it is, and the level is
+    // only shown when the user stated it.
+    c.title = fmt::format("Nomogram: response {0} of the site record{1} and limit {0}_L vs T_eq{2}",
+                          sym, site_set ? "s" : "",
+                          n.level.empty() ? std::string() : fmt::format(" (level {})", n.level));
+    const char* what = site_set ? "site records" : "site record";
+    c.subtitle = any_class ? fmt::format("Crest SDOF response to the {} and, for comparison, the classes' design "
+                                         "motions; check: response ≤ limit",
+                                         what)
+                           : fmt::format("Crest SDOF response to the {} given, not a ground class's design motions; "
+                                         "check: response ≤ limit at T_eq",
+                                         what);
+  }
   c.x_label = "Equivalent natural period T_eq [s]";
   c.y_label = n.unit == "cm/s" ? fmt::format("{} [kine = cm/s]", sym) : fmt::format("{} [{}]", sym, n.unit);
   std::size_t li = 0;
@@ -264,7 +288,36 @@ std::string nomogram_svg(const Nomogram& n) {
     std::sort(keys.begin(), keys.end());
     return std::unique(keys.begin(), keys.end()) - keys.begin() > 1;
   }();
+  std::size_t site_variant = 0;
   for (const auto& r : n.responses) {
+    if (r.site_records) {
+      const std::string colour = "#6A3D9A";  // not a class colour, not the mark's red
+      const std::size_t v = site_variant++;
+      if (r.per_motion.size() > 1 || n.per_motion_curves)
+        for (std::size_t m = 0; m < r.per_motion.size() && r.per_motion.size() > 1; ++m) {
+          report::ChartSeries s;
+          s.label = fmt::format("site record {}", r.motion_labels.at(m));
+          s.x = r.teq;
+          s.y = r.per_motion[m];
+          s.colour = colour;
+          s.width = 0.8;
+          s.dash = "2 3";
+          c.series.push_back(std::move(s));
+        }
+      report::ChartSeries s;
+      s.label = r.per_motion.size() == 1
+                    ? fmt::format("site record {}{}", r.motion_labels.at(0),
+                                  several_defs ? fmt::format(" ({})", fmt::join(r.editions, ", ")) : "")
+                    : fmt::format("site records: {} of {}{}", to_string(r.combination), r.per_motion.size(),
+                                  several_defs ? fmt::format(" ({})", fmt::join(r.editions, ", ")) : "");
+      s.x = r.teq;
+      s.y = r.combined;
+      s.colour = colour;
+      s.width = 2.5;
+      s.dash = v == 0 ? "" : kLimitDashes[(v % (std::size(kLimitDashes) - 1)) + 1];
+      c.series.push_back(std::move(s));
+      continue;
+    }
     if (!colour_of.count(r.ground_class)) colour_of.emplace(r.ground_class, colour_of.size());
     const std::size_t v = variant_of[r.ground_class]++;
     const std::string colour = kClassColours[colour_of[r.ground_class] % std::size(kClassColours)];
@@ -280,8 +333,8 @@ std::string nomogram_svg(const Nomogram& n) {
         c.series.push_back(std::move(s));
       }
     report::ChartSeries s;
-    s.label = fmt::format("{} {}: {} of {} motions{}", r.ground_class, r.level, to_string(r.combination),
-                          r.per_motion.size(),
+    s.label = fmt::format("{} {}: {} of {} {}motions{}", r.ground_class, r.level, to_string(r.combination),
+                          r.per_motion.size(), any_site ? "design " : "",
                           several_defs ? fmt::format(" ({})", fmt::join(r.editions, ", ")) : "");
     s.x = r.teq;
     s.y = r.combined;
@@ -318,13 +371,15 @@ std::string nomogram_csv(const Nomogram& n) {
       o += fmt::format("{}_L,{},,,,{},{},{}\n", sym, field(L.edition), L.teq[i], L.value[i], L.unit);
   for (const auto& r : n.responses) {
     const std::string eds = field(fmt::format("{}", fmt::join(r.editions, " ")));
+    // Site records: ground_class "site" (they are no class's design motions).
+    const std::string gc = r.site_records ? std::string("site") : r.ground_class;
     for (std::size_t i = 0; i < r.teq.size(); ++i)
-      o += fmt::format("{},{},{},{},{},{},{},{}\n", sym, eds, r.ground_class, r.level,
+      o += fmt::format("{},{},{},{},{},{},{},{}\n", sym, eds, gc, r.level,
                        to_string(r.combination), r.teq[i], r.combined[i], n.unit);
     for (std::size_t m = 0; m < r.per_motion.size(); ++m)
       for (std::size_t i = 0; i < r.teq.size(); ++i)
         o += fmt::format("{},{},{},{},motion,{},{},{}\n", field(fmt::format("{}[{}]", sym, r.motion_labels.at(m))), eds,
-                         r.ground_class, r.level, r.teq[i], r.per_motion[m][i], n.unit);
+                         gc, r.level, r.teq[i], r.per_motion[m][i], n.unit);
   }
   if (n.mark_teq)
     o += fmt::format("mark,,,{},,{},{},{}\n", n.level, *n.mark_teq, *n.mark_value, n.unit);

@@ -121,6 +121,16 @@ std::vector<Row> request_rows(const Trace& t, const ReportContext& c) {
                     {}});
     rows.push_back({"Motion file SHA-256", r.motion_file_sha256.empty() ? "(none)" : r.motion_file_sha256, {}});
     rows.push_back({"Motion samples SHA-256", r.motion_samples_sha256, {}});
+    // A set of site records: every further record with its hashes.
+    for (std::size_t i = 0; i < r.more_motions.size(); ++i) {
+      const auto& m = r.more_motions[i];
+      rows.push_back({fmt::format("{} {}", W(l, "Ground motion", "地震動"), i + 2),
+                      fmt::format("{} {} (dt {} s, {} samples)", W(l, "site record", "サイト観測記録"), m.source,
+                                  num(m.dt), m.samples),
+                      {}});
+      rows.push_back({fmt::format("Motion {} file SHA-256", i + 2), m.file_sha256.empty() ? "(none)" : m.file_sha256, {}});
+      rows.push_back({fmt::format("Motion {} samples SHA-256", i + 2), m.samples_sha256, {}});
+    }
   }
   if (!r.ground_class.empty()) rows.push_back({W(l, "Ground class", "地盤種別"), r.ground_class, {}});
   if (!r.level.empty()) rows.push_back({W(l, "Seismic level", "地震動レベル"), r.level, {}});
@@ -164,7 +174,9 @@ std::string plugin_text(const TracePlugin& p) {
 }
 
 std::string indicative_text(const Trace& t, Language l) {
-  return W(l, "Indicative only — ", "参考値のみ — ") + join_list(t.indicative_reasons, "; ") +
+  std::vector<std::string> reasons;
+  for (const auto& r : t.indicative_reasons) reasons.push_back(indicative_reason(t, r, l));
+  return W(l, "Indicative only — ", "参考値のみ — ") + join_list(reasons, l == Language::ja ? "。" : "; ") +
          W(l, ". Not a verdict to the printed standard: load a printed or digitised limit and ground-class data "
               "before using it for design.",
            "。印刷された基準による照査結果ではない：設計に用いる前に、印刷版またはデジタイズした限界値と地盤種別データを読み込むこと。");
@@ -203,7 +215,14 @@ std::string report_html(const Trace& t, const ReportContext& c) {
   o += fmt::format("<div class=\"small\">{} {} · T_eq {} s · {}</div>\n", W(l, "Edition", "基準"), xml_escape(t.request.edition),
                    num(t.request.teq_s),
                    xml_escape(t.request.user_motion
-                                  ? W(l, "site record ", "サイト観測記録 ") + t.request.motion_source
+                                  ? W(l, t.request.more_motions.empty() ? "site record " : "site records ",
+                                      "サイト観測記録 ") +
+                                        t.request.motion_source +
+                                        [&] {
+                                          std::string more;
+                                          for (const auto& m : t.request.more_motions) more += ", " + m.source;
+                                          return more;
+                                        }()
                                   : W(l, "ground class ", "地盤種別 ") + t.request.ground_class + ", " +
                                         W(l, "level ", "レベル ") + t.request.level));
   o += "<table id=\"title-block\" class=\"title\">\n";

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "runsafe/data_status.hpp"
 #include "runsafe/error.hpp"
 
 namespace runsafe {
@@ -89,13 +90,62 @@ std::string verdict_word(const std::string& status, Language lang) {
   return s.empty() ? "ERROR" : s;
 }
 
+namespace {
+
+// The Japanese words of an indicative reason, by the data status it was made from.
+std::string limit_reason_ja(DataStatus s) {
+  switch (s) {
+    case DataStatus::printed:
+    case DataStatus::digitised: return {};
+    case DataStatus::transcribed_unverified: return "限界SIは第三者による転記で、印刷された基準と照合していない";
+    case DataStatus::reconstructed: return "限界SIは runsafe が手法から再構成した値で、印刷された曲線ではない";
+    case DataStatus::derived: return "限界SIは runsafe が導出した値で、印刷された基準の値ではない";
+    case DataStatus::fixture: return "限界SIは試験用データで、設計用データではない";
+  }
+  return {};
+}
+
+std::string spectrum_reason_ja(DataStatus s, const std::string& ground_class, const std::string& level) {
+  const std::string what = fmt::format("地盤種別 {} の {} 設計スペクトルは", ground_class, level);
+  switch (s) {
+    case DataStatus::printed:
+    case DataStatus::digitised: return {};
+    case DataStatus::transcribed_unverified: return what + "第三者による転記で、印刷された基準と照合していない";
+    case DataStatus::reconstructed: return what + "再構成した値で、印刷された基準の値ではない";
+    case DataStatus::derived: return what + "runsafe が導出した値で、印刷された基準の値ではない";
+    case DataStatus::fixture: return what + "試験用データで、設計用データではない";
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string indicative_reason(const Trace& t, const std::string& reason, Language lang) {
+  if (lang != Language::ja) return reason;
+  // A reason is one of the engine's sentences for the trace's data status; an unknown sentence
+  // (a newer engine's) is kept as written rather than guessed at.
+  if (const auto es = parse_data_status(t.edition_status); es && reason == limit_status_reason(*es)) {
+    std::string ja = limit_reason_ja(*es);
+    if (t.index == "PV") {
+      const auto at = ja.find("限界SI");
+      if (at != std::string::npos) ja.replace(at, std::string("限界SI").size(), "限界PV");
+    }
+    return ja;
+  }
+  if (const auto gs = parse_data_status(t.ground_status);
+      gs && reason == spectrum_status_reason(*gs, t.request.ground_class, t.request.level))
+    return spectrum_reason_ja(*gs, t.request.ground_class, t.request.level);
+  return reason;
+}
+
 std::string verdict_headline(const Trace& t, Language lang) {
   std::string h = verdict_word(t.status, lang);
   if (!t.indicative) return h;
   std::string why;
-  for (const auto& r : t.indicative_reasons) why += (why.empty() ? "" : "; ") + r;
+  for (const auto& r : t.indicative_reasons)
+    why += (why.empty() ? "" : lang == Language::ja ? "。" : "; ") + indicative_reason(t, r, lang);
   if (lang == Language::ja)
-    return h + " — 参考値（印刷された基準のデータではない）: " + why;
+    return h + " — 参考値（印刷された基準のデータによる照査ではない）：" + why;
   return h + " — indicative: " + why;
 }
 

@@ -101,6 +101,19 @@ std::vector<TraceDifference> compare_traces(const Trace& a, const Trace& b) {
   d.text("request", "motion_samples_sha256", ra.motion_samples_sha256, rb.motion_samples_sha256);
   d.number("request", "motion_dt", ra.motion_dt, rb.motion_dt);
   d.text("request", "motion_samples", std::to_string(ra.motion_samples), std::to_string(rb.motion_samples));
+  d.text("request", "motions in the set", std::to_string(ra.more_motions.size() + (ra.user_motion ? 1 : 0)),
+         std::to_string(rb.more_motions.size() + (rb.user_motion ? 1 : 0)));
+  for (std::size_t i = 0; i < std::min(ra.more_motions.size(), rb.more_motions.size()); ++i) {
+    const auto& x = ra.more_motions[i];
+    const auto& y = rb.more_motions[i];
+    const std::string f = fmt::format("more_motions[{}] ", i);
+    d.text("request", f + "source", x.source, y.source);
+    d.text("request", f + "file_sha256", x.file_sha256, y.file_sha256);
+    d.text("request", f + "samples_sha256", x.samples_sha256, y.samples_sha256);
+    d.number("request", f + "dt", x.dt, y.dt);
+    d.text("request", f + "samples", std::to_string(x.samples), std::to_string(y.samples));
+  }
+  d.text("request", "combination (of the user motions)", ra.combination, rb.combination);
   d.text("request", "request_sha256", a.request_sha256, b.request_sha256);
 
   d.text("edition", "edition_title", a.edition_title, b.edition_title);
@@ -311,13 +324,19 @@ std::string root_cause(const Trace& a, const Trace& b, const std::vector<TraceDi
 }
 
 VerifyResult verify_trace(Engine& engine, const Trace& recorded, std::optional<Motion> motion) {
+  std::vector<Motion> motions;
+  if (motion) motions.push_back(std::move(*motion));
+  return verify_trace(engine, recorded, std::move(motions));
+}
+
+VerifyResult verify_trace(Engine& engine, const Trace& recorded, std::vector<Motion> motions) {
   if (recorded.schema != kTraceSchema)
     throw Error(fmt::format("trace schema is '{}', this runsafe reads '{}'", recorded.schema, kTraceSchema));
-  if (!recorded.request.user_motion && motion)
+  if (!recorded.request.user_motion && !motions.empty())
     throw Error("the trace used the ground class's design motions; a motion is only given for traces of a "
                 "user motion");
   VerifyResult r;
-  AssessmentRequest req = request_from_trace(recorded, std::move(motion));
+  AssessmentRequest req = request_from_trace(recorded, std::move(motions));
   // A trace made with the default edition (it records defaults.yaml) is replayed the same way, so
   // a changed default shows up as a changed defaults file and edition, not as a silent switch.
   if (std::any_of(recorded.data_files.begin(), recorded.data_files.end(),
