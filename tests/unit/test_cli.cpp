@@ -305,7 +305,8 @@ TEST_CASE("compare and nomogram take --motion: the site records' own response, n
   CHECK(csv.find(",G3,") == std::string::npos);
   const std::string svg = test::read_file(fx.root / "n.svg");
   CHECK(svg.find("site record G3-L1-1.csv") != std::string::npos);
-  CHECK(svg.find("design motions;") == std::string::npos);
+  CHECK(svg.find("response to the ground class") == std::string::npos);  // the design-motion subtitle
+  CHECK(svg.find("Crest SDOF response to the site record given, not a ground class") != std::string::npos);
 }
 
 TEST_CASE("the report of a site record draws the record's own curve over T_eq and names it a site record",
