@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <set>
+#include <tuple>
 
 #include "commands.hpp"
 #include "engine_options.hpp"
@@ -24,6 +25,7 @@ struct BatchArgs {
   std::string input, out_csv, out_jsonl, trace_dir;
   std::string rows;  // "A:B": only rows A..B-1 (a row block, docs/scaling.md)
   bool quiet = false, no_progress = false, motion_anywhere = false;
+  unsigned threads = 0;  // 0: one per core
 };
 
 // An optional output of the batch through the shared writer (runsafe/output_file.hpp): lines are
@@ -71,30 +73,46 @@ std::pair<std::size_t, std::size_t> parse_rows(const std::string& text) {
 }
 
 int run(const BatchArgs& a) {
-  BatchInput input = read_batch_csv(a.input);
+  // Rows are read and processed block by block (bounded memory for any number of rows); the
+  // header (and its errors) come first, before any output is opened.
+  BatchCsvReader reader(a.input);
   // A row block writes exactly its lines of the whole run's outputs; only the block that starts at
   // row 0 writes the CSV header, so the blocks concatenated in order are the whole output.
   bool header = true;
+  std::size_t first = 0, last = SIZE_MAX;
   if (!a.rows.empty()) {
-    const auto [begin, end] = parse_rows(a.rows);
-    input = slice_batch_input(input, begin, end);
-    header = begin == 0;
+    std::tie(first, last) = parse_rows(a.rows);
+    header = first == 0;
   }
   Engine engine(a.engine.options());
   // Without an output option the CSV goes to stdout.
   BatchOut csv(a.out_csv.empty() && a.out_jsonl.empty() ? std::string("-") : a.out_csv);
   BatchOut jsonl(a.out_jsonl);
-  if (csv && header) csv.write(batch_csv_header(input.extra_columns));
+  if (csv && header) csv.write(batch_csv_header(reader.extra_columns()));
   if (!a.trace_dir.empty()) std::filesystem::create_directories(a.trace_dir);
   std::set<std::string> traces_written;
 
   const bool tty = !a.quiet && !a.no_progress && isatty(fileno(stderr));
   const auto t0 = std::chrono::steady_clock::now();
-  auto last = t0;
+  auto last_shown = t0;
   BatchRunner runner(engine);
   runner.allow_motion_outside(a.motion_anywhere);
-  const BatchSummary s = runner.run(
-      input,
+  runner.threads(a.threads);
+  BatchSummary s;
+  std::size_t pos = 0, shown_rows = 0;  // rows of the file read so far (valid and invalid)
+  BatchInput block;
+  constexpr std::size_t kBlockRows = 8192;
+  while (pos < last && reader.next(block, kBlockRows)) {
+    const std::size_t n = batch_row_count(block);
+    if (pos + n <= first) {  // wholly before the requested rows
+      pos += n;
+      continue;
+    }
+    const std::size_t b = first > pos ? first - pos : 0, e = std::min(n, last - pos);
+    if (b != 0 || e != n) block = slice_batch_input(block, b, e);
+    pos += n;
+    s += runner.run(
+      block,
       [&](const BatchResult& r) {
         if (csv) {
           append_batch_csv_line(csv.buffer(), r);
@@ -117,17 +135,25 @@ int run(const BatchArgs& a) {
                             to_json(t), {.durable = false, .track = false});
         }
       },
-      [&](std::size_t done, std::size_t total) {
+      [&](std::size_t done, std::size_t) {
         if (!tty) return;
         const auto now = std::chrono::steady_clock::now();
-        if (done != total && now - last < std::chrono::milliseconds(100)) return;
-        last = now;
-        const double f = total ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
+        if (now - last_shown < std::chrono::milliseconds(100)) return;
+        last_shown = now;
+        shown_rows = s.total() + done;
+        // The file is read as it is processed: the fraction is that of its bytes.
+        const double f = reader.file_size()
+                             ? std::min(1.0, static_cast<double>(reader.bytes_read()) /
+                                                 static_cast<double>(reader.file_size()))
+                             : 1.0;
         const int w = 40, filled = static_cast<int>(f * w);
-        std::cerr << fmt::format("\r[{}{}] {:3.0f}% {}/{} rows", std::string(filled, '#'),
-                                 std::string(w - filled, '.'), 100.0 * f, done, total)
+        std::cerr << fmt::format("\r[{}{}] {:3.0f}% {} rows", std::string(filled, '#'),
+                                 std::string(w - filled, '.'), 100.0 * f, shown_rows)
                   << std::flush;
       });
+  }
+  if (tty)
+    std::cerr << fmt::format("\r[{}] 100% {} rows", std::string(40, '#'), s.total()) << std::flush;
   if (tty) std::cerr << "\n";
   csv.flush_buffer();
   jsonl.flush_buffer();
@@ -162,6 +188,10 @@ const Registrar reg("batch", 90, [](CLI::App& app, int& exit_code) {
                 "a row block whose output lines are exactly those of the whole run (the CSV header only "
                 "in the block starting at 0), so blocks concatenated in order equal the whole output")
       ->type_name("A:B");
+  c->add_option("--threads", args->threads,
+                 "Threads that compute responses (default 0: one per core); the output is the same "
+                 "for any number")
+      ->check(CLI::Range(0u, 1024u));
   c->add_flag("--no-progress", args->no_progress, "No progress bar (it is shown only on a terminal)");
   c->add_flag("-q,--quiet", args->quiet, "No progress, no messages; the exit code tells");
   args->engine.add(c);

@@ -223,3 +223,105 @@ TEST_CASE("batch: extra columns carried, ids matched case-insensitively with a n
   CHECK((second.at("status") == "pass" || second.at("status") == "fail"));
   CHECK(second.at("note") == "ground class 'g3' read as G3; level 'l1' read as L1");
 }
+
+namespace {
+// Everything a parsed row carries, as one text per row (valid and invalid, in file order).
+std::vector<std::string> fingerprint(const BatchInput& in) {
+  std::vector<std::string> out;
+  for (const auto& r : in.rows)
+    out.push_back(fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", r.line, r.id, r.teq_s, r.ground_class, r.level,
+                              r.edition, r.motion, r.motion_units, fmt::join(r.extra, "/"), r.note));
+  for (const auto& r : in.invalid)
+    out.push_back(fmt::format("{}|{}|{}|{}", r.line, r.id, r.message, fmt::join(r.extra, "/")));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+std::vector<std::string> streamed(const std::filesystem::path& file, std::size_t block_rows) {
+  BatchCsvReader reader(file);
+  std::vector<std::string> all;
+  BatchInput block;
+  while (reader.next(block, block_rows)) {
+    CHECK(block.extra_columns == reader.extra_columns());
+    CHECK(batch_row_count(block) <= block_rows);
+    for (auto& f : fingerprint(block)) all.push_back(std::move(f));
+  }
+  CHECK(reader.bytes_read() >= reader.file_size() - 1);
+  std::sort(all.begin(), all.end());
+  return all;
+}
+}  // namespace
+
+TEST_CASE("batch CSV streamed block by block: the same rows as the whole file", "[batch]") {
+  Fixture fx;
+  // Quotes spanning lines, an unterminated quote, comments, blank lines, a BOM, invalid rows, and
+  // (below) a file longer than the reader's 1 MiB chunk, so records cross chunk boundaries.
+  const std::string tricky = "\xEF\xBB\xBF# c\n\nid,T_eq,ground_class,notes\nA,0.8,G3,\"two\nlines\"\n"
+                             "B,abc,G3,x\nC,0.9,G3,\"never closed\nD,1.0,g3,y\n,1.1,G3,z\nE,1.2,G3\n";
+  test::write_file(fx.root / "t.csv", tricky);
+  const auto whole = fingerprint(read_batch_csv(fx.root / "t.csv"));
+  REQUIRE(whole.size() == 6);
+  for (std::size_t b : {1u, 2u, 4096u}) CHECK(streamed(fx.root / "t.csv", b) == whole);
+  std::string big = "id,T_eq,ground_class,level,edition,note\n";
+  for (int i = 0; big.size() < (3u << 20) / 2; ++i)
+    big += i % 97 == 0 ? fmt::format("Q{},0.{},G3,L1,,\"a\nb, \"\"c\"\"\"\n", i, 1 + i % 9)
+                       : fmt::format("R{},{},G3,L1,,n{}\n", i, i % 13 == 0 ? "x" : "0.8", i);
+  test::write_file(fx.root / "big.csv", big);
+  const auto whole_big = fingerprint(read_batch_csv(fx.root / "big.csv"));
+  CHECK(streamed(fx.root / "big.csv", 1000) == whole_big);
+  test::write_file(fx.root / "nohead.csv", "# only a comment\n\n");
+  CHECK_THROWS_AS(BatchCsvReader(fx.root / "nohead.csv"), InputError);
+  CHECK_THROWS_WITH(BatchCsvReader(kData / "missing_column.csv"), Catch::Contains("missing column(s) T_eq"));
+}
+
+TEST_CASE("batch output is the same bytes for any thread count", "[batch]") {
+  Fixture fx;
+  // Distinct and repeated T_eq, invalid rows, not-applicable and error rows, two editions.
+  std::string text = "id,T_eq,ground_class,level,edition\n";
+  for (int i = 0; i < 60; ++i)
+    text += fmt::format("S{},{},{},L1,{}\n", i, i % 7 == 3 ? "0.05" : fmt::format("{}", 0.3 + 0.05 * (i * 7 % 23)),
+                        i % 11 == 5 ? "G9" : "G3", i % 2 ? "" : "rtri-1999-si-sinusoid");
+  text += "bad,zero,G3,L1,\n";
+  const BatchInput in = parse_batch_csv(text, fx.root / "s.csv");
+  auto output = [&](unsigned threads, BatchSummary& s) {
+    Engine engine(fx.options());
+    BatchRunner runner(engine);
+    runner.threads(threads);
+    std::string out;
+    s = runner.run(in, [&](const BatchResult& r) {
+      append_batch_csv_line(out, r);
+      append_batch_json_line(out, r);
+    });
+    return out;
+  };
+  BatchSummary one, many;
+  const std::string ref = output(1, one);
+  CHECK(one.assessed > 20);
+  CHECK(one.fail + one.pass > 0);
+  CHECK(one.not_applicable > 0);
+  CHECK(one.error > 0);
+  for (unsigned t : {2u, 4u}) {
+    CHECK(output(t, many) == ref);
+    CHECK(many.total() == one.total());
+    CHECK(many.assessed == one.assessed);
+  }
+}
+
+TEST_CASE("runsafe batch --threads and --rows: the same lines as one thread", "[batch][cli]") {
+  Fixture fx;
+  std::string text = "id,T_eq,ground_class,level,edition\n";
+  for (int i = 0; i < 30; ++i) text += fmt::format("S{},{},G3,L1,\n", i, 0.4 + 0.1 * (i % 9));
+  text += "bad,x,G3,L1,\n";
+  test::write_file(fx.root / "s.csv", text);
+  auto run = [&](const std::string& extra) {
+    const auto out = fx.root / "o.csv";
+    const auto r = test::run(fmt::format("{} batch '{}' {} -q --out-csv '{}' {}", test::cli(),
+                                         (fx.root / "s.csv").string(), fx.cli_data(), out.string(), extra));
+    return std::to_string(r.code) + "\n" + test::read_file(out);
+  };
+  const std::string one = run("--threads 1");
+  CHECK(run("--threads 3") == one);
+  CHECK(run("") == one);
+  // Row blocks concatenated in order are the whole output.
+  const std::string a = run("--rows 0:10"), b = run("--rows 10:");
+  CHECK(a.substr(a.find('\n') + 1) + b.substr(b.find('\n') + 1) == one.substr(one.find('\n') + 1));
+}

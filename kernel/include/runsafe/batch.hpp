@@ -13,6 +13,7 @@
 /// verdict reused; the engine's response cache covers the rest, so a batch with many rows and few
 /// distinct T_eq values costs little more than its distinct requests.
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -67,6 +68,31 @@ std::size_t batch_row_count(const BatchInput& input) noexcept;
 /// file (verdicts do not depend on the other rows; docs/scaling.md). Throws Error if begin > end.
 BatchInput slice_batch_input(const BatchInput& input, std::size_t begin, std::size_t end);
 
+/// Reads a batch file block by block: the same header, rows, invalid rows and messages as
+/// read_batch_csv(), in file order, with memory bounded by the block size (plus the longest
+/// record: a quote never closed makes the reader look ahead to the end of the file, at most
+/// kMaxBatchBytes) for any number of rows. The constructor reads up to the header line and
+/// throws InputError as read_batch_csv() does (no header, a missing column, unreadable file).
+class BatchCsvReader {
+ public:
+  explicit BatchCsvReader(const std::filesystem::path& file);
+  ~BatchCsvReader();
+  BatchCsvReader(const BatchCsvReader&) = delete;
+  BatchCsvReader& operator=(const BatchCsvReader&) = delete;
+  /// Header names of the carried columns (as BatchInput::extra_columns).
+  const std::vector<std::string>& extra_columns() const noexcept;
+  /// Replaces `block` with the next up to `max_rows` rows (valid and invalid, counted as
+  /// batch_row_count()); false when no row is left.
+  bool next(BatchInput& block, std::size_t max_rows);
+  /// Bytes of the file consumed so far, and its size (for a progress display).
+  std::uintmax_t bytes_read() const noexcept;
+  std::uintmax_t file_size() const noexcept;
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
+
 /// A verdict shared by every row with the same request, with its output fields rendered once.
 struct BatchVerdict {
   Verdict verdict;
@@ -95,10 +121,16 @@ struct BatchSummary {
   /// else 2 if any row is not applicable; else 0 (every row passes). A failure outranks an input
   /// problem because it is the safety-relevant news; the counts tell the rest.
   int exit_code() const noexcept;
+  /// Adds the counts of another run (the blocks of one streamed batch).
+  BatchSummary& operator+=(const BatchSummary& o) noexcept;
 };
 
 /// Runs a batch through one engine, in row order. `on_result` receives each row's result as soon as
 /// it is known (for streaming output); `on_progress(done, total)` is called now and then.
+/// The responses of new design-motion requests are computed ahead on thread_count() threads
+/// (this one included); rows are still assessed and delivered one by one in file order, so the
+/// results are the same for any thread count. Verdicts are reused across run() calls (the
+/// blocks of a BatchCsvReader).
 class BatchRunner {
  public:
   explicit BatchRunner(Engine& engine) : engine_(engine) {}
@@ -110,6 +142,10 @@ class BatchRunner {
   /// Lets a row's `motion` name any file (absolute, `..`, symlinks out of the CSV's directory).
   /// Off by default: a CSV may only name files below its own directory (docs/security.md).
   void allow_motion_outside(bool allow) { allow_outside_ = allow; }
+  /// Threads that compute responses (0, the default: one per core; 1: all on the calling thread).
+  void threads(unsigned n) noexcept { threads_ = n; }
+  /// The threads run() uses (threads() resolved: at least 1).
+  unsigned thread_count() const noexcept;
 
  private:
   std::string relative_to_data_dirs(std::string message) const;
@@ -117,6 +153,7 @@ class BatchRunner {
   static constexpr std::size_t kMaxCachedVerdicts = 4096;
   Engine& engine_;
   bool allow_outside_ = false;
+  unsigned threads_ = 0;
   std::unordered_map<std::string, std::shared_ptr<const BatchVerdict>> verdicts_;  // request key
   std::map<std::string, std::shared_ptr<const Motion>> motions_;    // motion file → motion
 };

@@ -22,6 +22,23 @@
 namespace runsafe {
 
 class GroundCatalog;
+class ResponseEvaluator;
+
+/// The response computation of one design-motion request, prepared on the engine's thread
+/// (Engine::prepare_responses) so that compute() can run on any thread, many at once; the
+/// result goes back with Engine::store_responses, and assess() then takes it from the cache.
+/// The values are those assess() would compute itself, bit for bit (the same evaluators).
+struct ResponseWork {
+  std::string key;  ///< the engine's response-cache key
+  double teq_s = 0.0;
+  std::vector<const ResponseEvaluator*> evaluators;  ///< per motion (owned by the engine)
+  std::vector<const Motion*> motions;                ///< per motion (owned by the engine)
+  std::vector<double> values;                        ///< filled by compute()
+  bool ok = false;                                   ///< compute() succeeded
+  /// Computes every motion's response; never throws (an error leaves ok false, and assess()
+  /// computes and reports it itself). Const engine data only: safe on any thread.
+  void compute() noexcept;
+};
 
 /// Where the engine finds its plugins and data.
 struct EngineOptions {
@@ -89,6 +106,13 @@ class Engine {
   const Provision& provision(const std::string& edition_id);
   /// Drops cached responses and motions.
   void clear_cache();
+  /// The response work of a design-motion request whose responses are not cached yet, or
+  /// nullopt (a user motion, caching off, already cached, outside the edition's validity range
+  /// or level scope, or any error: assess() reports those). Binds the edition and loads the
+  /// class's motions as assess() would. Not thread-safe (like assess()).
+  std::optional<ResponseWork> prepare_responses(const AssessmentRequest& request);
+  /// Puts computed work into the response cache (ignored unless work.ok). Not thread-safe.
+  void store_responses(ResponseWork&& work);
 
  private:
   struct Bound;
@@ -106,6 +130,10 @@ class Engine {
   TraceStep combination_step(Assessment& a);
   TraceStep verdict_step(Assessment& a);
   void load_motions(Assessment& a);
+  struct ClassMotions;
+  const ClassMotions& class_motions(const std::string& ground_class, const std::string& level,
+                                    const std::string& key);
+  void cache_response(const std::string& key, std::vector<double> values);
 
   EngineOptions options_;
   PluginRegistry plugins_;

@@ -92,16 +92,86 @@ struct Engine::Bound {
   std::unique_ptr<Provision> provision;
 };
 
+struct Engine::ClassMotions {
+  const GroundClass* cls = nullptr;
+  const GroundLevel* level = nullptr;
+  std::vector<Motion> motions;
+};
+
 struct Engine::Cache {
-  struct Motions {
-    const GroundClass* cls = nullptr;
-    const GroundLevel* level = nullptr;
-    std::vector<Motion> motions;
-  };
-  std::map<std::string, Motions> motions;                 // class|level
+  std::map<std::string, ClassMotions> motions;            // class|level
   std::map<std::string, std::vector<double>> responses;   // class|level|definition|teq
   ResponseEvaluatorCache evaluators;                      // definition|dt
 };
+
+namespace {
+// Bounded memory for any number of distinct requests (a batch of a million T_eq values): past
+// the cap the response cache starts afresh (~0.5 kB an entry), which costs only recomputation.
+constexpr std::size_t kMaxCachedResponses = 1u << 16;
+}  // namespace
+
+void ResponseWork::compute() noexcept {
+  try {
+    values.clear();
+    values.reserve(motions.size());
+    for (std::size_t i = 0; i < motions.size(); ++i) values.push_back((*evaluators[i])(*motions[i], teq_s));
+    ok = true;
+  } catch (...) {
+    ok = false;
+  }
+}
+
+void Engine::cache_response(const std::string& key, std::vector<double> values) {
+  if (cache_->responses.size() >= kMaxCachedResponses) cache_->responses.clear();
+  cache_->responses[key] = std::move(values);
+}
+
+const Engine::ClassMotions& Engine::class_motions(const std::string& ground_class,
+                                                  const std::string& level, const std::string& key) {
+  if (!ground_) throw Error(join({"no ground classes available: ", ground_error_}));
+  auto it = cache_->motions.find(key);
+  if (it == cache_->motions.end()) {
+    ClassMotions cm;
+    cm.cls = &ground_->at(ground_class);
+    cm.level = &cm.cls->level(level);
+    cm.motions = cm.level->load_motions();
+    it = cache_->motions.emplace(key, std::move(cm)).first;
+  }
+  return it->second;
+}
+
+std::optional<ResponseWork> Engine::prepare_responses(const AssessmentRequest& req) {
+  if (req.motion || !options_.cache_responses) return std::nullopt;
+  try {
+    // The same resolution as request_step/validity_step/response_step (the key must be theirs).
+    const std::string edition = req.edition.empty() ? editions_.default_edition() : req.edition;
+    const std::string level = canonical_level_id(req.level.empty() ? editions_.default_level() : req.level);
+    if (edition.empty()) return std::nullopt;
+    const Edition& e = editions_.at(edition);
+    if (!(req.teq_s >= e.teq_min && req.teq_s <= e.teq_max)) return std::nullopt;
+    if (std::find(e.levels.begin(), e.levels.end(), level) == e.levels.end()) return std::nullopt;
+    (void)provision(e.id);  // an edition that cannot be bound gives an error verdict, no work
+    const std::string class_key = join({req.ground_class, "|", level});
+    const ResponseDefinition& def = e.response;
+    ResponseWork w;
+    w.key = join({class_key, "|", def.canonical(), "|", bits_key(req.teq_s)});
+    if (cache_->responses.count(w.key)) return std::nullopt;
+    const ClassMotions& cm = class_motions(req.ground_class, level, class_key);
+    if (cm.motions.empty()) return std::nullopt;
+    w.teq_s = req.teq_s;
+    for (const Motion& m : cm.motions) {
+      w.motions.push_back(&m);
+      w.evaluators.push_back(&cache_->evaluators.get(def, m.dt()));
+    }
+    return w;
+  } catch (const std::exception&) {
+    return std::nullopt;  // assess() reports it
+  }
+}
+
+void Engine::store_responses(ResponseWork&& w) {
+  if (w.ok && w.values.size() == w.motions.size()) cache_response(w.key, std::move(w.values));
+}
 
 // What the steps of one assessment share. Each step reads what the earlier ones left here and
 // adds its own results (a new step adds its fields here and one entry to kSteps).
@@ -416,17 +486,8 @@ void Engine::load_motions(Assessment& a) {
     a.trace.data_files.push_back({"user-motion", tr.motion_source, tr.motion_file_sha256});
     return;
   }
-  if (!ground_) throw Error(join({"no ground classes available: ", ground_error_}));
   a.class_key = join({tr.ground_class, "|", tr.level});
-  auto it = cache_->motions.find(a.class_key);
-  if (it == cache_->motions.end()) {
-    Cache::Motions cm;
-    cm.cls = &ground_->at(tr.ground_class);
-    cm.level = &cm.cls->level(tr.level);
-    cm.motions = cm.level->load_motions();
-    it = cache_->motions.emplace(a.class_key, std::move(cm)).first;
-  }
-  const auto& cm = it->second;
+  const ClassMotions& cm = class_motions(tr.ground_class, tr.level, a.class_key);
   a.trace.data_files.push_back({"ground-class", base_name(cm.cls->file.string()), cm.cls->file_sha256});
   for (std::size_t i = 0; i < cm.motions.size(); ++i) {
     const auto& ref = cm.level->motions.at(i);
@@ -452,7 +513,7 @@ TraceStep Engine::response_step(Assessment& a) {
     a.values = cached->second;
   } else {
     for (const Motion* m : a.motions) a.values.push_back(cache_->evaluators.get(def, m->dt())(*m, tr.teq_s));
-    if (cacheable) cache_->responses[resp_key] = a.values;
+    if (cacheable) cache_response(resp_key, a.values);
   }
   engine_detail::check_responses(a.values, a.labels, a.symbol(), a.unit);
   TraceStep rs{"response", a.clause("response"), def.trace_description(),

@@ -3,7 +3,14 @@
 #include "runsafe/batch.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <unordered_set>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -198,106 +205,45 @@ void render(BatchVerdict& bv, const BatchRow& row) {
 
 }  // namespace
 
-BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path& file) {
-  BatchInput in;
-  in.file = file;
-  const std::string fname = file.string();
-  std::vector<std::string> f;
-  std::string why;
-  enum Col { c_id, c_teq, c_ground, c_level, c_edition, c_motion, c_units, c_count };
-  int col[c_count];
-  std::fill(std::begin(col), std::end(col), -1);
-  std::size_t ncols = 0;
-  std::vector<std::size_t> extra_idx;
-  bool have_header = false;
-  // A leading UTF-8 byte-order mark (Excel's "CSV UTF-8") is skipped.
-  const std::size_t start = text.size() - strip_utf8_bom(text).size();
-  std::size_t line_no = 0, pos = start, next_line = 1;
-  while (pos <= text.size()) {
-    // One CSV record: up to a newline outside quotes (RFC 4180: a quoted field may span lines,
-    // so a multi-line note is one row, never phantom rows).
-    std::size_t e = pos;
-    bool in_quotes = false;
-    std::size_t newlines = 0;
-    for (; e < text.size(); ++e) {
-      const char c = text[e];
-      if (c == '"') in_quotes = !in_quotes;
-      else if (c == '\n') {
-        if (!in_quotes) break;
-        ++newlines;
-      }
-    }
-    if (in_quotes) {
-      // Never closed: the row cannot span lines, so it is this physical line alone (reported
-      // invalid as "unterminated quoted field"), and the rows after it are read as usual.
-      e = std::min(text.find('\n', pos), text.size());
-      newlines = 0;
-    }
-    line_no = next_line;
-    next_line += newlines + 1;
-    const std::string_view line(text.data() + pos, e - pos);
-    pos = e + 1;
+namespace {
+
+// The header and the rows of a batch CSV, one record at a time: shared by parse_batch_csv (the
+// whole text) and BatchCsvReader (a file read block by block), so both give the same rows.
+class BatchRecordParser {
+ public:
+  explicit BatchRecordParser(std::string fname) : fname_(std::move(fname)) {
+    std::fill(std::begin(col_), std::end(col_), -1);
+  }
+  bool have_header() const noexcept { return have_header_; }
+  // One record (a CSV row; a quoted field may span lines) that starts on line `line_no`.
+  void record(std::string_view line, std::size_t line_no, BatchInput& in) {
     const std::string t = trim(line);
-    if (t.empty() || t[0] == '#') {
-      if (e >= text.size()) break;
-      continue;
-    }
-    if (!have_header) {
-      if (!split_csv(line, f, why)) throw InputError(fname, line_no, "header: " + why);
-      for (std::size_t i = 0; i < f.size(); ++i) {
-        const std::string h = lower(f[i]);
-        int which = -1;
-        if (h == "id") which = c_id;
-        else if (h == "t_eq" || h == "teq" || h == "teq_s" || h == "t_eq_s") which = c_teq;
-        else if (h == "ground_class" || h == "ground" || h == "class" || h == "ground class") which = c_ground;
-        else if (h == "level") which = c_level;
-        else if (h == "edition") which = c_edition;
-        else if (h == "motion" || h == "motion_file") which = c_motion;
-        else if (h == "motion_units") which = c_units;
-        if (which < 0) {  // other columns (names, notes): not read, carried to the outputs
-          extra_idx.push_back(i);
-          in.extra_columns.push_back(f[i]);
-          continue;
-        }
-        if (col[which] >= 0)
-          throw InputError(fname, line_no, fmt::format("header: column '{}' appears twice", f[i]));
-        col[which] = static_cast<int>(i);
-      }
-      ncols = f.size();
-      std::vector<std::string> missing;
-      if (col[c_id] < 0) missing.push_back("id");
-      if (col[c_teq] < 0) missing.push_back("T_eq");
-      if (col[c_ground] < 0 && col[c_motion] < 0) missing.push_back("ground_class (or motion)");
-      if (!missing.empty())
-        throw InputError(fname, line_no,
-                         fmt::format("header: missing column(s) {}; expected id,T_eq,ground_class,level,"
-                                     "edition[,motion]",
-                                     fmt::join(missing, ", ")));
-      have_header = true;
-      if (e >= text.size()) break;
-      continue;
+    if (t.empty() || t[0] == '#') return;
+    if (!have_header_) {
+      header(line, line_no, in);
+      return;
     }
     BatchRow r;
     r.line = line_no;
     auto bad = [&](std::string msg) { in.invalid.push_back({line_no, r.id, std::move(msg), r.extra}); };
-    const bool split = split_csv(line, f, why);
-    if (split && f.size() == ncols)
-      for (std::size_t i : extra_idx) r.extra.push_back(f[i]);
+    const bool split = split_csv(line, f_, why_);
+    if (split && f_.size() == ncols_)
+      for (std::size_t i : extra_idx_) r.extra.push_back(f_[i]);
     if (!split) {
-      bad(why);
-    } else if (f.size() != ncols) {
-      if (col[c_id] >= 0 && static_cast<std::size_t>(col[c_id]) < f.size()) r.id = utf8_or_escaped(f[col[c_id]]);
-      bad(fmt::format("expected {} fields (as in the header), got {}", ncols, f.size()));
+      bad(why_);
+    } else if (f_.size() != ncols_) {
+      if (col_[c_id] >= 0 && static_cast<std::size_t>(col_[c_id]) < f_.size()) r.id = utf8_or_escaped(f_[col_[c_id]]);
+      bad(fmt::format("expected {} fields (as in the header), got {}", ncols_, f_.size()));
     } else {
-      auto get = [&](int c) { return c >= 0 ? f[static_cast<std::size_t>(c)] : std::string(); };
+      auto get = [&](int c) { return c >= 0 ? f_[static_cast<std::size_t>(c)] : std::string(); };
       // Text that is not UTF-8 is carried escaped (it reaches traces and JSON); the motion column
       // keeps its bytes, since it names a file (shown escaped).
-      r.id = utf8_or_escaped(get(col[c_id]));
-      r.ground_class = utf8_or_escaped(get(col[c_ground]));
-      r.level = utf8_or_escaped(get(col[c_level]));
-      r.edition = utf8_or_escaped(get(col[c_edition]));
-      r.motion = get(col[c_motion]);
-      r.motion_units = get(col[c_units]);
+      r.id = utf8_or_escaped(get(col_[c_id]));
+      r.ground_class = utf8_or_escaped(get(col_[c_ground]));
+      r.level = utf8_or_escaped(get(col_[c_level]));
+      r.edition = utf8_or_escaped(get(col_[c_edition]));
+      r.motion = get(col_[c_motion]);
+      r.motion_units = get(col_[c_units]);
       // Spreadsheets write g3 / l1: ids are matched case-insensitively, and the row says so.
       const std::string g = upper(r.ground_class), lv = upper(r.level);
       std::vector<std::string> notes;
@@ -306,7 +252,7 @@ BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path&
       r.ground_class = g;
       r.level = lv;
       r.note = fmt::format("{}", fmt::join(notes, "; "));
-      const std::string teq = get(col[c_teq]);
+      const std::string teq = get(col_[c_teq]);
       double v = 0.0;
       const auto res = std::from_chars(teq.data(), teq.data() + teq.size(), v);
       if (r.id.empty()) {
@@ -321,10 +267,199 @@ BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path&
         in.rows.push_back(std::move(r));
       }
     }
-    if (e >= text.size()) break;
   }
-  if (!have_header)
-    throw InputError(fname, line_no, "no header line; expected id,T_eq,ground_class,level,edition[,motion]");
+  // At the end of the text: a file without a header line cannot be processed.
+  void finish(std::size_t last_line) const {
+    if (!have_header_)
+      throw InputError(fname_, last_line, "no header line; expected id,T_eq,ground_class,level,edition[,motion]");
+  }
+
+ private:
+  enum Col { c_id, c_teq, c_ground, c_level, c_edition, c_motion, c_units, c_count };
+  void header(std::string_view line, std::size_t line_no, BatchInput& in) {
+    if (!split_csv(line, f_, why_)) throw InputError(fname_, line_no, "header: " + why_);
+    for (std::size_t i = 0; i < f_.size(); ++i) {
+      const std::string h = lower(f_[i]);
+      int which = -1;
+      if (h == "id") which = c_id;
+      else if (h == "t_eq" || h == "teq" || h == "teq_s" || h == "t_eq_s") which = c_teq;
+      else if (h == "ground_class" || h == "ground" || h == "class" || h == "ground class") which = c_ground;
+      else if (h == "level") which = c_level;
+      else if (h == "edition") which = c_edition;
+      else if (h == "motion" || h == "motion_file") which = c_motion;
+      else if (h == "motion_units") which = c_units;
+      if (which < 0) {  // other columns (names, notes): not read, carried to the outputs
+        extra_idx_.push_back(i);
+        in.extra_columns.push_back(f_[i]);
+        continue;
+      }
+      if (col_[which] >= 0)
+        throw InputError(fname_, line_no, fmt::format("header: column '{}' appears twice", f_[i]));
+      col_[which] = static_cast<int>(i);
+    }
+    ncols_ = f_.size();
+    std::vector<std::string> missing;
+    if (col_[c_id] < 0) missing.push_back("id");
+    if (col_[c_teq] < 0) missing.push_back("T_eq");
+    if (col_[c_ground] < 0 && col_[c_motion] < 0) missing.push_back("ground_class (or motion)");
+    if (!missing.empty())
+      throw InputError(fname_, line_no,
+                       fmt::format("header: missing column(s) {}; expected id,T_eq,ground_class,level,"
+                                   "edition[,motion]",
+                                   fmt::join(missing, ", ")));
+    have_header_ = true;
+  }
+
+  std::string fname_;
+  int col_[c_count];
+  std::size_t ncols_ = 0;
+  std::vector<std::size_t> extra_idx_;
+  bool have_header_ = false;
+  std::vector<std::string> f_;
+  std::string why_;
+};
+
+// Where the CSV record that starts at `pos` ends: at a newline outside quotes (RFC 4180: a
+// quoted field may span lines, so a multi-line note is one row, never phantom rows). A quote
+// never closed up to the end of the text makes the record its physical line alone (reported
+// invalid as "unterminated quoted field"), and the rows after it are read as usual. Returns false
+// if the record may continue past the end of `text` and `at_eof` is false (read more first).
+struct RecordEnd {
+  std::size_t end = 0;       // index of the terminating '\n' (or text.size())
+  std::size_t newlines = 0;  // line breaks inside the record
+};
+bool find_record_end(std::string_view text, std::size_t pos, bool at_eof, RecordEnd& r) {
+  std::size_t e = pos, newlines = 0;
+  bool in_quotes = false;
+  for (; e < text.size(); ++e) {
+    const char c = text[e];
+    if (c == '"') {
+      in_quotes = !in_quotes;
+    } else if (c == '\n') {
+      if (!in_quotes) {
+        r = {e, newlines};
+        return true;
+      }
+      ++newlines;
+    }
+  }
+  if (!at_eof) return false;
+  if (in_quotes) {
+    r = {std::min(text.find('\n', pos), text.size()), 0};
+  } else {
+    r = {e, newlines};
+  }
+  return true;
+}
+
+// Computes prepared response work on worker threads while the batch's own thread assesses and
+// writes rows in order. The batch thread claims a job it needs that no worker has started and
+// runs it itself, so no core waits for another's queue.
+class ResponsePool {
+ public:
+  struct Job {
+    ResponseWork work;
+    std::atomic<int> state{0};  // 0 queued, 1 running, 2 done
+  };
+  explicit ResponsePool(unsigned workers) {
+    for (unsigned i = 0; i < workers; ++i) threads_.emplace_back([this] { loop(); });
+  }
+  ~ResponsePool() {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      stop_ = true;
+    }
+    work_cv_.notify_all();
+    for (auto& t : threads_) t.join();
+  }
+  ResponsePool(const ResponsePool&) = delete;
+  ResponsePool& operator=(const ResponsePool&) = delete;
+
+  std::shared_ptr<Job> submit(ResponseWork w) {
+    auto j = std::make_shared<Job>();
+    j->work = std::move(w);
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      queue_.push_back(j);
+    }
+    work_cv_.notify_one();
+    return j;
+  }
+  // The job's work, done: here if no worker has claimed it, else after the worker has finished.
+  ResponseWork& finish(Job& j) {
+    int queued = 0;
+    if (j.state.compare_exchange_strong(queued, 1)) {
+      j.work.compute();
+      j.state = 2;
+      return j.work;
+    }
+    std::unique_lock<std::mutex> lock(mu_);
+    done_cv_.wait(lock, [&] { return j.state.load() == 2; });
+    return j.work;
+  }
+
+ private:
+  void loop() {
+    for (;;) {
+      std::shared_ptr<Job> j;
+      {
+        std::unique_lock<std::mutex> lock(mu_);
+        work_cv_.wait(lock, [&] { return stop_ || !queue_.empty(); });
+        if (stop_) return;
+        j = std::move(queue_.front());
+        queue_.pop_front();
+      }
+      int queued = 0;
+      if (!j->state.compare_exchange_strong(queued, 1)) continue;  // the batch thread took it
+      j->work.compute();
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        j->state = 2;
+      }
+      done_cv_.notify_all();
+    }
+  }
+  std::mutex mu_;
+  std::condition_variable work_cv_, done_cv_;
+  std::deque<std::shared_ptr<Job>> queue_;
+  bool stop_ = false;
+  std::vector<std::thread> threads_;
+};
+
+// The verdict-reuse key of a row (every field a verdict depends on).
+void request_key(const BatchRow& row, std::string& key) {
+  key.clear();
+  key += row.edition;
+  key += '\x1f';
+  key += row.ground_class;
+  key += '\x1f';
+  key += row.level;
+  key += '\x1f';
+  key += std::to_string(std::bit_cast<std::uint64_t>(row.teq_s));
+  key += '\x1f';
+  key += row.motion;
+  key += '\x1f';
+  key += row.motion_units;
+}
+
+}  // namespace
+
+BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path& file) {
+  BatchInput in;
+  in.file = file;
+  BatchRecordParser parser(file.string());
+  // A leading UTF-8 byte-order mark (Excel's "CSV UTF-8") is skipped.
+  std::size_t pos = text.size() - strip_utf8_bom(text).size(), line_no = 0, next_line = 1;
+  while (pos <= text.size()) {
+    RecordEnd r;
+    find_record_end(text, pos, true, r);
+    line_no = next_line;
+    next_line += r.newlines + 1;
+    parser.record(std::string_view(text.data() + pos, r.end - pos), line_no, in);
+    pos = r.end + 1;
+    if (r.end >= text.size()) break;
+  }
+  parser.finish(line_no);
   return in;
 }
 
@@ -333,9 +468,86 @@ BatchInput read_batch_csv(const std::filesystem::path& file) {
   note_input_file(file);  // no output of this run may replace it
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), 0, "cannot open the batch file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_batch_csv(ss.str(), file);
+  std::string text(static_cast<std::size_t>(std::filesystem::file_size(file)), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) throw InputError(file.string(), 0, "read error");
+  return parse_batch_csv(text, file);
+}
+
+struct BatchCsvReader::State {
+  std::filesystem::path file;
+  std::ifstream in;
+  BatchRecordParser parser;
+  std::string buf;          // unread text: [pos, buf.size())
+  std::size_t pos = 0;
+  bool eof = false, done = false, first = true;
+  std::size_t line_no = 0, next_line = 1;
+  std::uintmax_t size = 0, consumed = 0;
+  std::vector<std::string> extra_columns;
+  State(const std::filesystem::path& f) : file(f), parser(f.string()) {}
+
+  // Reads the next chunk (1 MiB) after the unread text; false at the end of the file.
+  bool fill() {
+    if (eof) return false;
+    buf.erase(0, pos);
+    pos = 0;
+    const std::size_t old = buf.size();
+    buf.resize(old + (1u << 20));
+    in.read(buf.data() + old, static_cast<std::streamsize>(1u << 20));
+    buf.resize(old + static_cast<std::size_t>(in.gcount()));
+    if (in.bad()) throw InputError(file.string(), 0, "read error");
+    if (!in) eof = true;
+    if (first && (buf.size() >= 3 || eof)) {  // a leading UTF-8 byte-order mark is skipped
+      pos = buf.size() - strip_utf8_bom(buf).size();
+      consumed = pos;
+      first = false;
+    }
+    return true;
+  }
+  // The next record into `in`; false at the end.
+  bool next_record(BatchInput& out) {
+    if (done) return false;
+    RecordEnd r;
+    while (first || !find_record_end(buf, pos, eof, r)) fill();
+    line_no = next_line;
+    next_line += r.newlines + 1;
+    consumed += r.end + 1 - pos;
+    parser.record(std::string_view(buf.data() + pos, r.end - pos), line_no, out);
+    pos = r.end + 1;
+    if (r.end >= buf.size() && eof) done = true;
+    return true;
+  }
+};
+
+BatchCsvReader::BatchCsvReader(const std::filesystem::path& file) {
+  require_regular_file(file, kMaxBatchBytes, "batch");
+  note_input_file(file);  // no output of this run may replace it
+  s_ = std::make_unique<State>(file);
+  s_->in.open(file, std::ios::binary);
+  if (!s_->in) throw InputError(file.string(), 0, "cannot open the batch file");
+  s_->size = std::filesystem::file_size(file);
+  // The header first (the outputs need its carried columns); a file without one is an error.
+  BatchInput head;
+  while (!s_->parser.have_header() && s_->next_record(head)) {
+  }
+  s_->parser.finish(s_->line_no);
+  s_->extra_columns = std::move(head.extra_columns);
+}
+
+BatchCsvReader::~BatchCsvReader() = default;
+
+const std::vector<std::string>& BatchCsvReader::extra_columns() const noexcept { return s_->extra_columns; }
+std::uintmax_t BatchCsvReader::bytes_read() const noexcept { return std::min(s_->consumed, s_->size); }
+std::uintmax_t BatchCsvReader::file_size() const noexcept { return s_->size; }
+
+bool BatchCsvReader::next(BatchInput& block, std::size_t max_rows) {
+  block = BatchInput{};
+  block.file = s_->file;
+  block.extra_columns = s_->extra_columns;
+  while (batch_row_count(block) < std::max<std::size_t>(max_rows, 1) && s_->next_record(block)) {
+  }
+  return batch_row_count(block) > 0;
 }
 
 // Messages in a deliverable table name data files relative to their data directory, not by the
@@ -390,14 +602,45 @@ BatchInput slice_batch_input(const BatchInput& input, std::size_t begin, std::si
   return out;
 }
 
+unsigned BatchRunner::thread_count() const noexcept {
+  return threads_ ? threads_ : std::max(1u, std::thread::hardware_concurrency());
+}
+
 BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(const BatchResult&)>& on_result,
                               const std::function<void(std::size_t, std::size_t)>& on_progress) {
   BatchSummary s;
   const std::size_t total = input.rows.size() + input.invalid.size();
   std::size_t ri = 0, ii = 0, done = 0, reported = 0;
   const std::filesystem::path base = input.file.parent_path();
-  std::string key;
+  std::string key, ahead_key;
   BatchResult res;
+  // Responses on all cores: the rows ahead of the one being written are looked at, and the
+  // responses of their new design-motion requests are computed by the pool; the rows are still
+  // assessed and written one by one in file order, from the engine's cache, so the outputs are
+  // the same bytes for any thread count.
+  const unsigned threads = thread_count();
+  std::optional<ResponsePool> pool;
+  if (threads > 1 && input.rows.size() > 1) pool.emplace(threads - 1);
+  std::unordered_map<std::string, std::shared_ptr<ResponsePool::Job>> pending;  // by row key
+  std::unordered_set<std::string> inflight;  // response keys with a job
+  std::size_t ahead = 0;                     // next row of input.rows to look at
+  constexpr std::size_t kWindow = 4096, kMaxPending = 256;
+  auto look_ahead = [&](std::size_t upto) {
+    for (; ahead < input.rows.size() && ahead < upto && pending.size() < kMaxPending; ++ahead) {
+      const BatchRow& row = input.rows[ahead];
+      if (!row.motion.empty()) continue;  // a user motion: read and assessed in row order
+      request_key(row, ahead_key);
+      if (verdicts_.count(ahead_key) || pending.count(ahead_key)) continue;
+      AssessmentRequest rq;
+      rq.edition = row.edition;
+      rq.level = row.level;
+      rq.teq_s = row.teq_s;
+      rq.ground_class = row.ground_class;
+      std::optional<ResponseWork> w = engine_.prepare_responses(rq);
+      if (!w || !inflight.insert(w->key).second) continue;
+      pending.emplace(ahead_key, pool->submit(std::move(*w)));
+    }
+  };
   while (ri < input.rows.size() || ii < input.invalid.size()) {
     const bool take_invalid =
         ii < input.invalid.size() && (ri >= input.rows.size() || input.invalid[ii].line < input.rows[ri].line);
@@ -419,23 +662,21 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
       res.id = row.id;
       res.note = row.note;
       res.extra = &row.extra;
-      key.clear();
-      key += row.edition;
-      key += '\x1f';
-      key += row.ground_class;
-      key += '\x1f';
-      key += row.level;
-      key += '\x1f';
-      key += std::to_string(std::bit_cast<std::uint64_t>(row.teq_s));
-      key += '\x1f';
-      key += row.motion;
-      key += '\x1f';
-      key += row.motion_units;
+      request_key(row, key);
+      if (pool) look_ahead(ri + kWindow);
       // Bounded memory (each verdict holds its trace, ~12 kB): past the cap the reuse table starts
       // afresh; rows still stream out one by one (the engine's response cache stays).
       if (verdicts_.size() >= kMaxCachedVerdicts) verdicts_.clear();
       auto it = verdicts_.find(key);
       if (it == verdicts_.end()) {
+        if (pool) {
+          if (auto p = pending.find(key); p != pending.end()) {
+            ResponseWork& w = pool->finish(*p->second);
+            inflight.erase(w.key);
+            engine_.store_responses(std::move(w));
+            pending.erase(p);
+          }
+        }
         auto bv = std::make_shared<BatchVerdict>();
         AssessmentRequest rq;
         rq.edition = row.edition;
@@ -490,6 +731,16 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
   }
   if (on_progress && total == 0) on_progress(0, 0);
   return s;
+}
+
+BatchSummary& BatchSummary::operator+=(const BatchSummary& o) noexcept {
+  pass += o.pass;
+  fail += o.fail;
+  not_applicable += o.not_applicable;
+  error += o.error;
+  invalid += o.invalid;
+  assessed += o.assessed;
+  return *this;
 }
 
 std::string batch_csv_header(const std::vector<std::string>& extra_columns) {
