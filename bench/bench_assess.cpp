@@ -3,6 +3,8 @@
 // Targets (issue 4): warm assessment of a new T_eq < 5 ms for 3 motions of 4,000 points;
 // cold CLI < 100 ms. Run: build/bench/bench_assess
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -92,23 +94,49 @@ void BM_TraceJson(benchmark::State& state) {
 }
 BENCHMARK(BM_TraceJson)->Unit(benchmark::kMicrosecond);
 
-// Cold process: `runsafe check` including plugin discovery, dlopen, hashing, YAML, the motions
-// and the assessment. The CLI is found next to this build's bench/ directory or via $RUNSAFE_CLI.
-void BM_ColdCliCheck(benchmark::State& state) {
-  fs::path cli = std::getenv("RUNSAFE_CLI") ? fs::path(std::getenv("RUNSAFE_CLI"))
-                                            : executable_directory().parent_path() / "cli" / "runsafe";
+// Cold processes, each timed the same way in one run so that their ratio is meaningful on a
+// loaded machine: `runsafe --version` (process start, dynamic linking, static initialisers) and
+// `runsafe check` on the synthetic class GB and on the shipped G3 (the README's default job)
+// including plugin discovery, dlopen, YAML, hashing, the motions and the assessment. The
+// counter process_cpu_ms is the CPU time of the process (user + system); the CLI is found next
+// to this build's bench/ directory or via $RUNSAFE_CLI.
+fs::path cli_path() {
+  return std::getenv("RUNSAFE_CLI") ? fs::path(std::getenv("RUNSAFE_CLI"))
+                                    : executable_directory().parent_path() / "cli" / "runsafe";
+}
+
+double children_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_CHILDREN, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+void run_process(benchmark::State& state, const std::string& args) {
+  const fs::path cli = cli_path();
   if (!fs::exists(cli)) {
     state.SkipWithError("runsafe CLI not found (set RUNSAFE_CLI)");
     return;
   }
-  const std::string cmd = cli.string() + " check --ground GB --teq 0.8 --ground-dir " +
-                          bench_ground_dir().string() + " -q > /dev/null 2>&1";
+  const std::string cmd = cli.string() + " " + args + " > /dev/null 2>&1";
+  const double cpu0 = children_cpu_s();
   for (auto _ : state) {
     const int rc = std::system(cmd.c_str());
-    if (rc == -1 || WEXITSTATUS(rc) > 2) state.SkipWithError("runsafe check failed");
+    if (rc == -1 || WEXITSTATUS(rc) > 2) state.SkipWithError(("runsafe " + args + " failed").c_str());
   }
+  state.counters["process_cpu_ms"] = 1e3 * (children_cpu_s() - cpu0) / static_cast<double>(state.iterations());
+}
+
+void BM_ColdCliVersion(benchmark::State& state) { run_process(state, "--version"); }
+BENCHMARK(BM_ColdCliVersion)->Unit(benchmark::kMillisecond)->Iterations(20);
+
+void BM_ColdCliCheck(benchmark::State& state) {
+  run_process(state, "check --ground GB --teq 0.8 --ground-dir " + bench_ground_dir().string() + " -q");
 }
 BENCHMARK(BM_ColdCliCheck)->Unit(benchmark::kMillisecond)->Iterations(20);
+
+void BM_ColdCliCheck_G3(benchmark::State& state) { run_process(state, "check --ground G3 --level L1 --teq 0.8 -q"); }
+BENCHMARK(BM_ColdCliCheck_G3)->Unit(benchmark::kMillisecond)->Iterations(20);
 
 }  // namespace
 

@@ -5,15 +5,26 @@
 //                        so 1,000 full assessments with traces + 99,000 reused verdicts).
 //   BM_Batch_WarmEngine_NoOutput: the same without rendering the output lines.
 //   BM_Batch_ParseOnly:  the CSV parse alone.
+//   BM_BatchProcess/threads: the whole `runsafe batch` process on the same 100,000 rows written to a
+//                        file (cold: engine start, all 1,000 distinct assessments, CSV output to a
+//                        file), with --threads 1 and with the default (one thread per core), in one run; the
+//                        counters give rows/s by the wall clock and the process's CPU time.
 //
 //   cmake --build build --target bench_batch && build/bench/bench_batch
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include "runsafe/batch.hpp"
 #include "runsafe/ground.hpp"
+#include "runsafe/paths.hpp"
 
 namespace {
 
@@ -124,8 +135,49 @@ void BM_Batch_ParseOnly(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kRows));
 }
 
+double children_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_CHILDREN, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+void BM_BatchProcess(benchmark::State& state) {
+  Setup& s = setup();
+  if (!s.why.empty()) {
+    state.SkipWithError(s.why.c_str());
+    return;
+  }
+  namespace fs = std::filesystem;
+  const fs::path cli = std::getenv("RUNSAFE_CLI") ? fs::path(std::getenv("RUNSAFE_CLI"))
+                                                  : executable_directory().parent_path() / "cli" / "runsafe";
+  if (!fs::exists(cli)) {
+    state.SkipWithError("runsafe CLI not found (set RUNSAFE_CLI)");
+    return;
+  }
+  const fs::path dir = fs::temp_directory_path() / "runsafe_bench_batch";
+  fs::create_directories(dir);
+  const fs::path in = dir / "rows.csv", out = dir / "out.csv";
+  std::ofstream(in, std::ios::binary) << s.csv;
+  // Arg -1: no --threads option (the default, one thread per core; also what an older CLI
+  // without the option runs, RUNSAFE_CLI=...), else --threads N.
+  const std::string threads = state.range(0) < 0 ? std::string() : fmt::format(" --threads {}", state.range(0));
+  const std::string cmd = fmt::format("'{}' batch '{}' -q --out-csv '{}'{}", cli.string(), in.string(),
+                                      out.string(), threads);
+  const double cpu0 = children_cpu_s();
+  for (auto _ : state) {
+    const int rc = std::system(cmd.c_str());
+    if (rc == -1 || WEXITSTATUS(rc) > 3) state.SkipWithError("runsafe batch failed");
+  }
+  const double cpu = children_cpu_s() - cpu0;
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kRows));
+  state.counters["process_cpu_s"] = cpu / static_cast<double>(state.iterations());
+  state.counters["threads"] = static_cast<double>(state.range(0));
+}
+
 }  // namespace
 
+BENCHMARK(BM_BatchProcess)->Arg(1)->Arg(-1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_Batch_WarmEngine)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Batch_WarmEngine_NoOutput)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Batch_ParseOnly)->Unit(benchmark::kMillisecond)->UseRealTime();

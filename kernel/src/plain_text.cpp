@@ -1,5 +1,6 @@
 #include "runsafe/plain_text.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <optional>
 #include <cmath>
@@ -24,8 +25,9 @@ bool is_comment(std::string_view s) {
   return c == '#' || c == '%' || (c == '/' && p + 1 < s.size() && s[p + 1] == '/');
 }
 
-std::vector<std::string_view> split_fields(std::string_view s) {
-  std::vector<std::string_view> f;
+// Into `f` (reused from line to line: no allocation per sample).
+void split_fields(std::string_view s, std::vector<std::string_view>& f) {
+  f.clear();
   std::size_t i = 0;
   auto sep = [](char c) { return c == ',' || c == ';' || c == ' ' || c == '\t' || c == '\r'; };
   while (i < s.size()) {
@@ -39,7 +41,6 @@ std::vector<std::string_view> split_fields(std::string_view s) {
     if (j < s.size() && (s[j] == ',' || s[j] == ';')) ++j;
     i = j;
   }
-  return f;
 }
 
 double parse_number(std::string_view tok, const std::string& name, std::size_t line, std::size_t col) {
@@ -88,18 +89,39 @@ std::optional<AccelUnit> unit_in_comment(std::string_view line) {
   return std::nullopt;
 }
 
+// The lines of a text as std::getline gives them (the last may lack its '\n'), viewed in place.
+class Lines {
+ public:
+  explicit Lines(std::string_view text) : text_(text) {}
+  bool next(std::string_view& line) {
+    if (pos_ >= text_.size()) return false;
+    std::size_t nl = text_.find('\n', pos_);
+    if (nl == std::string_view::npos) nl = text_.size();
+    line = text_.substr(pos_, nl - pos_);
+    pos_ = nl + 1;
+    return true;
+  }
+
+ private:
+  std::string_view text_;
+  std::size_t pos_ = 0;
+};
+
 }  // namespace
 
-Motion parse_plain_text(const std::string& text, const std::string& name,
-                        const PlainTextOptions& options) {
+Motion parse_plain_text(std::string_view text, const std::string& name, const PlainTextOptions& options) {
+  // One vector per column, sized once for the most samples the text can hold (one per line):
+  // the samples are written once and moved into the motion.
+  const std::size_t max_lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
   std::vector<double> t, a;
-  std::vector<std::size_t> line_of;  // line of each sample, for messages
+  a.reserve(max_lines);
   std::optional<AccelUnit> comment_unit;
   std::size_t comment_unit_line = 0;
   std::size_t ncols = 0, lineno = 0, first_line = 0;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
+  Lines lines(text);
+  std::string_view line;
+  std::vector<std::string_view> f;
+  while (lines.next(line)) {
     ++lineno;
     if (is_comment(line)) {
       if (options.detect_unit && ncols == 0 && !comment_unit) {
@@ -108,7 +130,7 @@ Motion parse_plain_text(const std::string& text, const std::string& name,
       }
       continue;
     }
-    const auto f = split_fields(line);
+    split_fields(line, f);
     if (ncols == 0) {
       ncols = f.size();
       first_line = lineno;
@@ -117,6 +139,7 @@ Motion parse_plain_text(const std::string& text, const std::string& name,
                          fmt::format("{} columns: expected 1 (acceleration, with a given time step) or 2 (time, "
                                      "acceleration); choose the column explicitly",
                                      ncols));
+      if (ncols >= 2 && !options.dt) t.reserve(max_lines);
     }
     if (f.size() != ncols)
       throw InputError(name, lineno,
@@ -127,10 +150,21 @@ Motion parse_plain_text(const std::string& text, const std::string& name,
       throw InputError(name, lineno, fmt::format("column {} requested, the line has {}", acol + 1, ncols));
     a.push_back(parse_number(f[acol], name, lineno, acol));
     if (ncols >= 2 && !options.dt) t.push_back(parse_number(f[0], name, lineno, 0));
-    line_of.push_back(lineno);
   }
   if (a.size() < 2)
     throw InputError(name, 0, fmt::format("expected at least 2 samples, found {}", a.size()));
+  // The line of sample i (for a message only: found again by walking the lines).
+  auto line_of = [&](std::size_t i) {
+    Lines again(text);
+    std::string_view l;
+    std::size_t n = 0, k = 0;
+    while (again.next(l)) {
+      ++n;
+      if (is_comment(l)) continue;
+      if (k++ == i) return n;
+    }
+    return n;
+  };
   double dt = 0.0, t0 = 0.0;
   if (!t.empty()) {
     t0 = t.front();
@@ -139,7 +173,7 @@ Motion parse_plain_text(const std::string& text, const std::string& name,
     for (std::size_t i = 0; i < t.size(); ++i) {
       const double expect = t0 + dt * static_cast<double>(i);
       if (std::abs(t[i] - expect) > 1e-3 * dt)
-        throw InputError(name, line_of[i],
+        throw InputError(name, line_of(i),
                          fmt::format("time step is not uniform: sample {} has t = {} s, expected {} s "
                                      "(dt = {} s)",
                                      i + 1, t[i], expect, dt));
@@ -171,9 +205,11 @@ Motion read_plain_text(const std::filesystem::path& file, const PlainTextOptions
   note_input_file(file);  // no output of this run may replace it
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), 0, "cannot open the record file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_plain_text(ss.str(), file.string(), options);
+  std::string text(static_cast<std::size_t>(std::filesystem::file_size(file)), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) throw InputError(file.string(), 0, "read error");
+  return parse_plain_text(text, file.string(), options);
 }
 
 }  // namespace runsafe

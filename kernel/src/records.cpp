@@ -33,7 +33,7 @@ Motion parse_plain(std::string_view bytes, const std::string& name, const Record
   o.unit_required = true;
   o.dt = options.dt;
   o.column = options.column;
-  return parse_plain_text(std::string(bytes), name, o);
+  return parse_plain_text(bytes, name, o);
 }
 
 /// Formats with no component field (plain, eqsig): record the caller's word for it.

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "runsafe/error.hpp"
+#include "runsafe/hash.hpp"
 #include "runsafe/text.hpp"
 
 namespace runsafe::detail {
@@ -20,7 +21,7 @@ YAML::Node parse_yaml_strict(const std::string& text, const std::string& name) {
   }
 }
 
-YAML::Node load_yaml_strict(const std::filesystem::path& file) {
+YAML::Node load_yaml_strict(const std::filesystem::path& file, std::string* sha256) {
   const std::string name = file.string();
   struct stat st {};
   if (::stat(file.c_str(), &st) != 0) throw InputError(name, 0, "cannot read the file (it does not exist?)");
@@ -35,6 +36,7 @@ YAML::Node load_yaml_strict(const std::filesystem::path& file) {
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
   if (in.bad()) throw InputError(name, 0, "read error");
+  if (sha256) *sha256 = sha256_hex(text);
   return parse_yaml_strict(text, name);
 }
 

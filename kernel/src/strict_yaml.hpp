@@ -24,7 +24,8 @@ using plugin_common::kMaxYamlNodes;
 /// Parses YAML text strictly (see above); `name` stands for the file in messages.
 YAML::Node parse_yaml_strict(const std::string& text, const std::string& name);
 
-/// Reads `file` (a regular file of at most kMaxYamlBytes) and parses it strictly.
-YAML::Node load_yaml_strict(const std::filesystem::path& file);
+/// Reads `file` (a regular file of at most kMaxYamlBytes) and parses it strictly. With `sha256`,
+/// also the SHA-256 of the bytes read (one read per file: the hash is of the text parsed).
+YAML::Node load_yaml_strict(const std::filesystem::path& file, std::string* sha256 = nullptr);
 
 }  // namespace runsafe::detail

@@ -5,17 +5,22 @@
 // their cases are CTest skips without it.
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
 #include <fstream>
 #include <iterator>
+#include <malloc.h>
+#include <new>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <utility>
 
 #include "runsafe/error.hpp"
+#include "runsafe/ground.hpp"
 #include "runsafe/hash.hpp"
 #include "runsafe/records.hpp"
 #include "test_support.hpp"
@@ -698,4 +703,87 @@ TEST_CASE("fuzz seed corpus: every seed is a valid record of its format") {
     }
   }
   CHECK(n >= 10);
+}
+
+// ---- Memory: a record is read with one copy of its bytes and its samples written once. ----
+// Every allocation of this executable is counted (live bytes and their peak, by the allocator's
+// usable size), so the test measures what a reader holds at its peak, not the process's RSS.
+// The sanitizers replace operator new themselves: there the counter is left out (a real skip).
+#ifndef RUNSAFE_SANITIZE_BUILD
+namespace {
+std::atomic<std::size_t> g_live{0}, g_peak{0};
+void* counted(std::size_t n) {
+  void* p = std::malloc(n ? n : 1);
+  if (!p) throw std::bad_alloc();
+  const std::size_t live = g_live += malloc_usable_size(p);
+  std::size_t peak = g_peak.load();
+  while (live > peak && !g_peak.compare_exchange_weak(peak, live)) {
+  }
+  return p;
+}
+void uncounted(void* p) noexcept {
+  if (!p) return;
+  g_live -= malloc_usable_size(p);
+  std::free(p);
+}
+}  // namespace
+
+void* operator new(std::size_t n) { return counted(n); }
+void* operator new[](std::size_t n) { return counted(n); }
+void operator delete(void* p) noexcept { uncounted(p); }
+void operator delete[](void* p) noexcept { uncounted(p); }
+void operator delete(void* p, std::size_t) noexcept { uncounted(p); }
+void operator delete[](void* p, std::size_t) noexcept { uncounted(p); }
+
+namespace {
+// Peak bytes held above the level at the start while `f` runs.
+template <class F>
+std::size_t peak_bytes(F&& f) {
+  const std::size_t base = g_live.load();
+  g_peak = base;
+  f();
+  return g_peak.load() - base;
+}
+}  // namespace
+#endif
+
+TEST_CASE("records are read with one copy of the bytes, samples written once (allocation count)", "[records][memory]") {
+#ifdef RUNSAFE_SANITIZE_BUILD
+  RUNSAFE_SKIP("the sanitizers replace operator new, so this build cannot count allocations; the Release suite runs it");
+#else
+  const std::size_t n = 200000;
+  const auto dir = std::filesystem::temp_directory_path() / fmt::format("runsafe_mem_{}", ::getpid());
+  std::filesystem::create_directories(dir);
+  // A two-column plain record and a design-motion CSV of n samples each.
+  std::string plain = "# t [s], acc [gal]\n", design = fmt::format(
+      "# runsafe design motion\n# format: runsafe-motion-csv/1\n# units: time s, acceleration gal\n# dt: 0.01\n"
+      "# samples: {}\nt_s,acc_gal\n", n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = 100.0 * std::sin(0.01 * static_cast<double>(i));
+    plain += fmt::format("{:.2f} {:.6f}\n", 0.01 * static_cast<double>(i), a);
+    design += fmt::format("{:.2f},{:.6f}\n", 0.01 * static_cast<double>(i), a);
+  }
+  const auto pfile = dir / "rec.txt", dfile = dir / "G_L1_1.csv";
+  std::ofstream(pfile, std::ios::binary) << plain;
+  std::ofstream(dfile, std::ios::binary) << design;
+  const std::size_t samples = n * sizeof(double);
+  // What a reader needs: the file's bytes once, the samples once (the time column too for a
+  // two-column file), and small change for names and messages. Reading through a string stream
+  // (the former plain-text reader) holds the bytes 3-4 times and fails this bound.
+  const std::size_t slack = 256u << 10;
+  std::size_t got = 0;
+  got = peak_bytes([&] {
+    const Motion m = runsafe::read_record(pfile, {});
+    CHECK(m.size() == n);
+  });
+  INFO("plain record: peak " << got << " bytes for a file of " << plain.size() << " bytes, " << n << " samples");
+  CHECK(got <= plain.size() + 2 * samples + slack);
+  got = peak_bytes([&] {
+    const Motion m = runsafe::read_motion_csv(dfile);
+    CHECK(m.size() == n);
+  });
+  INFO("design-motion CSV: peak " << got << " bytes for a file of " << design.size() << " bytes");
+  CHECK(got <= design.size() + samples + slack);
+  std::filesystem::remove_all(dir);
+#endif
 }

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "runsafe/motion.hpp"
 
@@ -25,8 +26,9 @@ struct PlainTextOptions {
 /// fields are separated by commas, semicolons, tabs or spaces. A two-column file must have a
 /// uniform time step (to 1e-6 relative). Errors name the file and line.
 Motion read_plain_text(const std::filesystem::path& file, const PlainTextOptions& options);
-/// Same, from text already in memory; `name` is used in messages and provenance.
-Motion parse_plain_text(const std::string& text, const std::string& name,
+/// Same, from text already in memory; `name` is used in messages and provenance. The samples
+/// are parsed straight into the motion's one vector (no copy of the text, no regrowth).
+Motion parse_plain_text(std::string_view text, const std::string& name,
                         const PlainTextOptions& options);
 
 }  // namespace runsafe

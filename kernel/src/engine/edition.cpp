@@ -69,7 +69,9 @@ bool valid_id(const std::string& id) {
   });
 }
 
-YAML::Node load_yaml(const std::filesystem::path& file) { return detail::load_yaml_strict(file); }
+YAML::Node load_yaml(const std::filesystem::path& file, std::string* sha256 = nullptr) {
+  return detail::load_yaml_strict(file, sha256);
+}
 
 }  // namespace
 
@@ -218,7 +220,8 @@ Edition load_edition(const std::filesystem::path& file) {
 namespace {
 Edition load_edition_unchecked(const std::filesystem::path& file) {
   const Reader r(file.string());
-  const YAML::Node root = load_yaml(file);
+  std::string file_sha256;
+  const YAML::Node root = load_yaml(file, &file_sha256);  // one read: the hash is of the text parsed
   r.keys(root, "", {"schema", "id", "title", "document", "publisher", "year", "status", "scope", "basis",
                     "plugin", "index", "si_definition", "structure", "response", "combination", "teq_range_s",
                     "clauses", "limit", "assumptions", "provenance"},
@@ -229,7 +232,7 @@ Edition load_edition_unchecked(const std::filesystem::path& file) {
     r.fail(root["schema"], "schema", "must be 'runsafe-edition/1'");
   Edition e;
   e.file = file;
-  e.file_sha256 = sha256_file(file);
+  e.file_sha256 = std::move(file_sha256);
   e.id = r.str(root["id"], "id");
   if (!valid_id(e.id)) r.fail(root["id"], "id", "only a-z, 0-9, '-', '.', '_' are allowed");
   e.title = r.str(root["title"], "title");
@@ -360,7 +363,7 @@ EditionCatalog EditionCatalog::load(const std::filesystem::path& dir) {
   for (const auto& f : files) {
     if (f.filename() == "defaults.yaml") {
       const Reader r(f.string());
-      defaults = load_yaml(f);
+      defaults = load_yaml(f, &c.defaults_sha256_);
       r.keys(defaults, "", {"schema", "default_edition", "default_level", "notes"},
              {"schema", "default_edition"});
       if (r.str(defaults["schema"], "schema") != "runsafe-defaults/1")
@@ -368,7 +371,6 @@ EditionCatalog EditionCatalog::load(const std::filesystem::path& dir) {
       c.default_edition_ = r.str(defaults["default_edition"], "default_edition");
       if (defaults["default_level"]) c.default_level_ = r.str(defaults["default_level"], "default_level");
       c.defaults_file_ = f;
-      c.defaults_sha256_ = sha256_file(f);
       continue;
     }
     Edition e = load_edition(f);

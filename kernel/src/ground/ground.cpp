@@ -12,6 +12,7 @@
 #include <set>
 
 #include "../strict_yaml.hpp"
+#include "motion_file_internal.hpp"
 #include "../yaml_reader.hpp"
 #include "runsafe/confine.hpp"
 #include "runsafe/error.hpp"
@@ -308,11 +309,12 @@ GroundLevel read_level(const Reader& r, const YAML::Node& n, const std::string& 
   return lvl;
 }
 
-}  // namespace
-
-GroundClass GroundCatalog::load_file(const std::filesystem::path& file) {
+// One class file. `index_levels`: the levels of its directory's index.yaml when the caller has
+// read it already (the catalog reads it once, not once per class).
+GroundClass load_class(const std::filesystem::path& file, const std::vector<NotShipped>* index_levels) {
   YAML::Node root;
-  root = detail::load_yaml_strict(file);  // duplicates, aliases, complex keys, size: refused
+  std::string file_sha256;  // one read per file: the hash is of the text parsed
+  root = detail::load_yaml_strict(file, &file_sha256);  // duplicates, aliases, complex keys, size: refused
   Reader r(file);
   const std::string stem = file.stem().string();
   try {
@@ -347,16 +349,24 @@ GroundClass GroundCatalog::load_file(const std::filesystem::path& file) {
       g.levels.push_back(std::move(lvl));
     }
     g.file = std::filesystem::absolute(file);
-    g.file_sha256 = sha256_file(file);
-    std::vector<NotShipped> classes_unused;
-    load_index(file.parent_path().empty() ? "." : file.parent_path(), classes_unused,
-               g.levels_not_shipped);
+    g.file_sha256 = std::move(file_sha256);
+    if (index_levels) {
+      g.levels_not_shipped = *index_levels;
+    } else {
+      std::vector<NotShipped> classes_unused;
+      load_index(file.parent_path().empty() ? "." : file.parent_path(), classes_unused,
+                 g.levels_not_shipped);
+    }
     return g;
   } catch (const YAML::Exception& e) {  // e.g. a conversion yaml-cpp refuses
     throw InputError(file.string(),
                      e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0, e.msg);
   }
 }
+
+}  // namespace
+
+GroundClass GroundCatalog::load_file(const std::filesystem::path& file) { return load_class(file, nullptr); }
 
 GroundCatalog GroundCatalog::load(const std::filesystem::path& dir) {
   if (!std::filesystem::is_directory(dir))
@@ -371,7 +381,7 @@ GroundCatalog GroundCatalog::load(const std::filesystem::path& dir) {
   c.dir_ = dir;
   load_index(dir, c.classes_not_shipped_, c.levels_not_shipped_);
   for (const auto& f : files) {
-    GroundClass g = load_file(f);
+    GroundClass g = load_class(f, &c.levels_not_shipped_);
     for (const auto& other : c.classes_)
       if (other.id == g.id)
         throw InputError(f.string(), 0, fmt::format("duplicate class {}", g.id));
@@ -436,7 +446,8 @@ std::vector<Motion> GroundLevel::load_motions() const {
   for (const auto& d : motions) {
     if (!std::filesystem::is_regular_file(d.file))
       throw Error(fmt::format("{}: design motion {} not found", d.file.string(), d.label));
-    const std::string h = sha256_file(d.file);
+    const std::string bytes = read_motion_csv_bytes(d.file);  // one read: hashed and parsed
+    const std::string h = sha256_hex(bytes);
     if (h != d.sha256)
       throw Error(
           // Only a short prefix of the file's hash: enough to tell versions apart, not a way
@@ -444,7 +455,7 @@ std::vector<Motion> GroundLevel::load_motions() const {
           fmt::format("{}: SHA-256 mismatch for design motion {} (the ground-class file expects "
                       "{}, the file's hash starts {}…); the file was changed or the YAML is out of date",
                       d.file.string(), d.label, d.sha256, h.substr(0, 8)));
-    Motion m = read_motion_csv(d.file);
+    Motion m = parse_motion_csv(bytes, d.file.string());
     m.provenance().sha256 = h;
     m.provenance().station = d.label;
     out.push_back(std::move(m));

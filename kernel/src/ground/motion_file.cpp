@@ -11,6 +11,7 @@
 #include "runsafe/error.hpp"
 #include "runsafe/ground.hpp"
 #include "runsafe/output_file.hpp"
+#include "motion_file_internal.hpp"
 
 namespace runsafe {
 namespace {
@@ -19,15 +20,15 @@ constexpr const char* kFormat = "runsafe-motion-csv/1";
 constexpr const char* kColumns = "t_s,acc_gal";
 constexpr const char* kUnits = "time s, acceleration gal";
 
-std::string trim(const std::string& s) {
+std::string_view trim(std::string_view s) {
   const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return {};
+  if (b == std::string_view::npos) return {};
   const auto e = s.find_last_not_of(" \t\r");
   return s.substr(b, e - b + 1);
 }
 
-bool parse_double(const std::string& s, double& v) {
-  const std::string t = trim(s);
+bool parse_double(std::string_view s, double& v) {
+  const std::string_view t = trim(s);
   const char* b = t.data();
   const char* e = t.data() + t.size();
   if (b != e && *b == '+') ++b;
@@ -43,29 +44,28 @@ std::string MotionFileHeader::get(const std::string& key) const {
   return {};
 }
 
-Motion read_motion_csv(const std::filesystem::path& file, MotionFileHeader* header_out) {
-  require_regular_file(file, kMaxTraceBytes, "design-motion");
-  note_input_file(file);  // no output of this run may replace it
-  const std::uintmax_t file_bytes = std::filesystem::file_size(file);
-  std::ifstream in(file, std::ios::binary);
-  const std::string fname = file.string();
-  if (!in) throw InputError(fname, 0, "cannot open the design-motion file");
+Motion parse_motion_csv(std::string_view text, const std::string& fname, MotionFileHeader* header_out) {
+  const std::size_t file_bytes = text.size();
   MotionFileHeader h;
-  std::string line;
-  std::size_t lineno = 0;
+  std::size_t lineno = 0, pos = 0;
   bool columns_seen = false;
   std::vector<double> a;
   double dt = 0.0;
   long long expected = -1;
-  while (std::getline(in, line)) {
+  // Lines as std::getline gives them (the last one may lack its '\n'), viewed in place.
+  while (pos < text.size()) {
+    std::size_t nl = text.find('\n', pos);
+    if (nl == std::string_view::npos) nl = text.size();
+    std::string_view line = text.substr(pos, nl - pos);
+    pos = nl + 1;
     ++lineno;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (!columns_seen) {
-      if (line.rfind('#', 0) == 0) {
-        const std::string body = trim(line.substr(1));
+      if (!line.empty() && line.front() == '#') {
+        const std::string_view body = trim(line.substr(1));
         const auto colon = body.find(':');
-        if (colon != std::string::npos)
-          h.fields.emplace_back(trim(body.substr(0, colon)), trim(body.substr(colon + 1)));
+        if (colon != std::string_view::npos)
+          h.fields.emplace_back(std::string(trim(body.substr(0, colon))), std::string(trim(body.substr(colon + 1))));
         continue;
       }
       if (h.get("format") != kFormat)
@@ -105,7 +105,7 @@ Motion read_motion_csv(const std::filesystem::path& file, MotionFileHeader* head
     if (trim(line).empty()) continue;
     const auto comma = line.find(',');
     double t = 0.0, v = 0.0;
-    if (comma == std::string::npos || !parse_double(line.substr(0, comma), t) ||
+    if (comma == std::string_view::npos || !parse_double(line.substr(0, comma), t) ||
         !parse_double(line.substr(comma + 1), v))
       throw InputError(fname, lineno,
                        fmt::format("expected 't_s,acc_gal' numbers, got \"{}\"", line));
@@ -128,6 +128,22 @@ Motion read_motion_csv(const std::filesystem::path& file, MotionFileHeader* head
   p.unit_origin = "header";  // the column header names the unit (t_s,acc_gal)
   if (header_out) *header_out = h;
   return Motion(std::move(a), dt, AccelUnit::gal, 0.0, std::move(p));
+}
+
+std::string read_motion_csv_bytes(const std::filesystem::path& file) {
+  require_regular_file(file, kMaxTraceBytes, "design-motion");
+  note_input_file(file);  // no output of this run may replace it
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), 0, "cannot open the design-motion file");
+  std::string text(static_cast<std::size_t>(std::filesystem::file_size(file)), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) throw InputError(file.string(), 0, "read error");
+  return text;
+}
+
+Motion read_motion_csv(const std::filesystem::path& file, MotionFileHeader* header_out) {
+  return parse_motion_csv(read_motion_csv_bytes(file), file.string(), header_out);
 }
 
 void write_motion_csv(const std::filesystem::path& file, const Motion& m,

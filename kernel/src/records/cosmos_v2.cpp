@@ -56,7 +56,9 @@ std::optional<long long> leading_int(std::string_view line) {
 std::vector<double> read_block(LineCursor& c, std::size_t count, const FortranFormat& fmt_,
                                const std::string& name, std::string_view what, std::size_t head_line) {
   std::vector<double> v;
-  v.reserve(std::min<std::size_t>(count, 4096));  // counts come from the file: never trust them
+  // Counts come from the file: never trusted beyond what the bytes left can hold (a value takes
+  // at least one character), so the samples are written once without regrowth.
+  v.reserve(std::min<std::size_t>(count, c.remaining_bytes() + 1));
   std::string_view line;
   while (v.size() < count) {
     if (!c.next(line))

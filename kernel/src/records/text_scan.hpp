@@ -35,6 +35,8 @@ class LineCursor {
   /// Line number of the line last returned by next() (0 before the first).
   std::size_t line() const noexcept { return line_; }
   bool at_end() const noexcept { return pos_ >= text_.size(); }
+  /// Bytes after the line last returned (what a declared count can be checked against).
+  std::size_t remaining_bytes() const noexcept { return text_.size() - pos_; }
 
  private:
   std::string_view text_;
