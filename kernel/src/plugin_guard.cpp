@@ -114,7 +114,7 @@ void watchdog() {
       const std::int64_t start = g_slots[i].start_ns.load();
       if (start != 0 && now - start > limit)
         report_and_exit(g_slots[i].plugin.load(), "did not return", g_slots[i].call.load(),
-                        " within the plugin timeout (--plugin-timeout)");
+                        " within the plugin timeout set for this run");  // kernel text names no CLI option
     }
   }
 }

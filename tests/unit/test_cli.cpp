@@ -363,3 +363,23 @@ TEST_CASE("lang ja: the indicative reasons and the verdict summary in the standa
   CHECK(html.find("限界SIは runsafe が導出した値") != std::string::npos);
   CHECK(html.find("limit derived by runsafe") == std::string::npos);
 }
+
+TEST_CASE("an implausible PGA is flagged in the output, the trace and the report", "[cli][motions]") {
+  Fixture fx;
+  std::string rec;
+  for (int i = 0; i < 2000; ++i) rec += fmt::format("{} {}\n", i * 0.01, 3.0 * std::sin(0.05 * i));
+  test::write_file(fx.root / "mps2.txt", rec);
+  const std::string m = mo((fx.root / "mps2.txt").string());
+  auto r = test::run(fmt::format("{} check {} --teq 0.8 --level L1 {} --json '{}'", test::cli(), fx.cli_data(), m,
+                                 (fx.root / "t.json").string()));
+  INFO(r.out);
+  REQUIRE((r.code == 0 || r.code == 1));
+  CHECK(r.out.find("warning: PGA 3 gal of mps2.txt is outside the plausible range") != std::string::npos);
+  CHECK(test::read_file(fx.root / "t.json").find("PGA 3 gal of mps2.txt is outside the plausible range") !=
+        std::string::npos);
+  r = test::run(fmt::format("{} report '{}' {} {} --html '{}' --no-figure", test::cli(), (fx.root / "t.json").string(),
+                            fx.cli_data(), m, (fx.root / "r.html").string()));
+  REQUIRE(r.code == 0);
+  CHECK(test::read_file(fx.root / "r.html").find("warning: PGA 3 gal of mps2.txt is outside the plausible range") !=
+        std::string::npos);
+}

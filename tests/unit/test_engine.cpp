@@ -747,6 +747,12 @@ TEST_CASE("a set of user motions: every motion assessed and traced, combined by 
   CHECK(to_json(engine.assess(request_from_trace(back, std::vector<Motion>{b, a})).trace) == to_json(vmean.trace));
   CHECK_THROWS_WITH(request_from_trace(back, std::vector<Motion>{a}), Catch::Contains("weaker.csv"));
   CHECK_THROWS_WITH(request_from_trace(back, a), Catch::Contains("pass every one"));
+  // A damaged set is refused on reading, naming the field.
+  std::string bad = to_json(vmean.trace);
+  const auto at = bad.find("\"more_motions\": [");
+  REQUIRE(at != std::string::npos);
+  bad.replace(at, std::string("\"more_motions\": [").size(), "\"more_motions\": [], \"x\": [");
+  CHECK_THROWS_WITH(trace_from_json(bad), Catch::Contains("request.more_motions"));
   // A one-motion trace is unchanged by sets: no new fields.
   CHECK(to_json(va.trace).find("more_motions") == std::string::npos);
   CHECK(to_json(va.trace).find("\"combination\": \"max\"") != std::string::npos);  // edition block only
