@@ -5,6 +5,7 @@
 //
 //   cmake --build build --target bench_nomogram && build/bench/bench_nomogram
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <thread>
 
@@ -46,6 +47,14 @@ const Data& data() {
   return d;
 }
 
+// CPU time of the whole process (every worker thread), user + system.
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 void run_curves(benchmark::State& state, unsigned threads) {
   const Data& d = data();
   if (!d.why.empty()) {
@@ -53,6 +62,7 @@ void run_curves(benchmark::State& state, unsigned threads) {
     return;
   }
   std::size_t cells = 0;
+  const double cpu0 = process_cpu_s();
   for (auto _ : state) {
     cells = 0;
     for (const auto& ms : d.classes) {
@@ -61,6 +71,9 @@ void run_curves(benchmark::State& state, unsigned threads) {
       cells += ms.size() * d.grid.size();
     }
   }
+  // On a shared machine the wall time also counts other processes; the CPU time per iteration
+  // (all workers) over the thread count is what the wall time is on free cores.
+  state.counters["process_cpu_s"] = (process_cpu_s() - cpu0) / static_cast<double>(state.iterations());
   state.counters["classes"] = static_cast<double>(d.classes.size());
   state.counters["crest_responses"] = static_cast<double>(cells);
   state.counters["threads"] = threads ? threads : std::thread::hardware_concurrency();

@@ -1,8 +1,11 @@
 // Nomogram: T_eq grid, response curves equal to the engine's responses bit for bit, independent of
 // the thread count, limit lines only inside the validity range, SVG/CSV content, the CLI.
+#include <atomic>
 #include <bit>
 #include <catch2/catch.hpp>
 #include <cstdint>
+#include <cstdlib>
+#include <new>
 
 #include "report_fixture.hpp"
 #include "runsafe/error.hpp"
@@ -14,6 +17,26 @@ using runsafe::test::Fixture;
 namespace {
 bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 }  // namespace
+
+// Every allocation of this executable is counted, so a test can tell whether the nomogram's hot
+// path allocates per cell (the count, not the time or RSS). The sanitizers replace operator new
+// themselves: there the counter is left out and the test is a real skip.
+#ifndef RUNSAFE_SANITIZE_BUILD
+namespace {
+std::atomic<std::size_t> g_allocations{0};
+void* counted(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+void* operator new(std::size_t n) { return counted(n); }
+void* operator new[](std::size_t n) { return counted(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 TEST_CASE("teq_grid gives the literal decimal values", "[nomogram]") {
   const auto g = teq_grid(0.05, 3.0, 0.01);
@@ -49,6 +72,29 @@ TEST_CASE("response curves are bitwise independent of the thread count", "[nomog
     CHECK(mx[i] == std::max(one.values[0][i], one.values[1][i]));
     CHECK(mean[i] == (one.values[0][i] + one.values[1][i]) / 2.0);
   }
+}
+
+TEST_CASE("response curves allocate nothing per cell (buffers reused per worker)", "[nomogram][memory]") {
+#ifdef RUNSAFE_SANITIZE_BUILD
+  RUNSAFE_SKIP("the sanitizers replace operator new, so this build cannot count allocations; the Release suite runs it");
+#else
+  std::vector<Motion> ms{test::synthetic_motion(100, 1.0), test::synthetic_motion(80, 2.0, 0.005, 2000)};
+  ResponseDefinition def;
+  auto allocations = [&](double step, unsigned threads) {
+    const auto grid = teq_grid(0.1, 2.0, step);
+    const std::size_t before = g_allocations.load();
+    const auto r = compute_motion_responses(ms, def, grid, threads);
+    CHECK(r.values.at(1).size() == grid.size());
+    return g_allocations.load() - before;
+  };
+  for (unsigned threads : {1u, 2u}) {
+    // 2 × 20 cells and 2 × 191 cells: the same fixed set-up (outputs, evaluators, workers and
+    // their buffers), nothing that grows with the cells.
+    const std::size_t few = allocations(0.1, threads), many = allocations(0.01, threads);
+    INFO(threads << " thread(s): " << few << " allocations for 40 cells, " << many << " for 382");
+    CHECK(many <= few + 8);  // a few buffers may grow once more per worker (cell order)
+  }
+#endif
 }
 
 TEST_CASE("nomogram points equal the engine's verdict values", "[nomogram]") {
