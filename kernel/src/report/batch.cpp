@@ -235,7 +235,8 @@ class BatchRecordParser {
       if (col_[c_id] >= 0 && static_cast<std::size_t>(col_[c_id]) < f_.size()) r.id = utf8_or_escaped(f_[col_[c_id]]);
       bad(fmt::format("expected {} fields (as in the header), got {}", ncols_, f_.size()));
     } else {
-      auto get = [&](int c) { return c >= 0 ? f_[static_cast<std::size_t>(c)] : std::string(); };
+      // (Views of the split fields: no copy per field and row, the batch's hot path.)
+      auto get = [&](int c) { return c >= 0 ? std::string_view(f_[static_cast<std::size_t>(c)]) : std::string_view(); };
       // Text that is not UTF-8 is carried escaped (it reaches traces and JSON); the motion column
       // keeps its bytes, since it names a file (shown escaped).
       r.id = utf8_or_escaped(get(col_[c_id]));
@@ -245,14 +246,16 @@ class BatchRecordParser {
       r.motion = get(col_[c_motion]);
       r.motion_units = get(col_[c_units]);
       // Spreadsheets write g3 / l1: ids are matched case-insensitively, and the row says so.
-      const std::string g = upper(r.ground_class), lv = upper(r.level);
-      std::vector<std::string> notes;
-      if (g != r.ground_class) notes.push_back(fmt::format("ground class '{}' read as {}", r.ground_class, g));
-      if (lv != r.level) notes.push_back(fmt::format("level '{}' read as {}", r.level, lv));
-      r.ground_class = g;
-      r.level = lv;
-      r.note = fmt::format("{}", fmt::join(notes, "; "));
-      const std::string teq = get(col_[c_teq]);
+      std::string g = upper(r.ground_class), lv = upper(r.level);
+      if (g != r.ground_class || lv != r.level) {
+        std::vector<std::string> notes;
+        if (g != r.ground_class) notes.push_back(fmt::format("ground class '{}' read as {}", r.ground_class, g));
+        if (lv != r.level) notes.push_back(fmt::format("level '{}' read as {}", r.level, lv));
+        r.note = fmt::format("{}", fmt::join(notes, "; "));
+      }
+      r.ground_class = std::move(g);
+      r.level = std::move(lv);
+      const std::string_view teq = get(col_[c_teq]);
       double v = 0.0;
       const auto res = std::from_chars(teq.data(), teq.data() + teq.size(), v);
       if (r.id.empty()) {
