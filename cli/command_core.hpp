@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <functional>
 #include <optional>
 #include <stdexcept>
@@ -122,6 +123,24 @@ inline std::string warning_ja(const Trace& t, const std::string& w) {
                          m.unit_origin == "header"   ? "ファイルの記載"
                          : m.unit_origin == "option" ? "利用者の指定"
                                                      : "生成時");
+  // The record-duration warnings ("label: " first for a motion of a set).
+  std::string who, body = w;
+  for (const auto& m : t.motions)
+    if (w.rfind(m.label + ": ", 0) == 0) {
+      who = m.label + "：";
+      body = w.substr(m.label.size() + 2);
+    }
+  double dur = 0, band = 0, n = 0, need = 0, teq = 0;
+  if (std::sscanf(body.c_str(), "the record lasts %lf s, less than the index's period band (up to %lf s)", &dur,
+                  &band) == 2)
+    return fmt::format("{}記録の継続時間 {} s は指標の周期帯（{} s まで）より短い：指標の長周期側を過小評価する", who,
+                       display_number(dur, 4), display_number(band, 4));
+  if (std::sscanf(body.c_str(), "the record lasts %lf s, less than %lf structure periods (%lf s at T_eq = %lf s)", &dur,
+                  &n, &need, &teq) == 4)
+    return fmt::format("{}記録の継続時間 {} s は構造物の周期の {} 倍（T_eq = {} s で {} s）より短い：応答が十分に成長して"
+                       "いない可能性がある",
+                       who, display_number(dur, 4), display_number(n, 4), display_number(teq, 4),
+                       display_number(need, 4));
   if (w.rfind("the seismic level of a user motion is not known", 0) == 0)
     return fmt::format("観測記録の地震動レベルが指定されていない（--level）。この版は {} の地震動にのみ適用する",
                        fmt::join(t.edition_levels, "、"));

@@ -353,6 +353,18 @@ TEST_CASE("lang ja: the indicative reasons and the verdict summary in the standa
   CHECK(r.code == 2);
   CHECK(r.out.find("地震動レベル L2-II は rtri-2006-si-envelope の適用範囲外") != std::string::npos);
   CHECK(r.out.find("outside the scope") == std::string::npos);
+  // Warnings too: a short record's duration warning, and the level that was not given.
+  std::string rec;
+  for (int i = 0; i < 300; ++i) rec += fmt::format("{} {}\n", i * 0.01, 150.0 * std::sin(0.5 * i));
+  test::write_file(fx.root / "short.txt", rec);
+  r = test::run(fmt::format("{} check {} --teq 0.8 {} --lang ja", test::cli(), fx.cli_data(),
+                            mo((fx.root / "short.txt").string())),
+                false);
+  INFO(r.out);
+  REQUIRE((r.code == 0 || r.code == 1));
+  CHECK(r.out.find("記録の継続時間 2.99 s は構造物の周期の 5 倍（T_eq = 0.8 s で 4 s）より短い") != std::string::npos);
+  CHECK(r.out.find("観測記録の地震動レベルが指定されていない") != std::string::npos);
+  CHECK(r.out.find("(英語)") == std::string::npos);
   // The report in Japanese carries the same words on its badge.
   r = test::run(fmt::format("{} check {} --ground G3 --level L1 --teq 0.8 --json '{}' -q", test::cli(), fx.cli_data(),
                             (fx.root / "t.json").string()));
