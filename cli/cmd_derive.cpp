@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <fstream>
 #include <iterator>
 #include <cstdio>
@@ -32,6 +33,8 @@ struct DeriveArgs {
   double teq_min = 0.1, teq_max = 2.5, teq_step = 0.05;
   unsigned threads = 2;
   bool si_from_filtered = false;
+  double search_max_jump = 0.0, search_rel_tol = 0.0;
+  std::string curve = "envelope", search_probes;
   bool quiet = false;
   EngineArgs engine;
   std::string part;                // "i/N": compute one share of the work units
@@ -56,13 +59,21 @@ DeriveJobSpec job_spec(const DeriveArgs& a) {
   s.teq_max = a.teq_max;
   s.teq_step = a.teq_step;
   s.si_from_filtered = a.si_from_filtered;
+  s.search_max_jump = a.search_max_jump;
+  s.search_rel_tol = a.search_rel_tol;
+  s.curve = a.curve;
+  s.search_probes = a.search_probes;
   s.threads = a.threads;
   s.engine = a.engine.options();
   if (!a.quiet && isatty(fileno(stderr)))
-    s.progress = [](std::size_t done, std::size_t total) {
+    s.progress = [start = std::chrono::steady_clock::now()](std::size_t done, std::size_t total) {
+      // elapsed and a linear ETA from the points done so far (points differ in cost: an estimate)
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double eta = done > 0 ? el * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
       const int w = 40, f = static_cast<int>(w * done / total);
-      std::fprintf(stderr, "\r[%s%s] %zu/%zu", std::string(static_cast<std::size_t>(f), '#').c_str(),
-                   std::string(static_cast<std::size_t>(w - f), ' ').c_str(), done, total);
+      std::fprintf(stderr, "\r[%s%s] %zu/%zu  %.0f s elapsed, ETA %.0f s ",
+                   std::string(static_cast<std::size_t>(f), '#').c_str(),
+                   std::string(static_cast<std::size_t>(w - f), ' ').c_str(), done, total, el, eta);
       if (done == total) std::fputc('\n', stderr);
     };
   return s;
@@ -148,6 +159,20 @@ const Registrar reg("derive", 40, [](CLI::App& app, int& exit_code) {
   c->add_option("--teq-step", args->teq_step, "T_eq step [s]")->capture_default_str();
   c->add_option("--threads", args->threads, "worker threads (results do not depend on it)")->capture_default_str();
   c->add_flag("--si-from-filtered", args->si_from_filtered, "SI and PV from the high-passed crest acceleration");
+  c->add_option("--search-max-jump", args->search_max_jump,
+                "ratio-guided limit scan: next factor 0.98/ratio clamped to [1.02, this] (0: the fixed "
+                "x1.1 scan; for a vehicle whose ratio grows smoothly from zero, e.g. multibody)")
+      ->capture_default_str();
+  c->add_option("--search-rel-tol", args->search_rel_tol,
+                "bisection tolerance of the limit magnification (0: the default 1e-4)")
+      ->capture_default_str();
+  c->add_option("--search-probes", args->search_probes,
+                "factors above the limit probed for non-monotonic behaviour, e.g. 1.05,1.2 (default "
+                "1.02,1.05,1.1,1.2,1.5)");
+  c->add_option("--curve", args->curve,
+                "the edition's limit: envelope (the lower envelope per T_eq) or design (a smooth curve "
+                "never above it; docs/vehicle-models.md)")
+      ->capture_default_str();
   c->add_flag("--quiet", args->quiet, "no progress bar or summary");
   // Scale-out (docs/scaling.md): the work units are one motion x a block of --teq-block T_eq.
   c->add_option("--part", args->part,

@@ -1,4 +1,4 @@
-// Planar multibody car: equations of motion, contact, RK4 integration. docs/vehicle-models.md §3.
+// Planar multibody car: equations of motion, contact, RK4 integration. docs/vehicle-models.md §5.
 #include "multibody.hpp"
 
 #include <fmt/format.h>
@@ -533,7 +533,9 @@ MultibodyRun MultibodyModel::run(const RailMotion& rail, const MultibodyRunOptio
       R.result.overturned = true;
       R.result.overturn_time = t;
     }
-    const double ratio = std::max(peak_lift / llim, peak_lat / ylim);
+    const double ratio = o.stop_criterion == 0   ? peak_lift / llim
+                         : o.stop_criterion == 1 ? peak_lat / ylim
+                                                 : std::max(peak_lift / llim, peak_lat / ylim);
     if (R.result.overturned || R.derailed) done = true;
     if (o.stop_at_ratio > 0.0 && ratio >= o.stop_at_ratio) {
       R.result.stopped_early = true;

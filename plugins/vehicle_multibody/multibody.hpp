@@ -3,7 +3,7 @@
 /// each with lateral, vertical and roll motion, coupled by the primary and secondary suspension,
 /// standing on two rails through unilateral tread contact on a conical tread, a vertical flange
 /// wall beyond the flange clearance and saturated linear creep. The equations are written for
-/// large rotations (no small-angle geometry); see docs/vehicle-models.md §3.
+/// large rotations (no small-angle geometry); see docs/vehicle-models.md §5.
 ///
 /// Front and rear bogies (and the two wheelsets of a bogie) are assumed to move alike, so each
 /// "bogie" and "wheelset" body here lumps all of them (masses, inertias, springs and contacts
@@ -87,6 +87,8 @@ struct MbWheel {
 struct MultibodyRunOptions {
   bool keep_histories = false;
   double stop_at_ratio = 0.0;
+  /// Which ratio stop_at_ratio watches: -1 the larger of the two, 0 wheel lift, 1 lateral.
+  int stop_criterion = -1;
   const std::vector<double>* vertical_acceleration = nullptr;  ///< rail vertical [m/s²], optional
   const MbVector* initial_q = nullptr;                         ///< default: static equilibrium
   const MbVector* initial_v = nullptr;                         ///< default: rest

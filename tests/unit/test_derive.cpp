@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <regex>
@@ -77,6 +78,66 @@ TEST_CASE("limit search finds k of a monotone criterion to the tolerance") {
   o.quiet_acceleration = 2.0;  // start the scan where the peak reaches 2.0
   const auto r2 = find_limit_magnification(x, 0.01, f, o);
   CHECK(r2.k == Approx(a0 / 0.8).epsilon(1.1e-4));
+}
+
+TEST_CASE("guided limit search: the same k in fewer runs on a smooth criterion") {
+  // a multibody-like criterion: a small linear part (lateral) until a threshold, then a steep
+  // superlinear rise (wheel lift), so the ratio below the limit says little about where it is
+  std::vector<double> x = {0.0, 0.3, -0.8, 0.5, 0.1};
+  const VehicleRatioFn f = [](std::span<const double> a, double, double) {
+    double p = 0;
+    for (double v : a) p = std::max(p, std::abs(v));
+    return std::max(0.01 * p, p > 4.0 ? std::pow((p - 4.0) / 1.3, 1.7) : 0.0);
+  };
+  const double exact = (4.0 + 1.3) / 0.8;  // peak 0.8 k reaches 5.3
+  LimitSearchOptions fixed;
+  fixed.rel_tol = 1e-3;
+  LimitSearchOptions guided = fixed;
+  guided.max_jump = 3.0;
+  const auto a = find_limit_magnification(x, 0.01, f, fixed);
+  const auto b = find_limit_magnification(x, 0.01, f, guided);
+  CHECK(a.k == Approx(exact).epsilon(1.1e-3));
+  CHECK(b.k == Approx(exact).epsilon(1.1e-3));
+  CHECK(b.k >= exact);  // the reported k reaches the limit
+  CHECK(b.status == "ok");
+  WARN("fixed scan " << a.vehicle_runs << " runs, guided " << b.vehicle_runs << " runs");
+  CHECK(b.vehicle_runs < a.vehicle_runs);
+  guided.max_jump = 0.5;
+  CHECK_THROWS_AS(find_limit_magnification(x, 0.01, f, guided), Error);
+}
+
+TEST_CASE("design curve: smooth, never above the envelope, equal to a smooth envelope") {
+  // a jagged envelope (the rigid-rocking shape: a deep notch at one T_eq)
+  std::vector<double> env;
+  for (int i = 0; i < 49; ++i) {
+    const double t = 0.1 + 0.05 * i;
+    env.push_back(40.0 + 60.0 * t + (i % 3 == 0 ? -8.0 : 0.0) + (i == 5 ? -20.0 : 0.0));
+  }
+  const DesignCurve d = design_curve(env);
+  REQUIRE(d.values.size() == env.size());
+  double rough_env = 0, rough_design = 0;
+  for (std::size_t i = 0; i < env.size(); ++i) {
+    CHECK(d.values[i] <= env[i]);  // the conservatism check
+    CHECK(d.values[i] > 0.0);
+    if (i >= 1 && i + 1 < env.size()) {
+      rough_env += std::abs(std::log(env[i - 1]) - 2 * std::log(env[i]) + std::log(env[i + 1]));
+      rough_design += std::abs(std::log(d.values[i - 1]) - 2 * std::log(d.values[i]) + std::log(d.values[i + 1]));
+    }
+  }
+  WARN("roughness (sum |second difference of log|): envelope " << rough_env << ", design " << rough_design
+                                                               << "; max shortfall " << d.max_shortfall
+                                                               << ", mean " << d.mean_shortfall);
+  CHECK(rough_design < 0.2 * rough_env);
+  CHECK(d.max_shortfall < 0.5);
+  CHECK(d.mean_shortfall > 0.0);
+  // a straight line in log space is already smooth: the design curve keeps it to rounding
+  std::vector<double> line;
+  for (int i = 0; i < 20; ++i) line.push_back(30.0 * std::exp(0.05 * i));
+  const DesignCurve dl = design_curve(line);
+  for (std::size_t i = 0; i < line.size(); ++i) CHECK(dl.values[i] == Approx(line[i]).epsilon(1e-12));
+  for (std::size_t i = 0; i < line.size(); ++i) CHECK(dl.values[i] <= line[i]);
+  CHECK_THROWS_AS(design_curve({1.0, 2.0}), Error);
+  CHECK_THROWS_AS(design_curve({1.0, -2.0, 3.0}), Error);
 }
 
 TEST_CASE("limit search reports non-monotonic criteria and missing limits") {
@@ -452,4 +513,65 @@ TEST_CASE("the shipped SI_L edition re-derives from its recorded command") {
 
 TEST_CASE("the shipped PV_L edition re-derives from its recorded command") {
   rederive("rtri-2006-pv-alternative");
+}
+
+namespace {
+
+// The rows of a derivation CSV keyed by "motion,teq".
+std::map<std::string, std::string> csv_rows(const std::string& text) {
+  std::map<std::string, std::string> rows;
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    const auto c1 = line.find(',');
+    const auto c2 = line.find(',', c1 + 1);
+    rows[line.substr(0, c2)] = line;
+  }
+  return rows;
+}
+
+// Re-derives two T_eq of a shipped multibody edition with its recorded command (the grid
+// replaced) and compares those rows of the CSV with the shipped CSV, number by number.
+void rederive_multibody_points(const std::string& name) {
+#ifdef RUNSAFE_SANITIZE_BUILD
+  RUNSAFE_SKIP(
+      "multibody simulations under ASan/UBSan at -O1 are several times slower: even two T_eq of "
+      "the 11 motions take minutes; the Release suite runs this check");
+#endif
+  const auto shipped_file = test::source_path("provisions/" + name + ".yaml");
+  REQUIRE(std::filesystem::exists(shipped_file));
+  const auto shipped = load_edition(shipped_file);
+  CHECK(shipped.status == DataStatus::derived);
+  std::string command;
+  for (const auto& [k, v] : shipped.provenance)
+    if (k == "command") command = v;
+  INFO("recorded command: " << command);
+  REQUIRE(command.find("--vehicle multibody") != std::string::npos);
+  const std::string grid = " --teq-min 0.1 --teq-max 2.5 --teq-step 0.05";
+  const auto at = command.find(grid);
+  REQUIRE(at != std::string::npos);
+  command.replace(at, grid.size(), " --teq-min 1.5 --teq-max 2.5 --teq-step 1");
+  const auto root = temp_dir("rederive-points-" + name);
+  for (const char* d : {"motion_sets", "data", "ground_classes", "vehicles"})
+    std::filesystem::create_directory_symlink(test::source_path(d), root / d);
+  std::filesystem::create_directories(root / "provisions");
+  std::filesystem::create_directories(root / "docs/derived");
+  const std::string run = "cd '" + root.string() + "' && '" RUNSAFE_CLI "'" +
+                          command.substr(std::string("runsafe").size()) + " --quiet > /dev/null";
+  REQUIRE(std::system(run.c_str()) == 0);
+  const auto fresh = csv_rows(slurp(root / ("docs/derived/" + name + ".csv")));
+  const auto ship = csv_rows(slurp(test::source_path("docs/derived/" + name + ".csv")));
+  REQUIRE(fresh.size() == 22);  // 11 motions x 2 T_eq
+  for (const auto& [key, row] : fresh) {
+    INFO(key);
+    REQUIRE(ship.count(key) == 1);
+    check_same_document(ship.at(key), row, name + ".csv " + key);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the shipped multibody SI_L edition: two T_eq re-derived equal its rows") {
+  rederive_multibody_points("rtri-2006-si-envelope-multibody");
 }

@@ -3,6 +3,7 @@
 // the rigid limit against rigid-rocking, the quasi-static effective CG height, the sinusoidal
 // limit curve's shape, the vehicle file reader and the plugin interface.
 #include <fmt/format.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <Eigen/Dense>
@@ -15,6 +16,7 @@
 #include <thread>
 
 #include "multibody.hpp"
+#include "sinusoid_curve.hpp"
 #include "rigid_rocking.hpp"
 
 using namespace runsafe;
@@ -393,29 +395,97 @@ TEST_CASE("quasi-static ramp: a wheel unloads at g b / h_eff; the suspension rai
 }
 
 TEST_CASE(
-    "sinusoidal limit: a minimum near the sway-roll modes, rising steeply at high frequency") {
+    "sinusoidal limit curve: a minimum near the sway-roll modes, rising steeply at high frequency") {
   const MultibodyModel m(coach());
-  // smallest amplitude (10 % grid, then bisection to 2 %) at which a 20 s sinusoid reaches a limit
-  auto limit = [&](double f) {
-    auto reached = [&](double A) {
-      VehicleRunOptions o;
-      o.stop_at_ratio = 1.0;
-      return m.simulate(sine(A, f, 0.01, 20.0, 2.0), o).max_ratio >= 1.0;
-    };
-    double lo = 1.0, hi = lo;
-    while (!reached(hi)) lo = hi, hi *= 1.25;
-    while ((hi - lo) / hi > 0.02) {
-      const double mid = 0.5 * (lo + hi);
-      (reached(mid) ? hi : lo) = mid;
+  SinusoidCurveOptions o;
+#ifdef RUNSAFE_SANITIZE
+  // ASan+UBSan at -O1 is several times slower: fewer frequencies and shorter sinusoids, same checks
+  o.frequencies = {0.2, 0.5, 0.8, 1.6, 3.0, 5.0};
+  o.duration = 12.0;
+#else
+  o.frequencies = {0.2, 0.3, 0.4, 0.5, 0.6, 0.8, 1.0, 1.3, 1.6, 2.0, 2.5, 3.2, 4.0, 5.0};
+#endif
+  o.rel_tol = 0.02;
+  const SinusoidCurve c = sinusoid_curve(m, o);
+  REQUIRE(c.points.size() == o.frequencies.size());
+  std::string table;
+  for (const auto& p : c.points) {
+    table += fmt::format("\n  {:.2f} Hz: lift {:.3g} ({}), lateral {:.3g} ({}) m/s2", p.frequency,
+                         p.lift_amplitude, p.lift_how, p.lateral_amplitude, p.lateral_how);
+    CHECK(p.lift_status == "ok");
+  }
+  const auto& mn = c.points[c.minimum()];
+  const double amin = mn.governing_amplitude();
+  const double ahigh = c.points.back().governing_amplitude();
+  std::string modes;
+  for (double f : c.modes) modes += fmt::format(" {:.3f}", f);
+  WARN("sinusoid limit curve [m/s2]:" << table << "\n  minimum " << amin << " at " << mn.frequency
+                                      << " Hz; at 5 Hz " << ahigh << " = " << ahigh / amin
+                                      << " x the minimum; modes below 5 Hz [Hz]:" << modes << "; "
+                                      << c.runs << " runs");
+  // the modes of the figure are the model's own linearisation (checked against the independent
+  // assembly in "linearised modes ..."): the minimum lies within a factor 1.5 of one of them
+  REQUIRE(!c.modes.empty());
+  bool near_mode = false;
+  for (double f : c.modes)
+    if (f < 2.0 && mn.frequency > f / 1.5 && mn.frequency < f * 1.5) near_mode = true;
+  CHECK(near_mode);
+  // a real minimum: higher at the lowest frequency (quasi-static) and at the highest
+  CHECK(c.points.front().governing_amplitude() > 1.2 * amin);
+  CHECK(ahigh > 10.0 * amin);  // steep rise at high frequency
+  // and the rise above the highest mode below 2 Hz is monotonic
+  double top_mode = 0;
+  for (double f : c.modes)
+    if (f < 2.0) top_mode = std::max(top_mode, f);
+  double prev = 0;
+  for (const auto& p : c.points)
+    if (p.frequency > 1.5 * top_mode) {
+      CHECK(p.governing_amplitude() >= prev);
+      prev = p.governing_amplitude();
     }
-    return hi;
-  };
-  const double a02 = limit(0.2), a05 = limit(0.5), a1 = limit(1.0), a4 = limit(4.0);
-  WARN("sinusoid limit amplitude [m/s2]: 0.2 Hz " << a02 << ", 0.5 Hz " << a05 << ", 1 Hz " << a1
-                                                  << ", 4 Hz " << a4);
-  CHECK(a05 < a02);  // a minimum between quasi-static and the upper modes
-  CHECK(a05 < a1);
-  CHECK(a4 > 2.0 * a1);  // rising steeply at high frequency
+  // the curve does not depend on the thread count
+  o.threads = 1;
+  o.frequencies = {o.frequencies.front(), o.frequencies.back()};
+  const SinusoidCurve one = sinusoid_curve(m, o);
+  o.threads = 2;
+  const SinusoidCurve two = sinusoid_curve(m, o);
+  CHECK(one.points[0].lift_amplitude == two.points[0].lift_amplitude);
+  CHECK(one.points[1].lateral_amplitude == two.points[1].lateral_amplitude);
+  CHECK_THROWS_AS(sinusoid_curve(m, SinusoidCurveOptions{{1.0, 0.5}}), std::invalid_argument);
+}
+
+TEST_CASE("runsafe vehicle-curve writes the curve as CSV and SVG") {
+  const auto dir =
+      std::filesystem::temp_directory_path() / fmt::format("runsafe-curve-{}", ::getpid());
+  std::filesystem::create_directories(dir);
+  const std::string prefix = (dir / "curve").string();
+  const std::string cmd = fmt::format(
+      "\"{}\" vehicle-curve --f-min 0.5 --f-max 2 --points 3 --duration 8 --ramp 1 --rel-tol 0.05 "
+      "--out \"{}\" > \"{}\" 2>&1",
+      RUNSAFE_CLI, prefix, (dir / "out.txt").string());
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  std::ifstream csv(prefix + ".csv");
+  std::string line, header;
+  std::size_t rows = 0;
+  while (std::getline(csv, line)) {
+    if (line.rfind("#", 0) == 0) continue;
+    if (header.empty()) {
+      header = line;
+      continue;
+    }
+    ++rows;
+    CHECK(line.find(",ok,") != std::string::npos);
+  }
+  CHECK(header.rfind("frequency_hz,lift_limit_mps2", 0) == 0);
+  CHECK(rows == 3);
+  std::ifstream svg(prefix + ".svg");
+  const std::string s((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  CHECK(s.find("wheel lift 25 mm") != std::string::npos);
+  CHECK(s.find("lateral wheel/rail 70 mm") != std::string::npos);
+  const std::string bad = fmt::format(
+      "\"{}\" vehicle-curve --f-min 2 --f-max 1 --out \"{}\" > /dev/null 2>&1", RUNSAFE_CLI, prefix);
+  CHECK(WEXITSTATUS(std::system(bad.c_str())) == 3);
+  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("multibody through the plugin interface: criteria, early stop, thread safety") {

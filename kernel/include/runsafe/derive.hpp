@@ -145,7 +145,17 @@ struct LimitSearchOptions {
   double k_max = 1000.0;       ///< no limit below this factor → status "no-limit"
   /// Factors above the limit probed for non-monotonic behaviour (ratio falling back below 1).
   std::vector<double> probe_above = {1.02, 1.05, 1.1, 1.2, 1.5};
+  /// Ratio-guided scan (0: off, the fixed geometric scan). When > 1 and the last ratio r below
+  /// the limit is > 0, the next factor aims at the linear estimate of the limit, 0.98/r, clamped
+  /// to [1.02, max_jump]: for a vehicle whose ratio grows smoothly from zero (multibody) the
+  /// bracket is found in a few runs and is narrow. A limit window narrower than one step can then
+  /// be missed below the first bracket (stated in the edition).
+  double max_jump = 0.0;
 };
+
+/// Which criterion governs a vehicle run at a magnification: called once per point at the
+/// found k (stopping at ratio 1). Returns the criterion's name; empty when not known.
+using VehicleGoverningFn = std::function<std::string(std::span<const double> acceleration, double dt)>;
 
 /// Outcome of one limit search.
 struct LimitSearch {
@@ -154,6 +164,10 @@ struct LimitSearch {
   std::string note;              ///< what was non-monotonic, where
   std::size_t vehicle_runs = 0;  ///< vehicle simulations used
 };
+
+/// Whether a search option set differs from the fixed-scan defaults in the guided fields (the
+/// outputs mention max_jump only then, so editions derived without it keep their text).
+inline bool search_is_guided(const LimitSearchOptions& o) { return o.max_jump > 0.0; }
 
 /// Finds the limit magnification of `input` (already high-passed) for `vehicle`.
 LimitSearch find_limit_magnification(std::span<const double> input, double dt,
@@ -172,6 +186,9 @@ struct DeriveOptions {
   bool si_from_filtered = false;           ///< SI/PV from the high-passed crest (default: unfiltered)
   Baseline pv_baseline = Baseline::none;   ///< baseline before integrating the crest to velocity
   LimitSearchOptions search;
+  /// Optional: names the governing criterion at each point's limit (one more vehicle run per
+  /// point); DerivePoint::governing stays empty without it.
+  VehicleGoverningFn governing;
   unsigned threads = 2;                    ///< worker threads (results do not depend on it)
   /// Called after each (motion, T_eq) point, from worker threads (serialised by the kernel).
   std::function<void(std::size_t done, std::size_t total)> progress;
@@ -194,6 +211,7 @@ struct DerivePoint {
   std::string status;          ///< from LimitSearch
   std::string note;
   std::size_t vehicle_runs = 0;
+  std::string governing;       ///< governing criterion at the limit (DeriveOptions::governing)
 };
 
 /// Statistics at one T_eq over the motions with a limit.
@@ -227,6 +245,23 @@ struct Derivation {
   /// The point of motion m at T_eq index j.
   const DerivePoint& at(std::size_t m, std::size_t j) const { return points[m * teq.size() + j]; }
 };
+
+/// A smooth design curve under a jagged per-T_eq lower envelope (docs/vehicle-models.md §3.4).
+struct DesignCurve {
+  std::vector<double> values;  ///< at the envelope's T_eq, same unit; never above the envelope
+  int passes = 0;              ///< clip-and-smooth passes
+  double shift = 0.0;          ///< final downward factor applied (1: none needed)
+  double max_shortfall = 0.0;  ///< max over T_eq of 1 − design/envelope
+  double mean_shortfall = 0.0; ///< mean over T_eq of 1 − design/envelope
+};
+
+/// Iterated clip-and-smooth in log space: starting from the envelope x = log v, `passes` times
+/// clip to the envelope (d = min(d, x)) and smooth with the 3-point binomial filter (1/4, 1/2,
+/// 1/4; the end points by odd reflection, i.e. kept); then scale down by the largest factor that puts every
+/// value at or below the envelope (the conservatism check: design ≤ envelope at every T_eq, so
+/// also between them, both being interpolated linearly on the same grid). Throws Error unless
+/// the values are positive and finite and there are at least 3.
+DesignCurve design_curve(const std::vector<double>& envelope, int passes = 30);
 
 /// The default T_eq grid 0.1, 0.15, …, 2.5 s (49 values).
 std::vector<double> default_teq_grid();
@@ -286,6 +321,8 @@ struct DeriveOutputInfo {
   std::string normalisation;               ///< how the motions were corrected and scaled (text)
   std::string command_line;
   std::string engine_version;
+  /// The edition's limit: "envelope" (the lower envelope) or "design" (design_curve() of it).
+  std::string curve = "envelope";
 };
 
 /// The edition file (schema runsafe-edition/1) for the lower envelope of SI_L (index SI) or
@@ -294,7 +331,8 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
 /// One row per (motion, T_eq): k, SI and PV of the crest, SI_L, PV_L, status, vehicle runs.
 std::string derivation_csv(const Derivation& d);
 /// Fig. 7-style plot: SI_L and PV_L of every motion vs T_eq, envelope, CoV on a second axis.
-std::string derivation_svg(const Derivation& d);
+/// With `design` = "SI" or "PV", that panel also shows the design curve of its envelope.
+std::string derivation_svg(const Derivation& d, const std::string& design = "");
 /// Markdown stability report (embeds `svg_name` as an image).
 std::string derivation_report_markdown(const Derivation& d, const DeriveOutputInfo& info,
                                        const std::string& svg_name);

@@ -41,6 +41,10 @@ struct DeriveJobSpec {
   std::string csv, report;                  ///< empty: <out>.csv, <out>-report.md (SVG beside it)
   double teq_min = 0.1, teq_max = 2.5, teq_step = 0.05;
   bool si_from_filtered = false;
+  double search_max_jump = 0.0;             ///< LimitSearchOptions::max_jump (0: fixed scan)
+  double search_rel_tol = 0.0;              ///< LimitSearchOptions::rel_tol (0: its default)
+  std::string curve = "envelope";           ///< the edition's limit: envelope or design
+  std::string search_probes;                ///< "1.05,1.2": LimitSearchOptions::probe_above (empty: default)
   unsigned threads = 2;                     ///< threads of one run (results do not depend on it)
   EngineOptions engine;                     ///< plugin_dirs, plugin_sources, ground_dir are used
   /// Called after each point of run() / run_units() (serialised).

@@ -33,6 +33,8 @@ LimitSearch find_limit_magnification(std::span<const double> input, double dt,
                                      const VehicleRatioFn& vehicle, const LimitSearchOptions& o) {
   if (!(o.scan_factor > 1.0)) throw Error("limit search: scan_factor must be > 1");
   if (!(o.rel_tol > 0.0 && o.rel_tol < 0.1)) throw Error("limit search: rel_tol must be in (0, 0.1)");
+  if (!(o.max_jump == 0.0 || (o.max_jump > 1.0 && o.max_jump <= 100.0)))
+    throw Error("limit search: max_jump must be 0 (off) or in (1, 100]");
   LimitSearch res;
   double peak = 0.0;
   for (double x : input) peak = std::max(peak, std::abs(x));
@@ -53,6 +55,12 @@ LimitSearch find_limit_magnification(std::span<const double> input, double dt,
   };
 
   double k_lo = 0.0, k_hi = 0.0;
+  // the last two runs below the limit with a ratio > 0 (guided search: secant in log k, log r)
+  double kb1 = 0.0, rb1 = 0.0, kb2 = 0.0, rb2 = 0.0;
+  auto below = [&](double k, double r) {
+    if (r > 0.0) kb2 = kb1, rb2 = rb1, kb1 = k, rb1 = r;
+  };
+  const bool guided = o.max_jump > 1.0;
   const double k0 = o.quiet_acceleration > 0.0 ? o.quiet_acceleration / peak : 1.0;
   const double r0 = ratio(k0);
   if (r0 >= 1.0) {  // already at the limit: scan down to bracket
@@ -64,8 +72,10 @@ LimitSearch find_limit_magnification(std::span<const double> input, double dt,
         res.note = "the limit is reached at every magnification tried";
         return res;
       }
-      if (ratio(k) < 1.0) {
+      const double r = ratio(k);
+      if (r < 1.0) {
         k_lo = k;
+        below(k, r);
         break;
       }
       k_hi = k;
@@ -73,8 +83,11 @@ LimitSearch find_limit_magnification(std::span<const double> input, double dt,
   } else {  // scan up; a ratio that falls between scan points is reported
     k_lo = k0;
     double r_lo = r0;
+    below(k0, r0);
     for (;;) {
-      const double k = k_lo * o.scan_factor;
+      double f = o.scan_factor;
+      if (o.max_jump > 1.0 && r_lo > 0.0) f = std::clamp(0.98 / r_lo, 1.02, std::max(1.02, o.max_jump));
+      const double k = k_lo * f;
       if (k > o.k_max) {
         res.status = "no-limit";
         res.note = fmt::format("limit not reached up to k = {:g} (peak ratio {:.3g})", o.k_max, r_lo);
@@ -89,11 +102,35 @@ LimitSearch find_limit_magnification(std::span<const double> input, double dt,
         add_note(fmt::format("ratio fell from {:.4g} at k={:.4g} to {:.4g} at k={:.4g}", r_lo, k_lo, r, k));
       k_lo = k;
       r_lo = r;
+      below(k, r);
     }
   }
+  // Bisection; guided: aim just across the secant estimate (log k, log r) of ratio = 1 from the
+  // last two runs below the limit when it lies inside the bracket (kept in its inner 90 %),
+  // alternating sides, else (and after two results on the same side) the geometric midpoint.
+  // The bracket only shrinks, as in bisection.
+  bool last_above = true;
+  int same_side = 0;
   while ((k_hi - k_lo) / k_hi > o.rel_tol) {
-    const double mid = 0.5 * (k_lo + k_hi);
-    (ratio(mid) >= 1.0 ? k_hi : k_lo) = mid;
+    const double w = k_hi - k_lo;
+    // guided: the geometric midpoint of a wide bracket, or the secant estimate when it lies inside
+    double trial = guided ? std::sqrt(k_lo * k_hi) : 0.5 * (k_lo + k_hi);
+    if (guided && same_side < 2 && rb2 > 0.0 && rb1 > rb2 && kb1 > kb2) {
+      const double slope = std::log(rb1 / rb2) / std::log(kb1 / kb2);
+      const double est = kb1 * std::exp(-std::log(rb1) / slope);
+      const double aim = est * (last_above ? 1.0 - o.rel_tol / 3.0 : 1.0 + o.rel_tol / 3.0);
+      if (std::isfinite(aim) && aim > k_lo && aim < k_hi) trial = std::clamp(aim, k_lo + 0.05 * w, k_hi - 0.05 * w);
+    }
+    const double r = ratio(trial);
+    const bool above = r >= 1.0;
+    same_side = above == last_above ? same_side + 1 : 0;
+    last_above = above;
+    if (above) {
+      k_hi = trial;
+    } else {
+      k_lo = trial;
+      below(trial, r);
+    }
   }
   res.k = k_hi;
   for (double f : o.probe_above) {
@@ -102,6 +139,41 @@ LimitSearch find_limit_magnification(std::span<const double> input, double dt,
       add_note(fmt::format("ratio back below 1 ({:.4g}) at {:g} x the limit magnification", r, f));
   }
   return res;
+}
+
+DesignCurve design_curve(const std::vector<double>& v, int passes) {
+  if (v.size() < 3) throw Error("design curve: need at least 3 envelope values");
+  if (passes < 1 || passes > 10000) throw Error("design curve: passes must be in [1, 10000]");
+  for (double x : v)
+    if (!(std::isfinite(x) && x > 0.0)) throw Error(fmt::format("design curve: envelope value {} is not > 0", x));
+  const std::size_t n = v.size();
+  std::vector<double> x(n), d(n), c(n);
+  for (std::size_t i = 0; i < n; ++i) x[i] = std::log(v[i]);
+  d = x;
+  for (int p = 0; p < passes; ++p) {
+    for (std::size_t i = 0; i < n; ++i) c[i] = std::min(d[i], x[i]);
+    // ends: odd reflection (ghost value 2c₀ − c₁), so the end value stays and a straight line
+    // in log space is kept exactly
+    d[0] = c[0];
+    d[n - 1] = c[n - 1];
+    for (std::size_t i = 1; i + 1 < n; ++i) d[i] = 0.25 * c[i - 1] + 0.5 * c[i] + 0.25 * c[i + 1];
+  }
+  double lift = 0.0;  // the largest excess over the envelope, removed by one downward shift
+  for (std::size_t i = 0; i < n; ++i) lift = std::max(lift, d[i] - x[i]);
+  DesignCurve out;
+  out.passes = passes;
+  out.shift = std::exp(-lift);
+  out.values.resize(n);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    // the shifted log value is ≤ x[i] by construction; min() keeps it so after rounding of exp()
+    out.values[i] = std::min(v[i], std::exp(d[i] - lift));
+    const double s = 1.0 - out.values[i] / v[i];
+    out.max_shortfall = std::max(out.max_shortfall, s);
+    sum += s;
+  }
+  out.mean_shortfall = sum / static_cast<double>(n);
+  return out;
 }
 
 namespace {
@@ -192,6 +264,14 @@ std::vector<DerivePoint> derive_points(const std::vector<Motion>& motions, const
         p.vehicle_runs = s.vehicle_runs;
         p.si_limit = s.k * p.si_crest;
         p.pv_limit = s.k * p.pv_crest;
+        if (options.governing && s.status != "no-limit") {
+          std::vector<double> at_k(input.samples().begin(), input.samples().end());
+          for (double& x : at_k) x *= s.k;
+          p.governing = options.governing(at_k, g.dt());
+          ++p.vehicle_runs;
+        }
+        const double e2 = thread_cpu();
+        local.vehicle_s += e2 - e;
         points[t] = std::move(p);
         local.structure_s += b - a;
         local.si_s += c - b;

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -42,6 +43,10 @@ std::string derive_command_line(const DeriveJobSpec& s) {
   for (const auto& d : s.engine.plugin_dirs) c += " --plugin-dir " + d.string();
   c += fmt::format(" --teq-min {:g} --teq-max {:g} --teq-step {:g}", s.teq_min, s.teq_max, s.teq_step);
   if (s.si_from_filtered) c += " --si-from-filtered";
+  if (s.search_max_jump > 0.0) c += fmt::format(" --search-max-jump {:g}", s.search_max_jump);
+  if (s.search_rel_tol > 0.0) c += fmt::format(" --search-rel-tol {:g}", s.search_rel_tol);
+  if (s.curve != "envelope") c += " --curve " + s.curve;
+  if (!s.search_probes.empty()) c += " --search-probes " + s.search_probes;
   return c;
 }
 
@@ -82,6 +87,8 @@ std::string derive_part_json(const DerivePart& p) {
                            {"status", q.status},
                            {"note", q.note},
                            {"vehicle_runs", q.vehicle_runs}});
+  for (std::size_t i = 0; i < p.points.size(); ++i)
+    if (!p.points[i].governing.empty()) j["points"][i]["governing"] = p.points[i].governing;
   j["timing"] = {{"structure_s", p.timing.structure_s},
                  {"si_s", p.timing.si_s},
                  {"vehicle_s", p.timing.vehicle_s},
@@ -143,6 +150,7 @@ DerivePart derive_part_from_json(const std::string& text, const std::string& nam
     d.status = text_of(q, "status");
     d.note = text_of(q, "note");
     d.vehicle_runs = count(field(q, "vehicle_runs"), "vehicle_runs");
+    if (q.is_object() && q.contains("governing")) d.governing = text_of(q, "governing");
     p.points.push_back(std::move(d));
   }
   const json& t = field(j, "timing");
@@ -232,6 +240,23 @@ DeriveJob::DeriveJob(DeriveJobSpec spec) : impl_(std::make_unique<Impl>()) {
   o.progress = a.progress;
   for (const auto& p : m.model->parameters())
     if (p.name == "onset_acceleration") o.search.quiet_acceleration = p.value;
+  if (a.search_max_jump != 0.0) o.search.max_jump = a.search_max_jump;
+  if (a.search_rel_tol != 0.0) o.search.rel_tol = a.search_rel_tol;
+  if (!a.search_probes.empty()) {
+    o.search.probe_above.clear();
+    std::size_t pos = 0;
+    while (pos <= a.search_probes.size()) {
+      const std::size_t e = std::min(a.search_probes.find(',', pos), a.search_probes.size());
+      const std::string item = a.search_probes.substr(pos, e - pos);
+      double f = 0.0;
+      const auto r = std::from_chars(item.data(), item.data() + item.size(), f);
+      if (item.empty() || r.ec != std::errc() || r.ptr != item.data() + item.size() || !(f > 1.0 && f < 100.0))
+        throw Error(fmt::format("--search-probes: expected factors > 1 separated by commas (e.g. 1.05,1.2), got \"{}\"",
+                                a.search_probes));
+      o.search.probe_above.push_back(f);
+      pos = e + 1;
+    }
+  }
   const std::string vname = a.vehicle;
   const std::shared_ptr<const VehicleModel> model = m.model;
   m.ratio = [model, vname](std::span<const double> acc, double dt, double stop) {
@@ -242,10 +267,31 @@ DeriveJob::DeriveJob(DeriveJobSpec spec) : impl_(std::make_unique<Impl>()) {
     ro.stop_at_ratio = stop;
     return call_plugin("vehicle '" + vname + "'", [&] { return model->simulate(r, ro).max_ratio; });
   };
+  // A model that gives every interface criterion (none "not modelled") names the governing one
+  // at each point's limit (one more run per point); probed on a short quiet input.
+  {
+    RailMotion probe;
+    probe.acceleration.assign(8, 0.0);
+    probe.dt = 0.01;
+    const VehicleResult r0 =
+        call_plugin("vehicle '" + vname + "'", [&] { return model->simulate(probe, VehicleRunOptions{}); });
+    if (r0.not_modelled.empty() && r0.criteria.size() > 1)
+      o.governing = [model, vname](std::span<const double> acc, double dt) {
+        RailMotion r;
+        r.acceleration.assign(acc.begin(), acc.end());
+        r.dt = dt;
+        VehicleRunOptions ro;
+        ro.stop_at_ratio = 1.0;
+        return call_plugin("vehicle '" + vname + "'", [&] { return model->simulate(r, ro).governing; });
+      };
+  }
   validate_derive_inputs(m.motions, m.labels, m.ratio, o);
 
   info.edition_id = !a.id.empty() ? a.id : std::filesystem::path(a.out).stem().string();
   info.index = pv ? "PV" : "SI";
+  if (a.curve != "envelope" && a.curve != "design")
+    throw Error(fmt::format("--curve must be 'envelope' or 'design', got '{}'", a.curve));
+  info.curve = a.curve;
   info.plugin_name = target.plugin;
   info.plugin_min_version = target.plugin_min_version;
   info.edition_template = m.tmpl;
@@ -294,6 +340,8 @@ DeriveJob::DeriveJob(DeriveJobSpec spec) : impl_(std::make_unique<Impl>()) {
   id["search"] = {fmt::format("{:a}", o.search.quiet_acceleration), fmt::format("{:a}", o.search.scan_factor),
                   fmt::format("{:a}", o.search.rel_tol), fmt::format("{:a}", o.search.k_max)};
   for (double f : o.search.probe_above) id["search"].push_back(fmt::format("{:a}", f));
+  if (search_is_guided(o.search)) id["search"].push_back({"max_jump", fmt::format("{:a}", o.search.max_jump)});
+  if (o.governing) id["governing"] = true;
   m.identity = sha256_hex(id.dump());
 }
 
@@ -396,7 +444,7 @@ std::vector<std::pair<std::string, std::string>> DeriveJob::outputs(const Deriva
   const std::string svg = std::filesystem::path(report).replace_extension(".svg").string();
   std::string edition = derivation_edition_yaml(d, impl_->info);  // throws before anything is returned
   return {{csv, derivation_csv(d)},
-          {svg, derivation_svg(d)},
+          {svg, derivation_svg(d, impl_->info.curve == "design" ? impl_->info.index : "")},
           {report, derivation_report_markdown(d, impl_->info, std::filesystem::path(svg).filename().string())},
           {a.out, std::move(edition)}};
 }

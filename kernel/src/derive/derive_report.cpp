@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "runsafe/derive.hpp"
@@ -33,6 +34,20 @@ std::string si_text(const SiDefinition& si) {
       si.normalisation == SiNormalisation::per_range ? "per_range" : "none", si.rule);
 }
 
+// Whether the derivation names the governing criterion of its points (DeriveOptions::governing).
+bool has_governing(const Derivation& d) {
+  return std::any_of(d.points.begin(), d.points.end(), [](const DerivePoint& p) { return !p.governing.empty(); });
+}
+
+std::string search_text(const LimitSearchOptions& o) {
+  std::string s = fmt::format("scan x{:g} from the quiet acceleration {:g} m/s2", o.scan_factor, o.quiet_acceleration);
+  if (search_is_guided(o))
+    s = fmt::format("ratio-guided scan from the quiet acceleration {:g} m/s2 (next factor 0.98/ratio, clamped to "
+                    "[1.02, {:g}]; x{:g} when the ratio is 0)",
+                    o.quiet_acceleration, o.max_jump, o.scan_factor);
+  return s + fmt::format(", bisection rel. tol {:g}, probes above {}", o.rel_tol, join_numbers(o.probe_above, "{:g}"));
+}
+
 }  // namespace
 
 std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo& info) {
@@ -45,6 +60,15 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
                               "edition (shrink the T_eq grid or check the vehicle)", r.teq));
     values.push_back((pv ? r.pv_min : r.si_min) * 100.0);  // m/s → cm/s (or m → cm)
   }
+  const std::vector<double> envelope_values = values;
+  const bool design = info.curve == "design";
+  if (!design && info.curve != "envelope")
+    throw Error("derive: --curve must be envelope or design, got " + info.curve);
+  DesignCurve dc;
+  if (design) {
+    dc = design_curve(envelope_values);
+    values = dc.values;
+  }
   const ResponseDefinition def = d.options.response(pv ? IndexKind::PV : IndexKind::SI);
   const std::string unit = def.unit();
   const std::string quantity = pv ? "PV_L" : "SI_L";
@@ -53,9 +77,14 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
   const std::string source = fmt::format(
       "derived by runsafe derive (engine {}) with the {} vehicle model and motion set '{}': lower "
       "envelope over {} motions of {} = k x {}(crest), k the limit magnification of the vehicle "
-      "simulation ({}); NOT read from {}",
+      "simulation ({}){}; NOT read from {}",
       info.engine_version, info.vehicle_name, info.motion_set_id, d.labels.size(), quantity,
-      pv ? "PV" : "SI", tp.method, tp.not_from);
+      pv ? "PV" : "SI", tp.method,
+      design ? fmt::format("; the values are the smooth design curve under that envelope ({} clip-and-smooth "
+                           "passes in log space, then x{:.4f} so that no value lies above the envelope)",
+                           dc.passes, dc.shift)
+             : "",
+      tp.not_from);
   std::string y;
   y += fmt::format(
       "# {} derived by `runsafe derive` — a curve computed by this engine with the {} vehicle\n"
@@ -114,8 +143,17 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
                   "'{}', not read from {}",
                   quantity, info.vehicle_name, info.motion_set_id, tp.not_from),
       tp.derived_curve_alternatives);
-  assumption("envelope", "the limit is the lower envelope (minimum) over the motions at each T_eq",
-             {"mean over the motions", "mean minus one standard deviation"});
+  if (design)
+    assumption("design-curve",
+               fmt::format("the limit is a smooth design curve under the lower envelope (minimum over the "
+                           "motions at each T_eq): {} passes of clip-to-envelope and 3-point binomial "
+                           "smoothing of log {}, then scaled by {:.4f}; never above the envelope (largest "
+                           "shortfall {:.1f} %, mean {:.1f} %); the envelope itself is in provenance.envelope_values",
+                           dc.passes, quantity, dc.shift, 100 * dc.max_shortfall, 100 * dc.mean_shortfall),
+               {"the lower envelope itself", "a fitted curve shifted down", "mean minus one standard deviation"});
+  else
+    assumption("envelope", "the limit is the lower envelope (minimum) over the motions at each T_eq",
+               {"mean over the motions", "mean minus one standard deviation"});
   assumption(
       "vehicle-criterion",
       fmt::format("the limit magnification is where the vehicle's governing criterion ratio "
@@ -160,9 +198,7 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
   for (std::size_t i = 0; i < info.skipped.size(); ++i) prov(fmt::format("skipped_{:02d}", i + 1), info.skipped[i]);
   prov("teq_grid", fmt::format("{:g} to {:g} s, {} values", d.teq.front(), d.teq.back(), d.teq.size()));
   prov("structure", fmt::format("linear SDOF, h = {:g}, exact piecewise-linear recurrence", d.options.structure_damping));
-  prov("search", fmt::format("scan x{:g} from the quiet acceleration {:g} m/s2, bisection rel. tol {:g}, probes above {}",
-                             d.options.search.scan_factor, d.options.search.quiet_acceleration,
-                             d.options.search.rel_tol, join_numbers(d.options.search.probe_above, "{:g}")));
+  prov("search", search_text(d.options.search));
   prov("mean_cov_si_l", fmt::format("{:.4f}", d.mean_si_cov));
   prov("mean_cov_pv_l", fmt::format("{:.4f}", d.mean_pv_cov));
   prov("non_monotonic_points", fmt::format("{} of {}", d.non_monotonic, d.points.size()));
@@ -173,20 +209,35 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
     gov += fmt::format("{:g}:{}", r.teq, d.labels[pv ? r.pv_governing : r.si_governing]);
   }
   prov("governing_motion", gov);
+  if (design) prov("envelope_values", join_numbers(envelope_values, "{:.6g}"));
+  if (has_governing(d)) {
+    std::string crit;
+    for (std::size_t j = 0; j < d.envelope.size(); ++j) {
+      const auto& r = d.envelope[j];
+      if (r.n == 0) continue;
+      if (!crit.empty()) crit += ", ";
+      crit += fmt::format("{:g}:{}", r.teq, d.at(pv ? r.pv_governing : r.si_governing, j).governing);
+    }
+    prov("governing_criterion", crit);
+  }
   return y;
 }
 
 std::string derivation_csv(const Derivation& d) {
-  std::string s = "motion,teq_s,k,si_crest,pv_crest_cm_s,si_limit,pv_limit_cm_s,si_unit,crest_peak_gal,status,vehicle_runs,note\n";
+  const bool gov = has_governing(d);
+  std::string s = "motion,teq_s,k,si_crest,pv_crest_cm_s,si_limit,pv_limit_cm_s,si_unit,crest_peak_gal,status,vehicle_runs,note";
+  s += gov ? ",governing\n" : "\n";
   const std::string unit = d.options.si.display_unit();
-  for (const auto& p : d.points)
-    s += fmt::format("{},{:.4g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{:.5g},{},{},{}\n", d.labels[p.motion],
+  for (const auto& p : d.points) {
+    s += fmt::format("{},{:.4g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{:.5g},{},{},{}", d.labels[p.motion],
                      p.teq, p.k, p.si_crest * 100, p.pv_crest * 100, p.si_limit * 100, p.pv_limit * 100,
                      unit, p.crest_peak * 100, p.status, p.vehicle_runs, q(p.note));
+    s += gov ? "," + p.governing + "\n" : "\n";
+  }
   return s;
 }
 
-std::string derivation_svg(const Derivation& d) {
+std::string derivation_svg(const Derivation& d, const std::string& design) {
   const double W = 520, H = 380, ml = 60, mr = 55, mt = 30, mb = 45;
   const double pw = W - ml - mr, ph = H - mt - mb;
   static const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
@@ -239,6 +290,21 @@ std::string derivation_svg(const Derivation& d) {
       cov += fmt::format("{:.1f},{:.1f} ", X(r.teq), Yc(std::min(1.0, pv ? r.pv_cov : r.si_cov)));
     }
     s += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"black\" stroke-width=\"2.5\"/>\n", env);
+    if (design == (pv ? "PV" : "SI")) {
+      std::vector<double> e;
+      for (const auto& r : d.envelope)
+        if (r.n > 0) e.push_back(pv ? r.pv_min : r.si_min);
+      if (e.size() == d.envelope.size() && e.size() >= 3) {
+        const DesignCurve dc = design_curve(e);
+        std::string pts;
+        for (std::size_t j = 0; j < e.size(); ++j)
+          pts += fmt::format("{:.1f},{:.1f} ", X(d.envelope[j].teq), Y(100 * dc.values[j]));
+        s += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"#090\" stroke-width=\"2.5\" "
+                         "stroke-dasharray=\"8,4\"/>\n<text x=\"{}\" y=\"{}\" fill=\"#090\" "
+                         "text-anchor=\"end\">design curve (green dashed)</text>\n",
+                         pts, x0 + pw - 6, mt + 28);
+      }
+    }
     s += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"#c00\" stroke-width=\"1.8\" stroke-dasharray=\"6,3\"/>\n", cov);
     s += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#c00\" text-anchor=\"end\">mean CoV {:.3f}</text>\n",
                      x0 + pw - 6, mt + 14, pv ? d.mean_pv_cov : d.mean_si_cov);
@@ -293,6 +359,46 @@ std::string derivation_report_markdown(const Derivation& d, const DeriveOutputIn
     s += fmt::format("| {:.2f} | {} | {:.2f} | {:.2f} | {:.3f} | {} | {:.2f} | {:.2f} | {:.3f} | {} |\n", r.teq, r.n,
                      100 * r.si_min, 100 * r.si_mean, r.si_cov, r.n ? d.labels[r.si_governing] : "-",
                      100 * r.pv_min, 100 * r.pv_mean, r.pv_cov, r.n ? d.labels[r.pv_governing] : "-");
+  if (has_governing(d)) {
+    // which criterion governs: at every point, and at the envelope
+    std::map<std::string, std::size_t> all, env;
+    for (const auto& p : d.points)
+      if (p.status != "no-limit") ++all[p.governing.empty() ? "-" : p.governing];
+    s += "\n## Governing criterion\n\n";
+    s += "The criterion whose ratio reaches 1 first at each point's limit magnification.\n\n";
+    s += "| T_eq (s) | criterion at the SI_L envelope | criterion at the PV_L envelope | points governed by each criterion |\n|---|---|---|---|\n";
+    for (std::size_t j = 0; j < d.envelope.size(); ++j) {
+      const auto& r = d.envelope[j];
+      if (r.n == 0) continue;
+      std::map<std::string, std::size_t> here;
+      for (std::size_t m = 0; m < d.labels.size(); ++m)
+        if (d.at(m, j).status != "no-limit") ++here[d.at(m, j).governing];
+      std::string counts;
+      for (const auto& [k, n] : here) counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", k, n);
+      ++env[d.at(r.si_governing, j).governing];
+      s += fmt::format("| {:.2f} | {} ({}) | {} ({}) | {} |\n", r.teq, d.at(r.si_governing, j).governing,
+                       d.labels[r.si_governing], d.at(r.pv_governing, j).governing, d.labels[r.pv_governing], counts);
+    }
+    s += "\nOver all points: ";
+    for (const auto& [k, n] : all) s += fmt::format("{} {}; ", k, n);
+    s += "at the SI_L envelope: ";
+    for (const auto& [k, n] : env) s += fmt::format("{} {}; ", k, n);
+    s += "\n";
+  }
+  if (info.curve == "design") {
+    const bool pv = info.index == "PV";
+    std::vector<double> e;
+    for (const auto& r : d.envelope) e.push_back(pv ? r.pv_min : r.si_min);
+    const DesignCurve dc = design_curve(e);
+    s += fmt::format(
+        "\n## Design curve (the edition's limit)\n\n{} passes of clip-to-envelope and 3-point binomial smoothing "
+        "of log {}, then x{:.4f}: never above the envelope; largest shortfall {:.1f} %, mean {:.1f} %.\n\n"
+        "| T_eq (s) | envelope | design | design / envelope |\n|---|---|---|---|\n",
+        dc.passes, pv ? "PV_L" : "SI_L", dc.shift, 100 * dc.max_shortfall, 100 * dc.mean_shortfall);
+    for (std::size_t j = 0; j < e.size(); ++j)
+      s += fmt::format("| {:.2f} | {:.2f} | {:.2f} | {:.3f} |\n", d.envelope[j].teq, 100 * e[j], 100 * dc.values[j],
+                       dc.values[j] / e[j]);
+  }
   s += "\n## Non-monotonic and failed searches\n\n";
   bool any = false;
   for (const auto& p : d.points)
