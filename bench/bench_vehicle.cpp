@@ -82,14 +82,13 @@ BENCHMARK(BM_Throughput)
     ->Iterations(1);
 
 void BM_DerivePaper11Multibody(benchmark::State& state) {
-  const std::filesystem::path records = std::filesystem::path(RUNSAFE_SHARED_DIR) / "records";
-  if (!std::filesystem::exists(records)) return state.SkipWithError("../shared/records not found");
   const auto model = multibody();
   if (!model) return state.SkipWithError("multibody plugin not built in");
   const auto set =
       load_motion_set(std::filesystem::path(RUNSAFE_SOURCE_DIR) / "motion_sets/paper11.yaml");
-  const auto prepared = prepare_motion_set(
-      set, records, std::filesystem::path(RUNSAFE_SOURCE_DIR) / "ground_classes");
+  // the shipped records (paths relative to the manifest), as the shipped multibody editions
+  const auto prepared =
+      prepare_motion_set(set, {}, std::filesystem::path(RUNSAFE_SOURCE_DIR) / "ground_classes");
   std::vector<Motion> motions;
   std::vector<std::string> labels;
   for (const auto& m : prepared.motions) {
@@ -99,6 +98,18 @@ void BM_DerivePaper11Multibody(benchmark::State& state) {
   DeriveOptions o;
   o.si.normalisation = SiNormalisation::per_range;
   o.threads = static_cast<unsigned>(state.range(0));
+  // the search of the shipped multibody editions (their provenance.command)
+  o.search.max_jump = 3.0;
+  o.search.rel_tol = 2e-3;
+  o.search.probe_above = {1.05, 1.2};
+  o.governing = [model](std::span<const double> a, double dt) {
+    RailMotion r;
+    r.acceleration.assign(a.begin(), a.end());
+    r.dt = dt;
+    VehicleRunOptions ro;
+    ro.stop_at_ratio = 1.0;
+    return model->simulate(r, ro).governing;
+  };
   const VehicleRatioFn ratio = [model](std::span<const double> a, double dt, double stop) {
     RailMotion r;
     r.acceleration.assign(a.begin(), a.end());

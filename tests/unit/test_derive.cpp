@@ -575,3 +575,63 @@ void rederive_multibody_points(const std::string& name) {
 TEST_CASE("the shipped multibody SI_L edition: two T_eq re-derived equal its rows") {
   rederive_multibody_points("rtri-2006-si-envelope-multibody");
 }
+
+TEST_CASE("the shipped multibody 1999 sinusoid edition: two T_eq recomputed by its command") {
+#ifdef RUNSAFE_SANITIZE_BUILD
+  RUNSAFE_SKIP("multibody sinusoid searches under ASan/UBSan at -O1 are several times slower; the Release suite runs this check");
+#endif
+  const std::string name = "rtri-1999-si-sinusoid-multibody";
+  const auto shipped = load_edition(test::source_path("provisions/" + name + ".yaml"));
+  CHECK(shipped.status == DataStatus::reconstructed);
+  std::string command;
+  for (const auto& [k, v] : shipped.provenance)
+    if (k == "command") command = v;
+  INFO("recorded command: " << command);
+  REQUIRE(command.rfind("runsafe vehicle-curve ", 0) == 0);
+  const std::string grid = " --teq-min 0.1 --teq-max 2.5 --teq-step 0.05";
+  const auto at = command.find(grid);
+  REQUIRE(at != std::string::npos);
+  command.replace(at, grid.size(), " --teq-min 2 --teq-max 2.5 --teq-step 0.5");
+  const auto root = temp_dir("recompute-" + name);
+  // outputs go to the scratch root; --like reads the shipped 1999 edition
+  std::filesystem::create_directories(root / "provisions");
+  std::filesystem::create_directories(root / "docs/derived");
+  std::filesystem::copy_file(test::source_path("provisions/rtri-1999-si-sinusoid.yaml"),
+                             root / "provisions/rtri-1999-si-sinusoid.yaml");
+  const std::string run = "cd '" + root.string() + "' && '" RUNSAFE_CLI "'" +
+                          command.substr(std::string("runsafe").size()) + " > /dev/null";
+  REQUIRE(std::system(run.c_str()) == 0);
+  const auto fresh = load_edition(root / ("provisions/" + name + ".yaml"));
+  const auto a = nlohmann::json::parse(shipped.limit_json), b = nlohmann::json::parse(fresh.limit_json);
+  REQUIRE(b["teq_s"].size() == 2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const double t = b["teq_s"][i].get<double>();
+    const auto& ta = a["teq_s"];
+    const auto j = static_cast<std::size_t>(std::find(ta.begin(), ta.end(), t) - ta.begin());
+    REQUIRE(j < ta.size());
+    // each limit amplitude is a bisection to 1 % started from the previous frequency's limit, so
+    // a shorter grid may land elsewhere within that tolerance
+    INFO("T_eq " << t);
+    CHECK(b["values"][i].get<double>() == Approx(a["values"][j].get<double>()).epsilon(0.02));
+  }
+}
+
+TEST_CASE("the shipped multibody design edition lies under its envelope edition and is its design curve") {
+  const auto env = load_edition(test::source_path("provisions/rtri-2006-si-envelope-multibody.yaml"));
+  const auto des = load_edition(test::source_path("provisions/rtri-2006-si-design-multibody.yaml"));
+  const auto a = nlohmann::json::parse(env.limit_json), b = nlohmann::json::parse(des.limit_json);
+  REQUIRE(a["values"].size() == b["values"].size());
+  CHECK(a["teq_s"] == b["teq_s"]);
+  std::vector<double> e;
+  for (const auto& v : a["values"]) e.push_back(v.get<double>());
+  const DesignCurve d = design_curve(e);
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    INFO("T_eq " << a["teq_s"][i]);
+    CHECK(b["values"][i].get<double>() <= e[i]);
+    CHECK(b["values"][i].get<double>() == Approx(d.values[i]).epsilon(1e-5));  // printed to 6 digits
+  }
+  bool says = false;
+  for (const auto& as : des.assumptions) says = says || as.id == "design-curve";
+  CHECK(says);
+  CHECK(des.status == DataStatus::derived);
+}
