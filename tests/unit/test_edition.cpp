@@ -90,7 +90,10 @@ TEST_CASE("no invented curve is shipped: table editions in provisions/ say where
     INFO(e.id);
     const std::string src = j.at("source").get<std::string>();
     CHECK(src.find("FIXTURE") == std::string::npos);
-    CHECK(src.find("derive") != std::string::npos);  // written by `runsafe derive`
+    // written by a command that computes them: `runsafe derive`, or `runsafe vehicle-curve
+    // --edition-out` (the 1999-type sinusoid edition of the multibody car)
+    CHECK((src.find("runsafe derive") != std::string::npos ||
+           src.find("runsafe vehicle-curve") != std::string::npos));
   }
 }
 
