@@ -22,6 +22,23 @@
 namespace runsafe {
 
 class GroundCatalog;
+class ResponseEvaluator;
+
+/// The response computation of one design-motion request, prepared on the engine's thread
+/// (Engine::prepare_responses) so that compute() can run on any thread, many at once; the
+/// result goes back with Engine::store_responses, and assess() then takes it from the cache.
+/// The values are those assess() would compute itself, bit for bit (the same evaluators).
+struct ResponseWork {
+  std::string key;  ///< the engine's response-cache key
+  double teq_s = 0.0;
+  std::vector<const ResponseEvaluator*> evaluators;  ///< per motion (owned by the engine)
+  std::vector<const Motion*> motions;                ///< per motion (owned by the engine)
+  std::vector<double> values;                        ///< filled by compute()
+  bool ok = false;                                   ///< compute() succeeded
+  /// Computes every motion's response; never throws (an error leaves ok false, and assess()
+  /// computes and reports it itself). Const engine data only: safe on any thread.
+  void compute() noexcept;
+};
 
 /// Where the engine finds its plugins and data.
 struct EngineOptions {
@@ -39,6 +56,13 @@ struct AssessmentRequest {
   std::string level;         ///< empty: the default level ("L1")
   double teq_s = 0.0;        ///< equivalent natural period T_eq [s]
   std::optional<Motion> motion;  ///< a user ground motion instead of the class's design motions
+  /// Further user motions of a site set (only with `motion`): every motion of the set is assessed
+  /// and their responses are combined by `combination`, the rule the engine uses for a ground
+  /// class's design motions.
+  std::vector<Motion> more_motions;
+  /// How a set of user motions is combined; empty: the edition's rule. Only with a user motion
+  /// (the design motions of a ground class are always combined by the edition's rule).
+  std::optional<Combination> combination;
 };
 
 /// Verdict status.
@@ -89,6 +113,13 @@ class Engine {
   const Provision& provision(const std::string& edition_id);
   /// Drops cached responses and motions.
   void clear_cache();
+  /// The response work of a design-motion request whose responses are not cached yet, or
+  /// nullopt (a user motion, caching off, already cached, outside the edition's validity range
+  /// or level scope, or any error: assess() reports those). Binds the edition and loads the
+  /// class's motions as assess() would. Not thread-safe (like assess()).
+  std::optional<ResponseWork> prepare_responses(const AssessmentRequest& request);
+  /// Puts computed work into the response cache (ignored unless work.ok). Not thread-safe.
+  void store_responses(ResponseWork&& work);
 
  private:
   struct Bound;
@@ -106,6 +137,10 @@ class Engine {
   TraceStep combination_step(Assessment& a);
   TraceStep verdict_step(Assessment& a);
   void load_motions(Assessment& a);
+  struct ClassMotions;
+  const ClassMotions& class_motions(const std::string& ground_class, const std::string& level,
+                                    const std::string& key);
+  void cache_response(const std::string& key, std::vector<double> values);
 
   EngineOptions options_;
   PluginRegistry plugins_;
@@ -120,6 +155,10 @@ class Engine {
 /// `motion` whose samples hash matches the trace's, or a class-based trace is replayed as is.
 /// Throws Error if the trace needs a motion and none (or a different one) is given.
 AssessmentRequest request_from_trace(const Trace& trace, std::optional<Motion> motion = {});
+/// The same for a trace of a set of user motions: `motions` must hold every motion of the set (in
+/// any order; each is matched to the trace's by its samples SHA-256), no other. Throws Error
+/// naming the motions that are missing or not the trace's.
+AssessmentRequest request_from_trace(const Trace& trace, std::vector<Motion> motions);
 /// SHA-256 of a motion's samples (IEEE-754 little-endian bytes) and dt, as recorded in traces.
 std::string motion_samples_sha256(const Motion& motion);
 
