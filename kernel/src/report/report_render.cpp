@@ -297,9 +297,10 @@ std::string report_html(const Trace& t, const ReportContext& c) {
   for (const auto& f : t.data_files)
     o += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"hash\">{}</td></tr>\n", xml_escape(f.role),
                      xml_escape(f.name), xml_escape(f.sha256.empty() ? "(none)" : f.sha256));
-  o += fmt::format("<tr><td>provision plugin</td><td>{}</td><td class=\"hash\">{}</td></tr>\n",
+  o += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"hash\">{}</td></tr>\n", W(l, "provision plugin", "照査プラグイン"),
                    xml_escape(plugin_text(t.plugin)),
-                   xml_escape(t.plugin.sha256.empty() ? "(built-in: no module file)" : t.plugin.sha256));
+                   t.plugin.sha256.empty() ? W(l, "(built-in: no module file)", "（組込み：モジュールファイルなし）")
+                                           : xml_escape(t.plugin.sha256));
   o += "</table>\n";
 
   o += fmt::format("<h2>{}</h2>\n", W(l, "Assumptions of the edition", "版の仮定"));
@@ -321,7 +322,8 @@ std::string report_html(const Trace& t, const ReportContext& c) {
     o += fmt::format("<p id=\"replay\"><b>{}</b>: {}. {}</p>\n", W(l, "not reproduced", "再現されない"), xml_escape(rp.cause),
                      n ? plural(n, "difference") + ":" : "");
     if (n) {
-      o += "<table>\n<thead><tr><th>Kind</th><th>Field</th><th>Recorded</th><th>Now</th></tr></thead>\n";
+      o += fmt::format("<table>\n<thead><tr><th>{}</th><th>{}</th><th>{}</th><th>{}</th></tr></thead>\n",
+                       W(l, "Kind", "種類"), W(l, "Field", "項目"), W(l, "Recorded", "記録値"), W(l, "Now", "現在値"));
       for (const auto& x : c.verify->differences)
         o += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"hash\">{}</td><td class=\"hash\">{}</td></tr>\n",
                          xml_escape(x.kind), xml_escape(x.field), xml_escape(x.recorded), xml_escape(x.now));
