@@ -156,14 +156,14 @@ inline AssessmentRequest request(const std::string& edition, const std::string& 
 
 inline std::string cli() { return std::string("'") + RUNSAFE_CLI + "'"; }
 
-/// A decided verdict (pass or fail) of the default edition for the fixture's G3.
+/// The verdict of the default edition for the fixture's G3 at T_eq 0.8 s. It must be decided
+/// (pass or fail): the report and verify tests replay it, so an error or "not applicable" here
+/// is a failure of the fixture, not something to search around.
 inline Verdict decided(Engine& engine) {
-  for (double t : {0.8, 0.5, 1.2, 2.0}) {
-    Verdict v = engine.assess(request("", "G3", "L1", t));
-    if (v.status == VerdictStatus::pass || v.status == VerdictStatus::fail) return v;
-  }
-  FAIL("no decided verdict for the fixture");
-  return {};
+  Verdict v = engine.assess(request("", "G3", "L1", 0.8));
+  INFO(v.message);
+  REQUIRE((v.status == VerdictStatus::pass || v.status == VerdictStatus::fail));
+  return v;
 }
 
 }  // namespace runsafe::test
