@@ -334,7 +334,8 @@ TEST_CASE("every kernel path returns bit-identical peaks and histories") {
   const auto paths = supported_kernel_paths();
   REQUIRE(paths.front() == KernelPath::scalar);
   INFO("paths on this CPU: " << path_list());
-  if (paths.size() == 1) WARN("only the scalar path exists on this CPU: nothing to compare");
+  // With only the scalar path there is nothing to compare: a real skip, not a pass.
+  RUNSAFE_SKIP_UNLESS(paths.size() > 1, "only the scalar kernel path exists on this CPU: nothing to compare");
 
   // Inputs: three shipped design motions (gal → m/s²) and random records of awkward lengths with
   // a wide dynamic range (including subnormal samples).
