@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <set>
+#include <unordered_map>
 #include <tuple>
 
 #include "commands.hpp"
@@ -99,6 +100,11 @@ int run(const BatchArgs& a) {
   runner.allow_motion_outside(a.motion_anywhere);
   runner.threads(a.threads);
   BatchSummary s;
+  // Ids need not be unique (the `line` column tells rows apart), but a repeated one is usually a
+  // copy-paste slip: warned about on stderr. Looked for among the first 2^20 ids (bounded memory).
+  std::unordered_map<std::string, std::size_t> first_line_of_id;
+  std::size_t repeated_ids = 0;
+  constexpr std::size_t kMaxTrackedIds = std::size_t{1} << 20;
   std::size_t pos = 0, shown_rows = 0;  // rows of the file read so far (valid and invalid)
   BatchInput block;
   constexpr std::size_t kBlockRows = 8192;
@@ -121,6 +127,16 @@ int run(const BatchArgs& a) {
         if (jsonl) {
           append_batch_json_line(jsonl.buffer(), r);
           jsonl.flush_if_full();
+        }
+        if (!r.id.empty() && !a.quiet) {
+          const auto seen = first_line_of_id.find(r.id);
+          if (seen != first_line_of_id.end()) {
+            if (++repeated_ids <= 10)
+              std::cerr << fmt::format("{}{}:{}: warning: id '{}' was already used on line {}\n", tty ? "\r\033[K" : "",
+                                       a.input, r.line, r.id, seen->second);
+          } else if (first_line_of_id.size() < kMaxTrackedIds) {
+            first_line_of_id.emplace(r.id, r.line);
+          }
         }
         // Invalid rows and error rows alike are echoed, so the terminal says why, not just how many.
         if ((r.status == "invalid" || r.status == "error") && !a.quiet)
@@ -160,6 +176,9 @@ int run(const BatchArgs& a) {
   csv.commit();
   jsonl.commit();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (repeated_ids > 10 && !a.quiet)
+    std::cerr << fmt::format("batch: warning: {} rows repeat an earlier id (the first 10 are listed above)\n",
+                             repeated_ids);
   if (!a.quiet)
     std::cerr << fmt::format("batch: {} rows: {} pass, {} fail, {} not applicable, {} error, {} invalid "
                              "({} distinct requests assessed, {:.2f} s); exit {}\n",

@@ -26,6 +26,7 @@ struct DeriveArgs {
   std::string vehicle = "rigid-rocking";
   std::string vehicle_config = "{}";
   std::string records;           // empty: record paths are relative to the motion-set file
+  bool records_anywhere = false;  // --allow-motion-outside
   std::string edition_template;  // empty: the motion set's edition_template
   std::string out;
   std::string index = "si";
@@ -48,6 +49,7 @@ DeriveJobSpec job_spec(const DeriveArgs& a) {
   s.vehicle = a.vehicle;
   s.vehicle_config = a.vehicle_config;
   s.records = a.records;
+  s.records_anywhere = a.records_anywhere;
   s.edition_template = a.edition_template;
   s.index = a.index;
   s.id = a.id;
@@ -142,6 +144,9 @@ const Registrar reg("derive", 40, [](CLI::App& app, int& exit_code) {
   c->add_option("--records", args->records,
                 "directory the manifest's record paths are relative to (default: the motion-set "
                 "file's folder)");
+  c->add_flag("--allow-motion-outside", args->records_anywhere,
+              "Let the motion set name record files outside its data directory (absolute paths, ../, "
+              "symbolic links; docs/security.md); by default they are refused");
   c->add_option("--out", args->out, "edition file to write")->required();
   c->add_option(
       "--template", args->edition_template,

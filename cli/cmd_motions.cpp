@@ -131,7 +131,7 @@ int check(const MotionsArgs& a) {
   else
     classes.push_back(&cat.at(a.ground));
   bool ok = true;
-  int checked = 0;
+  int checked = 0, failed = 0;
   nlohmann::json j = nlohmann::json::array();
   for (const auto* g : classes) {
     std::vector<const GroundLevel*> lv;
@@ -157,11 +157,14 @@ int check(const MotionsArgs& a) {
         e["status"] = "error";
         e["error"] = err.what();
         j.push_back(e);
+        ++checked;  // checked, and failed: the summary counts it ("FAILURES: 0 level(s)" misled)
+        ++failed;
         continue;
       }
       const SetAcceptance set = check_set(ms, l->target);
       ok = ok && set.pass;
       ++checked;
+      if (!set.pass) ++failed;
       e["status"] = set.pass ? "pass" : "fail";
       e["set"] = {{"mean_min", set.mean_min},
                   {"mean_max", set.mean_max},
@@ -198,8 +201,8 @@ int check(const MotionsArgs& a) {
   if (a.json)
     std::cout << j.dump(2) << "\n";
   else
-    std::cout << fmt::format("{}: {} level(s) checked in {}\n", ok ? "all pass" : "FAILURES",
-                             checked, cat.directory().string());
+    std::cout << fmt::format("{}: {} level(s) checked, {} failed, in {}\n", ok ? "all pass" : "FAILURES",
+                             checked, failed, cat.directory().string());
   return ok ? 0 : 1;
 }
 

@@ -128,7 +128,14 @@ const Registrar reg("spectrum", 10, [](CLI::App& app, int& exit_code) {
   c->add_option("--motion-units,--units", args->units,
                 "acceleration unit of a file that states none: gal, m/s2, g (no default)");
   auto* dt_opt = c->add_option("--motion-dt,--dt", args->dt, "time step of a one-column file [s]");
-  c->add_option("--column", args->column, "0-based acceleration column of a plain file");
+  c->add_option("--column", args->column, "0-based acceleration column of a plain file")
+      ->check(CLI::Validator(
+          [](std::string& v) {  // -3 used to mean "auto" silently
+            return !v.empty() && v.find_first_not_of("0123456789") == std::string::npos
+                       ? std::string()
+                       : "expected a column index >= 0, got \"" + v + "\"";
+          },
+          "INDEX>=0"));
   c->add_option("--component", args->component, "component of a multi-component file (NS, EW, UD)");
   c->add_flag("--json", args->json, "print JSON with units and each SI's definition");
   c->add_option("--csv", args->csv, "write the spectrum T, SD, SV, PSV, PSA, SA (0.1-2.5 s) to this CSV");

@@ -4,28 +4,66 @@
 
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "commands.hpp"
 #include "engine_options.hpp"
 #include "motion_args.hpp"
+#include "runsafe/confine.hpp"
 #include "runsafe/records.hpp"
 #include "runsafe/report.hpp"
 #include "runsafe/summary.hpp"
+#include "runsafe/text.hpp"
 #include "runsafe/units.hpp"
 #include "runsafe/output_file.hpp"
 
 namespace runsafe::cli {
 
+namespace {
+// Paths of the keys of `file` that `written` (the parsed trace written back) lacks.
+void unread_keys(const nlohmann::json& file, const nlohmann::json& written, const std::string& at,
+                 std::vector<std::string>& out) {
+  if (file.is_object() && written.is_object()) {
+    for (auto it = file.begin(); it != file.end(); ++it) {
+      const std::string path = at.empty() ? it.key() : at + "." + it.key();
+      const auto w = written.find(it.key());
+      if (w == written.end())
+        out.push_back(utf8_or_escaped(path));
+      else
+        unread_keys(it.value(), *w, path, out);
+    }
+  } else if (file.is_array() && written.is_array()) {
+    for (std::size_t i = 0; i < file.size() && i < written.size(); ++i)
+      unread_keys(file[i], written[i], fmt::format("{}[{}]", at, i), out);
+  }
+}
+}  // namespace
+
 /// Reads a trace JSON file (shared with cmd_report.cpp).
 Trace read_trace_file(const std::string& file) {
   note_input_file(file);  // no output of this run may replace it
+  // a directory or FIFO is named as such (it was "not valid JSON ... unexpected end of input")
+  require_regular_file(file, kMaxTraceBytes, "trace");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file, 0, "cannot open the trace file");
   std::ostringstream ss;
   ss << in.rdbuf();
   try {
-    return trace_from_json(ss.str());
+    Trace t = trace_from_json(ss.str());
+    // Keys the reader does not know are neither read nor verified: say so (review, minor list).
+    std::vector<std::string> extra;
+    unread_keys(nlohmann::json::parse(ss.str()), nlohmann::json::parse(to_json(t)), "", extra);
+    if (!extra.empty()) {
+      std::string list;
+      for (std::size_t i = 0; i < extra.size() && i < 5; ++i) list += (i ? ", " : "") + extra[i];
+      if (extra.size() > 5) list += fmt::format(" and {} more", extra.size() - 5);
+      std::cerr << fmt::format("runsafe: warning: {}: not part of the trace schema, neither read nor "
+                               "verified: {}\n",
+                               file, list);
+    }
+    return t;
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {

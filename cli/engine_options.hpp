@@ -68,6 +68,10 @@ inline std::string cli_hint(const std::string& message) {
     return "give the time step with --motion-dt SECONDS";
   if (message.find("ground-class directory") != std::string::npos) return "give the directory with --ground-dir DIR";
   if (message.find("rise, strong-motion and decay") != std::string::npos) return "give --rise, --strong and --decay";
+  if (message.find("expected a record file below the motion set's data directory") != std::string::npos)
+    return "to read records elsewhere on purpose, give derive --allow-motion-outside (or --records DIR)";
+  if (message.find("expected a template below the motion set's data directory") != std::string::npos)
+    return "give the template with derive --template FILE";
   if (message.find("a motion is only given for traces of a user motion") != std::string::npos)
     return "leave out --motion";
   if (message.find("pass that motion to replay it") != std::string::npos) return "give the record with --motion FILE";

@@ -21,7 +21,8 @@ bool is_within(const fs::path& inner, const fs::path& outer) {
 }
 }  // namespace
 
-fs::path resolve_confined(const fs::path& base_dir, const std::string& written, bool allow_outside) {
+fs::path resolve_confined(const fs::path& base_dir, const std::string& written, bool allow_outside,
+                          const std::vector<fs::path>& roots) {
   const std::string shown = utf8_or_escaped(written);
   if (written.empty()) throw Error("empty file name");
   const fs::path rel(written);
@@ -32,15 +33,28 @@ fs::path resolve_confined(const fs::path& base_dir, const std::string& written, 
       throw Error(fmt::format("'{}': an absolute path is not allowed here; give a path relative to '{}'",
                               shown, utf8_or_escaped(base.string())));
     std::error_code ec;
-    const fs::path cb = fs::weakly_canonical(fs::absolute(base), ec);
-    const fs::path cf = ec ? fs::path() : fs::weakly_canonical(fs::absolute(full), ec);
-    if (ec || !is_within(cf, cb))
-      throw Error(fmt::format("'{}' leaves the directory '{}' (through '..' or a symbolic link); "
-                              "data files may only name files below their own directory",
-                              shown, utf8_or_escaped(base.string())));
+    const fs::path cf = fs::weakly_canonical(fs::absolute(full), ec);
+    bool inside = false;
+    std::string where;
+    for (const fs::path& root : roots.empty() ? std::vector<fs::path>{base} : roots) {
+      const fs::path r = root.empty() ? fs::path(".") : root;
+      where += fmt::format("{}'{}'", where.empty() ? "" : " or ", utf8_or_escaped(r.string()));
+      std::error_code rec;
+      const fs::path cr = fs::weakly_canonical(fs::absolute(r), rec);
+      if (!ec && !rec && is_within(cf, cr)) inside = true;
+    }
+    if (!inside) {
+      if (roots.empty())
+        throw Error(fmt::format("'{}' leaves the directory {} (through '..' or a symbolic link); "
+                                "data files may only name files below their own directory",
+                                shown, where));
+      throw Error(fmt::format("'{}' leaves {} (through '..' or a symbolic link); only files below "
+                              "{} may be named here",
+                              shown, where, roots.size() == 1 ? "that directory" : "these directories"));
+    }
   }
   struct stat st {};
-  if (::stat(full.c_str(), &st) != 0) throw Error(fmt::format("'{}': no such file", shown));
+  if (::stat(full.c_str(), &st) != 0) throw MissingFileError(fmt::format("'{}': no such file", shown));
   if (!S_ISREG(st.st_mode))
     throw Error(fmt::format("'{}' is not a regular file (a directory, device or FIFO)", shown));
   return full;

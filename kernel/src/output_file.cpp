@@ -1,6 +1,8 @@
 // Output files that cannot clobber (see output_file.hpp for the rules and why).
 #include "runsafe/output_file.hpp"
 
+#include "plugin_guard_detail.hpp"
+
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
@@ -44,9 +46,13 @@ struct CleanupSlot {
 };
 CleanupSlot g_slots[64];
 
-extern "C" void remove_temporaries_and_reraise(int sig) {
+extern "C" void remove_temporaries(int) {
   for (auto& s : g_slots)
     if (s.used.load()) ::unlink(s.path);
+}
+
+extern "C" void remove_temporaries_and_reraise(int sig) {
+  remove_temporaries(sig);
   std::signal(sig, SIG_DFL);
   std::raise(sig);
 }
@@ -54,6 +60,8 @@ extern "C" void remove_temporaries_and_reraise(int sig) {
 void install_cleanup_handlers() {
   static std::once_flag once;
   std::call_once(once, [] {
+    // The CLI's plugin guards own these signals: they run this cleanup first (plugin_guard.cpp).
+    if (detail::chain_interrupt_cleanup(&remove_temporaries)) return;
     for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
       struct sigaction old {};
       if (sigaction(sig, nullptr, &old) != 0) continue;

@@ -185,6 +185,19 @@ ResolvedPath default_location(DataKind kind) {
 
 }  // namespace
 
+ResolvedPath resolve_data_root() {
+  const fs::path rel = fs::path(RUNSAFE_INSTALL_DATADIR) / "runsafe";
+  const fs::path bin = kernel_binary();
+  if (const BuildTree t = find_build_tree(); !t.dir.empty())
+    return make(t.source, PathRule::build_tree,
+                "the binary " + bin.string() + " is in the build tree " + t.dir.string());
+  if (const fs::path prefix = prefix_of_binary(); !prefix.empty() && is_dir(prefix / rel))
+    return make(prefix / rel, PathRule::relative_to_binary,
+                "<prefix>/" + rel.string() + " of the binary " + bin.string());
+  return make(fs::path(RUNSAFE_INSTALL_PREFIX) / rel, PathRule::install_prefix,
+              "configured install prefix " + std::string(RUNSAFE_INSTALL_PREFIX));
+}
+
 fs::path kernel_binary() {
   fs::path lib;
   if (!kernel_in_executable(&lib)) return normal(lib);

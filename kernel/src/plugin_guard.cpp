@@ -3,9 +3,12 @@
 // safe: plain pointers, atomics, write(2) and _exit(2).
 #include "runsafe/plugin_guard.hpp"
 
+#include "plugin_guard_detail.hpp"
+
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -40,6 +43,10 @@ Slot g_slots[kSlots];
 std::atomic<int> g_next_slot{0};
 thread_local int t_slot = -1;
 std::atomic<std::int64_t> g_timeout_ns{0};
+
+// SIGINT/SIGTERM/SIGHUP taken by the guards, and the output writer's cleanup to run first.
+std::atomic<bool> g_owns_interrupts{false};
+std::atomic<void (*)(int)> g_interrupt_cleanup{nullptr};
 
 std::int64_t now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -103,6 +110,32 @@ void on_fatal_signal(int sig) {
   ::raise(sig);
 }
 
+// A signal that ends the process (Ctrl-C, a supervisor's timeout): remove the temporary output
+// files, name the plugin code running now (the report of a hang without --plugin-timeout), then
+// end by the signal as before.
+void on_interrupt(int sig) {
+  if (auto* cleanup = g_interrupt_cleanup.load()) cleanup(sig);
+  const char* plugin = t_plugin;
+  const char* call = t_call;
+  if (!plugin) {  // another thread may be the one in plugin code
+    const int n = std::min(g_next_slot.load(), kSlots);
+    for (int i = 0; i < n && !plugin; ++i)
+      if (g_slots[i].start_ns.load() != 0) {
+        plugin = g_slots[i].plugin.load();
+        call = g_slots[i].call.load();
+      }
+  }
+  if (plugin) {
+    put("\nrunsafe: interrupted while ");
+    put(plugin);
+    put(" was running ");
+    put(call ? call : "plugin code");
+    put("(); no result was produced\n");
+  }
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
 void watchdog() {
   for (;;) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -127,12 +160,15 @@ PluginCallScope::PluginCallScope(const char* plugin, const char* call) noexcept
   t_call = call;
   g_last_plugin.store(plugin, std::memory_order_relaxed);
   g_last_call.store(call, std::memory_order_relaxed);
-  if (g_timeout_ns.load(std::memory_order_relaxed) > 0 && previous_plugin_ == nullptr) {
+  // Every outermost plugin call takes the thread's slot: the watchdog (with a timeout) and the
+  // interrupt report read them. start 0 means "not in plugin code".
+  if (previous_plugin_ == nullptr) {
     if (t_slot < 0) t_slot = g_next_slot.fetch_add(1);
     if (t_slot < kSlots) {
+      g_slots[t_slot].start_ns.store(0);
       g_slots[t_slot].plugin.store(plugin);
       g_slots[t_slot].call.store(call);
-      g_slots[t_slot].start_ns.store(now_ns());
+      g_slots[t_slot].start_ns.store(std::max<std::int64_t>(now_ns(), 1));
     }
   }
 }
@@ -162,7 +198,25 @@ void install_process_guards(int exit_code) {
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = SA_RESETHAND | SA_ONSTACK;
   for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::sigaction(sig, &sa, nullptr);
+  // Interrupts: only where the default action is in place (an ignored SIGHUP under nohup stays).
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction old {};
+    if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler != SIG_DFL) continue;
+    struct sigaction ia {};
+    ia.sa_handler = on_interrupt;
+    sigemptyset(&ia.sa_mask);
+    ia.sa_flags = SA_ONSTACK;
+    if (::sigaction(sig, &ia, nullptr) == 0) g_owns_interrupts.store(true);
+  }
 }
+
+namespace detail {
+bool chain_interrupt_cleanup(void (*cleanup)(int)) noexcept {
+  if (!g_owns_interrupts.load()) return false;
+  g_interrupt_cleanup.store(cleanup);
+  return true;
+}
+}  // namespace detail
 
 void set_plugin_call_timeout(double seconds) {
   const auto ns = seconds > 0 ? static_cast<std::int64_t>(seconds * 1e9) : 0;

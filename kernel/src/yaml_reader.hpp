@@ -52,8 +52,9 @@ class YamlReader {
     const std::string& s = n.Scalar();
     char* end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
-      fail(n, field, std::string("must be a finite number, got '").append(s).append("'"));
+    // strtod also reads hexadecimal (0x7D6 = 2006); data files hold decimal numbers only
+    if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v) || s.find_first_of("xX") != std::string::npos)
+      fail(n, field, std::string("must be a finite number (decimal), got '").append(s).append("'"));
     return v;
   }
   bool boolean(const YAML::Node& n, const std::string& field) const {

@@ -415,7 +415,7 @@ def batch(csv: PathLike, *, rows: Optional[tuple] = None, allow_motion_outside: 
     return BatchResult(b["header"] if begin == 0 else "", [b])
 
 
-_DERIVE_KEYS = ("records", "template", "index", "id", "title", "out", "csv", "report", "teq_min",
+_DERIVE_KEYS = ("records", "allow_motion_outside", "template", "index", "id", "title", "out", "csv", "report", "teq_min",
                 "teq_max", "teq_step", "si_from_filtered", "threads", "plugin_dirs", "plugins",
                 "ground_dir", "vehicle_config")
 
@@ -423,7 +423,8 @@ _DERIVE_KEYS = ("records", "template", "index", "id", "title", "out", "csv", "re
 def derive_spec(motion_set: PathLike, vehicle: str = "rigid-rocking", **options) -> dict:
     """The options of ``runsafe derive`` as a dict (the spec a work unit is computed from).
 
-    Keys: records, template, index ('si'/'pv'), id, title, out (the edition file name; default
+    Keys: records, allow_motion_outside (records outside the set's data directory), template,
+    index ('si'/'pv'), id, title, out (the edition file name; default
     '<motion set id>-derived.yaml'), csv, report, teq_min, teq_max, teq_step, si_from_filtered,
     threads, plugin_dirs, plugins ('auto', 'builtin', 'modules'), ground_dir, vehicle_config (a
     dict or JSON text). Paths are kept as given: a worker on another host must see them too.

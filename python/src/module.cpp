@@ -278,6 +278,7 @@ DeriveJobSpec derive_spec_from(const py::dict& d) {
     else if (k == "vehicle") s.vehicle = v.cast<std::string>();
     else if (k == "vehicle_config") s.vehicle_config = v.cast<std::string>();
     else if (k == "records") s.records = v.cast<std::string>();
+    else if (k == "allow_motion_outside") s.records_anywhere = v.cast<bool>();
     else if (k == "template") s.edition_template = v.cast<std::string>();
     else if (k == "index") s.index = v.cast<std::string>();
     else if (k == "id") s.id = v.cast<std::string>();

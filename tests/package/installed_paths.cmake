@@ -68,3 +68,27 @@ foreach(f IN LISTS exports)
     message(FATAL_ERROR "${f}: runsafe::kernel links the built-in plugins: ${kernel_props}")
   endif()
 endforeach()
+# The installed motion set names its records as ../data/records/... (pinned by SHA-256): they lie
+# in its data directory <prefix>/share/runsafe, so the confinement (docs/security.md) lets the
+# installed CLI derive from it. A 2-point grid keeps it to about a second.
+set(mset "${PREFIX}/share/runsafe/motion_sets/paper11.yaml")
+if(NOT EXISTS "${mset}")
+  message(FATAL_ERROR "no installed motion set at ${mset}")
+endif()
+set(work "${BINARY}/tests/package/derive-installed")
+file(REMOVE_RECURSE "${work}")
+file(MAKE_DIRECTORY "${work}")
+execute_process(
+  COMMAND env -u RUNSAFE_PROVISIONS_DIR -u RUNSAFE_GROUND_DIR -u RUNSAFE_VEHICLES_DIR
+          -u RUNSAFE_PLUGIN_PATH "${cli}" derive --motions "${mset}" --teq-min 0.8 --teq-max 0.9
+          --teq-step 0.1 --threads 1 --out "${work}/si.yaml"
+  WORKING_DIRECTORY "${work}"
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${work}/si.yaml")
+  message(FATAL_ERROR "installed `runsafe derive --motions ${mset}` exited ${rc}:\n${out}\n${err}")
+endif()
+string(FIND "${out}" "over 11 motions" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "installed derive did not use all 11 motions of the shipped set:\n${out}\n${err}")
+endif()
+message(STATUS "derive from the installed motion set: ok")

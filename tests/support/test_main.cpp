@@ -1,11 +1,24 @@
 // Catch2 main of every unit-test executable: maps skipped test cases to CTest's skip code.
 #define CATCH_CONFIG_RUNNER
+#include <iostream>
+
 #include "runsafe/builtin_plugins.hpp"
 #include "test_support.hpp"
 
 int main(int argc, char* argv[]) {
   runsafe::initialize_builtin_plugins();  // the kernel links no plugin; the test programs do
-  const int rc = Catch::Session().run(argc, argv);
+  Catch::Session session;
+  if (const int parse = session.applyCommandLine(argc, argv); parse != 0) return parse;
+  // A filter that matches no test case would "pass" with nothing run: CTest names discovered by
+  // catch_discover_tests are cut at ';' (a CMake list), so a case named "a; b" became two CTest
+  // tests that each ran nothing. Never a silent pass: no match is a failure.
+  Catch::Config& config = session.config();
+  if (config.hasTestFilters() && !config.listTestNamesOnly() && !config.listTests() &&
+      Catch::filterTests(Catch::getAllTestCasesSorted(config), config.testSpec(), config).empty()) {
+    std::cerr << "no test case matches the filter (a ';' in a test name splits it for CTest)\n";
+    return 2;
+  }
+  const int rc = session.run();
   // Catch returns the number of failed assertions; never let a failure look like a skip.
   if (rc != 0) return rc == runsafe::test::kSkipReturnCode ? rc + 1 : rc;
   return runsafe::test::skipped_cases() > 0 ? runsafe::test::kSkipReturnCode : 0;

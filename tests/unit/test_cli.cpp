@@ -43,7 +43,7 @@ TEST_CASE("display numbers: significant digits, no exponent, no trailing zeros",
   CHECK(display_quantity({"SI_L", 87.0742, "cm/s"}) == "87.07 cm/s");
 }
 
-TEST_CASE("check: the verdict line says indicative in words; plain text throughout", "[cli]") {
+TEST_CASE("check: the verdict line says indicative in words, plain text throughout", "[cli]") {
   Fixture fx;
   const auto r = test::run(fmt::format("{} check {} --ground G3 --level L1 --teq 0.8", test::cli(), fx.cli_data()), false);
   INFO(r.out);
@@ -77,7 +77,7 @@ TEST_CASE("check at a level outside the edition's scope is not applicable, with 
         std::string::npos);
 }
 
-TEST_CASE("compare: each row states its basis and data status; unlike rows get a note", "[cli]") {
+TEST_CASE("compare: each row states its basis and data status, unlike rows get a note", "[cli]") {
   Fixture fx;
   const auto r = test::run(fmt::format("{} compare {} --ground G3 --teq 0.8", test::cli(), fx.cli_data()), false);
   INFO(r.out);
@@ -149,7 +149,7 @@ TEST_CASE("editions import: a digitised curve becomes an edition with status dig
   CHECK(r.out.find("indicative: G3 L1 design spectrum is test data") != std::string::npos);
 }
 
-TEST_CASE("a record without a unit is refused, naming the choices; the CLI adds its option", "[cli]") {
+TEST_CASE("a record without a unit is refused, naming the choices, the CLI adds its option", "[cli]") {
   Fixture fx;
   test::write_file(fx.root / "mps2.txt", "0 0.1\n0.01 3.1\n0.02 -2.0\n0.03 0.5\n");
   const auto r = test::run(fmt::format("{} check {} --teq 0.8 --motion '{}'", test::cli(), fx.cli_data(),
@@ -162,7 +162,7 @@ TEST_CASE("a record without a unit is refused, naming the choices; the CLI adds 
   CHECK(r.out.find("verdict") == std::string::npos);  // no verdict at all
 }
 
-TEST_CASE("one spelling: --ground-dir for grounds and motions too; kernel messages name no option", "[cli]") {
+TEST_CASE("one spelling: --ground-dir for grounds and motions too, kernel messages name no option", "[cli]") {
   Fixture fx;
   auto r = test::run(fmt::format("{} grounds list --ground-dir '{}'", test::cli(), fx.ground.string()));
   INFO(r.out);

@@ -13,34 +13,18 @@
 #include <string>
 #include <vector>
 
+#include "cli_run.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
-struct Run {
-  int rc = -1;
-  std::string out, err;
-};
+using Run = runsafe::test::CliRun;
 
-// Runs the CLI with `args` (already shell-quoted where needed); stdout and stderr separately.
+// Runs `runsafe spectrum <args>` (args already shell-quoted where needed); stdout and stderr separately.
 Run run_cli(const std::string& args) {
   const fs::path dir = fs::path(RUNSAFE_BINARY_DIR) / "tests" / "cli_spectrum_tmp";
   fs::create_directories(dir);
-  const fs::path err = dir / "stderr.txt";
-  const std::string cmd = std::string("'") + RUNSAFE_CLI + "' spectrum " + args + " 2>'" +
-                          err.string() + "'";
-  Run r;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream e(err);
-  std::stringstream ss;
-  ss << e.rdbuf();
-  r.err = ss.str();
-  return r;
+  return runsafe::test::run_cli_command("spectrum " + args, dir / "stderr.txt");
 }
 
 fs::path tmp_dir(const std::string& name) {

@@ -673,7 +673,7 @@ TEST_CASE("a user motion whose PGA is implausible for a design check is flagged,
   for (const auto& w : ok.trace.steps.at(3).warnings) CHECK_THAT(w, !Catch::Contains("plausible range"));
 }
 
-TEST_CASE("a user motion keeps the ground class and level given with it; the level decides the scope") {
+TEST_CASE("a user motion keeps the ground class and level given with it, the level decides the scope") {
   Engine engine(options());
   AssessmentRequest r;
   r.edition = "fixture-si-envelope";

@@ -229,7 +229,7 @@ TEST_CASE("static equilibrium: wheel loads and suspension deflections equal hand
   CHECK(pri == Approx(p.primary_top_height - p.primary_bottom_height).epsilon(1e-12));
 }
 
-TEST_CASE("linearised modes equal an independent M, K assembly; sway-roll modes") {
+TEST_CASE("linearised modes equal an independent M, K assembly, sway-roll modes") {
   const MultibodyParameters p = coach();
   const MultibodyModel m(p);
   Eigen::VectorXd M(9);
@@ -379,7 +379,7 @@ TEST_CASE(
   CHECK(ratio[0] < 1.0);
 }
 
-TEST_CASE("quasi-static ramp: a wheel unloads at g b / h_eff; the suspension raises h_eff") {
+TEST_CASE("quasi-static ramp: a wheel unloads at g b / h_eff, the suspension raises h_eff") {
   const MultibodyParameters p = coach();
   const MultibodyModel m(p);
   const double slow = ramp_onset(m, 0.02 * p.gravity), fast = ramp_onset(m, 0.05 * p.gravity);

@@ -12,16 +12,14 @@
 #include <sstream>
 #include <string>
 
+#include "cli_run.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int rc = -1;
-  std::string out, err;
-};
+using Run = runsafe::test::CliRun;
 
 fs::path work_dir() {
   const fs::path d = fs::path(RUNSAFE_BINARY_DIR) / "tests" / "plugin_guard_tmp";
@@ -33,21 +31,8 @@ fs::path work_dir() {
 // guard that fails cannot hang the suite.
 // `tag` names the case's files: CTest runs the cases in parallel processes.
 Run run_cli(const std::string& tag, const std::string& args, const std::string& env = {}) {
-  const fs::path err = work_dir() / (tag + ".stderr.txt");
-  const std::string cmd = fmt::format("env {} timeout -k 5 60 '{}' {} 2>'{}'", env, RUNSAFE_CLI, args, err.string());
-  Run r;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-  std::ifstream e(err);
-  std::stringstream ss;
-  ss << e.rdbuf();
-  r.err = ss.str();
-  return r;
+  return runsafe::test::run_cli_command(args, work_dir() / (tag + ".stderr.txt"),
+                                        fmt::format("env {} timeout -k 5 60", env));
 }
 
 // An edition directory whose default edition uses the provision plugin `plugin` (the fixture
@@ -130,4 +115,66 @@ TEST_CASE("the plugin timeout option takes a number of seconds >= 0") {
   const Run r = run_cli("bad-timeout", check_args("bad-timeout", "si-envelope", "--plugin-timeout=-1"));
   CHECK(r.rc == 3);
   CHECK(r.err.find("--plugin-timeout") != std::string::npos);
+}
+
+// Review 6.5, 6.7, 6.11: the loading and creation steps are guarded too, on the CLI's default
+// path (no option needed). Each module sits alone in test-plugins-fatal/<name>/.
+namespace {
+std::string fatal_dir(const std::string& name) {
+  return (fs::path(RUNSAFE_BINARY_DIR) / "test-plugins-fatal" / name).string();
+}
+}  // namespace
+
+TEST_CASE("a plugin that aborts while it is loaded (dlopen): even `runsafe plugins` exits 4 naming the file") {
+  for (const std::string cmd : {"plugins", "check --ground G3 --level L1 --teq 0.8"}) {
+    const Run r = run_cli("dlopen-" + cmd.substr(0, 5), fmt::format("{} --plugin-dir '{}'", cmd, fatal_dir("abort_in_dlopen")));
+    INFO(cmd << "\nexit " << r.rc << "\nstdout: " << r.out << "\nstderr: " << r.err);
+    CHECK(r.rc == 4);
+    CHECK(r.out.find("PASS") == std::string::npos);
+    CHECK(r.err.find("runsafe_test_abort_in_dlopen.so") != std::string::npos);
+    CHECK(r.err.find("crashed in dlopen()") != std::string::npos);
+    CHECK(r.err.find("SIGABRT") != std::string::npos);
+  }
+}
+
+TEST_CASE("a plugin that aborts in create_provision: check exits 4 naming it and the call") {
+  const fs::path dir = work_dir() / "abort-create";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const Run r = run_cli("abort-create",
+                        fmt::format("check --plugin-dir '{}' --provisions '{}' --ground G3 --level L1 --teq 0.8",
+                                    fatal_dir("abort_in_create"),
+                                    editions_for("abort-create", "test-abort-in-create").string()));
+  INFO("exit " << r.rc << "\nstdout: " << r.out << "\nstderr: " << r.err);
+  CHECK(r.rc == 4);
+  CHECK(r.out.find("PASS") == std::string::npos);
+  CHECK(r.err.find("plugin 'test-abort-in-create'") != std::string::npos);
+  CHECK(r.err.find("runsafe_test_abort_in_create.so") != std::string::npos);
+  CHECK(r.err.find("crashed in create_provision()") != std::string::npos);
+}
+
+TEST_CASE("a descriptor entry that throws int is caught: the module is reported, other commands work") {
+  const Run p = run_cli("throw-desc", fmt::format("plugins --plugin-dir '{}'", fatal_dir("throwing_descriptor")));
+  INFO("exit " << p.rc << "\nstdout: " << p.out << "\nstderr: " << p.err);
+  CHECK(p.rc == 0);
+  CHECK((p.out + p.err).find("threw an exception") != std::string::npos);
+  CHECK((p.out + p.err).find("runsafe_test_throwing_descriptor.so") != std::string::npos);
+  const Run c = run_cli("throw-desc-check",
+                        fmt::format("check --plugin-dir '{}' --ground G3 --level L1 --teq 0.8", fatal_dir("throwing_descriptor")));
+  INFO("check exit " << c.rc << "\nstderr: " << c.err);
+  CHECK(c.rc <= 1);  // a decided verdict with the shipped plugins
+}
+
+TEST_CASE("a plugin that hangs, without a timeout: Ctrl-C or a supervisor's SIGTERM names it") {
+  for (const char* sig : {"INT", "TERM"}) {
+    const Run r = runsafe::test::run_cli_command(check_args(std::string("hang-") + sig, "test-hang-in-limit"),
+                                                 work_dir() / (std::string("hang-") + sig + ".stderr.txt"),
+                                                 fmt::format("timeout -s {} -k 5 3", sig));
+    INFO(sig << ": exit " << r.rc << "\nstdout: " << r.out << "\nstderr: " << r.err);
+    CHECK(r.rc == 124);  // ended by the signal (timeout's status), not by a verdict
+    CHECK(r.out.find("PASS") == std::string::npos);
+    CHECK(r.err.find("interrupted while plugin 'test-hang-in-limit'") != std::string::npos);
+    CHECK(r.err.find("runsafe_test_hang_in_limit.so") != std::string::npos);
+    CHECK(r.err.find("was running limit()") != std::string::npos);
+  }
 }

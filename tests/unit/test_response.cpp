@@ -140,7 +140,7 @@ TEST_CASE("units and descriptions come from the definition") {
   CHECK_THAT(f.describe(), Catch::Contains("high-pass 0.1 Hz"));
 }
 
-TEST_CASE("combine: max and left-to-right mean; nothing to combine is an error") {
+TEST_CASE("combine: max and left-to-right mean, nothing to combine is an error") {
   const std::vector<double> v{1.0, 3.0, 2.0};
   CHECK(combine(v, Combination::max) == 3.0);
   CHECK(combine(v, Combination::mean) == (1.0 + 3.0 + 2.0) / 3.0);

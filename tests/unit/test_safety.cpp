@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -32,6 +33,7 @@
 #include "runsafe/trace.hpp"
 #include "runsafe/records.hpp"
 #include "../../plugins/common/limit_block.hpp"
+#include "cli_run.hpp"
 #include "test_support.hpp"
 
 using namespace runsafe;
@@ -39,10 +41,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int rc = -1;
-  std::string out, err;
-};
+using Run = test::CliRun;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -81,20 +80,7 @@ fs::path scratch(const std::string& name) {
 }
 
 // Runs `runsafe <args>` (args already shell-quoted); stdout and stderr separately.
-Run run_cli(const std::string& args, const fs::path& dir) {
-  const fs::path err = dir / "stderr.txt";
-  const std::string cmd = fmt::format("'{}' {} 2>{}", RUNSAFE_CLI, args, q(err));
-  Run r;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  r.err = slurp(err);
-  return r;
-}
+Run run_cli(const std::string& args, const fs::path& dir) { return test::run_cli_command(args, dir / "stderr.txt"); }
 
 EngineOptions builtin_options(const fs::path& provisions = {}) {
   EngineOptions o;
@@ -188,7 +174,7 @@ TEST_CASE("D2a: a record whose header time step is a unit slip is an input error
   CHECK_FALSE(fs::exists(d / "trace.json"));
 }
 
-TEST_CASE("D2a: the engine refuses a user motion with an implausible dt; a short one is warned about") {
+TEST_CASE("D2a: the engine refuses a user motion with an implausible dt, a short one is warned about") {
   Engine engine(builtin_options());
   const Motion d = demo_motion();
   std::vector<double> s(d.samples().begin(), d.samples().end());
@@ -242,7 +228,7 @@ std::vector<std::string> leftovers(const fs::path& d) {
 }
 }  // namespace
 
-TEST_CASE("D1a: a second writer of the same target fails cleanly; the file is one run's") {
+TEST_CASE("D1a: a second writer of the same target fails cleanly, the file is one run's") {
   clear_noted_files();
   const fs::path d = scratch("lock");
   const fs::path x = d / "out.csv";
@@ -332,7 +318,7 @@ TEST_CASE("D1b: a FIFO, a device, a symlink, a directory or a read-only file is 
   CHECK(slurp(d / "real.txt") == "through the link\n");
 }
 
-TEST_CASE("D1b: the target's mode is kept; nothing is left behind on an error") {
+TEST_CASE("D1b: the target's mode is kept, nothing is left behind on an error") {
   clear_noted_files();
   const fs::path d = scratch("mode");
   write(d / "m.txt", "old\n");
@@ -548,7 +534,7 @@ TEST_CASE("D5: a batch motion outside the CSV's directory is refused without rea
   CHECK(out2.find("root:x:0:0:root:/root:/bin/bash") == std::string::npos);
 }
 
-TEST_CASE("D5: a ground class's file: may not leave its directory; a hash mismatch shows no full hash") {
+TEST_CASE("D5: a ground class's file: may not leave its directory, a hash mismatch shows no full hash") {
   const fs::path d = scratch("confine_ground");
   fs::copy(test::source_path("ground_classes"), d / "g", fs::copy_options::recursive);
   std::string g = slurp(d / "g" / "G3.yaml");
@@ -575,6 +561,109 @@ TEST_CASE("D5: a ground class's file: may not leave its directory; a hash mismat
     CHECK_THAT(e.what(), Catch::Contains("SHA-256 mismatch") && Catch::Contains(ref.sha256));
     CHECK(std::string(e.what()).find(actual) == std::string::npos);
   }
+}
+
+namespace {
+// A motion set in `dir` with one record entry `file` (plain text in gal) pinned to `sha`.
+std::string motion_set_yaml(const std::string& file, const std::string& sha, bool optional = false,
+                            const std::string& edition_template = "") {
+  return fmt::format(
+      "schema: runsafe-motion-set/1\nid: t\ntitle: t\n{}motions:\n  - label: rec\n    kind: record\n"
+      "    file: {}\n    format: plain\n    units: gal\n    sha256: {}\n    stands_in_for: x\n    why: y\n{}",
+      edition_template.empty() ? "" : "edition_template: " + edition_template + "\n", file, sha,
+      optional ? "    optional: true\n" : "");
+}
+const char* const kPlainRecord = "0 0\n0.01 10\n0.02 -20\n0.03 5\n0.04 0\n0.05 3\n";
+
+// The InputError of preparing the set `set_file`, or "" when it loads.
+std::string prepare_error(const fs::path& set_file, const fs::path& records = {}, bool allow = false,
+                          std::size_t* line = nullptr) {
+  try {
+    (void)prepare_motion_set(load_motion_set(set_file), records, set_file.parent_path() / "no-ground", allow);
+  } catch (const InputError& e) {
+    if (line) *line = e.line();
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("D5: a motion set's record may not leave its data directory (../, symlink), even optional") {
+  const fs::path d = scratch("confine_set");
+  write(d / "secret.txt", kPlainRecord);  // a valid record outside, with its true hash: still refused
+  const std::string sha = sha256_file(d / "secret.txt");
+  fs::create_directories(d / "set");
+  write(d / "set" / "up.yaml", motion_set_yaml("../secret.txt", sha));
+  std::size_t line = 0;
+  std::string e = prepare_error(d / "set" / "up.yaml", {}, false, &line);
+  INFO(e);
+  CHECK(line == 7);  // the line of `file:`
+  CHECK_THAT(e, Catch::Contains("up.yaml:7: motions[0].file (motion 'rec')") && Catch::Contains("leaves") &&
+                    Catch::Contains("expected a record file below the motion set's data directory"));
+  CHECK(e.find(sha.substr(0, 8)) == std::string::npos);  // not hashed, so no hash to reveal
+
+  // optional does not turn a refused path into a skip
+  write(d / "set" / "opt.yaml", motion_set_yaml("../secret.txt", sha, true));
+  CHECK_THAT(prepare_error(d / "set" / "opt.yaml"), Catch::Contains("leaves"));
+
+  // a symbolic link inside the folder that points outside
+  fs::create_symlink(d / "secret.txt", d / "set" / "link.txt");
+  write(d / "set" / "link.yaml", motion_set_yaml("link.txt", sha));
+  CHECK_THAT(prepare_error(d / "set" / "link.yaml"), Catch::Contains("link.txt' leaves"));
+
+  // absolute paths were refused when the manifest is read
+  write(d / "set" / "abs.yaml", motion_set_yaml((d / "secret.txt").string(), sha));
+  CHECK_THROWS_WITH(load_motion_set(d / "set" / "abs.yaml"), Catch::Contains("abs.yaml:7: motions[0].file"));
+
+  // not a regular file below the folder: a directory
+  fs::create_directories(d / "set" / "dir.txt");
+  write(d / "set" / "dir.yaml", motion_set_yaml("dir.txt", sha));
+  CHECK_THAT(prepare_error(d / "set" / "dir.yaml"), Catch::Contains("not a regular file"));
+
+  // the explicit opt-in (derive --allow-motion-outside) reads the file; so does --records DIR
+  CHECK(prepare_error(d / "set" / "up.yaml", {}, true).empty());
+  CHECK(prepare_error(d / "set" / "link.yaml", {}, true).empty());
+  write(d / "set" / "rel.yaml", motion_set_yaml("secret.txt", sha));
+  CHECK(prepare_error(d / "set" / "rel.yaml", d).empty());
+  // --records DIR confines to DIR
+  CHECK_THAT(prepare_error(d / "set" / "up.yaml", d / "set"), Catch::Contains("leaves"));
+}
+
+TEST_CASE("D5: a set in a motion_sets/ folder reaches its sibling data/, nothing above it") {
+  const fs::path d = scratch("confine_set_root");
+  fs::create_directories(d / "root" / "motion_sets");
+  fs::create_directories(d / "root" / "data" / "records");
+  write(d / "root" / "data" / "records" / "r.txt", kPlainRecord);
+  write(d / "outside.txt", kPlainRecord);
+  const std::string sha = sha256_file(d / "outside.txt");
+  write(d / "root" / "motion_sets" / "in.yaml", motion_set_yaml("../data/records/r.txt", sha));
+  CHECK(prepare_error(d / "root" / "motion_sets" / "in.yaml").empty());
+  write(d / "root" / "motion_sets" / "out.yaml", motion_set_yaml("../../outside.txt", sha));
+  CHECK_THAT(prepare_error(d / "root" / "motion_sets" / "out.yaml"), Catch::Contains("leaves"));
+  CHECK(motion_set_data_root(d / "root" / "motion_sets" / "in.yaml") == fs::absolute(d / "root"));
+  CHECK(motion_set_data_root(d / "set.yaml") == fs::absolute(d));
+
+  // the edition template is confined the same way, when the manifest is read
+  write(d / "root" / "motion_sets" / "tpl.yaml",
+        motion_set_yaml("../data/records/r.txt", sha, false, "../../outside.txt"));
+  CHECK_THROWS_WITH(load_motion_set(d / "root" / "motion_sets" / "tpl.yaml"),
+                    Catch::Contains("tpl.yaml:4: edition_template") && Catch::Contains("leaves"));
+}
+
+TEST_CASE("D5: runsafe derive refuses a record outside the set's data directory with exit 3 and a hint") {
+  const fs::path d = scratch("confine_derive");
+  write(d / "secret.txt", kPlainRecord);
+  fs::create_directories(d / "set");
+  fs::copy_file(test::source_path("motion_sets/rtri-2006.template.yaml"), d / "set" / "tpl.yaml");
+  write(d / "set" / "set.yaml",
+        motion_set_yaml("../secret.txt", sha256_file(d / "secret.txt"), false, "tpl.yaml"));
+  const Run r = run_cli(fmt::format("derive --builtin-plugins --quiet --motions {} --out {}", q(d / "set" / "set.yaml"),
+                                    q(d / "o.yaml")),
+                        d);
+  INFO(r.err);
+  CHECK(r.rc == 3);
+  CHECK_THAT(r.err, Catch::Contains("set.yaml:8: motions[0].file") && Catch::Contains("--allow-motion-outside"));
+  CHECK_FALSE(fs::exists(d / "o.yaml"));
 }
 
 TEST_CASE("D5: a record that is not a regular file (/dev/zero, a directory) is refused at once") {
@@ -704,6 +793,9 @@ TEST_CASE("D8: a design-motion CSV's huge '# samples:' is a located error before
     INFO(n);
     CHECK_THROWS_AS(read_motion_csv(d / "bad.csv"), InputError);
     CHECK_THROWS_WITH(read_motion_csv(d / "bad.csv"), Catch::Contains("bad.csv:") && Catch::Contains("samples"));
+    // located at the header line itself (it was the column header's line further down)
+    const std::size_t line = static_cast<std::size_t>(std::count(good.begin(), good.begin() + static_cast<long>(at), '\n')) + 1;
+    CHECK_THROWS_WITH(read_motion_csv(d / "bad.csv"), Catch::Contains(fmt::format("bad.csv:{}: header field 'samples'", line)));
   }
 }
 
@@ -725,4 +817,108 @@ TEST_CASE("minor: SIGTERM during a batch leaves no temporary or lock file") {
 TEST_CASE("minor: trace_from_json turns every JSON exception into a runsafe::Error") {
   CHECK_THROWS_AS(trace_from_json("{\"schema\": 1e99999}"), Error);
   CHECK_THROWS_AS(trace_from_json("[1, 2"), Error);
+}
+
+TEST_CASE("minor: a hexadecimal number in an edition is refused, not read as decimal (0x7D6 = 2006)") {
+  const std::string e = load_error(provisions_with("hex_year", [](std::string& y) {
+    const auto at = y.find("\nyear: ");
+    REQUIRE(at != std::string::npos);
+    y.replace(at, y.find('\n', at + 1) - at, "\nyear: 0x7D6");
+  }));
+  CHECK_THAT(e, Catch::Contains("rtri-2006-si-envelope.yaml:") && Catch::Contains("year") &&
+                    Catch::Contains("0x7D6"));
+}
+
+TEST_CASE("minor: grounds show checks the pinned hashes, motions check counts the failed level") {
+  const fs::path d = scratch("grounds_show");
+  fs::copy(test::source_path("ground_classes"), d / "g", fs::copy_options::recursive);
+  write(d / "g" / "motions" / "G3_L1_1.csv", slurp(d / "g" / "motions" / "G3_L1_1.csv") + "# changed\n");
+  Run r = run_cli(fmt::format("grounds --ground-dir {} show G3 --level L1", q(d / "g")), d);
+  INFO(r.out << r.err);
+  CHECK(r.rc == 0);
+  CHECK_THAT(r.out, Catch::Contains("G3_L1_1.csv  sha256 88df") && Catch::Contains("(MISMATCH: the file's hash starts") &&
+                        Catch::Contains("G3_L1_2.csv  sha256 3c82") && Catch::Contains("(file matches)"));
+  r = run_cli(fmt::format("motions --ground-dir {} check --ground G3 --level L1", q(d / "g")), d);
+  CHECK(r.rc == 1);
+  CHECK_THAT(r.out, Catch::Contains("FAILURES: 1 level(s) checked, 1 failed"));
+}
+
+TEST_CASE("minor: spectrum --column takes a column index >= 0 (-3 was 'auto')") {
+  const fs::path d = scratch("column");
+  write(d / "r.txt", "# t [s], acc [gal]\n0 0\n0.01 1\n0.02 -1\n0.03 0\n");
+  CHECK(run_cli(fmt::format("spectrum {} --column -3", q(d / "r.txt")), d).rc == 64);
+  CHECK(run_cli(fmt::format("spectrum {} --column 1", q(d / "r.txt")), d).rc == 0);
+}
+
+TEST_CASE("minor: verify names a directory given as the trace and warns about keys it does not read") {
+  const fs::path d = scratch("verify_keys");
+  Run r = run_cli(fmt::format("verify {}", q(d)), d);
+  CHECK(r.rc == 3);
+  CHECK_THAT(r.err, Catch::Contains("not a regular file"));
+  REQUIRE(run_cli(fmt::format("check --builtin-plugins --ground G3 --teq 0.8 -q --json {}", q(d / "t.json")), d).rc == 1);
+  std::string t = slurp(d / "t.json");
+  const auto at = t.find("\"request\": {");
+  REQUIRE(at != std::string::npos);
+  t.insert(at + std::string("\"request\": {").size(), "\"extra\": 1, ");
+  write(d / "x.json", t);
+  r = run_cli(fmt::format("verify --builtin-plugins {}", q(d / "x.json")), d);
+  INFO(r.out << r.err);
+  CHECK(r.rc == 0);  // the verdict and every value still reproduce
+  CHECK_THAT(r.err, Catch::Contains("neither read nor verified: request.extra"));
+  r = run_cli(fmt::format("verify --builtin-plugins {}", q(d / "t.json")), d);
+  CHECK(r.err.find("warning") == std::string::npos);
+}
+
+TEST_CASE("D14: batch keeps at most the capped number of verdicts, the output does not depend on it") {
+  // 24 distinct requests, repeated: with a cap of 5 the reuse table is refilled many times.
+  std::string csv = "id,T_eq,ground_class,level\n";
+  for (int rep = 0; rep < 2; ++rep)
+    for (int i = 0; i < 24; ++i) csv += fmt::format("r{}_{},{},G3,L1\n", rep, i, 0.3 + 0.05 * i);
+  const BatchInput in = parse_batch_csv(csv);
+  auto run = [&](std::size_t cap, std::size_t* max_seen) {
+    Engine engine(builtin_options());
+    BatchRunner runner(engine);
+    runner.threads(1);
+    if (cap) runner.max_cached_verdicts(cap);
+    std::string out;
+    runner.run(in, [&](const BatchResult& r) {
+      out += fmt::format("{},{},{}\n", r.line, r.status, r.entry ? r.entry->csv_fields : r.message);
+      if (max_seen) *max_seen = std::max(*max_seen, runner.cached_verdicts());
+    });
+    return out;
+  };
+  std::size_t seen = 0;
+  const std::string capped = run(5, &seen);
+  CHECK(seen <= 5);
+  CHECK(seen >= 1);
+  CHECK(capped == run(0, nullptr));
+}
+
+TEST_CASE("minor: a repeated batch id is warned about with both lines, the outputs are unchanged") {
+  const fs::path d = scratch("dup_ids");
+  write(d / "in.csv", "id,T_eq,ground_class,level\nd,0.8,G3,L1\ne,0.9,G3,L1\nd,1.0,G3,L1\n");
+  const Run r = run_cli(fmt::format("batch --builtin-plugins {} --out-csv {}", q(d / "in.csv"), q(d / "o.csv")), d);
+  INFO(r.err);
+  CHECK(r.rc == 1);
+  CHECK_THAT(r.err, Catch::Contains("in.csv:4: warning: id 'd' was already used on line 2"));
+  CHECK(r.err.find("id 'e'") == std::string::npos);
+  const std::string out = slurp(d / "o.csv");
+  CHECK(std::count(out.begin(), out.end(), '\n') == 4);  // the header and the three rows
+}
+
+TEST_CASE("minor: the Markdown report escapes HTML from trace fields") {
+  const fs::path d = scratch("md_html");
+  REQUIRE(run_cli(fmt::format("check --builtin-plugins --ground G3 --teq 0.8 -q --json {}", q(d / "t.json")), d).rc == 1);
+  std::string t = slurp(d / "t.json");
+  const std::string key = "\"message\": \"";
+  const auto at = t.find(key, t.find("\"verdict\": {"));  // the verdict's message (the headline)
+  REQUIRE(at != std::string::npos);
+  t.insert(at + key.size(), "<script>alert(1)</script><img src=x onerror=y>");
+  write(d / "x.json", t);
+  const Run r = run_cli(fmt::format("report --builtin-plugins --no-verify {} --md {}", q(d / "x.json"), q(d / "r.md")), d);
+  INFO(r.err);
+  const std::string md = slurp(d / "r.md");
+  REQUIRE_FALSE(md.empty());
+  CHECK(md.find("<script") == std::string::npos);
+  CHECK(md.find("<img") == std::string::npos);
 }

@@ -142,6 +142,11 @@ class BatchRunner {
   /// Lets a row's `motion` name any file (absolute, `..`, symlinks out of the CSV's directory).
   /// Off by default: a CSV may only name files below its own directory (docs/security.md).
   void allow_motion_outside(bool allow) { allow_outside_ = allow; }
+  /// Caps the verdicts (with their traces) kept for reuse: at most `n` (at least 1; default
+  /// 4096), so memory stays bounded for any number of distinct requests. Results do not depend on it.
+  void max_cached_verdicts(std::size_t n) noexcept { max_verdicts_ = n ? n : 1; }
+  /// Verdicts kept for reuse now (never more than max_cached_verdicts).
+  std::size_t cached_verdicts() const noexcept { return verdicts_.size(); }
   /// Threads that compute responses (0, the default: one per core; 1: all on the calling thread).
   void threads(unsigned n) noexcept { threads_ = n; }
   /// The threads run() uses (threads() resolved: at least 1).
@@ -154,6 +159,7 @@ class BatchRunner {
   Engine& engine_;
   bool allow_outside_ = false;
   unsigned threads_ = 0;
+  std::size_t max_verdicts_ = kMaxCachedVerdicts;
   std::unordered_map<std::string, std::shared_ptr<const BatchVerdict>> verdicts_;  // request key
   std::map<std::string, std::shared_ptr<const Motion>> motions_;    // motion file → motion
 };

@@ -5,15 +5,30 @@
 /// regular file (not a directory, device or FIFO). Otherwise a CSV or YAML file could make
 /// runsafe read, hash or quote any file of the machine (`../../etc/passwd`, `/dev/zero`).
 /// Callers that must reach outside (the user asked explicitly) pass `allow_outside`.
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
+
+#include "runsafe/error.hpp"
 
 namespace runsafe {
 
+/// Thrown by resolve_confined when the path stays inside but names no file (a caller may treat
+/// a missing optional file differently from a refused one).
+class MissingFileError : public Error {
+ public:
+  using Error::Error;
+};
+
 /// Resolves `written` (as written in the data file) against `base_dir`. Throws Error with a
 /// message that says why it was refused; never reads the file. Returns base_dir / written.
+/// `roots`: the directories the file may lie below (empty: `base_dir` only), e.g. a motion set's
+/// data root when `base_dir` is the set's own folder. The containment check comes first, so a
+/// missing file outside is refused as outside; a missing file inside throws MissingFileError.
 std::filesystem::path resolve_confined(const std::filesystem::path& base_dir, const std::string& written,
-                                       bool allow_outside = false);
+                                       bool allow_outside = false,
+                                       const std::vector<std::filesystem::path>& roots = {});
 
 /// Throws InputError(file, 0, …) unless `file` is a regular file of at most `max_bytes`;
 /// `what` names the kind of file ("record", "batch file").

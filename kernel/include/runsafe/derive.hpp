@@ -53,6 +53,7 @@ struct MotionSetEntry {
   std::string why;                   ///< why it is the closest available stand-in
   bool optional = false;             ///< skipped (with a reported reason) when unavailable
   std::size_t line = 0;              ///< line in the manifest (for messages)
+  std::size_t file_line = 0;         ///< line of `file:` in the manifest (kind = record)
 };
 
 /// A motion-set manifest.
@@ -99,8 +100,16 @@ struct EditionTemplate {
 /// InputErrors naming the file, line and field).
 EditionTemplate load_edition_template(const std::filesystem::path& file);
 
+/// The data root of a motion-set file, the directory its record files and edition template must
+/// lie below: the parent of the file's folder when that folder is named `motion_sets` (the
+/// layout of the source tree and of <prefix>/share/runsafe, where the records are in the sibling
+/// `data/`), else the file's own folder.
+std::filesystem::path motion_set_data_root(const std::filesystem::path& set_file);
+
 /// Reads a motion-set manifest. Unknown keys, missing fields and bad values are InputErrors
-/// naming the file, line and field.
+/// naming the file, line and field. `edition_template:` must lie below the set's data root or
+/// the `data/` or `motion_sets/` folder of runsafe's own data directory (resolve_data_root());
+/// outside is a located error (give the template with `derive --template` instead).
 MotionSet load_motion_set(const std::filesystem::path& file);
 
 /// A motion ready for the derivation: baseline-corrected and normalised.
@@ -123,8 +132,16 @@ struct PreparedSet {
 /// shipped set finds the shipped records wherever the project lies); design motions in the
 /// ground-class catalog at `ground_dir`. A missing or
 /// mismatching required entry throws Error naming the entry; an optional one is skipped.
+///
+/// Confinement (issue 10): a record must be a regular file of at most kMaxRecordBytes below
+/// `records_dir` (when given) or the set's data root (motion_set_data_root), or below the `data/`
+/// or `motion_sets/` folder of runsafe's own data directory (resolve_data_root(): the shipped
+/// records, wherever the set lies). An absolute path, a `..` that climbs out or a
+/// symbolic link pointing outside is an InputError naming the manifest, the line of `file:` and
+/// the entry, even for an optional entry, and the file is not read. `allow_outside` (the CLI's
+/// `derive --allow-motion-outside`) lifts the containment, not the regular-file and size checks.
 PreparedSet prepare_motion_set(const MotionSet& set, const std::filesystem::path& records_dir,
-                               const std::filesystem::path& ground_dir);
+                               const std::filesystem::path& ground_dir, bool allow_outside = false);
 
 // ---------------------------------------------------------------------------------------------
 // Limit magnification search

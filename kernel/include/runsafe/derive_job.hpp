@@ -34,6 +34,7 @@ struct DeriveJobSpec {
   std::string vehicle;                      ///< vehicle-model plugin name (required)
   std::string vehicle_config = "{}";        ///< parameter overrides (JSON object)
   std::filesystem::path records;            ///< empty: record paths relative to the manifest
+  bool records_anywhere = false;            ///< records may lie outside the set's data root (--allow-motion-outside)
   std::filesystem::path edition_template;   ///< empty: the motion set's edition_template
   std::string index = "si";                 ///< "si" or "pv": the edition written
   std::string id, title;                    ///< edition id (empty: stem of `out`) and title

@@ -55,6 +55,12 @@ std::vector<ResolvedPath> resolve_plugin_directories(
 /// The binary that holds the kernel code: the executable, or the shared library the kernel is
 /// linked into (empty if unknown).
 std::filesystem::path kernel_binary();
+/// runsafe's own data directory, the folder that holds provisions/, ground_classes/, vehicles/,
+/// motion_sets/ and data/: steps 3–5 above without the kind's folder (the source tree of a
+/// build-tree binary, <binary>/../share/runsafe, or <CMAKE_INSTALL_PREFIX>/share/runsafe).
+/// Not affected by options or environment variables; `exists` says whether it is a directory.
+ResolvedPath resolve_data_root();
+
 /// Directory of the running executable (empty if unknown).
 std::filesystem::path executable_directory();
 

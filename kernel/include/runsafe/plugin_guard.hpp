@@ -15,7 +15,7 @@ namespace runsafe {
 
 /// Marks the calling thread as running plugin code for its lifetime. `plugin` (e.g.
 /// "plugin 'si-envelope' (/path/runsafe_provision_si_envelope.so)") and `call` ("limit") must
-/// outlive the scope. Cheap: two thread-local stores, plus a clock read with a timeout set.
+/// outlive the scope. Cheap: a few thread-local and atomic stores and a clock read.
 class PluginCallScope {
  public:
   PluginCallScope(const char* plugin, const char* call) noexcept;
@@ -38,7 +38,11 @@ const char* active_plugin_call() noexcept;
 /// plugin; and handlers for SIGSEGV, SIGBUS, SIGFPE, SIGILL and SIGABRT that, while plugin code
 /// runs on the faulting thread, print the plugin and the signal and _exit(exit_code) (outside
 /// plugin code the signal keeps its default action). An alternate signal stack is set for the
-/// calling thread so a stack overflow is reported too.
+/// calling thread so a stack overflow is reported too. SIGINT, SIGTERM and SIGHUP (where they
+/// have their default action) get a handler that removes the output writer's temporary files,
+/// names the plugin code running at that moment, if any ("interrupted while plugin 'x' (file)
+/// was running limit()": the report of a hang without a timeout), and ends the process by the
+/// signal as before.
 void install_process_guards(int exit_code);
 /// Limits every plugin call to `seconds` (0: no limit): a watchdog thread prints the plugin, the
 /// call and the limit and _exits with the guards' exit code. Needs install_process_guards first.

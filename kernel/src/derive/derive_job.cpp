@@ -34,6 +34,7 @@ std::string derive_command_line(const DeriveJobSpec& s) {
     return v.find_first_of(" {\"'") == std::string::npos ? v : "\"" + v + "\"";
   };
   if (!s.records.empty()) c += " --records " + quote(s.records.string());
+  if (s.records_anywhere) c += " --allow-motion-outside";
   if (!s.edition_template.empty()) c += " --template " + quote(s.edition_template.string());
   if (!s.id.empty()) c += " --id " + s.id;
   if (!s.title.empty()) c += " --title " + quote(s.title);
@@ -216,7 +217,7 @@ DeriveJob::DeriveJob(DeriveJobSpec spec) : impl_(std::make_unique<Impl>()) {
   m.tmpl = load_edition_template(template_file);
   const EditionTarget& target = m.tmpl.target(a.index);
   const auto ground_dir = eo.ground_dir.empty() ? GroundCatalog::default_directory() : eo.ground_dir;
-  m.prepared = prepare_motion_set(m.set, a.records, ground_dir);
+  m.prepared = prepare_motion_set(m.set, a.records, ground_dir, a.records_anywhere);
   if (m.prepared.motions.empty()) throw Error("derive: no motion of the set is available");
 
   DeriveOutputInfo& info = m.info;

@@ -5,8 +5,11 @@
 #include <fmt/format.h>
 #include <set>
 
+#include "runsafe/confine.hpp"
 #include "runsafe/derive.hpp"
 #include "runsafe/error.hpp"
+#include "runsafe/paths.hpp"
+#include "runsafe/text.hpp"
 #include "../strict_yaml.hpp"
 #include "../yaml_reader.hpp"
 #include "runsafe/ground.hpp"
@@ -25,7 +28,23 @@ bool is_hex64(const std::string& s) {
   return true;
 }
 
+// The directories a set's data paths may lie below (issue 10: confined data paths): its own data
+// root, and the shipped records and motion sets of runsafe's data directory (so a set anywhere may
+// use the shipped records; not the whole source tree of a build, which holds the build itself).
+std::vector<std::filesystem::path> data_roots(const std::filesystem::path& own) {
+  std::vector<std::filesystem::path> roots{own};
+  const ResolvedPath shipped = resolve_data_root();
+  if (shipped.exists)
+    for (const char* sub : {"data", "motion_sets"}) roots.push_back(shipped.path / sub);
+  return roots;
+}
+
 }  // namespace
+
+std::filesystem::path motion_set_data_root(const std::filesystem::path& set_file) {
+  const std::filesystem::path dir = std::filesystem::absolute(set_file).lexically_normal().parent_path();
+  return dir.filename() == "motion_sets" ? dir.parent_path() : dir;
+}
 
 namespace {
 MotionSet load_motion_set_unchecked(const std::filesystem::path& file);
@@ -63,11 +82,21 @@ MotionSet load_motion_set_unchecked(const std::filesystem::path& file) {
   set.title = r.str(root["title"], "title");
   if (root["description"]) set.description = r.str(root["description"], "description");
   if (root["edition_template"]) {
-    const std::filesystem::path t = r.str(root["edition_template"], "edition_template");
-    if (t.is_absolute())
+    const std::string t = r.str(root["edition_template"], "edition_template");
+    if (std::filesystem::path(t).is_absolute())
       r.fail(root["edition_template"], "edition_template",
              "must be relative (to the motion-set file's folder)");
-    set.edition_template = file.parent_path() / t;
+    const auto roots = data_roots(motion_set_data_root(file));
+    try {  // below the data root: a template is read like any data file
+      set.edition_template = resolve_confined(file.parent_path(), t, false, roots);
+    } catch (const MissingFileError&) {
+      set.edition_template = file.parent_path() / t;  // reported when (and if) it is loaded
+    } catch (const Error& x) {
+      r.fail(root["edition_template"], "edition_template",
+             fmt::format("{}; expected a template below the motion set's data directory (the "
+                         "file was not read)",
+                         x.what()));
+    }
   }
   double pga = 100.0;
   if (root["normalise_pga_gal"]) pga = r.num(root["normalise_pga_gal"], "normalise_pga_gal");
@@ -104,6 +133,7 @@ MotionSet load_motion_set_unchecked(const std::filesystem::path& file) {
       if (!m["file"]) r.fail(m, where + ".file", "missing (kind: record)");
       if (!m["sha256"]) r.fail(m, where + ".sha256", "missing (kind: record)");
       e.file = r.str(m["file"], where + ".file");
+      e.file_line = Reader::line(m["file"]);
       if (std::filesystem::path(e.file).is_absolute())
         r.fail(m["file"], where + ".file", "must be relative (to the motion-set file's folder)");
       e.sha256 = r.str(m["sha256"], where + ".sha256");
@@ -132,14 +162,16 @@ MotionSet load_motion_set_unchecked(const std::filesystem::path& file) {
 }  // namespace
 
 PreparedSet prepare_motion_set(const MotionSet& set, const std::filesystem::path& records_dir,
-                               const std::filesystem::path& ground_dir) {
+                               const std::filesystem::path& ground_dir, bool allow_outside) {
   PreparedSet out;
   std::optional<GroundCatalog> catalog;
   std::string catalog_error;
   const std::string mfile = set.file.string();
   // Records are relative to the manifest unless the caller names another directory.
   const std::filesystem::path base = records_dir.empty() ? set.file.parent_path() : records_dir;
-  for (const auto& e : set.entries) {
+  const auto roots = data_roots(records_dir.empty() ? motion_set_data_root(set.file) : records_dir);
+  for (std::size_t i = 0; i < set.entries.size(); ++i) {
+    const MotionSetEntry& e = set.entries[i];
     auto unavailable = [&](const std::string& why) {
       if (!e.optional) throw InputError(mfile, e.line, fmt::format("motion '{}': {}", e.label, why));
       out.skipped.push_back(fmt::format("{}: {}", e.label, why));
@@ -147,17 +179,27 @@ PreparedSet prepare_motion_set(const MotionSet& set, const std::filesystem::path
     Motion raw({0.0, 0.0}, 1.0);
     std::string sha;
     if (e.kind == "record") {
-      const auto path = base / e.file;
-      if (!std::filesystem::is_regular_file(path)) {
-        unavailable(fmt::format("record {} not found ({})", path.string(),
+      std::filesystem::path path;
+      try {
+        // Below the data root and a regular file (no ../, absolute path or symlink out); refused
+        // before anything is read or hashed, also for an optional entry.
+        path = resolve_confined(base, e.file, allow_outside, roots);
+      } catch (const MissingFileError&) {
+        unavailable(fmt::format("record {} not found ({})", (base / e.file).string(),
                                 records_dir.empty() ? "paths are relative to the motion-set file"
                                                     : "records directory " + records_dir.string()));
         continue;
+      } catch (const Error& x) {
+        throw InputError(mfile, e.file_line ? e.file_line : e.line,
+                         fmt::format("motions[{}].file (motion '{}'): {}; expected a record file "
+                                     "below the motion set's data directory (the file was not read)",
+                                     i, utf8_or_escaped(e.label), x.what()));
       }
+      require_regular_file(path, kMaxRecordBytes, "record");  // size cap before hashing
       sha = sha256_file(path);
       if (sha != e.sha256) {
-        unavailable(fmt::format("{}: SHA-256 {} differs from the manifest's {}", path.string(), sha,
-                                e.sha256));
+        unavailable(fmt::format("{}: SHA-256 differs from the manifest's {} (the file's starts {}…)",
+                                path.string(), e.sha256, sha.substr(0, 8)));
         continue;
       }
       RecordOptions o;

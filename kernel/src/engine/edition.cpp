@@ -48,7 +48,7 @@ nlohmann::ordered_json to_json(const YAML::Node& n) {
   if (s == "true" || s == "True") return true;
   if (s == "false" || s == "False") return false;
   if (s == "null" || s == "~") return nullptr;
-  if (!s.empty()) {
+  if (!s.empty() && s.find_first_of("xX") == std::string::npos) {  // hexadecimal stays text
     char* end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
     if (end == s.c_str() + s.size() && std::isfinite(v)) {

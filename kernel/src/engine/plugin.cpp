@@ -255,7 +255,15 @@ const PluginLoadReport& PluginRegistry::load_file(const std::filesystem::path& f
   if (!lib->has(kAliasPluginDescriptor)) {
     if (lib->has(kOldAliasAbiVersion)) {
       // An ABI 1–3 plugin: its version function returns a C type, safe to call.
-      const unsigned got = lib->get_alias<unsigned()>(kOldAliasAbiVersion)();
+      unsigned got = 0;
+      try {  // a C++ exception out of the handshake is the plugin's error, never std::terminate
+        const std::string what = "plugin file '" + rep.source + "'";
+        PluginCallScope scope(what.c_str(), kOldAliasAbiVersion);
+        got = lib->get_alias<unsigned()>(kOldAliasAbiVersion)();
+      } catch (...) {
+        return finish(PluginLoadStatus::abi_mismatch,
+                      std::string("its handshake '") + kOldAliasAbiVersion + "' threw an exception");
+      }
       return finish(PluginLoadStatus::abi_mismatch,
                     "wrong ABI version: got " + std::to_string(got) + " (a plugin built for an older "
                     "host, without a descriptor), expected " + std::to_string(kPluginAbiVersion));
@@ -268,7 +276,13 @@ const PluginLoadReport& PluginRegistry::load_file(const std::filesystem::path& f
   {
     const std::string what = "plugin file '" + rep.source + "'";
     PluginCallScope scope(what.c_str(), kAliasPluginDescriptor);
-    d = lib->get_alias<PluginDescriptorFn>(kAliasPluginDescriptor)();
+    try {  // a C++ exception out of the handshake is the plugin's error, never std::terminate
+      d = lib->get_alias<PluginDescriptorFn>(kAliasPluginDescriptor)();
+    } catch (...) {
+      return finish(PluginLoadStatus::init_failed,
+                    std::string("its entry '") + kAliasPluginDescriptor + "' threw an exception instead of "
+                    "returning the descriptor");
+    }
   }
   return check_and_add(std::move(rep), d, false, std::move(sha));
 }
@@ -292,7 +306,14 @@ const PluginLoadReport& PluginRegistry::add_builtin(const BuiltinPlugin& plugin)
   const PluginDescriptor* d = nullptr;
   if (plugin.descriptor) {
     PluginCallScope scope(rep.source.c_str(), kAliasPluginDescriptor);
-    d = plugin.descriptor();
+    try {
+      d = plugin.descriptor();
+    } catch (...) {
+      rep.status = PluginLoadStatus::init_failed;
+      rep.message = std::string("its entry '") + kAliasPluginDescriptor + "' threw an exception";
+      reports_.push_back(std::move(rep));
+      return reports_.back();
+    }
   }
   return check_and_add(std::move(rep), d, true, {});
 }

@@ -52,6 +52,7 @@ Motion parse_motion_csv(std::string_view text, const std::string& fname, MotionF
   std::vector<double> a;
   double dt = 0.0;
   long long expected = -1;
+  std::vector<std::pair<std::string, std::size_t>> field_lines;  // header key → its line
   // Lines as std::getline gives them (the last one may lack its '\n'), viewed in place.
   while (pos < text.size()) {
     std::size_t nl = text.find('\n', pos);
@@ -64,33 +65,41 @@ Motion parse_motion_csv(std::string_view text, const std::string& fname, MotionF
       if (!line.empty() && line.front() == '#') {
         const std::string_view body = trim(line.substr(1));
         const auto colon = body.find(':');
-        if (colon != std::string_view::npos)
+        if (colon != std::string_view::npos) {
           h.fields.emplace_back(std::string(trim(body.substr(0, colon))), std::string(trim(body.substr(colon + 1))));
+          field_lines.emplace_back(h.fields.back().first, lineno);
+        }
         continue;
       }
+      // A header error names the field's own line (else the column header's, where it is missed).
+      const auto at = [&](const char* key) {
+        for (const auto& [k, l] : field_lines)
+          if (k == key) return l;
+        return lineno;
+      };
       if (h.get("format") != kFormat)
         throw InputError(
-            fname, lineno,
+            fname, at("format"),
             fmt::format("header field 'format' must be {}, got \"{}\"", kFormat, h.get("format")));
       if (h.get("units") != kUnits)
         throw InputError(
-            fname, lineno,
+            fname, at("units"),
             fmt::format("header field 'units' must be \"{}\", got \"{}\"", kUnits, h.get("units")));
       if (!parse_double(h.get("dt"), dt) || !(dt > 0.0))
-        throw InputError(fname, lineno,
+        throw InputError(fname, at("dt"),
                          fmt::format("header field 'dt' must be a positive number of "
                                      "seconds, got \"{}\"",
                                      h.get("dt")));
       double n = 0.0;
       if (!parse_double(h.get("samples"), n) || n < 2 || n != std::floor(n))
-        throw InputError(fname, lineno,
+        throw InputError(fname, at("samples"),
                          fmt::format("header field 'samples' must be a whole number "
                                      "≥ 2, got \"{}\"",
                                      h.get("samples")));
       // Capped before the cast (1e300 would be undefined behaviour) and before any allocation:
       // no more samples than the file has bytes / 4 ("0,0\n" is the shortest data line).
       if (n > static_cast<double>(std::max<std::uintmax_t>(file_bytes / 4, 2)))
-        throw InputError(fname, lineno,
+        throw InputError(fname, at("samples"),
                          fmt::format("header field 'samples' = {} is more than a file of {} bytes can hold",
                                      h.get("samples"), file_bytes));
       expected = static_cast<long long>(n);

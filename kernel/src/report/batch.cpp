@@ -669,7 +669,7 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
       if (pool) look_ahead(ri + kWindow);
       // Bounded memory (each verdict holds its trace, ~12 kB): past the cap the reuse table starts
       // afresh; rows still stream out one by one (the engine's response cache stays).
-      if (verdicts_.size() >= kMaxCachedVerdicts) verdicts_.clear();
+      if (verdicts_.size() >= max_verdicts_) verdicts_.clear();
       auto it = verdicts_.find(key);
       if (it == verdicts_.end()) {
         if (pool) {
