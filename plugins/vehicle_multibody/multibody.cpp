@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 namespace runsafe {
 namespace {
@@ -41,8 +42,12 @@ using Poses = std::array<Pose, 3>;
 Poses poses(const MbVector& q) {
   return {pose(q, 0), pose(q, 1), pose(q, 2)};
 }
-Dir directional(const Poses& P, const MbVector& v, int A, double aAx, double aAz, int B, double aBx,
-                double aBz, bool vertical) {
+// The bodies and the axis are template parameters so that each element of forces() is inlined
+// and kept in registers (forces() is the inner loop of every simulation); the arithmetic is the
+// same expression for every element, so the results do not depend on the specialisation.
+template <int A, int B, bool vertical>
+[[gnu::always_inline]] inline Dir directional(const Poses& P, const MbVector& v, double aAx,
+                                              double aAz, double aBx, double aBz) {
   const Pose &pa = P[A], &pb = P[B];
   const double ex = vertical ? -pb.s : pb.c, ez = vertical ? pb.c : pb.s;
   const double dex = vertical ? -pb.c : -pb.s, dez = vertical ? -pb.s : pb.c;  // ∂e/∂φB
@@ -59,7 +64,8 @@ Dir directional(const Poses& P, const MbVector& v, int A, double aAx, double aAz
   return r;
 }
 // Q −= f·J (f: the element's tension-positive force along d).
-void apply(MbVector& Q, int A, int B, const Dir& e, double f) {
+template <int A, int B>
+[[gnu::always_inline]] inline void apply(MbVector& Q, const Dir& e, double f) {
   for (int k = 0; k < 3; ++k) {
     Q[3 * A + k] -= f * e.J[k];
     Q[3 * B + k] -= f * e.J[3 + k];
@@ -81,17 +87,19 @@ struct WheelGeo {
   double fx = 0, fz = 0;  // flange face tangent (world, up the face)
 };
 
-WheelGeo wheel_geometry(const MultibodyParameters& p, const Pose& w, int s) {
+template <int s>
+[[gnu::always_inline]] inline WheelGeo wheel_geometry(const MultibodyParameters& p,
+                                                      const MbGeometry& k, const Pose& w) {
   const double b = p.contact_half_span, r0 = p.wheel_radius, lam = p.tread_conicity;
-  const double kap = std::sqrt(1.0 + lam * lam);
+  const double kap = k.kap;
   const double Xx = s * b, Xz = 0.0;
   WheelGeo G;
   G.rx = Xx - w.y;
   G.rz = Xz - w.z;
   // tread: body-fixed line a = s(b + η), c = −r0 + λη; normal n_b = (−λs, 1)/κ
-  const double nbx = -lam * s / kap, nbz = 1.0 / kap;
+  const double nbx = k.nbx[s > 0], nbz = k.nbz;
   const double nx = w.c * nbx - w.s * nbz, nz = w.s * nbx + w.c * nbz;
-  G.gap = nx * (w.y - Xx) + nz * (w.z - Xz) + (nbx * s * b + nbz * (-r0));
+  G.gap = nx * (w.y - Xx) + nz * (w.z - Xz) + k.gap0[s > 0];
   G.g[0] = nx;
   G.g[1] = nz;
   G.g[2] = (-w.s * nbx - w.c * nbz) * (w.y - Xx) + (w.c * nbx - w.s * nbz) * (w.z - Xz);
@@ -113,6 +121,9 @@ WheelGeo wheel_geometry(const MultibodyParameters& p, const Pose& w, int s) {
                pfz = w.pz(s * (b - p.flange_clearance), -r0);
   G.depth = G.fx * (pfx - Xx) + G.fz * (pfz - Xz);
   return G;
+}
+WheelGeo wheel_geometry(const MultibodyParameters& p, const MbGeometry& k, const Pose& w, int s) {
+  return s < 0 ? wheel_geometry<-1>(p, k, w) : wheel_geometry<1>(p, k, w);
 }
 
 // Linear creep f·v/V saturated at μN (Kalker linear theory with Coulomb saturation).
@@ -255,6 +266,23 @@ MultibodyModel::MultibodyModel(MultibodyParameters p, std::vector<VehicleParamet
            0.5 * (p.car_body_mass + nb * p.bogie_mass) * g / k1z_;
   const double kap = std::sqrt(1.0 + p.tread_conicity * p.tread_conicity);
   n0_wheel_ = kap * 0.5 * total_mass() * g / nws;
+  // constant geometry of the force evaluation (the same expressions it used to evaluate per call)
+  geo_.kap = kap;
+  geo_.nbz = 1.0 / kap;
+  for (int s = -1; s <= 1; s += 2) {
+    const double nbx = -p.tread_conicity * s / kap;
+    geo_.nbx[s > 0] = nbx;
+    geo_.gap0[s > 0] = nbx * s * p.contact_half_span + geo_.nbz * (-p.wheel_radius);
+  }
+  const double hc = p.car_body_cg_height, hb = p.bogie_cg_height, r0 = p.wheel_radius;
+  geo_.sec_v_a = p.secondary_top_height - hc;
+  geo_.sec_v_b = p.secondary_bottom_height - hb;
+  geo_.sec_l_a = p.secondary_lateral_height - hc;
+  geo_.sec_l_b = p.secondary_lateral_height - hb;
+  geo_.pri_v_a = p.primary_top_height - hb;
+  geo_.pri_v_b = p.primary_bottom_height - r0;
+  geo_.pri_l_a = p.primary_lateral_height - hb;
+  geo_.pri_l_b = p.primary_lateral_height - r0;
 
   // Static equilibrium: Newton with a central-difference Jacobian, from the nominal geometry.
   MbVector q = nominal();
@@ -303,6 +331,7 @@ double MultibodyModel::step_for(double dt) const {
 
 MbVector MultibodyModel::forces(const MbVector& q, const MbVector& v, double ua, double az) const {
   const auto& p = p_;
+  const MbGeometry& k = geo_;
   MbVector Q{};
   const Poses P = poses(q);
   const double g = p.gravity + az;
@@ -310,39 +339,35 @@ MbVector MultibodyModel::forces(const MbVector& q, const MbVector& v, double ua,
     Q[3 * b] -= m_[3 * b] * ua;  // rail frame: inertial force of the rail's lateral acceleration
     Q[3 * b + 1] -= m_[3 * b + 1] * g;
   }
-  const double hc = p.car_body_cg_height, hb = p.bogie_cg_height, r0 = p.wheel_radius;
-  for (int s = -1; s <= 1; s += 2) {
+  // suspension of one side (s = -1, then +1: the order of the sums is fixed)
+  auto suspension = [&](auto side) {
+    constexpr int s = decltype(side)::value;
     // secondary: vertical spring+damper at ±span between car body and bogie, lateral at its height
-    const Dir v2 =
-        directional(P, v, kCarBody, s * p.secondary_semi_span, p.secondary_top_height - hc, kBogie,
-                    s * p.secondary_semi_span, p.secondary_bottom_height - hb, true);
-    apply(Q, kCarBody, kBogie, v2, k2z_ * (v2.d - free2_) + c2z_ * v2.dd);
-    const Dir l2 =
-        directional(P, v, kCarBody, s * p.secondary_semi_span, p.secondary_lateral_height - hc,
-                    kBogie, s * p.secondary_semi_span, p.secondary_lateral_height - hb, false);
-    apply(Q, kCarBody, kBogie, l2, k2y_ * l2.d + c2y_ * l2.dd);
+    const double x2 = s * p.secondary_semi_span, x1 = s * p.primary_semi_span;
+    const Dir v2 = directional<kCarBody, kBogie, true>(P, v, x2, k.sec_v_a, x2, k.sec_v_b);
+    apply<kCarBody, kBogie>(Q, v2, k2z_ * (v2.d - free2_) + c2z_ * v2.dd);
+    const Dir l2 = directional<kCarBody, kBogie, false>(P, v, x2, k.sec_l_a, x2, k.sec_l_b);
+    apply<kCarBody, kBogie>(Q, l2, k2y_ * l2.d + c2y_ * l2.dd);
     // primary: between bogie and wheelset
-    const Dir v1 =
-        directional(P, v, kBogie, s * p.primary_semi_span, p.primary_top_height - hb, kWheelset,
-                    s * p.primary_semi_span, p.primary_bottom_height - r0, true);
-    apply(Q, kBogie, kWheelset, v1, k1z_ * (v1.d - free1_) + c1z_ * v1.dd);
-    const Dir l1 =
-        directional(P, v, kBogie, s * p.primary_semi_span, p.primary_lateral_height - hb, kWheelset,
-                    s * p.primary_semi_span, p.primary_lateral_height - r0, false);
-    apply(Q, kBogie, kWheelset, l1, k1y_ * l1.d + c1y_ * l1.dd);
-  }
+    const Dir v1 = directional<kBogie, kWheelset, true>(P, v, x1, k.pri_v_a, x1, k.pri_v_b);
+    apply<kBogie, kWheelset>(Q, v1, k1z_ * (v1.d - free1_) + c1z_ * v1.dd);
+    const Dir l1 = directional<kBogie, kWheelset, false>(P, v, x1, k.pri_l_a, x1, k.pri_l_b);
+    apply<kBogie, kWheelset>(Q, l1, k1y_ * l1.d + c1y_ * l1.dd);
+  };
+  suspension(std::integral_constant<int, -1>{});
+  suspension(std::integral_constant<int, 1>{});
   // lateral bump stop between car body and bogie (dead band ± clearance)
   if (kbs_ > 0.0) {
-    const Dir bs = directional(P, v, kCarBody, 0.0, p.secondary_lateral_height - hc, kBogie, 0.0,
-                               p.secondary_lateral_height - hb, false);
+    const Dir bs = directional<kCarBody, kBogie, false>(P, v, 0.0, k.sec_l_a, 0.0, k.sec_l_b);
     const double over = std::abs(bs.d) - p.bump_stop_clearance;
-    if (over > 0.0) apply(Q, kCarBody, kBogie, bs, std::copysign(kbs_ * over, bs.d));
+    if (over > 0.0) apply<kCarBody, kBogie>(Q, bs, std::copysign(kbs_ * over, bs.d));
   }
   // wheel/rail contacts (lumped over the wheels of one side)
   const double V = p.running_speed, mu = p.friction_coefficient;
   const int W = 3 * kWheelset;
-  for (int s = -1; s <= 1; s += 2) {
-    const WheelGeo G = wheel_geometry(p, P[kWheelset], s);
+  auto contact = [&](auto side) {
+    constexpr int s = decltype(side)::value;
+    const WheelGeo G = wheel_geometry<s>(p, k, P[kWheelset]);
     const double vcx = v[W] - v[W + 2] * G.rz,
                  vcz = v[W + 1] + v[W + 2] * G.rx;  // wheel material at crown
     auto tangential = [&](double N, double tx, double tz) {
@@ -357,48 +382,42 @@ MbVector MultibodyModel::forces(const MbVector& q, const MbVector& v, double ua,
     if (G.gap < 0.0 && G.eta <= p.tread_outer_width) {
       const double rate = G.g[0] * v[W] + G.g[1] * v[W + 1] + G.g[2] * v[W + 2];
       const double N = std::max(0.0, -kc_ * G.gap - cc_ * rate);
-      for (int k = 0; k < 3; ++k) Q[W + k] += N * G.g[k];
+      for (int j = 0; j < 3; ++j) Q[W + j] += N * G.g[j];
       tangential(N, G.tx, G.tz);
     }
     if (G.gapf < 0.0 && G.depth < p.flange_height) {
       const double rate = G.gf[0] * v[W] + G.gf[1] * v[W + 1] + G.gf[2] * v[W + 2];
       const double N = std::max(0.0, -kf_ * G.gapf - cf_ * rate);
-      for (int k = 0; k < 3; ++k) Q[W + k] += N * G.gf[k];
+      for (int j = 0; j < 3; ++j) Q[W + j] += N * G.gf[j];
       tangential(N, G.fx, G.fz);
     }
-  }
+  };
+  contact(std::integral_constant<int, -1>{});
+  contact(std::integral_constant<int, 1>{});
   return Q;
 }
 
 double MultibodyModel::potential_energy(const MbVector& q) const {
   const auto& p = p_;
+  const MbGeometry& k = geo_;
   const MbVector v{};
   const Poses P = poses(q);
   double U = 0.0;
   for (int b = 0; b < 3; ++b) U += m_[3 * b + 1] * p.gravity * q[3 * b + 1];
-  const double hc = p.car_body_cg_height, hb = p.bogie_cg_height, r0 = p.wheel_radius;
   for (int s = -1; s <= 1; s += 2) {
-    const Dir v2 =
-        directional(P, v, kCarBody, s * p.secondary_semi_span, p.secondary_top_height - hc, kBogie,
-                    s * p.secondary_semi_span, p.secondary_bottom_height - hb, true);
-    const Dir l2 =
-        directional(P, v, kCarBody, s * p.secondary_semi_span, p.secondary_lateral_height - hc,
-                    kBogie, s * p.secondary_semi_span, p.secondary_lateral_height - hb, false);
-    const Dir v1 =
-        directional(P, v, kBogie, s * p.primary_semi_span, p.primary_top_height - hb, kWheelset,
-                    s * p.primary_semi_span, p.primary_bottom_height - r0, true);
-    const Dir l1 =
-        directional(P, v, kBogie, s * p.primary_semi_span, p.primary_lateral_height - hb, kWheelset,
-                    s * p.primary_semi_span, p.primary_lateral_height - r0, false);
+    const double x2 = s * p.secondary_semi_span, x1 = s * p.primary_semi_span;
+    const Dir v2 = directional<kCarBody, kBogie, true>(P, v, x2, k.sec_v_a, x2, k.sec_v_b);
+    const Dir l2 = directional<kCarBody, kBogie, false>(P, v, x2, k.sec_l_a, x2, k.sec_l_b);
+    const Dir v1 = directional<kBogie, kWheelset, true>(P, v, x1, k.pri_v_a, x1, k.pri_v_b);
+    const Dir l1 = directional<kBogie, kWheelset, false>(P, v, x1, k.pri_l_a, x1, k.pri_l_b);
     U += 0.5 * (k2z_ * (v2.d - free2_) * (v2.d - free2_) + k2y_ * l2.d * l2.d +
                 k1z_ * (v1.d - free1_) * (v1.d - free1_) + k1y_ * l1.d * l1.d);
-    const WheelGeo G = wheel_geometry(p, P[kWheelset], s);
+    const WheelGeo G = wheel_geometry(p, k, P[kWheelset], s);
     if (G.gap < 0.0 && G.eta <= p.tread_outer_width) U += 0.5 * kc_ * G.gap * G.gap;
     if (G.gapf < 0.0 && G.depth < p.flange_height) U += 0.5 * kf_ * G.gapf * G.gapf;
   }
   if (kbs_ > 0.0) {
-    const Dir bs = directional(P, v, kCarBody, 0.0, p.secondary_lateral_height - hc, kBogie, 0.0,
-                               p.secondary_lateral_height - hb, false);
+    const Dir bs = directional<kCarBody, kBogie, false>(P, v, 0.0, k.sec_l_a, 0.0, k.sec_l_b);
     const double over = std::abs(bs.d) - p.bump_stop_clearance;
     if (over > 0.0) U += 0.5 * kbs_ * over * over;
   }
@@ -406,7 +425,7 @@ double MultibodyModel::potential_energy(const MbVector& q) const {
 }
 
 MbWheel MultibodyModel::wheel(const MbVector& q, const MbVector& v, int s) const {
-  const WheelGeo G = wheel_geometry(p_, pose(q, kWheelset), s);
+  const WheelGeo G = wheel_geometry(p_, geo_, pose(q, kWheelset), s);
   MbWheel w;
   w.lift = G.lift;
   w.lateral = G.lateral;
@@ -490,8 +509,8 @@ MultibodyRun MultibodyModel::run(const RailMotion& rail, const MultibodyRunOptio
     return T + potential_energy(qq);
   };
   auto record = [&](std::size_t i) {
-    const MbWheel L = wheel(q, v, -1), Rw = wheel(q, v, 1);
     if (o.keep_histories) {
+      const MbWheel L = wheel(q, v, -1), Rw = wheel(q, v, 1);
       R.lift_left[i] = L.lift;
       R.lift_right[i] = Rw.lift;
       R.lateral_left[i] = L.lateral;
@@ -506,7 +525,7 @@ MultibodyRun MultibodyModel::run(const RailMotion& rail, const MultibodyRunOptio
   // per step: peaks, contact events, stop conditions
   auto observe = [&](double t) {
     const Pose pw = pose(q, kWheelset);
-    const WheelGeo w[2] = {wheel_geometry(p_, pw, -1), wheel_geometry(p_, pw, 1)};
+    const WheelGeo w[2] = {wheel_geometry<-1>(p_, geo_, pw), wheel_geometry<1>(p_, geo_, pw)};
     for (int k = 0; k < 2; ++k) {
       const double lift = std::max(0.0, w[k].lift), lat = std::abs(w[k].lateral);
       R.peak_lift[k] = std::max(R.peak_lift[k], lift);

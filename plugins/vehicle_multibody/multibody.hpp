@@ -73,6 +73,14 @@ VehicleFile load_vehicle_file(const std::filesystem::path& path);
 /// The same from YAML text (`name` is used in messages).
 VehicleFile parse_vehicle_file(const std::string& text, const std::string& name);
 
+/// Constants of the force evaluation precomputed from the parameters (internal to the model).
+struct MbGeometry {
+  double kap = 1.0, nbz = 1.0;                 ///< √(1+λ²) and the tread normal's z in the wheel frame
+  double nbx[2] = {0, 0}, gap0[2] = {0, 0};    ///< per side [0: left, 1: right]: normal's x, gap offset
+  double sec_v_a = 0, sec_v_b = 0, sec_l_a = 0, sec_l_b = 0;  ///< secondary: heights above the CGs
+  double pri_v_a = 0, pri_v_b = 0, pri_l_a = 0, pri_l_b = 0;  ///< primary: heights above the CGs
+};
+
 /// Contact state of one wheel (side s = +1 right, −1 left).
 struct MbWheel {
   double lift = 0;        ///< vertical gap between tread and rail crown [m] (> 0: lifted)
@@ -155,6 +163,7 @@ class MultibodyModel final : public VehicleModel {
   double k2z_ = 0, c2z_ = 0, k2y_ = 0, c2y_ = 0, k1z_ = 0, c1z_ = 0, k1y_ = 0, c1y_ = 0;
   double kbs_ = 0, free2_ = 0, free1_ = 0;  // free lengths of the vertical springs
   double kc_ = 0, cc_ = 0, kf_ = 0, cf_ = 0, f22_ = 0, n0_wheel_ = 0, nwheels_ = 0;
+  MbGeometry geo_{};
 };
 
 /// Parses config JSON: {"vehicle_file": path | "vehicle_yaml": text, <parameter>: number ...};
