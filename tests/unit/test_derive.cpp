@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
@@ -532,8 +533,10 @@ std::map<std::string, std::string> csv_rows(const std::string& text) {
 }
 
 // Re-derives two T_eq of a shipped multibody edition with its recorded command (the grid
-// replaced) and compares those rows of the CSV with the shipped CSV, number by number.
-void rederive_multibody_points(const std::string& name) {
+// replaced by `grid`, two points) and compares those rows of the CSV with the shipped CSV, number
+// by number, and the edition's limit values at those T_eq with the shipped edition's.
+void rederive_multibody_points(const std::string& name, const std::string& grid2,
+                               const std::array<double, 2>& teq) {
 #ifdef RUNSAFE_SANITIZE_BUILD
   RUNSAFE_SKIP(
       "multibody simulations under ASan/UBSan at -O1 are several times slower: even two T_eq of "
@@ -551,7 +554,7 @@ void rederive_multibody_points(const std::string& name) {
   const std::string grid = " --teq-min 0.1 --teq-max 2.5 --teq-step 0.05";
   const auto at = command.find(grid);
   REQUIRE(at != std::string::npos);
-  command.replace(at, grid.size(), " --teq-min 1.5 --teq-max 2.5 --teq-step 1");
+  command.replace(at, grid.size(), grid2);
   const auto root = temp_dir("rederive-points-" + name);
   for (const char* d : {"motion_sets", "data", "ground_classes", "vehicles"})
     std::filesystem::create_directory_symlink(test::source_path(d), root / d);
@@ -568,12 +571,34 @@ void rederive_multibody_points(const std::string& name) {
     REQUIRE(ship.count(key) == 1);
     check_same_document(ship.at(key), row, name + ".csv " + key);
   }
+  // the edition's own numbers: the lower envelope over the 11 motions at each re-derived T_eq
+  const auto edition = load_edition(root / ("provisions/" + name + ".yaml"));
+  CHECK(edition.response.index == shipped.response.index);
+  const auto a = nlohmann::json::parse(shipped.limit_json), b = nlohmann::json::parse(edition.limit_json);
+  REQUIRE(b["teq_s"].size() == 2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const double t = b["teq_s"][i].get<double>();
+    INFO("T_eq " << t);
+    CHECK(t == teq[i]);
+    const auto& ta = a["teq_s"];
+    const auto j = static_cast<std::size_t>(std::find(ta.begin(), ta.end(), t) - ta.begin());
+    REQUIRE(j < ta.size());
+    CHECK(b["values"][i].get<double>() == a["values"][j].get<double>());
+  }
 }
 
 }  // namespace
 
 TEST_CASE("the shipped multibody SI_L edition: two T_eq re-derived equal its rows") {
-  rederive_multibody_points("rtri-2006-si-envelope-multibody");
+  rederive_multibody_points("rtri-2006-si-envelope-multibody",
+                            " --teq-min 1.5 --teq-max 2.5 --teq-step 1", {1.5, 2.5});
+}
+
+// The PV edition comes from the same derivation as the SI one, but its own recorded command
+// (--index pv) must re-derive its own numbers; other T_eq than the SI test's (a short and a long one).
+TEST_CASE("the shipped multibody PV_L edition: two T_eq re-derived equal its rows") {
+  rederive_multibody_points("rtri-2006-pv-alternative-multibody",
+                            " --teq-min 0.5 --teq-max 2 --teq-step 1.5", {0.5, 2.0});
 }
 
 TEST_CASE("the shipped multibody 1999 sinusoid edition: two T_eq recomputed by its command") {
