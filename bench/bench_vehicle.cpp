@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <numbers>
 #include <thread>
@@ -62,6 +63,8 @@ void BM_Throughput(benchmark::State& state) {
   const RailMotion r = sine40();
   const auto nt = static_cast<unsigned>(state.range(0));
   const int per_thread = 8;
+  // process CPU time of all threads: the cost per simulation without the other processes' share
+  const std::clock_t c0 = std::clock();
   for (auto _ : state) {
     std::vector<std::thread> pool;
     for (unsigned t = 0; t < nt; ++t)
@@ -71,8 +74,10 @@ void BM_Throughput(benchmark::State& state) {
       });
     for (auto& th : pool) th.join();
   }
-  state.counters["simulations_per_s"] = benchmark::Counter(
-      static_cast<double>(nt * per_thread) * state.iterations(), benchmark::Counter::kIsRate);
+  const double sims = static_cast<double>(nt * per_thread) * static_cast<double>(state.iterations());
+  state.counters["simulations_per_s"] = benchmark::Counter(sims, benchmark::Counter::kIsRate);
+  state.counters["cpu_ms_per_simulation"] =
+      1e3 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC / sims;
 }
 BENCHMARK(BM_Throughput)
     ->Arg(1)
