@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <set>
 #include <tuple>
@@ -100,57 +101,67 @@ int run(const BatchArgs& a) {
   runner.threads(a.threads);
   BatchSummary s;
   std::size_t pos = 0, shown_rows = 0;  // rows of the file read so far (valid and invalid)
-  BatchInput block;
   constexpr std::size_t kBlockRows = 8192;
-  while (pos < last && reader.next(block, kBlockRows)) {
+  // With more than one thread the next block is read and parsed on another core while this one is
+  // assessed and written (the reader is used by one thread at a time; the outputs are the same).
+  const bool pipelined = runner.thread_count() > 1;
+  BatchInput block, next_block;
+  bool have = reader.next(block, kBlockRows);
+  std::uintmax_t bytes_read = reader.bytes_read();  // the file read up to the end of `block`
+  while (pos < last && have) {
+    std::future<bool> ahead;
+    if (pipelined) ahead = std::async(std::launch::async, [&] { return reader.next(next_block, kBlockRows); });
     const std::size_t n = batch_row_count(block);
     if (pos + n <= first) {  // wholly before the requested rows
       pos += n;
-      continue;
+    } else {
+      const std::size_t b = first > pos ? first - pos : 0, e = std::min(n, last - pos);
+      if (b != 0 || e != n) block = slice_batch_input(block, b, e);
+      pos += n;
+      s += runner.run(
+        block,
+        [&](const BatchResult& r) {
+          if (csv) {
+            append_batch_csv_line(csv.buffer(), r);
+            csv.flush_if_full();
+          }
+          if (jsonl) {
+            append_batch_json_line(jsonl.buffer(), r);
+            jsonl.flush_if_full();
+          }
+          // Invalid rows and error rows alike are echoed, so the terminal says why, not just how many.
+          if ((r.status == "invalid" || r.status == "error") && !a.quiet)
+            std::cerr << fmt::format("{}{}:{}: {} row{}: {}\n", tty ? "\r\033[K" : "", a.input, r.line,
+                                     r.status == "invalid" ? "invalid" : "error", r.id.empty() ? "" : " '" + r.id + "'",
+                                     r.status == "invalid" ? r.message : r.entry->verdict.message);
+          if (r.entry && !a.trace_dir.empty()) {
+            const Trace& t = r.entry->verdict.trace;
+            if (traces_written.size() >= 100000) traces_written.clear();  // bounded memory: rewrites at worst
+            if (!t.request_sha256.empty() && traces_written.insert(t.request_sha256).second)
+              write_text_file((std::filesystem::path(a.trace_dir) / (t.request_sha256 + ".json")).string(),
+                              to_json(t), {.durable = false, .track = false});
+          }
+        },
+        [&](std::size_t done, std::size_t) {
+          if (!tty) return;
+          const auto now = std::chrono::steady_clock::now();
+          if (now - last_shown < std::chrono::milliseconds(100)) return;
+          last_shown = now;
+          shown_rows = s.total() + done;
+          // The file is read as it is processed: the fraction is that of its bytes.
+          const double f = reader.file_size()
+                               ? std::min(1.0, static_cast<double>(bytes_read) /
+                                                   static_cast<double>(reader.file_size()))
+                               : 1.0;
+          const int w = 40, filled = static_cast<int>(f * w);
+          std::cerr << fmt::format("\r[{}{}] {:3.0f}% {} rows", std::string(filled, '#'),
+                                   std::string(w - filled, '.'), 100.0 * f, shown_rows)
+                    << std::flush;
+        });
     }
-    const std::size_t b = first > pos ? first - pos : 0, e = std::min(n, last - pos);
-    if (b != 0 || e != n) block = slice_batch_input(block, b, e);
-    pos += n;
-    s += runner.run(
-      block,
-      [&](const BatchResult& r) {
-        if (csv) {
-          append_batch_csv_line(csv.buffer(), r);
-          csv.flush_if_full();
-        }
-        if (jsonl) {
-          append_batch_json_line(jsonl.buffer(), r);
-          jsonl.flush_if_full();
-        }
-        // Invalid rows and error rows alike are echoed, so the terminal says why, not just how many.
-        if ((r.status == "invalid" || r.status == "error") && !a.quiet)
-          std::cerr << fmt::format("{}{}:{}: {} row{}: {}\n", tty ? "\r\033[K" : "", a.input, r.line,
-                                   r.status == "invalid" ? "invalid" : "error", r.id.empty() ? "" : " '" + r.id + "'",
-                                   r.status == "invalid" ? r.message : r.entry->verdict.message);
-        if (r.entry && !a.trace_dir.empty()) {
-          const Trace& t = r.entry->verdict.trace;
-          if (traces_written.size() >= 100000) traces_written.clear();  // bounded memory: rewrites at worst
-          if (!t.request_sha256.empty() && traces_written.insert(t.request_sha256).second)
-            write_text_file((std::filesystem::path(a.trace_dir) / (t.request_sha256 + ".json")).string(),
-                            to_json(t), {.durable = false, .track = false});
-        }
-      },
-      [&](std::size_t done, std::size_t) {
-        if (!tty) return;
-        const auto now = std::chrono::steady_clock::now();
-        if (now - last_shown < std::chrono::milliseconds(100)) return;
-        last_shown = now;
-        shown_rows = s.total() + done;
-        // The file is read as it is processed: the fraction is that of its bytes.
-        const double f = reader.file_size()
-                             ? std::min(1.0, static_cast<double>(reader.bytes_read()) /
-                                                 static_cast<double>(reader.file_size()))
-                             : 1.0;
-        const int w = 40, filled = static_cast<int>(f * w);
-        std::cerr << fmt::format("\r[{}{}] {:3.0f}% {} rows", std::string(filled, '#'),
-                                 std::string(w - filled, '.'), 100.0 * f, shown_rows)
-                  << std::flush;
-      });
+    have = pipelined ? ahead.get() : reader.next(next_block, kBlockRows);
+    bytes_read = reader.bytes_read();
+    std::swap(block, next_block);
   }
   if (tty)
     std::cerr << fmt::format("\r[{}] 100% {} rows", std::string(40, '#'), s.total()) << std::flush;

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fmt/format.h>
 #include <iostream>
+#include <openssl/crypto.h>
 
 #include "commands.hpp"
 #include "engine_options.hpp"
@@ -23,6 +24,10 @@ int run(int argc, char** argv);
 }  // namespace
 
 int main(int argc, char** argv) {
+  // OpenSSL serves runsafe only as SHA-256 (no TLS in this process): the system's openssl.cnf,
+  // which only chooses providers and TLS settings, is not read. Reading it would initialise libssl
+  // on the first hash, about 1 ms of a cold `check` (issue 13); the digests are the same.
+  OPENSSL_init_crypto(OPENSSL_INIT_NO_LOAD_CONFIG, nullptr);
   // The kernel links no plugin: the CLI brings the built-ins (LLVM's InitializeAllTargets()).
   runsafe::initialize_builtin_plugins();
   // A plugin that calls exit(), crashes or hangs ends the command with exit 4 naming it, never

@@ -196,7 +196,127 @@ class StrictChecker : public YAML::EventHandler {
 };
 
 
+/// Builds the node tree from the same events the checker sees, so a file is scanned once (not
+/// once for the checks and again by YAML::Load). The tree is the one YAML::Load builds: the same
+/// nodes, scalars, tags, styles and marks (tested against YAML::Load on every shipped file);
+/// anchors and aliases never reach it (the checker refuses them first).
+class StrictTreeBuilder : public YAML::EventHandler {
+ public:
+  explicit StrictTreeBuilder(const std::string& name) : checker_(name), memory_(new YAML::detail::memory_holder) {}
+
+  /// The document's root (a null node for an empty text, as YAML::Load gives).
+  YAML::Node root() const;
+
+  void OnDocumentStart(const YAML::Mark& mark) override { checker_.OnDocumentStart(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    checker_.OnNull(mark, anchor);
+    push(mark).set_null();
+    pop();
+  }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override { checker_.OnAlias(mark, anchor); }
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                const std::string& value) override {
+    checker_.OnScalar(mark, tag, anchor, value);
+    YAML::detail::node& n = push(mark);
+    n.set_scalar(value);
+    n.set_tag(tag);
+    pop();
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value style) override {
+    checker_.OnSequenceStart(mark, tag, anchor, style);
+    YAML::detail::node& n = push(mark);
+    n.set_tag(tag);
+    n.set_type(YAML::NodeType::Sequence);
+    n.set_style(style);
+  }
+  void OnSequenceEnd() override {
+    checker_.OnSequenceEnd();
+    pop();
+  }
+  void OnMapStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value style) override {
+    checker_.OnMapStart(mark, tag, anchor, style);
+    YAML::detail::node& n = push(mark);
+    n.set_type(YAML::NodeType::Map);
+    n.set_tag(tag);
+    n.set_style(style);
+    ++map_depth_;
+  }
+  void OnMapEnd() override {
+    checker_.OnMapEnd();
+    --map_depth_;
+    pop();
+  }
+  void OnAnchor(const YAML::Mark& mark, const std::string& anchor_name) override {
+    checker_.OnAnchor(mark, anchor_name);
+  }
+
+ private:
+  // yaml-cpp's own NodeBuilder (not installed) does the same: a node is pushed when its event
+  // arrives and attached to its parent when it is complete; a map's entry waits for its value.
+  YAML::detail::node& push(const YAML::Mark& mark) {
+    YAML::detail::node& n = memory_->create_node();
+    n.set_mark(mark);
+    const bool needs_key = !stack_.empty() && stack_.back()->type() == YAML::NodeType::Map &&
+                           keys_.size() < map_depth_;
+    stack_.push_back(&n);
+    if (needs_key) keys_.emplace_back(&n, false);
+    return n;
+  }
+  void pop() {
+    if (stack_.size() == 1) {
+      root_ = stack_.front();
+      stack_.pop_back();
+      return;
+    }
+    YAML::detail::node& n = *stack_.back();
+    stack_.pop_back();
+    YAML::detail::node& parent = *stack_.back();
+    if (parent.type() == YAML::NodeType::Sequence) {
+      parent.push_back(n, memory_);
+    } else {
+      auto& key = keys_.back();
+      if (key.second) {
+        parent.insert(*key.first, n, memory_);
+        keys_.pop_back();
+      } else {
+        key.second = true;
+      }
+    }
+  }
+
+  StrictChecker checker_;
+  YAML::detail::shared_memory_holder memory_;
+  YAML::detail::node* root_ = nullptr;
+  std::vector<YAML::detail::node*> stack_;
+  std::vector<std::pair<YAML::detail::node*, bool>> keys_;  // a map entry's key; true once its value started
+  std::size_t map_depth_ = 0;
+};
+
+struct StrictTreeAccess {};
+
+}  // namespace runsafe::plugin_common
+
+// YAML::Node's constructor from a built tree is private; yaml-cpp befriends every as_if<T, S>, so
+// this specialisation (for a runsafe-only tag type) is the one place that calls it.
+template <>
+struct YAML::as_if<runsafe::plugin_common::StrictTreeAccess, void> {
+  static YAML::Node wrap(YAML::detail::node& n, YAML::detail::shared_memory_holder memory) {
+    return YAML::Node(n, std::move(memory));
+  }
+};
+
+namespace runsafe::plugin_common {
+
+inline YAML::Node StrictTreeBuilder::root() const {
+  if (!root_) return YAML::Node();
+  return YAML::as_if<StrictTreeAccess, void>::wrap(*root_, memory_);
+}
+
 /// Parses YAML text strictly; `name` stands for the file in messages. Throws YamlStrictError.
+/// The text is scanned once: the checks run on the events the tree is built from.
 inline YAML::Node parse_strict_yaml(std::string_view text, const std::string& name) {
   if (text.size() > kMaxYamlBytes)
     throw YamlStrictError(name, 0, yaml_cat("the file has {} bytes, more than the {} allowed for a YAML data file",
@@ -212,16 +332,13 @@ inline YAML::Node parse_strict_yaml(std::string_view text, const std::string& na
     throw YamlStrictError(name, line, yaml_cat("not valid UTF-8 (byte 0x{} at column {}); save the file as UTF-8",
                                                yaml_excerpt(text.substr(bad, 1)).substr(2), col));
   }
-  const std::string body(text);
   try {
-    {
-      std::istringstream in(body);
-      YAML::Parser parser(in);
-      StrictChecker checker(name);
-      while (parser.HandleNextDocument(checker)) {
-      }
+    std::istringstream in{std::string(text)};
+    YAML::Parser parser(in);
+    StrictTreeBuilder builder(name);
+    while (parser.HandleNextDocument(builder)) {
     }
-    return YAML::Load(body);
+    return builder.root();
   } catch (const YAML::Exception& e) {
     throw YamlStrictError(name, yaml_line(e.mark), "not valid YAML: " + e.msg);
   }

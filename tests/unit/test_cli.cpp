@@ -395,3 +395,21 @@ TEST_CASE("an implausible PGA is flagged in the output, the trace and the report
   CHECK(test::read_file(fx.root / "r.html").find("warning: PGA 3 gal of mps2.txt is outside the plausible range") !=
         std::string::npos);
 }
+
+TEST_CASE("check dlopens only the plugin module its edition needs; `plugins` still lists every one", "[cli]") {
+  Fixture fx;
+  // glibc's loader names every library it maps (LD_DEBUG=files, on stderr).
+  const std::string data = fmt::format("--provisions '{}' --ground-dir '{}'", fx.provisions.string(), fx.ground.string());
+  const auto r = test::run(fmt::format("LD_DEBUG=files {} check {} --edition rtri-2006-si-envelope --ground G3 "
+                                       "--level L1 --teq 0.8 -q",
+                                       test::cli(), data));
+  INFO(r.out.substr(0, 4000));
+  REQUIRE((r.code == 0 || r.code == 1));
+  REQUIRE(r.out.find("file=") != std::string::npos);  // the loader reported its files
+  CHECK(r.out.find("runsafe_provision_si_envelope.so") != std::string::npos);
+  CHECK(r.out.find("runsafe_vehicle_") == std::string::npos);     // not needed for a check
+  CHECK(r.out.find("runsafe_provision_sinusoid.so") == std::string::npos);  // after si_envelope in the search order
+  const auto p = test::run(fmt::format("{} plugins {}", test::cli(), data));
+  CHECK(p.out.find("rigid-rocking") != std::string::npos);
+  CHECK(p.out.find("sinusoid") != std::string::npos);
+}

@@ -767,3 +767,89 @@ TEST_CASE("a set of user motions: every motion assessed and traced, combined by 
   CHECK(e.status == VerdictStatus::error);
   CHECK_THAT(e.message, Catch::Contains("only chosen for a set of user motions"));
 }
+
+TEST_CASE("lazy catalogs: a request reads only its own edition and class; the trace is the eager one's") {
+  const fs::path dir = fs::temp_directory_path() / ("runsafe_test_engine_lazy_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "ed");
+  fs::create_directories(dir / "gr");
+  for (const auto& f : fs::directory_iterator(kFixtures)) fs::copy(f.path(), dir / "ed" / f.path().filename());
+  for (const auto& f : fs::directory_iterator(fixture_ground_dir()))
+    fs::copy(f.path(), dir / "gr" / f.path().filename(), fs::copy_options::recursive);
+  // A malformed edition and a malformed class that the request does not use.
+  std::ofstream(dir / "ed" / "zz-broken.yaml") << "schema: runsafe-edition/1\nid: [not, an, id\n";
+  std::ofstream(dir / "gr" / "GB.yaml") << "schema: runsafe-ground-class/1\nid: GB\nname: x\nname: y\n";
+  EngineOptions o = options();
+  o.provisions_dir = dir / "ed";
+  o.ground_dir = dir / "gr";
+  Engine lazy(o);  // an eager load would refuse the directory for zz-broken.yaml
+  const auto r = class_request("fixture-si-envelope", 0.8);
+  const Verdict v = lazy.assess(r);
+  INFO(v.message);
+  REQUIRE(v.status != VerdictStatus::error);
+  // The same trace, hashes included, as an engine on the clean directories.
+  CHECK(to_json(v.trace) == to_json(Engine(options()).assess(r).trace));
+  CHECK(v.trace.edition_sha256 == sha256_file(dir / "ed" / "fixture-si-envelope.yaml"));
+  // The default edition (defaults.yaml) is found the same way.
+  AssessmentRequest d = r;
+  d.edition.clear();
+  CHECK(lazy.assess(d).status != VerdictStatus::error);
+  // What is not used is still checked when it is asked for, with located errors.
+  const Verdict bad_class = lazy.assess([&] {
+    AssessmentRequest b = r;
+    b.ground_class = "GB";
+    return b;
+  }());
+  CHECK(bad_class.status == VerdictStatus::error);
+  CHECK_THAT(bad_class.message, Catch::Contains("GB.yaml:4:") && Catch::Contains("duplicate key"));
+  CHECK_THROWS_WITH(lazy.ground()->classes(), Catch::Contains("GB.yaml:4:"));
+  const Verdict unknown = lazy.assess(class_request("no-such-edition", 0.8));
+  CHECK(unknown.status == VerdictStatus::error);
+  CHECK_THAT(unknown.message, Catch::Contains("zz-broken.yaml:"));
+  CHECK_THROWS_WITH(lazy.editions().editions(), Catch::Contains("zz-broken.yaml:"));
+  CHECK_THROWS_WITH(EditionCatalog::load(dir / "ed"), Catch::Contains("zz-broken.yaml:"));
+  // The one that was read stays usable (references stay valid while more is read).
+  CHECK(lazy.assess(r).status == v.status);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("lazy catalogs: an edition in a file not named by its id, and unknown ids, as an eager load") {
+  const fs::path dir = fs::temp_directory_path() / ("runsafe_test_engine_lazy2_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy(kFixtures / "fixture-si-envelope.yaml", dir / "renamed.yaml");
+  fs::copy(kFixtures / "fixture-pv-table.yaml", dir / "fixture-pv-table.yaml");
+  const EditionCatalog eager = EditionCatalog::load(dir), lazy = EditionCatalog::open(dir);
+  CHECK(lazy.at("fixture-si-envelope").file_sha256 == eager.at("fixture-si-envelope").file_sha256);
+  CHECK(lazy.at("fixture-pv-table").file_sha256 == eager.at("fixture-pv-table").file_sha256);
+  CHECK(lazy.ids() == eager.ids());
+  std::string e1, e2;
+  try {
+    (void)eager.at("nope");
+  } catch (const std::exception& e) {
+    e1 = e.what();
+  }
+  try {
+    (void)EditionCatalog::open(dir).at("nope");
+  } catch (const std::exception& e) {
+    e2 = e.what();
+  }
+  CHECK_FALSE(e1.empty());
+  CHECK(e1 == e2);
+  const GroundCatalog g_eager = GroundCatalog::load(fixture_ground_dir()), g_lazy = GroundCatalog::open(fixture_ground_dir());
+  CHECK(g_lazy.at("GT").file_sha256 == g_eager.at("GT").file_sha256);
+  std::string g1, g2;
+  try {
+    (void)g_eager.at("G9");
+  } catch (const std::exception& e) {
+    g1 = e.what();
+  }
+  try {
+    (void)g_lazy.at("G9");
+  } catch (const std::exception& e) {
+    g2 = e.what();
+  }
+  CHECK_FALSE(g1.empty());
+  CHECK(g1 == g2);
+  fs::remove_all(dir);
+}

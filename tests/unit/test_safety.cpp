@@ -20,6 +20,7 @@
 
 #include "runsafe/demo.hpp"
 #include "runsafe/derive.hpp"
+#include "runsafe/edition.hpp"
 #include "runsafe/engine.hpp"
 #include "runsafe/ground.hpp"
 #include "runsafe/error.hpp"
@@ -32,6 +33,7 @@
 #include "runsafe/trace.hpp"
 #include "runsafe/records.hpp"
 #include "../../plugins/common/limit_block.hpp"
+#include "../../plugins/common/strict_yaml.hpp"
 #include "test_support.hpp"
 
 using namespace runsafe;
@@ -417,15 +419,27 @@ fs::path provisions_with(const std::string& name, const std::function<void(std::
   write(f, y);
   return d / "prov";
 }
+// The error of loading the whole directory (EditionCatalog::load); the engine, which reads an
+// edition when a request uses it, must give the same located error as the request's verdict.
 std::string load_error(const fs::path& provisions) {
+  std::string whole = "loaded without error";
   try {
-    Engine e(builtin_options(provisions));
+    (void)EditionCatalog::load(provisions);
   } catch (const InputError& x) {
-    return x.what();
+    whole = x.what();
   } catch (const std::exception& x) {
-    return std::string("NOT an InputError: ") + x.what();
+    whole = std::string("NOT an InputError: ") + x.what();
   }
-  return "loaded without error";
+  Engine e(builtin_options(provisions));
+  AssessmentRequest r;
+  r.edition = "rtri-2006-si-envelope";
+  r.ground_class = "G3";
+  r.level = "L1";
+  r.teq_s = 0.8;
+  const Verdict v = e.assess(r);
+  if (v.status != VerdictStatus::error) return "the engine assessed it: " + v.message + " (load: " + whole + ")";
+  if (v.message != whole) return "the engine's error differs: " + v.message + " (load: " + whole + ")";
+  return whole;
 }
 }  // namespace
 
@@ -457,6 +471,51 @@ TEST_CASE("D3: duplicate keys in a ground class and a motion set are refused too
   m += "title: again\n";
   write(d / "set.yaml", m);
   CHECK_THROWS_WITH(load_motion_set(d / "set.yaml"), Catch::Contains("title: duplicate key"));
+}
+
+namespace {
+// The same tree, node for node: type, scalar, tag, style, mark; map entries in file order.
+void require_same_tree(const YAML::Node& a, const YAML::Node& b, const std::string& where) {
+  INFO(where << " at line " << a.Mark().line + 1 << " column " << a.Mark().column + 1);
+  REQUIRE(a.Type() == b.Type());
+  REQUIRE(a.Tag() == b.Tag());
+  REQUIRE(a.Style() == b.Style());
+  REQUIRE(a.Mark().pos == b.Mark().pos);
+  REQUIRE(a.Mark().line == b.Mark().line);
+  REQUIRE(a.Mark().column == b.Mark().column);
+  if (a.IsScalar()) REQUIRE(a.Scalar() == b.Scalar());
+  if (!a.IsMap() && !a.IsSequence()) return;
+  REQUIRE(a.size() == b.size());
+  auto ib = b.begin();
+  for (auto ia = a.begin(); ia != a.end(); ++ia, ++ib) {
+    if (a.IsMap()) {
+      require_same_tree(ia->first, ib->first, where);
+      require_same_tree(ia->second, ib->second, where);
+    } else {
+      require_same_tree(*ia, *ib, where);
+    }
+  }
+}
+}  // namespace
+
+TEST_CASE("D3: the strict loader scans a file once and builds the tree YAML::Load builds") {
+  std::vector<fs::path> files;
+  for (const char* dir : {"provisions", "ground_classes", "motion_sets", "vehicles"})
+    for (const auto& e : fs::directory_iterator(test::source_path(dir)))
+      if (e.path().extension() == ".yaml") files.push_back(e.path());
+  REQUIRE(files.size() >= 15);
+  for (const auto& f : files) {
+    const std::string text = slurp(f);
+    require_same_tree(runsafe::plugin_common::parse_strict_yaml(text, f.string()), YAML::Load(text), f.string());
+  }
+  // flow styles, an explicit null key, tags, an empty document and a lone scalar
+  for (const std::string text : {"a: {b: [1, 2, {c: d}], ~: x}\nq: \"1.0\"\nt: !foo bar\nn:\n", "", "---\n", "7\n",
+                                 "- [a, b]\n- {k: v}\n- - nested\n  - list\n"}) {
+    require_same_tree(runsafe::plugin_common::parse_strict_yaml(text, "inline"), YAML::Load(text), text);
+  }
+  // a second document is still refused, after the first one was built
+  CHECK_THROWS_WITH(runsafe::plugin_common::parse_strict_yaml("a: 1\n---\nb: 2\n", "two"),
+                    Catch::Contains("two:2: only one YAML document"));
 }
 
 TEST_CASE("D4: an alias bomb is refused at its first anchor, in bounded memory") {

@@ -4,6 +4,7 @@
 /// fields are InputErrors naming file, line and field. Schema: docs/authoring-editions.md.
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -77,6 +78,12 @@ class EditionCatalog {
   /// Loads every *.yaml of `dir` (sorted). defaults.yaml names the default edition and level.
   /// Throws InputError on the first malformed file and Error on a duplicate id.
   static EditionCatalog load(const std::filesystem::path& dir);
+  /// Opens `dir` lazily (what the engine uses, so a request parses and hashes only its own
+  /// edition): checks the directory and reads defaults.yaml only. at(id) then reads `<id>.yaml`
+  /// when that file holds edition `id`, else (another file name, an unknown id) every file as
+  /// load() does, with load()'s errors; editions() and ids() read every file. An edition that
+  /// repeats the id of `<id>.yaml` in another file is found by load() only. Thread-safe.
+  static EditionCatalog open(const std::filesystem::path& dir);
   /// The edition directory of the data-location policy (runsafe/paths.hpp,
   /// resolve_data_directory(DataKind::editions)).
   static std::filesystem::path default_directory();
@@ -85,7 +92,11 @@ class EditionCatalog {
   std::vector<std::string> ids() const;
   /// The edition `id`; throws Error listing the known ids.
   const Edition& at(const std::string& id) const;
-  const std::vector<Edition>& editions() const noexcept { return editions_; }
+  /// The edition `id`, or nullptr when no file holds it. Throws InputError when a file that must
+  /// be read for it is malformed.
+  const Edition* find(const std::string& id) const;
+  /// All editions, sorted by id (an open() catalog reads them all here, once).
+  const std::vector<Edition>& editions() const;
   /// Default edition id from defaults.yaml (empty if there is none).
   const std::string& default_edition() const noexcept { return default_edition_; }
   /// Default level from defaults.yaml ("L1" if not given).
@@ -96,12 +107,15 @@ class EditionCatalog {
   const std::filesystem::path& directory() const noexcept { return dir_; }
 
  private:
+  struct Lazy;  // what an open() catalog has read so far (edition.cpp)
+  const std::vector<Edition>& all() const;
   std::filesystem::path dir_;
   std::vector<Edition> editions_;
   std::string default_edition_;
   std::string default_level_ = "L1";
   std::filesystem::path defaults_file_;
   std::string defaults_sha256_;
+  std::shared_ptr<Lazy> lazy_;  // null for load()
 };
 
 }  // namespace runsafe

@@ -103,8 +103,12 @@ class Engine {
   /// error verdict with the reason (runsafe::Error / plugin exceptions are caught here).
   Verdict assess(const AssessmentRequest& request);
 
+  /// The edition catalog (opened lazily: see EditionCatalog::open).
   const EditionCatalog& editions() const noexcept { return editions_; }
-  const PluginRegistry& plugins() const noexcept { return plugins_; }
+  /// Every plugin of the search path and the built-ins. Plugins are loaded when first needed: a
+  /// request loads the modules in search order up to the first one of its edition's plugin (the
+  /// one an eager load would choose), this call loads the rest. Not thread-safe.
+  const PluginRegistry& plugins() const;
   /// The ground catalog, or nullptr when none could be loaded (see ground_error()).
   const GroundCatalog* ground() const noexcept { return ground_.get(); }
   /// Why the ground catalog could not be loaded (empty if it was).
@@ -141,9 +145,15 @@ class Engine {
   const ClassMotions& class_motions(const std::string& ground_class, const std::string& level,
                                     const std::string& key);
   void cache_response(const std::string& key, std::vector<double> values);
+  // Loads plugin modules in order until `name` of `kind` is found (all of them, then the
+  // built-ins, when it is not, or with name null), so the same plugin wins as in an eager load.
+  const Plugin* load_plugins_until(const std::string* name, std::string_view kind) const;
 
   EngineOptions options_;
-  PluginRegistry plugins_;
+  mutable PluginRegistry plugins_;
+  mutable std::vector<std::filesystem::path> plugin_files_;  // modules not loaded yet, in load order
+  mutable std::size_t plugin_next_ = 0;
+  mutable bool builtins_pending_ = false;
   EditionCatalog editions_;
   std::unique_ptr<GroundCatalog> ground_;
   std::string ground_error_;

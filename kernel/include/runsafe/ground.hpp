@@ -7,6 +7,7 @@
 /// SHA-256).
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -114,6 +115,11 @@ class GroundCatalog {
   /// exist and hashes are well-formed; the hashes themselves are verified by
   /// GroundLevel::load_motions().
   static GroundCatalog load(const std::filesystem::path& dir);
+  /// Opens `dir` lazily (what the engine uses, so a request parses and hashes only its own
+  /// class): lists the directory and reads index.yaml only; at(id) reads `<id>.yaml` (a class
+  /// file is named by its id) with load()'s checks; classes() and ids() read every file as load()
+  /// does, with its errors. Thread-safe.
+  static GroundCatalog open(const std::filesystem::path& dir);
   /// Loads one ground-class file (the same checks as load()).
   static GroundClass load_file(const std::filesystem::path& file);
   /// Class ids, sorted.
@@ -127,8 +133,11 @@ class GroundCatalog {
   }
   /// Levels the standard defines but the data does not ship (index.yaml; empty without one).
   const std::vector<NotShipped>& levels_not_shipped() const noexcept { return levels_not_shipped_; }
-  /// All classes, sorted by id.
-  const std::vector<GroundClass>& classes() const noexcept { return classes_; }
+  /// The class `id` if its file is in the directory (read on first use), else nullptr. Throws
+  /// InputError when that file is malformed.
+  const GroundClass* find(const std::string& id) const;
+  /// All classes, sorted by id (an open() catalog reads them all here, once).
+  const std::vector<GroundClass>& classes() const;
   /// Directory the catalog was loaded from.
   const std::filesystem::path& directory() const noexcept { return dir_; }
   /// The ground-class directory of the data-location policy (runsafe/paths.hpp,
@@ -139,6 +148,8 @@ class GroundCatalog {
   std::filesystem::path dir_;
   std::vector<GroundClass> classes_;
   std::vector<NotShipped> classes_not_shipped_, levels_not_shipped_;
+  struct Lazy;  // what an open() catalog has read so far (ground.cpp)
+  std::shared_ptr<Lazy> lazy_;  // null for load()
 };
 
 /// Header fields of a runsafe design-motion CSV ("# key: value" lines before the column header).

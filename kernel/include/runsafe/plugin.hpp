@@ -4,6 +4,7 @@
 /// tag, kind, name, functions) and reports every load. One bad plugin never stops the others;
 /// loaded libraries stay loaded for the process lifetime (like LLVM's permanent libraries), so
 /// objects a plugin created can never dangle. Contract: docs/plugins.md.
+#include <deque>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -117,6 +118,8 @@ class PluginRegistry {
   const PluginLoadReport& load_file(const std::filesystem::path& file);
   /// Loads every *.so in `dir` (sorted by name). A missing directory yields one not_found report.
   void load_directory(const std::filesystem::path& dir);
+  /// The *.so files of `dir` in the order load_directory() loads them (empty if it is none).
+  static std::vector<std::filesystem::path> module_files(const std::filesystem::path& dir);
   /// Registers one built-in plugin through the same checks as a module.
   const PluginLoadReport& add_builtin(const BuiltinPlugin& plugin);
   /// Adds every registered built-in plugin (register_builtin_plugins).
@@ -124,8 +127,8 @@ class PluginRegistry {
 
   /// The loaded plugin `name` (of `kind` when not empty), or nullptr.
   const Plugin* find(std::string_view name, std::string_view kind = {}) const;
-  /// Loaded plugins in load order.
-  const std::vector<Plugin>& plugins() const noexcept { return plugins_; }
+  /// Loaded plugins in load order (a deque: loading more never moves the ones loaded).
+  const std::deque<Plugin>& plugins() const noexcept { return plugins_; }
   /// Every load attempt in order.
   const std::vector<PluginLoadReport>& reports() const noexcept { return reports_; }
 
@@ -139,7 +142,7 @@ class PluginRegistry {
  private:
   const PluginLoadReport& check_and_add(PluginLoadReport report, const PluginDescriptor* d,
                                         bool builtin, std::string sha256);
-  std::vector<Plugin> plugins_;
+  std::deque<Plugin> plugins_;
   std::vector<PluginLoadReport> reports_;
 };
 

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <deque>
+#include <exception>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -349,6 +352,32 @@ const std::string& Edition::clause(const std::string& step) const {
   return it->second;
 }
 
+namespace {
+const char* const kDefaultsFile = "defaults.yaml";
+}  // namespace
+
+struct EditionCatalog::Lazy {
+  std::mutex mutex;
+  std::deque<Edition> single;  // read one by one by at(); a deque keeps references stable
+  std::vector<Edition> all;    // every file, once all_read
+  bool all_read = false;
+  std::exception_ptr all_failed;  // reading every file failed: the same error each time
+};
+
+namespace {
+// defaults.yaml: the default edition and level.
+void read_defaults(const std::filesystem::path& f, std::string& edition, std::string& level,
+                   std::string& sha256, YAML::Node& defaults) {
+  const Reader r(f.string());
+  defaults = load_yaml(f, &sha256);
+  r.keys(defaults, "", {"schema", "default_edition", "default_level", "notes"}, {"schema", "default_edition"});
+  if (r.str(defaults["schema"], "schema") != "runsafe-defaults/1")
+    r.fail(defaults["schema"], "schema", "must be 'runsafe-defaults/1'");
+  edition = r.str(defaults["default_edition"], "default_edition");
+  if (defaults["default_level"]) level = r.str(defaults["default_level"], "default_level");
+}
+}  // namespace
+
 EditionCatalog EditionCatalog::load(const std::filesystem::path& dir) {
   EditionCatalog c;
   c.dir_ = dir;
@@ -361,15 +390,8 @@ EditionCatalog EditionCatalog::load(const std::filesystem::path& dir) {
   std::sort(files.begin(), files.end());
   YAML::Node defaults;
   for (const auto& f : files) {
-    if (f.filename() == "defaults.yaml") {
-      const Reader r(f.string());
-      defaults = load_yaml(f, &c.defaults_sha256_);
-      r.keys(defaults, "", {"schema", "default_edition", "default_level", "notes"},
-             {"schema", "default_edition"});
-      if (r.str(defaults["schema"], "schema") != "runsafe-defaults/1")
-        r.fail(defaults["schema"], "schema", "must be 'runsafe-defaults/1'");
-      c.default_edition_ = r.str(defaults["default_edition"], "default_edition");
-      if (defaults["default_level"]) c.default_level_ = r.str(defaults["default_level"], "default_level");
+    if (f.filename() == kDefaultsFile) {
+      read_defaults(f, c.default_edition_, c.default_level_, c.defaults_sha256_, defaults);
       c.defaults_file_ = f;
       continue;
     }
@@ -393,21 +415,83 @@ EditionCatalog EditionCatalog::load(const std::filesystem::path& dir) {
   return c;
 }
 
+EditionCatalog EditionCatalog::open(const std::filesystem::path& dir) {
+  EditionCatalog c;
+  c.dir_ = dir;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw Error(join({"edition directory '", dir.string(), "' does not exist"}));
+  const std::filesystem::path f = dir / kDefaultsFile;
+  if (std::filesystem::is_regular_file(f, ec)) {
+    YAML::Node defaults;
+    read_defaults(f, c.default_edition_, c.default_level_, c.defaults_sha256_, defaults);
+    c.defaults_file_ = f;
+  }
+  c.lazy_ = std::make_shared<Lazy>();
+  return c;
+}
+
+// Every edition: load()'s own, or (open()) read once under the lock; the caller holds it.
+const std::vector<Edition>& EditionCatalog::all() const {
+  if (!lazy_) return editions_;
+  Lazy& z = *lazy_;
+  if (z.all_failed) std::rethrow_exception(z.all_failed);
+  if (!z.all_read) {
+    try {
+      z.all = load(dir_).editions_;
+    } catch (...) {
+      z.all_failed = std::current_exception();
+      throw;
+    }
+    z.all_read = true;
+  }
+  return z.all;
+}
+
+const std::vector<Edition>& EditionCatalog::editions() const {
+  if (!lazy_) return editions_;
+  const std::lock_guard<std::mutex> lock(lazy_->mutex);
+  return all();
+}
+
 std::filesystem::path EditionCatalog::default_directory() {
   return resolve_data_directory(DataKind::editions).path;
 }
 
 std::vector<std::string> EditionCatalog::ids() const {
   std::vector<std::string> out;
-  for (const auto& e : editions_) out.push_back(e.id);
+  for (const auto& e : editions()) out.push_back(e.id);
   return out;
 }
 
+const Edition* EditionCatalog::find(const std::string& id) const {
+  if (!lazy_) {
+    for (const auto& e : editions_)
+      if (e.id == id) return &e;
+    return nullptr;
+  }
+  Lazy& z = *lazy_;
+  const std::lock_guard<std::mutex> lock(z.mutex);
+  for (const auto& e : z.single)
+    if (e.id == id) return &e;
+  if (!z.all_read && !z.all_failed && valid_id(id)) {
+    // The usual case: provisions/<id>.yaml holds edition <id>; only that file is read.
+    const std::filesystem::path f = dir_ / (id + ".yaml");
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(f, ec)) {
+      Edition e = load_edition(f);  // a malformed file is its own located error
+      if (e.id == id) return &z.single.emplace_back(std::move(e));
+    }
+  }
+  for (const auto& e : all())
+    if (e.id == id) return &e;
+  return nullptr;
+}
+
 const Edition& EditionCatalog::at(const std::string& id) const {
-  for (const auto& e : editions_)
-    if (e.id == id) return e;
+  if (const Edition* e = find(id)) return *e;
   std::string list;
-  for (const auto& e : editions_) list += (list.empty() ? "" : ", ") + e.id;
+  for (const auto& e : editions()) list += (list.empty() ? "" : ", ") + e.id;
   throw Error(join({"unknown edition '", id, "' (known: ", list.empty() ? "none" : list, "; directory ",
                     dir_.string(), ")"}));
 }

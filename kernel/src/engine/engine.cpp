@@ -226,7 +226,10 @@ Engine::Engine(EngineOptions options) : options_(std::move(options)), cache_(std
       std::error_code ec;
       if (!std::filesystem::is_directory(d, ec)) plugins_.load_directory(d);  // not_found report
     }
-    for (const auto& d : PluginRegistry::search_path(options_.plugin_dirs)) plugins_.load_directory(d);
+    // Listed now, loaded when needed (load_plugins_until): dlopen and SHA-256 of modules the
+    // request does not use (the vehicle plugins, for a check) are cold start-up's largest cost.
+    for (const auto& d : PluginRegistry::search_path(options_.plugin_dirs))
+      for (auto& f : PluginRegistry::module_files(d)) plugin_files_.push_back(std::move(f));
   }
   if (options_.plugin_sources != PluginSources::dynamic_only) {
     if (options_.plugin_sources == PluginSources::builtin_only && registered_builtin_plugins().empty())
@@ -234,12 +237,13 @@ Engine::Engine(EngineOptions options) : options_(std::move(options)), cache_(std
           "PluginSources::builtin_only, but no built-in plugin is registered: link "
           "runsafe::builtin_plugins and call runsafe::initialize_builtin_plugins() once "
           "(runsafe/builtin_plugins.hpp)");
-    plugins_.add_builtins();
+    builtins_pending_ = true;
   }
-  editions_ = EditionCatalog::load(options_.provisions_dir.empty() ? EditionCatalog::default_directory()
+  // Opened lazily: a request reads and hashes only the edition and the class it uses.
+  editions_ = EditionCatalog::open(options_.provisions_dir.empty() ? EditionCatalog::default_directory()
                                                                   : options_.provisions_dir);
   try {
-    ground_ = std::make_unique<GroundCatalog>(GroundCatalog::load(
+    ground_ = std::make_unique<GroundCatalog>(GroundCatalog::open(
         options_.ground_dir.empty() ? GroundCatalog::default_directory() : options_.ground_dir));
   } catch (const std::exception& e) {
     ground_error_ = e.what();
@@ -248,6 +252,26 @@ Engine::Engine(EngineOptions options) : options_(std::move(options)), cache_(std
 
 Engine::~Engine() = default;
 
+const Plugin* Engine::load_plugins_until(const std::string* name, std::string_view kind) const {
+  if (name)
+    if (const Plugin* p = plugins_.find(*name, kind)) return p;
+  while (plugin_next_ < plugin_files_.size()) {
+    plugins_.load_file(plugin_files_[plugin_next_++]);
+    if (name)
+      if (const Plugin* p = plugins_.find(*name, kind)) return p;
+  }
+  if (builtins_pending_) {
+    builtins_pending_ = false;
+    plugins_.add_builtins();
+  }
+  return name ? plugins_.find(*name, kind) : nullptr;
+}
+
+const PluginRegistry& Engine::plugins() const {
+  load_plugins_until(nullptr, {});
+  return plugins_;
+}
+
 void Engine::clear_cache() { cache_ = std::make_unique<Cache>(); }
 
 const Provision& Engine::provision(const std::string& edition_id) {
@@ -255,7 +279,7 @@ const Provision& Engine::provision(const std::string& edition_id) {
   if (it != bound_.end()) return *it->second->provision;
   const Edition& e = editions_.at(edition_id);
   const ResponseDefinition& def = e.response;
-  const Plugin* p = plugins_.find(e.plugin_name, "provision");
+  const Plugin* p = load_plugins_until(&e.plugin_name, "provision");
   if (!p)
     throw Error(join({"edition '", e.id, "' needs the provision plugin '", e.plugin_name,
                       "', which is not loaded (see `runsafe plugins`)"}));
@@ -329,17 +353,25 @@ Verdict Engine::assess(const AssessmentRequest& request) {
 // motions, the ground-class level's spectra. Anything but printed/digitised makes a decided
 // verdict indicative; the reasons are words an engineer can read on the verdict line.
 void Engine::record_data_status(Verdict& v, Trace& trace) const {
-  const auto& eds = editions_.editions();
-  const auto e = std::find_if(eds.begin(), eds.end(), [&](const Edition& x) { return x.id == trace.request.edition; });
-  if (e == eds.end()) return;
+  // Only the request's own edition and class are looked up (the catalogs are lazy); one that
+  // cannot be read was reported by the verdict already.
+  const Edition* e = nullptr;
+  try {
+    e = editions_.find(trace.request.edition);
+  } catch (const std::exception&) {
+  }
+  if (!e) return;
   trace.edition_status = to_string(e->status);
   trace.edition_levels = e->levels;
   std::vector<std::string> reasons;
   if (!design_grade(e->status)) reasons.push_back(limit_status_reason(e->status));
   if (!trace.request.user_motion && ground_) {
-    const auto& cls = ground_->classes();
-    const auto g = std::find_if(cls.begin(), cls.end(), [&](const GroundClass& c) { return c.id == trace.request.ground_class; });
-    if (g != cls.end())
+    const GroundClass* g = nullptr;
+    try {
+      g = ground_->find(trace.request.ground_class);
+    } catch (const std::exception&) {
+    }
+    if (g)
       for (const auto& l : g->levels)
         if (l.id == trace.request.level) {
           trace.ground_status = to_string(l.status);

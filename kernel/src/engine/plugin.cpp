@@ -279,11 +279,16 @@ void PluginRegistry::load_directory(const std::filesystem::path& dir) {
     reports_.push_back({dir.string(), PluginLoadStatus::not_found, "no such directory", {}});
     return;
   }
+  for (const auto& f : module_files(dir)) load_file(f);
+}
+
+std::vector<std::filesystem::path> PluginRegistry::module_files(const std::filesystem::path& dir) {
+  std::error_code ec;
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::directory_iterator(dir, ec))
     if (e.is_regular_file() && e.path().extension() == ".so") files.push_back(e.path());
   std::sort(files.begin(), files.end());
-  for (const auto& f : files) load_file(f);
+  return files;
 }
 
 const PluginLoadReport& PluginRegistry::add_builtin(const BuiltinPlugin& plugin) {

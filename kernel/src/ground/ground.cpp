@@ -9,6 +9,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <deque>
+#include <exception>
+#include <map>
+#include <mutex>
 #include <set>
 
 #include "../strict_yaml.hpp"
@@ -368,7 +372,8 @@ GroundClass load_class(const std::filesystem::path& file, const std::vector<NotS
 
 GroundClass GroundCatalog::load_file(const std::filesystem::path& file) { return load_class(file, nullptr); }
 
-GroundCatalog GroundCatalog::load(const std::filesystem::path& dir) {
+namespace {
+std::vector<std::filesystem::path> class_files(const std::filesystem::path& dir) {
   if (!std::filesystem::is_directory(dir))
     throw Error(
         fmt::format("ground-class directory '{}' not found ({})", dir.string(), kHowToSupply));
@@ -377,6 +382,22 @@ GroundCatalog GroundCatalog::load(const std::filesystem::path& dir) {
     if (e.is_regular_file() && e.path().extension() == ".yaml" && e.path().filename() != kIndexFile)
       files.push_back(e.path());
   std::sort(files.begin(), files.end());
+  return files;
+}
+}  // namespace
+
+struct GroundCatalog::Lazy {
+  std::mutex mutex;
+  std::vector<std::filesystem::path> files;                // the class files, sorted
+  std::deque<GroundClass> single;                          // read one by one; stable references
+  std::map<std::string, std::exception_ptr> single_failed;  // a malformed file: the same error each time
+  std::vector<GroundClass> all;                             // every file, once all_read
+  bool all_read = false;
+  std::exception_ptr all_failed;
+};
+
+GroundCatalog GroundCatalog::load(const std::filesystem::path& dir) {
+  const std::vector<std::filesystem::path> files = class_files(dir);
   GroundCatalog c;
   c.dir_ = dir;
   load_index(dir, c.classes_not_shipped_, c.levels_not_shipped_);
@@ -392,17 +413,75 @@ GroundCatalog GroundCatalog::load(const std::filesystem::path& dir) {
   return c;
 }
 
+GroundCatalog GroundCatalog::open(const std::filesystem::path& dir) {
+  auto lazy = std::make_shared<Lazy>();
+  lazy->files = class_files(dir);
+  GroundCatalog c;
+  c.dir_ = dir;
+  load_index(dir, c.classes_not_shipped_, c.levels_not_shipped_);
+  c.lazy_ = std::move(lazy);
+  return c;
+}
+
+const std::vector<GroundClass>& GroundCatalog::classes() const {
+  if (!lazy_) return classes_;
+  Lazy& z = *lazy_;
+  const std::lock_guard<std::mutex> lock(z.mutex);
+  if (z.all_failed) std::rethrow_exception(z.all_failed);
+  if (!z.all_read) {
+    try {
+      z.all = load(dir_).classes_;
+    } catch (...) {
+      z.all_failed = std::current_exception();
+      throw;
+    }
+    z.all_read = true;
+  }
+  return z.all;
+}
+
 std::vector<std::string> GroundCatalog::ids() const {
   std::vector<std::string> out;
-  for (const auto& g : classes_) out.push_back(g.id);
+  for (const auto& g : classes()) out.push_back(g.id);
   return out;
 }
 
+const GroundClass* GroundCatalog::find(const std::string& id) const {
+  if (!lazy_) {
+    for (const auto& g : classes_)
+      if (g.id == id) return &g;
+    return nullptr;
+  }
+  Lazy& z = *lazy_;
+  const std::lock_guard<std::mutex> lock(z.mutex);
+  for (const auto& g : z.single)
+    if (g.id == id) return &g;
+  const auto failed = z.single_failed.find(id);
+  if (failed != z.single_failed.end()) std::rethrow_exception(failed->second);
+  for (const auto& f : z.files) {
+    if (f.stem().string() != id) continue;
+    try {
+      return &z.single.emplace_back(load_class(f, &levels_not_shipped_));
+    } catch (...) {
+      z.single_failed.emplace(id, std::current_exception());
+      throw;
+    }
+  }
+  return nullptr;
+}
+
 const GroundClass& GroundCatalog::at(const std::string& id) const {
-  for (const auto& g : classes_)
-    if (g.id == id) return g;
+  if (const GroundClass* g = find(id)) return *g;
   std::string known;
-  for (const auto& g : classes_) known += (known.empty() ? "" : ", ") + g.id;
+  if (lazy_) {
+    // a class file is named by its id (load_class checks it), so the names are the ids
+    std::vector<std::string> ids;
+    for (const auto& f : lazy_->files) ids.push_back(f.stem().string());
+    std::sort(ids.begin(), ids.end());
+    for (const auto& g : ids) known += (known.empty() ? "" : ", ") + g;
+  } else {
+    for (const auto& g : classes_) known += (known.empty() ? "" : ", ") + g.id;
+  }
   if (const NotShipped* n = find_not_shipped(classes_not_shipped_, id))
     throw Error(fmt::format(
         "ground class {} ({}) is not in the shipped data ({}): {}. To use it, {}. Classes "

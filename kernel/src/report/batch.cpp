@@ -40,15 +40,32 @@ std::string upper(std::string s) {
   return s;
 }
 
-std::string trim(std::string_view s) {
+std::string_view trim_view(std::string_view s) {
   const auto b = s.find_first_not_of(" \t\r");
   if (b == std::string_view::npos) return {};
   const auto e = s.find_last_not_of(" \t\r");
-  return std::string(s.substr(b, e - b + 1));
+  return s.substr(b, e - b + 1);
 }
+std::string trim(std::string_view s) { return std::string(trim_view(s)); }
 
 // Splits one CSV line (RFC 4180 quotes; no embedded newlines). Returns false on a bad quote.
 bool split_csv(std::string_view line, std::vector<std::string>& out, std::string& why) {
+  if (line.find('"') == std::string_view::npos) {
+    // The batch's hot path, a line without quotes: each field is the trimmed text between commas
+    // (what the general loop below gives for it), assigned into the strings of the last row.
+    std::size_t n = 0, b = 0;
+    for (;;) {
+      const std::size_t e = line.find(',', b);
+      const std::string_view f = trim_view(line.substr(b, e == std::string_view::npos ? e : e - b));
+      if (n == out.size()) out.emplace_back(f);
+      else out[n].assign(f.data(), f.size());
+      ++n;
+      if (e == std::string_view::npos) break;
+      b = e + 1;
+    }
+    out.resize(n);
+    return true;
+  }
   out.clear();
   std::string cur;
   bool quoted = false, was_quoted = false;
@@ -66,7 +83,7 @@ bool split_csv(std::string_view line, std::vector<std::string>& out, std::string
         cur += c;
       }
     } else if (c == '"') {
-      if (!trim(cur).empty()) {
+      if (!trim_view(cur).empty()) {
         why = fmt::format("column {}: a quote inside an unquoted field", out.size() + 1);
         return false;
       }
@@ -217,7 +234,7 @@ class BatchRecordParser {
   bool have_header() const noexcept { return have_header_; }
   // One record (a CSV row; a quoted field may span lines) that starts on line `line_no`.
   void record(std::string_view line, std::size_t line_no, BatchInput& in) {
-    const std::string t = trim(line);
+    const std::string_view t = trim_view(line);
     if (t.empty() || t[0] == '#') return;
     if (!have_header_) {
       header(line, line_no, in);
@@ -438,7 +455,9 @@ void request_key(const BatchRow& row, std::string& key) {
   key += '\x1f';
   key += row.level;
   key += '\x1f';
-  key += std::to_string(std::bit_cast<std::uint64_t>(row.teq_s));
+  char bits[24];  // the period's bits in decimal, without a temporary string
+  const auto end = std::to_chars(bits, bits + sizeof bits, std::bit_cast<std::uint64_t>(row.teq_s)).ptr;
+  key.append(bits, end);
   key += '\x1f';
   key += row.motion;
   key += '\x1f';
@@ -548,6 +567,7 @@ bool BatchCsvReader::next(BatchInput& block, std::size_t max_rows) {
   block = BatchInput{};
   block.file = s_->file;
   block.extra_columns = s_->extra_columns;
+  block.rows.reserve(std::max<std::size_t>(max_rows, 1));  // no regrowth (each move copies a row's strings' heads)
   while (batch_row_count(block) < std::max<std::size_t>(max_rows, 1) && s_->next_record(block)) {
   }
   return batch_row_count(block) > 0;
@@ -628,12 +648,26 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
   std::unordered_set<std::string> inflight;  // response keys with a job
   std::size_t ahead = 0;                     // next row of input.rows to look at
   constexpr std::size_t kWindow = 4096, kMaxPending = 256;
+  // The verdict the look-ahead found for a row (one key and one lookup per row, not two): valid
+  // while the reuse table has not been cleared since (`generation`).
+  std::vector<std::shared_ptr<const BatchVerdict>> known;
+  std::size_t generation = 0;
+  std::vector<std::size_t> known_generation;
+  if (pool) {
+    known.resize(input.rows.size());
+    known_generation.resize(input.rows.size());
+  }
   auto look_ahead = [&](std::size_t upto) {
     for (; ahead < input.rows.size() && ahead < upto && pending.size() < kMaxPending; ++ahead) {
       const BatchRow& row = input.rows[ahead];
       if (!row.motion.empty()) continue;  // a user motion: read and assessed in row order
       request_key(row, ahead_key);
-      if (verdicts_.count(ahead_key) || pending.count(ahead_key)) continue;
+      if (const auto v = verdicts_.find(ahead_key); v != verdicts_.end()) {
+        known[ahead] = v->second;
+        known_generation[ahead] = generation;
+        continue;
+      }
+      if (pending.count(ahead_key)) continue;
       AssessmentRequest rq;
       rq.edition = row.edition;
       rq.level = row.level;
@@ -665,56 +699,65 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
       res.id = row.id;
       res.note = row.note;
       res.extra = &row.extra;
-      request_key(row, key);
+      const std::size_t row_index = ri - 1;
       if (pool) look_ahead(ri + kWindow);
       // Bounded memory (each verdict holds its trace, ~12 kB): past the cap the reuse table starts
       // afresh; rows still stream out one by one (the engine's response cache stays).
-      if (verdicts_.size() >= kMaxCachedVerdicts) verdicts_.clear();
-      auto it = verdicts_.find(key);
-      if (it == verdicts_.end()) {
-        if (pool) {
-          if (auto p = pending.find(key); p != pending.end()) {
-            ResponseWork& w = pool->finish(*p->second);
-            inflight.erase(w.key);
-            engine_.store_responses(std::move(w));
-            pending.erase(p);
-          }
-        }
-        auto bv = std::make_shared<BatchVerdict>();
-        AssessmentRequest rq;
-        rq.edition = row.edition;
-        rq.level = row.level;
-        rq.teq_s = row.teq_s;
-        bool ok = true;
-        if (!row.motion.empty()) {
-          if (motions_.size() >= kMaxCachedMotions) motions_.clear();  // bounded memory
-          const std::string mkey = row.motion + '\x1f' + row.motion_units;
-          auto mit = motions_.find(mkey);
-          try {
-            // Below the CSV's directory and a regular file, unless the user allowed more; the
-            // file's content never reaches the message (D5).
-            const std::filesystem::path p = resolve_confined(base, row.motion, allow_outside_);
-            if (mit == motions_.end()) {
-              RecordOptions ro;  // no silent unit: a record that states none needs motion_units
-              if (!row.motion_units.empty()) ro.unit = parse_accel_unit(row.motion_units);
-              mit = motions_.emplace(mkey, std::make_shared<const Motion>(read_record(p, ro))).first;
-            }
-            rq.motion = *mit->second;
-          } catch (const std::exception& e) {
-            bv->verdict.status = VerdictStatus::error;
-            bv->verdict.message = fmt::format("motion file '{}': {}", utf8_or_escaped(row.motion), e.what());
-            ok = false;
-          }
-        } else {
-          rq.ground_class = row.ground_class;
-        }
-        if (ok) bv->verdict = engine_.assess(rq);
-        bv->verdict.message = relative_to_data_dirs(bv->verdict.message);
-        ++s.assessed;
-        render(*bv, row);
-        it = verdicts_.emplace(key, std::move(bv)).first;
+      if (verdicts_.size() >= kMaxCachedVerdicts) {
+        verdicts_.clear();
+        ++generation;
       }
-      res.entry = it->second;
+      const bool seen = pool && known[row_index] && known_generation[row_index] == generation;
+      if (seen) {
+        res.entry = std::move(known[row_index]);
+      } else {
+        request_key(row, key);
+        auto it = verdicts_.find(key);
+        if (it == verdicts_.end()) {
+          if (pool) {
+            if (auto p = pending.find(key); p != pending.end()) {
+              ResponseWork& w = pool->finish(*p->second);
+              inflight.erase(w.key);
+              engine_.store_responses(std::move(w));
+              pending.erase(p);
+            }
+          }
+          auto bv = std::make_shared<BatchVerdict>();
+          AssessmentRequest rq;
+          rq.edition = row.edition;
+          rq.level = row.level;
+          rq.teq_s = row.teq_s;
+          bool ok = true;
+          if (!row.motion.empty()) {
+            if (motions_.size() >= kMaxCachedMotions) motions_.clear();  // bounded memory
+            const std::string mkey = row.motion + '\x1f' + row.motion_units;
+            auto mit = motions_.find(mkey);
+            try {
+              // Below the CSV's directory and a regular file, unless the user allowed more; the
+              // file's content never reaches the message (D5).
+              const std::filesystem::path p = resolve_confined(base, row.motion, allow_outside_);
+              if (mit == motions_.end()) {
+                RecordOptions ro;  // no silent unit: a record that states none needs motion_units
+                if (!row.motion_units.empty()) ro.unit = parse_accel_unit(row.motion_units);
+                mit = motions_.emplace(mkey, std::make_shared<const Motion>(read_record(p, ro))).first;
+              }
+              rq.motion = *mit->second;
+            } catch (const std::exception& e) {
+              bv->verdict.status = VerdictStatus::error;
+              bv->verdict.message = fmt::format("motion file '{}': {}", utf8_or_escaped(row.motion), e.what());
+              ok = false;
+            }
+          } else {
+            rq.ground_class = row.ground_class;
+          }
+          if (ok) bv->verdict = engine_.assess(rq);
+          bv->verdict.message = relative_to_data_dirs(bv->verdict.message);
+          ++s.assessed;
+          render(*bv, row);
+          it = verdicts_.emplace(key, std::move(bv)).first;
+        }
+        res.entry = it->second;
+      }
       const VerdictStatus st = res.entry->verdict.status;
       res.status = to_string(st);
       switch (st) {
@@ -757,7 +800,9 @@ std::string batch_csv_header(const std::vector<std::string>& extra_columns) {
 }
 
 void append_batch_csv_line(std::string& o, const BatchResult& r) {
-  fmt::format_to(std::back_inserter(o), "{},", r.line);
+  const fmt::format_int line(r.line);
+  o.append(line.data(), line.size());
+  o += ',';
   const char c0 = r.id.empty() ? 'x' : r.id[0];
   if (r.id.find_first_of(",\"\n\r") == std::string::npos && c0 != '=' && c0 != '+' && c0 != '-' && c0 != '@' &&
       c0 != '\t')
