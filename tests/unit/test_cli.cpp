@@ -396,7 +396,7 @@ TEST_CASE("an implausible PGA is flagged in the output, the trace and the report
         std::string::npos);
 }
 
-TEST_CASE("check dlopens only the plugin module its edition needs; `plugins` still lists every one", "[cli]") {
+TEST_CASE("check dlopens only the plugin module its edition needs, `plugins` still lists every one", "[cli]") {
   Fixture fx;
   // glibc's loader names every library it maps (LD_DEBUG=files, on stderr).
   const std::string data = fmt::format("--provisions '{}' --ground-dir '{}'", fx.provisions.string(), fx.ground.string());

@@ -768,7 +768,7 @@ TEST_CASE("a set of user motions: every motion assessed and traced, combined by 
   CHECK_THAT(e.message, Catch::Contains("only chosen for a set of user motions"));
 }
 
-TEST_CASE("lazy catalogs: a request reads only its own edition and class; the trace is the eager one's") {
+TEST_CASE("lazy catalogs: a request reads only its own edition and class, the trace is the eager one's") {
   const fs::path dir = fs::temp_directory_path() / ("runsafe_test_engine_lazy_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir / "ed");
