@@ -15,6 +15,10 @@ option(RUNSAFE_BUILD_TESTS "Build the unit tests" ${PROJECT_IS_TOP_LEVEL})
 option(RUNSAFE_BUILD_BENCH "Build the Google Benchmark targets" ${PROJECT_IS_TOP_LEVEL})
 option(RUNSAFE_INSTALL "Generate the install target" ${PROJECT_IS_TOP_LEVEL})
 option(RUNSAFE_WARNINGS_AS_ERRORS "Treat warnings as errors (CI)" OFF)
+# The CLI's subcommand files each instantiate the same CLI11, nlohmann/json and fmt code; compiled
+# in a few batches that code is generated once per batch instead of once per file (the largest part
+# of a clean build). OFF gives one object per file (faster incremental rebuilds of one command).
+option(RUNSAFE_UNITY_BUILD "Compile the CLI's subcommand files in unity batches" ON)
 
 include(GNUInstallDirs)
 

@@ -168,7 +168,7 @@ int run(const BatchArgs& a) {
   return s.exit_code();
 }
 
-const Registrar reg("batch", 90, [](CLI::App& app, int& exit_code) {
+const Registrar reg_batch("batch", 90, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<BatchArgs>();
   auto* c = app.add_subcommand(
       "batch", "Check many structures from a CSV (id,T_eq,ground_class,level,edition[,motion]): exit 0 "

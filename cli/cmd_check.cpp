@@ -48,7 +48,7 @@ int run(const CheckArgs& a) {
   return exit_code(v.status);
 }
 
-const Registrar reg("check", 20, [](CLI::App& app, int& exit_code) {
+const Registrar reg_check("check", 20, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<CheckArgs>();
   auto* c = app.add_subcommand(
       "check", "Assess one structure against an edition: verdict and trace (exit 0 pass, 1 fail, "

@@ -88,7 +88,7 @@ int run(const CompareArgs& a) {
   return 0;
 }
 
-const Registrar reg("compare", 21, [](CLI::App& app, int& exit_code) {
+const Registrar reg_compare("compare", 21, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<CompareArgs>();
   auto* c = app.add_subcommand("compare", "Run one structure through every edition side by side "
                                           "(exit 0, or 3 if any edition errs)");

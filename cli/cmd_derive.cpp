@@ -132,7 +132,7 @@ int run(const DeriveArgs& a) {
   return 0;
 }
 
-const Registrar reg("derive", 40, [](CLI::App& app, int& exit_code) {
+const Registrar reg_derive("derive", 40, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<DeriveArgs>();
   auto* c = app.add_subcommand("derive", "Derive an SI_L (or PV_L) limit edition from a motion set and a vehicle model");
   c->add_option("--motions", args->motions, "motion-set manifest (YAML, schema runsafe-motion-set/1)")->required();

@@ -201,7 +201,7 @@ int show(const EditionsArgs& a) {
   return 0;
 }
 
-const Registrar reg("editions", 22, [](CLI::App& app, int& exit_code) {
+const Registrar reg_editions("editions", 22, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<EditionsArgs>();
   auto* c = app.add_subcommand("editions", "List the editions, show one, or import a digitised curve");
   c->require_subcommand(1);

@@ -127,7 +127,7 @@ int show(const GroundsArgs& a) {
   return 0;
 }
 
-const Registrar reg("grounds", 40, [](CLI::App& app, int& exit_code) {
+const Registrar reg_grounds("grounds", 40, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<GroundsArgs>();
   auto* c =
       app.add_subcommand("grounds", "Ground classes: target spectra, design motions, provenance");

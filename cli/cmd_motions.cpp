@@ -203,7 +203,7 @@ int check(const MotionsArgs& a) {
   return ok ? 0 : 1;
 }
 
-const Registrar reg("motions", 41, [](CLI::App& app, int& exit_code) {
+const Registrar reg_motions("motions", 41, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<MotionsArgs>();
   auto* c = app.add_subcommand("motions", "Generate and check spectrum-compatible design motions");
   c->require_subcommand(1);

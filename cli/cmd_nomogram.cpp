@@ -73,7 +73,7 @@ int run(const NomogramArgs& a) {
   return 0;
 }
 
-const Registrar reg("nomogram", 60, [](CLI::App& app, int& exit_code) {
+const Registrar reg_nomogram("nomogram", 60, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<NomogramArgs>();
   auto* c = app.add_subcommand(
       "nomogram", "Draw the nomogram: limit line of each edition and response curve of each ground "

@@ -47,7 +47,7 @@ int run(const PathsArgs& a) {
   return 0;
 }
 
-const Registrar reg("paths", 24, [](CLI::App& app, int& exit_code) {
+const Registrar reg_paths("paths", 24, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<PathsArgs>();
   auto* c = app.add_subcommand(
       "paths", "Where editions, ground classes, vehicles and plugins are looked up, and why");

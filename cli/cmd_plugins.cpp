@@ -56,7 +56,7 @@ int run(const PluginsArgs& a) {
   return 0;
 }
 
-const Registrar reg("plugins", 23, [](CLI::App& app, int& exit_code) {
+const Registrar reg_plugins("plugins", 23, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<PluginsArgs>();
   auto* c = app.add_subcommand("plugins", "Plugin search path and load report");
   c->add_flag("--json", args->json, "Report as JSON");

@@ -113,7 +113,7 @@ int run(const ReportArgs& a) {
   return not_reproduced ? 1 : 0;
 }
 
-const Registrar reg("report", 70, [](CLI::App& app, int& exit_code) {
+const Registrar reg_report("report", 70, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ReportArgs>();
   auto* c = app.add_subcommand(
       "report", "Audit report of a trace: replays it, then writes self-contained HTML and/or Markdown with "

@@ -64,7 +64,7 @@ int run(ServeArgs& a) {
   return 0;
 }
 
-const Registrar reg("serve", 80, [](CLI::App& app, int& exit_code) {
+const Registrar reg_serve("serve", 80, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ServeArgs>();
   auto* c = app.add_subcommand("serve", "Serve the engine over HTTP: JSON API (check, compare, nomogram, report, "
                                         "editions, grounds, health) and the nomogram page at / (docs/http-api.md)");

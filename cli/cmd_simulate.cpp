@@ -346,7 +346,7 @@ int run(const SimulateArgs& a) {
   return 0;
 }
 
-const Registrar reg("simulate", 45, [](CLI::App& app, int& exit_code) {
+const Registrar reg_simulate("simulate", 45, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<SimulateArgs>();
   auto* c =
       app.add_subcommand("simulate", "Run one vehicle simulation on a structure crest and plot it");

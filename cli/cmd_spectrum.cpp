@@ -118,7 +118,7 @@ int run(const SpectrumArgs& a) {
   return 0;
 }
 
-const Registrar reg("spectrum", 10, [](CLI::App& app, int& exit_code) {
+const Registrar reg_spectrum("spectrum", 10, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<SpectrumArgs>();
   auto* c = app.add_subcommand("spectrum", "PGA, PGV and SI of a record (or the built-in demo motion)");
   c->add_option("file", args->file, "record file (plain text/CSV: t,a or one column with --motion-dt); "

@@ -232,7 +232,7 @@ int run(const CurveArgs& a) {
   return 0;
 }
 
-const Registrar reg("vehicle-curve", 46, [](CLI::App& app, int& exit_code) {
+const Registrar reg_vehicle_curve("vehicle-curve", 46, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<CurveArgs>();
   auto* c = app.add_subcommand(
       "vehicle-curve",

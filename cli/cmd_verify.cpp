@@ -66,7 +66,7 @@ int run(const VerifyArgs& a) {
   return 1;
 }
 
-const Registrar reg("verify", 80, [](CLI::App& app, int& exit_code) {
+const Registrar reg_verify("verify", 80, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<VerifyArgs>();
   auto* c = app.add_subcommand(
       "verify", "Replay a trace with the data and plugins installed now: exit 0 reproduced (verdict, "

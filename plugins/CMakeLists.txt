@@ -18,16 +18,29 @@ set(RUNSAFE_TEST_PLUGIN_DIR "${PROJECT_BINARY_DIR}/test-plugins"
     CACHE INTERNAL "Deliberately broken test plugins (never installed)")
 set_property(GLOBAL PROPERTY RUNSAFE_BUILTIN_PLUGIN_IDS "")
 
-# runsafe_add_plugin(<id> SOURCES <src>... [TEST] [NO_BUILTIN] [MODULE_DEFINITIONS <def>...])
+# runsafe_add_plugin(<id> SOURCES <src>... [IMPL_SOURCES <src>...] [TEST] [NO_BUILTIN] [LINK <lib>...])
 #   <id>: a C identifier (e.g. provision_sinusoid). Builds, from the same sources,
 #   - MODULE target runsafe_<id> (file runsafe_<id>.so) with RUNSAFE_PLUGIN_MODULE, hidden
 #     visibility, in lib/runsafe/plugins (TEST: in test-plugins/, not installed);
 #   - OBJECT target runsafe_builtin_<id> with RUNSAFE_PLUGIN_BUILTIN_ID=<id>; unless TEST or
 #     NO_BUILTIN it joins the built-in registry runsafe::builtin_plugins.
+#   SOURCES are the files that expand RUNSAFE_EXPORT_PLUGIN_DESCRIPTOR (compiled once per form);
+#   IMPL_SOURCES must not use either macro and are compiled once (OBJECT target runsafe_impl_<id>,
+#   position-independent, hidden visibility) into both forms: the model code is the bulk of a
+#   plugin's compile time, and both forms then run the very same object code.
 function(runsafe_add_plugin id)
-  cmake_parse_arguments(P "TEST;NO_BUILTIN" "" "SOURCES;LINK" ${ARGN})
+  cmake_parse_arguments(P "TEST;NO_BUILTIN" "" "SOURCES;IMPL_SOURCES;LINK" ${ARGN})
+  set(impl_objs "")
+  if(P_IMPL_SOURCES)
+    set(impl runsafe_impl_${id})
+    add_library(${impl} OBJECT ${P_IMPL_SOURCES})
+    set_target_properties(${impl} PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
+                                             VISIBILITY_INLINES_HIDDEN ON)
+    target_link_libraries(${impl} PRIVATE runsafe::plugin_api runsafe_warnings ${P_LINK})
+    set(impl_objs $<TARGET_OBJECTS:${impl}>)
+  endif()
   set(mod runsafe_${id})
-  add_library(${mod} MODULE ${P_SOURCES})
+  add_library(${mod} MODULE ${P_SOURCES} ${impl_objs})
   set_target_properties(${mod} PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
                                           VISIBILITY_INLINES_HIDDEN ON)
   target_compile_definitions(${mod} PRIVATE RUNSAFE_PLUGIN_MODULE)
@@ -49,6 +62,7 @@ function(runsafe_add_plugin id)
   if(NOT P_TEST AND NOT P_NO_BUILTIN)
     set_property(GLOBAL APPEND PROPERTY RUNSAFE_BUILTIN_PLUGIN_IDS ${id})
     set_property(GLOBAL APPEND PROPERTY RUNSAFE_BUILTIN_PLUGIN_LINKS ${P_LINK})
+    set_property(GLOBAL APPEND PROPERTY RUNSAFE_BUILTIN_IMPL_OBJECTS ${impl_objs})
   endif()
 endfunction()
 
@@ -76,6 +90,8 @@ foreach(id IN LISTS ids)
   string(APPEND entries "      {\"${id}\", &runsafe_builtin::${id}},\n")
   list(APPEND objs $<TARGET_OBJECTS:runsafe_builtin_${id}>)
 endforeach()
+get_property(impl_objs GLOBAL PROPERTY RUNSAFE_BUILTIN_IMPL_OBJECTS)
+list(APPEND objs ${impl_objs})
 configure_file(builtin_registry.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_registry.cpp @ONLY)
 add_library(runsafe_builtin_plugins STATIC ${CMAKE_CURRENT_BINARY_DIR}/builtin_registry.cpp ${objs})
 add_library(runsafe::builtin_plugins ALIAS runsafe_builtin_plugins)

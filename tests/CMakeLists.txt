@@ -13,6 +13,9 @@ target_link_libraries(runsafe_test_main PUBLIC Catch2::Catch2 runsafe::builtin_p
 target_include_directories(runsafe_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(runsafe_test_main PRIVATE
   RUNSAFE_SHARED_DIR="${RUNSAFE_TEST_SHARED_DIR}" RUNSAFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(RUNSAFE_SANITIZE)
+  target_compile_options(runsafe_test_main PRIVATE -O0)  # Catch2's runner: see the unit tests below
+endif()
 file(GLOB RUNSAFE_UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp")
 foreach(src IN LISTS RUNSAFE_UNIT_TESTS)
   get_filename_component(name ${src} NAME_WE)
@@ -31,6 +34,9 @@ foreach(src IN LISTS RUNSAFE_UNIT_TESTS)
   if(RUNSAFE_SANITIZE)
     # heavy end-to-end cases (whole derivations) skip themselves under the sanitizer build
     target_compile_definitions(${name} PRIVATE RUNSAFE_SANITIZE_BUILD=1)
+    # The instrumented test code itself is compiled unoptimised (half the compile time of -O1 under
+    # clang's ASan): its run time is spent in the kernel and plugins, which keep the build's level.
+    target_compile_options(${name} PRIVATE -O0)
   endif()
   catch_discover_tests(${name} TEST_PREFIX "${component}: " PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
