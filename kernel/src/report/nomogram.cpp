@@ -289,59 +289,49 @@ std::string nomogram_svg(const Nomogram& n) {
     return std::unique(keys.begin(), keys.end()) - keys.begin() > 1;
   }();
   std::size_t site_variant = 0;
+  // One series of a response: per-motion curves are thin and dotted, the combined curve is solid
+  // (dashed for a second variant of the same class).
+  const auto add_series = [&c](std::string label, const std::vector<double>& x, const std::vector<double>& y,
+                               const std::string& colour, double width, std::string dash) {
+    report::ChartSeries s;
+    s.label = std::move(label);
+    s.x = x;
+    s.y = y;
+    s.colour = colour;
+    s.width = width;
+    s.dash = std::move(dash);
+    c.series.push_back(std::move(s));
+  };
+  const auto variant_dash = [](std::size_t v) {
+    return std::string(v == 0 ? "" : kLimitDashes[(v % (std::size(kLimitDashes) - 1)) + 1]);
+  };
   for (const auto& r : n.responses) {
     if (r.site_records) {
       const std::string colour = "#6A3D9A";  // not a class colour, not the mark's red
       const std::size_t v = site_variant++;
       if (r.per_motion.size() > 1 || n.per_motion_curves)
-        for (std::size_t m = 0; m < r.per_motion.size() && r.per_motion.size() > 1; ++m) {
-          report::ChartSeries s;
-          s.label = fmt::format("site record {}", r.motion_labels.at(m));
-          s.x = r.teq;
-          s.y = r.per_motion[m];
-          s.colour = colour;
-          s.width = 0.8;
-          s.dash = "2 3";
-          c.series.push_back(std::move(s));
-        }
-      report::ChartSeries s;
-      s.label = r.per_motion.size() == 1
-                    ? fmt::format("site record {}{}", r.motion_labels.at(0),
-                                  several_defs ? fmt::format(" ({})", fmt::join(r.editions, ", ")) : "")
-                    : fmt::format("site records: {} of {}{}", to_string(r.combination), r.per_motion.size(),
-                                  several_defs ? fmt::format(" ({})", fmt::join(r.editions, ", ")) : "");
-      s.x = r.teq;
-      s.y = r.combined;
-      s.colour = colour;
-      s.width = 2.5;
-      s.dash = v == 0 ? "" : kLimitDashes[(v % (std::size(kLimitDashes) - 1)) + 1];
-      c.series.push_back(std::move(s));
+        for (std::size_t m = 0; m < r.per_motion.size() && r.per_motion.size() > 1; ++m)
+          add_series(fmt::format("site record {}", r.motion_labels.at(m)), r.teq, r.per_motion[m], colour, 0.8,
+                     "2 3");
+      add_series(r.per_motion.size() == 1
+                     ? fmt::format("site record {}{}", r.motion_labels.at(0),
+                                   several_defs ? fmt::format(" ({})", fmt::join(r.editions, ", ")) : "")
+                     : fmt::format("site records: {} of {}{}", to_string(r.combination), r.per_motion.size(),
+                                   several_defs ? fmt::format(" ({})", fmt::join(r.editions, ", ")) : ""),
+                 r.teq, r.combined, colour, 2.5, variant_dash(v));
       continue;
     }
     if (!colour_of.count(r.ground_class)) colour_of.emplace(r.ground_class, colour_of.size());
     const std::size_t v = variant_of[r.ground_class]++;
     const std::string colour = kClassColours[colour_of[r.ground_class] % std::size(kClassColours)];
     if (n.per_motion_curves)
-      for (std::size_t m = 0; m < r.per_motion.size(); ++m) {
-        report::ChartSeries s;
-        s.label = fmt::format("{} motion {}", r.ground_class, r.motion_labels.at(m));
-        s.x = r.teq;
-        s.y = r.per_motion[m];
-        s.colour = colour;
-        s.width = 0.8;
-        s.dash = "2 3";
-        c.series.push_back(std::move(s));
-      }
-    report::ChartSeries s;
-    s.label = fmt::format("{} {}: {} of {} {}motions{}", r.ground_class, r.level, to_string(r.combination),
-                          r.per_motion.size(), any_site ? "design " : "",
-                          several_defs ? fmt::format(" ({})", fmt::join(r.editions, ", ")) : "");
-    s.x = r.teq;
-    s.y = r.combined;
-    s.colour = colour;
-    s.width = 2.0;
-    s.dash = v == 0 ? "" : kLimitDashes[(v % (std::size(kLimitDashes) - 1)) + 1];
-    c.series.push_back(std::move(s));
+      for (std::size_t m = 0; m < r.per_motion.size(); ++m)
+        add_series(fmt::format("{} motion {}", r.ground_class, r.motion_labels.at(m)), r.teq, r.per_motion[m],
+                   colour, 0.8, "2 3");
+    add_series(fmt::format("{} {}: {} of {} {}motions{}", r.ground_class, r.level, to_string(r.combination),
+                           r.per_motion.size(), any_site ? "design " : "",
+                           several_defs ? fmt::format(" ({})", fmt::join(r.editions, ", ")) : ""),
+               r.teq, r.combined, colour, 2.0, variant_dash(v));
   }
   if (n.mark_teq)
     c.mark = report::ChartMark{*n.mark_teq, *n.mark_value,
