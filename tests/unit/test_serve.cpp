@@ -10,6 +10,7 @@
 #include <chrono>
 #include <future>
 #include <iostream>
+#include <mutex>
 #include <thread>
 
 #include "report_fixture.hpp"
@@ -551,6 +552,8 @@ TEST_CASE("bounded load on loopback: 2,000 requests from 16 clients, every answe
   constexpr int kClients = 16, kPerClient = 125;  // 2,000 requests
   std::vector<std::vector<double>> latency(kClients);
   std::atomic<int> wrong{0}, failed{0};
+  std::mutex errors_mutex;
+  std::vector<std::string> errors;  // what the client library said for a request without an answer
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::thread> clients;
   for (int c = 0; c < kClients; ++c)
@@ -564,8 +567,11 @@ TEST_CASE("bounded load on loopback: 2,000 requests from 16 clients, every answe
         const auto r = client.Post("/api/check", bodies[k], "application/json");
         latency[static_cast<std::size_t>(c)].push_back(
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
-        if (!r) ++failed;
-        else if (r->status == 200 ? r->body != expected[k] : json::parse(r->body)["trace"] != json::parse(expected[k]))
+        if (!r) {
+          ++failed;
+          std::lock_guard lock(errors_mutex);
+          errors.push_back(fmt::format("client {} request {}: {}", c, i, httplib::to_string(r.error())));
+        } else if (r->status == 200 ? r->body != expected[k] : json::parse(r->body)["trace"] != json::parse(expected[k]))
           ++wrong;
       }
     });
@@ -575,6 +581,7 @@ TEST_CASE("bounded load on loopback: 2,000 requests from 16 clients, every answe
   for (const auto& l : latency) all.insert(all.end(), l.begin(), l.end());
   std::sort(all.begin(), all.end());
   REQUIRE(all.size() == static_cast<std::size_t>(kClients * kPerClient));
+  INFO(fmt::format("{}", fmt::join(errors, "\n")));
   CHECK(failed == 0);
   CHECK(wrong == 0);
   CHECK(fx.healthy());
