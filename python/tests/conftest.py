@@ -34,3 +34,12 @@ def src():
 @pytest.fixture
 def tmp(tmp_path):
     return tmp_path
+
+
+# CTest runs one file per entry: a file with a skipped test (e.g. python3-distributed missing for
+# test_dask) must show as a CTest skip (exit 77, SKIP_RETURN_CODE), not as a pass.
+def pytest_sessionfinish(session, exitstatus):
+    reporter = session.config.pluginmanager.get_plugin("terminalreporter")
+    skipped = reporter.stats.get("skipped", []) if reporter else []
+    if exitstatus == 0 and skipped:
+        session.exitstatus = 77
