@@ -13,6 +13,7 @@
 #include <set>
 
 #include "runsafe/error.hpp"
+#include "../read_once.hpp"
 #include "../strict_yaml.hpp"
 #include "../yaml_reader.hpp"
 #include "runsafe/hash.hpp"
@@ -359,9 +360,7 @@ const char* const kDefaultsFile = "defaults.yaml";
 struct EditionCatalog::Lazy {
   std::mutex mutex;
   std::deque<Edition> single;  // read one by one by at(); a deque keeps references stable
-  std::vector<Edition> all;    // every file, once all_read
-  bool all_read = false;
-  std::exception_ptr all_failed;  // reading every file failed: the same error each time
+  detail::ReadOnce<std::vector<Edition>> all;  // every file, read once (a failure: the same error each time)
 };
 
 namespace {
@@ -434,18 +433,7 @@ EditionCatalog EditionCatalog::open(const std::filesystem::path& dir) {
 // Every edition: load()'s own, or (open()) read once under the lock; the caller holds it.
 const std::vector<Edition>& EditionCatalog::all() const {
   if (!lazy_) return editions_;
-  Lazy& z = *lazy_;
-  if (z.all_failed) std::rethrow_exception(z.all_failed);
-  if (!z.all_read) {
-    try {
-      z.all = load(dir_).editions_;
-    } catch (...) {
-      z.all_failed = std::current_exception();
-      throw;
-    }
-    z.all_read = true;
-  }
-  return z.all;
+  return lazy_->all.get([this] { return load(dir_).editions_; });
 }
 
 const std::vector<Edition>& EditionCatalog::editions() const {
@@ -474,7 +462,7 @@ const Edition* EditionCatalog::find(const std::string& id) const {
   const std::lock_guard<std::mutex> lock(z.mutex);
   for (const auto& e : z.single)
     if (e.id == id) return &e;
-  if (!z.all_read && !z.all_failed && valid_id(id)) {
+  if (!z.all.attempted() && valid_id(id)) {
     // The usual case: provisions/<id>.yaml holds edition <id>; only that file is read.
     const std::filesystem::path f = dir_ / (id + ".yaml");
     std::error_code ec;

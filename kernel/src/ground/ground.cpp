@@ -15,6 +15,7 @@
 #include <mutex>
 #include <set>
 
+#include "../read_once.hpp"
 #include "../strict_yaml.hpp"
 #include "motion_file_internal.hpp"
 #include "../yaml_reader.hpp"
@@ -391,9 +392,7 @@ struct GroundCatalog::Lazy {
   std::vector<std::filesystem::path> files;                // the class files, sorted
   std::deque<GroundClass> single;                          // read one by one; stable references
   std::map<std::string, std::exception_ptr> single_failed;  // a malformed file: the same error each time
-  std::vector<GroundClass> all;                             // every file, once all_read
-  bool all_read = false;
-  std::exception_ptr all_failed;
+  detail::ReadOnce<std::vector<GroundClass>> all;          // every file, read once
 };
 
 GroundCatalog GroundCatalog::load(const std::filesystem::path& dir) {
@@ -425,19 +424,8 @@ GroundCatalog GroundCatalog::open(const std::filesystem::path& dir) {
 
 const std::vector<GroundClass>& GroundCatalog::classes() const {
   if (!lazy_) return classes_;
-  Lazy& z = *lazy_;
-  const std::lock_guard<std::mutex> lock(z.mutex);
-  if (z.all_failed) std::rethrow_exception(z.all_failed);
-  if (!z.all_read) {
-    try {
-      z.all = load(dir_).classes_;
-    } catch (...) {
-      z.all_failed = std::current_exception();
-      throw;
-    }
-    z.all_read = true;
-  }
-  return z.all;
+  const std::lock_guard<std::mutex> lock(lazy_->mutex);
+  return lazy_->all.get([this] { return load(dir_).classes_; });
 }
 
 std::vector<std::string> GroundCatalog::ids() const {
