@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include <unistd.h>
 
 #include "runsafe/hash.hpp"
 #include "test_support.hpp"
@@ -60,6 +61,28 @@ std::string slurp(const fs::path& p) {
 }
 
 }  // namespace
+
+TEST_CASE("SHA-256 gives FIPS 180-2's test vectors, for bytes and for files across read blocks") {
+  // The vectors of FIPS 180-2 appendix B (the digests every trace and manifest rests on).
+  CHECK(runsafe::sha256_hex("") ==
+        "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  CHECK(runsafe::sha256_hex("abc") ==
+        "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  CHECK(runsafe::sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq") ==
+        "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  const std::string million(1'000'000, 'a');
+  const std::string million_digest = "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0";
+  CHECK(runsafe::sha256_hex(million) == million_digest);
+  // The file reader hashes in 64 KiB blocks: a million bytes span 16 of them and a partial one.
+  const fs::path f = fs::temp_directory_path() / ("runsafe-sha-" + std::to_string(::getpid()));
+  {
+    std::ofstream out(f, std::ios::binary);
+    out << million;
+  }
+  CHECK(runsafe::sha256_file(f) == million_digest);
+  fs::remove(f);
+  CHECK_THROWS_WITH(runsafe::sha256_file(f), Catch::Contains("cannot open file to hash it"));
+}
 
 TEST_CASE("every shipped record is in the manifest with its source, licence and SHA-256") {
   const fs::path dir = runsafe::test::source_path("data/records");
