@@ -10,8 +10,8 @@
 #include <openssl/sha.h>
 
 #include <array>
-#include <fstream>
 
+#include "read_file.hpp"
 #include "runsafe/error.hpp"
 
 namespace runsafe {
@@ -40,17 +40,12 @@ std::string sha256_hex(std::string_view bytes) {
 }
 
 std::string sha256_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(file.string() + ": cannot open file to hash it");
   SHA256_CTX ctx;
   if (SHA256_Init(&ctx) != 1) throw Error("SHA-256: OpenSSL init failed");
-  std::array<char, 1 << 16> buf{};
-  while (in) {
-    in.read(buf.data(), buf.size());
-    const auto got = in.gcount();
-    if (got > 0) SHA256_Update(&ctx, buf.data(), static_cast<std::size_t>(got));
-  }
-  if (in.bad()) throw Error(file.string() + ": read error while hashing");
+  const auto status =
+      detail::read_file_blocks(file, [&](const char* data, std::size_t n) { SHA256_Update(&ctx, data, n); });
+  if (status == detail::ReadStatus::open_failed) throw Error(file.string() + ": cannot open file to hash it");
+  if (status == detail::ReadStatus::read_failed) throw Error(file.string() + ": read error while hashing");
   std::array<unsigned char, SHA256_DIGEST_LENGTH> md{};
   SHA256_Final(md.data(), &ctx);
   return to_hex(md);

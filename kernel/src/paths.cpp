@@ -8,8 +8,10 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
 #include <iterator>
+#include <string_view>
+
+#include "read_file.hpp"
 
 #ifndef RUNSAFE_INSTALL_PREFIX
 #define RUNSAFE_INSTALL_PREFIX "/usr/local"
@@ -118,27 +120,36 @@ fs::path prefix_of_binary() {
 struct BuildTree {
   fs::path dir, source, plugins;
 };
-BuildTree find_build_tree() {
+BuildTree read_build_tree() {
   const fs::path bin = kernel_binary();
   if (bin.empty()) return {};
   fs::path dir = bin.parent_path();
   for (int i = 0; i < 3 && !dir.empty(); ++i, dir = dir.parent_path()) {
-    std::ifstream in(dir / "runsafe-build-tree.txt");
-    if (!in) {
+    std::string text;
+    if (detail::read_file(dir / "runsafe-build-tree.txt", text) != detail::ReadStatus::ok) {
       if (dir == dir.root_path()) break;
       continue;
     }
     BuildTree t;
     t.dir = dir;
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line.rfind("source=", 0) == 0) t.source = line.substr(7);
-      if (line.rfind("plugins=", 0) == 0) t.plugins = line.substr(8);
+    for (std::size_t pos = 0; pos < text.size();) {
+      std::size_t nl = text.find('\n', pos);
+      if (nl == std::string::npos) nl = text.size();
+      const std::string_view line(text.data() + pos, nl - pos);
+      pos = nl + 1;
+      if (line.rfind("source=", 0) == 0) t.source = std::string(line.substr(7));
+      if (line.rfind("plugins=", 0) == 0) t.plugins = std::string(line.substr(8));
     }
     if (is_dir(t.source)) return t;
     return {};
   }
   return {};
+}
+// Once per process ("one read per file", issue 13): the binary does not move while it runs,
+// and every default location asks.
+const BuildTree& find_build_tree() {
+  static const BuildTree tree = read_build_tree();
+  return tree;
 }
 
 std::vector<fs::path> split_path_list(const std::string& s) {
@@ -169,7 +180,7 @@ ResolvedPath default_location(DataKind kind) {
   const fs::path rel = plugins ? fs::path(RUNSAFE_INSTALL_LIBDIR) / "runsafe" / "plugins"
                                : fs::path(RUNSAFE_INSTALL_DATADIR) / "runsafe" / data_folder(kind);
   const fs::path bin = kernel_binary();
-  if (const BuildTree t = find_build_tree(); !t.dir.empty()) {
+  if (const BuildTree& t = find_build_tree(); !t.dir.empty()) {
     const fs::path p = plugins ? t.plugins : t.source / data_folder(kind);
     if (is_dir(p))
       return make(p, PathRule::build_tree,
@@ -188,7 +199,7 @@ ResolvedPath default_location(DataKind kind) {
 ResolvedPath resolve_data_root() {
   const fs::path rel = fs::path(RUNSAFE_INSTALL_DATADIR) / "runsafe";
   const fs::path bin = kernel_binary();
-  if (const BuildTree t = find_build_tree(); !t.dir.empty())
+  if (const BuildTree& t = find_build_tree(); !t.dir.empty())
     return make(t.source, PathRule::build_tree,
                 "the binary " + bin.string() + " is in the build tree " + t.dir.string());
   if (const fs::path prefix = prefix_of_binary(); !prefix.empty() && is_dir(prefix / rel))
@@ -199,12 +210,17 @@ ResolvedPath resolve_data_root() {
 }
 
 fs::path kernel_binary() {
-  fs::path lib;
-  if (!kernel_in_executable(&lib)) return normal(lib);
-  std::error_code ec;
-  auto exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return {};
-  return exe;
+  // Once per process: the binary does not move while it runs (and each lookup was a dladdr and
+  // a readlink or a canonicalisation).
+  static const fs::path bin = [] {
+    fs::path lib;
+    if (!kernel_in_executable(&lib)) return normal(lib);
+    std::error_code ec;
+    auto exe = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) return fs::path();
+    return exe;
+  }();
+  return bin;
 }
 
 fs::path executable_directory() {

@@ -5,9 +5,8 @@
 #include <optional>
 #include <cmath>
 #include <fmt/format.h>
-#include <fstream>
-#include <sstream>
 
+#include "read_file.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/hash.hpp"
 #include "runsafe/confine.hpp"
@@ -203,12 +202,10 @@ Motion parse_plain_text(std::string_view text, const std::string& name, const Pl
 Motion read_plain_text(const std::filesystem::path& file, const PlainTextOptions& options) {
   require_regular_file(file, kMaxRecordBytes, "record");
   note_input_file(file);  // no output of this run may replace it
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), 0, "cannot open the record file");
-  std::string text(static_cast<std::size_t>(std::filesystem::file_size(file)), '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (in.bad()) throw InputError(file.string(), 0, "read error");
+  std::string text;
+  const detail::ReadStatus status = detail::read_file(file, text);
+  if (status == detail::ReadStatus::open_failed) throw InputError(file.string(), 0, "cannot open the record file");
+  if (status == detail::ReadStatus::read_failed) throw InputError(file.string(), 0, "read error");
   return parse_plain_text(text, file.string(), options);
 }
 

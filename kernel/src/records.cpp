@@ -1,9 +1,8 @@
 #include "runsafe/records.hpp"
 
 #include <fmt/format.h>
-#include <fstream>
-#include <sstream>
 
+#include "read_file.hpp"
 #include "records/text_scan.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/plain_text.hpp"
@@ -139,12 +138,11 @@ namespace {
 std::string read_bytes(const std::filesystem::path& file) {
   require_regular_file(file, kMaxRecordBytes, "record");
   note_input_file(file);  // no output of this run may replace it
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(utf8_or_escaped(file.string()), 0, "cannot open the record file");
-  std::string bytes(static_cast<std::size_t>(std::filesystem::file_size(file)), '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  bytes.resize(static_cast<std::size_t>(in.gcount()));
-  if (in.bad()) throw InputError(utf8_or_escaped(file.string()), 0, "read error");
+  std::string bytes;
+  const detail::ReadStatus status = detail::read_file(file, bytes);
+  if (status == detail::ReadStatus::open_failed)
+    throw InputError(utf8_or_escaped(file.string()), 0, "cannot open the record file");
+  if (status == detail::ReadStatus::read_failed) throw InputError(utf8_or_escaped(file.string()), 0, "read error");
   return bytes;
 }
 }  // namespace

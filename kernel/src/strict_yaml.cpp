@@ -4,9 +4,7 @@
 #include <fmt/format.h>
 #include <sys/stat.h>
 
-#include <fstream>
-#include <sstream>
-
+#include "read_file.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/hash.hpp"
 #include "runsafe/text.hpp"
@@ -29,13 +27,14 @@ YAML::Node load_yaml_strict(const std::filesystem::path& file, std::string* sha2
   if (static_cast<std::size_t>(st.st_size) > kMaxYamlBytes)
     throw InputError(name, 0, fmt::format("the file has {} bytes, more than the {} allowed for a YAML data file",
                                           st.st_size, kMaxYamlBytes));
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(name, 0, "cannot read the file");
   std::string text;
-  text.resize(static_cast<std::size_t>(st.st_size));
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (in.bad()) throw InputError(name, 0, "read error");
+  const ReadStatus status = read_file(file, text);
+  if (status == ReadStatus::open_failed) throw InputError(name, 0, "cannot read the file");
+  if (status == ReadStatus::read_failed) throw InputError(name, 0, "read error");
+  // Checked again on what was read: the file may have grown between stat and read.
+  if (text.size() > kMaxYamlBytes)
+    throw InputError(name, 0, fmt::format("the file has {} bytes, more than the {} allowed for a YAML data file",
+                                          text.size(), kMaxYamlBytes));
   if (sha256) *sha256 = sha256_hex(text);
   return parse_yaml_strict(text, name);
 }

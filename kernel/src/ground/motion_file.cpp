@@ -4,14 +4,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "runsafe/confine.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/ground.hpp"
 #include "runsafe/output_file.hpp"
 #include "motion_file_internal.hpp"
+#include "../read_file.hpp"
 
 namespace runsafe {
 namespace {
@@ -142,12 +141,11 @@ Motion parse_motion_csv(std::string_view text, const std::string& fname, MotionF
 std::string read_motion_csv_bytes(const std::filesystem::path& file) {
   require_regular_file(file, kMaxTraceBytes, "design-motion");
   note_input_file(file);  // no output of this run may replace it
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), 0, "cannot open the design-motion file");
-  std::string text(static_cast<std::size_t>(std::filesystem::file_size(file)), '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (in.bad()) throw InputError(file.string(), 0, "read error");
+  std::string text;
+  const detail::ReadStatus status = detail::read_file(file, text);
+  if (status == detail::ReadStatus::open_failed)
+    throw InputError(file.string(), 0, "cannot open the design-motion file");
+  if (status == detail::ReadStatus::read_failed) throw InputError(file.string(), 0, "read error");
   return text;
 }
 
