@@ -29,6 +29,9 @@ find_package(OpenSSL REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
+# libyaml scans and parses the YAML data files (yaml-cpp holds the tree): plugins/common/strict_yaml.hpp.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RUNSAFE_LIBYAML REQUIRED IMPORTED_TARGET GLOBAL yaml-0.1)
 
 # Warnings live on an unexported interface target; only our own targets link it.
 add_library(runsafe_warnings INTERFACE)

@@ -13,8 +13,8 @@ target_include_directories(runsafe_kernel PUBLIC
 # runsafe_warnings only in the build interface: it is not exported, and the installed static
 # kernel must not name it (package.installed_paths checks the export file).
 target_link_libraries(runsafe_kernel
-  PRIVATE $<BUILD_INTERFACE:runsafe_warnings> Eigen3::Eigen yaml-cpp OpenSSL::Crypto nlohmann_json::nlohmann_json
-          fmt::fmt Boost::headers ${CMAKE_DL_LIBS})
+  PRIVATE $<BUILD_INTERFACE:runsafe_warnings> Eigen3::Eigen yaml-cpp PkgConfig::RUNSAFE_LIBYAML OpenSSL::Crypto
+          nlohmann_json::nlohmann_json fmt::fmt Boost::headers ${CMAKE_DL_LIBS})
 target_compile_definitions(runsafe_kernel PRIVATE BOOST_DLL_USE_STD_FS)
 # Reproducible floating point: the compiler never fuses a*b+c on its own (it would do so in some
 # instruction-set paths and not in others); fused multiply-adds are written out where wanted.

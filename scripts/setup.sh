@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages runsafe needs, only those that are missing (idempotent).
 set -euo pipefail
-pkgs=(cmake g++ make libeigen3-dev libyaml-cpp-dev libboost-dev catch2 libbenchmark-dev
+pkgs=(cmake g++ make libeigen3-dev libyaml-cpp-dev libyaml-dev libboost-dev catch2 libbenchmark-dev
       libcli11-dev nlohmann-json3-dev libfmt-dev libssl-dev zlib1g-dev
       pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed
       libcpp-httplib-dev pkgconf)

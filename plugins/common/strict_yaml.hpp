@@ -9,6 +9,7 @@
 // - the text is valid UTF-8 (a leading byte-order mark is skipped).
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
+#include <yaml.h>  // libyaml: the scanner and parser (see LibyamlEvents)
 
 #include <cstddef>
 #include <sstream>
@@ -315,6 +316,128 @@ inline YAML::Node StrictTreeBuilder::root() const {
   return YAML::as_if<StrictTreeAccess, void>::wrap(*root_, memory_);
 }
 
+/// Drives a yaml-cpp event handler from libyaml's parser: the events, tags, null rules and marks
+/// (byte offsets, 0-based line and byte column) that yaml-cpp's own parser gives, so the tree
+/// is the one YAML::Load builds. libyaml scans about 5x faster than yaml-cpp's scanner; that
+/// was a quarter of a cold `runsafe check` (issue 13). Throws YamlStrictError for invalid YAML.
+class LibyamlEvents {
+ public:
+  LibyamlEvents(std::string_view text, const std::string& name) : text_(text), name_(name) {
+    if (!yaml_parser_initialize(&parser_)) throw YamlStrictError(name_, 0, "out of memory for the YAML parser");
+    yaml_parser_set_input_string(&parser_, reinterpret_cast<const unsigned char*>(text_.data()), text_.size());
+    yaml_parser_set_encoding(&parser_, YAML_UTF8_ENCODING);
+  }
+  LibyamlEvents(const LibyamlEvents&) = delete;
+  LibyamlEvents& operator=(const LibyamlEvents&) = delete;
+  ~LibyamlEvents() { yaml_parser_delete(&parser_); }
+
+  void run(YAML::EventHandler& h) {
+    bool pending_null = false;  // an empty node, placed where yaml-cpp places it (see below)
+    for (;;) {
+      Event e(parser_);
+      if (!e.ok) fail_parse();
+      const yaml_event_t& ev = e.ev;
+      const YAML::Mark mark = to_mark(ev.start_mark);
+      // yaml-cpp marks an empty node (`key:` and nothing) at the token after it; libyaml at the
+      // end of the ':'. The next event starts at that token.
+      if (pending_null) {
+        h.OnNull(mark, YAML::NullAnchor);
+        pending_null = false;
+      }
+      switch (ev.type) {
+        case YAML_STREAM_START_EVENT: break;
+        case YAML_STREAM_END_EVENT: return;
+        case YAML_DOCUMENT_START_EVENT: h.OnDocumentStart(mark); break;
+        case YAML_DOCUMENT_END_EVENT: h.OnDocumentEnd(); break;
+        case YAML_ALIAS_EVENT: h.OnAlias(mark, YAML::NullAnchor); break;
+        case YAML_SCALAR_EVENT: {
+          const auto& sc = ev.data.scalar;
+          anchor(h, mark, sc.anchor);
+          const bool plain = sc.style == YAML_PLAIN_SCALAR_STYLE;
+          // yaml-cpp's non-specific tags: "?" for a plain node, "!" for a quoted or block scalar.
+          const std::string tag = sc.tag ? reinterpret_cast<const char*>(sc.tag) : (plain ? "?" : "!");
+          const std::string value(reinterpret_cast<const char*>(sc.value), sc.length);
+          // yaml-cpp: an untagged plain null (~, null, Null, NULL or nothing) is a null node; an
+          // empty node with a tag is an empty scalar.
+          if (plain && !sc.tag && !sc.anchor && value.empty())
+            pending_null = true;
+          else if (plain && tag == "?" &&
+                   (value.empty() || value == "~" || value == "null" || value == "Null" || value == "NULL"))
+            h.OnNull(mark, YAML::NullAnchor);
+          else
+            h.OnScalar(mark, tag, YAML::NullAnchor, value);
+          break;
+        }
+        case YAML_SEQUENCE_START_EVENT: {
+          const auto& sq = ev.data.sequence_start;
+          anchor(h, mark, sq.anchor);
+          h.OnSequenceStart(mark, sq.tag ? reinterpret_cast<const char*>(sq.tag) : "?", YAML::NullAnchor,
+                            sq.style == YAML_FLOW_SEQUENCE_STYLE ? YAML::EmitterStyle::Flow : YAML::EmitterStyle::Block);
+          break;
+        }
+        case YAML_SEQUENCE_END_EVENT: h.OnSequenceEnd(); break;
+        case YAML_MAPPING_START_EVENT: {
+          const auto& mp = ev.data.mapping_start;
+          anchor(h, mark, mp.anchor);
+          h.OnMapStart(mark, mp.tag ? reinterpret_cast<const char*>(mp.tag) : "?", YAML::NullAnchor,
+                       mp.style == YAML_FLOW_MAPPING_STYLE ? YAML::EmitterStyle::Flow : YAML::EmitterStyle::Block);
+          break;
+        }
+        case YAML_MAPPING_END_EVENT: h.OnMapEnd(); break;
+        case YAML_NO_EVENT: return;
+      }
+    }
+  }
+
+ private:
+  struct Event {
+    explicit Event(yaml_parser_t& p) : ok(yaml_parser_parse(&p, &ev) != 0) {}
+    Event(const Event&) = delete;
+    Event& operator=(const Event&) = delete;
+    ~Event() {
+      if (ok) yaml_event_delete(&ev);
+    }
+    yaml_event_t ev{};
+    bool ok;
+  };
+
+  static void anchor(YAML::EventHandler& h, const YAML::Mark& mark, const yaml_char_t* a) {
+    if (a) h.OnAnchor(mark, reinterpret_cast<const char*>(a));
+  }
+
+  // libyaml counts characters, yaml-cpp bytes: walk the (valid UTF-8) text to the mark's
+  // character. Marks arrive in order, so the walk is linear in the text.
+  YAML::Mark to_mark(const yaml_mark_t& m) {
+    if (m.index < chars_) chars_ = bytes_ = 0;
+    while (chars_ < m.index && bytes_ < text_.size()) {
+      const auto c = static_cast<unsigned char>(text_[bytes_]);
+      bytes_ += c < 0x80 ? 1 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : 4;
+      ++chars_;
+    }
+    const std::size_t line_start = bytes_ == 0 ? 0 : text_.find_last_of('\n', bytes_ - 1);
+    const std::size_t column = line_start == std::string_view::npos || bytes_ == 0
+                                   ? bytes_
+                                   : bytes_ - line_start - 1;
+    YAML::Mark out;
+    out.pos = static_cast<int>(bytes_);
+    out.line = static_cast<int>(m.line);
+    out.column = static_cast<int>(column);
+    return out;
+  }
+
+  [[noreturn]] void fail_parse() {
+    const yaml_mark_t& m = parser_.problem ? parser_.problem_mark : parser_.mark;
+    std::string what = parser_.problem ? parser_.problem : "parse error";
+    if (parser_.context) what = std::string(parser_.context) + ": " + what;
+    throw YamlStrictError(name_, m.line + 1, "not valid YAML: " + what);
+  }
+
+  std::string_view text_;
+  const std::string& name_;
+  yaml_parser_t parser_{};
+  std::size_t chars_ = 0, bytes_ = 0;
+};
+
 /// Parses YAML text strictly; `name` stands for the file in messages. Throws YamlStrictError.
 /// The text is scanned once: the checks run on the events the tree is built from.
 inline YAML::Node parse_strict_yaml(std::string_view text, const std::string& name) {
@@ -332,16 +455,9 @@ inline YAML::Node parse_strict_yaml(std::string_view text, const std::string& na
     throw YamlStrictError(name, line, yaml_cat("not valid UTF-8 (byte 0x{} at column {}); save the file as UTF-8",
                                                yaml_excerpt(text.substr(bad, 1)).substr(2), col));
   }
-  try {
-    std::istringstream in{std::string(text)};
-    YAML::Parser parser(in);
-    StrictTreeBuilder builder(name);
-    while (parser.HandleNextDocument(builder)) {
-    }
-    return builder.root();
-  } catch (const YAML::Exception& e) {
-    throw YamlStrictError(name, yaml_line(e.mark), "not valid YAML: " + e.msg);
-  }
+  StrictTreeBuilder builder(name);
+  LibyamlEvents(text, name).run(builder);
+  return builder.root();
 }
 
 }  // namespace runsafe::plugin_common
