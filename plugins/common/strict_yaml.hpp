@@ -406,22 +406,20 @@ class LibyamlEvents {
   }
 
   // libyaml counts characters, yaml-cpp bytes: walk the (valid UTF-8) text to the mark's
-  // character. Marks arrive in order, so the walk is linear in the text.
+  // character, keeping the start of its line. Marks arrive in order, so the walk is linear in the
+  // text (a mark behind the walk restarts it; libyaml gives none).
   YAML::Mark to_mark(const yaml_mark_t& m) {
-    if (m.index < chars_) chars_ = bytes_ = 0;
+    if (m.index < chars_) chars_ = bytes_ = line_start_ = 0;
     while (chars_ < m.index && bytes_ < text_.size()) {
       const auto c = static_cast<unsigned char>(text_[bytes_]);
       bytes_ += c < 0x80 ? 1 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : 4;
       ++chars_;
+      if (c == '\n') line_start_ = bytes_;
     }
-    const std::size_t line_start = bytes_ == 0 ? 0 : text_.find_last_of('\n', bytes_ - 1);
-    const std::size_t column = line_start == std::string_view::npos || bytes_ == 0
-                                   ? bytes_
-                                   : bytes_ - line_start - 1;
     YAML::Mark out;
     out.pos = static_cast<int>(bytes_);
     out.line = static_cast<int>(m.line);
-    out.column = static_cast<int>(column);
+    out.column = static_cast<int>(bytes_ - line_start_);
     return out;
   }
 
@@ -435,7 +433,7 @@ class LibyamlEvents {
   std::string_view text_;
   const std::string& name_;
   yaml_parser_t parser_{};
-  std::size_t chars_ = 0, bytes_ = 0;
+  std::size_t chars_ = 0, bytes_ = 0, line_start_ = 0;
 };
 
 /// Parses YAML text strictly; `name` stands for the file in messages. Throws YamlStrictError.
