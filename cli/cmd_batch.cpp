@@ -133,6 +133,37 @@ int run(const BatchArgs& a) {
   BatchInput block, next_block;
   bool have = reader.next(block, kBlockRows);
   std::uintmax_t bytes_read = reader.bytes_read();  // the file read up to the end of `block`
+  // A block's output lines are rendered after its rows are assessed: with more than one thread
+  // on another core while this thread assesses the next block (the block and its results are
+  // handed over; the lines go into the outputs in block order, so the bytes are those of
+  // rendering each row as it comes).
+  struct Rendered {
+    std::unique_ptr<BatchInput> input;  // keeps the rows the results point into
+    std::vector<BatchResult> results;
+  };
+  auto render = [&](Rendered& b) {
+    for (BatchResult& r : b.results) {
+      r.extra_names = &b.input->extra_columns;
+      if (csv) {
+        append_batch_csv_line(csv.buffer(), r);
+        csv.flush_if_full();
+      }
+      if (jsonl) {
+        append_batch_json_line(jsonl.buffer(), r);
+        jsonl.flush_if_full();
+      }
+    }
+  };
+  Rendered current, spare;
+  std::future<void> rendering;  // the previous block's lines, with `spare`
+  BatchInput recycled;  // a rendered block's storage, for the reader to fill again
+  auto finish_rendering = [&] {
+    if (rendering.valid()) rendering.get();  // rethrows a write error
+    if (spare.input) {
+      recycled = std::move(*spare.input);
+      spare.input.reset();
+    }
+  };
   while (pos < last && have) {
     std::future<bool> ahead;
     if (pipelined) ahead = std::async(std::launch::async, [&] { return reader.next(next_block, kBlockRows); });
@@ -143,17 +174,12 @@ int run(const BatchArgs& a) {
       const std::size_t b = first > pos ? first - pos : 0, e = std::min(n, last - pos);
       if (b != 0 || e != n) block = slice_batch_input(block, b, e);
       pos += n;
+      current.results.clear();
+      current.results.reserve(batch_row_count(block));
       s += runner.run(
         block,
         [&](const BatchResult& r) {
-          if (csv) {
-            append_batch_csv_line(csv.buffer(), r);
-            csv.flush_if_full();
-          }
-          if (jsonl) {
-            append_batch_json_line(jsonl.buffer(), r);
-            jsonl.flush_if_full();
-          }
+          current.results.push_back(r);
           if (!r.id.empty() && !a.quiet) {
             const auto seen = first_line_of_id.find(r.id);
             if (seen != first_line_of_id.end()) {
@@ -193,11 +219,23 @@ int run(const BatchArgs& a) {
                                    std::string(w - filled, '.'), 100.0 * f, shown_rows)
                     << std::flush;
         });
+      current.input = std::make_unique<BatchInput>(std::move(block));
+      if (pipelined) {
+        finish_rendering();
+        std::swap(current, spare);
+        rendering = std::async(std::launch::async, [&] { render(spare); });
+      } else {
+        render(current);
+        recycled = std::move(*current.input);
+        current.input.reset();
+      }
+      block = std::move(recycled);  // (next_block is being filled; this one is filled after the swap)
     }
     have = pipelined ? ahead.get() : reader.next(next_block, kBlockRows);
     bytes_read = reader.bytes_read();
     std::swap(block, next_block);
   }
+  finish_rendering();
   if (tty)
     std::cerr << fmt::format("\r[{}] 100% {} rows", std::string(40, '#'), s.total()) << std::flush;
   if (tty) std::cerr << "\n";

@@ -264,18 +264,34 @@ OutputFile::~OutputFile() {
 
 void OutputFile::write(std::string_view bytes) {
   if (done_) fail(target_, "already committed");
+  if (buffer_.empty() && bytes.size() >= (1u << 20)) {
+    write_now(bytes);  // a caller's large block goes out as it is (no copy into the buffer)
+    return;
+  }
   buffer_.append(bytes);
   if (buffer_.size() >= (1u << 20)) flush_buffer();
 }
 
+void OutputFile::write_now(std::string_view bytes) {
+  if (stdout_) {
+    if (std::fwrite(bytes.data(), 1, bytes.size(), stdout) != bytes.size())
+      throw Error("cannot write to standard output");
+    return;
+  }
+  write_all(fd_, bytes.data(), bytes.size(), target_);
+  if (options_.durable && !direct_) {
+    // Start writing these bytes to the disk now (asynchronously), so that commit()'s fsync
+    // waits only for the last ones rather than for the whole file (a 50 MB batch CSV: ~50 ms).
+    // Only a hint: an error here is found again by the fsync.
+    (void)::sync_file_range(fd_, static_cast<off_t>(written_), static_cast<off_t>(bytes.size()),
+                            SYNC_FILE_RANGE_WRITE);
+  }
+  written_ += bytes.size();
+}
+
 void OutputFile::flush_buffer() {
   if (buffer_.empty()) return;
-  if (stdout_) {
-    if (std::fwrite(buffer_.data(), 1, buffer_.size(), stdout) != buffer_.size())
-      throw Error("cannot write to standard output");
-  } else {
-    write_all(fd_, buffer_.data(), buffer_.size(), target_);
-  }
+  write_now(buffer_);
   buffer_.clear();
 }
 

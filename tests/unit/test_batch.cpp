@@ -1,6 +1,7 @@
 // batch: strict parsing with line numbers, verdicts equal to single checks, equal requests assessed
 // once, the exit-code rule, CSV and JSON-lines output with trace references, the CLI.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "report_fixture.hpp"
@@ -304,6 +305,67 @@ TEST_CASE("batch output is the same bytes for any thread count", "[batch]") {
     CHECK(many.total() == one.total());
     CHECK(many.assessed == one.assessed);
   }
+}
+
+TEST_CASE("batch with many new requests: the same bytes for any thread count", "[batch]") {
+  // More distinct T_eq than the look-ahead queues at once, so the batch thread takes queued jobs
+  // from the far end while the workers run theirs; verdicts, order and counts stay the same.
+  Fixture fx;
+  std::string text = "id,T_eq,ground_class,level,edition\n";
+  for (int i = 0; i < 600; ++i) text += fmt::format("S{},{},G3,L1,\n", i, 0.2 + 0.004 * ((i * 37) % 300));
+  const BatchInput in = parse_batch_csv(text, fx.root / "m.csv");
+  auto output = [&](unsigned threads, BatchSummary& s) {
+    Engine engine(fx.options());
+    BatchRunner runner(engine);
+    runner.threads(threads);
+    std::string out;
+    s = runner.run(in, [&](const BatchResult& r) {
+      append_batch_csv_line(out, r);
+      append_batch_json_line(out, r);
+    });
+    return out;
+  };
+  BatchSummary one, many;
+  const std::string ref = output(1, one);
+  CHECK(one.assessed == 300);
+  for (unsigned t : {2u, 3u}) {
+    CHECK(output(t, many) == ref);
+    CHECK(many.assessed == one.assessed);
+    CHECK(many.pass == one.pass);
+    CHECK(many.fail == one.fail);
+  }
+}
+
+TEST_CASE("runsafe batch over many row blocks: CSV and JSONL the same for any thread count", "[batch][cli]") {
+  // Longer than the CLI's 8,192-row blocks, with invalid rows, a carried column and rows on both
+  // sides of the block boundaries: each block's lines are rendered on another thread while the
+  // next is assessed, and must land in order.
+  Fixture fx;
+  std::string text = "id,T_eq,ground_class,level,edition,note\n";
+  for (int i = 0; i < 20000; ++i)
+    text += i % 1999 == 7 ? fmt::format("B{},x,G3,L1,,bad {}\n", i, i)
+                          : fmt::format("S{},{},{},L1,,n{}\n", i, 0.3 + 0.05 * (i % 17), i % 5 ? "G3" : "g3", i % 3);
+  test::write_file(fx.root / "s.csv", text);
+  auto run = [&](const std::string& extra) {
+    const auto csv = fx.root / "o.csv", jsonl = fx.root / "o.jsonl";
+    const auto r = test::run(fmt::format("{} batch '{}' {} -q --out-csv '{}' --out-jsonl '{}' {}", test::cli(),
+                                         (fx.root / "s.csv").string(), fx.cli_data(), csv.string(),
+                                         jsonl.string(), extra));
+    return std::to_string(r.code) + "\n" + test::read_file(csv) + "\n--\n" + test::read_file(jsonl);
+  };
+  const std::string one = run("--threads 1");
+  CHECK((one.rfind("1\n", 0) == 0 || one.rfind("3\n", 0) == 0));  // rows fail or are invalid
+  CHECK(one.find("\n2008,B2006,invalid,") != std::string::npos);
+  CHECK(std::count(one.begin(), one.end(), '\n') == 2 * 20000 + 1 + 2 + 1);
+  CHECK(one.find("\n8193,S8191,") != std::string::npos);
+  CHECK(run("--threads 2") == one);
+  CHECK(run("") == one);
+  // A row range that starts inside one block and ends inside another.
+  const std::string part = run("--threads 2 --rows 8000:16500");
+  const std::string part1 = run("--threads 1 --rows 8000:16500");
+  CHECK(part == part1);
+  CHECK(part.find("\n8002,S8000,") != std::string::npos);
+  CHECK(part.find("S16500,") == std::string::npos);
 }
 
 TEST_CASE("runsafe batch --threads and --rows: the same lines as one thread", "[batch][cli]") {

@@ -290,6 +290,32 @@ TEST_CASE("D1a: two outputs of one run naming the same file are refused") {
   CHECK(slurp(d / "x.txt") == "a\n");
 }
 
+TEST_CASE("an output written in large and small pieces has exactly their bytes, in order") {
+  // Blocks of 1 MiB or more go to the file without the buffer (and their writeback is started
+  // early); small pieces are buffered. The file is every piece in the order written.
+  clear_noted_files();
+  const fs::path d = scratch("large_pieces");
+  std::string expected;
+  {
+    OutputFile f(d / "big.csv");
+    auto put = [&](std::string piece) {
+      f.write(piece);
+      expected += piece;
+    };
+    put("head\n");                                  // buffered
+    put(std::string((1u << 20) + 17, 'a'));          // buffer not empty: appended, then flushed
+    put(std::string(3u << 20, 'b'));                 // empty buffer: written as it is
+    put("x");
+    put(std::string(1u << 20, 'c'));
+    put(std::string(1u << 20, 'd'));
+    put("tail\n");
+    CHECK(slurp(d / "big.csv").empty());  // nothing replaced before commit
+    f.commit();
+  }
+  CHECK(fs::file_size(d / "big.csv") == expected.size());
+  CHECK(slurp(d / "big.csv") == expected);
+}
+
 TEST_CASE("D1b: a FIFO, a device, a symlink, a directory or a read-only file is never replaced") {
   clear_noted_files();
   const fs::path d = scratch("special");

@@ -58,12 +58,14 @@ class OutputFile {
 
  private:
   void flush_buffer();
+  void write_now(std::string_view bytes);
   std::filesystem::path target_, resolved_, temp_, lock_;
   OutputOptions options_;
   int fd_ = -1, lock_fd_ = -1;
   bool direct_ = false, stdout_ = false, done_ = false;
   int slot_temp_ = -1, slot_lock_ = -1;
   std::string buffer_;
+  unsigned long long written_ = 0;  // bytes written to fd_ (where the next write starts)
 };
 
 /// Writes `text` to `target` through an OutputFile ("-" = standard output).

@@ -109,6 +109,10 @@ struct Engine::ClassMotions {
   const GroundClass* cls = nullptr;
   const GroundLevel* level = nullptr;
   std::vector<Motion> motions;
+  // Per motion, what every assessment's trace states about it (a scan of the samples each,
+  // done once here rather than twice per assessment: a batch of 1,000 T_eq makes 6,000 scans).
+  std::vector<double> pga_gal;
+  std::vector<std::string> pga_warning;
 };
 
 struct Engine::Cache {
@@ -148,6 +152,10 @@ const Engine::ClassMotions& Engine::class_motions(const std::string& ground_clas
     cm.cls = &ground_->at(ground_class);
     cm.level = &cm.cls->level(level);
     cm.motions = cm.level->load_motions();
+    for (std::size_t i = 0; i < cm.motions.size(); ++i) {
+      cm.pga_gal.push_back(cm.motions[i].pga() * 100.0);
+      cm.pga_warning.push_back(pga_plausibility_warning(cm.motions[i], cm.level->motions.at(i).label));
+    }
     it = cache_->motions.emplace(key, std::move(cm)).first;
   }
   return it->second;
@@ -203,6 +211,7 @@ struct Engine::Assessment {
   std::vector<std::string> labels;
   std::vector<std::pair<std::string, std::string>> files;  // per motion: file name, SHA-256
   std::string class_key;                       // "class|level" (empty for a user motion)
+  const ClassMotions* class_motions = nullptr;  // the class's motions (null for a user motion)
   Combination rule = Combination::max;         // how the motions are combined (request step)
   std::vector<std::string> motion_warnings;    // e.g. a user motion short for the index's band
   std::vector<double> values;                  // response step: per motion, in `unit`
@@ -568,6 +577,7 @@ void Engine::load_motions(Assessment& a) {
   }
   a.class_key = join({tr.ground_class, "|", tr.level});
   const ClassMotions& cm = class_motions(tr.ground_class, tr.level, a.class_key);
+  a.class_motions = &cm;
   a.trace.data_files.push_back({"ground-class", base_name(cm.cls->file.string()), cm.cls->file_sha256});
   for (std::size_t i = 0; i < cm.motions.size(); ++i) {
     const auto& ref = cm.level->motions.at(i);
@@ -613,7 +623,7 @@ TraceStep Engine::response_step(Assessment& a) {
     tm.sha256 = a.files[i].second;
     tm.response = a.values[i];
     tm.unit = a.unit;
-    tm.pga_gal = m.pga() * 100.0;
+    tm.pga_gal = a.class_motions ? a.class_motions->pga_gal[i] : m.pga() * 100.0;
     tm.dt_s = m.dt();
     tm.duration_s = m.duration();
     tm.samples = m.size();
@@ -622,7 +632,9 @@ TraceStep Engine::response_step(Assessment& a) {
     a.trace.motions.push_back(std::move(tm));
     // A PGA far outside a design check's range is most often a unit slip: say so where the
     // verdict is read (output, trace, report), without changing the verdict.
-    if (const std::string w = pga_plausibility_warning(m, a.labels[i]); !w.empty()) rs.warnings.push_back(w);
+    if (const std::string w = a.class_motions ? a.class_motions->pga_warning[i] : pga_plausibility_warning(m, a.labels[i]);
+        !w.empty())
+      rs.warnings.push_back(w);
   }
   a.response = rs;
   return rs;

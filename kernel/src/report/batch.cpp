@@ -406,6 +406,9 @@ class ResponsePool {
     return j;
   }
   // The job's work, done: here if no worker has claimed it, else after the worker has finished.
+  // While a worker runs it, this thread computes queued jobs from the far end of the queue (the
+  // rows furthest ahead), so it does not sit idle while a core's worth of work is waiting: the
+  // workers take jobs in row order, this thread the latest ones, and the two meet in the middle.
   ResponseWork& finish(Job& j) {
     int queued = 0;
     if (j.state.compare_exchange_strong(queued, 1)) {
@@ -414,7 +417,24 @@ class ResponsePool {
       return j.work;
     }
     std::unique_lock<std::mutex> lock(mu_);
-    done_cv_.wait(lock, [&] { return j.state.load() == 2; });
+    while (j.state.load() != 2) {
+      std::shared_ptr<Job> other;
+      while (!queue_.empty() && !other) {
+        other = std::move(queue_.back());
+        queue_.pop_back();
+        int q = 0;
+        if (!other->state.compare_exchange_strong(q, 1)) other.reset();  // already taken
+      }
+      if (!other) {
+        done_cv_.wait(lock, [&] { return j.state.load() == 2; });
+        break;
+      }
+      lock.unlock();
+      other->work.compute();
+      lock.lock();
+      other->state = 2;
+      done_cv_.notify_all();
+    }
     return j.work;
   }
 
@@ -564,7 +584,10 @@ std::uintmax_t BatchCsvReader::bytes_read() const noexcept { return std::min(s_-
 std::uintmax_t BatchCsvReader::file_size() const noexcept { return s_->size; }
 
 bool BatchCsvReader::next(BatchInput& block, std::size_t max_rows) {
-  block = BatchInput{};
+  // The block's vectors keep their storage: a caller that passes the same block again reuses it
+  // (no fresh 2 MB row array, and its page faults, per block).
+  block.rows.clear();
+  block.invalid.clear();
   block.file = s_->file;
   block.extra_columns = s_->extra_columns;
   block.rows.reserve(std::max<std::size_t>(max_rows, 1));  // no regrowth (each move copies a row's strings' heads)
