@@ -15,6 +15,8 @@ target_compile_definitions(runsafe_test_main PRIVATE
   RUNSAFE_SHARED_DIR="${RUNSAFE_TEST_SHARED_DIR}" RUNSAFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(RUNSAFE_SANITIZE)
   target_compile_options(runsafe_test_main PRIVATE -O0)  # Catch2's runner: see the unit tests below
+elseif(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+  target_compile_options(runsafe_test_main PRIVATE -O1)
 endif()
 file(GLOB RUNSAFE_UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp")
 foreach(src IN LISTS RUNSAFE_UNIT_TESTS)
@@ -37,6 +39,12 @@ foreach(src IN LISTS RUNSAFE_UNIT_TESTS)
     # The instrumented test code itself is compiled unoptimised (half the compile time of -O1 under
     # clang's ASan): its run time is spent in the kernel and plugins, which keep the build's level.
     target_compile_options(${name} PRIVATE -O0)
+  elseif(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+    # The same reason in the Release build: the test code compiles at -O1 (about 30 % less compile
+    # time than -O3, measured on test_sdof, test_engine, test_safety); the kernel and plugins it
+    # tests keep -O3. No test compares bits of a value the test code computes at another level:
+    # -std=c++20 keeps -ffp-contract=off at every level.
+    target_compile_options(${name} PRIVATE -O1)
   endif()
   catch_discover_tests(${name} TEST_PREFIX "${component}: " PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()

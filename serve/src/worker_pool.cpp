@@ -20,8 +20,8 @@ WorkerPool::~WorkerPool() {
 }
 
 std::optional<std::future<Reply>> WorkerPool::submit(Job job) {
-  std::packaged_task<Reply(Engine&)> task(std::move(job));
-  std::future<Reply> f = task.get_future();
+  Task task{std::move(job), {}};
+  std::future<Reply> f = task.answer.get_future();
   {
     std::lock_guard lock(mutex_);
     if (stopping_ || queue_.size() >= max_queued_ + (threads_.size() - busy_)) return std::nullopt;
@@ -45,7 +45,7 @@ void WorkerPool::run(std::size_t worker) {
   Engine& engine = *engines_[worker];
   std::size_t jobs = 0;
   for (;;) {
-    std::packaged_task<Reply(Engine&)> task;
+    Task task;
     {
       std::unique_lock lock(mutex_);
       cv_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
@@ -55,11 +55,24 @@ void WorkerPool::run(std::size_t worker) {
       ++busy_;
     }
     if (before_job_) before_job_();
-    task(engine);  // exceptions go to the future
-    // The response cache grows with every new T_eq: bounded by dropping it now and then.
+    Reply reply;
+    std::exception_ptr failed;
+    try {
+      reply = task.job(engine);
+    } catch (...) {
+      failed = std::current_exception();  // goes to the future
+    }
+    // The worker is free before its answer is delivered: a client that sends its next request
+    // as soon as it has the answer must find the capacity it just released (not a 503).
+    {
+      std::lock_guard lock(mutex_);
+      --busy_;
+    }
+    if (failed) task.answer.set_exception(failed);
+    else task.answer.set_value(std::move(reply));
+    // The response cache grows with every new T_eq: bounded by dropping it now and then. A job
+    // that arrives meanwhile waits in the queue for this worker.
     if (clear_every_ > 0 && ++jobs % clear_every_ == 0) engine.clear_cache();
-    std::lock_guard lock(mutex_);
-    --busy_;
   }
 }
 

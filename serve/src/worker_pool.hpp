@@ -52,9 +52,14 @@ class WorkerPool {
  private:
   void run(std::size_t worker);
 
+  struct Task {
+    Job job;
+    std::promise<Reply> answer;
+  };
+
   std::vector<std::unique_ptr<Engine>> engines_;
   std::vector<std::thread> threads_;
-  std::deque<std::packaged_task<Reply(Engine&)>> queue_;
+  std::deque<Task> queue_;
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   std::size_t max_queued_, clear_every_, busy_ = 0;
