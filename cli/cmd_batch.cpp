@@ -119,6 +119,7 @@ int run(const BatchArgs& a) {
   BatchRunner runner(engine);
   runner.allow_motion_outside(a.motion_anywhere);
   runner.threads(a.threads);
+  runner.keep_traces(!a.trace_dir.empty());  // only --trace-dir reads them (the lines are rendered)
   BatchSummary s;
   // Ids need not be unique (the `line` column tells rows apart), but a repeated one is usually a
   // copy-paste slip: warned about on stderr. Looked for among the first 2^20 ids (bounded memory).

@@ -138,7 +138,12 @@ class BatchRunner {
   BatchSummary run(const BatchInput& input, const std::function<void(const BatchResult&)>& on_result,
                    const std::function<void(std::size_t, std::size_t)>& on_progress = {});
   /// Forgets the verdicts of earlier runs (the engine's own cache is separate).
-  void clear() { verdicts_.clear(); motions_.clear(); }
+  void clear() {
+    verdicts_.clear();
+    verdict_count_ = 0;
+    ++groups_version_;
+    motions_.clear();
+  }
   /// Lets a row's `motion` name any file (absolute, `..`, symlinks out of the CSV's directory).
   /// Off by default: a CSV may only name files below its own directory (docs/security.md).
   void allow_motion_outside(bool allow) { allow_outside_ = allow; }
@@ -146,7 +151,12 @@ class BatchRunner {
   /// 4096), so memory stays bounded for any number of distinct requests. Results do not depend on it.
   void max_cached_verdicts(std::size_t n) noexcept { max_verdicts_ = n ? n : 1; }
   /// Verdicts kept for reuse now (never more than max_cached_verdicts).
-  std::size_t cached_verdicts() const noexcept { return verdicts_.size(); }
+  std::size_t cached_verdicts() const noexcept { return verdict_count_; }
+  /// Keep each verdict's trace in BatchResult::entry (default true). With false the trace is
+  /// dropped once the row's output fields are rendered (they hold its references: request and
+  /// edition SHA-256, plugin, data files), so a batch that does not write traces neither keeps
+  /// ~12 kB per distinct request nor touches that memory again; outputs are the same.
+  void keep_traces(bool keep) noexcept { keep_traces_ = keep; }
   /// Threads that compute responses (0, the default: one per core; 1: all on the calling thread).
   void threads(unsigned n) noexcept { threads_ = n; }
   /// The threads run() uses (threads() resolved: at least 1).
@@ -158,9 +168,22 @@ class BatchRunner {
   static constexpr std::size_t kMaxCachedVerdicts = 4096;
   Engine& engine_;
   bool allow_outside_ = false;
+  bool keep_traces_ = true;
   unsigned threads_ = 0;
   std::size_t max_verdicts_ = kMaxCachedVerdicts;
-  std::unordered_map<std::string, std::shared_ptr<const BatchVerdict>> verdicts_;  // request key
+  // The reuse table: (edition, class, level, motion, motion_units) → T_eq bits → verdict. Two
+  // levels so that a row costs a few short string compares (rows mostly share the first level)
+  // and an integer lookup, not the building and hashing of a whole request key.
+  using VerdictsByTeq = std::unordered_map<std::uint64_t, std::shared_ptr<const BatchVerdict>>;
+  struct GroupCache {  // the first-level entry of the last row looked up (see find_group)
+    std::size_t version = SIZE_MAX;
+    std::string edition, ground_class, level, motion, motion_units, key;
+    VerdictsByTeq* group = nullptr;
+  };
+  VerdictsByTeq* find_group(const BatchRow& row, GroupCache& cache);
+  std::unordered_map<std::string, VerdictsByTeq> verdicts_;
+  std::size_t verdict_count_ = 0;
+  std::size_t groups_version_ = 0;  // bumped when a first-level entry is added or all are cleared
   std::map<std::string, std::shared_ptr<const Motion>> motions_;    // motion file → motion
 };
 

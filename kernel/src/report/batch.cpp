@@ -484,7 +484,37 @@ void request_key(const BatchRow& row, std::string& key) {
   key += row.motion_units;
 }
 
+// The first-level key of the reuse table (every field a verdict depends on but T_eq).
+void group_key(const BatchRow& row, std::string& key) {
+  key.clear();
+  key += row.edition;
+  key += '\x1f';
+  key += row.ground_class;
+  key += '\x1f';
+  key += row.level;
+  key += '\x1f';
+  key += row.motion;
+  key += '\x1f';
+  key += row.motion_units;
+}
+
 }  // namespace
+
+BatchRunner::VerdictsByTeq* BatchRunner::find_group(const BatchRow& row, GroupCache& c) {
+  if (c.version == groups_version_ && row.edition == c.edition && row.ground_class == c.ground_class &&
+      row.level == c.level && row.motion == c.motion && row.motion_units == c.motion_units)
+    return c.group;
+  group_key(row, c.key);
+  const auto it = verdicts_.find(c.key);
+  c.group = it == verdicts_.end() ? nullptr : &it->second;
+  c.edition = row.edition;
+  c.ground_class = row.ground_class;
+  c.level = row.level;
+  c.motion = row.motion;
+  c.motion_units = row.motion_units;
+  c.version = groups_version_;
+  return c.group;
+}
 
 BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path& file) {
   BatchInput in;
@@ -659,6 +689,7 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
   std::size_t ri = 0, ii = 0, done = 0, reported = 0;
   const std::filesystem::path base = input.file.parent_path();
   std::string key, ahead_key;
+  GroupCache ahead_group, row_group;
   BatchResult res;
   // Responses on all cores: the rows ahead of the one being written are looked at, and the
   // responses of their new design-motion requests are computed by the pool; the rows are still
@@ -684,12 +715,14 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
     for (; ahead < input.rows.size() && ahead < upto && pending.size() < kMaxPending; ++ahead) {
       const BatchRow& row = input.rows[ahead];
       if (!row.motion.empty()) continue;  // a user motion: read and assessed in row order
-      request_key(row, ahead_key);
-      if (const auto v = verdicts_.find(ahead_key); v != verdicts_.end()) {
-        known[ahead] = v->second;
-        known_generation[ahead] = generation;
-        continue;
+      if (VerdictsByTeq* g = find_group(row, ahead_group)) {
+        if (const auto v = g->find(std::bit_cast<std::uint64_t>(row.teq_s)); v != g->end()) {
+          known[ahead] = v->second;
+          known_generation[ahead] = generation;
+          continue;
+        }
       }
+      request_key(row, ahead_key);
       if (pending.count(ahead_key)) continue;
       AssessmentRequest rq;
       rq.edition = row.edition;
@@ -726,17 +759,21 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
       if (pool) look_ahead(ri + kWindow);
       // Bounded memory (each verdict holds its trace, ~12 kB): past the cap the reuse table starts
       // afresh; rows still stream out one by one (the engine's response cache stays).
-      if (verdicts_.size() >= max_verdicts_) {
+      if (verdict_count_ >= max_verdicts_) {
         verdicts_.clear();
+        verdict_count_ = 0;
+        ++groups_version_;
         ++generation;
       }
       const bool seen = pool && known[row_index] && known_generation[row_index] == generation;
       if (seen) {
         res.entry = std::move(known[row_index]);
       } else {
-        request_key(row, key);
-        auto it = verdicts_.find(key);
-        if (it == verdicts_.end()) {
+        const std::uint64_t teq_bits = std::bit_cast<std::uint64_t>(row.teq_s);
+        VerdictsByTeq* group = find_group(row, row_group);
+        VerdictsByTeq::iterator it;
+        if (!group || (it = group->find(teq_bits)) == group->end()) {
+          request_key(row, key);
           if (pool) {
             if (auto p = pending.find(key); p != pending.end()) {
               ResponseWork& w = pool->finish(*p->second);
@@ -777,7 +814,14 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
           bv->verdict.message = relative_to_data_dirs(bv->verdict.message);
           ++s.assessed;
           render(*bv, row);
-          it = verdicts_.emplace(key, std::move(bv)).first;
+          if (!keep_traces_) bv->verdict.trace = Trace{};
+          if (!group) {
+            group_key(row, key);
+            group = &verdicts_[key];
+            ++groups_version_;  // the look-ahead may have remembered this group as absent
+          }
+          it = group->emplace(teq_bits, std::move(bv)).first;
+          ++verdict_count_;
         }
         res.entry = it->second;
       }
