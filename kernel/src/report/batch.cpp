@@ -14,6 +14,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fmt/format.h>
 #include <iterator>
 #include <fstream>
@@ -349,6 +350,23 @@ struct RecordEnd {
   std::size_t newlines = 0;  // line breaks inside the record
 };
 bool find_record_end(std::string_view text, std::size_t pos, bool at_eof, RecordEnd& r) {
+  {
+    // The common case, a line without quotes: its end is the next newline (two memchr scans
+    // instead of a loop over its bytes); a quote falls through to the loop below.
+    const std::size_t rest = text.size() - std::min(pos, text.size());
+    const char* b = text.data() + std::min(pos, text.size());
+    const char* nl = static_cast<const char*>(std::memchr(b, '\n', rest));
+    const std::size_t len = nl ? static_cast<std::size_t>(nl - b) : rest;
+    if (!std::memchr(b, '"', len)) {
+      if (nl) {
+        r = {pos + len, 0};
+        return true;
+      }
+      if (!at_eof) return false;
+      r = {text.size(), 0};
+      return true;
+    }
+  }
   std::size_t e = pos, newlines = 0;
   bool in_quotes = false;
   for (; e < text.size(); ++e) {
