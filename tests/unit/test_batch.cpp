@@ -336,6 +336,33 @@ TEST_CASE("batch with many new requests: the same bytes for any thread count", "
   }
 }
 
+TEST_CASE("batch without kept traces: the same lines, no trace held", "[batch]") {
+  // The CLI drops each verdict's trace once its lines are rendered (unless --trace-dir): the lines
+  // carry the trace references already, so they must not change.
+  Fixture fx;
+  const BatchInput in = read_batch_csv(kData / "structures.csv");
+  auto output = [&](bool keep, unsigned threads, std::size_t* with_trace) {
+    Engine engine(fx.options());
+    BatchRunner runner(engine);
+    runner.keep_traces(keep);
+    runner.threads(threads);
+    std::string out;
+    runner.run(in, [&](const BatchResult& r) {
+      append_batch_csv_line(out, r);
+      append_batch_json_line(out, r);
+      if (r.entry && !r.entry->verdict.trace.request_sha256.empty()) ++*with_trace;
+    });
+    return out;
+  };
+  std::size_t kept = 0, dropped = 0;
+  const std::string ref = output(true, 1, &kept);
+  CHECK(kept > 0);
+  CHECK(ref.find("\"request_sha256\":\"") != std::string::npos);
+  CHECK(output(false, 1, &dropped) == ref);
+  CHECK(output(false, 2, &dropped) == ref);
+  CHECK(dropped == 0);
+}
+
 TEST_CASE("runsafe batch over many row blocks: CSV and JSONL the same for any thread count", "[batch][cli]") {
   // Longer than the CLI's 8,192-row blocks, with invalid rows, a carried column and rows on both
   // sides of the block boundaries: each block's lines are rendered on another thread while the
