@@ -241,9 +241,13 @@ class BatchRecordParser {
       header(line, line_no, in);
       return;
     }
-    BatchRow r;
+    // Built in place (no move of its strings per row); an invalid row is taken out again.
+    BatchRow& r = in.rows.emplace_back();
     r.line = line_no;
-    auto bad = [&](std::string msg) { in.invalid.push_back({line_no, r.id, std::move(msg), r.extra}); };
+    auto bad = [&](std::string msg) {
+      in.invalid.push_back({line_no, std::move(r.id), std::move(msg), std::move(r.extra)});
+      in.rows.pop_back();  // (r is not used after this)
+    };
     const bool split = split_csv(line, f_, why_);
     if (split && f_.size() == ncols_)
       for (std::size_t i : extra_idx_) r.extra.push_back(f_[i]);
@@ -285,7 +289,6 @@ class BatchRecordParser {
         bad("column ground_class: empty (give a ground class such as G3, or a motion file)");
       } else {
         r.teq_s = v;
-        in.rows.push_back(std::move(r));
       }
     }
   }
