@@ -9,7 +9,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <future>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <utility>
 #include <iostream>
 #include <set>
 #include <unordered_map>
@@ -30,6 +36,70 @@ struct BatchArgs {
   unsigned threads = 0;  // 0: one per core
 };
 
+// One thread that runs the tasks given to it one at a time, in order (started at the first task):
+// the batch's read-ahead, rendering and writing lanes. A thread kept for the whole run instead
+// of one std::async per block or per MiB (about 75 thread starts for a 100k-row batch, each
+// 0.1-0.7 ms of latency on a loaded 2-core VM). A task's exception is kept and rethrown by
+// wait(); the tasks after it are skipped.
+class SerialWorker {
+ public:
+  SerialWorker() = default;
+  SerialWorker(const SerialWorker&) = delete;
+  SerialWorker& operator=(const SerialWorker&) = delete;
+  ~SerialWorker() {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      stop_ = true;  // (an exception left the run: queued tasks are dropped, a running one ends)
+    }
+    cv_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+  void submit(std::function<void()> task) {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (!thread_.joinable()) thread_ = std::thread([this] { loop(); });
+      queue_.push_back(std::move(task));
+    }
+    cv_.notify_all();
+  }
+  // Waits until at most `n` tasks are queued or running (0: all done); rethrows a task's error.
+  void wait(std::size_t n = 0) {
+    std::unique_lock<std::mutex> lock(mu_);
+    done_cv_.wait(lock, [&] { return queue_.size() + (busy_ ? 1 : 0) <= n || error_; });
+    if (error_) std::rethrow_exception(error_);  // (kept: every later wait fails the same way)
+  }
+
+ private:
+  void loop() {
+    std::unique_lock<std::mutex> lock(mu_);
+    for (;;) {
+      cv_.wait(lock, [&] { return stop_ || !queue_.empty(); });
+      if (stop_) return;
+      std::function<void()> task = std::move(queue_.front());
+      queue_.pop_front();
+      if (error_) continue;  // skipped after a failure (the run is ending with that error)
+      busy_ = true;
+      lock.unlock();
+      std::exception_ptr e;
+      try {
+        task();
+      } catch (...) {
+        e = std::current_exception();
+      }
+      lock.lock();
+      busy_ = false;
+      if (e) error_ = e;
+      done_cv_.notify_all();
+    }
+  }
+  std::mutex mu_;
+  std::condition_variable cv_, done_cv_;
+  std::deque<std::function<void()>> queue_;
+  bool stop_ = false, busy_ = false;
+  std::exception_ptr error_;
+  std::thread thread_;
+};
+
 // An optional output of the batch through the shared writer (runsafe/output_file.hpp): lines are
 // gathered in a buffer and written in large blocks; the target is replaced only at commit().
 class BatchOut {
@@ -38,41 +108,51 @@ class BatchOut {
     if (!file.empty()) out_ = std::make_unique<OutputFile>(file);
   }
   explicit operator bool() const { return out_ != nullptr; }
-  ~BatchOut() {
-    if (writing_.valid()) writing_.wait();  // an exception left the run: let the write finish
-  }
   void write(const std::string& s) {
-    wait();
+    writer_.wait();
     out_->write(s);
   }
   std::string& buffer() { return buf_; }
-  // A full buffer is written by another thread while the rows go on into a second one (the
+  // A full buffer is written by the writer thread while the rows go on into another one (the
   // writes, about 10 % of the batch thread's time for a 50 MB CSV, overlap the work); one write
-  // at a time, in order, so the bytes are those of writing in line.
+  // at a time, in order, so the bytes are those of writing in line. At most a few buffers wait
+  // (bounded memory); written buffers are reused (no fresh 1 MiB, and its page faults, each time).
   void flush_if_full() {
     if (buf_.size() < (1u << 20)) return;
-    wait();
-    std::swap(buf_, writing_buf_);
-    buf_.clear();
-    writing_ = std::async(std::launch::async, [this] { out_->write(writing_buf_); });
+    writer_.wait(kMaxQueued - 1);
+    auto full = std::make_shared<std::string>(std::move(buf_));
+    buf_ = take_spare();
+    writer_.submit([this, full] {
+      out_->write(*full);
+      full->clear();
+      std::lock_guard<std::mutex> lock(spare_mu_);
+      spare_.push_back(std::move(*full));
+    });
   }
   void flush_buffer() {
-    wait();
+    writer_.wait();
     if (out_ && !buf_.empty()) out_->write(buf_);
     buf_.clear();
   }
   void commit() {
-    wait();
+    writer_.wait();
     if (out_) out_->commit();
   }
 
  private:
-  void wait() {
-    if (writing_.valid()) writing_.get();  // rethrows a write error here
+  static constexpr std::size_t kMaxQueued = 3;
+  std::string take_spare() {
+    std::lock_guard<std::mutex> lock(spare_mu_);
+    if (spare_.empty()) return {};
+    std::string b = std::move(spare_.back());
+    spare_.pop_back();
+    return b;
   }
   std::unique_ptr<OutputFile> out_;
-  std::string buf_, writing_buf_;
-  std::future<void> writing_;
+  std::string buf_;
+  std::mutex spare_mu_;
+  std::vector<std::string> spare_;
+  SerialWorker writer_;  // last: stopped and joined before the buffers and the file go
 };
 
 // "A:B", "A:" (to the end) or ":B" of --rows: 0-based, B exclusive, rows valid or invalid in file order.
@@ -156,18 +236,19 @@ int run(const BatchArgs& a) {
     }
   };
   Rendered current, spare;
-  std::future<void> rendering;  // the previous block's lines, with `spare`
   BatchInput recycled;  // a rendered block's storage, for the reader to fill again
+  bool have_next = false;
+  // Declared after everything their tasks use, so they are stopped first on an exception.
+  SerialWorker reading, rendering;  // the next block's read; the previous block's lines (`spare`)
   auto finish_rendering = [&] {
-    if (rendering.valid()) rendering.get();  // rethrows a write error
+    rendering.wait();  // rethrows a write error
     if (spare.input) {
       recycled = std::move(*spare.input);
       spare.input.reset();
     }
   };
   while (pos < last && have) {
-    std::future<bool> ahead;
-    if (pipelined) ahead = std::async(std::launch::async, [&] { return reader.next(next_block, kBlockRows); });
+    if (pipelined) reading.submit([&] { have_next = reader.next(next_block, kBlockRows); });
     const std::size_t n = batch_row_count(block);
     if (pos + n <= first) {  // wholly before the requested rows
       pos += n;
@@ -224,7 +305,7 @@ int run(const BatchArgs& a) {
       if (pipelined) {
         finish_rendering();
         std::swap(current, spare);
-        rendering = std::async(std::launch::async, [&] { render(spare); });
+        rendering.submit([&] { render(spare); });
       } else {
         render(current);
         recycled = std::move(*current.input);
@@ -232,7 +313,12 @@ int run(const BatchArgs& a) {
       }
       block = std::move(recycled);  // (next_block is being filled; this one is filled after the swap)
     }
-    have = pipelined ? ahead.get() : reader.next(next_block, kBlockRows);
+    if (pipelined) {
+      reading.wait();  // rethrows the reader's error
+      have = have_next;
+    } else {
+      have = reader.next(next_block, kBlockRows);
+    }
     bytes_read = reader.bytes_read();
     std::swap(block, next_block);
   }

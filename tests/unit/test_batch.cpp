@@ -393,6 +393,14 @@ TEST_CASE("runsafe batch over many row blocks: CSV and JSONL the same for any th
   CHECK(part == part1);
   CHECK(part.find("\n8002,S8000,") != std::string::npos);
   CHECK(part.find("S16500,") == std::string::npos);
+  // A write error on the writer thread (here: a full device, 10 MB of lines) ends the run with
+  // its message, whatever the thread count.
+  for (const char* threads : {"--threads 1", "--threads 2"}) {
+    const auto r = test::run(fmt::format("RUNSAFE_ALLOW_SPECIAL_OUTPUT=1 {} batch '{}' {} -q --out-csv /dev/full {}",
+                                         test::cli(), (fx.root / "s.csv").string(), fx.cli_data(), threads));
+    CHECK(r.code == 3);
+    CHECK_THAT(r.out, Catch::Contains("cannot write '/dev/full'"));  // (stderr merged)
+  }
 }
 
 TEST_CASE("runsafe batch --threads and --rows: the same lines as one thread", "[batch][cli]") {
