@@ -426,7 +426,10 @@ class LibyamlEvents {
   [[noreturn]] void fail_parse() {
     const yaml_mark_t& m = parser_.problem ? parser_.problem_mark : parser_.mark;
     std::string what = parser_.problem ? parser_.problem : "parse error";
-    if (parser_.context) what = std::string(parser_.context) + ": " + what;
+    // libyaml's context names the construct and where it began, e.g. "(while parsing a flow
+    // mapping that starts at line 16)": the place to look when a bracket was not closed.
+    if (parser_.context)
+      what += yaml_cat(" ({} that starts at line {})", parser_.context, parser_.context_mark.line + 1);
     throw YamlStrictError(name_, m.line + 1, "not valid YAML: " + what);
   }
 
