@@ -73,7 +73,7 @@ TEST_CASE("SHA-256 gives FIPS 180-2's test vectors, for bytes and for files acro
   const std::string million(1'000'000, 'a');
   const std::string million_digest = "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0";
   CHECK(runsafe::sha256_hex(million) == million_digest);
-  // The file reader hashes in 64 KiB blocks: a million bytes span 16 of them and a partial one.
+  // The file reader hashes in 16 KiB blocks: a million bytes span 61 of them and a partial one.
   const fs::path f = fs::temp_directory_path() / ("runsafe-sha-" + std::to_string(::getpid()));
   {
     std::ofstream out(f, std::ios::binary);
