@@ -250,6 +250,18 @@ std::vector<std::string> streamed(const std::filesystem::path& file, std::size_t
   std::sort(all.begin(), all.end());
   return all;
 }
+// The CSV and JSON lines of a whole batch run on `threads` threads, in output order.
+std::string csv_and_json(const Fixture& fx, const BatchInput& in, unsigned threads, BatchSummary& s) {
+  Engine engine(fx.options());
+  BatchRunner runner(engine);
+  runner.threads(threads);
+  std::string out;
+  s = runner.run(in, [&](const BatchResult& r) {
+    append_batch_csv_line(out, r);
+    append_batch_json_line(out, r);
+  });
+  return out;
+}
 }  // namespace
 
 TEST_CASE("batch CSV streamed block by block: the same rows as the whole file", "[batch]") {
@@ -283,17 +295,7 @@ TEST_CASE("batch output is the same bytes for any thread count", "[batch]") {
                         i % 11 == 5 ? "G9" : "G3", i % 2 ? "" : "rtri-1999-si-sinusoid");
   text += "bad,zero,G3,L1,\n";
   const BatchInput in = parse_batch_csv(text, fx.root / "s.csv");
-  auto output = [&](unsigned threads, BatchSummary& s) {
-    Engine engine(fx.options());
-    BatchRunner runner(engine);
-    runner.threads(threads);
-    std::string out;
-    s = runner.run(in, [&](const BatchResult& r) {
-      append_batch_csv_line(out, r);
-      append_batch_json_line(out, r);
-    });
-    return out;
-  };
+  auto output = [&](unsigned threads, BatchSummary& s) { return csv_and_json(fx, in, threads, s); };
   BatchSummary one, many;
   const std::string ref = output(1, one);
   CHECK(one.assessed > 20);
@@ -314,17 +316,7 @@ TEST_CASE("batch with many new requests: the same bytes for any thread count", "
   std::string text = "id,T_eq,ground_class,level,edition\n";
   for (int i = 0; i < 600; ++i) text += fmt::format("S{},{},G3,L1,\n", i, 0.2 + 0.004 * ((i * 37) % 300));
   const BatchInput in = parse_batch_csv(text, fx.root / "m.csv");
-  auto output = [&](unsigned threads, BatchSummary& s) {
-    Engine engine(fx.options());
-    BatchRunner runner(engine);
-    runner.threads(threads);
-    std::string out;
-    s = runner.run(in, [&](const BatchResult& r) {
-      append_batch_csv_line(out, r);
-      append_batch_json_line(out, r);
-    });
-    return out;
-  };
+  auto output = [&](unsigned threads, BatchSummary& s) { return csv_and_json(fx, in, threads, s); };
   BatchSummary one, many;
   const std::string ref = output(1, one);
   CHECK(one.assessed == 300);

@@ -487,24 +487,6 @@ class ResponsePool {
   std::vector<std::thread> threads_;
 };
 
-// The verdict-reuse key of a row (every field a verdict depends on).
-void request_key(const BatchRow& row, std::string& key) {
-  key.clear();
-  key += row.edition;
-  key += '\x1f';
-  key += row.ground_class;
-  key += '\x1f';
-  key += row.level;
-  key += '\x1f';
-  char bits[24];  // the period's bits in decimal, without a temporary string
-  const auto end = std::to_chars(bits, bits + sizeof bits, std::bit_cast<std::uint64_t>(row.teq_s)).ptr;
-  key.append(bits, end);
-  key += '\x1f';
-  key += row.motion;
-  key += '\x1f';
-  key += row.motion_units;
-}
-
 // The first-level key of the reuse table (every field a verdict depends on but T_eq).
 void group_key(const BatchRow& row, std::string& key) {
   key.clear();
@@ -517,6 +499,16 @@ void group_key(const BatchRow& row, std::string& key) {
   key += row.motion;
   key += '\x1f';
   key += row.motion_units;
+}
+
+// The verdict-reuse key of a row (every field a verdict depends on): its group key and the
+// period's bits in decimal, written without a temporary string.
+void request_key(const BatchRow& row, std::string& key) {
+  group_key(row, key);
+  key += '\x1f';
+  char bits[24];
+  const auto end = std::to_chars(bits, bits + sizeof bits, std::bit_cast<std::uint64_t>(row.teq_s)).ptr;
+  key.append(bits, end);
 }
 
 }  // namespace
