@@ -64,8 +64,21 @@ int run(ServeArgs& a) {
   done = true;
   waiter.join();
   if (!ok) throw Error(fmt::format("serve: listening on {}:{} failed", a.bind, port));
-  fmt::print("runsafe serve: stopped\n");
-  return 0;
+  // The log says how it stopped, so that a supervisor (or a test) reads the bound kept from the
+  // server itself rather than timing it.
+  const auto r = server.stop_report();
+  if (!r.graceful)
+    fmt::print("runsafe serve: stopped at once (second signal): requests in progress were dropped\n");
+  else if (r.ended_at_grace == 0)
+    fmt::print("runsafe serve: stopped; every request in progress finished within the stop grace of {} s\n",
+               so.stop_grace_s);
+  else
+    fmt::print("runsafe serve: stopped at the stop grace deadline ({} s): {} request(s) still in progress "
+               "ended and answered 503{}\n",
+               so.stop_grace_s, r.ended_at_grace,
+               r.dropped ? fmt::format("; {} answer(s) not written within 2 s were dropped", r.dropped) : "");
+  std::fflush(stdout);
+  return r.dropped ? 4 : 0;  // answers lost: the bound was not kept
 }
 
 const Registrar reg_serve("serve", 80, [](CLI::App& app, int& exit_code) {

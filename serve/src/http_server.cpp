@@ -81,6 +81,9 @@ struct HttpServer::Impl {
   std::chrono::steady_clock::time_point grace_end, hard_end;
   std::function<void()> on_grace_expired;
   bool grace_expired = false;
+  // What the stop did (stop_report()): written by the event loop, read after run() returned.
+  std::atomic<bool> graceful{false}, halted{false};
+  std::atomic<std::size_t> ended_at_grace{0}, dropped_at_bound{0};
   // Declared last: destroyed first, with the handlers it holds (and the connections they hold).
   net::io_context ioc;
   tcp::acceptor acceptor{net::make_strand(ioc)};
@@ -325,6 +328,7 @@ bool HttpServer::run() {
 void HttpServer::stop() {
   auto& s = *impl_;
   s.stopped = true;
+  s.halted = true;
   s.ioc.stop();  // run() returns in every thread; the open connections are dropped with the loop
 }
 
@@ -333,6 +337,7 @@ void HttpServer::shutdown(double grace_s, std::function<void()> on_grace_expired
   if (s.draining.exchange(true)) return;
   s.stopped = true;
   // On the acceptor's strand: the acceptor and the timer are not safe to touch from other threads.
+  s.graceful = true;
   net::post(s.acceptor.get_executor(), [&s, grace_s, f = std::move(on_grace_expired)]() mutable {
     beast::error_code ignored;
     s.acceptor.close(ignored);  // no new connection from now on
@@ -350,15 +355,24 @@ void HttpServer::Impl::drain_step() {
   if (in_flight == 0) return ioc.stop();
   if (now >= grace_end && !grace_expired) {
     grace_expired = true;
+    ended_at_grace = in_flight.load();
     if (on_grace_expired) on_grace_expired();  // the handler answers what is left (503)
     if (in_flight == 0) return ioc.stop();
   }
-  if (now >= hard_end) return ioc.stop();  // answers that could not be written in time are dropped
+  if (now >= hard_end) {  // answers that could not be written in time are dropped
+    dropped_at_bound = in_flight.load();
+    return ioc.stop();
+  }
   drain_timer.expires_after(std::chrono::milliseconds(20));
   drain_timer.async_wait([this](beast::error_code) { drain_step(); });
 }
 
 std::size_t HttpServer::in_flight() const noexcept { return impl_->in_flight; }
+
+HttpServer::StopReport HttpServer::stop_report() const noexcept {
+  const auto& s = *impl_;
+  return {s.graceful && !s.halted, s.ended_at_grace, s.dropped_at_bound};
+}
 
 bool HttpServer::running() const noexcept { return impl_->is_running; }
 std::size_t HttpServer::connections() const noexcept { return impl_->connections; }

@@ -69,6 +69,13 @@ class HttpServer {
   void shutdown(double grace_s, std::function<void()> on_grace_expired);
   /// Seconds after the grace that the answers written by `on_grace_expired` may take.
   static constexpr double kAnswerBound_s = 2.0;
+  /// How the last stop went, for the log (read after run() returned).
+  struct StopReport {
+    bool graceful = false;          ///< shutdown() and not stop(): requests in progress were waited for
+    std::size_t ended_at_grace = 0;  ///< requests still in progress when the grace ran out (answered by on_grace_expired)
+    std::size_t dropped = 0;         ///< answers not written within kAnswerBound_s after the grace
+  };
+  StopReport stop_report() const noexcept;
   /// Requests handed to the handler whose answer is not yet written.
   std::size_t in_flight() const noexcept;
   bool running() const noexcept;

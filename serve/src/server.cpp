@@ -477,6 +477,10 @@ void Server::halt() {
   if (impl_) impl_->http->stop();
 }
 bool Server::running() const { return impl_->http->running(); }
+Server::StopReport Server::stop_report() const {
+  const auto r = impl_->http->stop_report();
+  return {r.graceful, r.ended_at_grace, r.dropped};
+}
 const ServerOptions& Server::options() const { return impl_->opt; }
 
 }  // namespace runsafe::serve

@@ -421,7 +421,8 @@ TEST_CASE("runsafe serve prints its URL, says it is bound to loopback, and stops
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     text = runsafe::test::read_file(out);
   }
-  CHECK(text.find("runsafe serve: stopped") != std::string::npos);
+  CHECK(text.find("runsafe serve: stopped; every request in progress finished within the stop grace of 5 s\n") !=
+        std::string::npos);
   std::filesystem::remove_all(dir);
 }
 

@@ -76,6 +76,13 @@ class Server {
   /// Stops at once: listen() returns, open connections are dropped without an answer (a second
   /// SIGTERM in `runsafe serve`).
   void halt();
+  /// How the last stop went, read after listen() returned (`runsafe serve` logs it).
+  struct StopReport {
+    bool graceful = false;           ///< stop(), not halt(): the requests in progress were waited for
+    std::size_t ended_at_grace = 0;  ///< still in progress at the stop grace deadline: ended, answered 503
+    std::size_t dropped = 0;         ///< answers not written within 2 s after the grace (connections dropped)
+  };
+  StopReport stop_report() const;
   /// True while listen() runs.
   bool running() const;
   /// The options in force (workers resolved).
