@@ -241,8 +241,21 @@ std::unique_ptr<MultibodyModel> make_multibody_model(const std::string& config_j
     if (!f) throw std::invalid_argument(fmt::format("multibody: unknown parameter '{}'", key));
     if (!v.is_number())
       throw std::invalid_argument(fmt::format("multibody: parameter '{}' must be a number", key));
+    // An override gets the same plausible range as a vehicle file's value (issue 23): a unit slip
+    // typed on the command line must not slip past the check the file would have had.
+    const double value = v.get<double>();
+    if (const ParameterRange* r = multibody_parameter_range(key);
+        r && !(value >= r->min && value <= r->max)) {
+      std::string unit;
+      for (const auto& [k, u] : multibody_parameter_names())
+        if (k == key) unit = u;
+      throw std::invalid_argument(fmt::format(
+          "multibody: override in the configuration JSON (--vehicle-config, not vehicle file "
+          "'{}'): parameter '{}' = {} is outside the plausible range [{}, {}] {} ({})",
+          vf.id, key, v.dump(), r->min, r->max, unit, r->why));
+    }
     const double old = *f;
-    *f = v.get<double>();
+    *f = value;
     bool recorded = false;
     for (auto& p : vf.provenance)
       if (p.name == key) {

@@ -207,7 +207,7 @@ TEST_CASE("vehicle files: bad input names the file, line and field") {
   expect("  gravity: {value: 9.80665, unit: m/s2, status: sourced, source: \"standard gravity\"}\n",
          "", "missing parameter 'gravity'");
   CHECK_THROWS_WITH(make_multibody_model(R"({"car_body_mass": -1})", vehicles_dir()),
-                    Catch::Contains("'car_body_mass' must be > 0"));
+                    Catch::Contains("parameter 'car_body_mass' = -1 is outside the plausible range"));
   CHECK_THROWS_WITH(make_multibody_model(R"({"nonsense": 1})", vehicles_dir()),
                     Catch::Contains("unknown parameter"));
 }

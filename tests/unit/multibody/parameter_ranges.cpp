@@ -2,6 +2,7 @@
 // shipped file stays inside; each bound refuses a value beyond it with file, line, field and range.
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "test_files.hpp"
 #include "test_support.hpp"
 
+using runsafe::make_multibody_model;
 using runsafe::multibody_parameter_names;
 using runsafe::multibody_parameter_range;
 using runsafe::parse_vehicle_file;
@@ -87,4 +89,40 @@ TEST_CASE("vehicle files: each bound refuses the value beyond it, naming file, l
     ++checked;
   }
   CHECK(checked >= 45);
+}
+
+TEST_CASE("vehicle-config overrides (--vehicle-config): each bound refuses the value beyond it, naming the source, field and range") {
+  const std::string dir = runsafe::test::source_path("vehicles").string();
+  int checked = 0;
+  for (const auto& [name, unit] : multibody_parameter_names()) {
+    const auto* r = multibody_parameter_range(name);
+    REQUIRE(r);
+    const double below = r->min == 0 ? -1e-3 : r->min * (1 - 1e-3);
+    const double above = r->max * (1 + 1e-3);
+    for (double bad : {below, above}) {
+      const std::string config = fmt::format(R"({{"{}": {}}})", name, number(bad));
+      INFO(config);
+      CHECK_THROWS_WITH(
+          make_multibody_model(config, dir),
+          Catch::Contains("override in the configuration JSON (--vehicle-config, not vehicle file") &&
+              Catch::Contains(fmt::format("parameter '{}' = {} is outside the plausible range [{}, {}] {}",
+                                          name, nlohmann::json::parse(number(bad)).dump(), r->min, r->max, unit)));
+    }
+    // At a bound the range lets it through; the model's own consistency checks may still refuse
+    // a combination (a spring top below its bottom), but never with the range message.
+    for (double ok : {r->min, r->max}) {
+      const std::string config = fmt::format(R"({{"{}": {}}})", name, number(ok));
+      INFO(config);
+      try {
+        make_multibody_model(config, dir);
+      } catch (const std::exception& e) {
+        CHECK_THAT(e.what(), !Catch::Contains("plausible range"));
+      }
+    }
+    ++checked;
+  }
+  CHECK(checked >= 49);
+  // A file's value inside its range and an override inside it: accepted, recorded as an assumption.
+  const auto m = make_multibody_model(R"({"car_body_mass": 40000})", dir);
+  REQUIRE(m);
 }
