@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <memory>
 
 #include "runsafe/error.hpp"
 #include "read_file.hpp"
@@ -24,6 +25,13 @@ bool is_within(const fs::path& inner, const fs::path& outer) {
   }
   return true;
 }
+// The path the kernel gives an open descriptor (/proc/self/fd/N); empty without /proc.
+std::string fd_path(int fd) {
+  char buf[4096];
+  const std::string self = "/proc/self/fd/" + std::to_string(fd);
+  const ssize_t n = ::readlink(self.c_str(), buf, sizeof buf - 1);
+  return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string();
+}
 }  // namespace
 
 fs::path resolve_confined(const fs::path& base_dir, const std::string& written, bool allow_outside,
@@ -33,22 +41,28 @@ fs::path resolve_confined(const fs::path& base_dir, const std::string& written, 
   const fs::path rel(written);
   const fs::path base = base_dir.empty() ? fs::path(".") : base_dir;
   const fs::path full = rel.is_absolute() ? rel : base / rel;
+  // Each root is opened first, once: what is checked and what is opened are then both beneath
+  // that very directory, whatever is renamed above or inside it meanwhile (issue 23).
+  std::vector<std::shared_ptr<const detail::RootDir>> dirs;
+  std::shared_ptr<const detail::RootDir> root;  // the one the file lies beneath
+  std::error_code cec;
+  const fs::path canonical = fs::weakly_canonical(fs::absolute(full), cec);
   if (!allow_outside) {
     if (rel.is_absolute())
       throw Error(fmt::format("'{}': an absolute path is not allowed here; give a path relative to '{}'",
                               shown, utf8_or_escaped(base.string())));
-    std::error_code ec;
-    const fs::path cf = fs::weakly_canonical(fs::absolute(full), ec);
-    bool inside = false;
     std::string where;
-    for (const fs::path& root : roots.empty() ? std::vector<fs::path>{base} : roots) {
-      const fs::path r = root.empty() ? fs::path(".") : root;
+    for (const fs::path& r0 : roots.empty() ? std::vector<fs::path>{base} : roots) {
+      const fs::path r = r0.empty() ? fs::path(".") : r0;
       where += fmt::format("{}'{}'", where.empty() ? "" : " or ", utf8_or_escaped(r.string()));
-      std::error_code rec;
-      const fs::path cr = fs::weakly_canonical(fs::absolute(r), rec);
-      if (!ec && !rec && is_within(cf, cr)) inside = true;
+      dirs.push_back(detail::open_root(r));
     }
-    if (!inside) {
+    for (const auto& d : dirs)
+      if (d && !cec && is_within(canonical, fs::path(d->real))) {
+        root = d;
+        break;
+      }
+    if (!root) {
       if (roots.empty())
         throw Error(fmt::format("'{}' leaves the directory {} (through '..' or a symbolic link); "
                                 "data files may only name files below their own directory",
@@ -62,44 +76,46 @@ fs::path resolve_confined(const fs::path& base_dir, const std::string& written, 
   if (::stat(full.c_str(), &st) != 0) throw MissingFileError(fmt::format("'{}': no such file", shown));
   if (!S_ISREG(st.st_mode))  // before any open: opening a device may act on it
     throw Error(fmt::format("'{}' is not a regular file (a directory, device or FIFO)", shown));
-  // Opened once, here, and checked on the descriptor (issue 23): the canonical path without
-  // following a link put there since the check above, a regular file, inside the confinement by
-  // the descriptor's own path; the reads that follow use this descriptor (read_file.hpp).
-  std::error_code cec;
-  const fs::path canonical = fs::weakly_canonical(fs::absolute(full), cec);
   if (cec) throw Error(fmt::format("'{}' cannot be resolved: {}", shown, cec.message()));
+  detail::run_confine_check_hook();
+  // Opened once, here, and checked on the descriptor (issue 23). Confined: beneath the root's
+  // descriptor by openat2(RESOLVE_BENEATH), the kernel refusing any component that leads out of
+  // it (a directory swapped for a link since the check, an absolute link). The path opened is the
+  // canonical one, relative to the root: the links inside that the check followed are already
+  // resolved, so a link that stays inside keeps working. Without openat2 (ENOSYS, or EPERM in a
+  // sandbox), or not confined: the canonical path with O_NOFOLLOW, then the descriptor's own path
+  // must lie inside the root's (docs/security.md: the residual of that fallback). With openat2 the
+  // kernel has already guaranteed it (and the root may have moved since: its old path is stale).
+  constexpr int flags = O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOFOLLOW;
+  const fs::path beneath = root ? canonical.lexically_relative(fs::path(root->real)) : fs::path();
   int fd = -1;
-  do fd = ::open(canonical.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOFOLLOW);
-  while (fd < 0 && errno == EINTR);
+  bool unsupported = true;
+  if (root) fd = detail::open_beneath(*root, beneath, flags, unsupported);
+  if (unsupported)
+    do fd = ::open(canonical.c_str(), flags);
+    while (fd < 0 && errno == EINTR);
   if (fd < 0)
     throw Error(errno == ELOOP ? fmt::format("'{}' changed while it was checked (a symbolic link was put in its place)", shown)
-                               : fmt::format("'{}' cannot be opened", shown));
+                : errno == EXDEV
+                    ? fmt::format("'{}' changed while it was checked (a directory of its path was replaced by a "
+                                  "symbolic link leading out of its directory)",
+                                  shown)
+                    : fmt::format("'{}' cannot be opened", shown));
   struct stat fst {};
   if (::fstat(fd, &fst) != 0 || !S_ISREG(fst.st_mode)) {
     ::close(fd);
     throw Error(fmt::format("'{}' is not a regular file (a directory, device or FIFO)", shown));
   }
-  if (!allow_outside) {
-    char buf[4096];
-    const std::string self = "/proc/self/fd/" + std::to_string(fd);
-    const ssize_t n = ::readlink(self.c_str(), buf, sizeof buf - 1);
-    if (n > 0) {  // no /proc: the check by name above stands
-      const fs::path opened(std::string(buf, static_cast<std::size_t>(n)));
-      bool inside = false;
-      for (const fs::path& root : roots.empty() ? std::vector<fs::path>{base} : roots) {
-        std::error_code rec;
-        const fs::path cr = fs::weakly_canonical(fs::absolute(root.empty() ? fs::path(".") : root), rec);
-        if (!rec && is_within(opened, cr)) inside = true;
-      }
-      if (!inside) {
-        ::close(fd);
-        throw Error(fmt::format("'{}' leaves its directory (the file opened lies elsewhere: a symbolic link "
-                                "was put in the path while it was checked)",
-                                shown));
-      }
+  if (root && unsupported) {  // the fallback: by the descriptors' own paths, the root's as it is now
+    const std::string opened = fd_path(fd), now = fd_path(root->fd);
+    if (!opened.empty() && !is_within(fs::path(opened), fs::path(now.empty() ? root->real : now))) {
+      ::close(fd);
+      throw Error(fmt::format("'{}' leaves its directory (the file opened lies elsewhere: a symbolic link "
+                              "was put in the path while it was checked)",
+                              shown));
     }
   }
-  detail::note_confined(full, canonical, fd);
+  detail::note_confined(full, canonical, fd, root, beneath);
   return full;
 }
 

@@ -1,9 +1,12 @@
 #include "read_file.hpp"
 
 #include <fcntl.h>
+#include <linux/openat2.h>
 #include <sys/stat.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <deque>
 #include <map>
@@ -19,6 +22,8 @@ struct Confined {
   std::string canonical;
   unsigned long long dev = 0, ino = 0;
   int fd = -1;  // -1 once closed to keep the count bounded
+  std::shared_ptr<const RootDir> root;  // reopened beneath it (null: by canonical name)
+  std::string rel;
 };
 struct ConfinedRegistry {
   std::mutex mutex;
@@ -38,6 +43,12 @@ int open_nointr(const char* name, int flags) {
   while (fd < 0 && errno == EINTR);
   return fd;
 }
+std::atomic<bool> beneath_disabled{false};
+std::mutex hook_mutex;
+std::function<void()>& check_hook() {
+  static auto* h = new std::function<void()>;  // never destroyed: tests set it from any thread
+  return *h;
+}
 bool same_file(int fd, const Confined& c) {
   struct stat st {};
   return ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && static_cast<unsigned long long>(st.st_dev) == c.dev &&
@@ -45,7 +56,64 @@ bool same_file(int fd, const Confined& c) {
 }
 }  // namespace
 
-void note_confined(const std::filesystem::path& path, const std::filesystem::path& canonical, int fd) {
+RootDir::~RootDir() {
+  if (fd >= 0) ::close(fd);
+}
+
+std::shared_ptr<const RootDir> open_root(const std::filesystem::path& dir) {
+  auto r = std::make_shared<RootDir>();
+  r->fd = open_nointr(dir.empty() ? "." : dir.c_str(), O_PATH | O_DIRECTORY | O_CLOEXEC);
+  if (r->fd < 0) return nullptr;
+  char buf[4096];
+  const std::string self = "/proc/self/fd/" + std::to_string(r->fd);
+  const ssize_t n = ::readlink(self.c_str(), buf, sizeof buf - 1);
+  if (n > 0) {
+    r->real.assign(buf, static_cast<std::size_t>(n));
+  } else {  // no /proc: the directory's canonical name now (the fd still bounds the open)
+    std::error_code ec;
+    r->real = std::filesystem::weakly_canonical(std::filesystem::absolute(dir), ec).string();
+    if (ec) return nullptr;
+  }
+  return r;
+}
+
+int open_beneath(const RootDir& root, const std::filesystem::path& rel, int flags, bool& unsupported) {
+  unsupported = false;
+  if (beneath_disabled) {
+    unsupported = true;
+    errno = ENOSYS;
+    return -1;
+  }
+  // Raw syscall: glibc 2.36 (Debian 12) has no wrapper.
+  open_how how{};
+  how.flags = static_cast<unsigned long long>(flags);
+  how.resolve = RESOLVE_BENEATH | RESOLVE_NO_MAGICLINKS;
+  const char* name = rel.empty() ? "." : rel.c_str();
+  long fd = -1;
+  do fd = ::syscall(SYS_openat2, root.fd, name, &how, sizeof how);
+  while (fd < 0 && (errno == EINTR || errno == EAGAIN));  // EAGAIN: a rename raced the lookup
+  if (fd < 0 && (errno == ENOSYS || errno == EPERM)) unsupported = true;
+  return static_cast<int>(fd);
+}
+
+void set_open_beneath_disabled(bool disabled) { beneath_disabled = disabled; }
+
+void set_confine_check_hook(std::function<void()> hook) {
+  std::lock_guard lock(hook_mutex);
+  check_hook() = std::move(hook);
+}
+
+void run_confine_check_hook() {
+  std::function<void()> h;
+  {
+    std::lock_guard lock(hook_mutex);
+    h = check_hook();
+  }
+  if (h) h();
+}
+
+void note_confined(const std::filesystem::path& path, const std::filesystem::path& canonical, int fd,
+                   std::shared_ptr<const RootDir> root, const std::filesystem::path& rel) {
   struct stat st {};
   if (::fstat(fd, &st) != 0) {
     ::close(fd);
@@ -63,7 +131,7 @@ void note_confined(const std::filesystem::path& path, const std::filesystem::pat
     r.open_order.clear();
   }
   r.files[key] = Confined{canonical.string(), static_cast<unsigned long long>(st.st_dev),
-                          static_cast<unsigned long long>(st.st_ino), fd};
+                          static_cast<unsigned long long>(st.st_ino), fd, std::move(root), rel.string()};
   r.open_order.push_back(key);
   while (r.open_order.size() > kConfinedDescriptorsKept) {
     const auto it = r.files.find(r.open_order.front());
@@ -94,11 +162,16 @@ int open_checked(const std::filesystem::path& file, ReadStatus& why) {
       if (fd >= 0) ::close(fd);
     }
   }
-  // Its descriptor was closed (or /proc is not there): the canonical path checked, not
-  // following a link put there since, and it must still be the same file.
-  const int fd = open_nointr(c.canonical.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOFOLLOW);
+  // Its descriptor was closed (or /proc is not there): opened again beneath its root's
+  // descriptor (nothing outside the root can be reached, whatever was renamed since), else the
+  // canonical path checked, not following a link put there since; it must be the same file.
+  constexpr int flags = O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOFOLLOW;
+  int fd = -1;
+  bool unsupported = true;
+  if (c.root) fd = open_beneath(*c.root, c.rel, flags, unsupported);
+  if (unsupported) fd = open_nointr(c.canonical.c_str(), flags);
   if (fd < 0) {
-    why = errno == ELOOP ? ReadStatus::changed : ReadStatus::open_failed;
+    why = errno == ELOOP || errno == EXDEV ? ReadStatus::changed : ReadStatus::open_failed;
     return -1;
   }
   if (!same_file(fd, c)) {

@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <string>
 
 namespace runsafe::detail {
@@ -35,15 +37,45 @@ const char* read_status_text(ReadStatus s) noexcept;
 /// open(2) for reading (EINTR retried, close-on-exec, non-blocking): the descriptor, or -1.
 int open_for_reading(const std::filesystem::path& file);
 
+/// A confinement root (resolve_confined), opened once per resolution before anything is checked
+/// (O_PATH | O_DIRECTORY): the file is then opened beneath this descriptor, so a directory above
+/// or inside the root swapped for a link pointing out cannot move the open elsewhere.
+struct RootDir {
+  int fd = -1;
+  std::string real;  ///< the directory's path as the kernel names the descriptor (/proc/self/fd)
+  RootDir() = default;
+  RootDir(const RootDir&) = delete;
+  RootDir& operator=(const RootDir&) = delete;
+  ~RootDir();
+};
+/// Opens `dir` as a confinement root; null when it cannot be opened (a missing directory).
+std::shared_ptr<const RootDir> open_root(const std::filesystem::path& dir);
+/// openat2(2) with RESOLVE_BENEATH | RESOLVE_NO_MAGICLINKS from `root` (the kernel resolves `rel`
+/// beneath it atomically; a component leaving it, an absolute link included, is EXDEV). -1 with
+/// errno on failure; `unsupported` is set when the kernel has no openat2 (ENOSYS, Linux < 5.6) or
+/// a sandbox refuses it (EPERM): the caller then falls back to opening by name.
+int open_beneath(const RootDir& root, const std::filesystem::path& rel, int flags, bool& unsupported);
+/// Tests only: `true` makes open_beneath report `unsupported` (the fallback path).
+void set_open_beneath_disabled(bool disabled);
+/// Tests only: `hook` runs inside resolve_confined between the check by name and the open (the
+/// window a hostile data directory would use to swap a name); empty = none.
+void set_confine_check_hook(std::function<void()> hook);
+/// Runs the hook of set_confine_check_hook, if any.
+void run_confine_check_hook();
+
 /// Confined reads (resolve_confined, issue 23): the file a data file names is opened once, when it
-/// is checked (its canonical path, O_NOFOLLOW), and checked on that descriptor; the descriptor is
-/// kept here for the reads that follow, so that a name swapped afterwards (a symbolic link to a
-/// file outside, another file renamed over it) cannot change what is read. At most this many
-/// descriptors are kept (the oldest is closed first); a read of a file whose descriptor was
-/// closed opens the canonical path again with O_NOFOLLOW and must find the same device + inode.
+/// is checked (beneath its root's descriptor with openat2, else its canonical path with
+/// O_NOFOLLOW), and checked on that descriptor; the descriptor is kept here for the reads that
+/// follow, so that a name swapped afterwards (a symbolic link to a file outside, another file
+/// renamed over it) cannot change what is read. At most this many descriptors are kept (the
+/// oldest is closed first); a read of a file whose descriptor was closed opens it again the same
+/// way (beneath the root's descriptor, kept) and must find the same device + inode.
 inline constexpr std::size_t kConfinedDescriptorsKept = 64;
-/// Takes `fd` (open on a regular file, checked by the caller) as the confined file `path`.
-void note_confined(const std::filesystem::path& path, const std::filesystem::path& canonical, int fd);
+/// Takes `fd` (open on a regular file, checked by the caller) as the confined file `path`;
+/// `root` and `rel` (the path beneath it) reopen it when its descriptor has been closed (null
+/// root: the canonical path with O_NOFOLLOW).
+void note_confined(const std::filesystem::path& path, const std::filesystem::path& canonical, int fd,
+                   std::shared_ptr<const RootDir> root = nullptr, const std::filesystem::path& rel = {});
 /// A new descriptor for reading `file`: the confined file checked under that name when there is
 /// one (ReadStatus::changed in `why` when it is no longer there), else open_for_reading(file).
 int open_checked(const std::filesystem::path& file, ReadStatus& why);

@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "../../kernel/src/read_file.hpp"
@@ -95,4 +96,101 @@ TEST_CASE("confined reads: a batch row's record swapped for a link after the che
   runsafe::RecordOptions o;
   o.unit = runsafe::AccelUnit::gal;
   CHECK(runsafe::read_record(p, o).size() == 400);
+}
+
+namespace {
+// Runs `swap` between resolve_confined's check by name and its open (the window a hostile data
+// directory would use), with openat2 (`beneath`) or the fallback that opens by name.
+struct SwapBetweenCheckAndOpen {
+  SwapBetweenCheckAndOpen(std::function<void()> swap, bool beneath) {
+    runsafe::detail::set_open_beneath_disabled(!beneath);
+    runsafe::detail::set_confine_check_hook(std::move(swap));
+  }
+  ~SwapBetweenCheckAndOpen() {
+    runsafe::detail::set_confine_check_hook({});
+    runsafe::detail::set_open_beneath_disabled(false);
+  }
+};
+}  // namespace
+
+TEST_CASE("confined reads: a directory inside the root swapped for a link out between check and open is refused") {
+  for (const bool beneath : {true, false}) {
+    INFO((beneath ? "openat2 RESOLVE_BENEATH" : "fallback (no openat2)"));
+    const Tree t;
+    fs::create_directories(t.root / "sub");
+    runsafe::test::write_file(t.root / "sub" / "b.txt", "checked");
+    runsafe::test::write_file(t.secret.parent_path() / "b.txt", "SECRET");
+    const SwapBetweenCheckAndOpen swap(
+        [&] {
+          fs::rename(t.root / "sub", t.root / "sub-old");
+          fs::create_directory_symlink(t.secret.parent_path(), t.root / "sub");
+        },
+        beneath);
+    CHECK_THROWS_WITH(runsafe::resolve_confined(t.root, "sub/b.txt"), Catch::Contains("changed while it was checked") ||
+                                                                          Catch::Contains("leaves its directory"));
+  }
+}
+
+TEST_CASE("confined reads: a directory above the root swapped for a link out between check and open") {
+  // With openat2 the open is beneath the root's descriptor, opened before the check: the file
+  // checked is what is read (the root merely moved). The fallback opens by name and would reach
+  // the file outside: the descriptor's path, compared with the root descriptor's, refuses it.
+  for (const bool beneath : {true, false}) {
+    INFO((beneath ? "openat2 RESOLVE_BENEATH" : "fallback (no openat2)"));
+    const Tree t;
+    const fs::path top = t.dir / "top", root = top / "root", evil = t.dir / "evil";
+    fs::create_directories(root);
+    fs::create_directories(evil / "root");
+    runsafe::test::write_file(root / "a.txt", "checked");
+    runsafe::test::write_file(evil / "root" / "a.txt", "SECRET");
+    const SwapBetweenCheckAndOpen swap(
+        [&] {
+          fs::rename(top, t.dir / "top-moved");
+          fs::create_directory_symlink(evil, top);
+        },
+        beneath);
+    if (beneath) {
+      const fs::path p = runsafe::resolve_confined(root, "a.txt");
+      std::string out;
+      REQUIRE(runsafe::detail::read_file(p, out) == ReadStatus::ok);
+      CHECK(out == "checked");
+    } else {
+      CHECK_THROWS_WITH(runsafe::resolve_confined(root, "a.txt"), Catch::Contains("leaves its directory"));
+    }
+  }
+}
+
+TEST_CASE("confined reads: links that stay inside keep working, absolute or relative") {
+  const Tree t;
+  fs::create_directories(t.root / "real");
+  runsafe::test::write_file(t.root / "real" / "c.txt", "inside");
+  fs::create_directory_symlink(t.root / "real", t.root / "abs");  // absolute target, inside
+  fs::create_directory_symlink("real", t.root / "rel");
+  fs::create_symlink("real/c.txt", t.root / "file-link.txt");
+  for (const char* name : {"abs/c.txt", "rel/c.txt", "file-link.txt", "real/../real/c.txt"}) {
+    INFO(name);
+    const fs::path p = runsafe::resolve_confined(t.root, name);
+    std::string out;
+    REQUIRE(runsafe::detail::read_file(p, out) == ReadStatus::ok);
+    CHECK(out == "inside");
+  }
+}
+
+TEST_CASE("confined reads: past the descriptors kept, the reopen is beneath the root even if a directory moved") {
+  const Tree t;
+  fs::create_directories(t.root / "sub");
+  runsafe::test::write_file(t.root / "sub" / "first", "checked");
+  const fs::path first = runsafe::resolve_confined(t.root, "sub/first");
+  for (std::size_t i = 0; i < runsafe::detail::kConfinedDescriptorsKept + 1; ++i) {
+    runsafe::test::write_file(t.root / ("r" + std::to_string(i)), "x");
+    (void)runsafe::resolve_confined(t.root, "r" + std::to_string(i));
+  }
+  // `first`'s descriptor is closed: its directory is swapped for a link out; the reopen (beneath
+  // the root kept with it) refuses the link, and device + inode would refuse the other file.
+  fs::rename(t.root / "sub", t.root / "sub-old");
+  fs::create_directory_symlink(t.secret.parent_path(), t.root / "sub");
+  runsafe::test::write_file(t.secret.parent_path() / "first", "SECRET");
+  std::string out;
+  CHECK(runsafe::detail::read_file(first, out) == ReadStatus::changed);
+  CHECK(out.empty());
 }
