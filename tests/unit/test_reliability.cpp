@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -107,6 +108,12 @@ std::vector<RealRecord> real_records() {
       "jmacsv_tottori2000_yonago/AA06EA01.csv",
       "kobe1995_nishiakashi_090_peer/NIS090.AT2"};
   for (const char* r : shipped_self_describing) add(test::record(r));
+  // The other components of the JMA csv files (the vertical of Uki has the shortest Tm, 0.191 s).
+  for (const char* r : {"jmacsv_kumamoto2016_uki/Q4149CF2.csv", "jmacsv_tottori2000_yonago/AA06EA01.csv"})
+    for (const char* c : {"EW", "UD"}) {
+      add(test::record(r));
+      v.back().options.component = c;
+    }
   add(test::record("elcentro1940_ns_jp/ELCNNS.OUT"), AccelUnit::gal);
   add(test::record("eqsig_test_motion/test_motion_dt0p01.txt"), AccelUnit::mps2);
   for (const char* r : {"kobe1995_jma_kobe_ns/kob.ns", "kobe1995_jr_nishiakashi_ns/nisiakas.NS",
@@ -157,6 +164,56 @@ TEST_CASE("time scale: every real record passes, each 10x slip in the dt range i
     }
   }
   CHECK(slips >= 14);
+}
+
+TEST_CASE("time scale: the 2x, 5x and 10x slips caught, as in docs/security.md's table") {
+  // scripts/dt-slip-study.py measured these counts on the same records (34 with the shared ones):
+  // Tm < 0.15 s refused, Tm < 0.18 s or Tm x D5-95 < 1.5 s^2 warned.
+  const auto records = real_records();
+  std::map<int, std::pair<int, int>> caught;  // slip -> (caught, tested)
+  std::size_t product_min_record = 0;
+  double product_min = 1e300;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const auto& r = records[i];
+    INFO(r.path.string() << " " << r.options.component);
+    const Motion m = read_record(r.path, r.options);
+    const RecordTimeScale ts = record_time_scale(m);
+    if (ts.mean_period_s * ts.significant_duration_s < product_min) {
+      product_min = ts.mean_period_s * ts.significant_duration_s;
+      product_min_record = i;
+    }
+    CHECK(record_time_scale_warnings(m, "real").empty());
+    for (const int k : {2, 5, 10}) {
+      const Motion slip = with_dt(m, m.dt() / k);
+      if (slip.dt() < kMinRecordDt) continue;
+      ++caught[k].second;
+      try {
+        if (!record_time_scale_warnings(slip, "slip").empty()) ++caught[k].first;
+      } catch (const runsafe::InputError&) {
+        ++caught[k].first;
+      }
+    }
+  }
+  INFO("smallest Tm x D5-95: " << product_min << " s^2, " << records[product_min_record].path.string());
+  CHECK(product_min > kMinTimeScaleProductWarnS2);
+  if (test::have_shared()) {
+    REQUIRE(records.size() == 34);
+    CHECK(product_min == Approx(1.87).margin(0.005));
+    CHECK(caught[2] == std::pair{16, 34});
+    CHECK(caught[5] == std::pair{33, 33});
+    CHECK(caught[10] == std::pair{28, 28});
+  }
+}
+
+TEST_CASE("time scale: a short, brief record at a slipped dt warns by Tm x D5-95") {
+  // JMA Yonago NS: Tm 0.363 s, D5-95 15.2 s at its true 0.01 s; read at 0.005 s Tm 0.18 s is no
+  // longer below the Tm band, but Tm x D5-95 = 1.38 s^2 is.
+  const Motion m = read_record(test::record("jmacsv_tottori2000_yonago/AA06EA01.csv"));
+  const RecordTimeScale ts = record_time_scale(m);
+  CHECK(ts.significant_duration_s == Approx(15.2).margin(0.05));
+  const auto w = record_time_scale_warnings(with_dt(m, m.dt() / 2.0), "AA06EA01.csv");
+  REQUIRE(w.size() == 1);
+  CHECK_THAT(w[0], Catch::Contains("times significant duration D5-95") && Catch::Contains("check the time step"));
 }
 
 TEST_CASE("time scale: a 2x slip of a short-period record warns, strict makes it an error") {

@@ -35,18 +35,42 @@ void check_record_dt(double dt, const std::string& source);
 /// still in range) give 0.022–0.114 s. Below kMinMeanPeriodErrorS the record is refused (a
 /// slip on the unsafe side: the response falls tenfold); below kMinMeanPeriodWarnS, or above
 /// kMaxMeanPeriodWarnS (a slip the other way, which raises the response), it gets a warning.
+/// kMinMeanPeriodWarnS is 0.18 s: the vertical component of JMA Uki (Kumamoto 2016) has Tm
+/// 0.191 s at its true dt, the shortest of the 34 components measured by scripts/dt-slip-study.py.
 inline constexpr double kMinMeanPeriodErrorS = 0.15;
-inline constexpr double kMinMeanPeriodWarnS = 0.2;
+inline constexpr double kMinMeanPeriodWarnS = 0.18;
 inline constexpr double kMaxMeanPeriodWarnS = 4.0;
+/// A 2x-5x slip is caught more often by the product of Tm and the significant duration D5-95
+/// (5 %-95 % of the Arias intensity): both are times, so a k-fold slip divides the product by
+/// k^2. On the 34 real components of scripts/dt-slip-study.py it lies in 1.87-54.6 s^2
+/// (Kumamoto Uki UD ... Anchorage BMR); below kMinTimeScaleProductWarnS2 a record gets a warning
+/// (none of them does; with the Tm rules, 16 of their 34 2x slips and every 5x and 10x slip
+/// are caught; docs/security.md has the table).
+inline constexpr double kMinTimeScaleProductWarnS2 = 1.5;
 
 /// The mean period Tm [s] of a motion as defined above; 0 when the motion has no energy above
 /// 0.1 Hz (a zero record: the response check refuses it).
 double record_mean_period(const Motion& motion);
 
+/// The significant duration D5-95 [s] of a motion: the time between 5 % and 95 % of its Arias
+/// intensity (0 for a zero record).
+double record_significant_duration(const Motion& motion);
+
+/// A motion's time scales at its stated time step (what record_time_scale_warnings judges).
+struct RecordTimeScale {
+  double mean_period_s = 0.0;           ///< record_mean_period
+  double significant_duration_s = 0.0;  ///< record_significant_duration
+};
+RecordTimeScale record_time_scale(const Motion& motion);
+
 /// Checks the time scale of a user motion (`label` names it): throws InputError(label, 0, …)
-/// when Tm < kMinMeanPeriodErrorS; returns the warnings for the warning bands (empty if none).
+/// when Tm < kMinMeanPeriodErrorS; returns the warnings for the warning bands (empty if none):
+/// Tm below kMinMeanPeriodWarnS or above kMaxMeanPeriodWarnS, else Tm x D5-95 below
+/// kMinTimeScaleProductWarnS2.
 std::vector<std::string> record_time_scale_warnings(const Motion& motion, const std::string& label);
-/// The same for a mean period `tm` [s] already computed (record_mean_period) at time step `dt`.
+/// The same for time scales already computed (record_time_scale) at time step `dt`.
+std::vector<std::string> record_time_scale_warnings(const RecordTimeScale& ts, double dt, const std::string& label);
+/// The same for a mean period `tm` [s] alone (no duration: the product rule is not applied).
 std::vector<std::string> record_time_scale_warnings(double tm, double dt, const std::string& label);
 
 /// Warnings (empty if none) for a record of `duration_s` seconds assessed at T_eq = `teq_s` under

@@ -124,7 +124,7 @@ struct Engine::Cache {
   std::map<std::string, std::vector<double>> responses;   // class|level|definition|teq
   // A user motion's mean period (plausibility.hpp) by its samples SHA-256: one FFT per record, not
   // one per assessment (a batch of many T_eq on one record). Bounded: cleared at 256 entries.
-  std::map<std::string, double> mean_periods;
+  std::map<std::string, RecordTimeScale> mean_periods;  // a user motion's time scales, by samples hash
   ResponseEvaluatorCache evaluators;                      // definition|dt
   // The persistent cache of design-motion responses (runsafe/response_cache.hpp), per
   // class|level|definition; written when the cache is dropped (clear_cache, the engine's end)
@@ -668,7 +668,7 @@ void Engine::load_motions(Assessment& a) {
       auto tm = tms.find(us[i].samples_sha256);
       if (tm == tms.end()) {
         if (tms.size() >= 256) tms.clear();
-        tm = tms.emplace(us[i].samples_sha256, record_mean_period(*ms[i])).first;
+        tm = tms.emplace(us[i].samples_sha256, record_time_scale(*ms[i])).first;
       }
       for (auto& w : engine_detail::check_user_motion(*ms[i], label, tr.teq_s, a.definition().band_end_s(), tm->second))
         a.motion_warnings.push_back(set ? join({label, ": ", w}) : w);

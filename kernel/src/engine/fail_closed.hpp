@@ -50,9 +50,9 @@ inline void check_responses(const std::vector<double>& values, const std::vector
 /// warnings when its mean period is in a warning band, or when it is short compared with the
 /// index's period band (`band_end_s`, 0 if none) or with T_eq.
 inline std::vector<std::string> check_user_motion(const Motion& m, const std::string& label, double teq_s,
-                                                  double band_end_s, double mean_period_s) {
+                                                  double band_end_s, const RecordTimeScale& time_scale) {
   check_record_dt(m.dt(), label);
-  std::vector<std::string> w = record_time_scale_warnings(mean_period_s, m.dt(), label);
+  std::vector<std::string> w = record_time_scale_warnings(time_scale, m.dt(), label);
   for (auto& x : record_duration_warnings(m.duration(), teq_s, band_end_s)) w.push_back(std::move(x));
   return w;
 }

@@ -48,15 +48,20 @@ constexpr Entry kCatalogue[] = {
      "{who} の最大加速度 {pga} gal は設計照査として妥当な範囲（{lo}〜{hi} gal）の外：単位を確認すること（読み取り単位 "
      "{unit}、{origin}）"},
     {"warning.mean_period_short",
-     "mean period Tm = {tm} s at dt = {dt} s is shorter than real earthquake records' (0.2-2.3 s): check the time "
+     "mean period Tm = {tm} s at dt = {dt} s is shorter than real earthquake records' (0.19-2.3 s): check the time "
      "step (a slip to a smaller dt lowers the response)",
-     "時間刻み dt = {dt} s での平均周期 Tm = {tm} s は実際の地震記録（0.2〜2.3 s）より短い：時間刻みを確認すること"
+     "時間刻み dt = {dt} s での平均周期 Tm = {tm} s は実際の地震記録（0.19〜2.3 s）より短い：時間刻みを確認すること"
      "（小さすぎる dt は応答を小さくする）"},
     {"warning.mean_period_long",
-     "mean period Tm = {tm} s at dt = {dt} s is longer than real earthquake records' (0.2-2.3 s): check the time "
+     "mean period Tm = {tm} s at dt = {dt} s is longer than real earthquake records' (0.19-2.3 s): check the time "
      "step (a slip to a larger dt)",
-     "時間刻み dt = {dt} s での平均周期 Tm = {tm} s は実際の地震記録（0.2〜2.3 s）より長い：時間刻みを確認すること"
+     "時間刻み dt = {dt} s での平均周期 Tm = {tm} s は実際の地震記録（0.19〜2.3 s）より長い：時間刻みを確認すること"
      "（dt が大きすぎる可能性）"},
+    {"warning.time_scale_product",
+     "mean period Tm = {tm} s times significant duration D5-95 = {d} s at dt = {dt} s is {p} s^2, less than any real "
+     "earthquake record's (1.87-54.6 s^2): check the time step (a 2x slip to a smaller dt lowers the response)",
+     "時間刻み dt = {dt} s での平均周期 Tm = {tm} s と有効継続時間 D5-95 = {d} s の積 {p} s^2 は実際の地震記録"
+     "（1.87〜54.6 s^2）より小さい：時間刻みを確認すること（2 倍小さい dt は応答を小さくする）"},
     {"warning.duration_band",
      "the record lasts {duration} s, less than the index's period band (up to {band} s): the long-period part of "
      "the index is underestimated",

@@ -55,6 +55,8 @@ TEST_CASE("message catalogue: every English template is the engine's own text, w
                 "warning.mean_period_short", seen);
   check_message(record_time_scale_warnings(kMaxMeanPeriodWarnS + 1.0, 0.02, "r").at(0), "warning.mean_period_long",
                 seen);
+  check_message(record_time_scale_warnings(RecordTimeScale{0.3, 2.0}, 0.01, "r").at(0), "warning.time_scale_product",
+                seen);
   const auto dur = record_duration_warnings(1.5, 1.0, 2.5);
   REQUIRE(dur.size() == 2);
   check_message(dur[0], "warning.duration_band", seen);
