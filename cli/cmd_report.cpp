@@ -35,8 +35,33 @@ struct ReportArgs {
   bool no_figure = false, no_verify = false, quiet = false;
 };
 
+// Two outputs of one run naming the same file: refused before anything is written (else the
+// second replaces the first after it was committed, and the run fails half-written).
+std::string same_file_key(const std::string& f) {
+  std::error_code ec;
+  const auto p = std::filesystem::weakly_canonical(std::filesystem::absolute(f), ec);
+  return (ec ? std::filesystem::absolute(f).lexically_normal() : p).string();
+}
+
+void require_distinct_outputs(const ReportArgs& a) {
+  std::vector<std::pair<std::string, std::string>> outs;  // (option, file)
+  if (!a.html.empty() && a.html != "-") outs.emplace_back("--html", a.html);
+  if (!a.md.empty() && a.md != "-") {
+    outs.emplace_back("--md", a.md);
+    if (!a.no_figure)
+      outs.emplace_back("the Markdown's figure (--md FILE with .nomogram.svg)",
+                        std::filesystem::path(a.md).replace_extension(".nomogram.svg").string());
+  }
+  for (std::size_t i = 0; i < outs.size(); ++i)
+    for (std::size_t j = i + 1; j < outs.size(); ++j)
+      if (same_file_key(outs[i].second) == same_file_key(outs[j].second))
+        throw Error(fmt::format("report: {} and {} name the same file '{}'; nothing was written",
+                                outs[i].first, outs[j].first, outs[j].second));
+}
+
 int run(const ReportArgs& a) {
   if (a.html.empty() && a.md.empty()) throw Error("report: give --html FILE and/or --md FILE");
+  require_distinct_outputs(a);
   const Trace t = read_trace_file(a.trace);
   Engine engine(a.engine.options());
   ReportContext ctx;

@@ -3,6 +3,9 @@
 // moment of peak wheel lift (SVG).
 #include <fmt/format.h>
 
+#include <cmath>
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -32,7 +35,7 @@ struct SimulateArgs {
   std::string vehicle_config = "{}";
   std::string ground, level = "L1", motion, teq;
   std::string motion_format = "auto", motion_units, column, time_column, decimal;
-  double motion_dt = 0.0;
+  double motion_dt = std::numeric_limits<double>::quiet_NaN();  // NaN: not given (0 and -1 reach the range check)
   std::size_t index = 0;
   double scale = 1.0;
   std::string out;
@@ -225,7 +228,7 @@ int run(const SimulateArgs& a) {
       RecordOptions o;
       o.format = a.motion_format;
       if (!a.motion_units.empty()) o.unit = parse_accel_unit(a.motion_units);
-      if (a.motion_dt > 0.0) o.dt = a.motion_dt;
+      if (!std::isnan(a.motion_dt)) o.dt = a.motion_dt;
       apply_plain_options(o, a.column, a.time_column, a.decimal);
       return read_record(a.motion, o);
     }

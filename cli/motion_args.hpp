@@ -101,7 +101,7 @@ struct MotionArgs {
       RecordOptions o;
       o.format = formats.empty() ? std::string("auto") : pick(formats);
       if (!units.empty()) o.unit = parse_accel_unit(pick(units));
-      if (!dts.empty() && pick(dts) > 0.0) o.dt = pick(dts);
+      if (!dts.empty()) o.dt = pick(dts);  // 0 or -1 reach the reader's range check (named), not "not given"
       apply_plain_options(o, columns.empty() ? std::string() : pick(columns),
                           time_columns.empty() ? std::string() : pick(time_columns),
                           decimals.empty() ? std::string() : pick(decimals));

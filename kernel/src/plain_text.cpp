@@ -246,6 +246,13 @@ Motion parse_plain_text(std::string_view text, const std::string& name, const Pl
   if (options.decimal != '.' && options.decimal != ',')
     throw Error(fmt::format("{}: decimal mark must be '.' or ',', got '{}'", name, options.decimal));
   const bool dc = options.decimal == ',';
+  // Lines ending with a bare CR (classic Mac OS) make the whole file one line to this reader:
+  // say so, rather than count its columns or report that it holds no samples.
+  if (const auto cr = text.find('\r');
+      cr != std::string_view::npos && cr + 1 < text.size() && text.find('\n') == std::string_view::npos)
+    throw InputError(name, 1,
+                     "the lines end with a bare carriage return (CR, no line feed): the file reads as one "
+                     "line; convert it to LF or CRLF line ends");
   // One vector per column, sized once for the most samples the text can hold (one per line):
   // the samples are written once and moved into the motion.
   const std::size_t max_lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;

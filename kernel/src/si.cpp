@@ -15,8 +15,9 @@ void SiDefinition::validate() const {
   if (spectrum != SpectrumKind::PSV && spectrum != SpectrumKind::SV)
     throw Error(fmt::format("SI definition '{}': the spectrum must be PSV or SV, got {}", name,
                             spectrum_kind_name(spectrum)));
-  if (!std::isfinite(damping) || damping < 0.0)
-    throw Error(fmt::format("SI definition '{}': damping must be >= 0, got {}", name, damping));
+  if (!(damping >= 0.0 && damping < 1.0))  // a ratio: 5 for 5 % is a slip
+    throw Error(fmt::format("SI definition '{}': damping must be a ratio in [0, 1) (0.05 = 5 %), got {}", name,
+                            damping));
   if (rule != "trapezoid")
     throw Error(fmt::format("SI definition '{}': rule must be 'trapezoid', got '{}'", name, rule));
   (void)period_grid(t1, t2, step);  // throws with the reason

@@ -49,6 +49,10 @@ std::vector<double> period_grid(double t1, double t2, double step) {
         "period grid needs 0 < T1 < T2 and a step > 0, got T1 = {}, T2 = {}, step = {}", t1, t2,
         step));
   const double q = (t2 - t1) / step;
+  if (!(q < kMaxPeriodGridPoints))
+    throw Error(fmt::format("period step {} s gives {:.3g} periods from {} to {} s, more than the {:.0f} allowed "
+                            "(a slip in the step?)",
+                            step, q + 1, t1, t2, kMaxPeriodGridPoints));
   const double nq = std::round(q);
   if (std::abs(q - nq) > 1e-9 * std::max(1.0, q))
     throw Error(fmt::format("period step {} s does not divide the range {}..{} s into whole steps",
@@ -61,6 +65,9 @@ std::vector<double> period_grid(double t1, double t2, double step) {
 }
 
 Spectrum response_spectrum(const Motion& ground, const std::vector<double>& periods, double damping) {
+  // A ratio: 5 for 5 % is a slip (the oscillator would be 100 times overdamped), not a spectrum.
+  if (!(damping >= 0.0 && damping < 1.0))
+    throw Error(fmt::format("response spectrum: damping must be a ratio in [0, 1) (0.05 = 5 %), got {}", damping));
   const OscillatorBank bank(periods, damping, ground.dt());
   Spectrum s;
   s.damping = damping;

@@ -30,7 +30,13 @@ class YamlReader {
   /// Checks that `map` is a map whose keys are all in `allowed` and that `required` are present.
   void keys(const YAML::Node& map, const std::string& where, const std::set<std::string>& allowed,
             const std::set<std::string>& required) const {
-    if (!map.IsMap()) fail(map, where, "must be a map");
+    if (!map.IsMap()) {
+      if (where.empty())  // the document itself: no field to name
+        throw InputError(file_, line(map),
+                         !map.IsDefined() || map.IsNull() ? "the file is empty (expected a YAML map of keys)"
+                                                          : "the document must be a YAML map of keys");
+      fail(map, where, "must be a map");
+    }
     for (auto it = map.begin(); it != map.end(); ++it) {
       const auto k = it->first.as<std::string>();
       if (!allowed.count(k)) {

@@ -81,7 +81,7 @@ class Record:
         if samples is None or dt is None or units is None:
             raise Error("Record(samples, dt, units=...): samples, dt and units are all required "
                         "(units: 'gal', 'g' or 'm/s2'; there is no default, a unit slip must not pass)")
-        self._m = _runsafe.Motion(np.asarray(samples, dtype=float), float(dt), units, source)
+        self._m = _runsafe.Motion(_samples_array(samples), _real(dt, "dt"), units, source)
 
     @property
     def samples(self) -> np.ndarray:
@@ -171,6 +171,48 @@ def record_formats() -> list:
     return list(_runsafe.record_formats())
 
 
+def _samples_array(samples, what="samples"):
+    """The samples as float64, refusing what a cast would silently change (complex, bool, text)."""
+    a = np.asarray(samples)
+    if np.iscomplexobj(a):
+        raise Error(f"{what}: complex values are not accelerations (the imaginary part would be dropped); "
+                    "pass the real part explicitly")
+    if a.dtype == np.bool_ or not (np.issubdtype(a.dtype, np.number)):
+        raise Error(f"{what}: expected numbers, got an array of {a.dtype}")
+    return np.asarray(a, dtype=float)
+
+
+def _real(value, what):
+    """A real number for the kernel to judge (a bool is not one here: True would read as 1)."""
+    if isinstance(value, (bool, np.bool_)) or np.iscomplexobj(value):
+        raise Error(f"{what}: expected a number, got {value!r}")
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise Error(f"{what}: expected a number, got {value!r}") from None
+
+
+def _damping(value, what="damping"):
+    """A damping ratio in [0, 1): 5 for 5 % is a slip, refused."""
+    if isinstance(value, (bool, np.bool_)):
+        raise Error(f"{what}: expected a damping ratio in [0, 1) (0.05 = 5 %), got {value!r}")
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise Error(f"{what}: expected a damping ratio in [0, 1) (0.05 = 5 %), got {value!r}") from None
+    if not (0.0 <= v < 1.0):
+        raise Error(f"{what}: expected a damping ratio in [0, 1) (0.05 = 5 %), got {value!r}")
+    return v
+
+
+def _dir_list(dirs, what):
+    """A list of directories; a single string would otherwise be read as a list of characters."""
+    if isinstance(dirs, (str, bytes, os.PathLike)):
+        raise Error(f"{what}: expected a list of directories, got the single {type(dirs).__name__} {dirs!r} "
+                    f"(write [{dirs!r}])")
+    return [os.fspath(p) for p in dirs]
+
+
 def _as_motion(samples, dt, units, what="samples"):
     if isinstance(samples, Record):
         if dt is not None or units is not None:
@@ -179,7 +221,7 @@ def _as_motion(samples, dt, units, what="samples"):
     if dt is None or units is None:
         raise Error(f"{what}: give dt= (s) and units= ('gal', 'g' or 'm/s2') with a sample array, "
                     "or pass a Record")
-    return _runsafe.Motion(np.asarray(samples, dtype=float), float(dt), units, "python samples")
+    return _runsafe.Motion(_samples_array(samples, what), _real(dt, "dt"), units, "python samples")
 
 
 # --------------------------------------------------------------------------------------------
@@ -211,7 +253,7 @@ def spectrum(samples, dt: Optional[float] = None, *, units: Optional[str] = None
     """
     m = _as_motion(samples, dt, units)
     p = period_grid(0.1, 2.5, 0.01) if periods is None else np.asarray(periods, dtype=float)
-    d = _runsafe.spectrum(m, p, float(damping))
+    d = _runsafe.spectrum(m, p, _damping(damping))
     return Spectrum(**d)
 
 
@@ -336,7 +378,7 @@ class Engine:
 
     def __init__(self, provisions_dir: Optional[PathLike] = None, ground_dir: Optional[PathLike] = None,
                  plugin_dirs: Iterable[PathLike] = (), plugins: str = "auto"):
-        self._e = _runsafe.Engine([os.fspath(p) for p in plugin_dirs], plugins,
+        self._e = _runsafe.Engine(_dir_list(plugin_dirs, "plugin_dirs"), plugins,
                                   os.fspath(provisions_dir) if provisions_dir else "",
                                   os.fspath(ground_dir) if ground_dir else "")
         self._lock = threading.Lock()
@@ -350,10 +392,12 @@ class Engine:
         Raises :class:`runsafe.Error` for an error verdict (bad request, unusable data). With
         ``strict=True`` (``check --strict``) a verdict that rests on a plausibility warning
         (``Result.warnings``) is an error verdict."""
-        try:
-            teq_f = float(teq)
-        except (TypeError, ValueError):
-            raise Error(f"teq: expected a period in s > 0, got {teq!r}") from None
+        teq_f = float("nan")
+        if not isinstance(teq, (bool, np.bool_)):  # True is not 1 s
+            try:
+                teq_f = float(teq)
+            except (TypeError, ValueError):
+                pass
         if not (teq_f > 0.0 and np.isfinite(teq_f)):
             raise Error(f"teq: expected a period in s > 0, got {teq!r}")
         m = None
@@ -469,7 +513,7 @@ class BatchResult:
 
 
 def _engine_args(provisions_dir=None, ground_dir=None, plugin_dirs=(), plugins="auto"):
-    return dict(plugin_dirs=[os.fspath(p) for p in plugin_dirs], plugins=plugins,
+    return dict(plugin_dirs=_dir_list(plugin_dirs, "plugin_dirs"), plugins=plugins,
                 provisions_dir=os.fspath(provisions_dir) if provisions_dir else "",
                 ground_dir=os.fspath(ground_dir) if ground_dir else "")
 

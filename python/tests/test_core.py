@@ -1,6 +1,7 @@
 """The runsafe Python package against the CLI (the reference): same numbers, bit for bit."""
 import json
 import math
+import os
 
 import numpy as np
 import pytest
@@ -161,3 +162,33 @@ def test_errors_are_exceptions_with_the_kernel_message(cli, src, tmp):
     with pytest.raises(runsafe.Error, match="normalisation"):
         runsafe.si(np.zeros(10) + 1, 0.01, units="gal", definition={"normalisation": "x"})
     assert issubclass(runsafe.InputError, runsafe.Error)
+
+
+def test_slips_a_cast_would_hide_are_refused(src):
+    # teq=True is not 1 s; complex samples are not silently made real; a damping of 5 (for 5 %)
+    # is a slip; a period step of 1e-300 is not a finer integral; a string of plugin dirs is not
+    # a list of one-character directories (reliability review, minor items).
+    rec = runsafe.read_record(os.path.join(src, "data/records/elcentro1940_ns_jp/ELCNNS.OUT"), units="gal")
+    for bad in (True, False, np.bool_(True)):
+        with pytest.raises(runsafe.Error, match="teq: expected a period"):
+            runsafe.check(teq=bad, ground="G3")
+    with pytest.raises(runsafe.Error, match="complex"):
+        runsafe.Record(np.array([0.0, 1.0 + 2.0j, 0.5]), 0.01, units="gal")
+    with pytest.raises(runsafe.Error, match="complex"):
+        runsafe.spectrum(np.array([0.0, 1.0j, 0.5] * 10), 0.01, units="gal")
+    with pytest.raises(runsafe.Error, match="expected numbers"):
+        runsafe.Record(np.array([True, False, True]), 0.01, units="gal")
+    with pytest.raises(runsafe.Error, match="dt: expected a number"):
+        runsafe.Record([0.0, 1.0, 0.5], True, units="gal")
+    for d in (5, 1.0, -0.01, float("nan")):
+        with pytest.raises(runsafe.Error, match=r"damping.*\[0, 1\)"):
+            runsafe.spectrum(rec, damping=d)
+    assert runsafe.spectrum(rec, damping=0.2).damping == 0.2
+    with pytest.raises(runsafe.Error, match=r"damping.*\[0, 1\)"):
+        runsafe.si(rec, definition={"damping": 5})
+    with pytest.raises(runsafe.Error, match="more than the 1000000 allowed"):
+        runsafe.si(rec, definition={"step": 1e-300})
+    with pytest.raises(runsafe.Error, match="plugin_dirs: expected a list of directories"):
+        runsafe.Engine(plugin_dirs="abc")
+    with pytest.raises(runsafe.Error, match="plugin_dirs: expected a list of directories"):
+        runsafe.batch_block(os.path.join(src, "README.md"), 0, 1, plugin_dirs="abc")

@@ -33,6 +33,9 @@ struct Spectrum {
 /// Uniform period grid t1, t1+step, ..., t2. Throws Error unless (t2−t1)/step is a whole number
 /// (to 1e-9) and 0 < t1 < t2, step > 0. Periods are t1 + k·step (no accumulated rounding).
 std::vector<double> period_grid(double t1, double t2, double step);
+/// Most periods a grid may have (period_grid throws beyond): 0.1-2.5 s at 0.01 s is 241; a step
+/// such as 1e-300 is a slip, not a finer integral (it would overflow the count).
+inline constexpr double kMaxPeriodGridPoints = 1e6;
 
 /// Spectrum of `ground` at `periods` with damping `damping`.
 Spectrum response_spectrum(const Motion& ground, const std::vector<double>& periods, double damping);

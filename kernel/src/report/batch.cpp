@@ -260,6 +260,9 @@ class BatchRecordParser {
     if (split && f_.size() == ncols_)
       for (std::size_t i : extra_idx_) r.extra.push_back(f_[i]);
     if (!split) {
+      // The fields before the one that broke are known: the id among them names the row (an
+      // unterminated quote in a later column left it empty before).
+      if (col_[c_id] >= 0 && static_cast<std::size_t>(col_[c_id]) < f_.size()) r.id = utf8_or_escaped(f_[col_[c_id]]);
       bad(why_);
     } else if (f_.size() != ncols_) {
       if (col_[c_id] >= 0 && static_cast<std::size_t>(col_[c_id]) < f_.size()) r.id = utf8_or_escaped(f_[col_[c_id]]);
