@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Time-step slips that no header can catch (issue 23 item 1): how well does a record's own time
 scale tell a slipped DT from the true one?
 
@@ -19,7 +19,7 @@ threshold" therefore catches a k-slip of exactly the records whose true value li
 the threshold; this script prints, per candidate, the real records' range, the threshold with no
 false positive on them, and the detection rate at each slip.
 
-Usage: PYTHONPATH=build/python /usr/bin/python3 scripts/dt-slip-study.py [--table]
+Usage (Debian python3 with numpy): PYTHONPATH=build/python python3 scripts/dt-slip-study.py [--table]
 """
 import math
 import os
