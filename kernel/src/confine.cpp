@@ -33,20 +33,26 @@ fs::path resolve_confined(const fs::path& base_dir, const std::string& written, 
   const fs::path rel(written);
   const fs::path base = base_dir.empty() ? fs::path(".") : base_dir;
   const fs::path full = rel.is_absolute() ? rel : base / rel;
+  // Each path is resolved once per call (each component a readlink(2)): the file's canonical
+  // path serves the containment check and the open below, the roots' serve both checks.
+  std::error_code ec;
+  fs::path cf;
+  std::vector<fs::path> canonical_roots;  // empty entry: the root could not be resolved
   if (!allow_outside) {
     if (rel.is_absolute())
       throw Error(fmt::format("'{}': an absolute path is not allowed here; give a path relative to '{}'",
                               shown, utf8_or_escaped(base.string())));
-    std::error_code ec;
-    const fs::path cf = fs::weakly_canonical(fs::absolute(full), ec);
+    cf = fs::weakly_canonical(fs::absolute(full), ec);
     bool inside = false;
     std::string where;
     for (const fs::path& root : roots.empty() ? std::vector<fs::path>{base} : roots) {
       const fs::path r = root.empty() ? fs::path(".") : root;
       where += fmt::format("{}'{}'", where.empty() ? "" : " or ", utf8_or_escaped(r.string()));
       std::error_code rec;
-      const fs::path cr = fs::weakly_canonical(fs::absolute(r), rec);
-      if (!ec && !rec && is_within(cf, cr)) inside = true;
+      fs::path cr = fs::weakly_canonical(fs::absolute(r), rec);
+      if (rec) cr.clear();
+      if (!ec && !cr.empty() && is_within(cf, cr)) inside = true;
+      canonical_roots.push_back(std::move(cr));
     }
     if (!inside) {
       if (roots.empty())
@@ -65,8 +71,10 @@ fs::path resolve_confined(const fs::path& base_dir, const std::string& written, 
   // Opened once, here, and checked on the descriptor (issue 23): the canonical path without
   // following a link put there since the check above, a regular file, inside the confinement by
   // the descriptor's own path; the reads that follow use this descriptor (read_file.hpp).
+  // Inside the confinement cf is that path already (resolved without error, or the check above
+  // refused the file); the descriptor's own path is checked below either way.
   std::error_code cec;
-  const fs::path canonical = fs::weakly_canonical(fs::absolute(full), cec);
+  const fs::path canonical = allow_outside ? fs::weakly_canonical(fs::absolute(full), cec) : cf;
   if (cec) throw Error(fmt::format("'{}' cannot be resolved: {}", shown, cec.message()));
   int fd = -1;
   do fd = ::open(canonical.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOFOLLOW);
@@ -86,11 +94,8 @@ fs::path resolve_confined(const fs::path& base_dir, const std::string& written, 
     if (n > 0) {  // no /proc: the check by name above stands
       const fs::path opened(std::string(buf, static_cast<std::size_t>(n)));
       bool inside = false;
-      for (const fs::path& root : roots.empty() ? std::vector<fs::path>{base} : roots) {
-        std::error_code rec;
-        const fs::path cr = fs::weakly_canonical(fs::absolute(root.empty() ? fs::path(".") : root), rec);
-        if (!rec && is_within(opened, cr)) inside = true;
-      }
+      for (const fs::path& cr : canonical_roots)
+        if (!cr.empty() && is_within(opened, cr)) inside = true;
       if (!inside) {
         ::close(fd);
         throw Error(fmt::format("'{}' leaves its directory (the file opened lies elsewhere: a symbolic link "

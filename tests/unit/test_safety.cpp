@@ -859,6 +859,45 @@ TEST_CASE("D8: a design-motion CSV's huge '# samples:' is a located error before
   }
 }
 
+TEST_CASE("a design-motion CSV: blanks (space, tab, CR) around its fields are trimmed, not inside a number") {
+  const fs::path d = scratch("blanks");
+  const Motion m = demo_motion();
+  write_motion_csv(d / "m.csv", m, {{"note", "test"}});
+  const std::string good = slurp(d / "m.csv");
+  const Motion ref = read_motion_csv(d / "m.csv");
+  // Every data line padded with blanks on both sides of both fields; a line of blanks added.
+  std::string padded;
+  bool data = false;
+  for (std::size_t pos = 0; pos < good.size();) {
+    const std::size_t nl = good.find('\n', pos);
+    const std::string line = good.substr(pos, nl - pos);
+    pos = nl + 1;
+    const auto comma = line.find(',');
+    if (data && comma != std::string::npos)
+      padded += " \t" + line.substr(0, comma) + "\t , \t+" + line.substr(comma + 1) + " \t\r\n";
+    else
+      padded += line + "\n";
+    if (line == "t_s,acc_gal") {
+      data = true;
+      padded += " \t \r\n";
+    }
+  }
+  write(d / "padded.csv", padded);
+  const Motion p = read_motion_csv(d / "padded.csv");
+  REQUIRE(p.size() == ref.size());
+  CHECK(std::equal(p.samples().begin(), p.samples().end(), ref.samples().begin()));
+  // A blank inside a number, or a field of blanks, is a located error.
+  for (const char* bad : {"0.0100,1. 5", "0.0100, \t", "0.0100,1.5 x", "0.0100,+ 1.5"}) {
+    std::string b = good;
+    const auto at = b.find("\n0.010000,");
+    REQUIRE(at != std::string::npos);
+    b.replace(at + 1, b.find('\n', at + 1) - at - 1, bad);
+    write(d / "bad.csv", b);
+    INFO(bad);
+    CHECK_THROWS_WITH(read_motion_csv(d / "bad.csv"), Catch::Contains("expected 't_s,acc_gal' numbers"));
+  }
+}
+
 TEST_CASE("minor: SIGTERM during a batch leaves no temporary or lock file") {
   // Catch2 owns SIGTERM in this process, so the CLI is run (and stopped) instead.
   const fs::path d = scratch("sigterm");

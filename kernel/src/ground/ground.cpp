@@ -357,9 +357,7 @@ GroundLevel read_level(const Reader& r, const YAML::Node& n, const std::string& 
     if (!is_hex64(d.sha256))
       r.fail(m["sha256"], lctx,
              fmt::format("'sha256' must be 64 lower-case hex digits, got \"{}\"", d.sha256));
-    if (!std::filesystem::is_regular_file(d.file))
-      r.fail(m["file"], lctx, fmt::format("motion file '{}' not found", d.file.string()));
-    lvl.motions.push_back(std::move(d));
+    lvl.motions.push_back(std::move(d));  // a regular file: resolve_confined checked it
   }
   return lvl;
 }

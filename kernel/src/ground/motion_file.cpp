@@ -19,11 +19,17 @@ constexpr const char* kFormat = "runsafe-motion-csv/1";
 constexpr const char* kColumns = "t_s,acc_gal";
 constexpr const char* kUnits = "time s, acceleration gal";
 
+constexpr bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+// Spaces, tabs and CRs off both ends. A plain loop: string_view's find_first_not_of(" \t\r")
+// searches the set for every character, and a cold check trims 24,000 numbers of its three
+// design motions.
 std::string_view trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
+  const char* b = s.data();
+  const char* e = b + s.size();
+  while (b != e && is_blank(*b)) ++b;
+  while (e != b && is_blank(e[-1])) --e;
+  return {b, static_cast<std::size_t>(e - b)};
 }
 
 bool parse_double(std::string_view s, double& v) {
