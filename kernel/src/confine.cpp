@@ -24,7 +24,29 @@ bool is_within(const fs::path& inner, const fs::path& outer) {
   }
   return true;
 }
+// The roots resolved while a ConfineRootsOnce lives on this thread (absolute root → its
+// canonical path, empty when it could not be resolved).
+thread_local std::vector<std::pair<fs::path, fs::path>>* root_memo = nullptr;
+
+fs::path canonical_root(const fs::path& r) {
+  const fs::path a = fs::absolute(r);
+  if (root_memo)
+    for (const auto& [k, v] : *root_memo)
+      if (k == a) return v;
+  std::error_code ec;
+  fs::path c = fs::weakly_canonical(a, ec);
+  if (ec) c.clear();
+  if (root_memo) root_memo->emplace_back(a, c);
+  return c;
+}
 }  // namespace
+
+ConfineRootsOnce::ConfineRootsOnce() : outer_(root_memo) {
+  if (!outer_) root_memo = &own_;
+}
+ConfineRootsOnce::~ConfineRootsOnce() {
+  if (root_memo == &own_) root_memo = outer_;
+}
 
 fs::path resolve_confined(const fs::path& base_dir, const std::string& written, bool allow_outside,
                           const std::vector<fs::path>& roots) {
@@ -48,9 +70,7 @@ fs::path resolve_confined(const fs::path& base_dir, const std::string& written, 
     for (const fs::path& root : roots.empty() ? std::vector<fs::path>{base} : roots) {
       const fs::path r = root.empty() ? fs::path(".") : root;
       where += fmt::format("{}'{}'", where.empty() ? "" : " or ", utf8_or_escaped(r.string()));
-      std::error_code rec;
-      fs::path cr = fs::weakly_canonical(fs::absolute(r), rec);
-      if (rec) cr.clear();
+      fs::path cr = canonical_root(r);
       if (!ec && !cr.empty() && is_within(cf, cr)) inside = true;
       canonical_roots.push_back(std::move(cr));
     }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "runsafe/error.hpp"
@@ -33,6 +34,22 @@ class MissingFileError : public Error {
 std::filesystem::path resolve_confined(const std::filesystem::path& base_dir, const std::string& written,
                                        bool allow_outside = false,
                                        const std::vector<std::filesystem::path>& roots = {});
+
+/// While one lives on the calling thread, resolve_confined resolves each root directory once,
+/// not once per file: the loader of one data file (a ground class naming six motion files in
+/// its own directory) holds one for the time it reads that file. Nests (the outermost one counts).
+class ConfineRootsOnce {
+ public:
+  ConfineRootsOnce();
+  ~ConfineRootsOnce();
+  ConfineRootsOnce(const ConfineRootsOnce&) = delete;
+  ConfineRootsOnce& operator=(const ConfineRootsOnce&) = delete;
+
+ private:
+  using Memo = std::vector<std::pair<std::filesystem::path, std::filesystem::path>>;
+  Memo* outer_;
+  Memo own_;
+};
 
 /// Throws InputError(file, 0, …) unless `file` is a regular file of at most `max_bytes`;
 /// `what` names the kind of file ("record", "batch file").

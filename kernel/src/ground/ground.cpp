@@ -394,6 +394,7 @@ GroundClass load_class(const std::filesystem::path& file, const std::vector<NotS
     const YAML::Node lv = r.required(root, "levels", ctx);
     if (!lv.IsSequence() || lv.size() == 0) r.fail(lv, ctx, "'levels' must be a non-empty list");
     std::set<std::string> ids;
+    const ConfineRootsOnce roots_once;  // the file's directory resolved once for all its motions
     for (const auto& l : lv) {
       GroundLevel lvl = read_level(r, l, ctx, g.status);
       if (lvl.id == "L2") r.fail(l["id"], ctx, "level id 'L2' is ambiguous: write L2-I or L2-II");
