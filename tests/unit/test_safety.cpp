@@ -594,6 +594,22 @@ TEST_CASE("D5: a batch motion outside the CSV's directory is refused without rea
   CHECK(out2.find("root:x:0:0:root:/root:/bin/bash") == std::string::npos);
 }
 
+TEST_CASE("D5: the second motion file of a class, a symbolic link out of its directory, is refused (roots resolved once)") {
+  const fs::path d = scratch("confine_ground_link");
+  fs::copy(test::source_path("ground_classes"), d / "g", fs::copy_options::recursive);
+  // The same bytes outside the class directory, linked from inside: the hash would match.
+  fs::copy_file(d / "g" / "motions" / "G3_L1_2.csv", d / "outside.csv");
+  fs::remove(d / "g" / "motions" / "G3_L1_2.csv");
+  fs::create_symlink(d / "outside.csv", d / "g" / "motions" / "G3_L1_2.csv");
+  CHECK_THROWS_WITH(GroundCatalog::load_file(d / "g" / "G3.yaml"),
+                    Catch::Contains("G3.yaml:") && Catch::Contains("G3_L1_2.csv") && Catch::Contains("leaves the directory"));
+  // A link that stays inside is followed.
+  fs::remove(d / "g" / "motions" / "G3_L1_2.csv");
+  fs::rename(d / "outside.csv", d / "g" / "motions" / "real_G3_L1_2.csv");
+  fs::create_symlink("real_G3_L1_2.csv", d / "g" / "motions" / "G3_L1_2.csv");
+  CHECK(GroundCatalog::load_file(d / "g" / "G3.yaml").level("L1").load_motions().size() == 3);
+}
+
 TEST_CASE("D5: a ground class's file: may not leave its directory, a hash mismatch shows no full hash") {
   const fs::path d = scratch("confine_ground");
   fs::copy(test::source_path("ground_classes"), d / "g", fs::copy_options::recursive);
