@@ -39,6 +39,8 @@ export RUNSAFE_KERNEL_PATH="$first"
 "$bench/bench_nomogram" --benchmark_format=json --benchmark_filter='AllClasses' > "$out/nomogram.json" 2>/dev/null
 "$bench/bench_assess" --benchmark_format=json --benchmark_filter='BM_ColdCli|BM_CliNomogram' > "$out/assess.json" 2>/dev/null
 "$bench/bench_batch" --benchmark_format=json --benchmark_filter='BM_BatchProcess|BM_Batch_WarmEngine/' > "$out/batch.json" 2>/dev/null
+# The cold check the way docs/performance.md records it: interleaved rounds, CPU times.
+python3 "$(dirname "$0")/cold-rounds.py" --rounds 60 "$build/cli/runsafe" > "$out/cold.txt"
 unset RUNSAFE_KERNEL_PATH
 echo "load:    $(cut -d' ' -f1-3 /proc/loadavg) (end)"
 
@@ -73,28 +75,34 @@ while os.path.exists(os.path.join(out, f"spectrum{i}.json")):
         print(f"    {n:24s} {b['osc_steps_per_s']/1e9:6.3f} G osc-steps/s  of_bound {b.get('of_bound', 0):.3f}"
               f"  of_ceiling {b.get('of_ceiling', 0):.3f}  [{label}]")
     i += 1
-print(f"\nwhole jobs with RUNSAFE_KERNEL_PATH={open(os.path.join(out, 'jobs.path')).read().strip()}")
+jp = open(os.path.join(out, 'jobs.path')).read().strip()
+tag = f"[path {jp}; a whole job: no FMA ceiling, its target given]"
+print(f"\nwhole jobs with RUNSAFE_KERNEL_PATH={jp} (wall times at this load: read the CPU times and ratios)")
 bs = load("nomogram.json")
 for n, b in bs.items():
-    print(f"nomogram curves {n}: {b['real_time']:.0f} ms wall, {b['process_cpu_s']:.2f} s CPU, {b['threads']:.0f} thread(s)")
+    print(f"nomogram curves {n}: {b['real_time']:.0f} ms wall, {b['process_cpu_s']:.2f} s CPU, {b['threads']:.0f} thread(s)  {tag}")
 bs = load("assess.json")
 v = find(bs, "BM_ColdCliVersion")
 for n in ["BM_ColdCliCheck", "BM_ColdCliCheck_G3", "BM_ColdCliCheck_G3_CachedResponses"]:
     b = find(bs, n)
     if b and v:
         print(f"cold {n}: {b['process_cpu_ms']:.1f} ms CPU vs --version {v['process_cpu_ms']:.1f} ms: "
-              f"{b['process_cpu_ms']/v['process_cpu_ms']:.2f}x  (target <= 1.5x)")
+              f"{b['process_cpu_ms']/v['process_cpu_ms']:.2f}x  (target <= 1.5x)  {tag}")
 for n in ["BM_CliNomogram_Cold", "BM_CliNomogram_CachedResponses"]:
     b = find(bs, n)
     if b:
         print(f"`runsafe nomogram` {n}: {b['real_time']:.0f} ms wall, {b['process_cpu_ms']:.0f} ms CPU"
-              + ("  (target <= 300 ms)" if "Cached" in n else ""))
+              + ("  (target <= 300 ms)" if "Cached" in n else "") + f"  {tag}")
 bs = load("batch.json")
 for n, b in bs.items():
     if n.startswith("BM_BatchProcess"):
         print(f"batch 100k rows {n} [{b.get('label', '')}]: {b['real_time']:.0f} ms wall, "
-              f"{b['items_per_second']/1e3:.1f}k rows/s, {b['process_cpu_s']:.2f} s CPU  (target >= 100k rows/s, cold)")
+              f"{b['items_per_second']/1e3:.1f}k rows/s, {b['process_cpu_s']:.2f} s CPU = {100 / b['process_cpu_s']:.0f}k rows per CPU-second"
+              f"  (target >= 100k rows/s, cold)  {tag}")
     elif n.startswith("BM_Batch_WarmEngine"):
         print(f"batch after the bank (warm engine, 100k rows incl. 1,000 traced assessments, {b.get('label', '')}): "
-              f"{b['us_per_row_cpu']:.2f} us CPU/row  (target <= 2 us)")
+              f"{b['us_per_row_cpu']:.2f} us CPU/row  (target <= 2 us)  {tag}")
+print("cold check, interleaved rounds (bench/cold-rounds.py; target <= 1.5x by CPU time):")
+for line in open(os.path.join(out, "cold.txt")):
+    print("  " + line.rstrip())
 EOF
