@@ -34,6 +34,36 @@ std::string fd_path(int fd) {
 }
 }  // namespace
 
+struct ConfineRootsOnce::Memo {
+  std::vector<std::pair<fs::path, std::shared_ptr<const detail::RootDir>>> roots;  // absolute path → opened
+};
+
+namespace {
+thread_local ConfineRootsOnce::Memo* root_memo = nullptr;
+
+// The root opened beneath which a file is opened; once per ConfineRootsOnce (a null entry: the
+// root could not be opened, remembered too).
+std::shared_ptr<const detail::RootDir> opened_root(const fs::path& r) {
+  if (!root_memo) return detail::open_root(r);
+  const fs::path a = fs::absolute(r);
+  for (const auto& [k, v] : root_memo->roots)
+    if (k == a) return v;
+  auto d = detail::open_root(r);
+  root_memo->roots.emplace_back(a, d);
+  return d;
+}
+}  // namespace
+
+ConfineRootsOnce::ConfineRootsOnce() : outer_(root_memo) {
+  if (!outer_) {
+    own_ = std::make_unique<Memo>();
+    root_memo = own_.get();
+  }
+}
+ConfineRootsOnce::~ConfineRootsOnce() {
+  if (own_ && root_memo == own_.get()) root_memo = outer_;
+}
+
 fs::path resolve_confined(const fs::path& base_dir, const std::string& written, bool allow_outside,
                           const std::vector<fs::path>& roots) {
   const std::string shown = utf8_or_escaped(written);
@@ -55,7 +85,7 @@ fs::path resolve_confined(const fs::path& base_dir, const std::string& written, 
     for (const fs::path& r0 : roots.empty() ? std::vector<fs::path>{base} : roots) {
       const fs::path r = r0.empty() ? fs::path(".") : r0;
       where += fmt::format("{}'{}'", where.empty() ? "" : " or ", utf8_or_escaped(r.string()));
-      dirs.push_back(detail::open_root(r));
+      dirs.push_back(opened_root(r));
     }
     for (const auto& d : dirs)
       if (d && !cec && is_within(canonical, fs::path(d->real))) {

@@ -594,6 +594,22 @@ TEST_CASE("D5: a batch motion outside the CSV's directory is refused without rea
   CHECK(out2.find("root:x:0:0:root:/root:/bin/bash") == std::string::npos);
 }
 
+TEST_CASE("D5: the second motion file of a class, a symbolic link out of its directory, is refused (roots resolved once)") {
+  const fs::path d = scratch("confine_ground_link");
+  fs::copy(test::source_path("ground_classes"), d / "g", fs::copy_options::recursive);
+  // The same bytes outside the class directory, linked from inside: the hash would match.
+  fs::copy_file(d / "g" / "motions" / "G3_L1_2.csv", d / "outside.csv");
+  fs::remove(d / "g" / "motions" / "G3_L1_2.csv");
+  fs::create_symlink(d / "outside.csv", d / "g" / "motions" / "G3_L1_2.csv");
+  CHECK_THROWS_WITH(GroundCatalog::load_file(d / "g" / "G3.yaml"),
+                    Catch::Contains("G3.yaml:") && Catch::Contains("G3_L1_2.csv") && Catch::Contains("leaves the directory"));
+  // A link that stays inside is followed.
+  fs::remove(d / "g" / "motions" / "G3_L1_2.csv");
+  fs::rename(d / "outside.csv", d / "g" / "motions" / "real_G3_L1_2.csv");
+  fs::create_symlink("real_G3_L1_2.csv", d / "g" / "motions" / "G3_L1_2.csv");
+  CHECK(GroundCatalog::load_file(d / "g" / "G3.yaml").level("L1").load_motions().size() == 3);
+}
+
 TEST_CASE("D5: a ground class's file: may not leave its directory, a hash mismatch shows no full hash") {
   const fs::path d = scratch("confine_ground");
   fs::copy(test::source_path("ground_classes"), d / "g", fs::copy_options::recursive);
@@ -856,6 +872,45 @@ TEST_CASE("D8: a design-motion CSV's huge '# samples:' is a located error before
     // located at the header line itself (it was the column header's line further down)
     const std::size_t line = static_cast<std::size_t>(std::count(good.begin(), good.begin() + static_cast<long>(at), '\n')) + 1;
     CHECK_THROWS_WITH(read_motion_csv(d / "bad.csv"), Catch::Contains(fmt::format("bad.csv:{}: header field 'samples'", line)));
+  }
+}
+
+TEST_CASE("a design-motion CSV: blanks (space, tab, CR) around its fields are trimmed, not inside a number") {
+  const fs::path d = scratch("blanks");
+  const Motion m = demo_motion();
+  write_motion_csv(d / "m.csv", m, {{"note", "test"}});
+  const std::string good = slurp(d / "m.csv");
+  const Motion ref = read_motion_csv(d / "m.csv");
+  // Every data line padded with blanks on both sides of both fields; a line of blanks added.
+  std::string padded;
+  bool data = false;
+  for (std::size_t pos = 0; pos < good.size();) {
+    const std::size_t nl = good.find('\n', pos);
+    const std::string line = good.substr(pos, nl - pos);
+    pos = nl + 1;
+    const auto comma = line.find(',');
+    if (data && comma != std::string::npos)
+      padded += " \t" + line.substr(0, comma) + "\t , \t+" + line.substr(comma + 1) + " \t\r\n";
+    else
+      padded += line + "\n";
+    if (line == "t_s,acc_gal") {
+      data = true;
+      padded += " \t \r\n";
+    }
+  }
+  write(d / "padded.csv", padded);
+  const Motion p = read_motion_csv(d / "padded.csv");
+  REQUIRE(p.size() == ref.size());
+  CHECK(std::equal(p.samples().begin(), p.samples().end(), ref.samples().begin()));
+  // A blank inside a number, or a field of blanks, is a located error.
+  for (const char* bad : {"0.0100,1. 5", "0.0100, \t", "0.0100,1.5 x", "0.0100,+ 1.5"}) {
+    std::string b = good;
+    const auto at = b.find("\n0.010000,");
+    REQUIRE(at != std::string::npos);
+    b.replace(at + 1, b.find('\n', at + 1) - at - 1, bad);
+    write(d / "bad.csv", b);
+    INFO(bad);
+    CHECK_THROWS_WITH(read_motion_csv(d / "bad.csv"), Catch::Contains("expected 't_s,acc_gal' numbers"));
   }
 }
 

@@ -7,7 +7,9 @@
 /// Callers that must reach outside (the user asked explicitly) pass `allow_outside`.
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "runsafe/error.hpp"
@@ -33,6 +35,25 @@ class MissingFileError : public Error {
 std::filesystem::path resolve_confined(const std::filesystem::path& base_dir, const std::string& written,
                                        bool allow_outside = false,
                                        const std::vector<std::filesystem::path>& roots = {});
+
+/// While one lives on the calling thread, resolve_confined opens and resolves each root
+/// directory once, not once per file: the loader of one data file (a ground class naming six
+/// motion files in its own directory) holds one for the time it reads that file. Every file is
+/// still opened beneath the root's descriptor kept from that first open. Nests (the outermost
+/// one counts).
+class ConfineRootsOnce {
+ public:
+  ConfineRootsOnce();
+  ~ConfineRootsOnce();
+  ConfineRootsOnce(const ConfineRootsOnce&) = delete;
+  ConfineRootsOnce& operator=(const ConfineRootsOnce&) = delete;
+
+  struct Memo;  ///< the roots opened while this one lives (defined in confine.cpp)
+
+ private:
+  Memo* outer_;
+  std::unique_ptr<Memo> own_;
+};
 
 /// Throws InputError(file, 0, …) unless `file` is a regular file of at most `max_bytes`;
 /// `what` names the kind of file ("record", "batch file").

@@ -357,9 +357,7 @@ GroundLevel read_level(const Reader& r, const YAML::Node& n, const std::string& 
     if (!is_hex64(d.sha256))
       r.fail(m["sha256"], lctx,
              fmt::format("'sha256' must be 64 lower-case hex digits, got \"{}\"", d.sha256));
-    if (!std::filesystem::is_regular_file(d.file))
-      r.fail(m["file"], lctx, fmt::format("motion file '{}' not found", d.file.string()));
-    lvl.motions.push_back(std::move(d));
+    lvl.motions.push_back(std::move(d));  // a regular file: resolve_confined checked it
   }
   return lvl;
 }
@@ -396,6 +394,7 @@ GroundClass load_class(const std::filesystem::path& file, const std::vector<NotS
     const YAML::Node lv = r.required(root, "levels", ctx);
     if (!lv.IsSequence() || lv.size() == 0) r.fail(lv, ctx, "'levels' must be a non-empty list");
     std::set<std::string> ids;
+    const ConfineRootsOnce roots_once;  // the file's directory resolved once for all its motions
     for (const auto& l : lv) {
       GroundLevel lvl = read_level(r, l, ctx, g.status);
       if (lvl.id == "L2") r.fail(l["id"], ctx, "level id 'L2' is ambiguous: write L2-I or L2-II");
