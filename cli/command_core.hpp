@@ -33,6 +33,8 @@ inline std::string verdict_summary_en(const Verdict& v, const DisplayOptions& d)
     o += fmt::format("data      limit: {}{}\n", t.edition_status,
                      t.ground_status.empty() ? "" : fmt::format("; {} {} spectra: {}", t.request.ground_class,
                                                                 t.request.level, t.ground_status));
+  // The car the limit comes from, where the verdict is read (issue 21): the edition's basis.vehicle.
+  if (!t.edition_vehicle.empty()) o += fmt::format("vehicle   {} — the vehicle model behind the limit\n", t.edition_vehicle);
   if (t.request.user_motion)
     o += fmt::format("structure T_eq = {} s, user motion{} {}{}{}\n", fmt::format("{}", t.request.teq_s),
                      t.request.more_motions.empty() ? "" : "s",
@@ -116,6 +118,7 @@ inline std::string verdict_summary_ja(const Verdict& v, const DisplayOptions& d)
                          ? ""
                          : fmt::format("、地盤種別 {} {} の設計スペクトル: {}", t.request.ground_class, t.request.level,
                                        data_status_ja(t.ground_status)));
+  if (!t.edition_vehicle.empty()) o += fmt::format("車両モデル        {}（限界値の根拠）\n", t.edition_vehicle);
   if (t.request.user_motion) {
     std::string names = t.request.motion_source;
     for (const auto& m : t.request.more_motions) names += "、" + m.source;

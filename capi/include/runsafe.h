@@ -208,6 +208,9 @@ RUNSAFE_API runsafe_status runsafe_result_unit(const runsafe_result* result, con
 RUNSAFE_API runsafe_status runsafe_result_index(const runsafe_result* result, const char** index);
 /** The resolved edition id. */
 RUNSAFE_API runsafe_status runsafe_result_edition(const runsafe_result* result, const char** edition);
+/** The vehicle model behind the edition's limit (its basis.vehicle, e.g. "multibody 1.1.0
+ *  (shinkansen-200-type)"); "" when the edition names none. */
+RUNSAFE_API runsafe_status runsafe_result_vehicle(const runsafe_result* result, const char** vehicle);
 /** One line: why (not applicable / error reason), or the comparison ("SI = ... > SI_L = ..."). */
 RUNSAFE_API runsafe_status runsafe_result_message(const runsafe_result* result, const char** message);
 /** Status of the edition's limit data, and of the ground class's design spectra at the level

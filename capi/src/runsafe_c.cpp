@@ -510,6 +510,10 @@ runsafe_status runsafe_result_edition(const runsafe_result* result, const char**
   return read_field("runsafe_result_edition", result, edition,
                     [](const runsafe_result& r) { return r.verdict.trace.request.edition.c_str(); });
 }
+runsafe_status runsafe_result_vehicle(const runsafe_result* result, const char** vehicle) {
+  return read_field("runsafe_result_vehicle", result, vehicle,
+                    [](const runsafe_result& r) { return r.verdict.trace.edition_vehicle.c_str(); });
+}
 runsafe_status runsafe_result_message(const runsafe_result* result, const char** message) {
   return read_field("runsafe_result_message", result, message,
                     [](const runsafe_result& r) { return r.verdict.message.c_str(); });

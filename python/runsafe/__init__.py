@@ -291,6 +291,9 @@ class Result:
 
     edition = property(lambda self: self._d["edition"], doc="the edition id the request resolved to")
     combination = property(lambda self: self._d["combination"], doc="'max' or 'mean' over the motions")
+    vehicle = property(lambda self: self._d["vehicle"] or None,
+                       doc="the vehicle model behind the edition's limit (its basis.vehicle, e.g. "
+                           "'multibody 1.1.0 (shinkansen-200-type)'); None when the edition names none")
 
     @property
     def data_status(self) -> dict:

@@ -112,6 +112,7 @@ py::dict edition_dict(const Edition& e, const std::string& default_id) {
   d["status"] = to_string(e.status);
   d["levels"] = e.levels;
   d["basis"] = e.basis_kind;
+  d["vehicle"] = e.basis_vehicle;  // the vehicle model behind the limit ("" when not stated)
   d["plugin"] = e.plugin_name;
   d["index"] = to_string(e.response.index);
   d["unit"] = e.response.unit();
@@ -158,6 +159,7 @@ py::dict verdict_dict(const Verdict& v) {
   const Trace& t = v.trace;
   d["edition"] = t.request.edition;
   d["edition_status"] = t.edition_status;
+  d["vehicle"] = t.edition_vehicle;  // the edition's basis.vehicle ("" when it names none)
   d["edition_levels"] = t.edition_levels;
   d["ground_status"] = t.ground_status;
   d["combination"] = t.combination;

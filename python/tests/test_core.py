@@ -44,6 +44,7 @@ def test_check_equals_cli_trace_bit_for_bit(cli, tmp, args):
     assert r.data_status["ground"] == t["data_status"].get("ground_class")
     assert r.indicative == v.get("indicative", False)
     assert r.edition == t["request"]["edition"]
+    assert r.vehicle == t["edition"].get("vehicle")  # the car behind the limit (issue 21)
     assert t["request"]["ground_class"] == args["ground"].upper()
     assert r.motions == t.get("motions", [])
     if r.verdict in ("pass", "fail"):
@@ -70,6 +71,10 @@ def test_engine_options_and_listing(src):
     eds = {d["id"]: d for d in e.editions()}
     assert e.default_edition in eds and eds[e.default_edition]["default"]
     assert eds["rtri-2006-pv-alternative"]["index"] == "PV"
+    assert eds["rtri-2006-si-design-japanese-type"]["vehicle"] == "multibody 1.1.0 (shinkansen-200-type)"
+    assert eds["rtri-2006-si-envelope"]["vehicle"] == "rigid-rocking 1.0.0"
+    jt = e.assess(0.8, ground="G3", edition="rtri-2006-si-design-japanese-type")
+    assert jt.vehicle == "multibody 1.1.0 (shinkansen-200-type)" == jt.trace["edition"]["vehicle"]
     assert {d["id"] for d in runsafe.editions()} == set(eds)
     g = {d["id"]: d for d in runsafe.ground_classes()}
     assert {"G0", "G3", "G5"} <= set(g)

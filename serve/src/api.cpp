@@ -325,6 +325,7 @@ Reply check_reply(const Verdict& v, bool summary, Language lang) {
     s["headline"] = verdict_headline(t, lang);
     s["edition_title"] = edition_title(t.request.edition, t.edition_title, lang);  // the page's words
     s["comparison"] = t.message.empty() ? std::string() : verdict_comparison(t, words);
+    s["vehicle"] = t.edition_vehicle;  // the edition's basis.vehicle ("" when it names none)
     s["status"] = t.status;
     s["indicative"] = t.indicative;
     std::vector<std::string> reasons;
@@ -496,6 +497,7 @@ std::string editions_json(const Engine& engine) {
                              {"design_grade", design_grade(e.status)},
                              {"levels", e.levels},
                              {"basis_kind", e.basis_kind},
+                             {"basis_vehicle", e.basis_vehicle},
                              {"combination", to_string(e.combination)},
                              {"teq_min", e.teq_min},
                              {"teq_max", e.teq_max},

@@ -145,7 +145,7 @@ static void test_default_job(void) {
   char* cli_json;
   size_t cli_len = 0, len = 0, n = 0, i;
   int code, applicable = -1, indicative = -1;
-  const char *json = NULL, *unit = NULL, *index = NULL, *edition = NULL, *message = NULL;
+  const char *json = NULL, *unit = NULL, *index = NULL, *edition = NULL, *message = NULL, *vehicle = NULL;
   runsafe_engine* e = make_engine(RUNSAFE_PLUGINS_BUILTIN_ONLY);
   runsafe_result* r = NULL;
   runsafe_verdict v = RUNSAFE_VERDICT_ERROR;
@@ -180,6 +180,11 @@ static void test_default_job(void) {
   CHECK(json_string(cli_json, "index", field, sizeof field) && strcmp(index, field) == 0);
   CHECK_OK(runsafe_result_edition(r, &edition));
   CHECK(json_string(cli_json, "edition", field, sizeof field) && strcmp(edition, field) == 0);
+  /* The car behind the limit: the default edition names one, as its trace's edition.vehicle. */
+  CHECK_OK(runsafe_result_vehicle(r, &vehicle));
+  CHECK(vehicle != NULL && vehicle[0] != '\0');
+  CHECK(json_string(cli_json, "vehicle", field, sizeof field) && strcmp(vehicle, field) == 0);
+  printf("default job: vehicle behind the limit: %s\n", vehicle);
   CHECK_OK(runsafe_result_message(r, &message));
   CHECK(json_string(cli_json, "message", field, sizeof field) && strcmp(message, field) == 0);
   printf("default job: %s %s, edition %s: %s\n", index, unit, edition, message);

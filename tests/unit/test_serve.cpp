@@ -82,6 +82,7 @@ TEST_CASE("GET endpoints: health, editions, grounds and the page", "[serve]") {
   for (std::size_t i = 0; i < e["editions"].size(); ++i) {
     CHECK(e["editions"][i]["id"] == engine.editions().ids()[i]);
     CHECK(e["editions"][i].contains("status"));
+    CHECK(e["editions"][i]["basis_vehicle"] == engine.editions().at(engine.editions().ids()[i]).basis_vehicle);
   }
 
   r = c.Get("/api/grounds");
@@ -165,6 +166,10 @@ TEST_CASE("POST /api/check?view=summary adds the CLI's verdict text, headline an
   CHECK(j["headline"].get<std::string>().find("indicative") != std::string::npos);
   CHECK(text.out.find("verdict   " + j["headline"].get<std::string>()) != std::string::npos);
   CHECK(j["trace"] == json::parse(cli("check --ground G3 --teq 0.8 --json -").out));
+  // The car behind the limit (issue 21): the default edition names one, as its trace does.
+  CHECK_FALSE(j["vehicle"].get<std::string>().empty());
+  CHECK(j["vehicle"] == j["trace"]["edition"]["vehicle"]);
+  CHECK(text.out.find("vehicle   " + j["vehicle"].get<std::string>() + " — ") != std::string::npos);
   // Governing motion: the largest of the trace's motion responses, which is the verdict's (max).
   double largest = 0.0;
   for (const auto& m : j["trace"]["motions"]) largest = std::max(largest, m["response"].get<double>());

@@ -2,6 +2,7 @@
 // ulp), an edited request are each reported; the CLI exit codes 0 / 1 / 3.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "report_fixture.hpp"
 #include "runsafe/error.hpp"
@@ -193,4 +194,73 @@ TEST_CASE("verify root cause: an edited trace says so in words", "[verify]") {
   r = verify_trace(engine, forged);
   CHECK_THAT(r.root_cause, Catch::StartsWith("the trace itself was edited"));
   CHECK(trace_self_check(v.trace).empty());
+}
+
+// Issue 21: the car behind the limit is named wherever a verdict is shown. The trace carries the
+// edition's basis.vehicle as edition.vehicle (written only when the edition names one); a trace
+// written before the field existed still replays, since the field restates the hashed edition.
+TEST_CASE("the trace names the vehicle behind the limit, an older trace without it still replays", "[verify][vehicle]") {
+  Fixture fx;
+  Engine engine(fx.options());
+  const std::string id = "rtri-2006-si-design-japanese-type";
+  const Verdict v = engine.assess(test::request(id, "G3", "L1", 0.8));
+  REQUIRE((v.status == VerdictStatus::pass || v.status == VerdictStatus::fail));
+  CHECK(v.trace.edition_vehicle == "multibody 1.1.0 (shinkansen-200-type)");
+  CHECK(v.trace.edition_vehicle == engine.editions().at(id).basis_vehicle);
+  // The rigid-rocking editions name theirs too.
+  CHECK(engine.assess(test::request("rtri-2006-si-envelope", "G3", "L1", 0.8)).trace.edition_vehicle ==
+        "rigid-rocking 1.0.0");
+
+  const std::string json = to_json(v.trace);
+  nlohmann::json j = nlohmann::json::parse(json);
+  CHECK(j["edition"]["vehicle"] == "multibody 1.1.0 (shinkansen-200-type)");
+  CHECK(to_json(trace_from_json(json)) == json);
+  CHECK(trace_from_json(json).edition_vehicle == v.trace.edition_vehicle);
+
+  SECTION("an edition that names no vehicle: no edition.vehicle key, as before") {
+    Trace t = v.trace;
+    t.edition_vehicle.clear();
+    CHECK_FALSE(nlohmann::json::parse(to_json(t))["edition"].contains("vehicle"));
+  }
+  SECTION("a trace written before edition.vehicle existed is reproduced") {
+    j["edition"].erase("vehicle");
+    const Trace old = trace_from_json(j.dump(2) + "\n");
+    CHECK(old.edition_vehicle.empty());
+    Engine fresh(fx.options());
+    const VerifyResult r = verify_trace(fresh, old);
+    for (const auto& d : r.differences) UNSCOPED_INFO(d.describe());
+    CHECK(r.reproduced);
+    CHECK(r.replay.edition_vehicle == "multibody 1.1.0 (shinkansen-200-type)");
+  }
+  SECTION("a trace naming another vehicle is not reproduced") {
+    j["edition"]["vehicle"] = "multibody 1.1.0 (manchester-coach)";
+    const VerifyResult r = verify_trace(engine, trace_from_json(j.dump(2) + "\n"));
+    CHECK_FALSE(r.reproduced);
+    REQUIRE(r.differences.size() == 1);
+    CHECK(r.differences[0].kind == "edition");
+    CHECK(r.differences[0].recorded == "multibody 1.1.0 (manchester-coach)");
+  }
+  SECTION("an empty edition.vehicle is refused as damaged") {
+    j["edition"]["vehicle"] = "";
+    CHECK_THROWS_WITH(trace_from_json(j.dump()), Catch::Contains("edition.vehicle"));
+  }
+}
+
+TEST_CASE("runsafe check and report name the vehicle behind the limit", "[verify][vehicle][cli]") {
+  Fixture fx;
+  const auto trace = fx.root / "jt.json";
+  const std::string ed = "--edition rtri-2006-si-design-japanese-type --ground G3 --teq 0.8";
+  auto r = test::run(fmt::format("{} check {} {} --json '{}'", test::cli(), fx.cli_data(), ed, trace.string()), false);
+  INFO(r.out);
+  REQUIRE((r.code == 0 || r.code == 1));
+  CHECK(r.out.find("\nvehicle   multibody 1.1.0 (shinkansen-200-type) — the vehicle model behind the limit\n") !=
+        std::string::npos);
+  r = test::run(fmt::format("{} check {} {} --lang ja", test::cli(), fx.cli_data(), ed), false);
+  CHECK(r.out.find("\n車両モデル        multibody 1.1.0 (shinkansen-200-type)（限界値の根拠）\n") != std::string::npos);
+  const auto md = fx.root / "jt.md";
+  r = test::run(fmt::format("{} report '{}' {} --md '{}' -q", test::cli(), trace.string(), fx.cli_data(), md.string()));
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  CHECK(test::read_file(md).find("| Vehicle model behind the limit | multibody 1.1.0 (shinkansen-200-type) |") !=
+        std::string::npos);
 }

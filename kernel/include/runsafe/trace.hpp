@@ -109,6 +109,10 @@ struct Trace {
   TraceRequest request;
   std::string request_sha256;   ///< SHA-256 of the canonical JSON of `request`
   std::string edition_title;
+  /// The vehicle model behind the edition's limit, its `basis.vehicle` ("multibody 1.1.0
+  /// (shinkansen-200-type)"); empty when the edition names none. JSON "edition.vehicle", written
+  /// only when set, so traces of editions without one are unchanged.
+  std::string edition_vehicle;
   std::string edition_sha256;   ///< SHA-256 of the edition file
   std::string combination;      ///< "mean" | "max"
   std::string si_definition;    ///< SiDefinition::describe() of the edition (for SI editions)

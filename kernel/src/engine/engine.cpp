@@ -532,6 +532,7 @@ TraceStep Engine::request_step(Assessment& a) {
   const ResponseDefinition& def = a.definition();
   a.verdict.index = def.index;
   trace.edition_title = e.title;
+  trace.edition_vehicle = e.basis_vehicle;
   trace.edition_sha256 = e.file_sha256;
   // A set of user motions may be combined by another rule than the edition's; the request records
   // it only then, so a trace with the edition's rule reads as before.

@@ -109,8 +109,12 @@ std::string to_json(const Trace& t) {
   j["data_status"] = OJ{{"edition", t.edition_status},
                         {"edition_levels", t.edition_levels},
                         {"ground_class", t.ground_status}};
-  j["edition"] = OJ{{"id", t.request.edition}, {"title", t.edition_title}, {"sha256", t.edition_sha256},
-                    {"combination", t.combination}, {"si_definition", t.si_definition}};
+  j["edition"] = OJ{{"id", t.request.edition}, {"title", t.edition_title}};
+  // Only when the edition names its vehicle: every other trace is byte-identical to before.
+  if (!t.edition_vehicle.empty()) j["edition"]["vehicle"] = t.edition_vehicle;
+  j["edition"]["sha256"] = t.edition_sha256;
+  j["edition"]["combination"] = t.combination;
+  j["edition"]["si_definition"] = t.si_definition;
   j["plugin"] = OJ{{"name", t.plugin.name},       {"version", t.plugin.version},
                    {"kind", t.plugin.kind},       {"index", t.plugin.index},
                    {"abi_version", t.plugin.abi_version}, {"abi_tag", t.plugin.abi_tag},
@@ -221,6 +225,11 @@ Trace trace_from_json(const std::string& text) {
   }
   const auto& e = field(j, "edition", "");
   t.edition_title = str(e, "title", "edition");
+  // Absent in traces written before it existed (and for editions that name no vehicle).
+  if (e.contains("vehicle")) {
+    t.edition_vehicle = str(e, "vehicle", "edition");
+    if (t.edition_vehicle.empty()) throw Error("trace: field 'edition.vehicle' is empty (it is written only when set)");
+  }
   t.edition_sha256 = str(e, "sha256", "edition");
   t.combination = str(e, "combination", "edition");
   t.si_definition = str(e, "si_definition", "edition");

@@ -193,6 +193,12 @@ std::vector<Row> request_rows(const Trace& t, const ReportContext& c) {
   std::vector<Row> rows{{W(l, "Edition", "基準（版）"), r.edition + " — " + edition_title(r.edition, t.edition_title, l), {}}};
   if (!t.edition_status.empty())
     rows.push_back({W(l, "Data status of the limit", "限界値データの状態"), status_text(t.edition_status, l), {}});
+  // The car the limit comes from (issue 21). A trace written before edition.vehicle existed has
+  // none; its reproduced replay (same edition file) names it.
+  const std::string& vehicle = !t.edition_vehicle.empty() || !c.verify || !c.verify->reproduced
+                                   ? t.edition_vehicle
+                                   : c.verify->replay.edition_vehicle;
+  if (!vehicle.empty()) rows.push_back({W(l, "Vehicle model behind the limit", "限界値の根拠の車両モデル"), vehicle, {}});
   if (!t.ground_status.empty())
     rows.push_back({W(l, "Data status of the ground-class spectra", "地盤種別スペクトルの状態"),
                     status_text(t.ground_status, l), {}});

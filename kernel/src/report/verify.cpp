@@ -117,6 +117,11 @@ std::vector<TraceDifference> compare_traces(const Trace& a, const Trace& b) {
   d.text("request", "request_sha256", a.request_sha256, b.request_sha256);
 
   d.text("edition", "edition_title", a.edition_title, b.edition_title);
+  // A trace written before edition.vehicle existed has none. The field restates the edition
+  // file's basis.vehicle, so when that file is byte-identical (same SHA-256) the replay's value
+  // is the one the recorded run had: not a difference. Any other absence or change is one.
+  const bool predates_vehicle = a.edition_vehicle.empty() && a.edition_sha256 == b.edition_sha256;
+  if (!predates_vehicle) d.text("edition", "edition vehicle (basis.vehicle)", a.edition_vehicle, b.edition_vehicle);
   d.text("edition", "edition_sha256 (edition file changed)", a.edition_sha256, b.edition_sha256);
   d.text("edition", "combination", a.combination, b.combination);
   d.text("edition", "si_definition", a.si_definition, b.si_definition);
