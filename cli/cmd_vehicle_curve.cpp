@@ -225,7 +225,8 @@ int write_edition(const CurveArgs& a, const MultibodyModel& model) {
   };
   assumption("method-reconstruction",
              "SI_L is the SI of the limit sinusoid of period T_eq at the crest (the old method as Luo 2008 describes "
-             "it), the limit amplitude from the multibody car instead of Eq. 2.4; the printed 1999 curve was not available",
+             "it), the limit amplitude from the multibody car" + car_tag +
+                 " instead of Eq. 2.4; the printed 1999 curve was not available",
              {"digitise the 1999 standard's limit line", "the Eq. 2.4 reconstruction (edition " + like.id + ")"});
   assumption("sinusoid-duration",
              fmt::format("the vehicle limit is found on a {:g} s sinusoid with a {:g} s raised-cosine ramp, from rest; the "

@@ -38,7 +38,7 @@ limit:
   source: "reconstructed by runsafe vehicle-curve (engine 0.1.0): SI_L(T_eq) = SI of the steady sinusoid A(1/T_eq) sin(2 pi t/T_eq), A the multibody car's (shinkansen-200-type) limit amplitude of a 20 s crest sinusoid (raised-cosine ramp 2 s) at frequency 1/T_eq; not the printed 1999 curve"
 assumptions:
   - id: method-reconstruction
-    text: "SI_L is the SI of the limit sinusoid of period T_eq at the crest (the old method as Luo 2008 describes it), the limit amplitude from the multibody car instead of Eq. 2.4; the printed 1999 curve was not available"
+    text: "SI_L is the SI of the limit sinusoid of period T_eq at the crest (the old method as Luo 2008 describes it), the limit amplitude from the multibody car (shinkansen-200-type) instead of Eq. 2.4; the printed 1999 curve was not available"
     alternatives: ["digitise the 1999 standard's limit line", "the Eq. 2.4 reconstruction (edition rtri-1999-si-sinusoid)"]
   - id: sinusoid-duration
     text: "the vehicle limit is found on a 20 s sinusoid with a 2 s raised-cosine ramp, from rest; the cycle count RTRI used was not found"

@@ -35,10 +35,10 @@ limit:
   values: [43.8694, 44.7357, 46.1628, 43.621, 39.8826, 41.7175, 37.8609, 36.7065, 57.3425, 55.9889, 60.1752, 54.487, 48.6276, 45.9148, 44.403, 42.0299, 35.3779, 29.3859, 26.5625, 26.0369, 25.2323, 25.3628, 26.0854, 28.2226, 29.2563, 32.1406, 34.4977, 36.7305, 36.9762, 37.0749, 37.3021, 37.8966, 39.5756, 40.3446, 40.5862, 44.2562, 50.8329, 55.4022, 57.6722, 58.1511, 57.5872, 59.1187, 59.6159, 62.7336, 61.1939, 59.0001, 58.9892, 56.5095, 55.5591]
   unit: cm/s
   interpolation: linear
-  source: "derived by runsafe derive (engine 0.1.0) with the multibody vehicle model and motion set 'paper11': lower envelope over 11 motions of PV_L = k x PV(crest), k the limit magnification of the vehicle simulation (Luo 2008 Fig. 6 procedure); NOT read from the printed 2006 standard"
+  source: "derived by runsafe derive (engine 0.1.0) with the multibody vehicle model (car shinkansen-200-type, vehicles/shinkansen-200-type.yaml) and motion set 'paper11': lower envelope over 11 motions of PV_L = k x PV(crest), k the limit magnification of the vehicle simulation (Luo 2008 Fig. 6 procedure); NOT read from the printed 2006 standard"
 assumptions:
   - id: derived-curve
-    text: "PV_L is derived by this engine with the multibody vehicle model and the motion set 'paper11', not read from the printed 2006 standard"
+    text: "PV_L is derived by this engine with the multibody vehicle model (car shinkansen-200-type, vehicles/shinkansen-200-type.yaml) and the motion set 'paper11', not read from the printed 2006 standard"
     alternatives: ["digitise the printed Displacement-Limits curve", "derive with the 58-DOF vehicle model of Luo 2008"]
   - id: envelope
     text: "the limit is the lower envelope (minimum) over the motions at each T_eq"

@@ -35,10 +35,10 @@ limit:
   values: [71.3175, 69.8815, 68.474, 67.705, 68.1588, 69.1987, 70.1573, 70.9516, 71.47, 71.5826, 71.1633, 70.1174, 68.4055, 66.0561, 63.1617, 59.861, 56.3141, 52.6785, 49.0919, 46.2165, 45.0002, 45.3238, 46.7888, 49.8939, 54.6564, 60.1773, 65.8665, 71.5307, 76.9996, 82.1573, 86.962, 91.4505, 95.7331, 99.9829, 104.815, 110.77, 117.282, 123.578, 129.307, 134.116, 137.693, 139.809, 140.362, 139.395, 137.096, 133.772, 129.802, 125.85, 122.443]
   unit: cm/s
   interpolation: linear
-  source: "derived by runsafe derive (engine 0.1.0) with the multibody vehicle model and motion set 'paper11': lower envelope over 11 motions of SI_L = k x SI(crest), k the limit magnification of the vehicle simulation (Luo 2008 Fig. 6 procedure); the values are the smooth design curve under that envelope (30 clip-and-smooth passes in log space, then x0.9880 so that no value lies above the envelope); NOT read from the printed 2006 standard"
+  source: "derived by runsafe derive (engine 0.1.0) with the multibody vehicle model (car shinkansen-200-type, vehicles/shinkansen-200-type.yaml) and motion set 'paper11': lower envelope over 11 motions of SI_L = k x SI(crest), k the limit magnification of the vehicle simulation (Luo 2008 Fig. 6 procedure); the values are the smooth design curve under that envelope (30 clip-and-smooth passes in log space, then x0.9880 so that no value lies above the envelope); NOT read from the printed 2006 standard"
 assumptions:
   - id: derived-curve
-    text: "SI_L is derived by this engine with the multibody vehicle model and the motion set 'paper11', not read from the printed 2006 standard"
+    text: "SI_L is derived by this engine with the multibody vehicle model (car shinkansen-200-type, vehicles/shinkansen-200-type.yaml) and the motion set 'paper11', not read from the printed 2006 standard"
     alternatives: ["digitise the printed Displacement-Limits curve", "derive with the 58-DOF vehicle model of Luo 2008"]
   - id: design-curve
     text: "the limit is a smooth design curve under the lower envelope (minimum over the motions at each T_eq): 30 passes of clip-to-envelope and 3-point binomial smoothing of log SI_L, then scaled by 0.9880; never above the envelope (largest shortfall 15.2 %, mean 6.6 %); the envelope itself is in provenance.envelope_values"

@@ -35,10 +35,10 @@ limit:
   values: [72.1815, 72.0057, 71.8143, 67.9074, 80.3358, 80.4699, 71.2927, 72.6197, 78.9723, 82.3202, 78.1986, 78.2096, 75.4975, 75.532, 68.9698, 68.1555, 61.0061, 54.0209, 50.484, 46.2165, 45.089, 45.7973, 46.8243, 50.0846, 58.0482, 68.3683, 74.6243, 82.2482, 86.4212, 87.4707, 94.3388, 98.5508, 100.092, 101.193, 105.626, 115.041, 125.453, 134.243, 140.795, 146.025, 152.223, 159.151, 161.035, 158.674, 150.499, 141.097, 133.327, 127.107, 123.926]
   unit: cm/s
   interpolation: linear
-  source: "derived by runsafe derive (engine 0.1.0) with the multibody vehicle model and motion set 'paper11': lower envelope over 11 motions of SI_L = k x SI(crest), k the limit magnification of the vehicle simulation (Luo 2008 Fig. 6 procedure); NOT read from the printed 2006 standard"
+  source: "derived by runsafe derive (engine 0.1.0) with the multibody vehicle model (car shinkansen-200-type, vehicles/shinkansen-200-type.yaml) and motion set 'paper11': lower envelope over 11 motions of SI_L = k x SI(crest), k the limit magnification of the vehicle simulation (Luo 2008 Fig. 6 procedure); NOT read from the printed 2006 standard"
 assumptions:
   - id: derived-curve
-    text: "SI_L is derived by this engine with the multibody vehicle model and the motion set 'paper11', not read from the printed 2006 standard"
+    text: "SI_L is derived by this engine with the multibody vehicle model (car shinkansen-200-type, vehicles/shinkansen-200-type.yaml) and the motion set 'paper11', not read from the printed 2006 standard"
     alternatives: ["digitise the printed Displacement-Limits curve", "derive with the 58-DOF vehicle model of Luo 2008"]
   - id: envelope
     text: "the limit is the lower envelope (minimum) over the motions at each T_eq"

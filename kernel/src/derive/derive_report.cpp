@@ -75,11 +75,15 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
   const std::string quantity = pv ? "PV_L" : "SI_L";
   // Everything that names a standard or a paper comes from the edition template (data).
   const EditionTemplate& tp = info.edition_template;
+  // The car of a vehicle file, named beside the model (issue 21); without one the texts are what
+  // they were (the coach's editions stay byte-identical).
+  const std::string car =
+      info.car_id.empty() ? std::string() : fmt::format(" (car {}, {})", info.car_id, info.car_file);
   const std::string source = fmt::format(
-      "derived by runsafe derive (engine {}) with the {} vehicle model and motion set '{}': lower "
+      "derived by runsafe derive (engine {}) with the {} vehicle model{} and motion set '{}': lower "
       "envelope over {} motions of {} = k x {}(crest), k the limit magnification of the vehicle "
       "simulation ({}){}; NOT read from {}",
-      info.engine_version, info.vehicle_name, info.motion_set_id, d.labels.size(), quantity,
+      info.engine_version, info.vehicle_name, car, info.motion_set_id, d.labels.size(), quantity,
       pv ? "PV" : "SI", tp.method,
       design ? fmt::format("; the values are the smooth design curve under that envelope ({} clip-and-smooth "
                            "passes in log space, then x{:.4f} so that no value lies above the envelope)",
@@ -149,9 +153,9 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
   };
   assumption(
       "derived-curve",
-      fmt::format("{} is derived by this engine with the {} vehicle model and the motion set "
+      fmt::format("{} is derived by this engine with the {} vehicle model{} and the motion set "
                   "'{}', not read from {}",
-                  quantity, info.vehicle_name, info.motion_set_id, tp.not_from),
+                  quantity, info.vehicle_name, car, info.motion_set_id, tp.not_from),
       tp.derived_curve_alternatives);
   if (design)
     assumption("design-curve",

@@ -372,5 +372,16 @@ TEST_CASE("the Japanese-type editions name their car and that it misses the publ
     CHECK_THAT(header, Catch::Contains("# The car: vehicles/shinkansen-200-type.yaml (\"Japanese-type"));
     // runsafe check / compare show basis.vehicle: it names the car, not only the model
     CHECK(e.basis_vehicle == "multibody 1.1.0 (shinkansen-200-type)");
+    // The limit's source and every assumption that names the vehicle model name the car too.
+    const std::string text = slurp(path);
+    const auto at = text.find("\n  source: \"", text.find("\nlimit:\n"));
+    REQUIRE(at != std::string::npos);
+    const std::string source = text.substr(at, text.find('\n', at + 1) - at);
+    CHECK_THAT(source, Catch::Contains("shinkansen-200-type"));
+    for (const auto& a : e.assumptions)
+      if (a.text.find("multibody") != std::string::npos) {
+        INFO(a.id << ": " << a.text);
+        CHECK_THAT(a.text, Catch::Contains("shinkansen-200-type"));
+      }
   }
 }
