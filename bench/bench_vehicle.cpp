@@ -112,11 +112,17 @@ BENCHMARK(BM_Throughput)
     ->Iterations(1);
 
 // 40 s simulations one at a time (run()) and batched (run_batch() on path `range(0)`: 0 one at a
-// time, 1 baseline, 2 x86-64-v3, 3 x86-64-v4), 16 per iteration on one thread; the counters give
-// the CPU time per simulation, so the ratio of two rows is the batch's speed-up in this process.
+// time, 1 baseline, 2 x86-64-v3, 3 x86-64-v4), 16 per iteration on one thread, of the car
+// `range(1)` (0 the coach, 1 the Japanese-type car); the counters give the CPU time per
+// simulation, so the ratio of two rows is the batch's speed-up in this process.
 void BM_Lanes(benchmark::State& state) {
-  static const MultibodyModel model(
+  static const char* const kCars[] = {"manchester-coach", "shinkansen-200-type"};
+  static const MultibodyModel coach(
       load_vehicle_file(std::filesystem::path(RUNSAFE_SOURCE_DIR) / "vehicles/manchester-coach.yaml").values);
+  static const MultibodyModel japanese(
+      load_vehicle_file(std::filesystem::path(RUNSAFE_SOURCE_DIR) / "vehicles/shinkansen-200-type.yaml").values);
+  const MultibodyModel& model = state.range(1) == 1 ? japanese : coach;
+  const char* car = kCars[state.range(1) == 1];
   const RailMotion r = sine40();
   const int n = 16;
   const auto mode = state.range(0);
@@ -124,22 +130,28 @@ void BM_Lanes(benchmark::State& state) {
                           : mode == 2 ? MbLanePath::x86_64_v3
                                       : MbLanePath::x86_64_v4;
   if (mode > 0) try {
-      state.SetLabel(fmt::format("batched, {} lanes, path {}", mb_lane_count(path), mb_lane_path_name(path)));
+      state.SetLabel(fmt::format("{}: batched, {} lanes, path {}", car, mb_lane_count(path), mb_lane_path_name(path)));
     } catch (const std::exception& e) {
       return state.SkipWithError(e.what());
     }
   else
-    state.SetLabel("one at a time (run)");
+    state.SetLabel(fmt::format("{}: one at a time (run)", car));
   const std::vector<MultibodyBatchRun> runs(n, MultibodyBatchRun{r.acceleration, 0.0, -1});
   double check = 0.0;
+  std::size_t steps = 0;  // of the last simulation (20,000 when it runs the full 40 s)
   for (auto _ : state) {
     if (mode == 0) {
-      for (int i = 0; i < n; ++i) check += model.run(r, {}).result.max_ratio;
+      for (int i = 0; i < n; ++i) {
+        const MultibodyRun x = model.run(r, {});
+        check += x.result.max_ratio;
+        steps = x.result.steps;
+      }
     } else {
-      for (const MultibodyRun& x : model.run_batch(runs, r.dt, path)) check += x.result.max_ratio;
+      for (const MultibodyRun& x : model.run_batch(runs, r.dt, path)) check += x.result.max_ratio, steps = x.result.steps;
     }
     benchmark::DoNotOptimize(check);
   }
+  state.counters["steps"] = static_cast<double>(steps);
   // CPU seconds per simulation (printed with an SI prefix: 9.5m = 9.5 ms)
   state.counters["cpu_s_per_simulation"] = benchmark::Counter(
       static_cast<double>(n) * static_cast<double>(state.iterations()),
@@ -147,7 +159,7 @@ void BM_Lanes(benchmark::State& state) {
   state.counters["simulations_per_s"] =
       benchmark::Counter(static_cast<double>(n) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Lanes)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Lanes)->ArgsProduct({{0, 1, 2, 3}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 void BM_DerivePaper11Multibody(benchmark::State& state) {
   const auto model = multibody();
@@ -193,12 +205,12 @@ void BM_DerivePaper11Multibody(benchmark::State& state) {
       make_multibody_model("{}", std::string(RUNSAFE_SOURCE_DIR) + "/vehicles");
   if (batched) {
     if (state.range(2) > 0) o.batch_searches = static_cast<unsigned>(state.range(2));
-    o.vehicle_batch = [](std::span<const VehicleBatchRun> runs, double dt, std::span<double> out) {
+    o.vehicle_batch = [](std::span<const VehicleBatchRun> runs, std::span<VehicleBatchResult> out) {
       std::vector<MultibodyBatchRun> b;
       b.reserve(runs.size());
-      for (const auto& r : runs) b.push_back({r.acceleration, r.stop_at_ratio, -1});
-      const std::vector<MultibodyRun> res = direct->run_batch(b, dt);
-      for (std::size_t i = 0; i < res.size(); ++i) out[i] = res[i].result.max_ratio;
+      for (const auto& r : runs) b.push_back({r.acceleration, r.stop_at_ratio, -1, r.dt});
+      const std::vector<MultibodyRun> res = direct->run_batch(b, 0.0);
+      for (std::size_t i = 0; i < res.size(); ++i) out[i] = {res[i].result.max_ratio, res[i].result.governing};
     };
     state.SetLabel(fmt::format("batched, lane path {}, {} searches per thread", mb_lane_path_name(mb_resolved_lane_path()),
                                o.batch_searches));

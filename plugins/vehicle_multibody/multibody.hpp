@@ -146,13 +146,14 @@ struct MultibodyRun {
   MbVector q_at_peak_lift{};  ///< state at the peak lift (for the cross-section sketch)
 };
 
-/// One run of a batch (MultibodyModel::run_batch): the rail's lateral acceleration [m/s²] at the
-/// batch's step and where to stop (MultibodyRunOptions' fields of the same names). No vertical
+/// One run of a batch (MultibodyModel::run_batch): the rail's lateral acceleration [m/s²] at its
+/// step and where to stop (MultibodyRunOptions' fields of the same names). No vertical
 /// acceleration, histories, energy or initial state: the runs of a limit search need none.
 struct MultibodyBatchRun {
   std::span<const double> acceleration;
   double stop_at_ratio = 0.0;
   int stop_criterion = -1;
+  double dt = 0.0;  ///< the input's step [s]; 0: the batch's (runs of different steps share lanes)
 };
 
 /// Instruction-set path of the batched integrator: x86-64-v3 (AVX2, 4 lanes), x86-64-v4
@@ -181,17 +182,18 @@ class MultibodyModel final : public VehicleModel {
   VehicleResult simulate(const RailMotion& rail, const VehicleRunOptions& options) const override;
   /// Lanes of the resolved lane path (mb_lane_count(mb_resolved_lane_path())): 1 on the baseline.
   std::size_t batch_width() const override;
-  /// run_batch() over the runs of each dt (a run with keep_histories through simulate()); each
-  /// result equals simulate() of the same run to the bit.
+  /// run_batch() over the runs (whatever their dt; a run with keep_histories through simulate());
+  /// each result equals simulate() of the same run to the bit.
   std::vector<VehicleResult> simulate_batch(std::span<const RailMotion> rails,
                                             std::span<const VehicleRunOptions> options) const override;
   /// One run with all histories and verification hooks.
   MultibodyRun run(const RailMotion& rail, const MultibodyRunOptions& options) const;
 
-  /// Several independent runs at step dt advanced together in SIMD lanes (structure of arrays,
-  /// one run per lane, a finished lane takes the next run). Each result equals run() of the same
-  /// input to the bit (the same operations in the same order per lane; libm sin/cos per lane);
-  /// results are in the order of `runs`. Thread-safe like run().
+  /// Several independent runs advanced together in SIMD lanes (structure of arrays, one run per
+  /// lane, each at its own step: MultibodyBatchRun::dt, or `dt`; a finished lane takes the next
+  /// run, the longest first). Each result equals run() of the same input to the bit (the same
+  /// operations in the same order per lane; libm sin/cos per lane); results are in the order of
+  /// `runs`. A single run goes through run(). Thread-safe like run().
   std::vector<MultibodyRun> run_batch(std::span<const MultibodyBatchRun> runs, double dt,
                                       MbLanePath path = MbLanePath::automatic) const;
 

@@ -27,7 +27,12 @@ struct LaneModel {
   double m[kMbDof] = {}, q0[kMbDof] = {};
   double k2z = 0, c2z = 0, k2y = 0, c2y = 0, k1z = 0, c1z = 0, k1y = 0, c1y = 0;
   double kbs = 0, kar = 0, free2 = 0, free1 = 0, kc = 0, cc = 0, kf = 0, cf = 0, f22 = 0, nwheels = 0;
-  double P0 = 0, h = 0;
+  double P0 = 0;
+};
+
+// A run's input step, integration step and integration steps per input step.
+struct LaneStep {
+  double dt = 0.0, h = 0.0;
   std::size_t nsub = 0;
 };
 
@@ -43,15 +48,21 @@ struct LaneRun {
   const MultibodyBatchRun* in = nullptr;
   MultibodyRun* R = nullptr;
   std::size_t i = 0, k = 0, steps = 0;
+  double dt = 0.0, h = 0.0;  // the input's step and the integration step (step_for(dt))
+  std::size_t nsub = 0;      // integration steps per input step
   double u0 = 0.0, du = 0.0;
   double peak_lift = 0.0, peak_lat = 0.0, t_lift = 0.0, t_lat = 0.0;
   double peak_qp = 0.0, peak_unl = 0.0, t_qp = 0.0, t_unl = 0.0;
   bool contact[2] = {true, true};
   bool done = false;
 
-  void start(const LaneModel& M, const MultibodyBatchRun& run, std::size_t, double dt, MultibodyRun& out) {
+  void start(const LaneModel& M, const MultibodyBatchRun& run, double run_dt, double run_h, std::size_t run_nsub,
+             MultibodyRun& out) {
     active = true;
     in = &run;
+    dt = run_dt;
+    h = run_h;
+    nsub = run_nsub;
     a = run.acceleration;
     R = &out;
     R->static_wheel_load = M.P0;
@@ -113,9 +124,9 @@ struct LaneRun {
   }
 
   // Next sub-step; true when the run has ended (stopped, or its last sample reached).
-  bool advance(const LaneModel& M, double dt) {
+  bool advance() {
     if (done) return true;
-    if (++k < M.nsub) return false;
+    if (++k < nsub) return false;
     k = 0;
     ++i;
     if (i + 1 >= a.size()) return true;
@@ -259,21 +270,35 @@ std::vector<MultibodyRun> MultibodyModel::run_batch(std::span<const MultibodyBat
   M.kbs = kbs_, M.kar = kar_, M.free2 = free2_, M.free1 = free1_;
   M.kc = kc_, M.cc = cc_, M.kf = kf_, M.cf = cf_, M.f22 = f22_, M.nwheels = nwheels_;
   M.P0 = static_wheel_load();
-  M.h = step_for(dt);
-  M.nsub = static_cast<std::size_t>(std::llround(dt / M.h));
   std::vector<MultibodyRun> out(runs.size());
   if (runs.empty()) return out;
-  switch (concrete(path)) {
+  // each run's steps (as run() computes them), and the order the lanes take the runs in: the
+  // longest first, so that the lanes run out of work together rather than one long run last
+  std::vector<LaneStep> step(runs.size());
+  std::vector<std::size_t> order(runs.size());
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    step[r].dt = runs[r].dt != 0.0 ? runs[r].dt : dt;
+    step[r].h = step_for(step[r].dt);
+    step[r].nsub = static_cast<std::size_t>(std::llround(step[r].dt / step[r].h));
+    order[r] = r;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return (runs[x].acceleration.size() - 1) * step[x].nsub > (runs[y].acceleration.size() - 1) * step[y].nsub;
+  });
+  // One run alone in the lanes would cost a whole vector of lanes a step: run() is cheaper (and
+  // gives the same bits). The derivation's batches end with such runs as its searches finish.
+  const MbLanePath lanes = concrete(path);  // throws when the CPU lacks the path
+  switch (runs.size() == 1 ? MbLanePath::baseline : lanes) {
 #ifdef RUNSAFE_MB_X86_PATHS
-    case MbLanePath::x86_64_v4: v4::run_lanes(M, runs, dt, out); break;
-    case MbLanePath::x86_64_v3: v3::run_lanes(M, runs, dt, out); break;
+    case MbLanePath::x86_64_v4: v4::run_lanes(M, runs, step, order, out); break;
+    case MbLanePath::x86_64_v3: v3::run_lanes(M, runs, step, order, out); break;
 #endif
     default:
       // Without AVX2, four lanes in SSE2 registers measured slower than one run at a time (bench
       // BM_Lanes: 20.4 against 12.5 ms a simulation on Zen 5), so the baseline runs run().
       for (std::size_t r = 0; r < runs.size(); ++r) {
         RailMotion rail;
-        rail.dt = dt;
+        rail.dt = step[r].dt;
         rail.acceleration.assign(runs[r].acceleration.begin(), runs[r].acceleration.end());
         MultibodyRunOptions o;
         o.stop_at_ratio = runs[r].stop_at_ratio;
@@ -302,13 +327,15 @@ std::vector<VehicleResult> MultibodyModel::simulate_batch(std::span<const RailMo
       done[i] = true;
       continue;
     }
-    // every later run at the same dt without histories joins this batch
+    // every later run without histories joins this batch, whatever its dt
     std::vector<std::size_t> group;
     std::vector<MultibodyBatchRun> runs;
     for (std::size_t j = i; j < rails.size(); ++j)
-      if (!done[j] && !options[j].keep_histories && rails[j].dt == rails[i].dt) {
+      if (!done[j] && !options[j].keep_histories) {
+        if (!(std::isfinite(rails[j].dt) && rails[j].dt > 0.0))  // as simulate() refuses it
+          throw std::invalid_argument(fmt::format("multibody: dt must be > 0, got {}", rails[j].dt));
         group.push_back(j);
-        runs.push_back({rails[j].acceleration, options[j].stop_at_ratio, -1});
+        runs.push_back({rails[j].acceleration, options[j].stop_at_ratio, -1, rails[j].dt});
         done[j] = true;
       }
     std::vector<MultibodyRun> res = run_batch(runs, rails[i].dt);
@@ -318,8 +345,10 @@ std::vector<VehicleResult> MultibodyModel::simulate_batch(std::span<const RailMo
 }
 
 void MultibodyModel::require_batch(std::span<const MultibodyBatchRun> runs, double dt) const {
-  if (!(std::isfinite(dt) && dt > 0.0)) throw std::invalid_argument(fmt::format("multibody: dt must be > 0, got {}", dt));
   for (std::size_t r = 0; r < runs.size(); ++r) {
+    const double d = runs[r].dt != 0.0 ? runs[r].dt : dt;
+    if (!(std::isfinite(d) && d > 0.0))
+      throw std::invalid_argument(fmt::format("multibody: batch run {}: dt must be > 0, got {}", r, d));
     if (runs[r].acceleration.size() < 2)
       throw std::invalid_argument(fmt::format("multibody: batch run {}: need at least 2 acceleration samples", r));
     for (double x : runs[r].acceleration)

@@ -251,17 +251,24 @@ template <int s>
 
 // The runs in lanes; a lane whose run has ended takes the next one, so the lanes stay busy
 // however the runs' lengths and early stops differ. Lanes without a run idle at rest.
-void run_lanes(const LaneModel& M0, std::span<const MultibodyBatchRun> runs, double dt,
-               std::vector<MultibodyRun>& out) {
-  const double h = M0.h;
+// Each lane at its own step (runs of different dt share the lanes); the lanes take the runs in
+// `order`.
+void run_lanes(const LaneModel& M0, std::span<const MultibodyBatchRun> runs, const std::vector<LaneStep>& step,
+               const std::vector<std::size_t>& order, std::vector<MultibodyRun>& out) {
   VV q, v;
   for (int j = 0; j < kMbDof; ++j) q[j] = splat(M0.q0[j]), v[j] = splat(0.0);
   LaneRun lane[L];
+  V h = splat(0.0);  // each lane's integration step (an idle lane's 0: it stays at rest)
   std::size_t next = 0;
   auto load = [&](int l) {
     for (int j = 0; j < kMbDof; ++j) q[j][l] = M0.q0[j], v[j][l] = 0.0;
     lane[l] = LaneRun{};
-    if (next < runs.size()) lane[l].start(M0, runs[next], next, dt, out[next]);
+    h[l] = 0.0;
+    if (next < runs.size()) {
+      const std::size_t r = order[next];
+      lane[l].start(M0, runs[r], step[r].dt, step[r].h, step[r].nsub, out[r]);
+      h[l] = step[r].h;
+    }
     ++next;
   };
   for (int l = 0; l < L; ++l) load(l);
@@ -275,10 +282,10 @@ void run_lanes(const LaneModel& M0, std::span<const MultibodyBatchRun> runs, dou
     for (int l = 0; l < L; ++l) {
       const LaneRun& r = lane[l];
       any = any || r.active;
-      const double tau = h * static_cast<double>(r.k);
+      const double tau = r.h * static_cast<double>(r.k);
       ua[l] = r.u0 + r.du * tau;
-      um[l] = ua[l] + r.du * 0.5 * h;
-      ub[l] = ua[l] + r.du * h;
+      um[l] = ua[l] + r.du * 0.5 * r.h;
+      ub[l] = ua[l] + r.du * r.h;
     }
     if (!any) break;
     const VV k1q = v;
@@ -319,9 +326,9 @@ void run_lanes(const LaneModel& M0, std::span<const MultibodyBatchRun> runs, dou
       for (int s = 0; s < 2; ++s)
         w[s] = {G[s].lift[l], G[s].lateral[l], G[s].gap[l], G[s].eta[l], G[s].gapf[l], G[s].depth[l],
                 Qw[s][l],     Pw[s][l]};
-      const double tau = h * static_cast<double>(r.k);
-      r.observe(M0, dt * static_cast<double>(r.i) + tau + h, w, ql);
-      if (r.advance(M0, dt)) {
+      const double tau = r.h * static_cast<double>(r.k);
+      r.observe(M0, r.dt * static_cast<double>(r.i) + tau + r.h, w, ql);
+      if (r.advance()) {
         r.finish(M0);
         load(l);
         pose_lane(P, q, l);

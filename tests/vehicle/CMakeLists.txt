@@ -10,3 +10,8 @@ endforeach()
 if(TARGET test_multibody AND RUNSAFE_SANITIZE)
   target_compile_definitions(test_multibody PRIVATE RUNSAFE_SANITIZE)
 endif()
+# The ABI 4 vehicle plugin module (plugins/test_vehicle_abi4) for the plugin batch test.
+if(TARGET test_multibody)
+  target_compile_definitions(test_multibody PRIVATE RUNSAFE_TEST_ABI4_PLUGIN="$<TARGET_FILE:runsafe_test_vehicle_abi4>")
+  add_dependencies(test_multibody runsafe_test_vehicle_abi4)
+endif()

@@ -152,18 +152,28 @@ PreparedSet prepare_motion_set(const MotionSet& set, const std::filesystem::path
 using VehicleRatioFn =
     std::function<double(std::span<const double> acceleration, double dt, double stop_at_ratio)>;
 
-/// One run of a vehicle batch: the rail acceleration [m/s²] and the ratio at which it may stop.
+/// One run of a vehicle batch: the rail acceleration [m/s²], its step and the ratio at which it
+/// may stop.
 struct VehicleBatchRun {
   std::span<const double> acceleration;
+  double dt = 0.0;  ///< [s]
   double stop_at_ratio = 0.0;
 };
 
-/// The vehicle's batched form: ratios[i] for runs[i], all at step dt, each equal to the
-/// VehicleRatioFn of the same run to the bit (the derivation's numbers must not depend on how its
-/// runs are grouped). Must be thread-safe; a vehicle that advances independent runs together in
-/// SIMD lanes gives one (the multibody car's MultibodyModel::run_batch).
-using VehicleBatchRatioFn =
-    std::function<void(std::span<const VehicleBatchRun> runs, double dt, std::span<double> ratios)>;
+/// What a batched run gives: the ratio and the name of the governing criterion.
+struct VehicleBatchResult {
+  double ratio = 0.0;      ///< equal to the VehicleRatioFn of the same run to the bit
+  std::string governing;   ///< equal to the VehicleGoverningFn's name for the run (when there is one)
+};
+
+/// The vehicle's batched form: results[i] for runs[i] (of any steps). Each ratio equals the
+/// VehicleRatioFn of the same run to the bit, and, when DeriveOptions::governing is set, each
+/// name equals what it gives for the same run (acceleration, stop_at_ratio 1): the derivation's
+/// numbers must not depend on how its runs are grouped. Must be thread-safe; a vehicle that
+/// advances independent runs together in SIMD lanes gives one (the multibody car's
+/// MultibodyModel::run_batch).
+using VehicleBatchFn =
+    std::function<void(std::span<const VehicleBatchRun> runs, std::span<VehicleBatchResult> results)>;
 
 /// How the limit magnification is searched.
 struct LimitSearchOptions {
@@ -224,8 +234,9 @@ struct DeriveOptions {
   unsigned threads = 2;                    ///< worker threads (results do not depend on it)
   /// Optional: the vehicle's batched form. With it, each worker thread keeps `batch_searches`
   /// limit searches in flight (each find_limit_magnification(), unchanged, in its own thread) and
-  /// runs their pending vehicle runs together; the points are the same to the bit.
-  VehicleBatchRatioFn vehicle_batch;
+  /// runs their pending vehicle runs together, the governing-criterion runs (`governing`)
+  /// among them; the points are the same to the bit.
+  VehicleBatchFn vehicle_batch;
   /// Searches in flight per worker thread (with vehicle_batch); 64 measured better than 32 with
   /// the multibody car's 8 lanes (docs/performance.md).
   unsigned batch_searches = 64;

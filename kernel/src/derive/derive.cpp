@@ -192,16 +192,17 @@ double thread_cpu() {
 }
 
 // Gathers the vehicle runs of the limit searches of one worker thread (each search in a thread
-// of its own, blocked in run() until its ratio is known) and runs them as one batch when every
-// member waits, or when half of them do (so that a member busy with its structure response or
-// its governing run does not hold up the others). Only the grouping of runs depends on timing;
-// each run's ratio does not (VehicleBatchRatioFn's contract), so the points do not either.
+// of its own, blocked in run() until its result is known), their governing-criterion runs
+// included, and runs them as one batch when every member waits, or when half of them do (so that
+// a member busy with its structure response does not hold up the others). Only the grouping of
+// runs depends on timing; each run's result does not (VehicleBatchFn's contract), so the points
+// do not either.
 class BatchGate {
  public:
-  BatchGate(const VehicleBatchRatioFn& batch, std::size_t members)
+  BatchGate(const VehicleBatchFn& batch, std::size_t members)
       : batch_(batch), live_(members), flush_at_(std::max<std::size_t>(1, members / 2)) {}
 
-  double run(std::span<const double> a, double dt, double stop) {
+  VehicleBatchResult run(std::span<const double> a, double dt, double stop) {
     Request r;
     r.a = a;
     r.dt = dt;
@@ -213,7 +214,7 @@ class BatchGate {
     else
       cv_.wait(lock, [&] { return r.done; });
     if (r.error) std::rethrow_exception(r.error);
-    return r.ratio;
+    return std::move(r.result);
   }
   // A member has no more points: the others no longer wait for it.
   void leave() {
@@ -226,37 +227,31 @@ class BatchGate {
   struct Request {
     std::span<const double> a;
     double dt = 0.0, stop = 0.0;
-    double ratio = 0.0;
+    VehicleBatchResult result;
     bool done = false;
     std::exception_ptr error;
   };
-  // Runs the pending requests (grouped by dt) outside the lock; the caller's own is among them.
+  // Runs the pending requests as one batch (whatever their dt: the vehicle may mix them in its
+  // lanes) outside the lock; the caller's own is among them.
   void flush(std::unique_lock<std::mutex>& lock) {
     std::vector<Request*> batch;
     batch.swap(pending_);
     lock.unlock();
-    std::vector<bool> taken(batch.size(), false);
-    for (std::size_t i = 0; i < batch.size(); ++i) {
-      if (taken[i]) continue;
-      std::vector<Request*> group;
-      for (std::size_t j = i; j < batch.size(); ++j)
-        if (!taken[j] && batch[j]->dt == batch[i]->dt) group.push_back(batch[j]), taken[j] = true;
-      std::vector<VehicleBatchRun> runs;
-      for (const Request* r : group) runs.push_back({r->a, r->stop});
-      std::vector<double> ratios(group.size(), 0.0);
-      try {
-        batch_(runs, batch[i]->dt, ratios);
-        for (std::size_t k = 0; k < group.size(); ++k) group[k]->ratio = ratios[k];
-      } catch (...) {
-        for (Request* r : group) r->error = std::current_exception();
-      }
+    std::vector<VehicleBatchRun> runs;
+    for (const Request* r : batch) runs.push_back({r->a, r->dt, r->stop});
+    std::vector<VehicleBatchResult> results(batch.size());
+    try {
+      batch_(runs, results);
+      for (std::size_t k = 0; k < batch.size(); ++k) batch[k]->result = std::move(results[k]);
+    } catch (...) {
+      for (Request* r : batch) r->error = std::current_exception();
     }
     lock.lock();
     for (Request* r : batch) r->done = true;
     cv_.notify_all();
   }
 
-  const VehicleBatchRatioFn& batch_;
+  const VehicleBatchFn& batch_;
   std::size_t live_, flush_at_;
   std::mutex mu_;
   std::condition_variable cv_;
@@ -309,7 +304,8 @@ std::vector<DerivePoint> derive_points(const std::vector<Motion>& motions, const
   std::size_t done = 0;
   DeriveTiming sum;
 
-  auto worker = [&](const VehicleRatioFn& vehicle_fn) {
+  // the governing run through vehicle_fn's path: one at a time, or batched through a gate
+  auto worker = [&](const VehicleRatioFn& vehicle_fn, const VehicleGoverningFn& governing_fn) {
     DeriveTiming local;
     for (;;) {
       const std::size_t t = next.fetch_add(1);
@@ -339,10 +335,10 @@ std::vector<DerivePoint> derive_points(const std::vector<Motion>& motions, const
         p.vehicle_runs = s.vehicle_runs;
         p.si_limit = s.k * p.si_crest;
         p.pv_limit = s.k * p.pv_crest;
-        if (options.governing && s.status != "no-limit") {
+        if (governing_fn && s.status != "no-limit") {
           std::vector<double> at_k(input.samples().begin(), input.samples().end());
           for (double& x : at_k) x *= s.k;
-          p.governing = options.governing(at_k, g.dt());
+          p.governing = governing_fn(at_k, g.dt());
           ++p.vehicle_runs;
         }
         const double e2 = thread_cpu();
@@ -377,20 +373,26 @@ std::vector<DerivePoint> derive_points(const std::vector<Motion>& motions, const
       gates.push_back(std::make_unique<BatchGate>(options.vehicle_batch, members));
       BatchGate& gate = *gates.back();
       for (std::size_t m = 0; m < members; ++m)
-        pool.emplace_back([&worker, &gate] {
+        pool.emplace_back([&worker, &gate, &options] {
           const VehicleRatioFn through_gate = [&gate](std::span<const double> a, double dt, double stop) {
-            return gate.run(a, dt, stop);
+            return gate.run(a, dt, stop).ratio;
           };
-          worker(through_gate);
+          // the governing criterion: the same run as options.governing's (stop at ratio 1), batched
+          VehicleGoverningFn governing_through_gate;
+          if (options.governing)
+            governing_through_gate = [&gate](std::span<const double> a, double dt) {
+              return gate.run(a, dt, 1.0).governing;
+            };
+          worker(through_gate, governing_through_gate);
           gate.leave();
         });
     }
     for (auto& th : pool) th.join();
   } else if (nthreads <= 1) {
-    worker(vehicle);
+    worker(vehicle, options.governing);
   } else {
     std::vector<std::thread> pool;
-    for (unsigned i = 0; i < nthreads; ++i) pool.emplace_back([&] { worker(vehicle); });
+    for (unsigned i = 0; i < nthreads; ++i) pool.emplace_back([&] { worker(vehicle, options.governing); });
     for (auto& th : pool) th.join();
   }
   if (error) std::rethrow_exception(error);

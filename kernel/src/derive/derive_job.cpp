@@ -284,25 +284,26 @@ DeriveJob::DeriveJob(DeriveJobSpec spec) : impl_(std::make_unique<Impl>()) {
     return call_plugin("vehicle '" + vname + "'", [&] { return model->simulate(r, ro).max_ratio; });
   };
   // A vehicle that advances several runs together (VehicleModel::batch_width() > 1, e.g. the
-  // multibody car in SIMD lanes) gets the limit searches' runs batched: the same points to the bit
-  // (simulate_batch()'s contract), only faster. RUNSAFE_VEHICLE_BATCH=0 runs them one at a time
-  // (docs/performance.md compares the two).
+  // multibody car in SIMD lanes) gets the limit searches' runs and the governing-criterion runs
+  // batched: the same points to the bit (simulate_batch()'s contract: each result equals
+  // simulate()'s, the governing name too), only faster. RUNSAFE_VEHICLE_BATCH=0 runs them one at a
+  // time (docs/performance.md compares the two).
   const char* batch_env = std::getenv("RUNSAFE_VEHICLE_BATCH");
   const bool batch_off = batch_env && std::string_view(batch_env) == "0";
   if (!batch_off && call_plugin("vehicle '" + vname + "'", [&] { return model->batch_width(); }) > 1)
-    o.vehicle_batch = [model, vname](std::span<const VehicleBatchRun> runs, double dt, std::span<double> ratios) {
+    o.vehicle_batch = [model, vname](std::span<const VehicleBatchRun> runs, std::span<VehicleBatchResult> results) {
       std::vector<RailMotion> rails(runs.size());
       std::vector<VehicleRunOptions> ros(runs.size());
       for (std::size_t i = 0; i < runs.size(); ++i) {
         rails[i].acceleration.assign(runs[i].acceleration.begin(), runs[i].acceleration.end());
-        rails[i].dt = dt;
+        rails[i].dt = runs[i].dt;
         ros[i].stop_at_ratio = runs[i].stop_at_ratio;
       }
       const std::vector<VehicleResult> res =
           call_plugin("vehicle '" + vname + "'", [&] { return model->simulate_batch(rails, ros); });
       if (res.size() != runs.size())
         throw Error(fmt::format("vehicle '{}': simulate_batch gave {} results for {} runs", vname, res.size(), runs.size()));
-      for (std::size_t i = 0; i < res.size(); ++i) ratios[i] = res[i].max_ratio;
+      for (std::size_t i = 0; i < res.size(); ++i) results[i] = {res[i].max_ratio, res[i].governing};
     };
   // A model that gives every interface criterion (none "not modelled") names the governing one
   // at each point's limit (one more run per point); probed on a short quiet input.

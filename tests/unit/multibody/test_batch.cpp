@@ -150,6 +150,30 @@ TEST_CASE("batched runs equal one-at-a-time runs bit for bit on every lane path"
     CHECK(b[3].result.steps == 2 * 5);
     for (int c = 0; c < 4; ++c) CHECK(b[5 + c].result.stopped_early);
   }
+  SECTION("runs of different steps in one batch, each at its own (the longest taken first)") {
+    const MultibodyModel m(file("manchester-coach.yaml"));
+    const std::vector<double> steps = {0.01, 0.005, 0.02, 0.01, 0.005, 0.0125};
+    std::vector<std::vector<double>> in;
+    std::vector<MultibodyBatchRun> runs;
+    for (std::size_t r = 0; r < steps.size(); ++r) in.push_back(sine(1.5 + 0.3 * r, 0.5 + 0.1 * r, steps[r], 4.0 + r));
+    for (std::size_t r = 0; r < steps.size(); ++r) runs.push_back({in[r], r % 2 ? 1.0 : 0.0, -1, steps[r]});
+    runs[3].dt = 0.0;  // the batch's dt
+    for (MbLanePath p : paths()) {
+      const std::vector<MultibodyRun> batch = m.run_batch(runs, 0.01, p);
+      REQUIRE(batch.size() == runs.size());
+      for (std::size_t r = 0; r < runs.size(); ++r) {
+        INFO("path " << mb_lane_path_name(p) << ", run " << r << ", dt " << steps[r]);
+        RailMotion rail;
+        rail.dt = steps[r];
+        rail.acceleration = in[r];
+        MultibodyRunOptions o;
+        o.stop_at_ratio = runs[r].stop_at_ratio;
+        CHECK(difference(m.run(rail, o), batch[r]) == "");
+      }
+    }
+    runs[2].dt = -0.01;
+    CHECK_THROWS_AS(m.run_batch(runs, 0.01), std::invalid_argument);
+  }
   SECTION("Japanese-type car: anti-roll bar, bump stop, finite flange angle") {
     const MultibodyModel m(file("shinkansen-200-type.yaml"));
     std::vector<std::vector<double>> in = {sine(2.5, 0.9, dt, 10.0), sine(4.0, 0.6, dt, 8.0),
@@ -193,12 +217,20 @@ TEST_CASE("a derivation with the batched vehicle gives the same points, on 1 and
     o.stop_at_ratio = stop;
     return m.run(r, o).result.max_ratio;
   };
+  const VehicleGoverningFn governing = [&m](std::span<const double> a, double dt) {
+    RailMotion r;
+    r.acceleration.assign(a.begin(), a.end());
+    r.dt = dt;
+    MultibodyRunOptions o;
+    o.stop_at_ratio = 1.0;
+    return m.run(r, o).result.governing;
+  };
   std::atomic<std::size_t> batches{0}, batched_runs{0};
-  const VehicleBatchRatioFn batch = [&](std::span<const VehicleBatchRun> runs, double dt, std::span<double> out) {
+  const VehicleBatchFn batch = [&](std::span<const VehicleBatchRun> runs, std::span<VehicleBatchResult> out) {
     std::vector<MultibodyBatchRun> b;
-    for (const auto& r : runs) b.push_back({r.acceleration, r.stop_at_ratio, -1});
-    const auto res = m.run_batch(b, dt);
-    for (std::size_t i = 0; i < res.size(); ++i) out[i] = res[i].result.max_ratio;
+    for (const auto& r : runs) b.push_back({r.acceleration, r.stop_at_ratio, -1, r.dt});
+    const auto res = m.run_batch(b, 0.0);
+    for (std::size_t i = 0; i < res.size(); ++i) out[i] = {res[i].result.max_ratio, res[i].result.governing};
     ++batches;
     batched_runs += runs.size();
   };
@@ -209,6 +241,7 @@ TEST_CASE("a derivation with the batched vehicle gives the same points, on 1 and
   o.search.rel_tol = 2e-3;
   o.search.probe_above = {1.05, 1.2};
   o.threads = 1;
+  o.governing = governing;  // one more run per point, batched too
   const Derivation ref = derive_limits(motions, labels, one, o);
   // (threads, searches in flight per thread): one search alone, a gate with fewer members than
   // lanes, and the default
@@ -227,9 +260,14 @@ TEST_CASE("a derivation with the batched vehicle gives the same points, on 1 and
         CHECK(d.points[i].status == ref.points[i].status);
         CHECK(d.points[i].note == ref.points[i].note);
         CHECK(d.points[i].vehicle_runs == ref.points[i].vehicle_runs);
+        CHECK(d.points[i].governing == ref.points[i].governing);
       }
       for (std::size_t j = 0; j < d.envelope.size(); ++j) CHECK(same(d.envelope[j].si_min, ref.envelope[j].si_min));
     }
+  // every run batched, the governing-criterion runs (one per point with a limit) among them
+  std::size_t with_limit = 0;
+  for (const auto& p : ref.points) with_limit += p.status != "no-limit" && !p.governing.empty();
+  CHECK(with_limit > 0);
   CHECK(batched_runs.load() == 4 * ref.vehicle_runs);
   CHECK(batches.load() < batched_runs.load());  // the runs did go in groups
 }

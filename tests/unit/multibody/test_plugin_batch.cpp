@@ -1,6 +1,7 @@
 // The vehicle plugin's batch entries (ABI 5: VehicleFunctions::batch_width / simulate_batch)
-// through the host's plugin objects, and an ABI 4 plugin (its table ends after simulate): it still
-// loads, runs one simulation at a time and derives the same numbers as the batched car.
+// through the host's plugin objects, and an ABI 4 plugin (its table ends after simulate), built in
+// and as a module file: it still loads, runs one simulation at a time and derives the same
+// numbers as the batched car.
 #include <bit>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -124,14 +125,11 @@ TEST_CASE("vehicle plugin batch: the multibody car batches through the ABI, an A
   CHECK_THROWS_AS(batched->simulate_batch(rails, opts), std::invalid_argument);
 }
 
-TEST_CASE("vehicle plugin batch: a derivation through the ABI 4 plugin equals the batched one") {
-  PluginRegistry reg, old;
-  const BuiltinPlugin now_plugin{"multibody", &multibody_descriptor};
-  const BuiltinPlugin old_plugin{"multibody_abi4", &abi4_multibody};
-  REQUIRE(reg.add_builtin(now_plugin).status == PluginLoadStatus::loaded);
-  REQUIRE(old.add_builtin(old_plugin).status == PluginLoadStatus::loaded);
-  const std::shared_ptr<const VehicleModel> batched = reg.find("multibody", "vehicle")->create_vehicle("{}");
-  const std::shared_ptr<const VehicleModel> single = old.find("multibody", "vehicle")->create_vehicle("{}");
+namespace {
+
+// A derivation through `single` run one at a time against the same derivation through `batched`
+// (the multibody car in SIMD lanes, governing-criterion runs included): the same points to the bit.
+void check_same_derivation(std::shared_ptr<const VehicleModel> single, std::shared_ptr<const VehicleModel> batched) {
   // two short motions (the search does not care about their length)
   std::vector<Motion> motions = {Motion(sine(0.6, 1.1, 0.01, 12.0), 0.01), Motion(sine(0.4, 0.7, 0.01, 12.0), 0.01)};
   const std::vector<std::string> labels = {"a", "b"};
@@ -152,18 +150,26 @@ TEST_CASE("vehicle plugin batch: a derivation through the ABI 4 plugin equals th
   o.search.rel_tol = 2e-3;
   o.search.probe_above = {1.05, 1.2};
   o.threads = 2;
+  o.governing = [single](std::span<const double> acc, double dt) {
+    RailMotion r;
+    r.acceleration.assign(acc.begin(), acc.end());
+    r.dt = dt;
+    VehicleRunOptions ro;
+    ro.stop_at_ratio = 1.0;
+    return single->simulate(r, ro).governing;
+  };
   const Derivation ref = derive_limits(motions, labels, ratio_of(single), o);
   DeriveOptions ob = o;
-  ob.vehicle_batch = [batched](std::span<const VehicleBatchRun> runs, double dt, std::span<double> out) {
+  ob.vehicle_batch = [batched](std::span<const VehicleBatchRun> runs, std::span<VehicleBatchResult> out) {
     std::vector<RailMotion> rails(runs.size());
     std::vector<VehicleRunOptions> ros(runs.size());
     for (std::size_t i = 0; i < runs.size(); ++i) {
       rails[i].acceleration.assign(runs[i].acceleration.begin(), runs[i].acceleration.end());
-      rails[i].dt = dt;
+      rails[i].dt = runs[i].dt;
       ros[i].stop_at_ratio = runs[i].stop_at_ratio;
     }
     const auto res = batched->simulate_batch(rails, ros);
-    for (std::size_t i = 0; i < res.size(); ++i) out[i] = res[i].max_ratio;
+    for (std::size_t i = 0; i < res.size(); ++i) out[i] = {res[i].max_ratio, res[i].governing};
   };
   const Derivation d = derive_limits(motions, labels, ratio_of(batched), ob);
   REQUIRE(d.points.size() == ref.points.size());
@@ -173,5 +179,52 @@ TEST_CASE("vehicle plugin batch: a derivation through the ABI 4 plugin equals th
     CHECK(same(d.points[i].si_limit, ref.points[i].si_limit));
     CHECK(d.points[i].status == ref.points[i].status);
     CHECK(d.points[i].vehicle_runs == ref.points[i].vehicle_runs);
+    CHECK(!d.points[i].governing.empty());
+    CHECK(d.points[i].governing == ref.points[i].governing);
   }
+}
+
+}  // namespace
+
+TEST_CASE("vehicle plugin batch: a derivation through the ABI 4 plugin equals the batched one") {
+  PluginRegistry reg, old;
+  const BuiltinPlugin now_plugin{"multibody", &multibody_descriptor};
+  const BuiltinPlugin old_plugin{"multibody_abi4", &abi4_multibody};
+  REQUIRE(reg.add_builtin(now_plugin).status == PluginLoadStatus::loaded);
+  REQUIRE(old.add_builtin(old_plugin).status == PluginLoadStatus::loaded);
+  check_same_derivation(old.find("multibody", "vehicle")->create_vehicle("{}"),
+                        reg.find("multibody", "vehicle")->create_vehicle("{}"));
+}
+
+TEST_CASE("vehicle plugin batch: an ABI 4 module file loads, runs one at a time and derives the same points") {
+  // plugins/test_vehicle_abi4: the multibody car's code behind an ABI 4 descriptor and table
+  PluginRegistry mod, reg;
+  const auto& rep = mod.load_file(RUNSAFE_TEST_ABI4_PLUGIN);
+  INFO(rep.message);
+  REQUIRE(rep.status == PluginLoadStatus::loaded);
+  const Plugin* p = mod.find("multibody-abi4", "vehicle");
+  REQUIRE(p != nullptr);
+  CHECK_FALSE(p->builtin());
+  CHECK(p->abi_version() == 4);
+  const BuiltinPlugin now_plugin{"multibody", &multibody_descriptor};
+  REQUIRE(reg.add_builtin(now_plugin).status == PluginLoadStatus::loaded);
+  const std::shared_ptr<const VehicleModel> single = p->create_vehicle("{}");
+  const std::shared_ptr<const VehicleModel> batched = reg.find("multibody", "vehicle")->create_vehicle("{}");
+  CHECK(single->batch_width() == 1);
+  CHECK(single->describe() == batched->describe());
+  // simulate_batch of an ABI 4 module: one simulate() after the other, each equal to the car's
+  std::vector<RailMotion> rails(3);
+  std::vector<VehicleRunOptions> opts(3);
+  for (int r = 0; r < 3; ++r) {
+    rails[r].dt = 0.01;
+    rails[r].acceleration = sine(0.8 + 0.5 * r, 0.9, 0.01, 5.0);
+    opts[r].stop_at_ratio = r == 1 ? 1.0 : 0.0;
+  }
+  const auto a = single->simulate_batch(rails, opts);
+  REQUIRE(a.size() == rails.size());
+  for (std::size_t r = 0; r < rails.size(); ++r) {
+    INFO("run " << r);
+    check_same(a[r], batched->simulate(rails[r], opts[r]));
+  }
+  check_same_derivation(single, batched);
 }
