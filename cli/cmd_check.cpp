@@ -24,6 +24,7 @@ struct CheckArgs {
 };
 
 int run(const CheckArgs& a) {
+  message_language() = parse_language(a.lang);  // its errors in its language
   const double teq = parse_period_option("--teq", a.teq);
   Engine engine(a.engine.options());
   AssessmentRequest r;
@@ -40,14 +41,17 @@ int run(const CheckArgs& a) {
   }
   const Verdict v = engine.assess(r);
   if (!a.json.empty()) write_text_file(a.json, to_json(v.trace));
-  const DisplayOptions d{a.precision, parse_language(a.lang)};
+  const DisplayOptions d{a.precision, parse_language(a.lang), engine.editions().directory()};
   if (!a.quiet && a.json != "-") {
     fmt::print("{}", shown(verdict_summary(v, d)));
   }
   if (v.status == VerdictStatus::error && a.json != "-")
     std::cerr << error_line(v.message);
   else
-    for (const auto& w : v.warnings) std::cerr << "runsafe: warning: " << w << "\n";
+    for (const auto& w : v.warnings)
+      std::cerr << (d.lang == Language::ja ? "runsafe: 注意: " + translate_message(shown(w), Language::ja)
+                                           : "runsafe: warning: " + shown(w))
+                << "\n";
   return exit_code(v.status);
 }
 

@@ -32,7 +32,7 @@ int run(const CompareArgs& a) {
   const std::vector<Verdict> verdicts = compare_editions(engine, a.ground, a.level, teq, motions, rule);
   if (!a.json.empty()) write_text_file(a.json, traces_json_array(verdicts));
   if (a.json != "-") {
-    const DisplayOptions d{a.precision, Language::en};
+    const DisplayOptions d{a.precision, Language::en, {}};
     if (motions.empty()) {
       fmt::print("T_eq = {} s, ground class {}, level {}\n", teq, a.ground,
                  a.level.empty() ? engine.editions().default_level() : a.level);

@@ -36,12 +36,14 @@ struct ReportArgs {
 };
 
 int run(const ReportArgs& a) {
+  message_language() = parse_language(a.lang);  // its errors in its language
   if (a.html.empty() && a.md.empty()) throw Error("report: give --html FILE and/or --md FILE");
   const Trace t = read_trace_file(a.trace);
   Engine engine(a.engine.options());
   ReportContext ctx;
   ctx.precision = a.precision;
   ctx.lang = parse_language(a.lang);
+  ctx.editions_dir = engine.editions().directory();  // the titles of --provisions DIR
   ctx.title = a.title_file.empty() ? a.title : read_title_block(a.title_file, a.title);
 
   ReportSetup setup;

@@ -109,7 +109,7 @@ inline std::string verdict_summary_ja(const Verdict& v, const DisplayOptions& d)
   const bool si = t.index != "PV";
   std::string o;
   o += fmt::format("走行安全性の照査  {} — {}\n", t.request.edition,
-                   edition_title(t.request.edition, t.edition_title, Language::ja));
+                   edition_title(t.request.edition, t.edition_title, Language::ja, d.editions_dir));
   if (!t.edition_status.empty())
     o += fmt::format("データの状態      {}: {}{}\n", si ? "限界SI" : "限界PV", data_status_ja(t.edition_status),
                      t.ground_status.empty()

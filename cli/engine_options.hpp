@@ -15,6 +15,7 @@
 #include "runsafe/display.hpp"
 #include "runsafe/engine.hpp"
 #include "runsafe/error.hpp"
+#include "runsafe/messages.hpp"
 #include "runsafe/output_file.hpp"
 #include "runsafe/plugin_guard.hpp"
 #include "runsafe/response_cache.hpp"
@@ -115,10 +116,22 @@ inline std::string cli_hint(const std::string& message) {
   return {};
 }
 
-/// "runsafe: error: <message>" plus the CLI's hint, as printed on stderr.
+/// The language of the messages on stderr: a command's `--lang` (check, report, nomogram) sets it
+/// before it runs, so its errors are shown in that language (main.cpp prints them).
+inline Language& message_language() {
+  static Language lang = Language::en;
+  return lang;
+}
+
+/// "runsafe: error: <message>" plus the CLI's hint, as printed on stderr; in Japanese under
+/// `--lang ja` (the message catalogue, runsafe/messages.hpp: an unknown text marked "(英語)").
 inline std::string error_line(const std::string& raw) {
   const std::string message = shown(raw);
   const std::string hint = cli_hint(message);
+  if (message_language() == Language::ja)
+    return hint.empty() ? fmt::format("runsafe: エラー: {}\n", translate_message(message, Language::ja))
+                        : fmt::format("runsafe: エラー: {}\n  ヒント: {}\n", translate_message(message, Language::ja),
+                                      translate_message(hint, Language::ja));
   return hint.empty() ? fmt::format("runsafe: error: {}\n", message)
                       : fmt::format("runsafe: error: {}\n  hint: {}\n", message, hint);
 }

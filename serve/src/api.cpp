@@ -184,6 +184,9 @@ Reply error_reply(int status, const std::string& kind, const std::string& raw_me
   e["class"] = kind;
   if (const int code = cli_exit_code_of(kind); code >= 0) e["cli_exit_code"] = code;
   e["message"] = message;
+  // The same message for the page's Japanese view (the catalogue of runsafe/messages.hpp; a text
+  // it does not know is the English one marked "(英語)").
+  e["message_ja"] = translate_message(message, Language::ja);
   Reply r;
   r.status = status;
   r.body = "{\"error\": " + e.dump() + (extra.empty() ? std::string() : ",\n" + extra) + "}\n";
@@ -313,7 +316,7 @@ Nomogram site_record_nomogram(Engine& engine, const NomogramInput& in, const Api
   return n;
 }
 
-Reply check_reply(const Verdict& v, bool summary, Language lang) {
+Reply check_reply(const Verdict& v, bool summary, Language lang, const std::filesystem::path& editions_dir) {
   const Trace& t = v.trace;
   const std::string trace = to_json(t);
   std::string extra;
@@ -321,9 +324,10 @@ Reply check_reply(const Verdict& v, bool summary, Language lang) {
     json s;
     DisplayOptions words;
     words.lang = lang;
+    words.editions_dir = editions_dir;
     s["summary"] = cli::verdict_summary(v, words);
     s["headline"] = verdict_headline(t, lang);
-    s["edition_title"] = edition_title(t.request.edition, t.edition_title, lang);  // the page's words
+    s["edition_title"] = edition_title(t.request.edition, t.edition_title, lang, editions_dir);  // the page's words
     s["comparison"] = t.message.empty() ? std::string() : verdict_comparison(t, words);
     s["status"] = t.status;
     s["indicative"] = t.indicative;

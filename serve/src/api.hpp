@@ -63,7 +63,8 @@ std::optional<Motion> read_uploaded_motion(const CheckInput& in, const ApiLimits
 /// The /api/check answer for a verdict: 200 with the trace JSON (pass, fail), 422 (not
 /// applicable) or 400 (error verdict) with the error and the trace. `summary` adds the CLI's
 /// verdict text, headline and governing motion around the trace.
-Reply check_reply(const Verdict& v, bool summary, Language lang = Language::en);
+Reply check_reply(const Verdict& v, bool summary, Language lang = Language::en,
+                  const std::filesystem::path& editions_dir = {});
 
 /// A parsed /api/compare request.
 struct CompareInput {

@@ -229,7 +229,7 @@ struct Server::Impl {
         const CheckInput in = parse_check(w.body, lim, false);
         AssessmentRequest r = in.request;
         r.motion = read_uploaded_motion(in, lim);
-        return check_reply(engine.assess(r), (w.flags & kSummary) != 0, in.lang);
+        return check_reply(engine.assess(r), (w.flags & kSummary) != 0, in.lang, engine.editions().directory());
       }
       case kCompare: {
         const CompareInput in = parse_compare(w.body);
@@ -257,6 +257,7 @@ struct Server::Impl {
         ReportContext ctx;
         ctx.precision = in.precision;
         ctx.lang = in.lang;
+        ctx.editions_dir = engine.editions().directory();
         ctx.title = in.title;
         cli::add_replay_and_figure(engine, v.trace, [&motion] { return motion; }, in.report, ctx);
         Reply out;

@@ -206,6 +206,12 @@ TEST_CASE("POST /api/compare is runsafe compare --json, bit for bit", "[serve]")
   CHECK(bad->status == 400);
   CHECK(e["cli_exit_code"] == 3);
   CHECK(json::parse(bad->body)["traces"] == json::parse(relative_dirs(cli("compare --ground G9 --teq 0.8 --json -").out)));
+  // The page's Japanese view of an error (issue 22): message_ja from the message catalogue.
+  CHECK(e["message_ja"].get<std::string>().find("地盤種別 'G9' は") != std::string::npos);
+  CHECK(e["message_ja"].get<std::string>().find("(英語)") == std::string::npos);
+  const json teq = error_of(c.Post("/api/check", R"({"ground_class": "G3", "teq_s": "0,8"})", "application/json"));
+  INFO(teq.dump());
+  CHECK(teq["message_ja"].get<std::string>().find("(英語)") == std::string::npos);
 }
 
 TEST_CASE("POST /api/nomogram: SVG and CSV are runsafe nomogram's, JSON holds the same curves", "[serve]") {

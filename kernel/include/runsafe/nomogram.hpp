@@ -11,6 +11,7 @@
 /// ResponseEvaluator under the edition's response definition, combined by runsafe::combine().
 /// A curve point therefore equals, bit for bit, the response `runsafe check` reports at that T_eq.
 #include <cstddef>
+#include <filesystem>
 #include <optional>
 #include <span>
 #include <string>
@@ -110,6 +111,8 @@ struct Nomogram {
   std::vector<std::string> notes;  ///< what was left out and why (shown under the figure)
   std::string lang;                ///< as NomogramOptions::lang
   double figure_width = 1000.0;    ///< as NomogramOptions::figure_width
+  /// The engine's edition directory: the Japanese titles are those of its translations/ja.yaml.
+  std::filesystem::path editions_dir;
 };
 
 /// Builds the nomogram. Editions of another index or another unit than the first chosen one are

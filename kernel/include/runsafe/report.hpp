@@ -80,6 +80,7 @@ struct ReportContext {
   TitleBlock title;                       ///< project, structure, engineer, checker, date, revision
   int precision = 4;                      ///< significant digits shown (the JSON keeps full precision)
   Language lang = Language::en;           ///< words of the report (en default, ja)
+  std::filesystem::path editions_dir;     ///< whose translations/ja.yaml titles the edition (empty: default)
   std::string figure_svg;                 ///< a nomogram SVG (inlined in HTML); empty: no figure
   std::string figure_file;                ///< Markdown: file name the figure is linked as
   std::vector<std::string> figure_notes;  ///< why the figure is missing or what it shows

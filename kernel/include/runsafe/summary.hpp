@@ -5,6 +5,7 @@
 ///
 ///   fmt::print("verdict   {}\n", verdict_headline(trace));   // "FAIL — indicative: limit derived ..."
 #include <cstddef>
+#include <filesystem>
 #include <string>
 
 #include "runsafe/trace.hpp"
@@ -20,6 +21,9 @@ Language parse_language(const std::string& text);
 struct DisplayOptions {
   int precision = 4;  ///< significant digits (1 … 17)
   Language lang = Language::en;
+  /// The edition directory whose translations/ja.yaml gives the Japanese titles (the engine's
+  /// editions().directory(); empty: the default directory).
+  std::filesystem::path editions_dir;
 };
 
 /// `v` to `significant` digits, without exponent notation for ordinary magnitudes and without

@@ -10,6 +10,7 @@
 
 #include "../strict_yaml.hpp"
 #include "../yaml_reader.hpp"
+#include "runsafe/confine.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/paths.hpp"
 
@@ -89,13 +90,128 @@ constexpr Entry kCatalogue[] = {
      "地盤種別 {ground_class} の {level} 設計スペクトルは runsafe が導出した値で、印刷された基準の値ではない"},
     {"reason.spectrum.fixture", "{ground_class} {level} design spectrum is test data, not design data",
      "地盤種別 {ground_class} の {level} 設計スペクトルは試験用データで、設計用データではない"},
+    // Plugin texts (the provision plugins' warnings and not-applicable reasons).
+    {"plugin.vehicle_assumption", "vehicle parameter is an assumption, not from the standard: {source}",
+     "車両パラメータは基準によらない仮定：(英語) {source}"},
+    {"plugin.teq_positive", "T_eq must be a positive period", "T_eq は正の周期でなければならない"},
+    // strict: a decided verdict that rests on plausibility warnings (engine.cpp).
+    {"strict.one", "strict: the {verdict} ({message}) rests on 1 plausibility warning, so it is an error: {warning}",
+     "strict：{verdict}（{message}）は妥当性の注意 1 件を伴うためエラーとする：{warning}"},
+    {"strict.many",
+     "strict: the {verdict} ({message}) rests on {n} plausibility warnings, so it is an error: {warning}",
+     "strict：{verdict}（{message}）は妥当性の注意 {n} 件を伴うためエラーとする：{warning}"},
+    // The input errors a user meets most (the kernel's and the CLI's texts; a location
+    // "file:line: " or an option "--teq: " before them is kept as it is).
+    {"error.unknown_ground_class",
+     "unknown ground class '{id}' in {dir} (available: {known}); to add a class, write a ground-class YAML file in "
+     "the schema of docs/ground-classes.md into a directory of your own and use it as the ground-class directory "
+     "(or set the environment variable RUNSAFE_GROUND_DIR)",
+     "地盤種別 '{id}' は {dir} にない（あるもの：{known}）。地盤種別を加えるには、docs/ground-classes.md の形式で"
+     "地盤種別の YAML ファイルを自分のディレクトリに書き、それを地盤種別のディレクトリとして使うこと（または環境変数 "
+     "RUNSAFE_GROUND_DIR を設定する）"},
+    {"error.ground_class_not_shipped",
+     "ground class {id} ({name}) is not in the shipped data ({dir}): {reason}. To use it, write a ground-class YAML "
+     "file in the schema of docs/ground-classes.md into a directory of your own and use it as the ground-class "
+     "directory (or set the environment variable RUNSAFE_GROUND_DIR). Classes available: {known}",
+     "地盤種別 {id}（(英語) {name}）は同梱のデータ（{dir}）にない：(英語) {reason}。使うには、docs/ground-classes.md の形式で"
+     "地盤種別の YAML ファイルを自分のディレクトリに書き、それを地盤種別のディレクトリとして使うこと（または環境変数 "
+     "RUNSAFE_GROUND_DIR を設定する）。使える地盤種別：{known}"},
+    {"error.unknown_level",
+     "unknown level '{level}' of ground class {id} (available: {known}; 'L2' is an alias of L2-II)",
+     "地盤種別 {id} に地震動レベル '{level}' はない（あるもの：{known}；'L2' は L2-II の別名）"},
+    {"error.unknown_edition", "unknown edition '{id}' (known: {known}; directory {dir})",
+     "基準の版 '{id}' はない（あるもの：{known}；ディレクトリ {dir}）"},
+    {"error.period_malformed", "{option}: expected a period in s > 0, got \"{text}\"",
+     "{option}：0 より大きい周期（秒）を与えること（与えられた値 \"{text}\"）"},
+    {"error.no_unit_column",
+     "the file states no unit of its values (no header comment such as \"# t [s], acc [gal]\", and no unit in the "
+     "column name \"{column}\"); give the unit: gal, m/s2 or g",
+     "ファイルに値の単位の記載がない（\"# t [s], acc [gal]\" のような見出しコメントも、列名 \"{column}\" の単位も"
+     "ない）：単位（gal、m/s2 または g）を与えること"},
+    {"error.no_unit",
+     "the file states no unit of its values (no header comment such as \"# t [s], acc [gal]\"); give the unit: gal, "
+     "m/s2 or g",
+     "ファイルに値の単位の記載がない（\"# t [s], acc [gal]\" のような見出しコメントがない）：単位（gal、m/s2 または "
+     "g）を与えること"},
+    {"error.cannot_open_record", "cannot open the record file", "記録ファイルを開けない"},
+    {"error.cannot_open_file", "cannot open the {what} file", "{what} ファイルを開けない"},
+    {"error.no_such_file", "'{file}': no such file", "'{file}'：ファイルがない"},
+    {"error.cannot_read_missing", "cannot read the file (it does not exist?)",
+     "ファイルを読めない（存在しない可能性がある）"},
+    {"error.dt_required", "one-column record: the time step must be given",
+     "1 列の記録：時間刻みを与えなければならない"},
+    {"error.not_a_number_comma",
+     "column {col}: expected a finite number, got \"{text}\" (with the decimal comma declared, fields are "
+     "separated by ';', tabs or blanks)",
+     "{col} 列目：有限の数値が必要（与えられた値 \"{text}\"；小数点にカンマを宣言した場合、区切りは ';'、タブまたは"
+     "空白）"},
+    {"error.not_a_number", "column {col}: expected a finite number, got \"{text}\"",
+     "{col} 列目：有限の数値が必要（与えられた値 \"{text}\"）"},
+    {"error.columns_found",
+     "{n} columns found (\"{line}\"): expected 1 (acceleration, with a given time step) or 2 (time, acceleration); "
+     "choose the acceleration column by its number (1 to {max})",
+     "{n} 列ある（\"{line}\"）：1 列（加速度、時間刻みを与える）または 2 列（時刻、加速度）が必要；加速度の列を番号"
+     "（1〜{max}）で選ぶこと"},
+    {"error.header_two_no_time",
+     "header row \"{header}\" found ({n} columns, the first not named as a time): choose the acceleration column by "
+     "its name, e.g. {name}, and give the time step or choose the time column",
+     "見出し行 \"{header}\" がある（{n} 列、先頭の列名が時刻ではない）：加速度の列を名前で選ぶこと（例 {name}）。"
+     "あわせて時間刻みを与えるか時刻の列を選ぶこと"},
+    {"error.header_with_time",
+     "header row \"{header}\" found ({n} columns): choose the acceleration column by its name, e.g. {name} (the "
+     "time is read from the first column unless another is chosen)",
+     "見出し行 \"{header}\" がある（{n} 列）：加速度の列を名前で選ぶこと（例 {name}；時刻は別の列を選ばない限り"
+     "先頭の列から読む）"},
+    {"error.header_found", "header row \"{header}\" found ({n} columns): choose the acceleration column by its name, "
+                           "e.g. {name}",
+     "見出し行 \"{header}\" がある（{n} 列）：加速度の列を名前で選ぶこと（例 {name}）"},
+    {"error.decimal_commas",
+     "decimal commas found (\"{line}\": ',' between digits, fields separated by '{sep}'): read the file with the "
+     "decimal comma declared",
+     "小数点のカンマがある（\"{line}\"：数字の間の ','、区切り '{sep}'）：小数点にカンマを宣言して読むこと"},
+    {"error.header_count",
+     "header row \"{header}\" names {n} columns, but line {line} has {m} fields",
+     "見出し行 \"{header}\" は {n} 列を名付けるが、{line} 行目は {m} 個の値を持つ"},
+    {"error.fields", "expected {n} fields as on line {first}, got {m}", "{first} 行目と同じ {n} 個の値が必要（{m} 個）"},
+    {"error.samples", "expected at least 2 samples, found {n}", "2 点以上の値が必要（{n} 点）"},
+    {"error.dt_not_uniform", "time step is not uniform: sample {i} has t = {t} s, expected {e} s (dt = {dt} s)",
+     "時間刻みが一定でない：{i} 点目の時刻 t = {t} s（期待値 {e} s、dt = {dt} s）"},
+    {"error.time_increase", "time column must increase", "時刻の列は増加しなければならない"},
+    {"error.column_out_of_range", "{what} column {n} requested, the file has {m} columns",
+     "{what}の列 {n} が指定されたが、ファイルは {m} 列"},
+    {"error.column_out_of_range_one", "{what} column {n} requested, the file has 1 column",
+     "{what}の列 {n} が指定されたが、ファイルは 1 列"},
+    {"error.column_not_in_header", "{what} column \"{name}\" is not in the header row (its columns: {columns})",
+     "{what}の列 \"{name}\" は見出し行にない（列：{columns}）"},
+    {"error.column_by_name_no_header",
+     "{what} column \"{name}\" requested by name, but the file has no header row (its first line is numbers): "
+     "choose the column by its number (1 to {n})",
+     "{what}の列 \"{name}\" が名前で指定されたが、ファイルに見出し行がない（先頭行が数値）：列を番号（1〜{n}）で"
+     "選ぶこと"},
+    {"error.unknown_format", "unknown record format '{name}' (supported: {list})",
+     "記録の形式 '{name}' は不明（対応する形式：{list}）"},
+    {"error.field_missing", "{field}: missing", "{field}：項目がない"},
+    // The command line's hints (cli/engine_options.hpp).
+    {"hint.units", "give the record's unit with --motion-units gal, --motion-units g or --motion-units m/s2",
+     "記録の単位を --motion-units gal、--motion-units g または --motion-units m/s2 で与えること"},
+    {"hint.column_name", "read it with --column {name}", "--column {name} で読むこと"},
+    {"hint.column_number", "give the acceleration column with --column N (N from 1)",
+     "加速度の列を --column N で与えること（N は 1 から数える）"},
+    {"hint.time_column", "choose the columns with --column and --time-column (or give --motion-dt without a time "
+                         "column)",
+     "列を --column と --time-column で選ぶこと（または時刻の列なしで --motion-dt を与える）"},
+    {"hint.decimal", "give --decimal comma", "--decimal comma を与えること"},
+    {"hint.dt", "give the time step with --motion-dt SECONDS", "時間刻み（秒）を --motion-dt SECONDS で与えること"},
+    {"hint.ground_dir", "give the directory with --ground-dir DIR", "ディレクトリを --ground-dir DIR で与えること"},
 };
 
 // Argument values that are English words of the engine (the origin of a unit, a motion's name).
 constexpr std::pair<const char*, const char*> kWordsJa[] = {
     {"stated in the file", "ファイルの記載"}, {"given by the caller", "利用者の指定"},
     {"of the motion", "地震動の値"},          {"the motion", "地震動"},
-    {"PASS", "合格"},                          {"FAIL", "不合格"}};
+    {"PASS", "合格"},                          {"FAIL", "不合格"},
+    {"pass", "合格"},                          {"fail", "不合格"},
+    {"acceleration", "加速度"},                {"time", "時刻"}};
 
 const Entry* find_entry(std::string_view id) {
   for (const auto& e : kCatalogue)
@@ -145,6 +261,8 @@ bool match_from(std::string_view s, std::size_t pos, const std::vector<Part>& pa
   return false;
 }
 
+std::optional<std::string> translate_known(std::string_view english, const MessageArgs& context);
+
 std::string fill(std::string_view id, std::string_view t, const MessageArgs& args, const MessageArgs& context,
                  bool ja) {
   std::string out;
@@ -159,9 +277,12 @@ std::string fill(std::string_view id, std::string_view t, const MessageArgs& arg
         if (!v && k == p.text) v = &x;
     if (!v) throw Error(fmt::format("message '{}': argument '{}' not given", id, p.text));
     std::string value = *v;
-    if (ja)
+    if (ja) {
       for (const auto& [en, j] : kWordsJa)
         if (value == en) value = j;
+      // An argument that is itself a message of the catalogue (the warning a strict error quotes).
+      if (const auto inner = translate_known(value, context)) value = *inner;
+    }
     out += value;
   }
   return out;
@@ -189,21 +310,34 @@ std::optional<RecognisedMessage> recognise_message(std::string_view english) {
   return std::nullopt;
 }
 
-std::string translate_message(std::string_view english, Language lang, const MessageArgs& context) {
-  if (lang == Language::en) return std::string(english);
+namespace {
+
+// The Japanese text of `english` when the catalogue knows it (a leading "label: " or "file:line: "
+// kept as "label："), else none.
+std::optional<std::string> translate_known(std::string_view english, const MessageArgs& context) {
   const auto render = [&](std::string_view text) -> std::optional<std::string> {
     const auto m = recognise_message(text);
     if (!m) return std::nullopt;
     try {
-      return message_text(m->id, m->args, lang, context);
+      return message_text(m->id, m->args, Language::ja, context);
     } catch (const Error&) {
       return std::nullopt;  // a context argument the caller did not give: the English text stays
     }
   };
-  if (auto t = render(english)) return *t;
-  // A motion's warning within a set: "G3-L1-2: the record lasts ..." (the label is kept).
-  if (const auto colon = english.find(": "); colon != std::string_view::npos && colon > 0)
+  if (auto t = render(english)) return t;
+  // A motion's warning within a set ("G3-L1-2: the record lasts ..."), an error's location
+  // ("kobe.csv:1: column 2: ...") or option ("--teq: ..."): the prefix is kept.
+  for (auto colon = english.find(": "); colon != std::string_view::npos && colon > 0;
+       colon = english.find(": ", colon + 2))
     if (auto t = render(english.substr(colon + 2))) return std::string(english.substr(0, colon)) + "：" + *t;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string translate_message(std::string_view english, Language lang, const MessageArgs& context) {
+  if (lang == Language::en) return std::string(english);
+  if (auto t = translate_known(english, context)) return *t;
   return "(英語) " + std::string(english);
 }
 
@@ -221,9 +355,15 @@ const std::map<std::string, TitleEntry>& titles_of(const std::filesystem::path& 
   const std::lock_guard<std::mutex> lock(m);
   if (const auto it = cache.find(dir); it != cache.end()) return it->second;
   std::map<std::string, TitleEntry> titles;
-  const std::filesystem::path f = dir / "translations" / "ja.yaml";
-  std::error_code ec;
-  if (std::filesystem::is_regular_file(f, ec)) {
+  // Read confined to the editions directory (a link out of it is refused, as for any data file);
+  // only a missing file means "no translations" (every title then marked "（和訳なし）").
+  std::optional<std::filesystem::path> found;
+  try {
+    found = resolve_confined(dir, "translations/ja.yaml");
+  } catch (const MissingFileError&) {
+  }
+  if (found) {
+    const std::filesystem::path f = *found;
     const detail::YamlReader r(f.string());
     const YAML::Node root = detail::load_yaml_strict(f);
     r.keys(root, "", {"schema", "language", "notes", "editions"}, {"schema", "language", "editions"});

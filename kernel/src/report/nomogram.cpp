@@ -129,6 +129,7 @@ Nomogram build_nomogram(Engine& engine, const NomogramOptions& o) {
   n.mark_value = o.mark_value;
   n.mark_label = o.mark_label.empty() ? (o.lang == "ja" ? "照査点" : "check point") : o.mark_label;
   n.lang = o.lang;
+  n.editions_dir = engine.editions().directory();
   if (!(o.figure_width >= 360.0 && o.figure_width <= 1600.0))
     throw Error(fmt::format("nomogram: figure width {} outside 360 … 1600", o.figure_width));
   n.figure_width = o.figure_width;
@@ -417,7 +418,7 @@ std::string nomogram_svg(const Nomogram& n) {
   for (const auto& d : defs) f.notes.push_back(W(l, "Response: ", "応答：") + d);
   for (const auto& L : n.limits)
     f.notes.push_back(fmt::format("{} {}: {} — {} {}; {}", W(l, "Limit", "限界"), L.edition,
-                                  edition_title(L.edition, L.title, l == "ja" ? Language::ja : Language::en),
+                                  edition_title(L.edition, L.title, l == "ja" ? Language::ja : Language::en, n.editions_dir),
                                   W(l, "provision", "プラグイン"), L.plugin, L.clause));
   if (clipped)
     f.notes.push_back(l == "ja" ? fmt::format("応答曲線は版の適用範囲 {}–{} s に描く（CSV には全格子点）", lo, hi)

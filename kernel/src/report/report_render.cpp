@@ -190,7 +190,7 @@ std::vector<Row> title_rows(const ReportContext& c) {
 std::vector<Row> request_rows(const Trace& t, const ReportContext& c) {
   const Language l = c.lang;
   const auto& r = t.request;
-  std::vector<Row> rows{{W(l, "Edition", "基準（版）"), r.edition + " — " + edition_title(r.edition, t.edition_title, l), {}}};
+  std::vector<Row> rows{{W(l, "Edition", "基準（版）"), r.edition + " — " + edition_title(r.edition, t.edition_title, l, c.editions_dir), {}}};
   if (!t.edition_status.empty())
     rows.push_back({W(l, "Data status of the limit", "限界値データの状態"), status_text(t.edition_status, l), {}});
   if (!t.ground_status.empty())
@@ -244,7 +244,7 @@ std::vector<Row> verdict_rows(const Trace& t, const ReportContext& c, const Repl
   std::vector<Row> rows;
   rows.push_back({rp.state == Replay::reproduced ? W(l, "Verdict", "照査結果") : W(l, "Recorded verdict", "記録された照査結果"),
                   short_verdict(t, l), {}});
-  rows.push_back({W(l, "Comparison", "比較"), verdict_comparison(t, {p, l}), t.message});
+  rows.push_back({W(l, "Comparison", "比較"), verdict_comparison(t, {p, l, c.editions_dir}), t.message});
   if (t.status == "pass" || t.status == "fail") {
     rows.push_back({si ? W(l, "Response SI", "応答SI") : W(l, "Response PV", "応答PV"),
                     display_number(t.response, p) + " " + t.unit, num(t.response)});
@@ -295,7 +295,7 @@ svg{max-height:120mm;width:auto;max-width:100%}.banner{font-size:10pt}.verdict{f
 
 std::string report_html(const Trace& t, const ReportContext& c) {
   const Language l = c.lang;
-  const DisplayOptions d{c.precision, l};
+  const DisplayOptions d{c.precision, l, c.editions_dir};
   const Replay rp = replay_state(t, c);
   const std::string cls = t.status == "pass" ? "pass" : t.status == "fail" ? "fail"
                           : t.status == "not_applicable" ? "na" : "error";
@@ -452,7 +452,7 @@ std::string report_html(const Trace& t, const ReportContext& c) {
 
 std::string report_markdown(const Trace& t, const ReportContext& c) {
   const Language l = c.lang;
-  const DisplayOptions d{c.precision, l};
+  const DisplayOptions d{c.precision, l, c.editions_dir};
   const Replay rp = replay_state(t, c);
   std::string o;
   o += fmt::format("# {}\n\n", W(l, "Running-safety assessment — audit report", "走行安全性の照査 — 監査報告書"));
@@ -489,27 +489,33 @@ std::string report_markdown(const Trace& t, const ReportContext& c) {
     o += W(l, "The recorded steps are not shown: the replay did not reproduce them (see the replay section).\n",
            "記録された手順は表示しない：再計算で再現されていない（再計算の節を参照）。\n");
   else
-    o += no_clauses ? "| # | Step | Description | Inputs | Outputs |\n|---|---|---|---|---|\n"
-                    : "| # | Step | Clause | Description | Inputs | Outputs |\n|---|---|---|---|---|---|\n";
+    o += fmt::format("| # | {} |{} {} | {} | {} |\n|---|---|---|---|---|{}\n", W(l, "Step", "手順"),
+                     no_clauses ? std::string() : fmt::format(" {} |", W(l, "Clause", "条項")),
+                     W(l, "Description", "説明"), W(l, "Inputs", "入力"), W(l, "Outputs", "出力"),
+                     no_clauses ? "" : "---|");
   for (std::size_t i = 0; i < t.steps.size() && rp.state == Replay::reproduced; ++i) {
     const auto& s = t.steps[i];
     std::string outs = quantity_list(s.outputs, false, d);
-    for (const auto& w : s.warnings) outs += fmt::format("{}warning: {}", outs.empty() ? "" : "\n", translate_message(w, d.lang));
-    o += fmt::format("| {} | {} |{} {} | {} | {} |\n", i + 1, md(s.id), no_clauses ? std::string() : fmt::format(" {} |", md(s.clause)),
-                     md(s.description), md_lines(quantity_list(s.inputs, false, d)), md_lines(outs));
+    for (const auto& w : s.warnings)
+      outs += fmt::format("{}{}: {}", outs.empty() ? "" : "\n", W(l, "warning", "警告"), translate_message(w, d.lang));
+    o += fmt::format("| {} | {} |{} {} | {} | {} |\n", i + 1, md(step_name(s.id, l)),
+                     no_clauses ? std::string() : fmt::format(" {} |", md(s.clause)),
+                     md(step_description(t, s, l)), md_lines(quantity_list(s.inputs, false, d)), md_lines(outs));
   }
   if (!t.motions.empty()) {
-    o += fmt::format("\n## {}\n\n| Label | File | Record | SHA-256 | Response |\n|---|---|---|---|---|\n",
-                     t.request.user_motion ? W(l, "Site records", "サイト観測記録") : W(l, "Design motions", "設計地震動"));
+    o += fmt::format("\n## {}\n\n| {} | {} | {} | SHA-256 | {} |\n|---|---|---|---|---|\n",
+                     t.request.user_motion ? W(l, "Site records", "サイト観測記録") : W(l, "Design motions", "設計地震動"),
+                     W(l, "Label", "名称"), W(l, "File", "ファイル"), W(l, "Record", "記録"), W(l, "Response", "応答"));
     for (const auto& m : t.motions)
       o += fmt::format("| {} | {} | {} | `{}` | {} {} |\n", md(m.label), md(m.file), md(motion_description(m, d)),
                        md(m.sha256), rp.state == Replay::reproduced ? display_number(m.response, c.precision) : "—",
                        rp.state == Replay::reproduced ? md(m.unit) : std::string());
   }
-  o += fmt::format("\n## {}\n\n| Role | File | SHA-256 |\n|---|---|---|\n", W(l, "Data files and plugin", "データファイルとプラグイン"));
+  o += fmt::format("\n## {}\n\n| {} | {} | SHA-256 |\n|---|---|---|\n", W(l, "Data files and plugin", "データファイルとプラグイン"),
+                   W(l, "Role", "役割"), W(l, "File", "ファイル"));
   for (const auto& f : t.data_files)
     o += fmt::format("| {} | {} | `{}` |\n", md(f.role), md(f.name), f.sha256.empty() ? "(none)" : md(f.sha256));
-  o += fmt::format("| provision plugin | {} | {} |\n", md(plugin_text(t.plugin)),
+  o += fmt::format("| {} | {} | {} |\n", W(l, "provision plugin", "照査プラグイン"), md(plugin_text(t.plugin)),
                    t.plugin.sha256.empty() ? "(built-in: no module file)" : fmt::format("`{}`", md(t.plugin.sha256)));
   o += fmt::format("\n## {}\n\n", W(l, "Assumptions of the edition", "版の仮定"));
   if (t.assumptions.empty()) o += "(none recorded)\n";

@@ -5,6 +5,7 @@
 // the translations file, a missing one falls back visibly, and a malformed file is refused.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <set>
 
 #include "../report_fixture.hpp"
@@ -13,6 +14,7 @@
 #include "runsafe/error.hpp"
 #include "runsafe/messages.hpp"
 #include "runsafe/motion.hpp"
+#include "runsafe/plain_text.hpp"
 #include "runsafe/plausibility.hpp"
 
 using namespace runsafe;
@@ -99,7 +101,9 @@ TEST_CASE("message catalogue: every English template is the engine's own text, w
   CHECK(level_warning);
   // Every message of the catalogue that the engine writes into traces was made here.
   for (const auto& id : message_ids()) {
-    if (id.rfind("verdict.", 0) == 0) continue;  // the summary's words (verdict_word, verdict_headline)
+    // The summary's words (verdict_word, verdict_headline); errors, strict and plugin texts: the
+    // test case below; the CLI's hints: test_cli.
+    if (id.rfind("warning.", 0) != 0 && id.rfind("reason.", 0) != 0 && id.rfind("na.", 0) != 0) continue;
     INFO(id);
     CHECK(seen.count(id) == 1);
   }
@@ -176,4 +180,184 @@ TEST_CASE("the Japanese report and summary show the Japanese title and no Englis
   const std::string t = test::read_file(trace);
   CHECK(t.find("limit derived by runsafe, not the printed standard") != std::string::npos);
   CHECK(t.find("runsafe による訳") == std::string::npos);
+}
+
+namespace {
+
+// `text` (an error with a location "file:line: " or an option "--x: " before it, or none) in
+// Japanese through the catalogue: message `id`, rebuilt to the byte, and no "(英語)" fallback.
+void check_error(const std::string& text, const std::string& id, std::set<std::string>& seen) {
+  INFO(text);
+  std::optional<RecognisedMessage> m = recognise_message(text);
+  for (auto colon = text.find(": "); !m && colon != std::string::npos; colon = text.find(": ", colon + 2))
+    m = recognise_message(text.substr(colon + 2));
+  REQUIRE(m);
+  CHECK(m->id == id);
+  const std::string ja = translate_message(text, Language::ja, {{"index", "SI"}});
+  INFO(ja);
+  CHECK(ja.find("(英語) " + text) == std::string::npos);
+  CHECK(ja.rfind("(英語)", 0) == std::string::npos);
+  CHECK(ja != text);
+  seen.insert(m->id);
+}
+
+// The message of the Error `f` throws.
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  FAIL("no error thrown");
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("message catalogue: the common input errors, strict verdicts and plugin texts have Japanese texts",
+          "[report][messages]") {
+  std::set<std::string> seen;
+  Fixture fx;
+  EngineOptions shipped = fx.options();
+  shipped.ground_dir = test::source_path("ground_classes");
+  Engine engine(shipped);
+  // Unknown ground class, a class defined but not shipped, unknown level, unknown edition: the
+  // engine's own error verdicts.
+  check_error(engine.assess(test::request("", "G9", "L1", 0.8)).message, "error.unknown_ground_class", seen);
+  check_error(engine.assess(test::request("", "G6", "L1", 0.8)).message, "error.ground_class_not_shipped", seen);
+  check_error(engine.assess(test::request("", "G3", "L7", 0.8)).message, "error.unknown_level", seen);
+  check_error(engine.assess(test::request("no-such-edition", "G3", "L1", 0.8)).message, "error.unknown_edition",
+              seen);
+  // Records: no unit, format errors, a missing file (the kernel's readers).
+  PlainTextOptions unit_needed;
+  unit_needed.detect_unit = unit_needed.unit_required = true;
+  check_error(error_of([&] { (void)parse_plain_text("0 1\n0.01 2\n", "r.txt", unit_needed); }), "error.no_unit", seen);
+  check_error(error_of([&] { (void)parse_plain_text("time_s,acc\n0,1\n0.01,2\n", "r.csv", unit_needed); }),
+              "error.no_unit_column", seen);
+  PlainTextOptions gal;
+  check_error(error_of([&] { (void)parse_plain_text("1\n2\n", "r.txt", gal); }), "error.dt_required", seen);
+  check_error(error_of([&] { (void)parse_plain_text("0 1\n0.01 x\n", "r.txt", gal); }), "error.not_a_number", seen);
+  check_error(error_of([&] { (void)parse_plain_text("0;1,5;2\n", "r.csv", gal); }), "error.decimal_commas", seen);
+  check_error(error_of([&] { (void)parse_plain_text("0 1 2 3\n", "r.txt", gal); }), "error.columns_found", seen);
+  check_error(error_of([&] { (void)parse_plain_text("t,a,b\n0,1,2\n", "r.csv", gal); }), "error.header_with_time",
+              seen);
+  check_error(error_of([&] { (void)parse_plain_text("0 1\n0.01 1 2\n", "r.txt", gal); }), "error.fields", seen);
+  check_error(error_of([&] { (void)parse_plain_text("0 1\n0.01 1\n0.5 1\n", "r.txt", gal); }), "error.dt_not_uniform",
+              seen);
+  PlainTextOptions col5 = gal;
+  col5.column = 4;
+  check_error(error_of([&] { (void)parse_plain_text("0 1\n0.01 1\n", "r.txt", col5); }), "error.column_out_of_range",
+              seen);
+  check_error(error_of([&] { (void)read_plain_text(fx.root / "no-such-record.txt", gal); }),
+              "error.cannot_open_record", seen);
+  // strict: a pass that rests on a plausibility warning (a 10 gal record) is an error.
+  AssessmentRequest weak;
+  weak.teq_s = 0.8;
+  weak.level = "L1";
+  weak.strict = true;
+  {
+    std::vector<double> a(4000);
+    for (std::size_t i = 0; i < a.size(); ++i) a[i] = 10.0 * std::sin(0.05 * static_cast<double>(i));
+    weak.motion = Motion(a, 0.01, AccelUnit::gal);
+  }
+  const Verdict sv = engine.assess(weak);
+  REQUIRE(sv.status == VerdictStatus::error);
+  check_error(sv.message, "strict.one", seen);
+  // The quoted warning is translated too.
+  CHECK_THAT(translate_message(sv.message, Language::ja), Catch::Contains("最大加速度") && Catch::Contains("合格"));
+  // A plugin's texts: the sinusoid reconstruction's vehicle assumptions (data text stays English, marked).
+  const Verdict pv = engine.assess(test::request("rtri-1999-si-sinusoid", "G3", "L1", 0.8));
+  bool plugin_warning = false;
+  for (const auto& s : pv.trace.steps)
+    for (const auto& w : s.warnings) {
+      check_error(w, "plugin.vehicle_assumption", seen);
+      CHECK_THAT(translate_message(w, Language::ja), Catch::StartsWith("車両パラメータ") && Catch::Contains("(英語) "));
+      plugin_warning = true;
+    }
+  CHECK(plugin_warning);
+  for (const auto& id : {"error.unknown_ground_class", "error.unknown_level", "error.unknown_edition", "error.no_unit",
+                         "strict.one", "plugin.vehicle_assumption"})
+    CHECK(seen.count(id) == 1);
+}
+
+TEST_CASE("check --lang ja: its errors and hints are Japanese on stderr, never the English fallback",
+          "[report][messages]") {
+  Fixture fx;
+  const auto dir = test::temp_dir("ja-errors");
+  test::write_file(dir / "nounit.txt", "0 1\n0.01 2\n0.02 1\n");
+  const std::string cases[] = {
+      "--ground G9 --teq 0.8",                                       // unknown class (+ hint)
+      "--ground G3 --teq 0,8",                                       // malformed T_eq
+      "--ground G3 --teq 0.8 --level L7",                            // unknown level
+      "--edition no-such --ground G3 --teq 0.8",                     // unknown edition
+      "--teq 0.8 --motion '" + (dir / "nounit.txt").string() + "'",  // record without unit (+ hint)
+      "--teq 0.8 --motion '" + (dir / "missing.txt").string() + "'"  // missing file
+  };
+  for (const auto& c : cases) {
+    const auto r = test::run(fmt::format("{} check {} {} --lang ja -q 2>&1 >/dev/null", test::cli(), fx.cli_data(), c),
+                             false);
+    INFO(c << "\n" << r.out);
+    CHECK(r.code == 3);
+    CHECK(r.out.find("runsafe: エラー: ") != std::string::npos);
+    CHECK(r.out.find("(英語)") == std::string::npos);
+    CHECK(r.out.find("error:") == std::string::npos);
+  }
+  // English stays English.
+  const auto en = test::run(fmt::format("{} check {} --ground G9 --teq 0.8 -q 2>&1 >/dev/null", test::cli(), fx.cli_data()),
+                            false);
+  CHECK(en.out.find("runsafe: error: unknown ground class 'G9'") != std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("edition titles with --provisions DIR come from DIR's translations, never the shipped ones",
+          "[report][messages]") {
+  Fixture fx;
+  const auto dir = test::temp_dir("user-provisions");
+  const auto shipped = test::source_path("provisions");
+  for (const auto& f : {"defaults.yaml", "rtri-2006-si-envelope.yaml", "rtri-2006-si-design-multibody.yaml"})
+    std::filesystem::copy_file(shipped / f, dir / f);
+  const auto check = [&](const std::string& extra) {
+    return test::run(fmt::format("{} check --builtin-plugins --provisions '{}' --ground-dir '{}' --ground G3 --teq 0.8 "
+                                 "--lang ja {}",
+                                 test::cli(), dir.string(), fx.ground.string(), extra));
+  };
+  // No translations folder: the English title, marked; never the shipped translation.
+  auto r = check("");
+  INFO(r.out);
+  CHECK(r.code <= 1);
+  CHECK(r.out.find("（和訳なし）") != std::string::npos);
+  CHECK(r.out.find("（runsafe による訳）") == std::string::npos);
+  // DIR's own translations: its title for its edition, the mark for one it does not list.
+  std::filesystem::create_directories(dir / "translations");
+  test::write_file(dir / "translations" / "ja.yaml",
+                   "schema: runsafe-translations/1\nlanguage: ja\neditions:\n  rtri-2006-si-envelope:\n"
+                   "    title: \"事務所の訳題\"\n    source: \"our office\"\n");
+  r = check("--edition rtri-2006-si-envelope");
+  INFO(r.out);
+  CHECK(r.out.find("rtri-2006-si-envelope — 事務所の訳題\n") != std::string::npos);
+  r = check("--edition rtri-2006-si-design-multibody --json '" + (dir / "t.json").string() + "'");
+  CHECK(r.out.find("（和訳なし）") != std::string::npos);
+  // The report and the nomogram read the same folder.
+  const auto html = dir / "r.html";
+  r = test::run(fmt::format("{} report '{}' --lang ja --no-figure --html '{}' -q --builtin-plugins --provisions '{}' "
+                            "--ground-dir '{}'",
+                            test::cli(), (dir / "t.json").string(), html.string(), dir.string(), fx.ground.string()));
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  CHECK(test::read_file(html).find("（和訳なし）") != std::string::npos);
+  CHECK(test::read_file(html).find("（runsafe による訳）") == std::string::npos);
+  // A malformed translations file is a located error; a link out of DIR is refused.
+  test::write_file(dir / "translations" / "ja.yaml",
+                   "schema: runsafe-translations/1\nlanguage: ja\neditions:\n  x:\n    title: \"a\"\n");
+  r = check("");
+  CHECK(r.code == 3);
+  CHECK_THAT(r.out, Catch::Contains("ja.yaml:") && Catch::Contains("editions.x.source"));
+  std::filesystem::remove(dir / "translations" / "ja.yaml");
+  std::filesystem::create_symlink(shipped / "translations" / "ja.yaml", dir / "translations" / "ja.yaml");
+  r = check("");
+  CHECK(r.code == 3);
+  CHECK(r.out.find("（runsafe による訳）") == std::string::npos);
+  CHECK_THAT(r.out, Catch::Contains("leaves"));
+  std::filesystem::remove_all(dir);
 }
