@@ -198,3 +198,45 @@ TEST_CASE("no project-internal words in what the CLI prints", "[cli]") {
   CHECK(l2.rc == 2);
   CHECK_THAT(l2.out, Catch::Contains("which applies to L1 only (the source of that scope is the edition's scope.source)"));
 }
+
+TEST_CASE("one column rule: every column option counts from 1 and refuses 0 saying so", "[cli]") {
+  Fixture fx;
+  const auto dir = fx.root / "columns";
+  std::filesystem::create_directories(dir);
+  // Time, then two accelerations of different peaks (2 and 3 gal).
+  test::write_file(dir / "r.txt", "# t [s], acc [gal]\n0 0 0\n0.01 2 3\n0.02 -1 -1\n0.03 0 0\n");
+  const std::string rec = "'" + (dir / "r.txt").string() + "'";
+  // spectrum: column 2 is the first acceleration, 3 the second.
+  auto r = cli_in("spectrum " + rec + " --column 2", dir);
+  INFO(r.out << r.err);
+  CHECK(r.rc == 0);
+  CHECK_THAT(r.out, Catch::Contains("2.000 gal"));
+  r = cli_in("spectrum " + rec + " --column 3 --time-column 1", dir);
+  CHECK(r.rc == 0);
+  CHECK_THAT(r.out, Catch::Contains("3.000 gal"));
+  // 0 is refused everywhere with the same words: spectrum, check, batch's columns.
+  for (const std::string& args : {"spectrum " + rec + " --column 0", "spectrum " + rec + " --time-column 0",
+                                  "check " + fx.cli_data() + " --teq 0.8 --motion " + rec + " --column 0",
+                                  "check " + fx.cli_data() + " --teq 0.8 --motion " + rec + " --time-column 0"}) {
+    r = cli_in(args, dir);
+    INFO(args << "\n" << r.err);
+    CHECK(r.rc == 3);
+    CHECK_THAT(r.err, Catch::Contains("columns are counted from 1, got \"0\""));
+  }
+  test::write_file(dir / "rows.csv", "id,T_eq,motion,motion_column,motion_time_column\nA,0.8,r.txt,0,1\nB,0.8,r.txt,2,0\n"
+                                     "C,0.8,r.txt,3,1\n");
+  r = cli_in(fmt::format("batch '{}' {} --out-csv '{}'", (dir / "rows.csv").string(), fx.cli_data(),
+                         (dir / "out.csv").string()),
+             dir);
+  INFO(r.err);
+  const std::string out = test::read_file(dir / "out.csv");
+  INFO(out);
+  CHECK_THAT(out, Catch::Contains("2,A,error,") &&
+                      Catch::Contains("column motion_column: columns are counted from 1, got \"\"0\"\""));
+  CHECK_THAT(out, Catch::Contains("3,B,error,") && Catch::Contains("column motion_time_column: columns are counted from 1"));
+  // Column 3 of row C is read (its four samples are then refused as a record, for their time scale).
+  const auto c = out.find("\n4,C,");
+  REQUIRE(c != std::string::npos);
+  CHECK(out.find("counted from 1", c) == std::string::npos);
+  CHECK(out.find("mean period", c) != std::string::npos);
+}
