@@ -34,6 +34,7 @@ struct BatchArgs {
   std::string rows;  // "A:B": only rows A..B-1 (a row block, docs/scaling.md)
   bool quiet = false, no_progress = false, motion_anywhere = false, strict = false;
   unsigned threads = 0;  // 0: one per core
+  int precision = 0;     // 0: full (the shortest text that reads back to the same double)
 };
 
 // One thread that runs the tasks given to it one at a time, in order (started at the first task):
@@ -199,6 +200,7 @@ int run(const BatchArgs& a) {
   BatchRunner runner(engine);
   runner.allow_motion_outside(a.motion_anywhere);
   runner.strict(a.strict);
+  runner.precision(a.precision);
   std::size_t warned_rows = 0;  // rows whose verdict carries a plausibility warning
   runner.threads(a.threads);
   runner.keep_traces(!a.trace_dir.empty());  // only --trace-dir reads them (the lines are rendered)
@@ -349,10 +351,10 @@ int run(const BatchArgs& a) {
                              "--strict makes them errors\n",
                              warned_rows, warned_rows == 1 ? "" : "s");
   if (!a.quiet)
-    std::cerr << fmt::format("batch: {} rows: {} pass, {} fail, {} not applicable, {} error, {} invalid "
-                             "({} distinct requests assessed, {:.2f} s); exit {}\n",
-                             s.total(), s.pass, s.fail, s.not_applicable, s.error, s.invalid, s.assessed,
-                             secs, s.exit_code());
+    std::cerr << fmt::format("batch: {} row{}: {} pass, {} fail, {} not applicable, {} error, {} invalid "
+                             "({} distinct request{} assessed, {:.2f} s); exit {}\n",
+                             s.total(), s.total() == 1 ? "" : "s", s.pass, s.fail, s.not_applicable, s.error,
+                             s.invalid, s.assessed, s.assessed == 1 ? "" : "s", secs, s.exit_code());
   return s.exit_code();
 }
 
@@ -383,6 +385,10 @@ const Registrar reg_batch("batch", 90, [](CLI::App& app, int& exit_code) {
   c->add_flag("--strict", args->strict,
               "A row whose verdict rests on a plausibility warning (unit, time step, duration) is an "
               "error row, not a pass or fail");
+  c->add_option("--precision", args->precision,
+                "Significant digits of the CSV's response, limit, utilisation and margin (1-17; default: "
+                "full precision; the JSON lines always keep it)")
+      ->check(CLI::Range(1, 17));
   c->add_flag("--no-progress", args->no_progress, "No progress bar (it is shown only on a terminal)");
   c->add_flag("-q,--quiet", args->quiet, "No progress, no messages; the exit code tells");
   args->engine.add(c);

@@ -20,6 +20,7 @@ struct CompareArgs {
   EngineArgs engine;
   MotionArgs motions;
   std::string ground, level, json, teq;
+  std::vector<std::string> editions;
   int precision = 4;
 };
 
@@ -29,7 +30,7 @@ int run(const CompareArgs& a) {
   if (!a.motions.given() && a.ground.empty()) throw Error("compare: give --ground CLASS (e.g. G3) or --motion FILE");
   const std::vector<Motion> motions = a.motions.read();
   Engine engine(a.engine.options());
-  const std::vector<Verdict> verdicts = compare_editions(engine, a.ground, a.level, teq, motions, rule);
+  const std::vector<Verdict> verdicts = compare_editions(engine, a.ground, a.level, teq, motions, rule, a.editions);
   if (!a.json.empty()) write_text_file(a.json, traces_json_array(verdicts));
   if (a.json != "-") {
     const DisplayOptions d{a.precision, Language::en, {}};
@@ -56,6 +57,15 @@ int run(const CompareArgs& a) {
     fmt::print("{:<{}} {:>5} {:>10} {:>10} {:>5} {:>7}  {}\n", "edition", wid, "index", "response", "limit", "unit",
                "util.", "verdict");
     std::set<std::string> vehicles, criteria, indices, kinds;
+    // The indicative reasons once each, under the table: a row names its set by number ("[1]").
+    std::vector<std::string> reason_sets;
+    const auto reasons_of = [&](const Trace& t) -> std::string {
+      if (!t.indicative || t.indicative_reasons.empty()) return {};
+      const std::string text = fmt::format("{}", fmt::join(t.indicative_reasons, "; "));
+      auto it = std::find(reason_sets.begin(), reason_sets.end(), text);
+      if (it == reason_sets.end()) it = reason_sets.insert(reason_sets.end(), text);
+      return fmt::format(" (indicative [{}])", it - reason_sets.begin() + 1);
+    };
     for (const auto& v : verdicts) {
       const auto& t = v.trace;
       const Edition& e = engine.editions().at(t.request.edition);
@@ -63,7 +73,8 @@ int run(const CompareArgs& a) {
       fmt::print("{:<{}} {:>5} {:>10} {:>10} {:>5} {:>7}  {}{}\n", t.request.edition, wid, e.response.symbol(),
                  valued ? display_number(v.response, d.precision) : "-",
                  valued ? display_number(v.limit, d.precision) : "-", valued ? v.unit : "",
-                 valued ? display_number(v.utilisation, d.precision) : "-", verdict_headline(t, d.lang),
+                 valued ? display_number(v.utilisation, d.precision) : "-",
+                 verdict_word(t.status, Language::en) + reasons_of(t),
                  valued ? std::string() : fmt::format(": {}", shown(v.message)));
       const std::string what = e.basis_kind == "index-study"
                                    ? fmt::format("index study of {} ({}), not part of any standard", e.year, e.document)
@@ -76,6 +87,8 @@ int run(const CompareArgs& a) {
       indices.insert(e.response.symbol());
       kinds.insert(e.basis_kind);
     }
+    for (std::size_t i = 0; i < reason_sets.size(); ++i)
+      fmt::print("[{}] indicative: {}\n", i + 1, reason_sets[i]);
     std::vector<std::string> differ;
     if (indices.size() > 1) differ.push_back("index");
     if (vehicles.size() > 1) differ.push_back("vehicle model");
@@ -99,6 +112,8 @@ const Registrar reg_compare("compare", 21, [](CLI::App& app, int& exit_code) {
   c->add_option("--level", args->level, "Seismic level: L1 (default), L2-II");
   c->add_option("--teq", args->teq, "Equivalent natural period T_eq [s]")->required();
   c->add_option("--json", args->json, "Write a JSON list of the traces to FILE ('-' = stdout)");
+  c->add_option("--editions", args->editions, "Only these editions, in this order (comma-separated ids; default: all)")
+      ->delimiter(',');
   c->add_option("--precision", args->precision, "Significant digits of displayed numbers (default 4)")
       ->check(CLI::Range(1, 17));
   args->motions.add(c, true);

@@ -161,14 +161,17 @@ inline std::string verdict_summary(const Verdict& v, const DisplayOptions& d) {
   return d.lang == Language::ja ? verdict_summary_ja(v, d) : verdict_summary_en(v, d);
 }
 
-/// `runsafe compare`: the structure through every edition of the catalog, in id order.
-/// With `motions`, the structure under that set of site records (combined by `rule`, else by each
-/// edition's rule) instead of the class's design motions.
+/// `runsafe compare`: the structure through every edition of the catalog, in id order (only those
+/// of `only`, in its order, when given: `compare --editions`; an unknown id is an Error listing the
+/// known ones). With `motions`, the structure under that set of site records (combined by `rule`,
+/// else by each edition's rule) instead of the class's design motions.
 inline std::vector<Verdict> compare_editions(Engine& engine, const std::string& ground, const std::string& level,
                                              double teq, const std::vector<Motion>& motions = {},
-                                             std::optional<Combination> rule = {}) {
+                                             std::optional<Combination> rule = {},
+                                             const std::vector<std::string>& only = {}) {
+  for (const auto& id : only) (void)engine.editions().at(id);  // an unknown id: refused before any run
   std::vector<Verdict> verdicts;
-  for (const auto& id : engine.editions().ids()) {
+  for (const auto& id : only.empty() ? engine.editions().ids() : only) {
     AssessmentRequest r;
     r.edition = id;
     r.ground_class = ground;

@@ -2,11 +2,14 @@
 // once, the exit-code rule, CSV and JSON-lines output with trace references, the CLI.
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <cmath>
+#include <regex>
 #include <nlohmann/json.hpp>
 
 #include "report_fixture.hpp"
 #include "runsafe/batch.hpp"
 #include "runsafe/error.hpp"
+#include "runsafe/summary.hpp"
 
 using namespace runsafe;
 using runsafe::test::Fixture;
@@ -432,4 +435,48 @@ TEST_CASE("runsafe batch --threads and --rows: the same lines as one thread", "[
   // Row blocks concatenated in order are the whole output.
   const std::string a = run("--rows 0:10"), b = run("--rows 10:");
   CHECK(a.substr(a.find('\n') + 1) + b.substr(b.find('\n') + 1) == one.substr(one.find('\n') + 1));
+}
+
+TEST_CASE("batch: --precision rounds the CSV's numbers, and a motion row keeps its ground class and level",
+          "[batch][cli]") {
+  runsafe::test::Fixture fx;
+  const auto dir = fx.root / "batch-precision";
+  std::filesystem::create_directories(dir);
+  // A 40 s sine record of 150 gal (period 1 s), stating its unit.
+  std::string rec = "# t [s], acc [gal]\n";
+  for (int i = 0; i < 4000; ++i)
+    rec += fmt::format("{:.2f} {:.6f}\n", 0.01 * i, 150.0 * std::sin(2.0 * 3.141592653589793 * 0.01 * i));
+  runsafe::test::write_file(dir / "site.txt", rec);
+  runsafe::test::write_file(dir / "rows.csv", "id,T_eq,ground_class,level,motion\nA,0.8,G3,L1,\nB,0.8,G3,L1,site.txt\n"
+                                              "C,0.8,,,site.txt\n");
+  const auto run = [&](const std::string& extra, const std::string& out) {
+    return runsafe::test::run(fmt::format("{} batch '{}' {} --out-csv '{}' --out-jsonl '{}' {}", runsafe::test::cli(),
+                                          (dir / "rows.csv").string(), fx.cli_data(), (dir / out).string(),
+                                          (dir / (out + ".jsonl")).string(), extra));
+  };
+  auto r = run("", "full.csv");
+  INFO(r.out);
+  REQUIRE(r.code <= 1);
+  r = run("--precision 3", "p3.csv");
+  REQUIRE(r.code <= 1);
+  const std::string full = runsafe::test::read_file(dir / "full.csv"), p3 = runsafe::test::read_file(dir / "p3.csv");
+  INFO(full << p3);
+  // Row A: response 138.2… at full precision, 138 at 3 digits; the JSON lines are the same.
+  const std::regex row_a("\n2,A,(pass|fail),[^,]*,G3,L1,0.8,SI,([^,]*),([^,]*),cm/s,([^,]*),([^,]*),");
+  std::smatch mf, m3;
+  REQUIRE(std::regex_search(full, mf, row_a));
+  REQUIRE(std::regex_search(p3, m3, row_a));
+  CHECK(mf[2].str().size() > 6);
+  CHECK(m3[2].str() == runsafe::display_number(std::stod(mf[2].str()), 3));
+  CHECK(m3[4].str() == runsafe::display_number(std::stod(mf[4].str()), 3));
+  CHECK(runsafe::test::read_file(dir / "full.csv.jsonl") == runsafe::test::read_file(dir / "p3.csv.jsonl"));
+  // Row B (a motion row with a class and level): both kept in the CSV and the JSON request.
+  CHECK(std::regex_search(full, std::regex("\n3,B,(pass|fail),[^,]*,G3,L1,0.8,SI,")));
+  const std::string jl = runsafe::test::read_file(dir / "full.csv.jsonl");
+  CHECK(jl.find("\"ground_class\":\"G3\",\"level\":\"L1\",\"teq_s\":0.8,\"motion\":\"site.txt\"") != std::string::npos);
+  CHECK(jl.find("--motion site.txt --ground G3 --level L1") != std::string::npos);
+  // Row C leaves them empty: empty (the level is not known, as check says).
+  CHECK(std::regex_search(full, std::regex("\n4,C,(pass|fail),[^,]*,,,0.8,SI,")));
+  // --precision out of range is a usage error.
+  CHECK(run("--precision 0", "bad.csv").code == 64);
 }

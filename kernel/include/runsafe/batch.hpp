@@ -165,6 +165,10 @@ class BatchRunner {
   /// edition SHA-256, plugin, data files), so a batch that does not write traces neither keeps
   /// ~12 kB per distinct request nor touches that memory again; outputs are the same.
   void keep_traces(bool keep) noexcept { keep_traces_ = keep; }
+  /// Significant digits of the CSV's response, limit, utilisation and margin (1 … 17; 0, the
+  /// default: the shortest text that reads back to the same double). The JSON lines keep full
+  /// precision, as traces do. Set it before run(): rendered rows are reused.
+  void precision(int significant) noexcept { precision_ = significant; }
   /// Threads that compute responses (0, the default: one per core; 1: all on the calling thread).
   void threads(unsigned n) noexcept { threads_ = n; }
   /// The threads run() uses (threads() resolved: at least 1).
@@ -179,6 +183,7 @@ class BatchRunner {
   bool strict_ = false;
   bool keep_traces_ = true;
   unsigned threads_ = 0;
+  int precision_ = 0;
   std::size_t max_verdicts_ = kMaxCachedVerdicts;
   // The reuse table: (edition, class, level, motion, motion_units) → T_eq bits → verdict. Two
   // levels so that a row costs a few short string compares (rows mostly share the first level)

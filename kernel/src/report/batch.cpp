@@ -21,6 +21,7 @@
 #include <sstream>
 
 #include "runsafe/error.hpp"
+#include "runsafe/summary.hpp"
 #include "runsafe/ground.hpp"
 #include "runsafe/records.hpp"
 #include "runsafe/units.hpp"
@@ -149,7 +150,11 @@ std::string csv_field(const std::string& raw) {
   for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
 }
-std::string cnum(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
+// A CSV number: the shortest text that reads back to `v`, or `significant` digits (batch --precision).
+std::string cnum(double v, int significant) {
+  if (!std::isfinite(v)) return {};
+  return significant > 0 ? display_number(v, significant) : fmt::format("{}", v);
+}
 
 // A command line argument, quoted for a POSIX shell when needed.
 std::string shell_arg(const std::string& s) {
@@ -165,7 +170,7 @@ bool decided(const Verdict& v) {
   return v.status == VerdictStatus::pass || v.status == VerdictStatus::fail;
 }
 
-void render(BatchVerdict& bv, const BatchRow& row) {
+void render(BatchVerdict& bv, const BatchRow& row, int precision) {
   const Verdict& v = bv.verdict;
   const Trace& t = v.trace;
   const TraceRequest& r = t.request;
@@ -188,10 +193,10 @@ void render(BatchVerdict& bv, const BatchRow& row) {
   bv.csv_fields = fmt::format(
       "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", to_string(v.status),
       csv_field(r.edition.empty() ? row.edition : r.edition),
-      csv_field(r.user_motion ? std::string() : (r.ground_class.empty() ? row.ground_class : r.ground_class)),
-      csv_field(r.user_motion ? std::string() : (r.level.empty() ? row.level : r.level)), jnum(row.teq_s),
-      t.index.empty() ? std::string() : t.index, d ? cnum(v.response) : "", d ? cnum(v.limit) : "",
-      d ? v.unit : "", d ? cnum(v.utilisation) : "", d ? cnum(v.margin) : "", t.request_sha256,
+      csv_field(r.ground_class.empty() ? row.ground_class : r.ground_class),
+      csv_field(r.level.empty() ? row.level : r.level), jnum(row.teq_s), t.index.empty() ? std::string() : t.index,
+      d ? cnum(v.response, precision) : "", d ? cnum(v.limit, precision) : "", d ? v.unit : "",
+      d ? cnum(v.utilisation, precision) : "", d ? cnum(v.margin, precision) : "", t.request_sha256,
       t.edition_sha256, csv_field(row.motion), csv_field(v.message), d ? (v.indicative ? "yes" : "no") : "",
       csv_field(reasons));
 
@@ -205,9 +210,12 @@ void render(BatchVerdict& bv, const BatchRow& row) {
   std::string replay = row.edition.empty() ? fmt::format("runsafe check --teq {}", jnum(row.teq_s))
                                            : fmt::format("runsafe check --edition {} --teq {}",
                                                          shell_arg(row.edition), jnum(row.teq_s));
-  if (r.user_motion || !row.motion.empty())
+  if (r.user_motion || !row.motion.empty()) {
     replay += " --motion " + shell_arg(row.motion);
-  else
+    // The site's class and the motion's level, as the row gave them (the trace records both).
+    if (!r.ground_class.empty()) replay += " --ground " + shell_arg(r.ground_class);
+    if (!r.level.empty()) replay += " --level " + shell_arg(r.level);
+  } else
     replay += fmt::format(" --ground {} --level {}", shell_arg(r.ground_class), shell_arg(r.level));
   replay += " --json TRACE.json";
   bv.json_fields = fmt::format(
@@ -218,8 +226,8 @@ void render(BatchVerdict& bv, const BatchRow& row) {
       "\"plugin\":{{\"name\":{},\"version\":{},\"builtin\":{},\"sha256\":{}}},\"data_files\":{},"
       "\"motion_samples_sha256\":{},\"replay\":{}}}",
       jstr(to_string(v.status)), jstr(r.edition.empty() ? row.edition : r.edition),
-      r.user_motion ? "null" : jstr(r.ground_class.empty() ? row.ground_class : r.ground_class),
-      r.user_motion ? "null" : jstr(r.level.empty() ? row.level : r.level), jnum(row.teq_s),
+      r.user_motion && r.ground_class.empty() ? "null" : jstr(r.ground_class.empty() ? row.ground_class : r.ground_class),
+      r.user_motion && r.level.empty() ? "null" : jstr(r.level.empty() ? row.level : r.level), jnum(row.teq_s),
       row.motion.empty() ? "null" : jstr(row.motion), t.index.empty() ? "null" : jstr(t.index),
       d ? jnum(v.response) : "null", d ? jnum(v.limit) : "null", d ? jstr(v.unit) : "null",
       d ? jnum(v.utilisation) : "null", d ? jnum(v.margin) : "null", jstr(v.message),
@@ -860,6 +868,7 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
                 mit = motions_.emplace(mkey, std::make_shared<const Motion>(read_record(p, ro))).first;
               }
               rq.motion = *mit->second;
+              rq.ground_class = row.ground_class;  // the site's class, recorded (as check --motion --ground)
             } catch (const std::exception& e) {
               bv->verdict.status = VerdictStatus::error;
               // A file outside the CSV's directory (--allow-motion-outside) may be any file of the
@@ -887,7 +896,7 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
           if (ok) bv->verdict = engine_.assess(rq);
           bv->verdict.message = relative_to_data_dirs(bv->verdict.message);
           ++s.assessed;
-          render(*bv, row);
+          render(*bv, row, precision_);
           if (!keep_traces_) bv->verdict.trace = Trace{};
           if (!group) {
             group_key(row, key);

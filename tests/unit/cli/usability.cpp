@@ -240,3 +240,30 @@ TEST_CASE("one column rule: every column option counts from 1 and refuses 0 sayi
   CHECK(out.find("counted from 1", c) == std::string::npos);
   CHECK(out.find("mean period", c) != std::string::npos);
 }
+
+TEST_CASE("compare: each indicative reason once under the table, --editions chooses the rows", "[cli]") {
+  Fixture fx;
+  auto r = cli_in(fmt::format("compare {} --ground G3 --teq 0.8", fx.cli_data()), fx.root);
+  INFO(r.out << r.err);
+  REQUIRE(r.rc == 0);
+  // The reason appears once (as a footnote), the rows only point at it.
+  const std::string reason = "limit derived by runsafe, not the printed standard";
+  const auto first = r.out.find(reason);
+  REQUIRE(first != std::string::npos);
+  CHECK(r.out.find(reason, first + 1) == std::string::npos);
+  CHECK(std::regex_search(r.out, std::regex("\n\\[1\\] indicative: ")));
+  CHECK(std::regex_search(r.out, std::regex("\nrtri-2006-si-envelope +SI .*(PASS|FAIL) \\(indicative \\[[0-9]\\]\\)\n")));
+  // --editions: only those rows, in the order given.
+  r = cli_in(fmt::format("compare {} --ground G3 --teq 0.8 --editions rtri-2006-si-envelope,rtri-1999-si-sinusoid",
+                         fx.cli_data()),
+             fx.root);
+  REQUIRE(r.rc == 0);
+  std::vector<std::string> rows;
+  for (const auto& l : lines_of(r.out))
+    if (l.rfind("rtri-", 0) == 0) rows.push_back(l.substr(0, l.find(' ')));
+  CHECK(rows == std::vector<std::string>{"rtri-2006-si-envelope", "rtri-1999-si-sinusoid"});
+  r = cli_in(fmt::format("compare {} --ground G3 --teq 0.8 --editions no-such-edition", fx.cli_data()), fx.root);
+  CHECK(r.rc == 3);
+  CHECK_THAT(r.err, Catch::Contains("unknown edition 'no-such-edition' (known: "));
+  CHECK(r.out.empty());
+}
