@@ -52,6 +52,23 @@ int run(const CheckArgs& a) {
       std::cerr << (d.lang == Language::ja ? "runsafe: 注意: " + translate_message(shown(w), Language::ja)
                                            : "runsafe: warning: " + shown(w))
                 << "\n";
+  // A user record without its level: the warning says the level is unknown; the CLI says how to
+  // give it (kernel messages name no option).
+  if (!a.quiet && a.level.empty())
+    for (const auto& s : v.trace.steps)
+      for (const auto& w : s.warnings)
+        if (const auto m = recognise_message(w); m && m->id == "warning.level_unknown") {
+          std::string levels;
+          for (const auto& [k, x] : m->args)
+            if (k == "levels") levels = x;
+          const std::string first = levels.substr(0, levels.find_first_of(", "));
+          std::cerr << (d.lang == Language::ja
+                            ? fmt::format("runsafe: ヒント: 記録が {} の地震動なら --level {} を付けること（この注意も消える）\n",
+                                          first, first)
+                            : fmt::format("runsafe: hint: add --level {} if the record is an {} motion (that also "
+                                          "silences this warning)\n",
+                                          first, first));
+        }
   return exit_code(v.status);
 }
 

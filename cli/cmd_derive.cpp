@@ -1,6 +1,8 @@
 // runsafe derive: SI_L / PV_L limit curves from a motion set and a vehicle-model plugin (Fig. 6),
 // written as an edition file plus the per-motion CSV and a stability report with a Fig. 7 plot.
 #include <fmt/format.h>
+
+#include <filesystem>
 #include <unistd.h>
 
 #include <algorithm>
@@ -102,8 +104,22 @@ std::pair<std::size_t, std::size_t> parse_part(const std::string& text) {
   return {i, n};
 }
 
+// An output's folder must exist before anything is computed (a derivation takes minutes; the
+// writer's own refusal would come only at the end, and in terms of its lock file).
+void require_output_folder(const std::string& file, const std::string& option) {
+  if (file.empty() || file == "-") return;
+  const std::filesystem::path dir = std::filesystem::path(file).parent_path();
+  std::error_code ec;
+  if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
+    throw Error(fmt::format("{}: the folder '{}' of '{}' does not exist: create it first (nothing was computed)",
+                            option, dir.string(), file));
+}
+
 int run(const DeriveArgs& a) {
   if (!a.part.empty() && !a.merge.empty()) throw Error("--part and --merge exclude each other");
+  require_output_folder(a.out, "--out");
+  require_output_folder(a.csv, "--csv");
+  require_output_folder(a.report, "--report");
   const DeriveJob job(job_spec(a));
   for (const auto& s : job.skipped()) std::cerr << "runsafe derive: skipped " << s << "\n";
 

@@ -324,6 +324,17 @@ class Result:
         return f"Result({self.verdict}: {self.message})"
 
 
+
+def _shown_value(v) -> str:
+    """A value for an error message: an array or a list is described, never echoed whole (one
+    period is expected; a sweep is one check per T_eq), and a long text is cut."""
+    size = getattr(v, "size", None) if isinstance(v, np.ndarray) else (len(v) if isinstance(v, (list, tuple)) else None)
+    if size is not None and size != 1:
+        return (f"{type(v).__name__} of {size} values (teq takes one period: check each T_eq in turn, "
+                "e.g. [check(teq=t, ...) for t in teqs])")
+    r = repr(v)
+    return r if len(r) <= 60 else r[:57] + "..."
+
 class Engine:
     """Loads plugins, editions and ground classes once; assesses many requests.
 
@@ -353,9 +364,9 @@ class Engine:
         try:
             teq_f = float(teq)
         except (TypeError, ValueError):
-            raise Error(f"teq: expected a period in s > 0, got {teq!r}") from None
+            raise Error(f"teq: expected a period in s > 0, got {_shown_value(teq)}") from None
         if not (teq_f > 0.0 and np.isfinite(teq_f)):
-            raise Error(f"teq: expected a period in s > 0, got {teq!r}")
+            raise Error(f"teq: expected a period in s > 0, got {_shown_value(teq)}")
         m = None
         if motion is not None:
             if isinstance(motion, Record):

@@ -161,3 +161,17 @@ def test_errors_are_exceptions_with_the_kernel_message(cli, src, tmp):
     with pytest.raises(runsafe.Error, match="normalisation"):
         runsafe.si(np.zeros(10) + 1, 0.01, units="gal", definition={"normalisation": "x"})
     assert issubclass(runsafe.InputError, runsafe.Error)
+
+
+def test_an_array_as_teq_is_described_not_echoed():
+    # usability review 2026-12-24 §3.1: the whole array was in the message.
+    teqs = np.linspace(0.1, 2.5, 49)
+    with pytest.raises(runsafe.Error) as e:
+        runsafe.check(teq=teqs, ground="G3")
+    msg = str(e.value)
+    assert msg.startswith("teq: expected a period in s > 0, got ndarray of 49 values")
+    assert "0.15" not in msg and len(msg) < 200
+    with pytest.raises(runsafe.Error, match=r"got list of 2 values"):
+        runsafe.check(teq=[0.8, 0.9], ground="G3")
+    with pytest.raises(runsafe.Error, match=r"got 'xxxx.*\.\.\.$"):
+        runsafe.check(teq="x" * 100, ground="G3")

@@ -7,7 +7,9 @@
 /// nomogram, web page) shows the Japanese text of the same message: the English text is recognised
 /// against the catalogue's English template (its arguments read back) and the Japanese template is
 /// filled with them. A text the catalogue does not know is shown in English, marked as such.
-/// Errors stay English (docs/cli.md, "Languages").
+/// The catalogue also holds the common input errors (`error.*`), the `strict:` verdicts
+/// (`strict.*`), the provision plugins' texts (`plugin.*`) and the CLI's hints (`hint.*`); a
+/// location ("file:line: ") or option ("--teq: ") before a message is kept (docs/cli.md, "Languages").
 ///
 ///   translate_message("limit derived by runsafe, not the printed standard", Language::ja, {{"index", "SI"}})
 ///     // "限界SIは runsafe が導出した値で、印刷された基準の値ではない"
@@ -46,7 +48,8 @@ std::optional<RecognisedMessage> recognise_message(std::string_view english);
 std::string translate_message(std::string_view english, Language lang, const MessageArgs& context = {});
 
 /// The title of edition `id` to show in `lang`. English: `english`. Japanese: the entry of the
-/// translations file `<editions directory>/translations/ja.yaml` (a presentation catalogue, not
+/// translations file `<editions_dir>/translations/ja.yaml` (read confined to that directory; the
+/// engine's own directory, so `--provisions DIR` never gets the shipped titles; a presentation catalogue, not
 /// verdict data: it is no edition file and no trace hashes it), labelled "（runsafe による訳）" when
 /// its source is runsafe's own translation; without an entry, `english` + "（和訳なし）". A
 /// malformed translations file is an InputError (file, line, field). `editions_dir` empty: the

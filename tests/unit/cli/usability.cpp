@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
+#include <cmath>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -266,4 +267,43 @@ TEST_CASE("compare: each indicative reason once under the table, --editions choo
   CHECK(r.rc == 3);
   CHECK_THAT(r.err, Catch::Contains("unknown edition 'no-such-edition' (known: "));
   CHECK(r.out.empty());
+}
+
+TEST_CASE("derive refuses a missing output folder before computing, without a lock-file word", "[cli]") {
+  Fixture fx;
+  const auto dir = fx.root / "derive-out";
+  std::filesystem::create_directories(dir);
+  for (const char* opt : {"--out nodir/si.yaml", "--out si.yaml --csv nodir/t.csv",
+                          "--out si.yaml --report nodir/r.md"}) {
+    const auto r = cli_in(fmt::format("derive --motions '{}' {} --teq-min 0.5 --teq-max 1.0 --teq-step 0.25",
+                                      test::source_path("motion_sets/paper11.yaml").string(), opt),
+                          dir, dir);
+    INFO(opt << "\n" << r.err);
+    CHECK(r.rc == 3);
+    CHECK_THAT(r.err, Catch::Contains("the folder 'nodir' of 'nodir/") && Catch::Contains("does not exist") &&
+                          Catch::Contains("nothing was computed"));
+    CHECK(r.err.find("lock") == std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir / "si.yaml"));
+  }
+}
+
+TEST_CASE("check of a record without its level says to add --level L1", "[cli]") {
+  Fixture fx;
+  const auto dir = fx.root / "level-hint";
+  std::filesystem::create_directories(dir);
+  std::string rec = "# t [s], acc [gal]\n";
+  for (int i = 0; i < 4000; ++i)
+    rec += fmt::format("{:.2f} {:.6f}\n", 0.01 * i, 150.0 * std::sin(2.0 * 3.141592653589793 * 0.01 * i));
+  test::write_file(dir / "site.txt", rec);
+  const std::string base = fmt::format("check {} --teq 0.8 --motion '{}'", fx.cli_data(), (dir / "site.txt").string());
+  auto r = cli_in(base, dir);
+  INFO(r.out << r.err);
+  CHECK(r.rc <= 1);
+  CHECK_THAT(r.out, Catch::Contains("the seismic level of a user motion is not known"));
+  CHECK_THAT(r.err, Catch::Contains("runsafe: hint: add --level L1 if the record is an L1 motion"));
+  r = cli_in(base + " --level L1", dir);
+  CHECK(r.err.find("hint") == std::string::npos);
+  CHECK(r.out.find("the seismic level of a user motion is not known") == std::string::npos);
+  r = cli_in(base + " --lang ja", dir);
+  CHECK_THAT(r.err, Catch::Contains("--level L1 を付けること"));
 }
