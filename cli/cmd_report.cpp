@@ -60,6 +60,7 @@ void require_distinct_outputs(const ReportArgs& a) {
 }
 
 int run(const ReportArgs& a) {
+  message_language() = parse_language(a.lang);  // its errors in its language
   if (a.html.empty() && a.md.empty()) throw Error("report: give --html FILE and/or --md FILE");
   require_distinct_outputs(a);
   const Trace t = read_trace_file(a.trace);
@@ -67,6 +68,7 @@ int run(const ReportArgs& a) {
   ReportContext ctx;
   ctx.precision = a.precision;
   ctx.lang = parse_language(a.lang);
+  ctx.editions_dir = engine.editions().directory();  // the titles of --provisions DIR
   ctx.title = a.title_file.empty() ? a.title : read_title_block(a.title_file, a.title);
 
   ReportSetup setup;

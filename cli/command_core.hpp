@@ -111,7 +111,7 @@ inline std::string verdict_summary_ja(const Verdict& v, const DisplayOptions& d)
   const bool si = t.index != "PV";
   std::string o;
   o += fmt::format("走行安全性の照査  {} — {}\n", t.request.edition,
-                   edition_title(t.request.edition, t.edition_title, Language::ja));
+                   edition_title(t.request.edition, t.edition_title, Language::ja, d.editions_dir));
   if (!t.edition_status.empty())
     o += fmt::format("データの状態      {}: {}{}\n", si ? "限界SI" : "限界PV", data_status_ja(t.edition_status),
                      t.ground_status.empty()
@@ -164,14 +164,17 @@ inline std::string verdict_summary(const Verdict& v, const DisplayOptions& d) {
   return d.lang == Language::ja ? verdict_summary_ja(v, d) : verdict_summary_en(v, d);
 }
 
-/// `runsafe compare`: the structure through every edition of the catalog, in id order.
-/// With `motions`, the structure under that set of site records (combined by `rule`, else by each
-/// edition's rule) instead of the class's design motions.
+/// `runsafe compare`: the structure through every edition of the catalog, in id order (only those
+/// of `only`, in its order, when given: `compare --editions`; an unknown id is an Error listing the
+/// known ones). With `motions`, the structure under that set of site records (combined by `rule`,
+/// else by each edition's rule) instead of the class's design motions.
 inline std::vector<Verdict> compare_editions(Engine& engine, const std::string& ground, const std::string& level,
                                              double teq, const std::vector<Motion>& motions = {},
-                                             std::optional<Combination> rule = {}) {
+                                             std::optional<Combination> rule = {},
+                                             const std::vector<std::string>& only = {}) {
+  for (const auto& id : only) (void)engine.editions().at(id);  // an unknown id: refused before any run
   std::vector<Verdict> verdicts;
-  for (const auto& id : engine.editions().ids()) {
+  for (const auto& id : only.empty() ? engine.editions().ids() : only) {
     AssessmentRequest r;
     r.edition = id;
     r.ground_class = ground;

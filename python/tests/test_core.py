@@ -197,3 +197,17 @@ def test_slips_a_cast_would_hide_are_refused(src):
         runsafe.Engine(plugin_dirs="abc")
     with pytest.raises(runsafe.Error, match="plugin_dirs: expected a list of directories"):
         runsafe.batch_block(os.path.join(src, "README.md"), 0, 1, plugin_dirs="abc")
+
+
+def test_an_array_as_teq_is_described_not_echoed():
+    # usability review 2026-12-24 §3.1: the whole array was in the message.
+    teqs = np.linspace(0.1, 2.5, 49)
+    with pytest.raises(runsafe.Error) as e:
+        runsafe.check(teq=teqs, ground="G3")
+    msg = str(e.value)
+    assert msg.startswith("teq: expected a period in s > 0, got ndarray of 49 values")
+    assert "0.15" not in msg and len(msg) < 200
+    with pytest.raises(runsafe.Error, match=r"got list of 2 values"):
+        runsafe.check(teq=[0.8, 0.9], ground="G3")
+    with pytest.raises(runsafe.Error, match=r"got 'xxxx.*\.\.\.$"):
+        runsafe.check(teq="x" * 100, ground="G3")

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
+#include <cmath>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -197,4 +198,112 @@ TEST_CASE("no project-internal words in what the CLI prints", "[cli]") {
   const auto l2 = cli_in(fmt::format("check {} --ground G3 --level L2 --teq 0.8", fx.cli_data()), fx.root);
   CHECK(l2.rc == 2);
   CHECK_THAT(l2.out, Catch::Contains("which applies to L1 only (the source of that scope is the edition's scope.source)"));
+}
+
+TEST_CASE("one column rule: every column option counts from 1 and refuses 0 saying so", "[cli]") {
+  Fixture fx;
+  const auto dir = fx.root / "columns";
+  std::filesystem::create_directories(dir);
+  // Time, then two accelerations of different peaks (2 and 3 gal).
+  test::write_file(dir / "r.txt", "# t [s], acc [gal]\n0 0 0\n0.01 2 3\n0.02 -1 -1\n0.03 0 0\n");
+  const std::string rec = "'" + (dir / "r.txt").string() + "'";
+  // spectrum: column 2 is the first acceleration, 3 the second.
+  auto r = cli_in("spectrum " + rec + " --column 2", dir);
+  INFO(r.out << r.err);
+  CHECK(r.rc == 0);
+  CHECK_THAT(r.out, Catch::Contains("2.000 gal"));
+  r = cli_in("spectrum " + rec + " --column 3 --time-column 1", dir);
+  CHECK(r.rc == 0);
+  CHECK_THAT(r.out, Catch::Contains("3.000 gal"));
+  // 0 is refused everywhere with the same words: spectrum, check, batch's columns.
+  for (const std::string& args : {"spectrum " + rec + " --column 0", "spectrum " + rec + " --time-column 0",
+                                  "check " + fx.cli_data() + " --teq 0.8 --motion " + rec + " --column 0",
+                                  "check " + fx.cli_data() + " --teq 0.8 --motion " + rec + " --time-column 0"}) {
+    r = cli_in(args, dir);
+    INFO(args << "\n" << r.err);
+    CHECK(r.rc == 3);
+    CHECK_THAT(r.err, Catch::Contains("columns are counted from 1, got \"0\""));
+  }
+  test::write_file(dir / "rows.csv", "id,T_eq,motion,motion_column,motion_time_column\nA,0.8,r.txt,0,1\nB,0.8,r.txt,2,0\n"
+                                     "C,0.8,r.txt,3,1\n");
+  r = cli_in(fmt::format("batch '{}' {} --out-csv '{}'", (dir / "rows.csv").string(), fx.cli_data(),
+                         (dir / "out.csv").string()),
+             dir);
+  INFO(r.err);
+  const std::string out = test::read_file(dir / "out.csv");
+  INFO(out);
+  CHECK_THAT(out, Catch::Contains("2,A,error,") &&
+                      Catch::Contains("column motion_column: columns are counted from 1, got \"\"0\"\""));
+  CHECK_THAT(out, Catch::Contains("3,B,error,") && Catch::Contains("column motion_time_column: columns are counted from 1"));
+  // Column 3 of row C is read (its four samples are then refused as a record, for their time scale).
+  const auto c = out.find("\n4,C,");
+  REQUIRE(c != std::string::npos);
+  CHECK(out.find("counted from 1", c) == std::string::npos);
+  CHECK(out.find("mean period", c) != std::string::npos);
+}
+
+TEST_CASE("compare: each indicative reason once under the table, --editions chooses the rows", "[cli]") {
+  Fixture fx;
+  auto r = cli_in(fmt::format("compare {} --ground G3 --teq 0.8", fx.cli_data()), fx.root);
+  INFO(r.out << r.err);
+  REQUIRE(r.rc == 0);
+  // The reason appears once (as a footnote), the rows only point at it.
+  const std::string reason = "limit derived by runsafe, not the printed standard";
+  const auto first = r.out.find(reason);
+  REQUIRE(first != std::string::npos);
+  CHECK(r.out.find(reason, first + 1) == std::string::npos);
+  CHECK(std::regex_search(r.out, std::regex("\n\\[1\\] indicative: ")));
+  CHECK(std::regex_search(r.out, std::regex("\nrtri-2006-si-envelope +SI .*(PASS|FAIL) \\(indicative \\[[0-9]\\]\\)\n")));
+  // --editions: only those rows, in the order given.
+  r = cli_in(fmt::format("compare {} --ground G3 --teq 0.8 --editions rtri-2006-si-envelope,rtri-1999-si-sinusoid",
+                         fx.cli_data()),
+             fx.root);
+  REQUIRE(r.rc == 0);
+  std::vector<std::string> rows;
+  for (const auto& l : lines_of(r.out))
+    if (l.rfind("rtri-", 0) == 0) rows.push_back(l.substr(0, l.find(' ')));
+  CHECK(rows == std::vector<std::string>{"rtri-2006-si-envelope", "rtri-1999-si-sinusoid"});
+  r = cli_in(fmt::format("compare {} --ground G3 --teq 0.8 --editions no-such-edition", fx.cli_data()), fx.root);
+  CHECK(r.rc == 3);
+  CHECK_THAT(r.err, Catch::Contains("unknown edition 'no-such-edition' (known: "));
+  CHECK(r.out.empty());
+}
+
+TEST_CASE("derive refuses a missing output folder before computing, without a lock-file word", "[cli]") {
+  Fixture fx;
+  const auto dir = fx.root / "derive-out";
+  std::filesystem::create_directories(dir);
+  for (const char* opt : {"--out nodir/si.yaml", "--out si.yaml --csv nodir/t.csv",
+                          "--out si.yaml --report nodir/r.md"}) {
+    const auto r = cli_in(fmt::format("derive --motions '{}' {} --teq-min 0.5 --teq-max 1.0 --teq-step 0.25",
+                                      test::source_path("motion_sets/paper11.yaml").string(), opt),
+                          dir, dir);
+    INFO(opt << "\n" << r.err);
+    CHECK(r.rc == 3);
+    CHECK_THAT(r.err, Catch::Contains("the folder 'nodir' of 'nodir/") && Catch::Contains("does not exist") &&
+                          Catch::Contains("nothing was computed"));
+    CHECK(r.err.find("lock") == std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir / "si.yaml"));
+  }
+}
+
+TEST_CASE("check of a record without its level says to add --level L1", "[cli]") {
+  Fixture fx;
+  const auto dir = fx.root / "level-hint";
+  std::filesystem::create_directories(dir);
+  std::string rec = "# t [s], acc [gal]\n";
+  for (int i = 0; i < 4000; ++i)
+    rec += fmt::format("{:.2f} {:.6f}\n", 0.01 * i, 150.0 * std::sin(2.0 * 3.141592653589793 * 0.01 * i));
+  test::write_file(dir / "site.txt", rec);
+  const std::string base = fmt::format("check {} --teq 0.8 --motion '{}'", fx.cli_data(), (dir / "site.txt").string());
+  auto r = cli_in(base, dir);
+  INFO(r.out << r.err);
+  CHECK(r.rc <= 1);
+  CHECK_THAT(r.out, Catch::Contains("the seismic level of a user motion is not known"));
+  CHECK_THAT(r.err, Catch::Contains("runsafe: hint: add --level L1 if the record is an L1 motion"));
+  r = cli_in(base + " --level L1", dir);
+  CHECK(r.err.find("hint") == std::string::npos);
+  CHECK(r.out.find("the seismic level of a user motion is not known") == std::string::npos);
+  r = cli_in(base + " --lang ja", dir);
+  CHECK_THAT(r.err, Catch::Contains("--level L1 を付けること"));
 }
