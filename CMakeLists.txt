@@ -83,8 +83,9 @@ add_subdirectory(kernel)
 add_subdirectory(plugins)
 add_subdirectory(serve)
 add_subdirectory(cli)
-# What the main job (scripts/main.sh) builds: the CLI (kernel, built-in plugins, HTTP service
-# inside) and the shipped plugin modules, which a check loads in preference to the built-ins.
+# The tools (setup.py builds them for the wheel): the CLI (kernel, built-in plugins, HTTP service
+# inside) and the shipped plugin modules, which a check loads in preference to the built-ins. The
+# main job (scripts/main.sh) builds the target runsafe alone: its check runs on the built-ins.
 get_property(runsafe_plugin_modules GLOBAL PROPERTY RUNSAFE_PLUGIN_MODULES)
 add_custom_target(runsafe_tools)
 add_dependencies(runsafe_tools runsafe ${runsafe_plugin_modules})

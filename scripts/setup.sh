@@ -8,9 +8,10 @@ set -euo pipefail
 cli_only=0
 if [ "${1:-}" = "--cli" ]; then cli_only=1; shift; fi
 pkgs=(cmake g++ make libeigen3-dev libyaml-cpp-dev libyaml-dev libboost-dev
-      libcli11-dev nlohmann-json3-dev libfmt-dev libssl-dev zlib1g-dev libcpp-httplib-dev pkgconf)
+      libcli11-dev nlohmann-json3-dev libfmt-dev libssl-dev pkgconf)
 if [ "$cli_only" -eq 0 ]; then
   pkgs+=(catch2 libbenchmark-dev
+         zlib1g-dev libcpp-httplib-dev  # the tests only: gzip-compressed reference data, screenshots; the HTTP test client
          pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed
          python3-setuptools python3-wheel python3-build python3-pip python3-venv  # pip install ., wheel
          help2man dpkg-dev                                                       # man pages, cpack -G DEB
