@@ -129,7 +129,9 @@ wall=$((SECONDS - start))
 echo "load average after: $(load)"
 # phases: "name start name start ... end T" -> "name N s" each.
 awk '{ s = ""; for (i = 1; i + 2 <= NF; i += 2) s = s sprintf("%s%s %d s", i > 1 ? ", " : "", $i, $(i + 3) - $(i + 1)); print "phases: " s }' "$tmp/phases"
-# CPU time of every process of the job (bash's `times`: user and system time of the children).
-times | awk 'NR == 2 { split($1, u, /[ms]/); split($2, y, /[ms]/); printf "CPU time of the job: %.0f s (user + sys, both cores)\n", u[1] * 60 + u[2] + y[1] * 60 + y[2] }'
+# CPU time of every process of the job (bash's `times`: user and system time of the children;
+# run by this shell itself, into a file: in a pipeline it would count a subshell's children).
+times > "$tmp/times"
+awk 'NR == 2 { split($1, u, /[ms]/); split($2, y, /[ms]/); printf "CPU time of the job: %.0f s (user + sys, both cores)\n", u[1] * 60 + u[2] + y[1] * 60 + y[2] }' "$tmp/times"
 echo "clone -> verdict: $wall s wall (main.sh exit $rc)"
 exit "$rc"
