@@ -60,6 +60,14 @@ struct DeriveJobSpec {
 /// that change the result, never the split (--part, --merge) nor the thread count.
 std::string derive_command_line(const DeriveJobSpec& spec);
 
+/// A vehicle model as the derivation sees it (VehicleRatioFn): the governing ratio of one
+/// simulate() run of the rail acceleration at step dt, allowed to stop at `stop_at_ratio`.
+/// Exceptions of the model pass through (wrap the call in call_plugin to name the plugin).
+VehicleRatioFn vehicle_ratio_fn(std::shared_ptr<const VehicleModel> model);
+/// Its batched form (VehicleBatchRatioFn) through simulate_batch(); a model that returns another
+/// number of results than runs is a std::runtime_error.
+VehicleBatchRatioFn vehicle_batch_ratio_fn(std::shared_ptr<const VehicleModel> model);
+
 /// One work unit: motion `motion` at T_eq indices [teq_begin, teq_end).
 struct DeriveUnit {
   std::size_t motion = 0, teq_begin = 0, teq_end = 0;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <mutex>
+#include <stdexcept>
 #include <string_view>
 #include <nlohmann/json.hpp>
 
@@ -53,6 +54,33 @@ std::string derive_command_line(const DeriveJobSpec& s) {
   if (s.curve != "envelope") c += " --curve " + s.curve;
   if (!s.search_probes.empty()) c += " --search-probes " + s.search_probes;
   return c;
+}
+
+VehicleRatioFn vehicle_ratio_fn(std::shared_ptr<const VehicleModel> model) {
+  return [model = std::move(model)](std::span<const double> acc, double dt, double stop) {
+    RailMotion r;
+    r.acceleration.assign(acc.begin(), acc.end());
+    r.dt = dt;
+    VehicleRunOptions ro;
+    ro.stop_at_ratio = stop;
+    return model->simulate(r, ro).max_ratio;
+  };
+}
+
+VehicleBatchRatioFn vehicle_batch_ratio_fn(std::shared_ptr<const VehicleModel> model) {
+  return [model = std::move(model)](std::span<const VehicleBatchRun> runs, double dt, std::span<double> ratios) {
+    std::vector<RailMotion> rails(runs.size());
+    std::vector<VehicleRunOptions> ros(runs.size());
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      rails[i].acceleration.assign(runs[i].acceleration.begin(), runs[i].acceleration.end());
+      rails[i].dt = dt;
+      ros[i].stop_at_ratio = runs[i].stop_at_ratio;
+    }
+    const std::vector<VehicleResult> res = model->simulate_batch(rails, ros);
+    if (res.size() != runs.size())
+      throw std::runtime_error(fmt::format("simulate_batch gave {} results for {} runs", res.size(), runs.size()));
+    for (std::size_t i = 0; i < res.size(); ++i) ratios[i] = res[i].max_ratio;
+  };
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -275,13 +303,8 @@ DeriveJob::DeriveJob(DeriveJobSpec spec) : impl_(std::make_unique<Impl>()) {
   }
   const std::string vname = a.vehicle;
   const std::shared_ptr<const VehicleModel> model = m.model;
-  m.ratio = [model, vname](std::span<const double> acc, double dt, double stop) {
-    RailMotion r;
-    r.acceleration.assign(acc.begin(), acc.end());
-    r.dt = dt;
-    VehicleRunOptions ro;
-    ro.stop_at_ratio = stop;
-    return call_plugin("vehicle '" + vname + "'", [&] { return model->simulate(r, ro).max_ratio; });
+  m.ratio = [one = vehicle_ratio_fn(model), vname](std::span<const double> acc, double dt, double stop) {
+    return call_plugin("vehicle '" + vname + "'", [&] { return one(acc, dt, stop); });
   };
   // A vehicle that advances several runs together (VehicleModel::batch_width() > 1, e.g. the
   // multibody car in SIMD lanes) gets the limit searches' runs batched: the same points to the bit
@@ -290,19 +313,9 @@ DeriveJob::DeriveJob(DeriveJobSpec spec) : impl_(std::make_unique<Impl>()) {
   const char* batch_env = std::getenv("RUNSAFE_VEHICLE_BATCH");
   const bool batch_off = batch_env && std::string_view(batch_env) == "0";
   if (!batch_off && call_plugin("vehicle '" + vname + "'", [&] { return model->batch_width(); }) > 1)
-    o.vehicle_batch = [model, vname](std::span<const VehicleBatchRun> runs, double dt, std::span<double> ratios) {
-      std::vector<RailMotion> rails(runs.size());
-      std::vector<VehicleRunOptions> ros(runs.size());
-      for (std::size_t i = 0; i < runs.size(); ++i) {
-        rails[i].acceleration.assign(runs[i].acceleration.begin(), runs[i].acceleration.end());
-        rails[i].dt = dt;
-        ros[i].stop_at_ratio = runs[i].stop_at_ratio;
-      }
-      const std::vector<VehicleResult> res =
-          call_plugin("vehicle '" + vname + "'", [&] { return model->simulate_batch(rails, ros); });
-      if (res.size() != runs.size())
-        throw Error(fmt::format("vehicle '{}': simulate_batch gave {} results for {} runs", vname, res.size(), runs.size()));
-      for (std::size_t i = 0; i < res.size(); ++i) ratios[i] = res[i].max_ratio;
+    o.vehicle_batch = [batch = vehicle_batch_ratio_fn(model), vname](std::span<const VehicleBatchRun> runs, double dt,
+                                                                    std::span<double> ratios) {
+      call_plugin("vehicle '" + vname + "'", [&] { batch(runs, dt, ratios); });
     };
   // A model that gives every interface criterion (none "not modelled") names the governing one
   // at each point's limit (one more run per point); probed on a short quiet input.

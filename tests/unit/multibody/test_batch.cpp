@@ -5,39 +5,26 @@
 #include <fmt/format.h>
 
 #include <atomic>
-#include <bit>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <cstdint>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "batch_inputs.hpp"
 #include "multibody.hpp"
 #include "runsafe/derive.hpp"
 
 using namespace runsafe;
+using runsafe::test::ramped_sine;
+using runsafe::test::same_bits;
 
 namespace {
-
-std::vector<double> sine(double A, double f, double dt, double dur) {
-  const auto n = static_cast<std::size_t>(std::ceil(dur / dt)) + 1;
-  std::vector<double> a(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double t = dt * static_cast<double>(i);
-    const double w = t < 2.0 ? 0.5 * (1 - std::cos(std::numbers::pi * t / 2.0)) : 1.0;
-    a[i] = A * w * std::sin(2 * std::numbers::pi * f * t);
-  }
-  return a;
-}
-
-bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
 // Every field run_batch() fills, compared bit for bit; the first difference is named.
 std::string difference(const MultibodyRun& x, const MultibodyRun& y) {
   auto d = [](const char* what, double a, double b) {
-    return same(a, b) ? std::string() : fmt::format("{}: {:a} vs {:a}", what, a, b);
+    return same_bits(a, b) ? std::string() : fmt::format("{}: {:a} vs {:a}", what, a, b);
   };
   std::string e;
   auto add = [&](const std::string& s) {
@@ -123,16 +110,16 @@ TEST_CASE("batched runs equal one-at-a-time runs bit for bit on every lane path"
     p.unloading_limit = 0.6;
     const MultibodyModel m(p);
     std::vector<std::vector<double>> in = {
-        sine(2.15, 0.3, dt, 16.0),  // lift, landings, flange contact, full length
-        sine(3.0, 1.0, dt, 10.0),   // stops early (at ratio 0.2)
-        sine(9.0, 0.4, dt, 12.0),   // leaves the rail or overturns
-        {0.5, -0.25, 0.125},        // three samples
-        sine(1.0, 2.0, dt, 6.0),    // small response, full length
-        sine(2.6, 0.5, dt, 9.0),    // stops on the lift criterion alone
-        sine(2.6, 0.5, dt, 9.0),    // ... on the lateral one
-        sine(2.6, 0.5, dt, 9.0),    // ... on Q/P
-        sine(2.6, 0.5, dt, 9.0),    // ... on ΔP/P
-        sine(2.15, 0.3, dt, 5.0),
+        ramped_sine(2.15, 0.3, dt, 16.0),  // lift, landings, flange contact, full length
+        ramped_sine(3.0, 1.0, dt, 10.0),   // stops early (at ratio 0.2)
+        ramped_sine(9.0, 0.4, dt, 12.0),   // leaves the rail or overturns
+        {0.5, -0.25, 0.125},               // three samples
+        ramped_sine(1.0, 2.0, dt, 6.0),    // small response, full length
+        ramped_sine(2.6, 0.5, dt, 9.0),    // stops on the lift criterion alone
+        ramped_sine(2.6, 0.5, dt, 9.0),    // ... on the lateral one
+        ramped_sine(2.6, 0.5, dt, 9.0),    // ... on Q/P
+        ramped_sine(2.6, 0.5, dt, 9.0),    // ... on ΔP/P
+        ramped_sine(2.15, 0.3, dt, 5.0),
     };
     std::vector<MultibodyBatchRun> runs;
     for (const auto& a : in) runs.push_back({a, 0.0, -1});
@@ -152,8 +139,8 @@ TEST_CASE("batched runs equal one-at-a-time runs bit for bit on every lane path"
   }
   SECTION("Japanese-type car: anti-roll bar, bump stop, finite flange angle") {
     const MultibodyModel m(file("shinkansen-200-type.yaml"));
-    std::vector<std::vector<double>> in = {sine(2.5, 0.9, dt, 10.0), sine(4.0, 0.6, dt, 8.0),
-                                           sine(1.5, 1.8, dt, 6.0)};
+    std::vector<std::vector<double>> in = {ramped_sine(2.5, 0.9, dt, 10.0), ramped_sine(4.0, 0.6, dt, 8.0),
+                                           ramped_sine(1.5, 1.8, dt, 6.0)};
     std::vector<MultibodyBatchRun> runs;
     for (const auto& a : in) runs.push_back({a, 1.0, -1});
     check_batch(m, in, runs, dt);
@@ -221,14 +208,14 @@ TEST_CASE("a derivation with the batched vehicle gives the same points, on 1 and
       REQUIRE(d.points.size() == ref.points.size());
       for (std::size_t i = 0; i < d.points.size(); ++i) {
         INFO("threads " << threads << ", searches " << searches << ", point " << i);
-        CHECK(same(d.points[i].k, ref.points[i].k));
-        CHECK(same(d.points[i].si_limit, ref.points[i].si_limit));
-        CHECK(same(d.points[i].pv_limit, ref.points[i].pv_limit));
+        CHECK(same_bits(d.points[i].k, ref.points[i].k));
+        CHECK(same_bits(d.points[i].si_limit, ref.points[i].si_limit));
+        CHECK(same_bits(d.points[i].pv_limit, ref.points[i].pv_limit));
         CHECK(d.points[i].status == ref.points[i].status);
         CHECK(d.points[i].note == ref.points[i].note);
         CHECK(d.points[i].vehicle_runs == ref.points[i].vehicle_runs);
       }
-      for (std::size_t j = 0; j < d.envelope.size(); ++j) CHECK(same(d.envelope[j].si_min, ref.envelope[j].si_min));
+      for (std::size_t j = 0; j < d.envelope.size(); ++j) CHECK(same_bits(d.envelope[j].si_min, ref.envelope[j].si_min));
     }
   CHECK(batched_runs.load() == 4 * ref.vehicle_runs);
   CHECK(batches.load() < batched_runs.load());  // the runs did go in groups

@@ -1,24 +1,23 @@
 // The vehicle plugin's batch entries (ABI 5: VehicleFunctions::batch_width / simulate_batch)
 // through the host's plugin objects, and an ABI 4 plugin (its table ends after simulate): it still
 // loads, runs one simulation at a time and derives the same numbers as the batched car.
-#include <bit>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <cstdint>
-#include <numbers>
 #include <string>
 #include <vector>
 
+#include "batch_inputs.hpp"
 #include "multibody.hpp"
 #include "runsafe/builtin_plugins.hpp"
 #include "runsafe/derive.hpp"
+#include "runsafe/derive_job.hpp"
 #include "runsafe/plugin.hpp"
 
 using namespace runsafe;
+using runsafe::test::ramped_sine;
+using runsafe::test::same_bits;
 
 namespace {
-
-bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
 const PluginDescriptor* multibody_descriptor() {
   for (const BuiltinPlugin* p : builtin_plugins()) {
@@ -52,26 +51,15 @@ const PluginDescriptor* abi4_multibody() {
   return &abi4_descriptor;
 }
 
-std::vector<double> sine(double A, double f, double dt, double dur) {
-  const auto n = static_cast<std::size_t>(std::ceil(dur / dt)) + 1;
-  std::vector<double> a(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double t = dt * static_cast<double>(i);
-    const double w = t < 2.0 ? 0.5 * (1 - std::cos(std::numbers::pi * t / 2.0)) : 1.0;
-    a[i] = A * w * std::sin(2 * std::numbers::pi * f * t);
-  }
-  return a;
-}
-
 void check_same(const VehicleResult& a, const VehicleResult& b) {
   REQUIRE(a.criteria.size() == b.criteria.size());
   for (std::size_t c = 0; c < a.criteria.size(); ++c) {
     CHECK(a.criteria[c].name == b.criteria[c].name);
-    CHECK(same(a.criteria[c].peak, b.criteria[c].peak));
-    CHECK(same(a.criteria[c].time_of_peak, b.criteria[c].time_of_peak));
+    CHECK(same_bits(a.criteria[c].peak, b.criteria[c].peak));
+    CHECK(same_bits(a.criteria[c].time_of_peak, b.criteria[c].time_of_peak));
     CHECK(a.criteria[c].history.size() == b.criteria[c].history.size());
   }
-  CHECK(same(a.max_ratio, b.max_ratio));
+  CHECK(same_bits(a.max_ratio, b.max_ratio));
   CHECK(a.governing == b.governing);
   CHECK(a.stopped_early == b.stopped_early);
   CHECK(a.overturned == b.overturned);
@@ -101,7 +89,7 @@ TEST_CASE("vehicle plugin batch: the multibody car batches through the ABI, an A
   for (int r = 0; r < 7; ++r) {
     RailMotion m;
     m.dt = r == 3 ? 0.005 : 0.01;
-    m.acceleration = sine(0.5 + 0.4 * r, 0.8 + 0.1 * r, m.dt, 4.0 + r % 3);
+    m.acceleration = ramped_sine(0.5 + 0.4 * r, 0.8 + 0.1 * r, m.dt, 4.0 + r % 3);
     VehicleRunOptions o;
     o.stop_at_ratio = r % 2 ? 1.0 : 0.0;
     o.keep_histories = r == 5;
@@ -133,18 +121,8 @@ TEST_CASE("vehicle plugin batch: a derivation through the ABI 4 plugin equals th
   const std::shared_ptr<const VehicleModel> batched = reg.find("multibody", "vehicle")->create_vehicle("{}");
   const std::shared_ptr<const VehicleModel> single = old.find("multibody", "vehicle")->create_vehicle("{}");
   // two short motions (the search does not care about their length)
-  std::vector<Motion> motions = {Motion(sine(0.6, 1.1, 0.01, 12.0), 0.01), Motion(sine(0.4, 0.7, 0.01, 12.0), 0.01)};
+  std::vector<Motion> motions = {Motion(ramped_sine(0.6, 1.1, 0.01, 12.0), 0.01), Motion(ramped_sine(0.4, 0.7, 0.01, 12.0), 0.01)};
   const std::vector<std::string> labels = {"a", "b"};
-  auto ratio_of = [](std::shared_ptr<const VehicleModel> m) {
-    return VehicleRatioFn([m](std::span<const double> acc, double dt, double stop) {
-      RailMotion r;
-      r.acceleration.assign(acc.begin(), acc.end());
-      r.dt = dt;
-      VehicleRunOptions o;
-      o.stop_at_ratio = stop;
-      return m->simulate(r, o).max_ratio;
-    });
-  };
   DeriveOptions o;
   o.teq = {0.4, 1.1};
   o.si.normalisation = SiNormalisation::per_range;
@@ -152,25 +130,15 @@ TEST_CASE("vehicle plugin batch: a derivation through the ABI 4 plugin equals th
   o.search.rel_tol = 2e-3;
   o.search.probe_above = {1.05, 1.2};
   o.threads = 2;
-  const Derivation ref = derive_limits(motions, labels, ratio_of(single), o);
+  const Derivation ref = derive_limits(motions, labels, vehicle_ratio_fn(single), o);
   DeriveOptions ob = o;
-  ob.vehicle_batch = [batched](std::span<const VehicleBatchRun> runs, double dt, std::span<double> out) {
-    std::vector<RailMotion> rails(runs.size());
-    std::vector<VehicleRunOptions> ros(runs.size());
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-      rails[i].acceleration.assign(runs[i].acceleration.begin(), runs[i].acceleration.end());
-      rails[i].dt = dt;
-      ros[i].stop_at_ratio = runs[i].stop_at_ratio;
-    }
-    const auto res = batched->simulate_batch(rails, ros);
-    for (std::size_t i = 0; i < res.size(); ++i) out[i] = res[i].max_ratio;
-  };
-  const Derivation d = derive_limits(motions, labels, ratio_of(batched), ob);
+  ob.vehicle_batch = vehicle_batch_ratio_fn(batched);
+  const Derivation d = derive_limits(motions, labels, vehicle_ratio_fn(batched), ob);
   REQUIRE(d.points.size() == ref.points.size());
   for (std::size_t i = 0; i < d.points.size(); ++i) {
     INFO("point " << i);
-    CHECK(same(d.points[i].k, ref.points[i].k));
-    CHECK(same(d.points[i].si_limit, ref.points[i].si_limit));
+    CHECK(same_bits(d.points[i].k, ref.points[i].k));
+    CHECK(same_bits(d.points[i].si_limit, ref.points[i].si_limit));
     CHECK(d.points[i].status == ref.points[i].status);
     CHECK(d.points[i].vehicle_runs == ref.points[i].vehicle_runs);
   }
