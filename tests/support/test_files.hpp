@@ -1,7 +1,7 @@
 #pragma once
 // File helpers shared by the unit tests: read and write a whole file, quote a path for the shell,
-// and a scratch folder per test case and process. The one copy (test_safety, test_reliability,
-// test_generator and report_fixture.hpp's tests use it).
+// and a scratch folder per test case and process. The one copy: a test reads or writes a whole
+// file, or makes a scratch folder, through these (report_fixture.hpp's temp_dir included).
 #include <unistd.h>
 
 #include <filesystem>

@@ -3,6 +3,7 @@
 // ground-class directory with two classes whose L1 level has three short synthetic motions, so
 // that the tests do not depend on (or wait for) the shipped design motions. The spectra and the
 // motions are TEST INPUT, not design data: the numbers only have to be valid.
+#include <atomic>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
@@ -23,16 +24,16 @@
 #include "runsafe/hash.hpp"
 #include "runsafe/output_file.hpp"
 #include "runsafe/response_cache.hpp"
-#include "test_files.hpp"  // read_file, write_file
+#include "test_files.hpp"  // read_file, write_file, scratch_dir
 #include "test_support.hpp"
 
 namespace runsafe::test {
 
+/// A fresh, empty folder for `tag` in the suite's scratch area (scratch_dir: under the build tree,
+/// removed when the process ends); numbered, so that fixtures alive at once never share one.
 inline std::filesystem::path temp_dir(const std::string& tag) {
-  const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-  auto p = std::filesystem::temp_directory_path() / fmt::format("runsafe-{}-{}-{}", tag, ::getpid(), stamp);
-  std::filesystem::create_directories(p);
-  return p;
+  static std::atomic<int> made{0};
+  return scratch_dir("fixture", fmt::format("{}-{}", tag, ++made));
 }
 
 /// The persistent response cache switched on in a fresh temporary directory for the scope of a

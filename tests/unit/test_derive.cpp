@@ -222,13 +222,7 @@ TEST_CASE("motion-set manifests: strict parsing with file and line") {
   CHECK_THROWS_WITH(prepare_motion_set(set, dir, dir / "no-ground"),
                     Catch::Contains("motion 'a'") && Catch::Contains("differs"));
   // correct hash: the record loads and is normalised to 100 gal; the optional design entry is skipped
-  std::string text;
-  {
-    std::ifstream in(dir / "ok.yaml");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    text = ss.str();
-  }
+  std::string text = test::read_file(dir / "ok.yaml");
   const std::string real = sha256_file(dir / "a.txt");
   text.replace(text.find(sha), sha.size(), real);
   write(dir / "ok2.yaml", text);

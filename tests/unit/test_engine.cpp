@@ -18,6 +18,7 @@
 #include "runsafe/hash.hpp"
 #include "runsafe/si.hpp"
 #include "runsafe/signal.hpp"
+#include "test_files.hpp"  // read_file, write_file
 #include "test_support.hpp"
 
 using namespace runsafe;
@@ -175,10 +176,9 @@ TEST_CASE("a plugin that rejects the edition's limit data gives an error naming 
   const fs::path dir = fs::temp_directory_path() / "runsafe_test_engine_badlimit";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  std::ifstream in(kFixtures / "fixture-si-envelope.yaml");
-  std::string text{std::istreambuf_iterator<char>(in), {}};
+  std::string text = test::read_file(kFixtures / "fixture-si-envelope.yaml");
   text.replace(text.find("values: [40.0"), 13, "values: [-40.0");
-  std::ofstream(dir / "bad.yaml") << text;
+  test::write_file(dir / "bad.yaml", text);
   EngineOptions o = options();
   o.provisions_dir = dir;
   Engine engine(o);
@@ -195,12 +195,11 @@ fs::path edited_fixture(const std::string& dir_name, const std::string& from, co
   const fs::path dir = fs::temp_directory_path() / (dir_name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  std::ifstream in(kFixtures / "fixture-si-envelope.yaml");
-  std::string text{std::istreambuf_iterator<char>(in), {}};
+  std::string text = test::read_file(kFixtures / "fixture-si-envelope.yaml");
   const auto at = text.find(from);
   REQUIRE(at != std::string::npos);
   text.replace(at, from.size(), to);
-  std::ofstream(dir / "edited.yaml") << text;
+  test::write_file(dir / "edited.yaml", text);
   return dir;
 }
 
@@ -244,8 +243,7 @@ TEST_CASE("the kernel never branches on an edition: no edition id or plugin name
     const std::string ext = f.path().extension().string();
     if (ext != ".cpp" && ext != ".hpp" && ext != ".in" && ext != ".txt") continue;
     ++files;
-    std::ifstream in(f.path());
-    const std::string code = code_only({std::istreambuf_iterator<char>(in), {}});
+    const std::string code = code_only(test::read_file(f.path()));
     for (const auto& n : names) {
       INFO(f.path().string() << " names '" << n << "' outside a comment");
       CHECK(code.find(n) == std::string::npos);
@@ -494,18 +492,13 @@ TEST_CASE("data status: a printed limit on printed spectra gives a decided (not 
   fs::remove_all(dir);
   fs::create_directories(dir / "ed");
   fs::create_directories(dir / "gr");
-  std::ifstream in(kFixtures / "fixture-si-envelope.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text = test::read_file(kFixtures / "fixture-si-envelope.yaml");
   text.replace(text.find("status: fixture"), 15, "status: printed");
-  std::ofstream(dir / "ed" / "e.yaml") << text;
+  test::write_file(dir / "ed" / "e.yaml", text);
   for (const auto& f : fs::directory_iterator(fixture_ground_dir())) fs::copy(f.path(), dir / "gr" / f.path().filename(), fs::copy_options::recursive);
-  std::string g;
-  {
-    std::ifstream gi(dir / "gr" / "GT.yaml");
-    g.assign((std::istreambuf_iterator<char>(gi)), std::istreambuf_iterator<char>());
-  }
+  std::string g = test::read_file(dir / "gr" / "GT.yaml");
   g.replace(g.find("status: 'fixture'"), 17, "status: 'printed'");
-  std::ofstream(dir / "gr" / "GT.yaml") << g;
+  test::write_file(dir / "gr" / "GT.yaml", g);
   EngineOptions o = options();
   o.provisions_dir = dir / "ed";
   o.ground_dir = dir / "gr";

@@ -20,6 +20,7 @@
 #include "multibody.hpp"
 #include "sinusoid_curve.hpp"
 #include "rigid_rocking.hpp"
+#include "test_files.hpp"  // read_file, write_file
 
 using namespace runsafe;
 using std::numbers::pi;
@@ -191,8 +192,7 @@ TEST_CASE("every shipped vehicle file loads, every value has a source and every 
 }
 
 TEST_CASE("vehicle files: bad input names the file, line and field") {
-  std::ifstream in(kFile);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = test::read_file(kFile);
   auto expect = [&](const std::string& from, const std::string& to, const std::string& msg) {
     std::string t = text;
     const auto pos = t.find(from);
@@ -711,8 +711,7 @@ TEST_CASE("runsafe vehicle-curve writes the curve as CSV and SVG") {
   }
   CHECK(header.rfind("frequency_hz,lift_limit_mps2", 0) == 0);
   CHECK(rows == 3);
-  std::ifstream svg(prefix + ".svg");
-  const std::string s((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  const std::string s = test::read_file(prefix + ".svg");
   CHECK(s.find("wheel lift 25 mm") != std::string::npos);
   CHECK(s.find("lateral wheel/rail displacement 70 mm") != std::string::npos);
   const std::string bad = fmt::format(
@@ -761,8 +760,8 @@ TEST_CASE("runsafe simulate writes histories, the figure and the cross-section s
   std::size_t rows = 0;
   for (std::string line; std::getline(csv, line);) ++rows;
   CHECK(rows > 1000);
-  std::ifstream svg(prefix + ".svg"), sec(prefix + "-section.svg");
-  const std::string s((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  std::ifstream sec(prefix + "-section.svg");
+  const std::string s = test::read_file(prefix + ".svg");
   CHECK(s.find("limit 25") != std::string::npos);  // the lift limit is drawn [mm]
   CHECK(s.find("limit \u221270") != std::string::npos);  // a true minus sign, as on the axis
   CHECK(sec.good());
@@ -774,23 +773,19 @@ TEST_CASE("runsafe simulate writes histories, the figure and the cross-section s
       "--teq 0.8 --scale 1.5 --out \"{}\" > \"{}\" 2>&1",
       RUNSAFE_CLI, RUNSAFE_SOURCE_DIR, prefix2, (dir / "out2.txt").string());
   REQUIRE(std::system(cmd2.c_str()) == 0);
-  auto slurp = [](const std::string& f) {
-    std::ifstream in(f);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  };
-  CHECK(slurp(prefix + ".csv") == slurp(prefix2 + ".csv"));
-  CHECK(slurp((dir / "out2.txt").string()).find("G3_L1_1.csv") != std::string::npos);
+  CHECK(test::read_file(prefix + ".csv") == test::read_file(prefix2 + ".csv"));
+  CHECK(test::read_file((dir / "out2.txt").string()).find("G3_L1_1.csv") != std::string::npos);
   // a damaged design-motion file is an error naming the file and line, not a silent pass
   {
-    std::string bad_csv = slurp(std::string(RUNSAFE_SOURCE_DIR) + "/ground_classes/motions/G3_L1_1.csv");
+    std::string bad_csv = test::read_file(std::string(RUNSAFE_SOURCE_DIR) + "/ground_classes/motions/G3_L1_1.csv");
     const auto at = bad_csv.find('\n', bad_csv.find("t_s,acc_gal")) + 1;
     bad_csv.insert(at, "0.0,abc\n");
-    std::ofstream((dir / "bad.csv").string()) << bad_csv;
+    test::write_file(dir / "bad.csv", bad_csv);
     const std::string cmd3 = fmt::format(
         "\"{}\" simulate --motion \"{}\" --teq 0.8 --out \"{}\" > \"{}\" 2>&1", RUNSAFE_CLI,
         (dir / "bad.csv").string(), (dir / "sim3").string(), (dir / "out3.txt").string());
     CHECK(WEXITSTATUS(std::system(cmd3.c_str())) == 3);
-    CHECK(slurp((dir / "out3.txt").string()).find("bad.csv") != std::string::npos);
+    CHECK(test::read_file((dir / "out3.txt").string()).find("bad.csv") != std::string::npos);
     CHECK(!std::filesystem::exists(dir / "sim3.csv"));
   }
   // bad input: both sources, or neither

@@ -23,6 +23,7 @@
 #include "runsafe/ground.hpp"
 #include "runsafe/hash.hpp"
 #include "runsafe/records.hpp"
+#include "test_files.hpp"  // read_file
 #include "test_support.hpp"
 
 using runsafe::AccelUnit;
@@ -694,8 +695,7 @@ TEST_CASE("fuzz seed corpus: every seed is a valid record of its format") {
       if (f.path().filename() == "one_col.txt" || f.path().filename() == "two_col.txt") o.unit = AccelUnit::gal;
       // parse_record, like the fuzzer: some synthetic seeds use a dt outside read_record's
       // plausible range (K-NET at 4 Hz), which read_record refuses by design.
-      std::ifstream in(f.path(), std::ios::binary);
-      const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const std::string bytes = runsafe::test::read_file(f.path());
       CHECK_NOTHROW(runsafe::parse_record(bytes, f.path().string(), o));
       if (fmt_name != "auto" && fmt_name != "plain")
         CHECK(runsafe::detect_record_format(f.path()) == fmt_name);

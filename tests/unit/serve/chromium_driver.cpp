@@ -11,10 +11,10 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
+
+#include "test_files.hpp"  // read_file
 
 namespace runsafe::test {
 
@@ -260,11 +260,6 @@ std::string Chromium::screenshot(const std::string& session) {
   return base64_decode(r["data"].get<std::string>());
 }
 
-std::string Chromium::log() const {
-  std::ifstream in(log_file_);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string Chromium::log() const { return read_file(log_file_); }
 
 }  // namespace runsafe::test
