@@ -142,7 +142,7 @@ TEST_CASE("batched runs equal one-at-a-time runs bit for bit on every lane path"
     const std::vector<double> steps = {0.01, 0.005, 0.02, 0.01, 0.005, 0.0125};
     std::vector<std::vector<double>> in;
     std::vector<MultibodyBatchRun> runs;
-    for (std::size_t r = 0; r < steps.size(); ++r) in.push_back(sine(1.5 + 0.3 * r, 0.5 + 0.1 * r, steps[r], 4.0 + r));
+    for (std::size_t r = 0; r < steps.size(); ++r) in.push_back(ramped_sine(1.5 + 0.3 * r, 0.5 + 0.1 * r, steps[r], 4.0 + r));
     for (std::size_t r = 0; r < steps.size(); ++r) runs.push_back({in[r], r % 2 ? 1.0 : 0.0, -1, steps[r]});
     runs[3].dt = 0.0;  // the batch's dt
     for (MbLanePath p : paths()) {
