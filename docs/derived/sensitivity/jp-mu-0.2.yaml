@@ -1,6 +1,8 @@
 # SI_L derived by `runsafe derive` — a curve computed by this engine with the multibody vehicle
 # model and the motion set paper11, NOT the curve printed in the standard (whose numbers were
-# not available). A smooth design curve under the envelope (minimum over the motions) at each T_eq. Regenerate with:
+# not available). A smooth design curve under the envelope (minimum over the motions) at each T_eq.
+# The car: vehicles/shinkansen-200-type.yaml ("Japanese-type (Shinkansen 200-series-like) car, cross-section: calibrated to published behaviour, not a manufacturer's data").
+# Regenerate with:
 #   runsafe derive --motions motion_sets/paper11.yaml --vehicle multibody --vehicle-config '{"vehicle_file": "vehicles/shinkansen-200-type.yaml", "friction_coefficient": 0.2}' --index si --out docs/derived/sensitivity/jp-mu-0.2.yaml --id sensitivity-jp-mu-0.2 --title "SENSITIVITY RUN (not an edition): multibody Japanese-type car, jp-mu-0.2, motion set paper11" --csv docs/derived/sensitivity/jp-mu-0.2.csv --report docs/derived/sensitivity/jp-mu-0.2-report.md --teq-min 0.1 --teq-max 2.5 --teq-step 0.1 --search-max-jump 3 --search-rel-tol 0.002 --curve design --search-probes 1.05,1.2
 schema: runsafe-edition/1
 id: sensitivity-jp-mu-0.2
@@ -14,7 +16,7 @@ scope:
   source: "Luo 2008 §4: the nomogram's response-SI curves are computed with the L1 design motions of each ground class; JSCE Proc. Earthquake Eng. vol. 28 p. 131: railway structures are checked for running safety during L1 earthquakes (L1地震時); no source found extends the check to L2"
 basis:
   kind: standard
-  vehicle: "multibody 1.1.0"
+  vehicle: "multibody 1.1.0 (shinkansen-200-type)"
   criterion: "the vehicle model's governing criterion (see the assumption vehicle-criterion)"
 plugin: {name: si-envelope, min_version: "1.0.0"}
 index: SI
@@ -33,10 +35,10 @@ limit:
   values: [69.6572, 68.8878, 67.9366, 66.6226, 64.7886, 62.3302, 59.2297, 55.5759, 51.5551, 47.4127, 44.837, 46.4369, 52.3843, 60.4532, 69.2094, 78.3663, 87.5637, 96.3823, 104.361, 111.042, 116.046, 119.187, 120.56, 120.563, 119.826]
   unit: cm/s
   interpolation: linear
-  source: "derived by runsafe derive (engine 0.1.0) with the multibody vehicle model and motion set 'paper11': lower envelope over 11 motions of SI_L = k x SI(crest), k the limit magnification of the vehicle simulation (Luo 2008 Fig. 6 procedure); the values are the smooth design curve under that envelope (30 clip-and-smooth passes in log space, then x0.9679 so that no value lies above the envelope); NOT read from the printed 2006 standard"
+  source: "derived by runsafe derive (engine 0.1.0) with the multibody vehicle model (car shinkansen-200-type, vehicles/shinkansen-200-type.yaml) and motion set 'paper11': lower envelope over 11 motions of SI_L = k x SI(crest), k the limit magnification of the vehicle simulation (Luo 2008 Fig. 6 procedure); the values are the smooth design curve under that envelope (30 clip-and-smooth passes in log space, then x0.9679 so that no value lies above the envelope); NOT read from the printed 2006 standard"
 assumptions:
   - id: derived-curve
-    text: "SI_L is derived by this engine with the multibody vehicle model and the motion set 'paper11', not read from the printed 2006 standard"
+    text: "SI_L is derived by this engine with the multibody vehicle model (car shinkansen-200-type, vehicles/shinkansen-200-type.yaml) and the motion set 'paper11', not read from the printed 2006 standard"
     alternatives: ["digitise the printed Displacement-Limits curve", "derive with the 58-DOF vehicle model of Luo 2008"]
   - id: design-curve
     text: "the limit is a smooth design curve under the lower envelope (minimum over the motions at each T_eq): 30 passes of clip-to-envelope and 3-point binomial smoothing of log SI_L, then scaled by 0.9679; never above the envelope (largest shortfall 25.8 %, mean 13.5 %); the envelope itself is in provenance.envelope_values"
