@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "runsafe/derive.hpp"
+#include "runsafe/derive_job.hpp"
 #include "runsafe/plugin.hpp"
 #include "runsafe/vehicle_api.hpp"
 
@@ -40,14 +41,7 @@ void BM_DerivePaper11(benchmark::State& state) {
   o.threads = static_cast<unsigned>(state.range(0));
   for (const auto& q : model->parameters())
     if (q.name == "onset_acceleration") o.search.quiet_acceleration = q.value;
-  const VehicleRatioFn ratio = [model](std::span<const double> a, double dt, double stop) {
-    RailMotion r;
-    r.acceleration.assign(a.begin(), a.end());
-    r.dt = dt;
-    VehicleRunOptions ro;
-    ro.stop_at_ratio = stop;
-    return model->simulate(r, ro).max_ratio;
-  };
+  const VehicleRatioFn ratio = vehicle_ratio_fn(model);
   Derivation d;
   for (auto _ : state) {
     d = derive_limits(motions, labels, ratio, o);

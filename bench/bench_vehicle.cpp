@@ -19,6 +19,7 @@
 
 #include "multibody.hpp"
 #include "runsafe/derive.hpp"
+#include "runsafe/derive_job.hpp"
 #include "runsafe/plugin.hpp"
 #include "runsafe/vehicle_api.hpp"
 
@@ -182,22 +183,8 @@ void BM_DerivePaper11Multibody(benchmark::State& state) {
   o.search.max_jump = 3.0;
   o.search.rel_tol = 2e-3;
   o.search.probe_above = {1.05, 1.2};
-  o.governing = [model](std::span<const double> a, double dt) {
-    RailMotion r;
-    r.acceleration.assign(a.begin(), a.end());
-    r.dt = dt;
-    VehicleRunOptions ro;
-    ro.stop_at_ratio = 1.0;
-    return model->simulate(r, ro).governing;
-  };
-  const VehicleRatioFn ratio = [model](std::span<const double> a, double dt, double stop) {
-    RailMotion r;
-    r.acceleration.assign(a.begin(), a.end());
-    r.dt = dt;
-    VehicleRunOptions ro;
-    ro.stop_at_ratio = stop;
-    return model->simulate(r, ro).max_ratio;
-  };
+  o.governing = vehicle_governing_fn(model);
+  const VehicleRatioFn ratio = vehicle_ratio_fn(model);
   // range(1) = 1: the vehicle runs batched (range(2) > 0: that many searches per thread) in SIMD lanes (MultibodyModel::run_batch, the
   // automatic lane path) through DeriveOptions::vehicle_batch, the same car as the plugin's
   const bool batched = state.range(1) == 1;

@@ -64,6 +64,9 @@ std::string derive_command_line(const DeriveJobSpec& spec);
 /// simulate() run of the rail acceleration at step dt, allowed to stop at `stop_at_ratio`.
 /// Exceptions of the model pass through (wrap the call in call_plugin to name the plugin).
 VehicleRatioFn vehicle_ratio_fn(std::shared_ptr<const VehicleModel> model);
+/// The name of the criterion that governs one simulate() run stopped at ratio 1 (the run that
+/// names a point's governing criterion, VehicleGoverningFn).
+VehicleGoverningFn vehicle_governing_fn(std::shared_ptr<const VehicleModel> model);
 /// Its batched form (VehicleBatchFn: each run's ratio and governing criterion, each at its own
 /// step) through simulate_batch(); a model that returns another number of results than runs is
 /// a std::runtime_error.

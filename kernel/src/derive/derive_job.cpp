@@ -67,6 +67,17 @@ VehicleRatioFn vehicle_ratio_fn(std::shared_ptr<const VehicleModel> model) {
   };
 }
 
+VehicleGoverningFn vehicle_governing_fn(std::shared_ptr<const VehicleModel> model) {
+  return [model = std::move(model)](std::span<const double> acc, double dt) {
+    RailMotion r;
+    r.acceleration.assign(acc.begin(), acc.end());
+    r.dt = dt;
+    VehicleRunOptions ro;
+    ro.stop_at_ratio = 1.0;
+    return model->simulate(r, ro).governing;
+  };
+}
+
 VehicleBatchFn vehicle_batch_fn(std::shared_ptr<const VehicleModel> model) {
   return [model = std::move(model)](std::span<const VehicleBatchRun> runs, std::span<VehicleBatchResult> results) {
     std::vector<RailMotion> rails(runs.size());
@@ -327,13 +338,8 @@ DeriveJob::DeriveJob(DeriveJobSpec spec) : impl_(std::make_unique<Impl>()) {
     const VehicleResult r0 =
         call_plugin("vehicle '" + vname + "'", [&] { return model->simulate(probe, VehicleRunOptions{}); });
     if (r0.not_modelled.empty() && r0.criteria.size() > 1)
-      o.governing = [model, vname](std::span<const double> acc, double dt) {
-        RailMotion r;
-        r.acceleration.assign(acc.begin(), acc.end());
-        r.dt = dt;
-        VehicleRunOptions ro;
-        ro.stop_at_ratio = 1.0;
-        return call_plugin("vehicle '" + vname + "'", [&] { return model->simulate(r, ro).governing; });
+      o.governing = [gov = vehicle_governing_fn(model), vname](std::span<const double> acc, double dt) {
+        return call_plugin("vehicle '" + vname + "'", [&] { return gov(acc, dt); });
       };
   }
   validate_derive_inputs(m.motions, m.labels, m.ratio, o);

@@ -128,14 +128,7 @@ void check_same_derivation(std::shared_ptr<const VehicleModel> single, std::shar
   o.search.rel_tol = 2e-3;
   o.search.probe_above = {1.05, 1.2};
   o.threads = 2;
-  o.governing = [single](std::span<const double> acc, double dt) {
-    RailMotion r;
-    r.acceleration.assign(acc.begin(), acc.end());
-    r.dt = dt;
-    VehicleRunOptions ro;
-    ro.stop_at_ratio = 1.0;
-    return single->simulate(r, ro).governing;
-  };
+  o.governing = vehicle_governing_fn(single);
   const Derivation ref = derive_limits(motions, labels, vehicle_ratio_fn(single), o);
   DeriveOptions ob = o;
   ob.vehicle_batch = vehicle_batch_fn(batched);
