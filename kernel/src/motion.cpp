@@ -41,10 +41,16 @@ Motion::Motion(std::vector<double> samples, double dt, AccelUnit unit, double t0
     throw Error(fmt::format("{}: a motion needs at least 2 samples, got {}", where, a_.size()));
   const double f = to_mps2(unit);
   for (std::size_t i = 0; i < a_.size(); ++i) {
-    if (!std::isfinite(a_[i]))
+    const double v = a_[i];
+    if (!std::isfinite(v))
       throw Error(fmt::format("{}: sample {} (t = {} s) is not a finite number ({})", where, i,
-                              t0 + dt * static_cast<double>(i), a_[i]));
-    a_[i] *= f;
+                              t0 + dt * static_cast<double>(i), v));
+    a_[i] = v * f;
+    // a finite value in g can overflow in m/s2 (fuzz_eqsig_txt: 2.42e307 g)
+    if (!std::isfinite(a_[i]))
+      throw Error(fmt::format("{}: sample {} (t = {} s) = {} {} is too large to be an acceleration (not a finite "
+                              "number in m/s2)",
+                              where, i, t0 + dt * static_cast<double>(i), v, unit_name(unit)));
   }
 }
 

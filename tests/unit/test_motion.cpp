@@ -33,6 +33,13 @@ TEST_CASE("NaN or Inf samples are refused, naming the sample and its time") {
                     Contains("start time") && Contains("nan"));
 }
 
+TEST_CASE("a finite sample that overflows in m/s2 is refused, naming it and its unit") {
+  // found by fuzz_eqsig_txt: 2.42e307 g is finite, 2.42e307 x 9.80665 m/s2 is not
+  CHECK_THROWS_WITH(Motion({0.0, 2.42e307, 0.4}, 0.01, AccelUnit::g),
+                    Contains("sample 1") && Contains("too large") && Contains("g"));
+  CHECK_NOTHROW(Motion({0.0, 2.42e307, 0.4}, 0.01, AccelUnit::mps2));
+}
+
 TEST_CASE("fewer than 2 samples are refused, naming the count") {
   CHECK_THROWS_WITH(Motion(std::vector<double>{}, 0.01), Contains("at least 2") && Contains("got 0"));
   CHECK_THROWS_WITH(Motion({1.0}, 0.01), Contains("at least 2") && Contains("got 1"));
