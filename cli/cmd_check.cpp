@@ -72,7 +72,7 @@ int run(const CheckArgs& a) {
   return exit_code(v.status);
 }
 
-const Registrar reg_check("check", 20, [](CLI::App& app, int& exit_code) {
+const Registrar reg_check("check", 20, [](CLI::App& app, int&) {
   auto args = std::make_shared<CheckArgs>();
   auto* c = app.add_subcommand(
       "check", "Assess one structure against an edition: verdict and trace (exit 0 pass, 1 fail, "
@@ -93,7 +93,8 @@ const Registrar reg_check("check", 20, [](CLI::App& app, int& exit_code) {
               "A verdict that rests on a plausibility warning (unit, time step, duration of the record) "
               "is an error (exit 3), not a pass or fail");
   args->engine.add(c);
-  c->callback([args, &exit_code] { exit_code = run(*args); });
+  // Run after the option tree is freed (commands.hpp, deferred_command): the check uses only args.
+  c->callback([args] { deferred_command() = [args] { return run(*args); }; });
 });
 
 }  // namespace

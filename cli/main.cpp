@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <fmt/format.h>
 #include <iostream>
+#include <optional>
 #include <openssl/crypto.h>
 
 #include "commands.hpp"
@@ -20,6 +21,10 @@ namespace runsafe::cli {
 std::vector<Command>& registry() {
   static std::vector<Command> r;
   return r;
+}
+std::function<int()>& deferred_command() {
+  static std::function<int()> work;
+  return work;
 }
 }  // namespace runsafe::cli
 
@@ -59,8 +64,22 @@ int main(int argc, char** argv) {
 }
 
 namespace {
-int run(int argc, char** argv) {
+// An error out of a command: its line on stderr and its exit code (3 input, 4 internal).
+int command_error(const std::exception& e) {
+  if (dynamic_cast<const runsafe::Error*>(&e)) {
+    std::cerr << runsafe::cli::error_line(e.what());
+    return 3;
+  }
+  std::cerr << "runsafe: internal error: " << e.what() << "\n";
+  return 4;
+}
+
+// Builds the option tree, parses the command line and runs the command's callback; the tree is gone
+// when it returns (deferred_command, commands.hpp). The exit code, or nothing when a deferred
+// command is left to run.
+std::optional<int> parse_and_dispatch(int argc, char** argv) {
   using namespace runsafe::cli;
+  int exit_code = 0;
   CLI::App app{"runsafe — running safety of railway vehicles on structures during earthquakes\n"
                "(SI-based check of RTRI's Displacement Limits standard; see docs/)"};
   app.name("runsafe");
@@ -69,7 +88,6 @@ int run(int argc, char** argv) {
                "Show absolute paths in messages and listings (default: relative to the current directory, "
                "or <data>/… for runsafe's data directory; `runsafe paths` shows it)");
   app.require_subcommand(1);
-  int exit_code = 0;
   auto& cmds = registry();
   std::sort(cmds.begin(), cmds.end(), [](const Command& a, const Command& b) { return a.order < b.order; });
   for (auto& c : cmds) c.setup(app, exit_code);
@@ -97,13 +115,22 @@ int run(int argc, char** argv) {
     }
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 64;  // usage errors: 64 (EX_USAGE), distinct from verdict codes
-  } catch (const runsafe::Error& e) {
-    std::cerr << error_line(e.what());
-    return 3;
   } catch (const std::exception& e) {
-    std::cerr << "runsafe: internal error: " << e.what() << "\n";
-    return 4;
+    return command_error(e);
   }
+  if (runsafe::cli::deferred_command()) return std::nullopt;
   return exit_code;
+}
+
+int run(int argc, char** argv) {
+  if (const auto rc = parse_and_dispatch(argc, argv)) return *rc;
+  if (const auto& work = runsafe::cli::deferred_command()) {
+    try {
+      return work();
+    } catch (const std::exception& e) {
+      return command_error(e);
+    }
+  }
+  return 0;
 }
 }  // namespace
