@@ -2,7 +2,9 @@
 // errors, and the malformed-YAML corpus under tests/data/ground_bad/.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <charconv>
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -16,6 +18,7 @@
 #include "runsafe/hash.hpp"
 #include "test_files.hpp"
 #include "test_support.hpp"
+#include "../../kernel/src/ground/motion_file_internal.hpp"
 
 using namespace runsafe;
 namespace fs = std::filesystem;
@@ -36,6 +39,24 @@ std::string message_of(const std::function<void()>& f) {
     return e.what();
   }
   return "<no error>";
+}
+
+// The design-motion CSV's number as read before its fast path: trimmed, one '+', from_chars.
+bool reference_number(std::string_view s, double& v) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  return !s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(v);
+}
+
+// Same acceptance and the same bits (sign of zero included) as the reference.
+void check_same_number(const std::string& s) {
+  double a = 1.25, b = 1.25;
+  const bool ra = parse_motion_number(s, a), rb = reference_number(s, b);
+  INFO('"' << s << '"');
+  REQUIRE(ra == rb);
+  if (ra) REQUIRE(std::memcmp(&a, &b, sizeof a) == 0);
 }
 
 }  // namespace
@@ -203,5 +224,59 @@ TEST_CASE("malformed ground-class corpus: each file gives its expected message")
     }
     INFO(dir.filename().string() << "\n  expected: " << text << "\n  got:      " << got);
     CHECK(got.find(text) != std::string::npos);
+  }
+}
+
+TEST_CASE("design-motion CSV numbers: the plain-decimal fast path gives from_chars' bits and acceptance") {
+  // Every number of every shipped motion file.
+  std::size_t plain = 0;
+  for (const auto& f : fs::directory_iterator(shipped_dir() / "motions")) {
+    const std::string text = slurp(f.path());
+    for (std::size_t pos = text.find("t_s,acc_gal\n"); pos != std::string::npos && pos < text.size();) {
+      const std::size_t nl = std::min(text.find('\n', pos), text.size());
+      const std::string line = text.substr(pos, nl - pos);
+      pos = nl + 1;
+      if (line == "t_s,acc_gal") continue;
+      const auto comma = line.find(',');
+      REQUIRE(comma != std::string::npos);
+      check_same_number(line.substr(0, comma));
+      check_same_number(line.substr(comma + 1));
+      plain += 2;
+    }
+  }
+  CHECK(plain > 200000);
+  // Plain decimals at and past the path's bounds (19 digits, 2^53, 22 after the point), halfway
+  // and near-halfway cases, zeros and signs.
+  for (const char* s : {"0", "-0", "+0", "-0.0000", "0.0", "9007199254740992", "9007199254740993", "900719925474099.3",
+                        "90071992547409.93", "1234567890123456789", "12345678901234567890", "0.1", "0.3", "2.5",
+                        "1.0000000000000000000001", "0.0000000000000000000001", "0.00000000000000000000001",
+                        "4503599627370497.5", "1.7976931348623157", "123456789012345.6789", "5e-324", "1e308", "1e309",
+                        "inf", "nan", "-", ".", "1.", ".5", "-.5", "1..2", "1.2.3", "--1", "+-1", "-+1", " 1 ",
+                        "\t-2.5\r", "0x10", "1e5", "1E5", "12a", "", " "})
+    check_same_number(s);
+  // Random strings of digits, points, signs, exponents and blanks; random plain decimals of 1-24
+  // digits with 0-24 of them after the point.
+  std::uint64_t x = 0x9E3779B97F4A7C15ull;
+  const auto next = [&x] {
+    x ^= x << 13;
+    x ^= x >> 7;
+    x ^= x << 17;
+    return x;
+  };
+  const std::string alphabet = "0123456789012345678901234567890123456789.-+e ";
+  for (int i = 0; i < 200000; ++i) {
+    std::string s;
+    if (i % 2 == 0) {
+      const int n = 1 + static_cast<int>(next() % 24);
+      for (int k = 0; k < n; ++k) s += alphabet[next() % alphabet.size()];
+    } else {
+      const int n = 1 + static_cast<int>(next() % 24), point = static_cast<int>(next() % (n + 1));
+      if (next() % 2) s += '-';
+      for (int k = 0; k < n; ++k) {
+        if (k == n - point && point > 0) s += (k == 0 ? "0." : ".");
+        s += static_cast<char>('0' + next() % 10);
+      }
+    }
+    check_same_number(s);
   }
 }

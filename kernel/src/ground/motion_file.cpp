@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 
 #include "runsafe/confine.hpp"
 #include "runsafe/error.hpp"
@@ -32,16 +33,50 @@ std::string_view trim(std::string_view s) {
   return {b, static_cast<std::size_t>(e - b)};
 }
 
-bool parse_double(std::string_view s, double& v) {
+// Exact powers of ten: every one up to 1e22 is a double.
+constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// A plain decimal "[-]digits[.digits]" of at most 19 digits whose integer m is at most 2^53, with
+// at most 22 after the point: m and 10^k are exact doubles and one division rounds once, so
+// m / 10^k is the correctly rounded value std::from_chars gives (Clinger's fast path). False for
+// anything else, which from_chars then reads. Why: a cold check reads 24,000 such numbers and
+// from_chars' general machinery costs several times this loop.
+bool plain_decimal(const char* p, const char* e, double& v) {
+  const bool negative = p != e && *p == '-';
+  if (negative) ++p;
+  std::uint64_t m = 0;
+  int digits = 0;
+  const char* const int_begin = p;
+  for (; p != e && static_cast<unsigned>(*p - '0') < 10u; ++p, ++digits)
+    m = m * 10u + static_cast<unsigned>(*p - '0');
+  if (p == int_begin) return false;
+  int frac = 0;
+  if (p != e) {
+    if (*p != '.') return false;
+    const char* const frac_begin = ++p;
+    for (; p != e && static_cast<unsigned>(*p - '0') < 10u; ++p, ++digits)
+    m = m * 10u + static_cast<unsigned>(*p - '0');
+    frac = static_cast<int>(p - frac_begin);
+    if (frac == 0 || p != e) return false;
+  }
+  if (digits > 19 || m > (std::uint64_t{1} << 53) || frac > 22) return false;  // m did not wrap: ≤ 19 digits
+  const double x = static_cast<double>(m) / kPow10[frac];
+  v = negative ? -x : x;
+  return true;
+}
+
+}  // namespace
+
+bool parse_motion_number(std::string_view s, double& v) {
   const std::string_view t = trim(s);
   const char* b = t.data();
   const char* e = t.data() + t.size();
   if (b != e && *b == '+') ++b;
+  if (plain_decimal(b, e, v)) return true;
   const auto r = std::from_chars(b, e, v);
   return b != e && r.ec == std::errc() && r.ptr == e && std::isfinite(v);
 }
-
-}  // namespace
 
 std::string MotionFileHeader::get(const std::string& key) const {
   for (const auto& [k, v] : fields)
@@ -90,13 +125,13 @@ Motion parse_motion_csv(std::string_view text, const std::string& fname, MotionF
         throw InputError(
             fname, at("units"),
             fmt::format("header field 'units' must be \"{}\", got \"{}\"", kUnits, h.get("units")));
-      if (!parse_double(h.get("dt"), dt) || !(dt > 0.0))
+      if (!parse_motion_number(h.get("dt"), dt) || !(dt > 0.0))
         throw InputError(fname, at("dt"),
                          fmt::format("header field 'dt' must be a positive number of "
                                      "seconds, got \"{}\"",
                                      h.get("dt")));
       double n = 0.0;
-      if (!parse_double(h.get("samples"), n) || n < 2 || n != std::floor(n))
+      if (!parse_motion_number(h.get("samples"), n) || n < 2 || n != std::floor(n))
         throw InputError(fname, at("samples"),
                          fmt::format("header field 'samples' must be a whole number "
                                      "≥ 2, got \"{}\"",
@@ -119,8 +154,8 @@ Motion parse_motion_csv(std::string_view text, const std::string& fname, MotionF
     if (trim(line).empty()) continue;
     const auto comma = line.find(',');
     double t = 0.0, v = 0.0;
-    if (comma == std::string_view::npos || !parse_double(line.substr(0, comma), t) ||
-        !parse_double(line.substr(comma + 1), v))
+    if (comma == std::string_view::npos || !parse_motion_number(line.substr(0, comma), t) ||
+        !parse_motion_number(line.substr(comma + 1), v))
       throw InputError(fname, lineno,
                        fmt::format("expected 't_s,acc_gal' numbers, got \"{}\"", line));
     const double tk = dt * static_cast<double>(a.size());

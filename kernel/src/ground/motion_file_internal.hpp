@@ -13,5 +13,9 @@ namespace runsafe {
 std::string read_motion_csv_bytes(const std::filesystem::path& file);
 // Parses the bytes of a design-motion CSV named `fname` in messages (as read_motion_csv).
 Motion parse_motion_csv(std::string_view text, const std::string& fname, MotionFileHeader* header_out = nullptr);
+// One number of a design-motion CSV field: blanks (space, tab, CR) trimmed, one leading '+'
+// allowed, then exactly what std::from_chars reads (finite); false otherwise. Plain decimals take
+// a faster exact path with the same bits (tested against from_chars).
+bool parse_motion_number(std::string_view field, double& v);
 
 }  // namespace runsafe
