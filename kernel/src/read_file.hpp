@@ -97,16 +97,20 @@ ReadStatus read_file_blocks(const std::filesystem::path& file, Sink&& sink) {
     close_fd(fd);
     return ReadStatus::not_regular;
   }
-  char buf[16384];
+  // On the heap, not the stack: a cold `check` hashes its plugin module here, and 16 kB of stack
+  // below what the process has touched are four fresh pages (~9 us each on the machines measured,
+  // docs/performance.md), where the heap has pages the freed option tree left.
+  constexpr std::size_t kBlock = 16384;
+  const std::unique_ptr<char[]> buf(new char[kBlock]);
   ReadStatus status = ReadStatus::ok;
   for (;;) {
-    const long got = read_some(fd, buf, sizeof buf);
+    const long got = read_some(fd, buf.get(), kBlock);
     if (got < 0) {
       status = ReadStatus::read_failed;
       break;
     }
     if (got == 0) break;
-    sink(static_cast<const char*>(buf), static_cast<std::size_t>(got));
+    sink(static_cast<const char*>(buf.get()), static_cast<std::size_t>(got));
   }
   close_fd(fd);
   return status;
