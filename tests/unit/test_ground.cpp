@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <iomanip>
 #include <iterator>
 #include <sstream>
 #include <string>
@@ -50,13 +51,14 @@ bool reference_number(std::string_view s, double& v) {
   return !s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(v);
 }
 
-// Same acceptance and the same bits (sign of zero included) as the reference.
+// Same acceptance and the same bits (sign of zero included) as the reference; a failure names the
+// text (no assertion per number: half a million of them stay fast under the sanitizers too).
 void check_same_number(const std::string& s) {
   double a = 1.25, b = 1.25;
   const bool ra = parse_motion_number(s, a), rb = reference_number(s, b);
-  INFO('"' << s << '"');
-  REQUIRE(ra == rb);
-  if (ra) REQUIRE(std::memcmp(&a, &b, sizeof a) == 0);
+  if (ra != rb || (ra && std::memcmp(&a, &b, sizeof a) != 0))
+    FAIL(std::setprecision(17) << '"' << s << "\": fast path " << (ra ? "accepts" : "refuses") << " " << a << ", from_chars "
+              << (rb ? "accepts" : "refuses") << " " << b);
 }
 
 }  // namespace
