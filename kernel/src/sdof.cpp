@@ -97,6 +97,7 @@ struct Ops {
   template <unsigned W>
   static constexpr std::size_t block() { return (W == kWantU || W == kWantV) ? 3 : 2; }
   static constexpr std::size_t kMaxTail = 6;
+  static constexpr bool kPackedPeaks = false;
 };
 #include "sdof_kernel.inc"
 }  // namespace scalar
@@ -150,6 +151,7 @@ struct Ops {
     return (W == kWantU || W == kWantV || W == kWantA) ? 3 : 2;
   }
   static constexpr std::size_t kMaxTail = 3;
+  static constexpr bool kPackedPeaks = false;
 };
 #include "sdof_kernel.inc"
 }  // namespace v3
@@ -175,16 +177,101 @@ struct Ops {
   static V mul(V a, V b) { return a * b; }
   static V neg(V x) { return -x; }
   static V absmax(V p, V x) { return std::max(p, std::abs(x)); }
-  // 3 oscillators for one or two peaks (0.97 of the 7-lane bound for one); 5 for all three (0.84
-  // of the 10-lane bound, against 0.79-0.83 with 4, 0.81 with 6, 0.78 with 3 and 0.72 with 2;
-  // Zen 5 core, chain-first order).
+  // 3 oscillators for one or two peaks (0.97 of the 7-lane bound for one); 2 for all three, in
+  // bank_block_packed (0.96 of the 10-lane bound; Zen 5 core).
   template <unsigned W>
   static constexpr std::size_t block() {
-    return W == (kWantU | kWantV | kWantA) ? 5 : 3;
+    return W == (kWantU | kWantV | kWantA) ? 2 : 3;
   }
   static constexpr std::size_t kMaxTail = 3;
+  static constexpr bool kPackedPeaks = true;  // bank_block_packed, below
 };
 #include "sdof_kernel.inc"
+
+// All three peaks on the one-lane path. The loop of bank_block keeps 5 values per oscillator
+// (state and three peaks) in registers: 2 oscillators (10) with the forcing, the sign mask and
+// the new state do not fit 16 registers, and 5 (the measured best, 0.84) spill 24 operands a
+// trip; this core loads at most 2 floating-point operands a cycle, about what the 10 FMAs of an
+// oscillator-step take, so every spilled operand costs FMA time. Here the multiply-adds stay one
+// lane each, exactly bank_block's operations in its order, but each oscillator's |u| and |u̇|
+// peaks share one 2-lane max (and one mask operation), and the acceleration peaks of two
+// oscillators another: 3.5 registers of peaks per 2 oscillators instead of 6, 2 oscillators
+// with no spill.
+template <std::size_t NV>
+void bank_block_packed(const double* __restrict a, std::size_t n,
+                       const double* const* __restrict cf, std::size_t off,
+                       double* __restrict out) {
+  using P = __m128d;  // one-lane values in the low lane; peaks in both lanes
+  constexpr std::size_t NA = (NV + 1) / 2;  // acceleration-peak pairs
+  const double* __restrict c[kCoefs];
+  for (int k = 0; k < kCoefs; ++k) c[k] = cf[k] + off;
+  auto ld = [&](int k, std::size_t q) __attribute__((always_inline)) {
+    return _mm_load_sd(c[k] + q);
+  };
+  const P sign = _mm_set1_pd(-0.0);
+  // max(|x|, p) per lane: maxpd returns its second operand unless the first is greater, as
+  // std::max(p, |x|) of bank_block does.
+  auto absmax = [&](P p, P x) __attribute__((always_inline)) {
+    return _mm_max_pd(_mm_andnot_pd(sign, x), p);
+  };
+  P y1[NV], y2[NV], puv[NV], pa[NA];
+#pragma GCC unroll 8
+  for (std::size_t q = 0; q < NV; ++q) y1[q] = y2[q] = puv[q] = _mm_setzero_pd();
+#pragma GCC unroll 8
+  for (std::size_t q = 0; q < NA; ++q) pa[q] = _mm_setzero_pd();
+  auto peaks = [&](const P g) __attribute__((always_inline)) {
+    P s[NV];
+#pragma GCC unroll 8
+    for (std::size_t q = 0; q < NV; ++q) {
+      const P u = _mm_fmadd_sd(g, ld(B1U, q), y1[q]);
+      const P v = _mm_fmadd_sd(g, ld(B1V, q), y2[q]);
+      s[q] = _mm_fmadd_sd(ld(W2, q), u, _mm_mul_sd(ld(CV, q), v));
+      puv[q] = absmax(puv[q], _mm_unpacklo_pd(u, v));
+    }
+#pragma GCC unroll 8
+    for (std::size_t q = 0; q < NV / 2; ++q)
+      pa[q] = absmax(pa[q], _mm_unpacklo_pd(s[2 * q], s[2 * q + 1]));
+    if constexpr (NV % 2 != 0) pa[NA - 1] = absmax(pa[NA - 1], s[NV - 1]);
+  };
+  auto step = [&](const P g, const bool with_peaks) __attribute__((always_inline)) {
+    P n1[NV], n2[NV];  // chain first, as in bank_block
+#pragma GCC unroll 8
+    for (std::size_t q = 0; q < NV; ++q) {
+      n1[q] = _mm_fmadd_sd(y1[q], ld(A11, q),
+                           _mm_fmadd_sd(y2[q], ld(A12, q), _mm_mul_sd(g, ld(FU, q))));
+      n2[q] = _mm_fmadd_sd(y1[q], ld(A21, q),
+                           _mm_fmadd_sd(y2[q], ld(A22, q), _mm_mul_sd(g, ld(FV, q))));
+    }
+    if (with_peaks) peaks(g);
+#pragma GCC unroll 8
+    for (std::size_t q = 0; q < NV; ++q) {
+      y1[q] = n1[q];
+      y2[q] = n2[q];
+    }
+  };
+  if (n >= 2) {
+    const P g0 = _mm_load_sd(a);
+#pragma GCC unroll 8
+    for (std::size_t q = 0; q < NV; ++q) {  // y₀ = −Γ₁g₀
+      y1[q] = _mm_mul_sd(_mm_xor_pd(ld(B1U, q), sign), g0);
+      y2[q] = _mm_mul_sd(_mm_xor_pd(ld(B1V, q), sign), g0);
+    }
+    step(g0, false);
+#pragma GCC unroll 2
+    for (std::size_t i = 1; i + 1 < n; ++i) step(_mm_load_sd(a + i), true);
+    peaks(_mm_load_sd(a + n - 1));
+  }
+  alignas(16) double pk[2 * NV], pp[2 * NA];
+  for (std::size_t q = 0; q < NV; ++q) _mm_store_pd(pk + 2 * q, puv[q]);
+  for (std::size_t q = 0; q < NA; ++q) _mm_store_pd(pp + 2 * q, pa[q]);
+  for (std::size_t q = 0; q < NV; ++q) {
+    out[q] = pk[2 * q];
+    out[NV + q] = pk[2 * q + 1];
+    out[2 * NV + q] = pp[q];
+    out[3 * NV + q] = _mm_cvtsd_f64(y1[q]);
+    out[4 * NV + q] = _mm_cvtsd_f64(y2[q]);
+  }
+}
 }  // namespace scalar_fma
 RUNSAFE_TARGET_END
 
@@ -208,6 +295,7 @@ struct Ops {
   template <unsigned W>
   static constexpr std::size_t block() { return 3; }
   static constexpr std::size_t kMaxTail = 6;
+  static constexpr bool kPackedPeaks = false;
 };
 #include "sdof_kernel.inc"
 }  // namespace v4

@@ -83,12 +83,22 @@ __attribute__((always_inline)) inline void bank_block(const double* __restrict a
   }
 }
 
+// A path whose Ops::kPackedPeaks is true steps its blocks with all three peaks here instead
+// (defined by that path in sdof.cpp; the same operations per oscillator, the same output layout).
+template <std::size_t NV>
+void bank_block_packed(const double* __restrict a, std::size_t n,
+                       const double* const* __restrict cf, std::size_t off,
+                       double* __restrict out);
+
 // Runs one block of NV vectors and copies its real oscillators out.
 template <unsigned W, std::size_t NV>
 void bank_run_block(BankJob& j, std::size_t off) {
   constexpr std::size_t B = NV * Ops::L;
   alignas(64) double out[5 * B];
-  bank_block<W, NV>(j.a, j.n, j.cf, off, out);
+  if constexpr (Ops::kPackedPeaks && W == (kWantU | kWantV | kWantA))
+    bank_block_packed<NV>(j.a, j.n, j.cf, off, out);
+  else
+    bank_block<W, NV>(j.a, j.n, j.cf, off, out);
   const std::size_t real = std::min(B, j.m - off);
   for (std::size_t k = 0; k < real; ++k) {
     if (j.du) j.du[off + k] = out[k];
