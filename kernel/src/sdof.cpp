@@ -97,7 +97,8 @@ struct Ops {
   template <unsigned W>
   static constexpr std::size_t block() { return (W == kWantU || W == kWantV) ? 3 : 2; }
   static constexpr std::size_t kMaxTail = 6;
-  static constexpr bool kPackedPeaks = false;
+  template <unsigned W>
+  static constexpr bool packed() { return false; }
 };
 #include "sdof_kernel.inc"
 }  // namespace scalar
@@ -151,7 +152,8 @@ struct Ops {
     return (W == kWantU || W == kWantV || W == kWantA) ? 3 : 2;
   }
   static constexpr std::size_t kMaxTail = 3;
-  static constexpr bool kPackedPeaks = false;
+  template <unsigned W>
+  static constexpr bool packed() { return false; }
 };
 #include "sdof_kernel.inc"
 }  // namespace v3
@@ -177,32 +179,46 @@ struct Ops {
   static V mul(V a, V b) { return a * b; }
   static V neg(V x) { return -x; }
   static V absmax(V p, V x) { return std::max(p, std::abs(x)); }
-  // 3 oscillators for one or two peaks (0.97 of the 7-lane bound for one); 2 for all three, in
-  // bank_block_packed (0.96 of the 10-lane bound; Zen 5 core).
+  // 3 oscillators a block; 2 for all three peaks. The u̇ peaks alone and all three peaks run in
+  // bank_block_packed (below): 0.92 of the 7-lane bound and 0.97 of the 10-lane bound, against
+  // 0.82-0.83 (blocks of 3) and 0.82-0.84 (the best of blocks of 2-6) in bank_block. The u
+  // peaks alone, the acceleration alone and the other sets measured as fast or faster in
+  // bank_block; u and u̇ together stay at 0.82 (0.73-0.80 packed; no caller asks for that set).
+  // Zen 5 core, each against the FMA probe in the same process.
   template <unsigned W>
   static constexpr std::size_t block() {
     return W == (kWantU | kWantV | kWantA) ? 2 : 3;
   }
+  template <unsigned W>
+  static constexpr bool packed() {
+    return W == kWantV || W == (kWantU | kWantV | kWantA);
+  }
   static constexpr std::size_t kMaxTail = 3;
-  static constexpr bool kPackedPeaks = true;  // bank_block_packed, below
 };
 #include "sdof_kernel.inc"
 
-// All three peaks on the one-lane path. The loop of bank_block keeps 5 values per oscillator
-// (state and three peaks) in registers: 2 oscillators (10) with the forcing, the sign mask and
-// the new state do not fit 16 registers, and 5 (the measured best, 0.84) spill 24 operands a
-// trip; this core loads at most 2 floating-point operands a cycle, about what the 10 FMAs of an
-// oscillator-step take, so every spilled operand costs FMA time. Here the multiply-adds stay one
-// lane each, exactly bank_block's operations in its order, but each oscillator's |u| and |u̇|
-// peaks share one 2-lane max (and one mask operation), and the acceleration peaks of two
-// oscillators another: 3.5 registers of peaks per 2 oscillators instead of 6, 2 oscillators
-// with no spill.
-template <std::size_t NV>
+// Peaks on the one-lane path, packed. bank_block keeps the state and each wanted peak of every
+// oscillator in a register of its own; on 16 registers that spills (all three peaks: 5 values an
+// oscillator, 0.84 of the bound at best, with 5 oscillators and 24 stack operands a trip), and
+// this core loads at most about 2 floating-point operands a cycle, what the FMAs of an
+// oscillator-step already take from memory, so every spilled operand costs FMA time. Here the
+// multiply-adds stay one lane each, exactly bank_block's operations in its order, but the
+// wanted peaks of the block are updated two at a time: one mask and one 2-lane max for each
+// pair, half the registers. The pairs: |u| with |u̇| of one oscillator, then the acceleration
+// peaks of neighbouring oscillators (measured faster than mixing the kinds).
+template <unsigned W, std::size_t NV>
 void bank_block_packed(const double* __restrict a, std::size_t n,
                        const double* const* __restrict cf, std::size_t off,
                        double* __restrict out) {
   using P = __m128d;  // one-lane values in the low lane; peaks in both lanes
-  constexpr std::size_t NA = (NV + 1) / 2;  // acceleration-peak pairs
+  constexpr bool wu = (W & kWantU) != 0, wv = (W & kWantV) != 0, wa = (W & kWantA) != 0;
+  constexpr std::size_t NUV = std::size_t{wu} + wv;  // wanted peaks of u, u̇ per oscillator
+  constexpr std::size_t NW = NUV + wa;                // all wanted peaks per oscillator
+  constexpr std::size_t NP = (NW * NV + 1) / 2;       // packed peak registers
+  // Where peak s (0: u, 1: u̇, 2: acceleration) of oscillator q is in the list that is paired.
+  auto slot = [](std::size_t q, int s) constexpr {
+    return s == 2 ? NUV * NV + q : q * NUV + (s == 1 && wu ? 1 : 0);
+  };
   const double* __restrict c[kCoefs];
   for (int k = 0; k < kCoefs; ++k) c[k] = cf[k] + off;
   auto ld = [&](int k, std::size_t q) __attribute__((always_inline)) {
@@ -214,24 +230,30 @@ void bank_block_packed(const double* __restrict a, std::size_t n,
   auto absmax = [&](P p, P x) __attribute__((always_inline)) {
     return _mm_max_pd(_mm_andnot_pd(sign, x), p);
   };
-  P y1[NV], y2[NV], puv[NV], pa[NA];
+  P y1[NV], y2[NV], pk[NP];
 #pragma GCC unroll 8
-  for (std::size_t q = 0; q < NV; ++q) y1[q] = y2[q] = puv[q] = _mm_setzero_pd();
+  for (std::size_t q = 0; q < NV; ++q) y1[q] = y2[q] = _mm_setzero_pd();
 #pragma GCC unroll 8
-  for (std::size_t q = 0; q < NA; ++q) pa[q] = _mm_setzero_pd();
+  for (std::size_t k = 0; k < NP; ++k) pk[k] = _mm_setzero_pd();
   auto peaks = [&](const P g) __attribute__((always_inline)) {
-    P s[NV];
+    P x[2 * NP];  // the wanted values of this step, oscillator by oscillator
 #pragma GCC unroll 8
     for (std::size_t q = 0; q < NV; ++q) {
       const P u = _mm_fmadd_sd(g, ld(B1U, q), y1[q]);
       const P v = _mm_fmadd_sd(g, ld(B1V, q), y2[q]);
-      s[q] = _mm_fmadd_sd(ld(W2, q), u, _mm_mul_sd(ld(CV, q), v));
-      puv[q] = absmax(puv[q], _mm_unpacklo_pd(u, v));
-    }
+      if constexpr (wu) x[slot(q, 0)] = u;
+      if constexpr (wv) x[slot(q, 1)] = v;
+      if constexpr (wa) x[slot(q, 2)] = _mm_fmadd_sd(ld(W2, q), u, _mm_mul_sd(ld(CV, q), v));
+      // The pairs of u, u̇ peaks complete with this oscillator, at once (measured faster than
+      // all pairs after the loop).
 #pragma GCC unroll 8
-    for (std::size_t q = 0; q < NV / 2; ++q)
-      pa[q] = absmax(pa[q], _mm_unpacklo_pd(s[2 * q], s[2 * q + 1]));
-    if constexpr (NV % 2 != 0) pa[NA - 1] = absmax(pa[NA - 1], s[NV - 1]);
+      for (std::size_t k = q * NUV / 2; k < (q + 1) * NUV / 2; ++k)
+        pk[k] = absmax(pk[k], _mm_unpacklo_pd(x[2 * k], x[2 * k + 1]));
+    }
+    if constexpr (NW * NV % 2 != 0) x[2 * NP - 1] = _mm_setzero_pd();
+#pragma GCC unroll 8
+    for (std::size_t k = NV * NUV / 2; k < NP; ++k)
+      pk[k] = absmax(pk[k], _mm_unpacklo_pd(x[2 * k], x[2 * k + 1]));
   };
   auto step = [&](const P g, const bool with_peaks) __attribute__((always_inline)) {
     P n1[NV], n2[NV];  // chain first, as in bank_block
@@ -261,13 +283,12 @@ void bank_block_packed(const double* __restrict a, std::size_t n,
     for (std::size_t i = 1; i + 1 < n; ++i) step(_mm_load_sd(a + i), true);
     peaks(_mm_load_sd(a + n - 1));
   }
-  alignas(16) double pk[2 * NV], pp[2 * NA];
-  for (std::size_t q = 0; q < NV; ++q) _mm_store_pd(pk + 2 * q, puv[q]);
-  for (std::size_t q = 0; q < NA; ++q) _mm_store_pd(pp + 2 * q, pa[q]);
+  alignas(16) double flat[2 * NP];
+  for (std::size_t k = 0; k < NP; ++k) _mm_store_pd(flat + 2 * k, pk[k]);
   for (std::size_t q = 0; q < NV; ++q) {
-    out[q] = pk[2 * q];
-    out[NV + q] = pk[2 * q + 1];
-    out[2 * NV + q] = pp[q];
+    out[q] = wu ? flat[slot(q, 0)] : 0.0;  // a peak not wanted is 0, as in bank_block
+    out[NV + q] = wv ? flat[slot(q, 1)] : 0.0;
+    out[2 * NV + q] = wa ? flat[slot(q, 2)] : 0.0;
     out[3 * NV + q] = _mm_cvtsd_f64(y1[q]);
     out[4 * NV + q] = _mm_cvtsd_f64(y2[q]);
   }
@@ -295,7 +316,8 @@ struct Ops {
   template <unsigned W>
   static constexpr std::size_t block() { return 3; }
   static constexpr std::size_t kMaxTail = 6;
-  static constexpr bool kPackedPeaks = false;
+  template <unsigned W>
+  static constexpr bool packed() { return false; }
 };
 #include "sdof_kernel.inc"
 }  // namespace v4

@@ -83,9 +83,9 @@ __attribute__((always_inline)) inline void bank_block(const double* __restrict a
   }
 }
 
-// A path whose Ops::kPackedPeaks is true steps its blocks with all three peaks here instead
-// (defined by that path in sdof.cpp; the same operations per oscillator, the same output layout).
-template <std::size_t NV>
+// A path whose Ops::packed<W>() is true steps its blocks with those peaks here instead (defined
+// by that path in sdof.cpp; the same operations per oscillator, the same output layout).
+template <unsigned W, std::size_t NV>
 void bank_block_packed(const double* __restrict a, std::size_t n,
                        const double* const* __restrict cf, std::size_t off,
                        double* __restrict out);
@@ -95,8 +95,8 @@ template <unsigned W, std::size_t NV>
 void bank_run_block(BankJob& j, std::size_t off) {
   constexpr std::size_t B = NV * Ops::L;
   alignas(64) double out[5 * B];
-  if constexpr (Ops::kPackedPeaks && W == (kWantU | kWantV | kWantA))
-    bank_block_packed<NV>(j.a, j.n, j.cf, off, out);
+  if constexpr (Ops::template packed<W>())
+    bank_block_packed<W, NV>(j.a, j.n, j.cf, off, out);
   else
     bank_block<W, NV>(j.a, j.n, j.cf, off, out);
   const std::size_t real = std::min(B, j.m - off);
