@@ -12,6 +12,7 @@
 #include <string>
 #include <filesystem>
 #include <random>
+#include <span>
 
 #include "bench_fma_peak.hpp"
 #include "runsafe/plain_text.hpp"
@@ -230,7 +231,7 @@ void BM_BankSvOnly_30k(benchmark::State& st) {  // the JR SI path: velocity peak
 }
 
 // Each instruction-set path forced: arg 0 = scalar, 1 = x86-64-v3, 2 = x86-64-v4; arg 1: 0 = SD
-// only, 1 = all three peaks.
+// only (the PSV-SI path), 1 = all three peaks (spectra), 2 = SV only (the SV-SI path).
 void BM_BankPath_30k(benchmark::State& st) {
   const KernelPath p = st.range(0) == 0   ? KernelPath::scalar
                        : st.range(0) == 1 ? KernelPath::x86_64_v3
@@ -238,18 +239,20 @@ void BM_BankPath_30k(benchmark::State& st) {
   const auto sup = supported_kernel_paths();
   if (std::find(sup.begin(), sup.end(), p) == sup.end())
     return st.SkipWithError("path not supported by this CPU");
-  const bool all = st.range(1) != 0;
+  const unsigned peaks = st.range(1) == 0 ? kSd : st.range(1) == 1 ? kSd | kSv | kSa : kSv;
   const auto& a = record30k();
   const OscillatorBank bank(grid(), 0.05, 0.01);
   std::vector<double> d(grid().size()), v(d.size()), s(d.size());
+  const auto want = [](std::vector<double>& x, bool w) {
+    return w ? std::span<double>(x) : std::span<double>();
+  };
   for (auto _ : st) {
-    if (all)
-      bank.peaks(a, d, v, s, p);
-    else
-      bank.peaks(a, d, {}, {}, p);
+    bank.peaks(a, want(d, peaks & kSd), want(v, peaks & kSv), want(s, peaks & kSa), p);
     benchmark::DoNotOptimize(d.data());
+    benchmark::DoNotOptimize(v.data());
   }
-  report(st, a.size(), all ? kSd | kSv | kSa : kSd, 0, p, all ? "all peaks" : "SD only");
+  report(st, a.size(), peaks, 0, p,
+         peaks == kSd ? "SD only" : peaks == kSv ? "SV only" : "all peaks");
 }
 
 // Scaling in record length: SD peaks of the 241-period bank over 2,500 … 1,000,000 points.
@@ -298,7 +301,7 @@ BENCHMARK(BM_Bank_KobeNS)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BankSdOnly_30k)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BankSdOnly_KobeNS)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BankSvOnly_30k)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_BankPath_30k)->ArgsProduct({{0, 1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BankPath_30k)->ArgsProduct({{0, 1, 2}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BankSdOnly_Length)
     ->Arg(2500)->Arg(10000)->Arg(40000)->Arg(160000)->Arg(640000)->Arg(1000000)
     ->Unit(benchmark::kMillisecond);

@@ -65,9 +65,9 @@ while os.path.exists(os.path.join(out, f"spectrum{i}.json")):
     path = open(os.path.join(out, f"spectrum{i}.path")).read().strip()
     fma = med(bs, "BM_FmaPeak")
     print(f"  RUNSAFE_KERNEL_PATH={path}: FMA probe {fma['GFLOPs']:.1f} GFLOP/s ({fma.get('label', '')})")
-    for n in ["BM_BankSdOnly_30k", "BM_BankSvOnly_30k", "BM_Bank_30k", "BM_BankPath_30k/0/0", "BM_BankPath_30k/0/1",
-              "BM_BankPath_30k/1/0", "BM_BankPath_30k/1/1", "BM_BankPath_30k/2/0", "BM_BankPath_30k/2/1",
-              "BM_ScalarLoop_30k"]:
+    for n in ["BM_BankSdOnly_30k", "BM_BankSvOnly_30k", "BM_Bank_30k", "BM_BankPath_30k/0/0", "BM_BankPath_30k/0/2",
+              "BM_BankPath_30k/0/1", "BM_BankPath_30k/1/0", "BM_BankPath_30k/1/2", "BM_BankPath_30k/1/1",
+              "BM_BankPath_30k/2/0", "BM_BankPath_30k/2/2", "BM_BankPath_30k/2/1", "BM_ScalarLoop_30k"]:
         b = med(bs, n)
         if not b or "osc_steps_per_s" not in b:
             continue
