@@ -44,6 +44,13 @@ using Poses = std::array<Pose, 3>;
 Poses poses(const MbVector& q) {
   return {pose(q, 0), pose(q, 1), pose(q, 2)};
 }
+// The same poses from cos and sin evaluated before (MultibodyModel::roll_trig, the same calls).
+Pose pose(const MbVector& q, const std::array<double, 6>& cs, int b) {
+  return {q[3 * b], q[3 * b + 1], cs[2 * b], cs[2 * b + 1]};
+}
+Poses poses(const MbVector& q, const std::array<double, 6>& cs) {
+  return {pose(q, cs, 0), pose(q, cs, 1), pose(q, cs, 2)};
+}
 // The bodies and the axis are template parameters so that each element of forces() is inlined
 // and kept in registers (forces() is the inner loop of every simulation); the arithmetic is the
 // same expression for every element, so the results do not depend on the specialisation.
@@ -364,11 +371,25 @@ double MultibodyModel::step_for(double dt) const {
   return dt / n;
 }
 
+MultibodyModel::RollTrig MultibodyModel::roll_trig(const MbVector& q) {
+  RollTrig cs;
+  for (int b = 0; b < 3; ++b) {
+    cs[2 * b] = std::cos(q[3 * b + 2]);
+    cs[2 * b + 1] = std::sin(q[3 * b + 2]);
+  }
+  return cs;
+}
+
 MbVector MultibodyModel::forces(const MbVector& q, const MbVector& v, double ua, double az) const {
+  return forces(q, roll_trig(q), v, ua, az);
+}
+
+MbVector MultibodyModel::forces(const MbVector& q, const RollTrig& cs, const MbVector& v, double ua,
+                                double az) const {
   const auto& p = p_;
   const MbGeometry& k = geo_;
   MbVector Q{};
-  const Poses P = poses(q);
+  const Poses P = poses(q, cs);
   const double g = p.gravity + az;
   for (int b = 0; b < 3; ++b) {
     Q[3 * b] -= m_[3 * b] * ua;  // rail frame: inertial force of the rail's lateral acceleration
@@ -471,7 +492,11 @@ double MultibodyModel::potential_energy(const MbVector& q) const {
 }
 
 MbWheel MultibodyModel::wheel(const MbVector& q, const MbVector& v, int s) const {
-  const WheelGeo G = wheel_geometry(p_, geo_, pose(q, kWheelset), s);
+  return wheel(q, roll_trig(q), v, s);
+}
+
+MbWheel MultibodyModel::wheel(const MbVector& q, const RollTrig& cs, const MbVector& v, int s) const {
+  const WheelGeo G = wheel_geometry(p_, geo_, pose(q, cs, kWheelset), s);
   MbWheel w;
   w.lift = G.lift;
   w.lateral = G.lateral;
@@ -585,9 +610,12 @@ MultibodyRun MultibodyModel::run(const RailMotion& rail, const MultibodyRunOptio
     for (int i = 0; i < kMbDof; ++i) T += 0.5 * m_[i] * vv[i] * vv[i];
     return T + potential_energy(qq);
   };
+  // cos and sin of q's roll angles, evaluated once per state: for the observation, the histories
+  // and the next step's first stage (each evaluated them anew before: 15 sincos a step, now 12).
+  RollTrig cs = roll_trig(q);
   auto record = [&](std::size_t i) {
     if (o.keep_histories) {
-      const MbWheel L = wheel(q, v, -1), Rw = wheel(q, v, 1);
+      const MbWheel L = wheel(q, cs, v, -1), Rw = wheel(q, cs, v, 1);
       R.lift_left[i] = L.lift;
       R.lift_right[i] = Rw.lift;
       R.lateral_left[i] = L.lateral;
@@ -605,7 +633,7 @@ MultibodyRun MultibodyModel::run(const RailMotion& rail, const MultibodyRunOptio
   };
   // per step: peaks, contact events, stop conditions
   auto observe = [&](double t) {
-    const Pose pw = pose(q, kWheelset);
+    const Pose pw = pose(q, cs, kWheelset);
     const WheelGeo w[2] = {wheel_geometry<-1>(p_, geo_, pw), wheel_geometry<1>(p_, geo_, pw)};
     for (int k = 0; k < 2; ++k) {
       const double lift = std::max(0.0, w[k].lift), lat = std::abs(w[k].lateral);
@@ -618,7 +646,7 @@ MultibodyRun MultibodyModel::run(const RailMotion& rail, const MultibodyRunOptio
       }
       if (lat > peak_lat) peak_lat = lat, t_lat = t;
       // wheel/rail forces (the contact laws of forces(), resolved per wheel)
-      const MbWheel f = wheel(q, v, 2 * k - 1);
+      const MbWheel f = wheel(q, cs, v, 2 * k - 1);
       R.peak_Q[k] = std::max(R.peak_Q[k], f.Q);
       R.min_P[k] = std::min(R.min_P[k], std::max(0.0, f.P));
       const double qp = f.P > 0.0 ? f.Q / f.P : 0.0;
@@ -673,7 +701,8 @@ MultibodyRun MultibodyModel::run(const RailMotion& rail, const MultibodyRunOptio
       const double ua = u0 + du * tau, um = ua + du * 0.5 * h, ub = ua + du * h;
       const double wa = w0 + dw * tau, wm = wa + dw * 0.5 * h, wb = wa + dw * h;
       k1q = v;
-      acc(q, v, ua, wa, k1v);
+      k1v = forces(q, cs, v, ua, wa);
+      for (int j = 0; j < kMbDof; ++j) k1v[j] /= m_[j];
       for (int j = 0; j < kMbDof; ++j)
         qt[j] = q[j] + 0.5 * h * k1q[j], vt[j] = v[j] + 0.5 * h * k1v[j];
       k2q = vt;
@@ -693,6 +722,7 @@ MultibodyRun MultibodyModel::run(const RailMotion& rail, const MultibodyRunOptio
       for (int j = 0; j < kMbDof; ++j)
         if (!std::isfinite(q[j]) || !std::isfinite(v[j]))
           throw std::runtime_error("multibody: the integration diverged (non-finite state)");
+      cs = roll_trig(q);
       observe(dt * static_cast<double>(i) + tau + h);
     }
     record(i + 1);

@@ -223,6 +223,14 @@ class MultibodyModel final : public VehicleModel {
  private:
   /// run_batch()'s checks of its input (those of run()); throws std::invalid_argument.
   void require_batch(std::span<const MultibodyBatchRun> runs, double dt) const;
+  /// cos and sin of the three bodies' roll angles of q: {cos φ0, sin φ0, cos φ1, …}.
+  using RollTrig = std::array<double, 6>;
+  static RollTrig roll_trig(const MbVector& q);
+  // forces() and wheel() with the roll angles' cos and sin of q already evaluated: run() shares
+  // them between a step's observation and the next step's first stage (the same numbers).
+  MbVector forces(const MbVector& q, const RollTrig& cs, const MbVector& v, double rail_acc,
+                  double rail_az) const;
+  MbWheel wheel(const MbVector& q, const RollTrig& cs, const MbVector& v, int s) const;
 
   MultibodyParameters p_;
   std::vector<VehicleParameter> prov_;
