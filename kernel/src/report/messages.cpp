@@ -9,6 +9,7 @@
 #include <mutex>
 
 #include "../strict_yaml.hpp"
+#include "message_catalogue.hpp"
 #include "../yaml_reader.hpp"
 #include "runsafe/confine.hpp"
 #include "runsafe/error.hpp"
@@ -18,11 +19,7 @@ namespace runsafe {
 
 namespace {
 
-struct Entry {
-  const char* id;
-  const char* en;
-  const char* ja;
-};
+using Entry = detail::MessageEntry;
 
 // {name} is an argument. The Japanese texts use the standard's terms (限界SI, 地盤種別, 設計
 // スペクトル, 等価固有周期: domain-facts.md §1.1); they are runsafe's own translations.
@@ -216,12 +213,21 @@ constexpr std::pair<const char*, const char*> kWordsJa[] = {
     {"of the motion", "地震動の値"},          {"the motion", "地震動"},
     {"PASS", "合格"},                          {"FAIL", "不合格"},
     {"pass", "合格"},                          {"fail", "不合格"},
-    {"acceleration", "加速度"},                {"time", "時刻"}};
+    {"acceleration", "加速度"},                {"time", "時刻"},
+    {"record", "記録"},                        {"(ratio)", "（比）"}};
+
+// Every row: the engine's texts first, then the data files' (a text both could match is the engine's).
+template <class F>
+const Entry* find_if_entry(F&& f) {
+  for (const auto& e : kCatalogue)
+    if (f(e)) return &e;
+  for (const auto& e : detail::data_file_messages())
+    if (f(e)) return &e;
+  return nullptr;
+}
 
 const Entry* find_entry(std::string_view id) {
-  for (const auto& e : kCatalogue)
-    if (id == e.id) return &e;
-  return nullptr;
+  return find_if_entry([&](const Entry& e) { return id == e.id; });
 }
 
 // A template as literal text and argument names, alternating (a name is never next to a name).
@@ -297,7 +303,10 @@ std::string fill(std::string_view id, std::string_view t, const MessageArgs& arg
 
 std::vector<std::string> message_ids() {
   std::vector<std::string> v;
-  for (const auto& e : kCatalogue) v.emplace_back(e.id);
+  find_if_entry([&](const Entry& e) {
+    v.emplace_back(e.id);
+    return false;
+  });
   return v;
 }
 
@@ -308,11 +317,13 @@ std::string message_text(std::string_view id, const MessageArgs& args, Language 
 }
 
 std::optional<RecognisedMessage> recognise_message(std::string_view english) {
-  for (const auto& e : kCatalogue) {
-    MessageArgs args;
-    if (match_from(english, 0, parse_template(e.en), 0, args)) return RecognisedMessage{e.id, std::move(args)};
-  }
-  return std::nullopt;
+  MessageArgs args;
+  const Entry* e = find_if_entry([&](const Entry& x) {
+    args.clear();
+    return match_from(english, 0, parse_template(x.en), 0, args);
+  });
+  if (!e) return std::nullopt;
+  return RecognisedMessage{e->id, std::move(args)};
 }
 
 namespace {

@@ -360,6 +360,6 @@ TEST_CASE("edition titles with --provisions DIR come from DIR's translations, ne
   r = check("");
   CHECK(r.code == 3);
   CHECK(r.out.find("（runsafe による訳）") == std::string::npos);
-  CHECK_THAT(r.out, Catch::Contains("leaves"));
+  CHECK_THAT(r.out, Catch::Contains("'translations/ja.yaml' はディレクトリ ") && Catch::Contains("の外にある"));
   std::filesystem::remove_all(dir);
 }

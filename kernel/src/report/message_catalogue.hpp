@@ -1,0 +1,19 @@
+#pragma once
+// The rows of the message catalogue (runsafe/messages.hpp), in two files by subject:
+// messages.cpp holds the engine's verdict texts, warnings and common input errors;
+// messages_data.cpp the data files' schema errors, path refusals and plugin failures.
+#include <span>
+
+namespace runsafe::detail {
+
+/// One message: stable id, English template (the engine's text exactly), Japanese template.
+struct MessageEntry {
+  const char* id;
+  const char* en;
+  const char* ja;
+};
+
+/// The rows of messages_data.cpp, searched after those of messages.cpp.
+std::span<const MessageEntry> data_file_messages();
+
+}  // namespace runsafe::detail

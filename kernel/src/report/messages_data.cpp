@@ -1,0 +1,203 @@
+// The message catalogue's rows for data files, paths and plugins (see runsafe/messages.hpp and
+// message_catalogue.hpp). The English templates are the texts exactly as the strict YAML loader
+// (yaml_reader.hpp, plugins/common/strict_yaml.hpp, strict_yaml.cpp), the edition, ground-class
+// and limit-table readers, the path confinement (confine.cpp) and the plugin binding (engine.cpp)
+// write them; test_report "data-file messages" makes them with the real loaders and recognises them.
+// A location ("file:line: ") or a field ("si_definition.damping: ") before a text is kept by
+// translate_message, so most rows are the part after the field. Field names, values and paths stay
+// as written in the file; an English text from outside runsafe (libyaml's, the system's) is marked
+// "(英語)". Terms as in messages.cpp (妥当な範囲, ディレクトリ, 基準の版, 地震動レベル).
+#include "message_catalogue.hpp"
+
+namespace runsafe::detail {
+
+namespace {
+
+// Order matters where two templates could match one text: the more specific one first.
+constexpr MessageEntry kDataMessages[] = {
+    // The document and its keys (yaml_reader.hpp, the ground-class reader, limit_block.hpp).
+    {"schema.file_empty", "the file is empty (expected a YAML map of keys)",
+     "ファイルが空（キーと値の YAML マップが必要）"},
+    {"schema.document_not_map", "the document must be a YAML map of keys",
+     "文書はキーと値の YAML マップでなければならない"},
+    {"schema.unknown_key", "unknown key (expected one of: {list})", "不明なキー（使えるキー：{list}）"},
+    {"schema.unknown_key_named", "unknown key '{key}' (allowed: {list})", "不明なキー '{key}'（使えるキー：{list}）"},
+    {"schema.missing_required", "missing required field '{key}'", "必須の項目 '{key}' がない"},
+    {"schema.duplicate_key", "{key}: duplicate key (first at line {line}); each key may appear once",
+     "{key}：キーの重複（最初は {line} 行目）。各キーは 1 回だけ書ける"},
+    {"schema.duplicate_key_json", "duplicate key; each key may appear once", "キーの重複。各キーは 1 回だけ書ける"},
+    {"schema.map", "must be a map", "マップでなければならない"},
+    {"schema.map_plugin", "must be a map (the plugin's parameters)", "マップ（プラグインのパラメータ）でなければならない"},
+    {"schema.mapping", "expected a mapping (key: value lines)", "マップ（key: value の行）が必要"},
+    {"schema.list", "must be a list", "リストでなければならない"},
+    {"schema.list_may_be_empty", "must be a list (may be empty: [])", "リストでなければならない（空でもよい：[]）"},
+    {"schema.list_numbers", "must be a list of numbers", "数値のリストでなければならない"},
+    {"schema.list_strings", "must be a non-empty list of strings", "空でない文字列のリストでなければならない"},
+    {"schema.string", "must be a non-empty string", "空でない文字列でなければならない"},
+    {"schema.number", "must be a number", "数値でなければならない"},
+    {"schema.finite", "must be finite", "有限でなければならない"},
+    {"schema.finite_decimal", "must be a finite number (decimal), got '{text}'",
+     "有限の数値（10 進表記）でなければならない（与えられた値 '{text}'）"},
+    {"schema.positive", "must be > 0", "0 より大きくなければならない"},
+    {"schema.increasing", "must be strictly increasing", "狭義単調増加でなければならない"},
+    {"schema.boolean", "must be true or false", "true または false でなければならない"},
+    {"schema.one_of", "must be one of {list}, got '{text}'", "{list} のいずれかでなければならない（与えられた値 '{text}'）"},
+    {"schema.two_words_quoted", "must be '{a}' or '{b}', got '{text}'",
+     "'{a}' または '{b}' でなければならない（与えられた値 '{text}'）"},
+    {"schema.exact_got", "must be '{value}', got '{text}'", "'{value}' でなければならない（与えられた値 '{text}'）"},
+    {"schema.two_words", "must be {a} or {b}, got '{text}'", "{a} または {b} でなければならない（与えられた値 '{text}'）"},
+    {"schema.exact", "must be '{value}'", "'{value}' でなければならない"},
+    {"schema.range",
+     "= {value} is outside the plausible range [{lo}, {hi}] {unit} ({why})",
+     "= {value} は妥当な範囲 [{lo}, {hi}] {unit} の外（{why}）"},
+    // The reasons given with a plausible range (edition.cpp).
+    {"schema.why.si_damping", "SI oscillators are damped 5 % or 20 %; 5 for 0.05 is a percent slip",
+     "SI の振動子の減衰は 5 % か 20 %。0.05 のところに 5 と書くのは百分率の書き誤り"},
+    {"schema.why.structure_damping", "structures are damped 2-10 %; 5 for 0.05 is a percent slip",
+     "構造物の減衰は 2〜10 %。0.05 のところに 5 と書くのは百分率の書き誤り"},
+    {"schema.why.band_start", "the SI band starts at 0.1 s", "SI の周期帯は 0.1 s から"},
+    {"schema.why.band_end", "the SI band ends at 2.5 s", "SI の周期帯は 2.5 s まで"},
+    {"schema.why.grid_step", "the SI grid step is 0.01 s", "SI の周期の刻みは 0.01 s"},
+    {"schema.why.highpass", "a baseline high-pass sits at 0.01-1 Hz; above 10 Hz it removes the shaking itself",
+     "基線補正のハイパスは 0.01〜1 Hz。10 Hz を超えると揺れそのものを除いてしまう"},
+    {"schema.why.teq", "structure periods of viaducts are 0.1-3 s", "高架橋の構造物の周期は 0.1〜3 s"},
+    // Edition files (edition.cpp).
+    {"edition.four_digit_year", "must be a four-digit year", "4 桁の年でなければならない"},
+    {"edition.id_chars", "only a-z, 0-9, '-', '.', '_' are allowed", "使える文字は a-z、0-9、'-'、'.'、'_' だけ"},
+    {"edition.levels", "must be a non-empty list of seismic levels, e.g. [L1]",
+     "地震動レベルの空でないリストでなければならない（例 [L1]）"},
+    {"edition.l2_ambiguous", "'L2' is ambiguous: write L2-I or L2-II", "'L2' はあいまい：L2-I または L2-II と書くこと"},
+    {"edition.duplicate_level", "duplicate level", "地震動レベルの重複"},
+    {"edition.scope_source", "must say where the scope comes from", "適用範囲の根拠を書かなければならない"},
+    {"edition.teq_list", "must be a list [min, max] in seconds", "秒単位のリスト [min, max] でなければならない"},
+    {"edition.teq_order", "needs 0 < min < max", "0 < min < max でなければならない"},
+    {"edition.duplicate_assumption", "duplicate assumption id", "仮定の id の重複"},
+    {"edition.two_points", "needs at least 2 points", "2 点以上が必要"},
+    {"edition.whole_order", "must be a whole number in [1, 16]", "[1, 16] の整数でなければならない"},
+    {"edition.pv_only", "applies to PV only; this edition's index is SI", "PV にのみ適用する。この版の指標は SI"},
+    {"edition.directory_missing", "edition directory '{dir}' does not exist", "基準の版のディレクトリ '{dir}' がない"},
+    // Ground-class files (ground.cpp).
+    {"ground.unit", "'unit' must be gal, m/s2 or g, got \"{text}\"",
+     "'unit' は gal、m/s2 または g でなければならない（与えられた値 \"{text}\"）"},
+    {"ground.one_of", "'{key}' must be one of {list}, got \"{text}\"",
+     "'{key}' は {list} のいずれかでなければならない（与えられた値 \"{text}\"）"},
+    {"ground.must_be", "'{key}' must be {what}, got \"{text}\"", "'{key}' は {what} でなければならない（与えられた値 \"{text}\"）"},
+    {"ground.what.tb", "a positive period in s (corner rising -> plateau)", "正の周期（秒；rising から plateau への角）"},
+    {"ground.what.tc", "a positive period in s (corner plateau -> falling)", "正の周期（秒；plateau から falling への角）"},
+    {"ground.what.power", "a positive number in {unit}·s^-exponent", "{unit}·s^-exponent 単位の正の数"},
+    {"ground.what.positive", "a positive number in {unit}", "{unit} 単位の正の数"},
+    {"ground.what.number", "a number", "数値"},
+    {"ground.text", "'{key}' must be a text value", "'{key}' は文字列でなければならない"},
+    {"ground.not_empty", "'{key}' must not be empty", "'{key}' は空であってはならない"},
+    {"ground.tc_tb", "'tc' ({tc} s) must be greater than 'tb' ({tb} s)",
+     "'tc'（{tc} s）は 'tb'（{tb} s）より大きくなければならない"},
+    {"ground.mapping", "expected a ground-class mapping (see docs/ground-classes.md)",
+     "地盤種別のマップが必要（docs/ground-classes.md を参照）"},
+    {"ground.sha256",
+     "{file}: SHA-256 mismatch for design motion {label} (the ground-class file expects {expected}, the file's hash "
+     "starts {got}); the file was changed or the YAML is out of date",
+     "{file}：設計地震動 {label} の SHA-256 が一致しない（地盤種別ファイルの期待値 {expected}、ファイルのハッシュの先頭 "
+     "{got}）：ファイルが変更されたか、YAML が古い"},
+    {"ground.none_available",
+     "no ground classes available: ground-class directory '{dir}' not found (write a ground-class YAML file in the "
+     "schema of docs/ground-classes.md into a directory of your own and use it as the ground-class directory (or "
+     "set the environment variable RUNSAFE_GROUND_DIR))",
+     "地盤種別がない：地盤種別のディレクトリ '{dir}' がない（docs/ground-classes.md の形式で地盤種別の YAML "
+     "ファイルを自分のディレクトリに書き、それを地盤種別のディレクトリとして使うこと（または環境変数 "
+     "RUNSAFE_GROUND_DIR を設定する））"},
+    // The strict YAML loader (plugins/common/strict_yaml.hpp, strict_yaml.cpp, read_file.cpp).
+    {"yaml.one_document", "only one YAML document per file is allowed (found a second '---')",
+     "1 ファイルに書ける YAML 文書は 1 つだけ（2 つ目の '---' がある）"},
+    {"yaml.alias", "aliases (*name) are not allowed in runsafe data files; write the value out",
+     "エイリアス（*name）は runsafe のデータファイルでは使えない：値をそのまま書くこと"},
+    {"yaml.anchor", "anchors (&{name}) are not allowed in runsafe data files; write the value out",
+     "アンカー（&{name}）は runsafe のデータファイルでは使えない：値をそのまま書くこと"},
+    {"yaml.nodes", "more than {n} YAML nodes; the file is too large to be a data file",
+     "YAML のノードが {n} 個を超える：データファイルとしては大きすぎる"},
+    {"yaml.complex_key", "complex keys (a list or map used as a key, '? ...') are not allowed; keys are plain text",
+     "複合キー（キーとして使ったリストやマップ、'? ...'）は使えない：キーは単純な文字列"},
+    {"yaml.depth", "nested deeper than {n} levels", "入れ子が {n} 段より深い"},
+    {"yaml.invalid", "not valid YAML: {what}", "YAML として正しくない：(英語) {what}"},
+    {"yaml.utf8", "not valid UTF-8 (byte 0x{byte} at column {col}); save the file as UTF-8",
+     "UTF-8 として正しくない（{col} 桁目のバイト 0x{byte}）：ファイルを UTF-8 で保存すること"},
+    {"yaml.too_large", "the file has {n} bytes, more than the {max} allowed for a YAML data file",
+     "ファイルは {n} バイトで、YAML データファイルに許される {max} バイトを超える"},
+    {"file.not_regular", "not a regular file", "通常のファイルではない"},
+    {"file.cannot_read", "cannot read the file", "ファイルを読めない"},
+    {"file.cannot_open", "cannot open the file", "ファイルを開けない"},
+    {"file.read_error", "read error", "読み取りエラー"},
+    {"file.larger", "the file is larger than allowed", "ファイルが許される大きさを超える"},
+    {"file.replaced",
+     "the file is no longer the one checked (a symbolic link or another file was put in its place)",
+     "ファイルが確認したときのものではない（シンボリックリンクか別のファイルに置き換えられた）"},
+    {"file.what_not_regular", "the {what} file is not a regular file (a directory, device or FIFO)",
+     "{what}ファイルは通常のファイルではない（ディレクトリ、デバイスまたは FIFO）"},
+    {"file.what_too_large", "the {what} file has {n} bytes, more than the {max} MiB allowed",
+     "{what}ファイルは {n} バイトで、許される {max} MiB を超える"},
+    // Path refusals (confine.cpp); a motion file of a ground class is named "motion file '…'".
+    {"path.empty", "empty file name", "ファイル名が空"},
+    {"path.motion_absolute",
+     "motion file '{path}': an absolute path is not allowed here; give a path relative to {where}",
+     "地震動ファイル '{path}'：ここでは絶対パスは使えない。{where} からの相対パスを与えること"},
+    {"path.absolute", "'{path}': an absolute path is not allowed here; give a path relative to {where}",
+     "'{path}'：ここでは絶対パスは使えない。{where} からの相対パスを与えること"},
+    {"path.motion_leaves_data",
+     "motion file '{path}' leaves the directory {dir} (through '..' or a symbolic link); data files may only name "
+     "files below their own directory",
+     "地震動ファイル '{path}' はディレクトリ {dir} の外にある（'..' またはシンボリックリンクによる）：データファイルが"
+     "指せるのは自分のディレクトリの下のファイルだけ"},
+    {"path.leaves_data",
+     "'{path}' leaves the directory {dir} (through '..' or a symbolic link); data files may only name files below "
+     "their own directory",
+     "'{path}' はディレクトリ {dir} の外にある（'..' またはシンボリックリンクによる）：データファイルが指せるのは"
+     "自分のディレクトリの下のファイルだけ"},
+    {"path.leaves_one",
+     "'{path}' leaves {where} (through '..' or a symbolic link); only files below that directory may be named here",
+     "'{path}' は {where} の外にある（'..' またはシンボリックリンクによる）：ここで指せるのはそのディレクトリの下の"
+     "ファイルだけ"},
+    {"path.leaves_many",
+     "'{path}' leaves {where} (through '..' or a symbolic link); only files below these directories may be named "
+     "here",
+     "'{path}' は {where} の外にある（'..' またはシンボリックリンクによる）：ここで指せるのはそれらのディレクトリの下の"
+     "ファイルだけ"},
+    {"path.motion_no_such_file", "motion file '{path}': no such file", "地震動ファイル '{path}'：ファイルがない"},
+    {"path.motion_not_regular", "motion file '{path}' is not a regular file (a directory, device or FIFO)",
+     "地震動ファイル '{path}' は通常のファイルではない（ディレクトリ、デバイスまたは FIFO）"},
+    {"path.not_regular", "'{path}' is not a regular file (a directory, device or FIFO)",
+     "'{path}' は通常のファイルではない（ディレクトリ、デバイスまたは FIFO）"},
+    {"path.unresolved", "'{path}' cannot be resolved: {reason}", "'{path}' のパスを解決できない：(英語) {reason}"},
+    {"path.changed_link", "'{path}' changed while it was checked (a symbolic link was put in its place)",
+     "'{path}' が確認中に変わった（シンボリックリンクに置き換えられた）"},
+    {"path.changed_dir",
+     "'{path}' changed while it was checked (a directory of its path was replaced by a symbolic link leading out of "
+     "its directory)",
+     "'{path}' が確認中に変わった（パスの途中のディレクトリが、ディレクトリの外へ出るシンボリックリンクに置き換え"
+     "られた）"},
+    {"path.cannot_open", "'{path}' cannot be opened", "'{path}' を開けない"},
+    {"path.opened_elsewhere",
+     "'{path}' leaves its directory (the file opened lies elsewhere: a symbolic link was put in the path while it was "
+     "checked)",
+     "'{path}' はそのディレクトリの外にある（開いたファイルは別の場所にある：確認中にパスにシンボリックリンクが置かれた）"},
+    // Plugins (engine.cpp, plugin.cpp, fail_closed.hpp, derive_job.cpp).
+    {"plugin.not_loaded",
+     "edition '{edition}' needs the provision plugin '{plugin}', which is not loaded (see `runsafe plugins`)",
+     "基準の版 '{edition}' には照査プラグイン '{plugin}' が必要だが、読み込まれていない（`runsafe plugins` を参照）"},
+    {"plugin.too_old", "edition '{edition}' needs plugin '{plugin}' >= {min}, loaded version is {version}",
+     "基準の版 '{edition}' にはプラグイン '{plugin}' のバージョン {min} 以上が必要（読み込まれたのは {version}）"},
+    {"plugin.index_mismatch", "index: {index} does not match plugin '{plugin}' which compares {other}",
+     "index：{index} はプラグイン '{plugin}' が照査する指標 {other} と一致しない"},
+    {"plugin.not_provision", "plugin '{plugin}' is not a provision plugin", "プラグイン '{plugin}' は照査プラグインではない"},
+    {"plugin.not_vehicle", "plugin '{plugin}' is not a vehicle plugin", "プラグイン '{plugin}' は車両プラグインではない"},
+    {"plugin.limit_unit", "plugin '{plugin}' returned a limit in '{unit}', expected '{expected}'",
+     "プラグイン '{plugin}' の返した限界値の単位が '{unit}'（'{expected}' が必要）"},
+    {"plugin.no_vehicle", "--vehicle: no vehicle plugin named '{name}' (available: {list})",
+     "--vehicle：車両プラグイン '{name}' はない（あるもの：{list}）"},
+    {"plugin.unknown_exception", "{what}: unknown exception from plugin code",
+     "{what}：プラグインのコードから不明な例外"},
+};
+
+}  // namespace
+
+std::span<const MessageEntry> data_file_messages() { return kDataMessages; }
+
+}  // namespace runsafe::detail
