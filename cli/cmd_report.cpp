@@ -97,14 +97,20 @@ int run(const ReportArgs& a) {
   }
   const bool not_reproduced = !reproduced && (ctx.verify || !self_consistent);
   if (!a.quiet) {
-    if (not_reproduced)
-      std::cerr << fmt::format("report: NOT REPRODUCED: {}; the report shows no verdict\n",
-                               ctx.verify && !ctx.verify->root_cause.empty() ? ctx.verify->root_cause
-                                                                             : trace_self_check(t));
-    else if (!reproduced)
-      std::cerr << fmt::format("report: NOT VERIFIED ({}); the report shows no verdict\n", ctx.verify_error);
+    const bool ja = ctx.lang == Language::ja;
+    if (not_reproduced) {
+      const std::string cause = ctx.verify && !ctx.verify->root_cause.empty() ? ctx.verify->root_cause
+                                                                                : trace_self_check(t);
+      std::cerr << (ja ? fmt::format("report: 再現されない：{}。報告書に照査結果は示さない\n",
+                                     translate_message(cause, Language::ja))
+                       : fmt::format("report: NOT REPRODUCED: {}; the report shows no verdict\n", cause));
+    } else if (!reproduced)
+      std::cerr << (ja ? fmt::format("report: 未検証（{}）。報告書に照査結果は示さない\n",
+                                     translate_message(ctx.verify_error, Language::ja))
+                       : fmt::format("report: NOT VERIFIED ({}); the report shows no verdict\n", ctx.verify_error));
     else
-      std::cerr << fmt::format("report: verdict {}, replay reproduced\n", verdict_headline(t));
+      std::cerr << (ja ? fmt::format("report: 照査結果 {}、再計算で再現された\n", verdict_headline(t, Language::ja))
+                       : fmt::format("report: verdict {}, replay reproduced\n", verdict_headline(t)));
     for (const auto& n : ctx.figure_notes)
       if (n.rfind("No ", 0) == 0) std::cerr << "  note: " << n << "\n";
   }

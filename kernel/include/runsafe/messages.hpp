@@ -8,7 +8,8 @@
 /// against the catalogue's English template (its arguments read back) and the Japanese template is
 /// filled with them. A text the catalogue does not know is shown in English, marked as such.
 /// The catalogue also holds the common input errors (`error.*`), the `strict:` verdicts
-/// (`strict.*`), the provision plugins' texts (`plugin.*`) and the CLI's hints (`hint.*`); a
+/// (`strict.*`), the provision plugins' texts (`plugin.*`), the CLI's hints (`hint.*`) and the
+/// data files' schema errors, path refusals and plugin failures (src/report/messages_data.cpp); a
 /// location ("file:line: ") or option ("--teq: ") before a message is kept (docs/cli.md, "Languages").
 ///
 ///   translate_message("limit derived by runsafe, not the printed standard", Language::ja, {{"index", "SI"}})
@@ -46,6 +47,11 @@ std::optional<RecognisedMessage> recognise_message(std::string_view english);
 /// `english` in `lang`: itself for English; for Japanese the catalogue's text (a leading "label: "
 /// of a motion kept as "label："), else "(英語) " + the English text.
 std::string translate_message(std::string_view english, Language lang, const MessageArgs& context = {});
+
+/// A response definition (ResponseDefinition::describe, SiDefinition::describe: "SI = 1/2.4 ·
+/// ∫_0.1^2.5 PSV(T; h=0.05) dT, trapezoid, ΔT=0.01 s [cm/s]; crest SDOF h = 0.05") in `lang`: for
+/// Japanese its words translated, the formula, numbers and symbols kept.
+std::string response_definition_text(std::string_view english, Language lang);
 
 /// The title of edition `id` to show in `lang`. English: `english`. Japanese: the entry of the
 /// translations file `<editions_dir>/translations/ja.yaml` (read confined to that directory; the

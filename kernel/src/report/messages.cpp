@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <cstring>
 #include <map>
 #include <mutex>
 
@@ -355,6 +356,31 @@ std::string translate_message(std::string_view english, Language lang, const Mes
   if (lang == Language::en) return std::string(english);
   if (auto t = translate_known(english, context)) return *t;
   return "(英語) " + std::string(english);
+}
+
+std::string response_definition_text(std::string_view english, Language lang) {
+  std::string s(english);
+  if (lang == Language::en) return s;
+  // The words of response.cpp and si.cpp, longest first (one would otherwise cut another).
+  static const std::pair<const char*, const char*> words[] = {
+      {"PV = peak relative velocity of the structure (crest SDOF u̇, relative to the ground)",
+       "PV = 構造物の最大相対速度（天端の1自由度系の u̇、地盤に対する）"},
+      {"PV = peak absolute crest velocity (", "PV = 構造物天端の最大絶対速度（"},
+      {"no baseline correction)", "基線補正なし）"},
+      {" baseline correction)", " による基線補正）"},
+      {"; crest acceleration high-pass ", "；天端加速度にハイパス "},
+      {" Hz (zero-phase Butterworth, order ", " Hz（ゼロ位相 Butterworth、次数 "},
+      {"; crest SDOF h = ", "；構造物天端の1自由度系 h = "},
+      {", trapezoid, ", "、台形則、"}};
+  for (const auto& [en, ja] : words)
+    for (auto at = s.find(en); at != std::string::npos; at = s.find(en, at + std::strlen(ja)))
+      s.replace(at, std::strlen(en), ja);
+  // The filter's order closes its parenthesis: "次数 4)" → "次数 4）".
+  for (auto at = s.find("次数 "); at != std::string::npos; at = s.find("次数 ", at + 1)) {
+    const auto close = s.find(')', at);
+    if (close != std::string::npos) s.replace(close, 1, "）");
+  }
+  return s;
 }
 
 namespace {

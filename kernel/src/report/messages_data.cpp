@@ -194,6 +194,46 @@ constexpr MessageEntry kDataMessages[] = {
      "--vehicle：車両プラグイン '{name}' はない（あるもの：{list}）"},
     {"plugin.unknown_exception", "{what}: unknown exception from plugin code",
      "{what}：プラグインのコードから不明な例外"},
+    // The nomogram's notes (nomogram.cpp: what it could not draw).
+    {"note.compares", "edition {id} compares {index}, not {other}: not drawn",
+     "版 {id} の指標は {index} で {other} ではない：描かない"},
+    {"note.unit", "edition {id} gives {index} in {unit}, the axis is in {axis}: not drawn",
+     "版 {id} の {index} の単位は {unit}、軸は {axis}：描かない"},
+    {"note.skipped", "{id}: the provision gives no limit at {n} grid point(s) inside [{lo}, {hi}] s (not extrapolated)",
+     "{id}：照査プラグインが [{lo}, {hi}] s 内の格子点 {n} 点で限界値を与えない（外挿しない）"},
+    {"note.no_limit", "{id}: no limit on the grid {lo}–{hi} s", "{id}：格子 {lo}–{hi} s に限界値がない"},
+    {"note.no_grounds", "no ground classes: {why}", "地盤種別がない：{why}"},
+    {"note.no_motions", "{id} {level}: no design motions in {file} (generate them with: {command})",
+     "{id} {level}：{file} に設計地震動がない（生成するコマンド：{command}）"},
+    // The commands' own usage errors (cli/, nomogram.cpp).
+    {"usage.check_input", "check: give --ground CLASS (e.g. G3) or --motion FILE",
+     "check：--ground CLASS（例 G3）または --motion FILE を与えること"},
+    {"usage.report_output", "report: give --html FILE and/or --md FILE",
+     "report：--html FILE と --md FILE の一方または両方を与えること"},
+    {"usage.report_same_file", "report: {a} and {b} name the same file '{file}'; nothing was written",
+     "report：{a} と {b} が同じファイル '{file}' を指す。何も書いていない"},
+    {"usage.nomogram_output", "nomogram: give --svg FILE and/or --csv FILE",
+     "nomogram：--svg FILE と --csv FILE の一方または両方を与えること"},
+    {"usage.nomogram_no_edition", "nomogram: no {index} edition to draw (editions: {list})",
+     "nomogram：描ける指標 {index} の版がない（版：{list}）"},
+    {"usage.nomogram_nothing",
+     "nomogram: nothing to draw (no limit on the grid and no ground class with design motions at level {level})",
+     "nomogram：描くものがない（格子上に限界値がなく、地震動レベル {level} の設計地震動を持つ地盤種別もない）"},
+    {"usage.teq_positive", "T_eq must be > 0, got {teq}", "T_eq は 0 より大きくなければならない（与えられた値 {teq}）"},
+    {"usage.builtin_exclusive", "--builtin-plugins and --no-builtin-plugins exclude each other",
+     "--builtin-plugins と --no-builtin-plugins は同時に使えない"},
+    {"usage.plugin_timeout", "--plugin-timeout: expected a number of seconds >= 0, got \"{text}\"",
+     "--plugin-timeout：0 以上の秒数を与えること（与えられた値 \"{text}\"）"},
+    {"usage.combine_design",
+     "--combine {rule}: only a set of --motion records is combined by a chosen rule; the design motions of a ground "
+     "class are combined by the edition's rule",
+     "--combine {rule}：指定した規則で組み合わせるのは --motion の記録の組だけ。地盤種別の設計地震動は版の規則で組み合わせる"},
+    {"usage.per_motion",
+     "{option} is given {count} times for {motions}: give it once (for every motion) or once per --motion, in the "
+     "same order",
+     "{option} が {count} 回与えられたが、対象は {motions}：1 回（すべての記録に）か、--motion ごとに同じ順で 1 回ずつ"
+     "与えること"},
+    {"usage.motion_only", "{option} is only given with --motion FILE", "{option} は --motion FILE とともにだけ与える"},
 };
 
 }  // namespace

@@ -415,7 +415,8 @@ std::string nomogram_svg(const Nomogram& n) {
   std::vector<std::string> defs;
   for (const auto& r : n.responses)
     if (std::find(defs.begin(), defs.end(), r.definition) == defs.end()) defs.push_back(r.definition);
-  for (const auto& d : defs) f.notes.push_back(W(l, "Response: ", "応答：") + d);
+  for (const auto& d : defs)
+    f.notes.push_back(W(l, "Response: ", "応答：") + response_definition_text(d, l == "ja" ? Language::ja : Language::en));
   for (const auto& L : n.limits)
     f.notes.push_back(fmt::format("{} {}: {} — {} {}; {}", W(l, "Limit", "限界"), L.edition,
                                   edition_title(L.edition, L.title, l == "ja" ? Language::ja : Language::en, n.editions_dir),
@@ -425,7 +426,8 @@ std::string nomogram_svg(const Nomogram& n) {
                                 : fmt::format("Response curves drawn over the editions' validity range {}–{} s (the CSV "
                                               "holds the whole grid)",
                                               lo, hi));
-  for (const auto& note : n.notes) f.notes.push_back(W(l, "Note: ", "注：") + note);
+  for (const auto& note : n.notes)
+    f.notes.push_back(W(l, "Note: ", "注：") + translate_message(note, l == "ja" ? Language::ja : Language::en));
   return figure::render(f).svg;
 }
 

@@ -83,7 +83,7 @@ std::string step_description(const Trace& t, const TraceStep& s, Language l) {
   if (s.id == "limit") return fmt::format("照査プラグイン {} による限界値 {}_L(T_eq)", t.plugin.name, sym);
   if (s.id == "response")
     return fmt::format("各地震動に対する構造物天端の絶対加速度の応答{}（定義：{}）", sym,
-                       t.si_definition.empty() ? sym : t.si_definition);
+                       t.si_definition.empty() ? sym : response_definition_text(t.si_definition, l));
   if (s.id == "combination")
     return fmt::format("{}波の応答を{}で組み合わせる", s.inputs.size(), rule_text(t.combination, l));
   if (s.id == "verdict") return fmt::format("{0} ≤ {0}_L ならば合格", sym);
@@ -264,10 +264,18 @@ std::vector<Row> verdict_rows(const Trace& t, const ReportContext& c, const Repl
   return rows;
 }
 
-std::string plugin_text(const TracePlugin& p) {
-  if (p.name.empty()) return "(none)";
+std::string plugin_text(const TracePlugin& p, Language l) {
+  if (p.name.empty()) return W(l, "(none)", "（なし）");
+  if (l == Language::ja)
+    return fmt::format("{} {}（種類 {}、指標 {}、ABI {} {}、{}{}）", p.name, p.version, p.kind, p.index, p.abi_version,
+                       p.abi_tag, p.builtin ? "組み込み " : "モジュール ", p.file);
   return fmt::format("{} {} (kind {}, index {}, ABI {} {}, {}{})", p.name, p.version, p.kind, p.index,
                      p.abi_version, p.abi_tag, p.builtin ? "built-in " : "module ", p.file);
+}
+
+// "3 differences" / "相違 3 件".
+std::string differences_text(std::size_t n, Language l) {
+  return l == Language::ja ? fmt::format("相違 {} 件", n) : plural(n, "difference");
 }
 
 std::string indicative_text(const Trace& t, Language l) {
@@ -415,7 +423,7 @@ std::string report_html(const Trace& t, const ReportContext& c) {
     o += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"hash\">{}</td></tr>\n", xml_escape(f.role),
                      xml_escape(f.name), xml_escape(f.sha256.empty() ? "(none)" : f.sha256));
   o += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"hash\">{}</td></tr>\n", W(l, "provision plugin", "照査プラグイン"),
-                   xml_escape(plugin_text(t.plugin)),
+                   xml_escape(plugin_text(t.plugin, l)),
                    t.plugin.sha256.empty() ? W(l, "(built-in: no module file)", "（組込み：モジュールファイルなし）")
                                            : xml_escape(t.plugin.sha256));
   o += "</table>\n";
@@ -437,7 +445,7 @@ std::string report_html(const Trace& t, const ReportContext& c) {
   else {
     const std::size_t n = c.verify ? c.verify->differences.size() : 0;
     o += fmt::format("<p id=\"replay\"><b>{}</b>: {}. {}</p>\n", W(l, "not reproduced", "再現されない"), xml_escape(rp.cause),
-                     n ? plural(n, "difference") + ":" : "");
+                     n ? differences_text(n, l) + W(l, ":", "：") : "");
     if (n) {
       o += fmt::format("<table>\n<thead><tr><th>{}</th><th>{}</th><th>{}</th><th>{}</th></tr></thead>\n",
                        W(l, "Kind", "種類"), W(l, "Field", "項目"), W(l, "Recorded", "記録値"), W(l, "Now", "現在値"));
@@ -484,7 +492,8 @@ std::string report_markdown(const Trace& t, const ReportContext& c) {
     o += fmt::format("| {} | {} |\n", md(r.key),
                      r.key.find("SHA-256") != std::string::npos ? fmt::format("`{}`", md(r.value)) : md(r.value));
   o += fmt::format("\n## {}\n\n", W(l, "Nomogram", "ノモグラム"));
-  if (!c.figure_file.empty()) o += fmt::format("![Nomogram with the check point]({})\n\n", c.figure_file);
+  if (!c.figure_file.empty())
+    o += fmt::format("![{}]({})\n\n", W(l, "Nomogram with the check point", "照査点を示したノモグラム"), c.figure_file);
   for (const auto& n : c.figure_notes) o += fmt::format("_{}_\n\n", md(n));
   const bool no_clauses = std::all_of(t.steps.begin(), t.steps.end(), [](const TraceStep& s) { return clause_unknown(s.clause); });
   o += fmt::format("## {}\n\n", W(l, "Assessment steps", "照査の手順"));
@@ -521,7 +530,7 @@ std::string report_markdown(const Trace& t, const ReportContext& c) {
                    W(l, "Role", "役割"), W(l, "File", "ファイル"));
   for (const auto& f : t.data_files)
     o += fmt::format("| {} | {} | `{}` |\n", md(f.role), md(f.name), f.sha256.empty() ? "(none)" : md(f.sha256));
-  o += fmt::format("| {} | {} | {} |\n", W(l, "provision plugin", "照査プラグイン"), md(plugin_text(t.plugin)),
+  o += fmt::format("| {} | {} | {} |\n", W(l, "provision plugin", "照査プラグイン"), md(plugin_text(t.plugin, l)),
                    t.plugin.sha256.empty() ? "(built-in: no module file)" : fmt::format("`{}`", md(t.plugin.sha256)));
   o += fmt::format("\n## {}\n\n", W(l, "Assumptions of the edition", "版の仮定"));
   if (t.assumptions.empty()) o += "(none recorded)\n";
@@ -537,12 +546,15 @@ std::string report_markdown(const Trace& t, const ReportContext& c) {
     const std::size_t n = c.verify ? c.verify->differences.size() : 0;
     o += fmt::format("**{}**: {}.\n", W(l, "not reproduced", "再現されない"), md(rp.cause));
     if (n) {
-      o += fmt::format("\n{}:\n\n| Kind | Field | Recorded | Now |\n|---|---|---|---|\n", plural(n, "difference"));
+      o += fmt::format("\n{}{}\n\n| {} | {} | {} | {} |\n|---|---|---|---|\n", differences_text(n, l), W(l, ":", "："),
+                       W(l, "Kind", "種類"), W(l, "Field", "項目"), W(l, "Recorded", "記録値"), W(l, "Now", "現在値"));
       for (const auto& x : c.verify->differences)
         o += fmt::format("| {} | {} | {} | {} |\n", md(x.kind), md(x.field), md(x.recorded), md(x.now));
     }
   }
-  o += fmt::format("\n_Generated by runsafe report from trace `{}` (schema {}). Replay: `runsafe verify TRACE.json`._\n",
+  o += fmt::format(fmt::runtime(l == Language::ja
+                                   ? "\n_runsafe report がトレース `{}` （スキーマ {}）から作成。再計算：`runsafe verify TRACE.json`。_\n"
+                                   : "\n_Generated by runsafe report from trace `{}` (schema {}). Replay: `runsafe verify TRACE.json`._\n"),
                    md(t.request_sha256), md(t.schema));
   return o;
 }
