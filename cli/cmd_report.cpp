@@ -112,7 +112,8 @@ int run(const ReportArgs& a) {
       std::cerr << (ja ? fmt::format("report: 照査結果 {}、再計算で再現された\n", verdict_headline(t, Language::ja))
                        : fmt::format("report: verdict {}, replay reproduced\n", verdict_headline(t)));
     for (const auto& n : ctx.figure_notes)
-      if (n.rfind("No ", 0) == 0) std::cerr << "  note: " << n << "\n";
+      if (n.rfind("No ", 0) == 0)
+        std::cerr << (ja ? "  注: " + translate_message(n, Language::ja) : "  note: " + n) << "\n";
   }
   // A report of a trace that does not reproduce is not a report of a verdict; one whose replay
   // could not run (not waived with --no-verify) is an error, as for `verify` (issue 23, N3).

@@ -273,6 +273,12 @@ std::string plugin_text(const TracePlugin& p, Language l) {
                      p.abi_version, p.abi_tag, p.builtin ? "built-in " : "module ", p.file);
 }
 
+// A note on the figure in `l`: the catalogue's Japanese when it knows the note, else as written
+// (the Japanese notes are written in Japanese already).
+std::string note_text(const std::string& n, Language l) {
+  return l == Language::ja && recognise_message(n) ? translate_message(n, l) : n;
+}
+
 // "3 differences" / "相違 3 件".
 std::string differences_text(std::size_t n, Language l) {
   return l == Language::ja ? fmt::format("相違 {} 件", n) : plural(n, "difference");
@@ -343,12 +349,12 @@ std::string report_html(const Trace& t, const ReportContext& c) {
   // What a printout must not get wrong, first.
   if (rp.state == Replay::not_reproduced)
     o += fmt::format("<div id=\"not-reproduced\" class=\"banner notrep\">{}: {}. {}</div>\n",
-                     W(l, "NOT REPRODUCED", "再現されない"), xml_escape(rp.cause),
+                     W(l, "NOT REPRODUCED", "再現されない"), xml_escape(translate_message(rp.cause, l)),
                      W(l, "This trace's verdict cannot be relied on; no verdict is shown.",
                        "このトレースの照査結果は信頼できないため、照査結果を表示しない。"));
   else if (rp.state == Replay::not_verified)
     o += fmt::format("<div id=\"not-verified\" class=\"banner notver\">{}: {}. {}</div>\n",
-                     W(l, "NOT VERIFIED by replay", "再計算による検証なし"), xml_escape(rp.cause),
+                     W(l, "NOT VERIFIED by replay", "再計算による検証なし"), xml_escape(translate_message(rp.cause, l)),
                      W(l, "A verdict that was not replayed is not shown.",
                        "再計算で確認していない照査結果は表示しない。"));
   if (t.indicative)
@@ -372,7 +378,7 @@ std::string report_html(const Trace& t, const ReportContext& c) {
 
   o += fmt::format("<h2>{}</h2>\n", W(l, "Nomogram", "ノモグラム"));
   if (!c.figure_svg.empty()) o += fmt::format("<figure>\n{}</figure>\n", strip_prolog(c.figure_svg));
-  for (const auto& n : c.figure_notes) o += fmt::format("<p class=\"small\">{}</p>\n", xml_escape(n));
+  for (const auto& n : c.figure_notes) o += fmt::format("<p class=\"small\">{}</p>\n", xml_escape(note_text(n, l)));
 
   const bool no_clauses = std::all_of(t.steps.begin(), t.steps.end(), [](const TraceStep& s) { return clause_unknown(s.clause); });
   o += fmt::format("<h2>{}</h2>\n", W(l, "Assessment steps", "照査の手順"));
@@ -441,10 +447,10 @@ std::string report_html(const Trace& t, const ReportContext& c) {
                      W(l, "verdict, every value (to the last bit) and every hash match.",
                        "照査結果、すべての値（最後のビットまで）とハッシュが一致した。"));
   else if (rp.state == Replay::not_verified)
-    o += fmt::format("<p id=\"replay\"><b>{}</b>: {}.</p>\n", W(l, "not verified", "未検証"), xml_escape(rp.cause));
+    o += fmt::format("<p id=\"replay\"><b>{}</b>: {}.</p>\n", W(l, "not verified", "未検証"), xml_escape(translate_message(rp.cause, l)));
   else {
     const std::size_t n = c.verify ? c.verify->differences.size() : 0;
-    o += fmt::format("<p id=\"replay\"><b>{}</b>: {}. {}</p>\n", W(l, "not reproduced", "再現されない"), xml_escape(rp.cause),
+    o += fmt::format("<p id=\"replay\"><b>{}</b>: {}. {}</p>\n", W(l, "not reproduced", "再現されない"), xml_escape(translate_message(rp.cause, l)),
                      n ? differences_text(n, l) + W(l, ":", "：") : "");
     if (n) {
       o += fmt::format("<table>\n<thead><tr><th>{}</th><th>{}</th><th>{}</th><th>{}</th></tr></thead>\n",
@@ -474,11 +480,11 @@ std::string report_markdown(const Trace& t, const ReportContext& c) {
   for (const auto& r : title_rows(c)) o += fmt::format("| {} | {} |\n", md(r.key), md(r.value));
   o += "\n";
   if (rp.state == Replay::not_reproduced)
-    o += fmt::format("> **{}: {}.** {}\n\n", W(l, "NOT REPRODUCED", "再現されない"), md(rp.cause),
+    o += fmt::format("> **{}: {}.** {}\n\n", W(l, "NOT REPRODUCED", "再現されない"), md(translate_message(rp.cause, l)),
                      W(l, "This trace's verdict cannot be relied on; no verdict is shown.",
                        "このトレースの照査結果は信頼できないため、照査結果を表示しない。"));
   else if (rp.state == Replay::not_verified)
-    o += fmt::format("> **{}:** {}. {}\n\n", W(l, "NOT VERIFIED by replay", "再計算による検証なし"), md(rp.cause),
+    o += fmt::format("> **{}:** {}. {}\n\n", W(l, "NOT VERIFIED by replay", "再計算による検証なし"), md(translate_message(rp.cause, l)),
                      W(l, "A verdict that was not replayed is not shown.", "再計算で確認していない照査結果は表示しない。"));
   if (t.indicative) o += fmt::format("> **{}**\n\n", md(indicative_text(t, l)));
   if (rp.state == Replay::reproduced)
@@ -494,7 +500,7 @@ std::string report_markdown(const Trace& t, const ReportContext& c) {
   o += fmt::format("\n## {}\n\n", W(l, "Nomogram", "ノモグラム"));
   if (!c.figure_file.empty())
     o += fmt::format("![{}]({})\n\n", W(l, "Nomogram with the check point", "照査点を示したノモグラム"), c.figure_file);
-  for (const auto& n : c.figure_notes) o += fmt::format("_{}_\n\n", md(n));
+  for (const auto& n : c.figure_notes) o += fmt::format("_{}_\n\n", md(note_text(n, l)));
   const bool no_clauses = std::all_of(t.steps.begin(), t.steps.end(), [](const TraceStep& s) { return clause_unknown(s.clause); });
   o += fmt::format("## {}\n\n", W(l, "Assessment steps", "照査の手順"));
   if (no_clauses && !t.steps.empty())
@@ -541,10 +547,10 @@ std::string report_markdown(const Trace& t, const ReportContext& c) {
                      W(l, "verdict, every value (to the last bit) and every hash match.",
                        "照査結果、すべての値（最後のビットまで）とハッシュが一致した。"));
   else if (rp.state == Replay::not_verified)
-    o += fmt::format("**{}**: {}.\n", W(l, "not verified", "未検証"), md(rp.cause));
+    o += fmt::format("**{}**: {}.\n", W(l, "not verified", "未検証"), md(translate_message(rp.cause, l)));
   else {
     const std::size_t n = c.verify ? c.verify->differences.size() : 0;
-    o += fmt::format("**{}**: {}.\n", W(l, "not reproduced", "再現されない"), md(rp.cause));
+    o += fmt::format("**{}**: {}.\n", W(l, "not reproduced", "再現されない"), md(translate_message(rp.cause, l)));
     if (n) {
       o += fmt::format("\n{}{}\n\n| {} | {} | {} | {} |\n|---|---|---|---|\n", differences_text(n, l), W(l, ":", "："),
                        W(l, "Kind", "種類"), W(l, "Field", "項目"), W(l, "Recorded", "記録値"), W(l, "Now", "現在値"));

@@ -278,3 +278,39 @@ TEST_CASE("nomogram and check --lang ja: usage errors, notes and the status line
         std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST_CASE("report --lang ja of a trace that does not reproduce: the root cause and the figure note in Japanese",
+          "[report][messages]") {
+  test::Fixture fx;
+  const fs::path dir = test::temp_dir("ja-replay");
+  fs::copy(test::source_path("provisions"), dir / "eds", fs::copy_options::recursive);
+  const std::string data = fmt::format("--builtin-plugins --provisions '{}' --ground-dir '{}'", (dir / "eds").string(),
+                                       fx.ground.string());
+  const std::string trace = (dir / "t.json").string();
+  const auto run = [&](const std::string& args) {
+    return test::run(fmt::format("{} {} 2>&1 >/dev/null", test::cli(), args), false);
+  };
+  // (A fail: the fixture's G3 is strong; any decided verdict will do.)
+  REQUIRE(run(fmt::format("check {} --edition rtri-2006-si-envelope --ground G3 --teq 0.8 --json '{}' -q", data, trace))
+              .code <= 1);
+  // The limit at T_eq 0.8 s changed after the check.
+  (void)edited(dir / "eds", "provisions/rtri-2006-si-envelope.yaml", "rtri-2006-si-envelope.yaml", ", 77.6994,",
+               ", 70.0,");
+  const auto ja = run(fmt::format("report '{}' {} --md '{}' --lang ja", trace, data, (dir / "r.md").string()));
+  CAPTURE(ja.out);
+  CHECK(ja.code == 1);
+  const std::string cause = "基準の版のファイル rtri-2006-si-envelope.yaml が変わった：T_eq 0.8 s での SI_L は 70（トレースの記録は "
+                            "77.6994）";
+  CHECK(ja.out.find("report: 再現されない：" + cause) != std::string::npos);
+  CHECK(ja.out.find("  注: 照査点なし：記録された照査結果が再計算で再現されなかった（再計算の結果が異なる）。") !=
+        std::string::npos);
+  const std::string md = test::read_file(dir / "r.md");
+  CHECK(md.find(cause) != std::string::npos);
+  CHECK(md.find("(英語)") == std::string::npos);
+  const auto en = run(fmt::format("report '{}' {} --md '{}'", trace, data, (dir / "r.md").string()));
+  CHECK(en.out.find("report: NOT REPRODUCED: edition file rtri-2006-si-envelope.yaml changed: SI_L at T_eq 0.8 s is 70, "
+                    "the trace recorded 77.6994; the report shows no verdict") != std::string::npos);
+  CHECK(en.out.find("  note: No check point: the recorded verdict was not reproduced by a replay (the replay "
+                    "differs).") != std::string::npos);
+  fs::remove_all(dir);
+}
