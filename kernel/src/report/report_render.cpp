@@ -83,7 +83,7 @@ std::string step_description(const Trace& t, const TraceStep& s, Language l) {
   if (s.id == "limit") return fmt::format("照査プラグイン {} による限界値 {}_L(T_eq)", t.plugin.name, sym);
   if (s.id == "response")
     return fmt::format("各地震動に対する構造物天端の絶対加速度の応答{}（定義：{}）", sym,
-                       t.si_definition.empty() ? sym : t.si_definition);
+                       t.si_definition.empty() ? sym : response_definition_text(t.si_definition, l));
   if (s.id == "combination")
     return fmt::format("{}波の応答を{}で組み合わせる", s.inputs.size(), rule_text(t.combination, l));
   if (s.id == "verdict") return fmt::format("{0} ≤ {0}_L ならば合格", sym);
@@ -264,10 +264,24 @@ std::vector<Row> verdict_rows(const Trace& t, const ReportContext& c, const Repl
   return rows;
 }
 
-std::string plugin_text(const TracePlugin& p) {
-  if (p.name.empty()) return "(none)";
+std::string plugin_text(const TracePlugin& p, Language l) {
+  if (p.name.empty()) return W(l, "(none)", "（なし）");
+  if (l == Language::ja)
+    return fmt::format("{} {}（種類 {}、指標 {}、ABI {} {}、{}{}）", p.name, p.version, p.kind, p.index, p.abi_version,
+                       p.abi_tag, p.builtin ? "組み込み " : "モジュール ", p.file);
   return fmt::format("{} {} (kind {}, index {}, ABI {} {}, {}{})", p.name, p.version, p.kind, p.index,
                      p.abi_version, p.abi_tag, p.builtin ? "built-in " : "module ", p.file);
+}
+
+// A note on the figure in `l`: the catalogue's Japanese when it knows the note, else as written
+// (the Japanese notes are written in Japanese already).
+std::string note_text(const std::string& n, Language l) {
+  return l == Language::ja && recognise_message(n) ? translate_message(n, l) : n;
+}
+
+// "3 differences" / "相違 3 件".
+std::string differences_text(std::size_t n, Language l) {
+  return l == Language::ja ? fmt::format("相違 {} 件", n) : plural(n, "difference");
 }
 
 std::string indicative_text(const Trace& t, Language l) {
@@ -335,12 +349,12 @@ std::string report_html(const Trace& t, const ReportContext& c) {
   // What a printout must not get wrong, first.
   if (rp.state == Replay::not_reproduced)
     o += fmt::format("<div id=\"not-reproduced\" class=\"banner notrep\">{}: {}. {}</div>\n",
-                     W(l, "NOT REPRODUCED", "再現されない"), xml_escape(rp.cause),
+                     W(l, "NOT REPRODUCED", "再現されない"), xml_escape(translate_message(rp.cause, l)),
                      W(l, "This trace's verdict cannot be relied on; no verdict is shown.",
                        "このトレースの照査結果は信頼できないため、照査結果を表示しない。"));
   else if (rp.state == Replay::not_verified)
     o += fmt::format("<div id=\"not-verified\" class=\"banner notver\">{}: {}. {}</div>\n",
-                     W(l, "NOT VERIFIED by replay", "再計算による検証なし"), xml_escape(rp.cause),
+                     W(l, "NOT VERIFIED by replay", "再計算による検証なし"), xml_escape(translate_message(rp.cause, l)),
                      W(l, "A verdict that was not replayed is not shown.",
                        "再計算で確認していない照査結果は表示しない。"));
   if (t.indicative)
@@ -364,7 +378,7 @@ std::string report_html(const Trace& t, const ReportContext& c) {
 
   o += fmt::format("<h2>{}</h2>\n", W(l, "Nomogram", "ノモグラム"));
   if (!c.figure_svg.empty()) o += fmt::format("<figure>\n{}</figure>\n", strip_prolog(c.figure_svg));
-  for (const auto& n : c.figure_notes) o += fmt::format("<p class=\"small\">{}</p>\n", xml_escape(n));
+  for (const auto& n : c.figure_notes) o += fmt::format("<p class=\"small\">{}</p>\n", xml_escape(note_text(n, l)));
 
   const bool no_clauses = std::all_of(t.steps.begin(), t.steps.end(), [](const TraceStep& s) { return clause_unknown(s.clause); });
   o += fmt::format("<h2>{}</h2>\n", W(l, "Assessment steps", "照査の手順"));
@@ -415,7 +429,7 @@ std::string report_html(const Trace& t, const ReportContext& c) {
     o += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"hash\">{}</td></tr>\n", xml_escape(f.role),
                      xml_escape(f.name), xml_escape(f.sha256.empty() ? "(none)" : f.sha256));
   o += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"hash\">{}</td></tr>\n", W(l, "provision plugin", "照査プラグイン"),
-                   xml_escape(plugin_text(t.plugin)),
+                   xml_escape(plugin_text(t.plugin, l)),
                    t.plugin.sha256.empty() ? W(l, "(built-in: no module file)", "（組込み：モジュールファイルなし）")
                                            : xml_escape(t.plugin.sha256));
   o += "</table>\n";
@@ -433,11 +447,11 @@ std::string report_html(const Trace& t, const ReportContext& c) {
                      W(l, "verdict, every value (to the last bit) and every hash match.",
                        "照査結果、すべての値（最後のビットまで）とハッシュが一致した。"));
   else if (rp.state == Replay::not_verified)
-    o += fmt::format("<p id=\"replay\"><b>{}</b>: {}.</p>\n", W(l, "not verified", "未検証"), xml_escape(rp.cause));
+    o += fmt::format("<p id=\"replay\"><b>{}</b>: {}.</p>\n", W(l, "not verified", "未検証"), xml_escape(translate_message(rp.cause, l)));
   else {
     const std::size_t n = c.verify ? c.verify->differences.size() : 0;
-    o += fmt::format("<p id=\"replay\"><b>{}</b>: {}. {}</p>\n", W(l, "not reproduced", "再現されない"), xml_escape(rp.cause),
-                     n ? plural(n, "difference") + ":" : "");
+    o += fmt::format("<p id=\"replay\"><b>{}</b>: {}. {}</p>\n", W(l, "not reproduced", "再現されない"), xml_escape(translate_message(rp.cause, l)),
+                     n ? differences_text(n, l) + W(l, ":", "：") : "");
     if (n) {
       o += fmt::format("<table>\n<thead><tr><th>{}</th><th>{}</th><th>{}</th><th>{}</th></tr></thead>\n",
                        W(l, "Kind", "種類"), W(l, "Field", "項目"), W(l, "Recorded", "記録値"), W(l, "Now", "現在値"));
@@ -466,11 +480,11 @@ std::string report_markdown(const Trace& t, const ReportContext& c) {
   for (const auto& r : title_rows(c)) o += fmt::format("| {} | {} |\n", md(r.key), md(r.value));
   o += "\n";
   if (rp.state == Replay::not_reproduced)
-    o += fmt::format("> **{}: {}.** {}\n\n", W(l, "NOT REPRODUCED", "再現されない"), md(rp.cause),
+    o += fmt::format("> **{}: {}.** {}\n\n", W(l, "NOT REPRODUCED", "再現されない"), md(translate_message(rp.cause, l)),
                      W(l, "This trace's verdict cannot be relied on; no verdict is shown.",
                        "このトレースの照査結果は信頼できないため、照査結果を表示しない。"));
   else if (rp.state == Replay::not_verified)
-    o += fmt::format("> **{}:** {}. {}\n\n", W(l, "NOT VERIFIED by replay", "再計算による検証なし"), md(rp.cause),
+    o += fmt::format("> **{}:** {}. {}\n\n", W(l, "NOT VERIFIED by replay", "再計算による検証なし"), md(translate_message(rp.cause, l)),
                      W(l, "A verdict that was not replayed is not shown.", "再計算で確認していない照査結果は表示しない。"));
   if (t.indicative) o += fmt::format("> **{}**\n\n", md(indicative_text(t, l)));
   if (rp.state == Replay::reproduced)
@@ -484,8 +498,9 @@ std::string report_markdown(const Trace& t, const ReportContext& c) {
     o += fmt::format("| {} | {} |\n", md(r.key),
                      r.key.find("SHA-256") != std::string::npos ? fmt::format("`{}`", md(r.value)) : md(r.value));
   o += fmt::format("\n## {}\n\n", W(l, "Nomogram", "ノモグラム"));
-  if (!c.figure_file.empty()) o += fmt::format("![Nomogram with the check point]({})\n\n", c.figure_file);
-  for (const auto& n : c.figure_notes) o += fmt::format("_{}_\n\n", md(n));
+  if (!c.figure_file.empty())
+    o += fmt::format("![{}]({})\n\n", W(l, "Nomogram with the check point", "照査点を示したノモグラム"), c.figure_file);
+  for (const auto& n : c.figure_notes) o += fmt::format("_{}_\n\n", md(note_text(n, l)));
   const bool no_clauses = std::all_of(t.steps.begin(), t.steps.end(), [](const TraceStep& s) { return clause_unknown(s.clause); });
   o += fmt::format("## {}\n\n", W(l, "Assessment steps", "照査の手順"));
   if (no_clauses && !t.steps.empty())
@@ -521,7 +536,7 @@ std::string report_markdown(const Trace& t, const ReportContext& c) {
                    W(l, "Role", "役割"), W(l, "File", "ファイル"));
   for (const auto& f : t.data_files)
     o += fmt::format("| {} | {} | `{}` |\n", md(f.role), md(f.name), f.sha256.empty() ? "(none)" : md(f.sha256));
-  o += fmt::format("| {} | {} | {} |\n", W(l, "provision plugin", "照査プラグイン"), md(plugin_text(t.plugin)),
+  o += fmt::format("| {} | {} | {} |\n", W(l, "provision plugin", "照査プラグイン"), md(plugin_text(t.plugin, l)),
                    t.plugin.sha256.empty() ? "(built-in: no module file)" : fmt::format("`{}`", md(t.plugin.sha256)));
   o += fmt::format("\n## {}\n\n", W(l, "Assumptions of the edition", "版の仮定"));
   if (t.assumptions.empty()) o += "(none recorded)\n";
@@ -532,17 +547,20 @@ std::string report_markdown(const Trace& t, const ReportContext& c) {
                      W(l, "verdict, every value (to the last bit) and every hash match.",
                        "照査結果、すべての値（最後のビットまで）とハッシュが一致した。"));
   else if (rp.state == Replay::not_verified)
-    o += fmt::format("**{}**: {}.\n", W(l, "not verified", "未検証"), md(rp.cause));
+    o += fmt::format("**{}**: {}.\n", W(l, "not verified", "未検証"), md(translate_message(rp.cause, l)));
   else {
     const std::size_t n = c.verify ? c.verify->differences.size() : 0;
-    o += fmt::format("**{}**: {}.\n", W(l, "not reproduced", "再現されない"), md(rp.cause));
+    o += fmt::format("**{}**: {}.\n", W(l, "not reproduced", "再現されない"), md(translate_message(rp.cause, l)));
     if (n) {
-      o += fmt::format("\n{}:\n\n| Kind | Field | Recorded | Now |\n|---|---|---|---|\n", plural(n, "difference"));
+      o += fmt::format("\n{}{}\n\n| {} | {} | {} | {} |\n|---|---|---|---|\n", differences_text(n, l), W(l, ":", "："),
+                       W(l, "Kind", "種類"), W(l, "Field", "項目"), W(l, "Recorded", "記録値"), W(l, "Now", "現在値"));
       for (const auto& x : c.verify->differences)
         o += fmt::format("| {} | {} | {} | {} |\n", md(x.kind), md(x.field), md(x.recorded), md(x.now));
     }
   }
-  o += fmt::format("\n_Generated by runsafe report from trace `{}` (schema {}). Replay: `runsafe verify TRACE.json`._\n",
+  o += fmt::format(fmt::runtime(l == Language::ja
+                                   ? "\n_runsafe report がトレース `{}` （スキーマ {}）から作成。再計算：`runsafe verify TRACE.json`。_\n"
+                                   : "\n_Generated by runsafe report from trace `{}` (schema {}). Replay: `runsafe verify TRACE.json`._\n"),
                    md(t.request_sha256), md(t.schema));
   return o;
 }
