@@ -107,6 +107,17 @@ TEST_CASE("the page at 390 768 and 1366 px: no horizontal scroll with the verdic
     CHECK(browser.eval(s, "document.getElementById('headline').title") == base["headline"]);
     CHECK(browser.eval(s, "document.getElementById('headline').textContent") ==
           "verdict: " + word_of(base, runsafe::Language::en));
+    // The car behind the limit in its own labelled field, in the summary's words (issue 21): the
+    // default edition's car is the multibody one.
+    const std::string car = base["vehicle"].get<std::string>();
+    CHECK(car.rfind("multibody", 0) == 0);
+    const std::string car_line = "vehicle: " + car + " — the vehicle model behind the limit";
+    CHECK(base["summary"].get<std::string>().find("vehicle   " + car + " — the vehicle model behind the limit\n") !=
+          std::string::npos);
+    CHECK(browser.eval(s, "document.getElementById('vehicle').textContent") == car);
+    CHECK(browser.eval(s, "document.getElementById('vehicle-line').textContent") == car_line);
+    CHECK(browser.eval(s, "document.getElementById('vehicle-line').getAttribute('aria-label')") ==
+          "the vehicle model behind the limit");
     const std::string other = "rtri-1999-si-sinusoid";
     browser.eval(s, fmt::format("(() => {{ const e = document.getElementById('cmp-{}'); e.checked = true; "
                                 "e.dispatchEvent(new Event('change')); return true; }})()", other));
@@ -118,6 +129,10 @@ TEST_CASE("the page at 390 768 and 1366 px: no horizontal scroll with the verdic
                                       other)) == cmp["headline"]);
     CHECK(browser.eval(s, fmt::format("document.querySelector('#comparison-table tr[data-edition=\"{}\"] td:last-child').textContent",
                                       other)) == word_of(cmp, runsafe::Language::en));
+    // The compared edition's car in its row (the 1999 reconstruction's rigid body, not the headline's).
+    CHECK(cmp["vehicle"] != base["vehicle"]);
+    CHECK(browser.eval(s, fmt::format("document.querySelector('#comparison-table tr[data-edition=\"{}\"] td.vehicle').textContent",
+                                      other)) == cmp["vehicle"]);
     // The figure draws both editions: two limit lines in the legend.
     CHECK(browser.eval(s, fmt::format("document.querySelector('#figure svg').textContent.includes('SI_L {}')", other)) == true);
 
@@ -128,6 +143,7 @@ TEST_CASE("the page at 390 768 and 1366 px: no horizontal scroll with the verdic
                                             json(cmp["headline"].get<std::string>()).dump()),
                              180));
     CHECK(browser.eval(s, "document.querySelectorAll('#comparison-table tr[data-edition]').length") == 0);
+    CHECK(browser.eval(s, "document.getElementById('vehicle').textContent") == cmp["vehicle"]);
 
     // Class and T_eq, then Japanese: the page's words, the verdict and the figure in Japanese.
     browser.eval(s, "(() => { const g = document.getElementById('ground'); g.value = 'G1'; "
@@ -144,6 +160,10 @@ TEST_CASE("the page at 390 768 and 1366 px: no horizontal scroll with the verdic
     CHECK(browser.eval(s, "document.getElementById('headline').textContent") ==
           "照査結果：" + word_of(ja, runsafe::Language::ja));
     CHECK(browser.eval(s, "document.getElementById('l-ground').textContent") == "地盤種別");
+    CHECK(ja["summary"].get<std::string>().find(ja["vehicle"].get<std::string>() + "（限界値の根拠）\n") != std::string::npos);
+    CHECK(browser.eval(s, "document.getElementById('vehicle-line').textContent") ==
+          "車両モデル：" + ja["vehicle"].get<std::string>() + "（限界値の根拠）");
+    CHECK(browser.eval(s, "document.getElementById('vehicle-line').getAttribute('aria-label')") == "限界値の根拠の車両モデル");
     // The edition's Japanese title (the translations file), labelled as runsafe's own translation.
     CHECK(ja["edition_title"].get<std::string>().find("（runsafe による訳）") != std::string::npos);
     CHECK(browser.eval(s, "document.getElementById('edition-line').textContent").get<std::string>() ==
@@ -197,6 +217,26 @@ TEST_CASE("the page at 390 768 and 1366 px: no horizontal scroll with the verdic
       }
     CHECK(at_teq);
   }
+
+  // Editions that name no vehicle (the test fixtures): no vehicle field, as the summary has no
+  // vehicle line; a compared one's row says "none".
+  auto o = ServeFixture::default_options();
+  o.engine.provisions_dir = runsafe::test::source_path("tests/data/editions");
+  ServeFixture plain(o);
+  auto plain_api = plain.client();
+  const auto pr = plain_api.Post("/api/check?view=summary", R"({"ground_class": "G3", "teq_s": 0.8})", "application/json");
+  REQUIRE(pr);
+  const json p = json::parse(pr->body);
+  REQUIRE(p.contains("trace"));
+  CHECK(p["vehicle"] == "");
+  CHECK(p["summary"].get<std::string>().find("vehicle model") == std::string::npos);
+  browser.call("Page.navigate", {{"url", fmt::format("http://127.0.0.1:{}/?teq=0.8&ground=G3&edition=fixture-si-envelope,fixture-pv-table", plain.port)}}, s);
+  REQUIRE(browser.wait_for(s, fmt::format("location.port === '{}' && {} && !!document.querySelector('#comparison-table tr[data-edition]')",
+                                          plain.port, ready), 180));
+  CHECK(browser.eval(s, "document.getElementById('headline').title") == p["headline"]);
+  CHECK(browser.eval(s, "document.getElementById('vehicle-line') === null") == true);
+  CHECK(browser.eval(s, "document.querySelector('#comparison-table tr[data-edition=\"fixture-pv-table\"] td.vehicle').textContent") ==
+        "none");
   std::filesystem::remove_all(dir);
 }
 
