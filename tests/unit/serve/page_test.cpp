@@ -145,6 +145,15 @@ TEST_CASE("the page at 390 768 and 1366 px: no horizontal scroll with the verdic
     CHECK(browser.eval(s, "document.querySelectorAll('#comparison-table tr[data-edition]').length") == 0);
     CHECK(browser.eval(s, "document.getElementById('vehicle').textContent") == cmp["vehicle"]);
 
+    // A bad T_eq: the error names the field as the page labels it (not the API's teq_s), and
+    // the status line says error (it does not keep the last good check's).
+    browser.eval(s, "(() => { const t = document.getElementById('teq'); t.value = '-1'; "
+                    "t.dispatchEvent(new Event('change')); return true; })()");
+    REQUIRE(browser.wait_for(s, "document.body.dataset.state === 'error'", 180));
+    CHECK(browser.eval(s, "document.getElementById('error').textContent") ==
+          "T_eq [s]: expected a period in s > 0, got \"-1\"");
+    CHECK(browser.eval(s, "document.getElementById('status').textContent") == "T_eq -1 s, G3 L1: error");
+
     // Class and T_eq, then Japanese: the page's words, the verdict and the figure in Japanese.
     browser.eval(s, "(() => { const g = document.getElementById('ground'); g.value = 'G1'; "
                     "g.dispatchEvent(new Event('change')); const t = document.getElementById('teq'); t.value = '1.2'; "
