@@ -264,6 +264,19 @@ std::vector<Row> verdict_rows(const Trace& t, const ReportContext& c, const Repl
   return rows;
 }
 
+// A data file's role (the trace's word, kept in English there) as the report's reader reads it.
+std::string role_text(const std::string& role, Language l) {
+  if (l != Language::ja) return role;
+  static const std::pair<const char*, const char*> kRoles[] = {{"edition", "版"},
+                                                               {"ground-class", "地盤種別"},
+                                                               {"design-motion", "設計地震動"},
+                                                               {"user-motion", "サイト観測記録"},
+                                                               {"defaults", "既定値"}};
+  for (const auto& [en, ja] : kRoles)
+    if (role == en) return ja;
+  return role;  // a role of a newer engine: the trace's word
+}
+
 std::string plugin_text(const TracePlugin& p) {
   if (p.name.empty()) return "(none)";
   return fmt::format("{} {} (kind {}, index {}, ABI {} {}, {}{})", p.name, p.version, p.kind, p.index,
@@ -412,8 +425,8 @@ std::string report_html(const Trace& t, const ReportContext& c) {
   o += fmt::format("<h2>{}</h2>\n<table>\n<thead><tr><th>{}</th><th>{}</th><th>SHA-256</th></tr></thead>\n",
                    W(l, "Data files and plugin", "データファイルとプラグイン"), W(l, "Role", "役割"), W(l, "File", "ファイル"));
   for (const auto& f : t.data_files)
-    o += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"hash\">{}</td></tr>\n", xml_escape(f.role),
-                     xml_escape(f.name), xml_escape(f.sha256.empty() ? "(none)" : f.sha256));
+    o += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"hash\">{}</td></tr>\n", xml_escape(role_text(f.role, l)),
+                     xml_escape(f.name), f.sha256.empty() ? W(l, "(none)", "（なし）") : xml_escape(f.sha256));
   o += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"hash\">{}</td></tr>\n", W(l, "provision plugin", "照査プラグイン"),
                    xml_escape(plugin_text(t.plugin)),
                    t.plugin.sha256.empty() ? W(l, "(built-in: no module file)", "（組込み：モジュールファイルなし）")
@@ -520,7 +533,8 @@ std::string report_markdown(const Trace& t, const ReportContext& c) {
   o += fmt::format("\n## {}\n\n| {} | {} | SHA-256 |\n|---|---|---|\n", W(l, "Data files and plugin", "データファイルとプラグイン"),
                    W(l, "Role", "役割"), W(l, "File", "ファイル"));
   for (const auto& f : t.data_files)
-    o += fmt::format("| {} | {} | `{}` |\n", md(f.role), md(f.name), f.sha256.empty() ? "(none)" : md(f.sha256));
+    o += fmt::format("| {} | {} | `{}` |\n", md(role_text(f.role, l)), md(f.name),
+                     f.sha256.empty() ? W(l, "(none)", "（なし）") : md(f.sha256));
   o += fmt::format("| {} | {} | {} |\n", W(l, "provision plugin", "照査プラグイン"), md(plugin_text(t.plugin)),
                    t.plugin.sha256.empty() ? "(built-in: no module file)" : fmt::format("`{}`", md(t.plugin.sha256)));
   o += fmt::format("\n## {}\n\n", W(l, "Assumptions of the edition", "版の仮定"));

@@ -165,13 +165,23 @@ TEST_CASE("the Japanese report and summary show the Japanese title and no Englis
   REQUIRE(r.code <= 1);
   CHECK(r.out.find("（runsafe による訳）") != std::string::npos);
   CHECK(r.out.find("(英語)") == std::string::npos);
-  r = test::run(fmt::format("{} report '{}' --lang ja --no-figure --html '{}' -q {}", test::cli(), trace.string(),
-                            html.string(), fx.cli_data()));
+  const auto md = fx.root / "r.md";
+  r = test::run(fmt::format("{} report '{}' --lang ja --no-figure --html '{}' --md '{}' -q {}", test::cli(), trace.string(),
+                            html.string(), md.string(), fx.cli_data()));
   INFO(r.out);
   REQUIRE(r.code == 0);
   const std::string page = test::read_file(html);
   CHECK(page.find("（runsafe による訳）") != std::string::npos);
   CHECK(page.find("(英語)") == std::string::npos);
+  // The data files' roles in Japanese too (the trace keeps "design-motion"; usability review
+  // 2026-12-24 §4.2: the Japanese report was half translated).
+  for (const char* role : {"版", "地盤種別", "設計地震動"})
+    CHECK(page.find(fmt::format("<tr><td>{}</td>", role)) != std::string::npos);
+  CHECK(page.find("<td>design-motion</td>") == std::string::npos);
+  const std::string markdown = test::read_file(md);
+  CHECK(markdown.find("| 設計地震動 | ") != std::string::npos);
+  for (const char* role : {"| edition |", "| ground-class |", "| design-motion |"})
+    CHECK(markdown.find(role) == std::string::npos);
   // The nomogram's notes name the edition by its Japanese title too.
   const auto svg = fx.root / "n.svg";
   r = test::run(fmt::format("{} nomogram {} --lang ja --ground G3 --teq-min 0.5 --teq-max 0.7 --teq-step 0.1 --svg '{}' -q",
