@@ -42,6 +42,12 @@ set_tests_properties(package.build PROPERTIES FIXTURES_REQUIRED runsafe_pkg_conf
 # decided verdict; 4: the module run fell back to a built-in; 64: bad usage). No output regular
 # expression: under PASS_REGULAR_EXPRESSION CTest would ignore the exit code.
 add_test(NAME package.run.usage COMMAND ${cbuild}/runsafe_consumer no-such-mode)
+# What the example shows an embedder: the headline with its "indicative" label and numbers at
+# display precision (usability review 2026-12-24 §3.4: a bare "pass" at 17 digits). The exit
+# code is checked by package.run.builtin; this one checks the words.
+add_test(NAME package.run.headline COMMAND ${cbuild}/runsafe_consumer builtin)
+set_tests_properties(package.run.headline PROPERTIES FIXTURES_REQUIRED runsafe_pkg_built
+                     PASS_REGULAR_EXPRESSION "response [0-9]+(\\.[0-9][0-9]?[0-9]?[0-9]?)? cm/s, limit [0-9]+(\\.[0-9][0-9]?[0-9]?[0-9]?)? cm/s, utilisation [0-9]+(\\.[0-9][0-9]?[0-9]?[0-9]?)?\nverdict (PASS|FAIL) — indicative: ")
 set_tests_properties(package.run.modules package.run.builtin package.run.usage PROPERTIES
                      FIXTURES_REQUIRED runsafe_pkg_built)
 # A consumer that reports a usage error must fail: proves that the exit code is what is checked.

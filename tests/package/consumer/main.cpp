@@ -5,6 +5,7 @@
 #include <runsafe/builtin_plugins.hpp>
 #include <runsafe/demo.hpp>
 #include <runsafe/engine.hpp>
+#include <runsafe/summary.hpp>
 
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "modules";
@@ -26,11 +27,14 @@ int main(int argc, char** argv) {
   request.motion = runsafe::demo_motion();  // or: .ground_class = "G3", .level = "L1"
   const runsafe::Verdict v = engine.assess(request);
 
+  // Show the verdict as the CLI does: its headline says when it is only indicative (never a bare
+  // "pass"), the numbers at display precision (the trace keeps them in full).
   std::cout << "edition " << v.trace.request.edition << " via plugin " << v.trace.plugin.name << " "
             << v.trace.plugin.version << (v.trace.plugin.builtin ? " (built-in)" : " (module)")
-            << "\nresponse " << v.response << " " << v.unit << ", limit " << v.limit << " "
-            << v.unit << ", utilisation " << v.utilisation << "\nverdict "
-            << runsafe::to_string(v.status) << (v.message.empty() ? "" : ": ") << v.message << "\n";
+            << "\nresponse " << runsafe::display_number(v.response) << " " << v.unit << ", limit "
+            << runsafe::display_number(v.limit) << " " << v.unit << ", utilisation "
+            << runsafe::display_number(v.utilisation, 3) << "\nverdict " << runsafe::verdict_headline(v.trace)
+            << "\n        " << runsafe::verdict_comparison(v.trace) << "\n";
   if (mode != "builtin" && v.trace.plugin.builtin) return 4;  // must have used the module
   if (mode == "builtin" && !v.trace.plugin.builtin) return 4;  // must have used the built-in
   return runsafe::exit_code(v.status) <= 1 ? 0 : 1;            // 0 only for a decided verdict
