@@ -145,6 +145,18 @@ TEST_CASE("the page at 390 768 and 1366 px: no horizontal scroll with the verdic
     CHECK(browser.eval(s, "document.querySelectorAll('#comparison-table tr[data-edition]').length") == 0);
     CHECK(browser.eval(s, "document.getElementById('vehicle').textContent") == cmp["vehicle"]);
 
+    // The report's title block from the page: the fields filled in are in the downloaded report,
+    // the others "not given" (the blob the page hands to the download link, caught on its way).
+    browser.eval(s, "(() => { document.getElementById('tb-project').value = 'Sakura line'; "
+                    "document.getElementById('tb-engineer').value = 'A. Tanaka'; window.blobs = []; "
+                    "const make = URL.createObjectURL.bind(URL); URL.createObjectURL = (b) => { window.blobs.push(b); "
+                    "return make(b); }; document.getElementById('dl-report').click(); return true; })()");
+    REQUIRE(browser.wait_for(s, "window.blobs.length === 1", 180));
+    const std::string report = browser.eval(s, "window.blobs[0].text()").get<std::string>();
+    CHECK(report.find("<td>Sakura line</td>") != std::string::npos);
+    CHECK(report.find("<td>A. Tanaka</td>") != std::string::npos);
+    CHECK(report.find("Checker</td><td>not given</td>") != std::string::npos);
+
     // A bad T_eq: the error names the field as the page labels it (not the API's teq_s), and
     // the status line says error (it does not keep the last good check's).
     browser.eval(s, "(() => { const t = document.getElementById('teq'); t.value = '-1'; "
