@@ -277,8 +277,11 @@ std::string role_text(const std::string& role, Language l) {
   return role;  // a role of a newer engine: the trace's word
 }
 
-std::string plugin_text(const TracePlugin& p) {
-  if (p.name.empty()) return "(none)";
+std::string plugin_text(const TracePlugin& p, Language l) {
+  if (p.name.empty()) return W(l, "(none)", "（なし）");
+  if (l == Language::ja)
+    return fmt::format("{} {}（種類 {}、指標 {}、ABI {} {}、{}{}）", p.name, p.version, p.kind, p.index, p.abi_version,
+                       p.abi_tag, p.builtin ? "組込み " : "モジュール ", p.file);
   return fmt::format("{} {} (kind {}, index {}, ABI {} {}, {}{})", p.name, p.version, p.kind, p.index,
                      p.abi_version, p.abi_tag, p.builtin ? "built-in " : "module ", p.file);
 }
@@ -428,7 +431,7 @@ std::string report_html(const Trace& t, const ReportContext& c) {
     o += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"hash\">{}</td></tr>\n", xml_escape(role_text(f.role, l)),
                      xml_escape(f.name), f.sha256.empty() ? W(l, "(none)", "（なし）") : xml_escape(f.sha256));
   o += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"hash\">{}</td></tr>\n", W(l, "provision plugin", "照査プラグイン"),
-                   xml_escape(plugin_text(t.plugin)),
+                   xml_escape(plugin_text(t.plugin, l)),
                    t.plugin.sha256.empty() ? W(l, "(built-in: no module file)", "（組込み：モジュールファイルなし）")
                                            : xml_escape(t.plugin.sha256));
   o += "</table>\n";
@@ -535,8 +538,9 @@ std::string report_markdown(const Trace& t, const ReportContext& c) {
   for (const auto& f : t.data_files)
     o += fmt::format("| {} | {} | `{}` |\n", md(role_text(f.role, l)), md(f.name),
                      f.sha256.empty() ? W(l, "(none)", "（なし）") : md(f.sha256));
-  o += fmt::format("| {} | {} | {} |\n", W(l, "provision plugin", "照査プラグイン"), md(plugin_text(t.plugin)),
-                   t.plugin.sha256.empty() ? "(built-in: no module file)" : fmt::format("`{}`", md(t.plugin.sha256)));
+  o += fmt::format("| {} | {} | {} |\n", W(l, "provision plugin", "照査プラグイン"), md(plugin_text(t.plugin, l)),
+                   t.plugin.sha256.empty() ? W(l, "(built-in: no module file)", "（組込み：モジュールファイルなし）")
+                                           : fmt::format("`{}`", md(t.plugin.sha256)));
   o += fmt::format("\n## {}\n\n", W(l, "Assumptions of the edition", "版の仮定"));
   if (t.assumptions.empty()) o += "(none recorded)\n";
   for (const auto& a : t.assumptions) o += fmt::format("- {}\n", md(a));

@@ -182,6 +182,12 @@ TEST_CASE("the Japanese report and summary show the Japanese title and no Englis
   CHECK(markdown.find("| 設計地震動 | ") != std::string::npos);
   for (const char* role : {"| edition |", "| ground-class |", "| design-motion |"})
     CHECK(markdown.find(role) == std::string::npos);
+  // The plugin row too (its name, version and file stay as the trace has them).
+  CHECK(page.find("（種類 provision、指標 SI、ABI ") != std::string::npos);
+  CHECK(markdown.find("（種類 provision、指標 SI、ABI ") != std::string::npos);
+  CHECK(page.find("(kind ") == std::string::npos);
+  CHECK(markdown.find("(kind ") == std::string::npos);
+  CHECK(markdown.find("(built-in: no module file)") == std::string::npos);
   // The nomogram's notes name the edition by its Japanese title too.
   const auto svg = fx.root / "n.svg";
   r = test::run(fmt::format("{} nomogram {} --lang ja --ground G3 --teq-min 0.5 --teq-max 0.7 --teq-step 0.1 --svg '{}' -q",
