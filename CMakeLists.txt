@@ -177,6 +177,14 @@ if(RUNSAFE_INSTALL)
   set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
   # Depends: computed from the binaries by dpkg-shlibdeps (dpkg-dev): libyaml-cpp, libfmt, libssl, ...
   set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+  # The linker cache through dpkg's ldconfig trigger (Debian policy 8.1.1), not maintainer scripts:
+  # the triggers file goes in, and CPack's own postinst/postrm running ldconfig are taken out after
+  # packing (CPack has no switch for them; the script says why it matters).
+  set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${PROJECT_SOURCE_DIR}/cmake/debian/triggers)
+  set(CPACK_POST_BUILD_SCRIPTS ${PROJECT_SOURCE_DIR}/cmake/deb-ldconfig-trigger.cmake)
+  # That script builds the package again with gzip: CPack's own archive stays uncompressed, so
+  # the data are compressed once (the same CPU time as CPack's gzip alone: docs/packaging.md).
+  set(CPACK_DEBIAN_COMPRESSION_TYPE none)
   # One package of the default component: the Python package (component python) is left to pip,
   # and python_wheel is setup.py's staging.
   set(CPACK_DEB_COMPONENT_INSTALL ON)

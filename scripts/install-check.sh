@@ -12,6 +12,9 @@
 # program (docs/examples/embed.c, copied beforehand) compiled against /usr/include/runsafe.h and
 # linked with -lrunsafe_c. No output may name the source or build tree. Finally the package (and
 # any dependency apt-get added for it) is purged and the package list compared with the one before.
+# The package has no maintainer scripts: its `triggers` file activates libc-bin's ldconfig trigger
+# (Debian policy 8.1.1), so the linker cache must list librunsafe_c.so.1 after the installation
+# and no longer after the purge; both are checked.
 #
 # Installing into /usr needs root. Without root the stage says so and is skipped (exit 0) on a
 # developer's machine; with --ci (what .ci/run passes: CI runs as root on a throw-away Debian 12
@@ -106,7 +109,7 @@ if [ "$(id -u)" -ne 0 ]; then
   say "skipped: needs root (apt-get installs the package into /usr); run it as root on a throw-away machine"
   exit 0
 fi
-for tool in cpack dpkg-deb dpkg-query apt-get unshare mount "${CC:-cc}"; do
+for tool in cpack dpkg-deb dpkg-query apt-get unshare mount ldconfig "${CC:-cc}"; do
   command -v "$tool" >/dev/null || die "$tool is missing"
 done
 [ -x "$build/cli/runsafe" ] || die "$build is not a built tree (run scripts/test.sh or scripts/build.sh first)"
@@ -114,6 +117,10 @@ done
 pkg_state() { dpkg-query -W -f '${db:Status-Status}' runsafe 2>/dev/null || true; }
 case "$(pkg_state)" in ""|not-installed) ;; *) die "a runsafe package is known to dpkg ($(pkg_state)): not replacing it" ;; esac
 [ ! -e /usr/bin/runsafe ] || die "/usr/bin/runsafe exists (not from a package): not overwriting it"
+
+# The linker cache (what libc-bin's ldconfig trigger refreshes) lists librunsafe_c.so.1 or not.
+in_ld_cache() { ldconfig -p | grep -F 'librunsafe_c.so.1 ' >/dev/null; }
+! in_ld_cache || die "the linker cache lists a librunsafe_c.so.1 before the installation (ldconfig -p)"
 
 tmp="$(mktemp -d /tmp/runsafe-install.XXXXXX)"
 case "$tmp/" in "$here"/*|"$build"/*) die "the scratch folder $tmp is inside the trees" ;; esac
@@ -139,6 +146,10 @@ restore() {
     DEBIAN_FRONTEND=noninteractive apt-get purge -y -qq $added >>"$tmp/apt-remove.log" 2>&1
     dpkg-query -W -f '${binary:Package}\n' | sort > "$tmp/packages-after.txt"
   fi
+  if in_ld_cache; then
+    echo "install-check: the linker cache still lists librunsafe_c.so.1 after the purge: the ldconfig trigger did not run" >&2
+    rc=1
+  fi
   if ! cmp -s "$tmp/packages-before.txt" "$tmp/packages-after.txt" || [ -e /usr/bin/runsafe ]; then
     echo "install-check: the machine's package set is not as found:" >&2
     diff "$tmp/packages-before.txt" "$tmp/packages-after.txt" >&2
@@ -155,6 +166,8 @@ DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "$
   || { cat "$tmp/apt-install.log"; die "apt-get install $deb"; }
 [ "$(pkg_state)" = installed ] || die "dpkg does not list runsafe as installed ($(pkg_state))"
 say "installed with apt-get in $((SECONDS - t1)) s: $(dpkg-query -W -f '${Package} ${Version} (${Installed-Size} KiB)' runsafe)"
+in_ld_cache || die "the linker cache does not list librunsafe_c.so.1 after the installation: dpkg's ldconfig trigger did not run"
+say "linker cache: $(ldconfig -p | grep -F 'librunsafe_c.so.1 ' | sed 's/^[[:space:]]*//') (dpkg's ldconfig trigger; the package has no maintainer scripts)"
 
 mkdir -p "$tmp/work"
 cp "$here/docs/examples/embed.c" "$tmp/work/"

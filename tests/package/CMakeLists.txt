@@ -89,12 +89,20 @@ if(TARGET runsafe_python)
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${prefix}/${RUNSAFE_PYTHON_INSTALL_DIR}")
 endif()
 
-# The Debian package (cpack -G DEB), unpacked and run away from the source tree: deb.sh says why
-# it is unpacked (dpkg -x) rather than installed into /usr. Made from the Release build only.
+# The Debian package (cpack -G DEB): package.deb makes it and checks its contents (deb.sh);
+# package.dpkg installs it with the real dpkg into a scratch root with a database of its own, runs
+# it there with the trees hidden and removes it (dpkg.sh). Neither touches the machine's /usr or
+# dpkg database. Made from the Release build only; label "deb".
+set(RUNSAFE_DEB_OUT ${CMAKE_CURRENT_BINARY_DIR}/deb)
 if(RUNSAFE_SANITIZE)
-  add_test(NAME package.deb COMMAND sh -c "echo 'skipped: the Debian package is made from the Release build (scripts/test.sh), not the sanitizer build'; exit 77")
+  foreach(t package.deb package.dpkg)
+    add_test(NAME ${t} COMMAND sh -c "echo 'skipped: the Debian package is made from the Release build (scripts/test.sh), not the sanitizer build'; exit 77")
+  endforeach()
 else()
-  add_test(NAME package.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(package.deb PROPERTIES TIMEOUT 300)
+  add_test(NAME package.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${RUNSAFE_DEB_OUT})
+  add_test(NAME package.dpkg COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dpkg.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${RUNSAFE_DEB_OUT})
+  set_tests_properties(package.deb PROPERTIES TIMEOUT 300 FIXTURES_SETUP runsafe_deb)
+  # (a skipped package.deb leaves no package: package.dpkg then skips too)
+  set_tests_properties(package.dpkg PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED runsafe_deb)
 endif()
-set_tests_properties(package.deb PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(package.deb package.dpkg PROPERTIES SKIP_RETURN_CODE 77 LABELS deb)
