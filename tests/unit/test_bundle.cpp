@@ -298,6 +298,28 @@ TEST_CASE("runsafe bundle and runsafe verify on the command line", "[bundle][cli
                                                  (fx.root / "keys").string()), err);
   CHECK(r.rc == 1);
   CHECK_THAT(r.out, Catch::Contains("NOT verified"));
+  // Signed on the command line (--sign, its public half written by --public-key into the auditor's
+  // key folder): trusted by that folder (exit 0), not by a folder without the key (exit 1).
+  make_key(fx.root / "alice.key");
+  r = runsafe::test::run_cli_command(fmt::format("bundle '{}' --out '{}' {} --sign '{}' --public-key '{}'", trace.string(),
+                                                 (fx.root / "signed.rsb").string(), data, (fx.root / "alice.key").string(),
+                                                 (fx.root / "keys" / "alice.pem").string()),
+                                     err);
+  INFO(r.out << r.err);
+  REQUIRE(r.rc == 0);
+  r = runsafe::test::run_cli_command(fmt::format("verify '{}' {} --trusted-keys '{}'", (fx.root / "signed.rsb").string(), data,
+                                                 (fx.root / "keys").string()),
+                                     err);
+  INFO(r.out << r.err);
+  CHECK(r.rc == 0);
+  CHECK_THAT(r.out, Catch::Contains(": trusted (alice.pem in "));
+  CHECK_THAT(r.out, Catch::Contains("verified: the bundle reproduces"));
+  fs::create_directories(fx.root / "other-keys");
+  r = runsafe::test::run_cli_command(fmt::format("verify '{}' {} --trusted-keys '{}'", (fx.root / "signed.rsb").string(), data,
+                                                 (fx.root / "other-keys").string()),
+                                     err);
+  CHECK(r.rc == 1);
+  CHECK_THAT(r.out, Catch::Contains("NOT trusted (no key in"));
   // A hostile file is an error (exit 3) naming why.
   runsafe::test::write_file(fx.root / "evil.rsb", with_extra(runsafe::test::read_file(rsb), raw_member("../evil", "x")));
   r = runsafe::test::run_cli_command(fmt::format("verify '{}' {}", (fx.root / "evil.rsb").string(), data), err);
