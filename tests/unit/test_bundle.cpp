@@ -2,7 +2,8 @@
 // installed); a bundle made against altered data reproduces but is reported as differing from the
 // installation; members altered or added after bundling, bad signatures and hostile archives (path
 // traversal, absolute names, links, directories, duplicates, huge or truncated members, damaged
-// headers) are refused before anything is unpacked; signing and trust; the CLI round trip.
+// headers) are refused before anything is unpacked; signing and trust; the CLI round trip, also
+// of a check on user records.
 #include <openssl/evp.h>
 #include <openssl/pem.h>
 
@@ -274,6 +275,36 @@ TEST_CASE("a signed bundle names its signer and is trusted only by a matching ke
   runsafe::test::write_file(fx.root / "not-a-key.pem", "hello\n");
   bo.sign_key = fx.root / "not-a-key.pem";
   CHECK_THROWS_WITH(make_bundle(engine, t, bo), Catch::Contains("not an unencrypted PEM private key"));
+}
+
+TEST_CASE("a bundle of a check on user records verifies from its own data", "[bundle][cli]") {
+  // Two records of one name in different folders (the trace names each by its file name): the
+  // bundle holds them as data/motions/1-kob.ns and 2-kob.ns, and the replay must read each under
+  // the name it was checked with, or the request and every step name another motion.
+  Fixture fx;
+  const fs::path rec = fs::path(RUNSAFE_SOURCE_DIR) / "data" / "records" / "kobe1995_jma_kobe_ns" / "kob.ns";
+  fs::create_directories(fx.root / "a");
+  fs::create_directories(fx.root / "b");
+  fs::copy_file(rec, fx.root / "a" / "kob.ns");
+  fs::copy_file(rec, fx.root / "b" / "kob.ns");
+  const auto trace = fx.root / "trace.json", rsb = fx.root / "records.rsb", err = fx.root / "err.txt";
+  const std::string data = fx.cli_data();
+  const std::string motions = fmt::format("--motion '{}' --motion '{}' --motion-units gal", (fx.root / "a" / "kob.ns").string(),
+                                          (fx.root / "b" / "kob.ns").string());
+  auto r = runsafe::test::run_cli_command(fmt::format("check --teq 0.8 {} {} --json '{}'", motions, data, trace.string()), err);
+  INFO(r.out << r.err);
+  REQUIRE(r.rc <= 1);
+  r = runsafe::test::run_cli_command(fmt::format("bundle '{}' {} --out '{}' {}", trace.string(), motions, rsb.string(), data), err);
+  INFO(r.out << r.err);
+  REQUIRE(r.rc == 0);
+  // Verified with the records gone from where they were checked.
+  fs::remove_all(fx.root / "a");
+  fs::remove_all(fx.root / "b");
+  r = runsafe::test::run_cli_command(fmt::format("verify '{}' {}", rsb.string(), data), err);
+  INFO(r.out << r.err);
+  CHECK(r.rc == 0);
+  CHECK_THAT(r.out, Catch::Contains("reproduced from the bundle's own data"));
+  CHECK_THAT(r.out, Catch::Contains("verified: the bundle reproduces"));
 }
 
 TEST_CASE("runsafe bundle and runsafe verify on the command line", "[bundle][cli]") {

@@ -316,6 +316,7 @@ BundleVerification verify_bundle(const std::string& bytes, const std::string& wh
   }
   std::vector<Motion> motions;
   try {
+    std::size_t index = 0;
     for (const auto& u : meta.at("user_motions")) {
       RecordOptions o;
       o.format = u.at("format").get<std::string>();
@@ -326,7 +327,22 @@ BundleVerification verify_bundle(const std::string& bytes, const std::string& wh
       if (!u.at("dt").is_null()) o.dt = u.at("dt").get<double>();
       const std::string name = u.at("member").get<std::string>();
       if (!by_name.count(name) || name.rfind("data/motions/", 0) != 0) refuse("bundle.json names a record it does not hold: " + name);
-      motions.push_back(read_record(tmp.dir / name, o));
+      // The record is read under the file name it had when checked (the trace names it by that
+      // name, e.g. SI[kob.ns]), not under its member name: in a folder of its own, so that any
+      // two records' names can be equal. A name is one plain path component.
+      const std::string file_name = u.at("name").get<std::string>();
+      if (file_name.empty() || file_name == "." || file_name == ".." || file_name.find('/') != std::string::npos ||
+          file_name.find('\0') != std::string::npos)
+        refuse("bundle.json user_motions: the record name \"" + file_name + "\" is not a plain file name");
+      const fs::path dir = tmp.dir / "records" / std::to_string(++index);
+      fs::create_directories(dir);
+      const fs::path file = dir / file_name;
+      std::ofstream f(file, std::ios::binary);
+      const std::string& record = *by_name.at(name);
+      f.write(record.data(), static_cast<std::streamsize>(record.size()));
+      f.close();
+      if (!f) throw Error("bundle: cannot write " + file.string());
+      motions.push_back(read_record(file, o));
     }
   } catch (const json::exception& e) {
     refuse(std::string("bundle.json user_motions: ") + e.what());
