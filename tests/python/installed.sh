@@ -39,23 +39,21 @@ assert root.startswith(venv + os.sep), f"the package's data root is {root}, not 
 r = runsafe.check(teq=0.8, ground="G3")
 print("installed:", os.path.dirname(runsafe.__file__), "| data", root, "|", r)
 PY
-# The suite itself: the CLI is the reference it compares with, reading the same editions, ground
-# classes and vehicles as the installed package (its messages name those folders); the test inputs
-# come from the sources. The CLI gets them through its environment variables; the package finds
-# them itself (checked above without any variable).
+# The suite itself: the CLI is the reference it compares with, and it must read the very data the
+# installed package reads, seen from the same data root (messages name folders relative to it:
+# "<data>/ground_classes"). So the reference is a copy of the CLI in a prefix of its own whose
+# share/ and lib/ are links to the installed package's: by runsafe/paths.hpp rule 4 it finds the
+# package's editions, classes, vehicles and plugin modules, with no variable (the prefix is three
+# levels below the scratch folder, so no build-tree marker is within the two levels rule 3 looks
+# at). The test inputs come from the sources.
 pkg="$("$vpy" -c 'import os, runsafe; print(os.path.dirname(runsafe.__file__))')"
-cat > "$tmp/runsafe-cli" <<SH
-#!/bin/sh
-RUNSAFE_PROVISIONS_DIR='$pkg/share/runsafe/provisions' RUNSAFE_GROUND_DIR='$pkg/share/runsafe/ground_classes' \\
-RUNSAFE_VEHICLES_DIR='$pkg/share/runsafe/vehicles' exec '$cli' "\$@"
-SH
-chmod +x "$tmp/runsafe-cli"
-RUNSAFE_CLI="$tmp/runsafe-cli" RUNSAFE_SOURCE_DIR="$src" RUNSAFE_TEST_TMP="$tmp/scratch" \
+ref="$tmp/reference/cli"
+mkdir -p "$ref/bin"
+cp "$cli" "$ref/bin/runsafe"
+ln -s "$pkg/share" "$ref/share"
+ln -s "$pkg/lib" "$ref/lib"
+"$ref/bin/runsafe" paths | grep -F "$(realpath "$pkg/share/runsafe")/ground_classes" >/dev/null \
+  || { "$ref/bin/runsafe" paths; echo "the reference CLI does not read the installed package's data"; exit 1; }
+RUNSAFE_CLI="$ref/bin/runsafe" RUNSAFE_SOURCE_DIR="$src" RUNSAFE_TEST_TMP="$tmp/scratch" \
 RUNSAFE_EXPECT_PACKAGE_DIR="$tmp/venv" \
-  "$vpy" -m pytest -q -p no:cacheprovider -rs "$src/python/tests" \
-    -k "not test_errors_are_exceptions_with_the_kernel_message and not test_dask_batch_equals_cli and not test_batch_equals_cli and not test_blocks_on_one_engine_equal_the_whole_batch"
-# Left out above (-k), and run in the build-tree entries: they compare message text with the CLI's
-# byte for byte, and a message names a data directory relative to each one's own data root
-# (runsafe/display.hpp: the installed package's data is "<data>/ground_classes", the build-tree
-# CLI's view of the same folder "<data>/build/test-python-installed/.../ground_classes"). Known
-# limitation, not a difference of numbers or verdicts.
+  "$vpy" -m pytest -q -p no:cacheprovider -rs "$src/python/tests"
