@@ -4,7 +4,8 @@
 # source and build trees out of reach, then removed with dpkg, leaving nothing behind.
 #
 # dpkg runs with --root=<scratch>/root --admindir=<scratch>/root/var/lib/dpkg and --log in the
-# scratch folder: it never reads or writes the machine's dpkg database, log or /usr. This works as
+# scratch folder: dpkg never reads or writes the machine's dpkg database, log or /usr (the script
+# reads that database only through dpkg-query, for the seed below). This works as
 # any user (--force-not-root) because the package has no maintainer scripts: the linker cache is
 # left to dpkg's ldconfig trigger (cmake/deb-ldconfig-trigger.cmake), for which the scratch
 # database has no interested package (libc-bin is not in it), so nothing runs. The database is
