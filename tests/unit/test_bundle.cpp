@@ -10,16 +10,21 @@
 #include <catch2/catch.hpp>
 #include <cstring>
 
+#include <nlohmann/json.hpp>
+
+#include "../../kernel/src/bundle/ustar.hpp"
 #include "cli_run.hpp"
 #include "report_fixture.hpp"
 #include "runsafe/bundle.hpp"
 #include "runsafe/error.hpp"
+#include "runsafe/hash.hpp"
 #include "runsafe/report.hpp"
 
 using namespace runsafe;
 using runsafe::test::decided;
 using runsafe::test::Fixture;
 namespace fs = std::filesystem;
+using json = nlohmann::json;
 
 namespace {
 
@@ -305,6 +310,25 @@ TEST_CASE("a bundle of a check on user records verifies from its own data", "[bu
   CHECK(r.rc == 0);
   CHECK_THAT(r.out, Catch::Contains("reproduced from the bundle's own data"));
   CHECK_THAT(r.out, Catch::Contains("verified: the bundle reproduces"));
+  // A crafted bundle.json (its manifest made again to match) naming a record "../evil" is refused:
+  // the name is used as a file name in the private folder.
+  auto members = detail::read_ustar(runsafe::test::read_file(rsb), "records.rsb");
+  std::string manifest;
+  for (auto& m : members)
+    if (m.name == "bundle.json") {
+      json meta = json::parse(m.data);
+      meta["user_motions"][0]["name"] = "../evil";
+      m.data = meta.dump(2);
+    }
+  std::vector<std::string> lines;
+  for (const auto& m : members)
+    if (m.name != "MANIFEST.sha256") lines.push_back(sha256_hex(m.data) + "  " + m.name + "\n");
+  std::sort(lines.begin(), lines.end(), [](const std::string& a, const std::string& b) { return a.substr(66) < b.substr(66); });
+  for (const auto& l : lines) manifest += l;
+  for (auto& m : members)
+    if (m.name == "MANIFEST.sha256") m.data = manifest;
+  CHECK_THAT(refusal(detail::write_ustar(members), {.engine = fx.options(), .trusted_keys = {}}),
+             Catch::Contains("the record name \"../evil\" is not a plain file name"));
 }
 
 TEST_CASE("runsafe bundle and runsafe verify on the command line", "[bundle][cli]") {
