@@ -2,23 +2,29 @@
 // installed); a bundle made against altered data reproduces but is reported as differing from the
 // installation; members altered or added after bundling, bad signatures and hostile archives (path
 // traversal, absolute names, links, directories, duplicates, huge or truncated members, damaged
-// headers) are refused before anything is unpacked; signing and trust; the CLI round trip.
+// headers) are refused before anything is unpacked; signing and trust; the CLI round trip, also
+// of a check on user records.
 #include <openssl/evp.h>
 #include <openssl/pem.h>
 
 #include <catch2/catch.hpp>
 #include <cstring>
 
+#include <nlohmann/json.hpp>
+
+#include "../../kernel/src/bundle/ustar.hpp"
 #include "cli_run.hpp"
 #include "report_fixture.hpp"
 #include "runsafe/bundle.hpp"
 #include "runsafe/error.hpp"
+#include "runsafe/hash.hpp"
 #include "runsafe/report.hpp"
 
 using namespace runsafe;
 using runsafe::test::decided;
 using runsafe::test::Fixture;
 namespace fs = std::filesystem;
+using json = nlohmann::json;
 
 namespace {
 
@@ -276,6 +282,55 @@ TEST_CASE("a signed bundle names its signer and is trusted only by a matching ke
   CHECK_THROWS_WITH(make_bundle(engine, t, bo), Catch::Contains("not an unencrypted PEM private key"));
 }
 
+TEST_CASE("a bundle of a check on user records verifies from its own data", "[bundle][cli]") {
+  // Two records of one name in different folders (the trace names each by its file name): the
+  // bundle holds them as data/motions/1-kob.ns and 2-kob.ns, and the replay must read each under
+  // the name it was checked with, or the request and every step name another motion.
+  Fixture fx;
+  const fs::path rec = fs::path(RUNSAFE_SOURCE_DIR) / "data" / "records" / "kobe1995_jma_kobe_ns" / "kob.ns";
+  fs::create_directories(fx.root / "a");
+  fs::create_directories(fx.root / "b");
+  fs::copy_file(rec, fx.root / "a" / "kob.ns");
+  fs::copy_file(rec, fx.root / "b" / "kob.ns");
+  const auto trace = fx.root / "trace.json", rsb = fx.root / "records.rsb", err = fx.root / "err.txt";
+  const std::string data = fx.cli_data();
+  const std::string motions = fmt::format("--motion '{}' --motion '{}' --motion-units gal", (fx.root / "a" / "kob.ns").string(),
+                                          (fx.root / "b" / "kob.ns").string());
+  auto r = runsafe::test::run_cli_command(fmt::format("check --teq 0.8 {} {} --json '{}'", motions, data, trace.string()), err);
+  INFO(r.out << r.err);
+  REQUIRE(r.rc <= 1);
+  r = runsafe::test::run_cli_command(fmt::format("bundle '{}' {} --out '{}' {}", trace.string(), motions, rsb.string(), data), err);
+  INFO(r.out << r.err);
+  REQUIRE(r.rc == 0);
+  // Verified with the records gone from where they were checked.
+  fs::remove_all(fx.root / "a");
+  fs::remove_all(fx.root / "b");
+  r = runsafe::test::run_cli_command(fmt::format("verify '{}' {}", rsb.string(), data), err);
+  INFO(r.out << r.err);
+  CHECK(r.rc == 0);
+  CHECK_THAT(r.out, Catch::Contains("reproduced from the bundle's own data"));
+  CHECK_THAT(r.out, Catch::Contains("verified: the bundle reproduces"));
+  // A crafted bundle.json (its manifest made again to match) naming a record "../evil" is refused:
+  // the name is used as a file name in the private folder.
+  auto members = detail::read_ustar(runsafe::test::read_file(rsb), "records.rsb");
+  std::string manifest;
+  for (auto& m : members)
+    if (m.name == "bundle.json") {
+      json meta = json::parse(m.data);
+      meta["user_motions"][0]["name"] = "../evil";
+      m.data = meta.dump(2);
+    }
+  std::vector<std::string> lines;
+  for (const auto& m : members)
+    if (m.name != "MANIFEST.sha256") lines.push_back(sha256_hex(m.data) + "  " + m.name + "\n");
+  std::sort(lines.begin(), lines.end(), [](const std::string& a, const std::string& b) { return a.substr(66) < b.substr(66); });
+  for (const auto& l : lines) manifest += l;
+  for (auto& m : members)
+    if (m.name == "MANIFEST.sha256") m.data = manifest;
+  CHECK_THAT(refusal(detail::write_ustar(members), {.engine = fx.options(), .trusted_keys = {}}),
+             Catch::Contains("the record name \"../evil\" is not a plain file name"));
+}
+
 TEST_CASE("runsafe bundle and runsafe verify on the command line", "[bundle][cli]") {
   Fixture fx;
   const auto trace = fx.root / "trace.json", rsb = fx.root / "check.rsb", err = fx.root / "err.txt";
@@ -298,6 +353,28 @@ TEST_CASE("runsafe bundle and runsafe verify on the command line", "[bundle][cli
                                                  (fx.root / "keys").string()), err);
   CHECK(r.rc == 1);
   CHECK_THAT(r.out, Catch::Contains("NOT verified"));
+  // Signed on the command line (--sign, its public half written by --public-key into the auditor's
+  // key folder): trusted by that folder (exit 0), not by a folder without the key (exit 1).
+  make_key(fx.root / "alice.key");
+  r = runsafe::test::run_cli_command(fmt::format("bundle '{}' --out '{}' {} --sign '{}' --public-key '{}'", trace.string(),
+                                                 (fx.root / "signed.rsb").string(), data, (fx.root / "alice.key").string(),
+                                                 (fx.root / "keys" / "alice.pem").string()),
+                                     err);
+  INFO(r.out << r.err);
+  REQUIRE(r.rc == 0);
+  r = runsafe::test::run_cli_command(fmt::format("verify '{}' {} --trusted-keys '{}'", (fx.root / "signed.rsb").string(), data,
+                                                 (fx.root / "keys").string()),
+                                     err);
+  INFO(r.out << r.err);
+  CHECK(r.rc == 0);
+  CHECK_THAT(r.out, Catch::Contains(": trusted (alice.pem in "));
+  CHECK_THAT(r.out, Catch::Contains("verified: the bundle reproduces"));
+  fs::create_directories(fx.root / "other-keys");
+  r = runsafe::test::run_cli_command(fmt::format("verify '{}' {} --trusted-keys '{}'", (fx.root / "signed.rsb").string(), data,
+                                                 (fx.root / "other-keys").string()),
+                                     err);
+  CHECK(r.rc == 1);
+  CHECK_THAT(r.out, Catch::Contains("NOT trusted (no key in"));
   // A hostile file is an error (exit 3) naming why.
   runsafe::test::write_file(fx.root / "evil.rsb", with_extra(runsafe::test::read_file(rsb), raw_member("../evil", "x")));
   r = runsafe::test::run_cli_command(fmt::format("verify '{}' {}", (fx.root / "evil.rsb").string(), data), err);
