@@ -25,13 +25,6 @@ bool is_within(const fs::path& inner, const fs::path& outer) {
   }
   return true;
 }
-// The path the kernel gives an open descriptor (/proc/self/fd/N); empty without /proc.
-std::string fd_path(int fd) {
-  char buf[4096];
-  const std::string self = "/proc/self/fd/" + std::to_string(fd);
-  const ssize_t n = ::readlink(self.c_str(), buf, sizeof buf - 1);
-  return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string();
-}
 }  // namespace
 
 struct ConfineRootsOnce::Memo {
@@ -113,15 +106,18 @@ fs::path resolve_confined(const fs::path& base_dir, const std::string& written, 
   // it (a directory swapped for a link since the check, an absolute link). The path opened is the
   // canonical one, relative to the root: the links inside that the check followed are already
   // resolved, so a link that stays inside keeps working. Without openat2 (ENOSYS, or EPERM in a
-  // sandbox), or not confined: the canonical path with O_NOFOLLOW, then the descriptor's own path
-  // must lie inside the root's (docs/security.md: the residual of that fallback). With openat2 the
-  // kernel has already guaranteed it (and the root may have moved since: its old path is stale).
+  // sandbox) the same path is walked down from the root's descriptor one component at a time, no
+  // link followed (open_beneath_walk): as confined, and with no need of /proc, which a container
+  // or chroot may lack (an earlier fallback compared /proc/self/fd paths and, without /proc,
+  // passed unchecked). Not confined (allow_outside): the canonical path with O_NOFOLLOW.
   constexpr int flags = O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOFOLLOW;
   const fs::path beneath = root ? canonical.lexically_relative(fs::path(root->real)) : fs::path();
   int fd = -1;
   bool unsupported = true;
   if (root) fd = detail::open_beneath(*root, beneath, flags, unsupported);
-  if (unsupported)
+  if (root && unsupported)
+    fd = detail::open_beneath_walk(*root, beneath, flags);
+  else if (!root)
     do fd = ::open(canonical.c_str(), flags);
     while (fd < 0 && errno == EINTR);
   if (fd < 0)
@@ -135,15 +131,6 @@ fs::path resolve_confined(const fs::path& base_dir, const std::string& written, 
   if (::fstat(fd, &fst) != 0 || !S_ISREG(fst.st_mode)) {
     ::close(fd);
     throw Error(fmt::format("'{}' is not a regular file (a directory, device or FIFO)", shown));
-  }
-  if (root && unsupported) {  // the fallback: by the descriptors' own paths, the root's as it is now
-    const std::string opened = fd_path(fd), now = fd_path(root->fd);
-    if (!opened.empty() && !is_within(fs::path(opened), fs::path(now.empty() ? root->real : now))) {
-      ::close(fd);
-      throw Error(fmt::format("'{}' leaves its directory (the file opened lies elsewhere: a symbolic link "
-                              "was put in the path while it was checked)",
-                              shown));
-    }
   }
   detail::note_confined(full, canonical, fd, root, beneath);
   return full;

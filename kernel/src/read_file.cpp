@@ -12,6 +12,7 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "runsafe/output_file.hpp"
 
@@ -44,6 +45,7 @@ int open_nointr(const char* name, int flags) {
   return fd;
 }
 std::atomic<bool> beneath_disabled{false};
+std::atomic<bool> proc_disabled{false};
 std::mutex hook_mutex;
 std::function<void()>& check_hook() {
   static auto* h = new std::function<void()>;  // never destroyed: tests set it from any thread
@@ -64,12 +66,8 @@ std::shared_ptr<const RootDir> open_root(const std::filesystem::path& dir) {
   auto r = std::make_shared<RootDir>();
   r->fd = open_nointr(dir.empty() ? "." : dir.c_str(), O_PATH | O_DIRECTORY | O_CLOEXEC);
   if (r->fd < 0) return nullptr;
-  char buf[4096];
-  const std::string self = "/proc/self/fd/" + std::to_string(r->fd);
-  const ssize_t n = ::readlink(self.c_str(), buf, sizeof buf - 1);
-  if (n > 0) {
-    r->real.assign(buf, static_cast<std::size_t>(n));
-  } else {  // no /proc: the directory's canonical name now (the fd still bounds the open)
+  r->real = proc_fd_path(r->fd);
+  if (r->real.empty()) {  // no /proc: the directory's canonical name now (the fd still bounds the open)
     std::error_code ec;
     r->real = std::filesystem::weakly_canonical(std::filesystem::absolute(dir), ec).string();
     if (ec) return nullptr;
@@ -97,6 +95,54 @@ int open_beneath(const RootDir& root, const std::filesystem::path& rel, int flag
 }
 
 void set_open_beneath_disabled(bool disabled) { beneath_disabled = disabled; }
+
+void set_proc_fd_disabled(bool disabled) { proc_disabled = disabled; }
+
+std::string proc_fd_path(int fd) {
+  if (proc_disabled) return {};
+  char buf[4096];
+  const std::string self = "/proc/self/fd/" + std::to_string(fd);
+  const ssize_t n = ::readlink(self.c_str(), buf, sizeof buf - 1);
+  return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string();
+}
+
+int open_beneath_walk(const RootDir& root, const std::filesystem::path& rel, int flags) {
+  std::vector<std::string> parts;
+  for (const auto& c : rel) {
+    const std::string part = c.string();
+    if (part.empty() || part == ".") continue;
+    if (part == ".." || part == "/") {  // never in a canonical path beneath the root
+      errno = EXDEV;
+      return -1;
+    }
+    parts.push_back(part);
+  }
+  if (parts.empty()) {
+    errno = EISDIR;
+    return -1;
+  }
+  int dir = root.fd;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    int next = -1;
+    do next = ::openat(dir, parts[i].c_str(), O_PATH | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    while (next < 0 && errno == EINTR);
+    const int err = errno;
+    if (dir != root.fd) ::close(dir);
+    if (next < 0) {
+      // A link (O_NOFOLLOW with O_DIRECTORY gives ENOTDIR) or a file where a directory was.
+      errno = err == ENOTDIR || err == ELOOP ? EXDEV : err;
+      return -1;
+    }
+    dir = next;
+  }
+  int fd = -1;
+  do fd = ::openat(dir, parts.back().c_str(), flags | O_NOFOLLOW);
+  while (fd < 0 && errno == EINTR);
+  const int err = errno;
+  if (dir != root.fd) ::close(dir);
+  errno = err;
+  return fd;
+}
 
 void set_confine_check_hook(std::function<void()> hook) {
   std::lock_guard lock(hook_mutex);
@@ -155,21 +201,21 @@ int open_checked(const std::filesystem::path& file, ReadStatus& why) {
     }
     c = it->second;
     if (c.fd >= 0) {
-      // A new open file description of the very file checked (its own offset), not of its name.
-      const std::string self = "/proc/self/fd/" + std::to_string(c.fd);
-      const int fd = open_nointr(self.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+      // The very file checked, not its name: a duplicate of the descriptor kept (read with
+      // pread, so the shared offset does not matter; no /proc needed).
+      const int fd = ::fcntl(c.fd, F_DUPFD_CLOEXEC, 0);
       if (fd >= 0 && same_file(fd, c)) return fd;
       if (fd >= 0) ::close(fd);
     }
   }
-  // Its descriptor was closed (or /proc is not there): opened again beneath its root's
-  // descriptor (nothing outside the root can be reached, whatever was renamed since), else the
-  // canonical path checked, not following a link put there since; it must be the same file.
+  // Its descriptor was closed: opened again beneath its root's descriptor (openat2, else the
+  // walk down from it: nothing outside the root can be reached, whatever was renamed since), else
+  // the canonical path, not following a link put there since; it must be the same file.
   constexpr int flags = O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOFOLLOW;
   int fd = -1;
   bool unsupported = true;
   if (c.root) fd = open_beneath(*c.root, c.rel, flags, unsupported);
-  if (unsupported) fd = open_nointr(c.canonical.c_str(), flags);
+  if (unsupported) fd = c.root ? open_beneath_walk(*c.root, c.rel, flags) : open_nointr(c.canonical.c_str(), flags);
   if (fd < 0) {
     why = errno == ELOOP || errno == EXDEV ? ReadStatus::changed : ReadStatus::open_failed;
     return -1;
@@ -189,9 +235,9 @@ int open_for_reading(const std::filesystem::path& file) {
   return fd;
 }
 
-long read_some(int fd, char* buf, std::size_t size) {
+long read_at(int fd, char* buf, std::size_t size, std::uint64_t offset) {
   ssize_t got = -1;
-  do got = ::read(fd, buf, size);
+  do got = ::pread(fd, buf, size, static_cast<off_t>(offset));
   while (got < 0 && errno == EINTR);
   return static_cast<long>(got);
 }
@@ -240,7 +286,7 @@ ReadStatus read_file(const std::filesystem::path& file, std::string& out, std::s
   out.resize(static_cast<std::size_t>(st.st_size));
   std::size_t have = 0;
   while (have < out.size()) {
-    const long got = read_some(fd, out.data() + have, out.size() - have);
+    const long got = read_at(fd, out.data() + have, out.size() - have, have);
     if (got < 0) {
       close_fd(fd);
       out.clear();

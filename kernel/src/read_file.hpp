@@ -42,7 +42,7 @@ int open_for_reading(const std::filesystem::path& file);
 /// or inside the root swapped for a link pointing out cannot move the open elsewhere.
 struct RootDir {
   int fd = -1;
-  std::string real;  ///< the directory's path as the kernel names the descriptor (/proc/self/fd)
+  std::string real;  ///< the path the kernel gives the descriptor (/proc/self/fd), else its canonical path when opened
   RootDir() = default;
   RootDir(const RootDir&) = delete;
   RootDir& operator=(const RootDir&) = delete;
@@ -55,8 +55,21 @@ std::shared_ptr<const RootDir> open_root(const std::filesystem::path& dir);
 /// errno on failure; `unsupported` is set when the kernel has no openat2 (ENOSYS, Linux < 5.6) or
 /// a sandbox refuses it (EPERM): the caller then falls back to opening by name.
 int open_beneath(const RootDir& root, const std::filesystem::path& rel, int flags, bool& unsupported);
+/// The fallback of open_beneath: `rel` (a canonical path beneath the root: no "..", no link) is
+/// walked from `root`'s descriptor one component at a time, each directory opened with
+/// O_NOFOLLOW from the one before and the file last with `flags` (which must hold O_NOFOLLOW), so
+/// whatever is renamed meanwhile, what is opened lies beneath the root's descriptor — with no
+/// need of /proc (a container or chroot may have none). -1 with errno on failure: EXDEV when a
+/// directory of the path is no longer a directory (a symbolic link put in its place), ELOOP when
+/// the file itself is a link.
+int open_beneath_walk(const RootDir& root, const std::filesystem::path& rel, int flags);
 /// Tests only: `true` makes open_beneath report `unsupported` (the fallback path).
 void set_open_beneath_disabled(bool disabled);
+/// Tests only: `true` makes every use of /proc/self/fd fail as it does where /proc is not mounted
+/// (a container or chroot without it).
+void set_proc_fd_disabled(bool disabled);
+/// The path the kernel gives an open descriptor (readlink of /proc/self/fd/N); empty without /proc.
+std::string proc_fd_path(int fd);
 /// Tests only: `hook` runs inside resolve_confined between the check by name and the open (the
 /// window a hostile data directory would use to swap a name); empty = none.
 void set_confine_check_hook(std::function<void()> hook);
@@ -79,8 +92,10 @@ void note_confined(const std::filesystem::path& path, const std::filesystem::pat
 /// A new descriptor for reading `file`: the confined file checked under that name when there is
 /// one (ReadStatus::changed in `why` when it is no longer there), else open_for_reading(file).
 int open_checked(const std::filesystem::path& file, ReadStatus& why);
-/// read(2) with EINTR retried: bytes read, 0 at end of file, -1 on error.
-long read_some(int fd, char* buf, std::size_t size);
+/// pread(2) at `offset` with EINTR retried: bytes read, 0 at end of file, -1 on error. The
+/// descriptors of open_checked may share one open file description (a dup of the one kept), so
+/// reads never use its offset.
+long read_at(int fd, char* buf, std::size_t size, std::uint64_t offset);
 void close_fd(int fd);
 /// Notes the file open on `fd` as an input of this run (note_input_file_id: no output may
 /// replace it); false when fstat fails or it is not a regular file.
@@ -99,13 +114,14 @@ ReadStatus read_file_blocks(const std::filesystem::path& file, Sink&& sink) {
   }
   char buf[16384];
   ReadStatus status = ReadStatus::ok;
-  for (;;) {
-    const long got = read_some(fd, buf, sizeof buf);
+  for (std::uint64_t at = 0;;) {
+    const long got = read_at(fd, buf, sizeof buf, at);
     if (got < 0) {
       status = ReadStatus::read_failed;
       break;
     }
     if (got == 0) break;
+    at += static_cast<std::uint64_t>(got);
     sink(static_cast<const char*>(buf), static_cast<std::size_t>(got));
   }
   close_fd(fd);

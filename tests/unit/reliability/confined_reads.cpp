@@ -99,23 +99,37 @@ TEST_CASE("confined reads: a batch row's record swapped for a link after the che
 }
 
 namespace {
+// How the file is opened beneath its root: openat2, or the fallback of a kernel without it
+// (ENOSYS) or a sandbox refusing it (EPERM), with /proc mounted or not (a container or chroot
+// without /proc: the fallback must then confine the open by other means, never pass unchecked).
+enum class Mode { openat2, fallback, fallback_no_proc };
+const char* mode_name(Mode m) {
+  return m == Mode::openat2 ? "openat2 RESOLVE_BENEATH" : m == Mode::fallback ? "fallback (no openat2)" : "fallback, no /proc";
+}
+constexpr Mode kModes[] = {Mode::openat2, Mode::fallback, Mode::fallback_no_proc};
+struct OpenMode {
+  explicit OpenMode(Mode m) {
+    runsafe::detail::set_open_beneath_disabled(m != Mode::openat2);
+    runsafe::detail::set_proc_fd_disabled(m == Mode::fallback_no_proc);
+  }
+  ~OpenMode() {
+    runsafe::detail::set_open_beneath_disabled(false);
+    runsafe::detail::set_proc_fd_disabled(false);
+  }
+};
 // Runs `swap` between resolve_confined's check by name and its open (the window a hostile data
-// directory would use), with openat2 (`beneath`) or the fallback that opens by name.
-struct SwapBetweenCheckAndOpen {
-  SwapBetweenCheckAndOpen(std::function<void()> swap, bool beneath) {
-    runsafe::detail::set_open_beneath_disabled(!beneath);
+// directory would use).
+struct SwapBetweenCheckAndOpen : OpenMode {
+  SwapBetweenCheckAndOpen(std::function<void()> swap, Mode m) : OpenMode(m) {
     runsafe::detail::set_confine_check_hook(std::move(swap));
   }
-  ~SwapBetweenCheckAndOpen() {
-    runsafe::detail::set_confine_check_hook({});
-    runsafe::detail::set_open_beneath_disabled(false);
-  }
+  ~SwapBetweenCheckAndOpen() { runsafe::detail::set_confine_check_hook({}); }
 };
 }  // namespace
 
 TEST_CASE("confined reads: a directory inside the root swapped for a link out between check and open is refused") {
-  for (const bool beneath : {true, false}) {
-    INFO((beneath ? "openat2 RESOLVE_BENEATH" : "fallback (no openat2)"));
+  for (const Mode m : kModes) {
+    INFO(mode_name(m));
     const Tree t;
     fs::create_directories(t.root / "sub");
     runsafe::test::write_file(t.root / "sub" / "b.txt", "checked");
@@ -125,18 +139,17 @@ TEST_CASE("confined reads: a directory inside the root swapped for a link out be
           fs::rename(t.root / "sub", t.root / "sub-old");
           fs::create_directory_symlink(t.secret.parent_path(), t.root / "sub");
         },
-        beneath);
-    CHECK_THROWS_WITH(runsafe::resolve_confined(t.root, "sub/b.txt"), Catch::Contains("changed while it was checked") ||
-                                                                          Catch::Contains("leaves its directory"));
+        m);
+    CHECK_THROWS_WITH(runsafe::resolve_confined(t.root, "sub/b.txt"), Catch::Contains("changed while it was checked"));
   }
 }
 
 TEST_CASE("confined reads: a directory above the root swapped for a link out between check and open") {
-  // With openat2 the open is beneath the root's descriptor, opened before the check: the file
-  // checked is what is read (the root merely moved). The fallback opens by name and would reach
-  // the file outside: the descriptor's path, compared with the root descriptor's, refuses it.
-  for (const bool beneath : {true, false}) {
-    INFO((beneath ? "openat2 RESOLVE_BENEATH" : "fallback (no openat2)"));
+  // The open is beneath the root's descriptor, opened before the check (openat2, or the fallback's
+  // walk down from it one component at a time, no link followed): the file checked is what is
+  // read, the root having merely moved; the file outside, now at the old name, is never read.
+  for (const Mode m : kModes) {
+    INFO(mode_name(m));
     const Tree t;
     const fs::path top = t.dir / "top", root = top / "root", evil = t.dir / "evil";
     fs::create_directories(root);
@@ -148,15 +161,39 @@ TEST_CASE("confined reads: a directory above the root swapped for a link out bet
           fs::rename(top, t.dir / "top-moved");
           fs::create_directory_symlink(evil, top);
         },
-        beneath);
-    if (beneath) {
-      const fs::path p = runsafe::resolve_confined(root, "a.txt");
-      std::string out;
-      REQUIRE(runsafe::detail::read_file(p, out) == ReadStatus::ok);
-      CHECK(out == "checked");
-    } else {
-      CHECK_THROWS_WITH(runsafe::resolve_confined(root, "a.txt"), Catch::Contains("leaves its directory"));
-    }
+        m);
+    const fs::path p = runsafe::resolve_confined(root, "a.txt");
+    std::string out;
+    REQUIRE(runsafe::detail::read_file(p, out) == ReadStatus::ok);
+    CHECK(out == "checked");
+  }
+}
+
+TEST_CASE("confined reads without openat2 or /proc: what is checked is what is read") {
+  for (const Mode m : kModes) {
+    INFO(mode_name(m));
+    const OpenMode mode(m);
+    const Tree t;
+    fs::create_directories(t.root / "real");
+    runsafe::test::write_file(t.root / "real" / "c.txt", "inside");
+    fs::create_directory_symlink("real", t.root / "rel");
+    // A link inside the root still works; one leading out is refused by the check.
+    const fs::path p = runsafe::resolve_confined(t.root, "rel/c.txt");
+    std::string out;
+    REQUIRE(runsafe::detail::read_file(p, out) == ReadStatus::ok);
+    CHECK(out == "inside");
+    fs::create_symlink(t.secret, t.root / "out.txt");
+    CHECK_THROWS_WITH(runsafe::resolve_confined(t.root, "out.txt"), Catch::Contains("leaves the directory"));
+    // The name swapped for a link after the check: the descriptor kept is read, not the name.
+    runsafe::test::write_file(t.root / "d.txt", "checked");
+    const fs::path q = runsafe::resolve_confined(t.root, "d.txt");
+    t.swap_in_link(q);
+    REQUIRE(runsafe::detail::read_file(q, out) == ReadStatus::ok);
+    CHECK(out == "checked");
+    std::string blocks;
+    CHECK(runsafe::detail::read_file_blocks(q, [&](const char* d, std::size_t n) { blocks.append(d, n); }) ==
+          ReadStatus::ok);
+    CHECK(blocks == "checked");
   }
 }
 
@@ -177,20 +214,24 @@ TEST_CASE("confined reads: links that stay inside keep working, absolute or rela
 }
 
 TEST_CASE("confined reads: past the descriptors kept, the reopen is beneath the root even if a directory moved") {
-  const Tree t;
-  fs::create_directories(t.root / "sub");
-  runsafe::test::write_file(t.root / "sub" / "first", "checked");
-  const fs::path first = runsafe::resolve_confined(t.root, "sub/first");
-  for (std::size_t i = 0; i < runsafe::detail::kConfinedDescriptorsKept + 1; ++i) {
-    runsafe::test::write_file(t.root / ("r" + std::to_string(i)), "x");
-    (void)runsafe::resolve_confined(t.root, "r" + std::to_string(i));
+  for (const Mode m : kModes) {
+    INFO(mode_name(m));
+    const OpenMode mode(m);
+    const Tree t;
+    fs::create_directories(t.root / "sub");
+    runsafe::test::write_file(t.root / "sub" / "first", "checked");
+    const fs::path first = runsafe::resolve_confined(t.root, "sub/first");
+    for (std::size_t i = 0; i < runsafe::detail::kConfinedDescriptorsKept + 1; ++i) {
+      runsafe::test::write_file(t.root / ("r" + std::to_string(i)), "x");
+      (void)runsafe::resolve_confined(t.root, "r" + std::to_string(i));
+    }
+    // `first`'s descriptor is closed: its directory is swapped for a link out; the reopen (beneath
+    // the root kept with it) refuses the link, and device + inode would refuse the other file.
+    fs::rename(t.root / "sub", t.root / "sub-old");
+    fs::create_directory_symlink(t.secret.parent_path(), t.root / "sub");
+    runsafe::test::write_file(t.secret.parent_path() / "first", "SECRET");
+    std::string out;
+    CHECK(runsafe::detail::read_file(first, out) == ReadStatus::changed);
+    CHECK(out.empty());
   }
-  // `first`'s descriptor is closed: its directory is swapped for a link out; the reopen (beneath
-  // the root kept with it) refuses the link, and device + inode would refuse the other file.
-  fs::rename(t.root / "sub", t.root / "sub-old");
-  fs::create_directory_symlink(t.secret.parent_path(), t.root / "sub");
-  runsafe::test::write_file(t.secret.parent_path() / "first", "SECRET");
-  std::string out;
-  CHECK(runsafe::detail::read_file(first, out) == ReadStatus::changed);
-  CHECK(out.empty());
 }
