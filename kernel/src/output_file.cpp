@@ -16,7 +16,9 @@
 #include <cstring>
 #include <mutex>
 #include <set>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "runsafe/error.hpp"
 
@@ -27,10 +29,16 @@ namespace {
 
 using FileId = std::pair<dev_t, ino_t>;
 
+struct DataDir {
+  FileId id;
+  std::string shown, what, extension;
+  bool below = false;
+};
 struct Noted {
   std::mutex mutex;
   std::set<FileId> inputs, outputs;
   std::set<std::string> output_paths;
+  std::vector<DataDir> data_dirs;
 };
 
 Noted& noted() {
@@ -154,9 +162,44 @@ void note_input_file_id(unsigned long long device, unsigned long long inode) noe
   }
 }
 
+void note_data_directory(const fs::path& dir, const char* what, const char* extension, bool below) noexcept {
+  struct stat st {};
+  if (::stat(dir.empty() ? "." : dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) return;
+  Noted& n = noted();
+  std::lock_guard<std::mutex> lock(n.mutex);
+  try {
+    for (const auto& d : n.data_dirs)
+      if (d.id == FileId{st.st_dev, st.st_ino} && d.extension == extension && d.below == below) return;
+    n.data_dirs.push_back({{st.st_dev, st.st_ino}, dir.string(), what, extension, below});
+  } catch (...) {  // out of memory: the check is lost for this directory, nothing else
+  }
+}
+
+namespace {
+// The data directory `target` (its parent `dir`) would be a data file of, if any: the
+// directory itself, or (for the kinds read from subdirectories too) one above it, compared by
+// identity on the canonical path's ancestors.
+const DataDir* data_dir_of(Noted& n, const fs::path& dir, const fs::path& target) {
+  if (n.data_dirs.empty()) return nullptr;
+  const std::string ext = target.extension().string();
+  std::error_code ec;
+  fs::path p = fs::weakly_canonical(fs::absolute(dir, ec), ec);
+  if (ec) return nullptr;
+  for (bool first = true;; first = false) {
+    struct stat st {};
+    if (::stat(p.c_str(), &st) == 0)
+      for (const auto& d : n.data_dirs)
+        if (d.extension == ext && (first || d.below) && d.id == FileId{st.st_dev, st.st_ino}) return &d;
+    if (p == p.root_path() || p.parent_path() == p) return nullptr;
+    p = p.parent_path();
+  }
+}
+}  // namespace
+
 void clear_noted_files() noexcept {
   Noted& n = noted();
   std::lock_guard<std::mutex> lock(n.mutex);
+  n.data_dirs.clear();
   n.inputs.clear();
   n.outputs.clear();
   n.output_paths.clear();
@@ -212,6 +255,12 @@ OutputFile::OutputFile(fs::path target, OutputOptions options) : target_(std::mo
 
   fs::path dir = effective.parent_path();
   if (dir.empty()) dir = ".";
+  {
+    std::lock_guard<std::mutex> lock(n.mutex);
+    if (const DataDir* d = data_dir_of(n, dir, effective))
+      fail(target_, "it would be a data file of the directory of " + d->what + " this run reads ('" + d->shown +
+                        "'): later runs would read the output as data; refusing to write it there");
+  }
   const std::string name = effective.filename().string();
   install_cleanup_handlers();
 

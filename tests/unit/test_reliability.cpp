@@ -404,13 +404,32 @@ TEST_CASE("outputs: the edition, defaults, ground class and title block read by 
   for (const fs::path& victim : {d / "P" / "rtri-2006-si-design-multibody.yaml", d / "P" / "defaults.yaml",
                                  d / "G" / "G3.yaml", d / "G" / "index.yaml"}) {
     INFO(victim.string());
-    if (!fs::exists(victim)) continue;
+    REQUIRE(fs::exists(victim));
     const std::string before = slurp(victim);
     const auto r = run_cli(fmt::format("{} --json {}", base, q(victim)), d);
     CHECK(r.rc == 3);
     CHECK_THAT(r.err, Catch::Contains("input of this run"));
     CHECK(slurp(victim) == before);
   }
+  // Files of the same folders this run does not read (the catalogs read lazily: the review's own
+  // victim, rtri-2006-si-envelope.yaml, is no longer the default edition), a translation, and a
+  // new file that later runs would read as an edition or a class: refused as data.
+  for (const fs::path& victim : {d / "P" / "rtri-2006-si-envelope.yaml", d / "P" / "rtri-1999-si-sinusoid.yaml",
+                                 d / "P" / "translations" / "ja.yaml", d / "P" / "new.yaml", d / "G" / "G4.yaml",
+                                 d / "G" / "G9.yaml"}) {
+    INFO(victim.string());
+    const bool existed = fs::exists(victim);
+    const std::string before = existed ? slurp(victim) : std::string();
+    const auto r = run_cli(fmt::format("{} --json {}", base, q(victim)), d);
+    CHECK(r.rc == 3);
+    CHECK_THAT(r.err, Catch::Contains("would be a data file of the directory of"));
+    CHECK_THAT(r.err, !Catch::Contains("--ground-dir DIR"));  // no hint as for a missing directory
+    CHECK(fs::exists(victim) == existed);
+    if (existed) CHECK(slurp(victim) == before);
+  }
+  // Elsewhere, and beside the data in a kind not read as data, an output is written as before.
+  CHECK(run_cli(fmt::format("{} --json {}", base, q(d / "P" / "t.json")), d).rc <= 1);
+  CHECK(run_cli(fmt::format("{} --json {}", base, q(d / "G" / "motions" / "t.csv")), d).rc <= 1);
   // The title block of a report.
   const auto c = run_cli(fmt::format("{} --json {}", base, q(d / "t.json")), d);
   REQUIRE((c.rc == 0 || c.rc == 1));

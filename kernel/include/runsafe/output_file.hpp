@@ -14,7 +14,7 @@
 ///   second concurrent run on the same target fail at once with a clear message;
 /// - an output that is the same file (st_dev/st_ino) as an input read by this process, or as
 ///   another output of this process, is refused (inputs are registered by the readers through
-///   note_input_file()).
+///   note_input_file()); so is a data file of a data directory the run uses (note_data_directory).
 /// "-" means standard output (written directly).
 #include <cstddef>
 #include <filesystem>
@@ -38,6 +38,15 @@ void note_input_file(const std::filesystem::path& file) noexcept;
 /// protected). The kernel's one file reader (every data file, edition, defaults, ground class,
 /// design motion, record, motion set, plugin module, title block) calls it. Thread-safe.
 void note_input_file_id(unsigned long long device, unsigned long long inode) noexcept;
+
+/// Remembers that this process takes data files named `*<extension>` from directory `dir`
+/// (`below`: also from its subdirectories), `what` naming the kind ("editions"): no output of
+/// this run may be such a file there, existing or new. The catalogs read their files lazily, so a
+/// file of the folder this run has not read (another edition, another ground class) would
+/// otherwise be replaced by a trace and break every later run (issue 23, N4). Missing
+/// directories are ignored. Thread-safe.
+void note_data_directory(const std::filesystem::path& dir, const char* what, const char* extension,
+                         bool below) noexcept;
 
 /// Forgets every noted input and output (tests; a long-lived embedding between jobs).
 void clear_noted_files() noexcept;

@@ -13,6 +13,7 @@
 #include <set>
 
 #include "runsafe/error.hpp"
+#include "runsafe/output_file.hpp"
 #include "../read_once.hpp"
 #include "../strict_yaml.hpp"
 #include "../yaml_reader.hpp"
@@ -402,6 +403,8 @@ EditionCatalog EditionCatalog::load(const std::filesystem::path& dir) {
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))
     throw Error(join({"edition directory '", dir.string(), "' does not exist"}));
+  // Its files are data of this run, also those it never reads (issue 23, N4); translations too.
+  note_data_directory(dir, "editions", ".yaml", true);
   std::vector<std::filesystem::path> files;
   for (const auto& f : std::filesystem::directory_iterator(dir))
     if (f.is_regular_file() && f.path().extension() == ".yaml") files.push_back(f.path());
@@ -439,6 +442,7 @@ EditionCatalog EditionCatalog::open(const std::filesystem::path& dir) {
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))
     throw Error(join({"edition directory '", dir.string(), "' does not exist"}));
+  note_data_directory(dir, "editions", ".yaml", true);  // read lazily: no output may land there
   const std::filesystem::path f = dir / kDefaultsFile;
   if (std::filesystem::is_regular_file(f, ec)) {
     YAML::Node defaults;

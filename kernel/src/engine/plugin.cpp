@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "runsafe/hash.hpp"
+#include "runsafe/output_file.hpp"
 #include "runsafe/plugin.hpp"
 #include "runsafe/plugin_guard.hpp"
 
@@ -330,6 +331,7 @@ void PluginRegistry::load_directory(const std::filesystem::path& dir) {
     reports_.push_back({dir.string(), PluginLoadStatus::not_found, "no such directory", {}});
     return;
   }
+  note_data_directory(dir, "plugins", ".so", false);  // no output may become a module there (N4)
   for (const auto& f : module_files(dir)) load_file(f);
 }
 

@@ -20,6 +20,7 @@
 #include "motion_file_internal.hpp"
 #include "../yaml_reader.hpp"
 #include "runsafe/confine.hpp"
+#include "runsafe/output_file.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/hash.hpp"
 #include "runsafe/paths.hpp"
@@ -427,6 +428,9 @@ std::vector<std::filesystem::path> class_files(const std::filesystem::path& dir)
   if (!std::filesystem::is_directory(dir))
     throw Error(
         fmt::format("ground-class directory '{}' not found ({})", dir.string(), kHowToSupply));
+  // Its class files are data of this run, also those it never reads (issue 23, N4). Design
+  // motions are protected once read (by identity): `motions generate` writes new ones beside them.
+  note_data_directory(dir, "ground classes", ".yaml", false);
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     if (e.is_regular_file() && e.path().extension() == ".yaml" && e.path().filename() != kIndexFile)
