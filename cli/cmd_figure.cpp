@@ -10,6 +10,7 @@
 #include "figure_output.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/figure.hpp"
+#include "runsafe/strict_json.hpp"
 
 namespace runsafe::cli {
 namespace {
@@ -147,12 +148,8 @@ struct FigureArgs {
 
 int run(const FigureArgs& a) {
   const std::string text = read_text_file(a.spec);
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw Error(fmt::format("figure spec {}: not JSON: {}", a.spec, e.what()));
-  }
+  // Strict: a repeated key is an error naming both positions, not its last value (issue 23).
+  const json j = parse_json_strict(text, a.spec);
   const std::string svg = figure::render(figure_of(j)).svg;
   write_figure(a.out, svg);
   return 0;

@@ -17,6 +17,7 @@
 #include "engine_options.hpp"
 #include "motion_args.hpp"
 #include "multibody.hpp"
+#include "named_car.hpp"
 #include "runsafe/crest.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/figure.hpp"
@@ -214,6 +215,7 @@ bool is_design_motion_csv(const std::string& file) {
 }
 
 int run(const SimulateArgs& a) {
+  require_strict_vehicle_config(a.vehicle_config);
   if (a.ground.empty() == a.motion.empty())
     throw Error("simulate: give exactly one of --ground or --motion");
   if (!(std::isfinite(a.scale) && a.scale > 0))

@@ -20,6 +20,7 @@
 #include "runsafe/figure.hpp"
 #include "runsafe/hash.hpp"
 #include "runsafe/spectrum.hpp"
+#include "runsafe/strict_json.hpp"
 #include "runsafe/version.hpp"
 #include "runsafe/paths.hpp"
 #include "runsafe/plugin.hpp"
@@ -265,6 +266,7 @@ int write_edition(const CurveArgs& a, const MultibodyModel& model) {
 }
 
 int run(const CurveArgs& a) {
+  require_strict_vehicle_config(a.vehicle_config);
   if (!(std::isfinite(a.f_min) && std::isfinite(a.f_max) && a.f_min > 0 && a.f_max > a.f_min))
     throw Error(fmt::format("--f-min/--f-max: need 0 < f-min < f-max, got {} and {}", a.f_min, a.f_max));
   if (a.points < 2 || a.points > 400)
@@ -342,7 +344,12 @@ const Registrar reg_vehicle_curve("vehicle-curve", 46, [](CLI::App& app, int& ex
 
 // The car a --vehicle-config names by its "vehicle_file" (empty: the default coach, which the
 // texts call "the multibody car", as they did before a second car existed).
+void require_strict_vehicle_config(const std::string& vehicle_config) {
+  (void)parse_json_strict(vehicle_config, "--vehicle-config");
+}
+
 NamedCar named_car(const std::string& vehicle_config) {
+  require_strict_vehicle_config(vehicle_config);
   NamedCar car;
   const auto j = nlohmann::json::parse(vehicle_config, nullptr, false);  // the model parsed it already
   if (j.is_object() && j.contains("vehicle_file") && j["vehicle_file"].is_string()) {

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "linear_modes.hpp"
 #include "multibody.hpp"
+#include "named_car.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/paths.hpp"
 #include "runsafe/plugin.hpp"
@@ -23,6 +24,7 @@ struct ModesArgs {
 };
 
 int run(const ModesArgs& a) {
+  require_strict_vehicle_config(a.vehicle_config);
   const auto model = call_plugin("vehicle 'multibody' (--vehicle-config)", [&] {
     return make_multibody_model(a.vehicle_config,
                                 resolve_data_directory(DataKind::vehicles).path.string());

@@ -246,6 +246,8 @@ DeriveJob::DeriveJob(DeriveJobSpec spec) : impl_(std::make_unique<Impl>()) {
     throw Error(fmt::format("--vehicle: no vehicle plugin named '{}' (available: {})", a.vehicle,
                             known.empty() ? "none" : known));
   }
+  // Strict before the plugin reads it with nlohmann, which keeps a repeated key's last value.
+  if (!a.vehicle_config.empty()) (void)parse_json_strict(a.vehicle_config, "--vehicle-config");
   m.model = call_plugin(fmt::format("vehicle '{}' (--vehicle-config)", a.vehicle),
                         [&] { return m.plugin->create_vehicle(a.vehicle_config); });
 
