@@ -7,12 +7,15 @@
 #include <openssl/pem.h>
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cstring>
 
 #include "cli_run.hpp"
 #include "report_fixture.hpp"
 #include "runsafe/bundle.hpp"
+#include "../../kernel/src/bundle/ustar.hpp"
 #include "runsafe/error.hpp"
+#include "runsafe/hash.hpp"
 #include "runsafe/report.hpp"
 
 using namespace runsafe;
@@ -182,6 +185,28 @@ TEST_CASE("members changed or added after bundling are refused", "[bundle]") {
   // Not a bundle at all: a plain tar without the RUNSAFE-BUNDLE member.
   CHECK_THAT(refusal(raw_member("trace.json", "{}") + end_blocks(), b.installed()),
              Catch::Contains("first member is not RUNSAFE-BUNDLE"));
+}
+
+TEST_CASE("bundle.json with a repeated key is refused, even with a manifest that covers it", "[bundle]") {
+  Bundled b;
+  // Rebuilt as a bundle maker could: bundle.json with "format" twice, the manifest recomputed.
+  auto members = runsafe::detail::read_ustar(b.bytes, "test.rsb");
+  std::vector<std::pair<std::string, std::string>> lines;  // name, SHA-256 (the manifest's order: by name)
+  for (auto& m : members) {
+    if (m.name == "bundle.json") {
+      REQUIRE(m.data.rfind("{", 0) == 0);
+      m.data = "{\"format\": \"runsafe-bundle/0\", " + m.data.substr(1);
+    }
+    if (m.name != "MANIFEST.sha256") lines.emplace_back(m.name, sha256_hex(m.data));
+  }
+  std::sort(lines.begin(), lines.end());
+  std::string manifest;
+  for (const auto& [name, sum] : lines) manifest += sum + "  " + name + "\n";
+  for (auto& m : members)
+    if (m.name == "MANIFEST.sha256") m.data = manifest;
+  const std::string forged = runsafe::detail::write_ustar(members);
+  CHECK_THAT(refusal(forged, b.installed()),
+             Catch::Contains("bundle refused: bundle.json:") && Catch::Contains("duplicate key \"format\" (first at line 1, column 2)"));
 }
 
 TEST_CASE("hostile archives are refused before anything is unpacked", "[bundle]") {

@@ -17,6 +17,7 @@
 #include "runsafe/ground.hpp"
 #include "runsafe/hash.hpp"
 #include "runsafe/paths.hpp"
+#include "runsafe/strict_json.hpp"
 #include "runsafe/units.hpp"
 #include "runsafe/version.hpp"
 #include "sign.hpp"
@@ -286,9 +287,13 @@ BundleVerification verify_bundle(const std::string& bytes, const std::string& wh
   // 3. What the bundle says it holds.
   json meta;
   try {
-    meta = json::parse(member("bundle.json"));
+    // Strict: a repeated key (which member is the record, the edition...) is refused, not read
+    // last-wins (issue 23 item 4).
+    meta = parse_json_strict(member("bundle.json"), "bundle.json");
     if (meta.at("format") != "runsafe-bundle/1") refuse("bundle.json: format is not runsafe-bundle/1");
     v.created_by = meta.value("created_by", "");
+  } catch (const InputError& e) {
+    refuse(e.what());
   } catch (const json::exception& e) {
     refuse(std::string("bundle.json: ") + e.what());
   }
