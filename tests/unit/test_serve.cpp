@@ -468,6 +468,7 @@ TEST_CASE("the page in headless Chromium: change T_eq and ground class, read the
   ServeFixture fx;
   auto api = fx.client();
   const auto dir = runsafe::test::temp_dir("serve-page");
+  const runsafe::test::RemoveWhenDone cleanup{dir};
   runsafe::test::Chromium browser(chromium, dir / "profile", 1280, 1500);
   const std::string s = browser.open(fmt::format("http://127.0.0.1:{}/?teq=0.5&ground=G3", fx.port));
   const char* ready = "!!document.body && document.body.dataset.state === 'ready'";
@@ -563,7 +564,6 @@ TEST_CASE("the page in headless Chromium: change T_eq and ground class, read the
   REQUIRE(h.is_object());
   CHECK(h["name"] == "runsafe-report.html");
   CHECK(h["text"] == cli(fmt::format("report '{}' --ground G1 --html - -q", trace_file.string())).out);
-  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("bounded load on loopback: 2,000 requests from 16 clients, every answer the CLI's", "[serve][load]") {

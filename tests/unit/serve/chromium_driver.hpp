@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <system_error>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,17 @@ Image decode_png(const std::string& bytes);
 
 /// Base64 → bytes; throws std::runtime_error on a bad character.
 std::string base64_decode(const std::string& text);
+
+/// Removes a browser test's scratch folder when the test ends. Declared before the browsers, it
+/// runs after they have stopped: removing the folder while a browser still writes its profile
+/// there fails ("Directory not empty").
+struct RemoveWhenDone {
+  std::filesystem::path dir;
+  ~RemoveWhenDone() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
+};
 
 /// One headless Chromium process driven over its DevTools pipe.
 class Chromium {

@@ -66,6 +66,7 @@ TEST_CASE("the page at 390 768 and 1366 px: no horizontal scroll with the verdic
   ServeFixture fx;
   auto api = fx.client();
   const auto dir = runsafe::test::temp_dir("serve-page2");
+  const runsafe::test::RemoveWhenDone cleanup{dir};
   const char* ready = "!!document.body && document.body.dataset.state === 'ready'";
   auto headline_of = [&](const json& req) {
     const auto r = api.Post("/api/check?view=summary", req.dump(), "application/json");
@@ -258,7 +259,6 @@ TEST_CASE("the page at 390 768 and 1366 px: no horizontal scroll with the verdic
   CHECK(browser.eval(s, "document.getElementById('vehicle-line') === null") == true);
   CHECK(browser.eval(s, "document.querySelector('#comparison-table tr[data-edition=\"fixture-pv-table\"] td.vehicle').textContent") ==
         "none");
-  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("the Japanese report in headless Chromium: every heading Japanese, no glyph falls back to a box",
@@ -266,6 +266,7 @@ TEST_CASE("the Japanese report in headless Chromium: every heading Japanese, no 
   RUNSAFE_SKIP_UNLESS(std::filesystem::exists(kChromium),
                       "/usr/bin/chromium is absent (scripts/test.sh installs it): the report is not rendered");
   const auto dir = runsafe::test::temp_dir("report-ja");
+  const runsafe::test::RemoveWhenDone cleanup{dir};
   const auto trace = dir / "t.json", html = dir / "r.html";
   const std::string data = fmt::format("--builtin-plugins --provisions '{}' --ground-dir '{}'",
                                        runsafe::test::source_path("provisions").string(),
@@ -307,5 +308,4 @@ TEST_CASE("the Japanese report in headless Chromium: every heading Japanese, no 
   REQUIRE(narrow.wait_for(e, "document.readyState === 'complete' && !!document.querySelector('table.steps')", 120));
   CHECK(narrow.eval(e, kWordsFit) == json::array());
   CHECK(narrow.eval(e, "document.documentElement.scrollWidth <= window.innerWidth") == true);
-  std::filesystem::remove_all(dir);
 }
