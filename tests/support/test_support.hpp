@@ -22,6 +22,18 @@ inline int& skipped_cases() {
   return n;
 }
 
+/// The message of the exception of type `E` that `f()` throws; fails the test when it throws none.
+template <class E, class F>
+std::string thrown_message(F&& f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  FAIL("no exception was thrown");
+  return {};
+}
+
 /// Path to a file in the source tree.
 inline std::filesystem::path source_path(const std::string& rel) {
   return std::filesystem::path(RUNSAFE_SOURCE_DIR) / rel;

@@ -222,13 +222,7 @@ void check_error(const std::string& text, const std::string& id, std::set<std::s
 // The message of the Error `f` throws.
 template <class F>
 std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  FAIL("no error thrown");
-  return {};
+  return test::thrown_message<Error>(f);
 }
 
 }  // namespace

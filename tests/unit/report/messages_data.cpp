@@ -42,13 +42,7 @@ std::string japanese_of(const std::string& text, const std::string& id, std::set
 
 template <class F>
 std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  FAIL("no error thrown");
-  return {};
+  return test::thrown_message<Error>(f);
 }
 
 // A copy of shipped file `rel` with `from` replaced by `to` (once), written to `dir/name`.
