@@ -1,5 +1,7 @@
-// runsafe spectrum: PGA, PGV, SI under the named presets and a user definition; CSV spectrum.
+// runsafe spectrum: PGA, PGV, the check's SI (the edition's definition) first, then the named
+// presets and a user definition; CSV spectrum.
 #include <fmt/format.h>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -8,6 +10,7 @@
 #include "motion_args.hpp"
 #include "runsafe/output_file.hpp"
 #include "runsafe/demo.hpp"
+#include "runsafe/edition.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/records.hpp"
 #include "runsafe/si.hpp"
@@ -33,11 +36,13 @@ struct SpectrumArgs {
   double si_t1 = 0.1, si_t2 = 2.5, si_step = 0.01;
   std::string si_norm = "none";
   double csv_damping = 0.05;
+  std::string edition;     // whose SI comes first (default: defaults.yaml's edition)
+  std::string provisions;  // edition directory (default: the data-location policy's)
 };
 
 nlohmann::json si_json(const SiResult& r) {
   const auto& d = r.definition;
-  return {{"name", d.name},
+  return nlohmann::json{{"name", d.name},
           {"value", r.display_value()},
           {"unit", d.display_unit()},
           {"definition",
@@ -77,7 +82,16 @@ int run(const SpectrumArgs& a) {
   else
     throw Error(fmt::format("--si-norm must be 'none' or 'range', got '{}'", a.si_norm));
 
-  const std::vector<SiDefinition> defs = {housner_si(0.05), japanese_si(), user};
+  // The check's SI first, taken from the edition itself (never retyped here), so what this command
+  // calls "SI" is what a check compares with SI_L; the presets and the user's follow, by name.
+  const EditionCatalog catalog = EditionCatalog::open(
+      a.provisions.empty() ? EditionCatalog::default_directory() : std::filesystem::path(a.provisions));
+  const std::string edition_id = a.edition.empty() ? catalog.default_edition() : a.edition;
+  if (edition_id.empty())
+    throw Error("the edition directory names no default edition (defaults.yaml); give --edition");
+  const SiDefinition check_si = check_si_definition(catalog.at(edition_id));
+  const std::string applies = "of this record; the check applies it to the crest response";
+  const std::vector<SiDefinition> defs = {check_si, housner_si(0.05), japanese_si(), user};
   std::vector<SiResult> res;
   for (const auto& d : defs) res.push_back(spectral_intensity(m, d));
   const double pga = m.pga(), v = pgv(m);
@@ -105,6 +119,8 @@ int run(const SpectrumArgs& a) {
     j["pgv"] = {{"value", v * 100.0}, {"unit", "cm/s"}, {"baseline", "none"}};
     j["si"] = nlohmann::json::array();
     for (const auto& r : res) j["si"].push_back(si_json(r));
+    j["si"][0]["edition"] = edition_id;
+    j["si"][0]["applies_to"] = applies;
     std::cout << j.dump(2) << "\n";
     return 0;
   }
@@ -113,15 +129,20 @@ int run(const SpectrumArgs& a) {
                            m.duration());
   std::cout << fmt::format("PGA      {:10.3f} gal\n", pga * 100.0);
   std::cout << fmt::format("PGV      {:10.3f} cm/s  (trapezoid, no baseline correction)\n", v * 100.0);
-  for (const auto& r : res)
+  for (std::size_t k = 0; k < res.size(); ++k) {
+    const auto& r = res[k];
     std::cout << fmt::format("SI {:<7}{:10.3f} {:<5} {}\n", r.definition.name, r.display_value(),
                              r.definition.display_unit(), r.definition.describe());
+    if (k == 0)
+      std::cout << fmt::format("         the check's SI (as edition {} defines it), {}\n", edition_id, applies);
+  }
   return 0;
 }
 
 const Registrar reg_spectrum("spectrum", 10, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<SpectrumArgs>();
-  auto* c = app.add_subcommand("spectrum", "PGA, PGV and SI of a record (or the built-in demo motion)");
+  auto* c = app.add_subcommand("spectrum", "PGA, PGV and SI of a record (or the built-in demo motion); the first SI is the check's "
+                               "(the edition's definition) of this record; the check applies it to the crest response");
   c->add_option("file", args->file, "record file (plain text/CSV: t,a or one column with --motion-dt); "
                                     "omit for the built-in demo motion");
   // The same spellings as check/verify/report (--motion-*); the short forms stay accepted.
@@ -132,6 +153,10 @@ const Registrar reg_spectrum("spectrum", 10, [](CLI::App& app, int& exit_code) {
   // The same column options as check, simulate and batch (a header-row name, or a number from 1).
   add_plain_options(c, args->column, args->time_column, args->decimal);
   c->add_option("--component", args->component, "component of a multi-component file (NS, EW, UD)");
+  c->add_option("--edition", args->edition,
+                "edition whose SI definition comes first (default: the default edition)");
+  c->add_option("--provisions", args->provisions, "Edition directory (default: $RUNSAFE_PROVISIONS_DIR, "
+                                                  "else the shipped provisions/)");
   c->add_flag("--json", args->json, "print JSON with units and each SI's definition");
   c->add_option("--csv", args->csv, "write the spectrum T, SD, SV, PSV, PSA, SA (0.1-2.5 s) to this CSV");
   c->add_option("--csv-damping", args->csv_damping, "damping of the CSV spectrum")->capture_default_str();

@@ -58,7 +58,10 @@ rec = runsafe.read_record("data/records/kobe1995_jma_kobe_ns/kob.ns", units="gal
 print(rec, rec.metadata["sha256"][:16])
 s = runsafe.spectrum(rec)                      # numpy arrays on 0.1-2.5 s
 print(f"peak PSV {s.psv.max() * 100:.1f} cm/s at T = {s.periods[s.psv.argmax()]:.2f} s")
-print("Housner SI", runsafe.si(rec), "\nJapanese SI", runsafe.si(rec, definition="jp-si").value)
+# si(): the check's SI (the default edition's definition) of this record; the check applies it to
+# the crest response. Housner's and the Japanese SI value by name.
+print("SI (editions)", runsafe.si(rec), "\nHousner SI", runsafe.si(rec, definition="housner").value,
+      "\nJapanese SI", runsafe.si(rec, definition="jp-si").value)
 site = runsafe.check(teq=0.8, motion=rec)
 print("site record:", site)
 # numpy in: any array with dt and units (here a scaled copy)

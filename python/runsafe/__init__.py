@@ -268,15 +268,20 @@ class SiValue:
 
 
 def si(samples, dt: Optional[float] = None, *, units: Optional[str] = None,
-       definition: Union[str, dict] = "housner") -> SiValue:
-    """Spectral intensity: ``definition`` 'housner' (PSV, h=0.05, 0.1–2.5 s, c=1), 'jp-si'
-    (SV, h=0.20, c=1/2.4) or a dict with keys spectrum, damping, t1, t2, step, normalisation
-    ('none' or 'range'), name — the values of ``runsafe spectrum --json``."""
+       definition: Union[str, dict] = "edition", edition: Optional[str] = None,
+       provisions_dir: Optional[PathLike] = None) -> SiValue:
+    """Spectral intensity of a record. ``definition`` 'edition' (the default) is the SI the check
+    uses, read from ``edition`` (default: the default edition) of ``provisions_dir`` — the first SI of
+    ``runsafe spectrum``; the check applies it to the crest response, this gives it of the record.
+    'housner' (PSV, h=0.05, 0.1–2.5 s, c=1, in cm), 'jp-si' (SV, h=0.20, c=1/2.4) or a dict with
+    keys spectrum, damping, t1, t2, step, normalisation ('none' or 'range'), name give the other
+    variants. Until 2026-12-25 the default was 'housner'."""
     m = _as_motion(samples, dt, units)
     if isinstance(definition, dict):
         d = _runsafe.si(m, "custom", definition)
     else:
-        d = _runsafe.si(m, str(definition), {})
+        d = _runsafe.si(m, str(definition), {}, edition or "",
+                        os.fspath(provisions_dir) if provisions_dir else "")
     return SiValue(**d)
 
 

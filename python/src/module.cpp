@@ -432,12 +432,20 @@ PYBIND11_MODULE(_runsafe, m) {
   m.def("period_grid", [](double t1, double t2, double step) { return to_numpy(period_grid(t1, t2, step)); });
   m.def(
       "si",
-      [](const Motion& mo, const std::string& preset, const py::dict& custom) {
+      [](const Motion& mo, const std::string& preset, const py::dict& custom, const std::string& edition,
+         const std::string& provisions_dir) {
         SiDefinition def;
-        if (preset == "housner") def = housner_si(0.05);
+        if (preset == "edition") {
+          // The check's SI, read from the edition as `runsafe spectrum` does (its first SI).
+          const EditionCatalog cat = EditionCatalog::open(
+              provisions_dir.empty() ? EditionCatalog::default_directory() : std::filesystem::path(provisions_dir));
+          const std::string id = edition.empty() ? cat.default_edition() : edition;
+          if (id.empty()) throw Error("si: the edition directory names no default edition; give edition=");
+          def = check_si_definition(cat.at(id));
+        } else if (preset == "housner") def = housner_si(0.05);
         else if (preset == "jp-si") def = japanese_si();
         else if (preset == "custom") def = si_definition_from(custom);
-        else throw Error(fmt::format("si: definition must be 'housner', 'jp-si' or a dict, got '{}'", preset));
+        else throw Error(fmt::format("si: definition must be 'edition', 'housner', 'jp-si' or a dict, got '{}'", preset));
         const SiResult r = spectral_intensity(mo, def);
         py::dict d;
         d["value"] = r.display_value();
@@ -447,7 +455,8 @@ PYBIND11_MODULE(_runsafe, m) {
         d["definition"] = r.definition.describe();
         return d;
       },
-      py::arg("motion"), py::arg("preset"), py::arg("custom"));
+      py::arg("motion"), py::arg("preset"), py::arg("custom"), py::arg("edition") = "",
+      py::arg("provisions_dir") = "");
 
   py::class_<PyEngine>(m, "Engine")
       .def(py::init<const std::vector<std::string>&, const std::string&, const std::string&, const std::string&>(),

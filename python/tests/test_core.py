@@ -87,11 +87,17 @@ def test_engine_options_and_listing(src):
 def test_spectrum_and_si_equal_cli(cli, src):
     j = json.loads(cli("spectrum", src / KOBE, "--motion-units", "gal", "--json").stdout)
     rec = runsafe.read_record(src / KOBE, units="gal")
-    assert runsafe.si(rec).value == j["si"][0]["value"]
-    assert runsafe.si(rec, definition="jp-si").value == j["si"][1]["value"]
+    # the default is the check's SI (the CLI's first, which test_cli_spectrum ties to the kernel's
+    # response evaluator bit for bit), Housner and jp-si by name
+    head = runsafe.si(rec)
+    assert head.value == j["si"][0]["value"] and head.name == j["si"][0]["name"] == "edition"
+    assert head.unit == "cm/s" and head.definition == j["si"][0]["definition"]["text"]
+    assert runsafe.si(rec, definition="edition", edition=j["si"][0]["edition"]).value == head.value
+    assert runsafe.si(rec, definition="housner").value == j["si"][1]["value"]
+    assert runsafe.si(rec, definition="jp-si").value == j["si"][2]["value"]
     user = runsafe.si(rec, definition=dict(spectrum="PSV", damping=0.05, t1=0.1, t2=2.5, step=0.01,
                                            normalisation="none"))
-    assert user.value == j["si"][2]["value"] and user.unit == j["si"][2]["unit"]
+    assert user.value == j["si"][3]["value"] and user.unit == j["si"][3]["unit"]
     assert rec.pga * 100.0 == j["pga"]["value"]
     assert rec.metadata["sha256"] == j["motion"]["sha256"] == KOBE_SHA
 
@@ -118,7 +124,8 @@ def test_spectrum_numpy_in_out_matches_kernel(cli, src, tmp):
     np.testing.assert_allclose(s.psv, w * s.sd, rtol=1e-12)
     np.testing.assert_allclose(s.psa, w * w * s.sd, rtol=1e-12)
     trap = float(np.sum((s.psv[1:] + s.psv[:-1]) * 0.5 * 0.01))
-    assert runsafe.si(rec).value_si == pytest.approx(trap, rel=1e-12)
+    assert runsafe.si(rec, definition="housner").value_si == pytest.approx(trap, rel=1e-12)
+    assert runsafe.si(rec).value_si == pytest.approx(trap / 2.4, rel=1e-12)  # the editions' c = 1/(2.5-0.1)
     # custom periods and damping
     s4 = runsafe.spectrum(rec, periods=[0.5, 1.0], damping=0.2)
     assert s4.damping == 0.2 and list(s4.periods) == [0.5, 1.0] and s4.sd[1] < s.sd[90]

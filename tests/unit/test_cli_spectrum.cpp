@@ -14,6 +14,9 @@
 #include <vector>
 
 #include "cli_run.hpp"
+#include "runsafe/edition.hpp"
+#include "runsafe/records.hpp"
+#include "runsafe/response.hpp"
 #include "test_files.hpp"
 
 namespace fs = std::filesystem;
@@ -40,6 +43,10 @@ TEST_CASE("runsafe spectrum without a file uses the demo motion") {
   CHECK(r.rc == 0);
   CHECK_THAT(r.out, Catch::Contains("demo") && Catch::Contains("PGA") && Catch::Contains("jp-si") &&
                         Catch::Contains("housner"));
+  // the first SI line is the check's, labelled as such
+  CHECK_THAT(r.out, Catch::Contains("PGV") && Catch::Contains("\nSI edition ") &&
+                        Catch::Contains("the check applies it to the crest response"));
+  CHECK(r.out.find("SI edition") < r.out.find("SI housner"));
 }
 
 TEST_CASE("JSON output (--json) parses and carries units and the SI definitions") {
@@ -52,20 +59,46 @@ TEST_CASE("JSON output (--json) parses and carries units and the SI definitions"
   CHECK(j.at("pgv").at("unit") == "cm/s");
   CHECK(j.at("pgv").at("baseline") == "none");
   CHECK(j.at("motion").at("dt_s").get<double>() == 0.01);
-  REQUIRE(j.at("si").size() == 3);
+  REQUIRE(j.at("si").size() == 4);
   for (const auto& s : j.at("si")) {
     CHECK(s.at("value").get<double>() > 0.0);
     const auto& d = s.at("definition");
     for (const char* k : {"spectrum", "damping", "t1_s", "t2_s", "step_s", "rule", "normalisation", "text"})
       CHECK(d.contains(k));
   }
-  const auto& jp = j.at("si")[1];
+  const auto& jp = j.at("si")[2];
   CHECK(jp.at("name") == "jp-si");
   CHECK(jp.at("unit") == "cm/s");
   CHECK(jp.at("definition").at("spectrum") == "SV");
   CHECK(jp.at("definition").at("damping").get<double>() == 0.2);
   CHECK(jp.at("definition").at("normalisation") == "1/(T2-T1)");
-  CHECK(j.at("si")[0].at("unit") == "cm");
+  CHECK(j.at("si")[0].at("name") == "edition");
+  CHECK(j.at("si")[0].at("unit") == "cm/s");
+  CHECK(j.at("si")[1].at("name") == "housner");
+  CHECK(j.at("si")[1].at("unit") == "cm");
+}
+
+TEST_CASE("the headline SI of spectrum --json is the check's SI of the record, bit for bit") {
+  // The kernel's own path: the default edition's response definition, evaluated by the response
+  // evaluator the assessment uses on the crest (here given the record itself as the acceleration).
+  const auto catalog = runsafe::EditionCatalog::open(fs::path(RUNSAFE_SOURCE_DIR) / "provisions");
+  const auto& ed = catalog.at(catalog.default_edition());
+  REQUIRE(ed.response.index == runsafe::IndexKind::SI);
+  const fs::path rec = fs::path(RUNSAFE_SOURCE_DIR) / "data/records/kobe1995_jma_kobe_ns/kob.ns";
+  runsafe::RecordOptions o;
+  o.unit = runsafe::AccelUnit::gal;
+  const runsafe::Motion m = runsafe::read_record(rec, o);
+  const double kernel = runsafe::ResponseEvaluator(ed.response, m.dt()).index_of_crest(m) * 100.0;
+
+  const Run r = run_cli(q(rec) + " --motion-units gal --json --provisions " +
+                        q(fs::path(RUNSAFE_SOURCE_DIR) / "provisions"));
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  const auto head = nlohmann::json::parse(r.out).at("si").at(0);
+  CHECK(head.at("edition") == catalog.default_edition());
+  CHECK(head.at("definition").at("text") == ed.response.si.describe());
+  CHECK(head.at("value").get<double>() == kernel);  // JSON numbers round-trip: exact equality
+  CHECK(kernel > 100.0);                            // a real record, not an empty value
 }
 
 TEST_CASE("CSV output (--csv) has 241 valid rows, written atomically") {

@@ -65,6 +65,11 @@ inline constexpr const char* kClauseSteps[] = {"request", "validity", "limit", "
 /// Reads and validates one edition file. Throws InputError(file, line, "field: what").
 Edition load_edition(const std::filesystem::path& file);
 
+/// The SI definition the check applies under `edition` (its `si_definition:`), named "edition":
+/// what `runsafe spectrum` and Python `si()` report first. The check applies it to the crest's
+/// absolute acceleration, not to the ground record. Throws Error when the edition's index is not SI.
+SiDefinition check_si_definition(const Edition& edition);
+
 /// Parses a YAML node of a `limit:`-like block into JSON text (numbers, booleans, strings, null,
 /// lists, maps), as handed to the plugin. Exposed for tests.
 std::string yaml_text_to_json(const std::string& yaml_text);

@@ -226,6 +226,15 @@ namespace {
 Edition load_edition_unchecked(const std::filesystem::path& file);
 }  // namespace
 
+SiDefinition check_si_definition(const Edition& edition) {
+  if (edition.response.index != IndexKind::SI)
+    throw Error("edition '" + edition.id + "' checks " + to_string(edition.response.index) +
+                ", not SI: it defines no SI (name an SI edition)");
+  SiDefinition d = edition.response.si;  // the very definition the assessment evaluates
+  d.name = "edition";
+  return d;
+}
+
 Edition load_edition(const std::filesystem::path& file) {
   // Whatever yaml-cpp or nlohmann throws on odd input becomes a located InputError (exit 3),
   // never an "internal error" (exit 4).
