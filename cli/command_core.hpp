@@ -75,7 +75,9 @@ inline std::string verdict_summary_en(const Verdict& v, const DisplayOptions& d)
                      display_number(v.margin, d.precision), v.unit);
   }
   o += fmt::format("verdict   {}\n", verdict_headline(t, d.lang));
-  if (!t.message.empty()) o += fmt::format("          {}\n", verdict_comparison(t, d));
+  // An error is said once, on stderr (cmd_check): stdout only points there.
+  if (t.status == "error") o += "          the error is on stderr\n";
+  else if (!t.message.empty()) o += fmt::format("          {}\n", verdict_comparison(t, d));
   // The plausibility warnings belong to the verdict: repeated beside it (issue 23).
   for (const auto& w : t.warnings) o += fmt::format("warning   {}\n", w);
   if (!t.warnings.empty() && (t.status == "pass" || t.status == "fail"))
@@ -151,7 +153,9 @@ inline std::string verdict_summary_ja(const Verdict& v, const DisplayOptions& d)
                                    {"warnings", plural(t.warnings.size(), "plausibility warning")},
                                    {"count", std::to_string(t.warnings.size())}},
                                   Language::ja));
-  if (!t.message.empty())
+  if (t.status == "error")  // said once, on stderr (cmd_check)
+    o += "                  エラーの内容は標準エラー出力\n";
+  else if (!t.message.empty())
     o += fmt::format("                  {}\n", t.status == "pass" || t.status == "fail" ? verdict_comparison(t, d)
                                                                                      : message_ja(t, t.message));
   o += fmt::format("トレース          {} 手順、{} データファイル、request sha256 {}\n", t.steps.size(),

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "cli_run.hpp"
 #include "report_fixture.hpp"
 #include "runsafe/edition.hpp"
 #include "runsafe/summary.hpp"
@@ -175,6 +176,22 @@ TEST_CASE("one spelling: --ground-dir for grounds and motions too, kernel messag
   r = test::run(fmt::format("{} check {} --ground G9 --teq 0.8", test::cli(), fx.cli_data()));
   CHECK(r.code == 3);
   CHECK(r.out.find("--grounds") == std::string::npos);
+}
+
+TEST_CASE("an error verdict is said once, on stderr, and stdout keeps the trace summary", "[cli]") {
+  Fixture fx;
+  const auto dir = std::filesystem::path(RUNSAFE_BINARY_DIR) / "tests" / "cli_error_once";
+  std::filesystem::create_directories(dir);
+  const auto r = runsafe::test::run_cli_command(fmt::format("check {} --ground G9 --teq 0.8", fx.cli_data()),
+                                                dir / "stderr.txt");
+  INFO(r.out << "\n---\n" << r.err);
+  CHECK(r.rc == 3);
+  const std::string msg = "unknown ground class 'G9'";
+  CHECK(r.err.find(msg) != std::string::npos);
+  CHECK(r.err.find(msg, r.err.find(msg) + 1) == std::string::npos);  // once
+  CHECK(r.out.find(msg) == std::string::npos);
+  CHECK(r.out.find("verdict   ERROR") != std::string::npos);
+  CHECK(r.out.find("the error is on stderr") != std::string::npos);
 }
 
 TEST_CASE("check shows every motion it used: PGA, dt, duration, samples, unit and its origin", "[cli]") {
