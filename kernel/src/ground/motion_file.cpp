@@ -56,7 +56,7 @@ bool plain_decimal(const char* p, const char* e, double& v) {
     if (*p != '.') return false;
     const char* const frac_begin = ++p;
     for (; p != e && static_cast<unsigned>(*p - '0') < 10u; ++p, ++digits)
-    m = m * 10u + static_cast<unsigned>(*p - '0');
+      m = m * 10u + static_cast<unsigned>(*p - '0');
     frac = static_cast<int>(p - frac_begin);
     if (frac == 0 || p != e) return false;
   }
