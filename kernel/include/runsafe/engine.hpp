@@ -141,10 +141,10 @@ class Engine {
  private:
   struct Bound;
   struct Cache;
-  struct Assessment;  // the state one assessment's steps share (engine.cpp)
+  struct Assessment;  // the state one assessment's steps share (assessment_steps.cpp)
   Verdict assess_impl(const AssessmentRequest& request, Trace& trace);
   void record_data_status(Verdict& v, Trace& trace) const;
-  // One function per trace step, in trace order (kSteps in engine.cpp). Each returns its step;
+  // One function per trace step, in trace order (kSteps in assessment_steps.cpp). Each returns its step;
   // a step that decides the verdict (not applicable) sets it in the Assessment, and the steps
   // after it do not run. Errors are thrown (assess() turns them into an error verdict).
   TraceStep request_step(Assessment& a);

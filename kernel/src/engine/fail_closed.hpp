@@ -1,7 +1,7 @@
 #pragma once
 // Fail-closed checks of the engine (issue 10): what a plugin returns and what the response step
-// computes must be finite and > 0, or the verdict is an error. Kept apart from engine.cpp so the
-// per-step assessment functions call one small function each.
+// computes must be finite and > 0, or the verdict is an error. Kept apart from
+// assessment_steps.cpp so the per-step assessment functions call one small function each.
 #include <cmath>
 #include <fmt/format.h>
 #include <string>
