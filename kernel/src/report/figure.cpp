@@ -1,5 +1,6 @@
 // The figure layer (see runsafe/figure.hpp): layout by a text width model, nice ticks, legends
 // outside the plots, labels inside them on opaque boxes placed where they cover the least data.
+// Its other parts: the text width model (figure_text.cpp) and the axes (figure_axes.cpp).
 #include "runsafe/figure.hpp"
 
 #include <algorithm>
@@ -8,54 +9,14 @@
 #include <functional>
 #include <limits>
 
+#include "figure_axes.hpp"
 #include "runsafe/error.hpp"
 
 namespace runsafe::figure {
 
+using namespace detail;
+
 namespace {
-
-// DejaVu Sans advance widths (em) of U+0020..U+007E, from the font's hmtx table (2.37): one row
-// per character, {regular, bold}.
-struct Advance {
-  double regular, bold;
-};
-constexpr Advance kAdvance[95] = {
-    {0.318, 0.348}, {0.401, 0.456}, {0.460, 0.521}, {0.838, 0.838}, {0.636, 0.696}, {0.950, 1.002},
-    {0.780, 0.872}, {0.275, 0.306}, {0.390, 0.457}, {0.390, 0.457}, {0.500, 0.523}, {0.838, 0.838},
-    {0.318, 0.380}, {0.361, 0.415}, {0.318, 0.380}, {0.337, 0.365}, {0.636, 0.696}, {0.636, 0.696},
-    {0.636, 0.696}, {0.636, 0.696}, {0.636, 0.696}, {0.636, 0.696}, {0.636, 0.696}, {0.636, 0.696},
-    {0.636, 0.696}, {0.636, 0.696}, {0.337, 0.400}, {0.337, 0.400}, {0.838, 0.838}, {0.838, 0.838},
-    {0.838, 0.838}, {0.531, 0.580}, {1.000, 1.000}, {0.684, 0.774}, {0.686, 0.762}, {0.698, 0.734},
-    {0.770, 0.830}, {0.632, 0.683}, {0.575, 0.683}, {0.775, 0.821}, {0.752, 0.837}, {0.295, 0.372},
-    {0.295, 0.372}, {0.656, 0.775}, {0.557, 0.637}, {0.863, 0.995}, {0.748, 0.837}, {0.787, 0.850},
-    {0.603, 0.733}, {0.787, 0.850}, {0.695, 0.770}, {0.635, 0.720}, {0.611, 0.682}, {0.732, 0.812},
-    {0.684, 0.774}, {0.989, 1.103}, {0.685, 0.771}, {0.611, 0.724}, {0.685, 0.725}, {0.390, 0.457},
-    {0.337, 0.365}, {0.390, 0.457}, {0.838, 0.838}, {0.500, 0.500}, {0.500, 0.500}, {0.613, 0.675},
-    {0.635, 0.716}, {0.550, 0.593}, {0.635, 0.716}, {0.615, 0.678}, {0.352, 0.435}, {0.635, 0.716},
-    {0.634, 0.712}, {0.278, 0.343}, {0.278, 0.343}, {0.579, 0.665}, {0.278, 0.343}, {0.974, 1.042},
-    {0.634, 0.712}, {0.612, 0.687}, {0.635, 0.716}, {0.635, 0.716}, {0.411, 0.493}, {0.521, 0.595},
-    {0.392, 0.478}, {0.634, 0.712}, {0.592, 0.652}, {0.818, 0.924}, {0.592, 0.645}, {0.592, 0.652},
-    {0.525, 0.582}, {0.636, 0.712}, {0.337, 0.365}, {0.636, 0.712}, {0.838, 0.838}};
-
-// Decodes one UTF-8 code point at s[i] (advancing i); invalid bytes count as one character.
-char32_t next_cp(std::string_view s, std::size_t& i) {
-  const auto b = static_cast<unsigned char>(s[i]);
-  int n = b < 0x80 ? 0 : (b >> 5) == 6 ? 1 : (b >> 4) == 14 ? 2 : (b >> 3) == 30 ? 3 : -1;
-  if (n <= 0 || i + static_cast<std::size_t>(n) >= s.size() + (n > 0 ? 0 : 1)) {
-    ++i;
-    return n == 0 ? b : 0xFFFD;
-  }
-  char32_t c = b & (0x3F >> n);
-  for (int k = 1; k <= n; ++k) c = (c << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3F);
-  i += static_cast<std::size_t>(n) + 1;
-  return c;
-}
-
-bool wide(char32_t c) {
-  return (c >= 0x1100 && c <= 0x11FF) || (c >= 0x2E80 && c <= 0xA4CF) || (c >= 0xAC00 && c <= 0xD7A3) ||
-         (c >= 0xF900 && c <= 0xFAFF) || (c >= 0xFE30 && c <= 0xFE4F) || (c >= 0xFF00 && c <= 0xFF60) ||
-         (c >= 0xFFE0 && c <= 0xFFE6);
-}
 
 std::string n1(double v) { return fmt::format("{:.1f}", v); }
 
@@ -63,82 +24,6 @@ std::string n1(double v) { return fmt::format("{:.1f}", v); }
 constexpr double kTitle = 19, kSub = 14, kPanelTitle = 15, kAxis = 14, kTick = 13, kLegend = 13,
                  kNote = 12, kLabel = 13;
 double line_h(double fs) { return std::ceil(fs * 1.35); }
-
-struct Range {
-  double lo = 0, hi = 1;
-  bool log = false;
-  std::vector<double> ticks, minor;
-  double step = 1;
-};
-
-Range make_range(const Axis& a, double dlo, double dhi, int target) {
-  Range r;
-  r.log = a.log;
-  if (a.log) {
-    if (!(dlo > 0) || !std::isfinite(dlo)) dlo = 0.1;
-    if (!(dhi > dlo) || !std::isfinite(dhi)) dhi = dlo * 10;
-    // The range ends at 1, 2 or 5 × 10^k around the data (not a whole empty decade).
-    auto down = [](double v) {
-      const double d = std::pow(10.0, std::floor(std::log10(v) + 1e-9));
-      return v >= 5 * d * (1 - 1e-9) ? 5 * d : v >= 2 * d * (1 - 1e-9) ? 2 * d : d;
-    };
-    auto up = [](double v) {
-      const double d = std::pow(10.0, std::floor(std::log10(v) - 1e-9));
-      return v <= 2 * d * (1 + 1e-9) ? 2 * d : v <= 5 * d * (1 + 1e-9) ? 5 * d : 10 * d;
-    };
-    double lo = a.min && *a.min > 0 ? *a.min : down(dlo);
-    double hi = a.max && *a.max > lo ? *a.max : up(dhi);
-    if (!(hi > lo)) hi = lo * 10;
-    r.lo = lo;
-    r.hi = hi;
-    const int d0 = static_cast<int>(std::floor(std::log10(lo) + 1e-9)), d1 = static_cast<int>(std::ceil(std::log10(hi) - 1e-9));
-    const bool many = d1 - d0 > 3;
-    for (int d = d0; d <= d1; ++d)
-      for (int k = 1; k <= 9; ++k) {
-        const double v = k * std::pow(10.0, d);
-        if (v < lo * (1 - 1e-9) || v > hi * (1 + 1e-9)) continue;
-        if (k == 1 || (!many && (k == 2 || k == 5)))
-          r.ticks.push_back(v);
-        else
-          r.minor.push_back(v);
-      }
-    return r;
-  }
-  if (a.include_zero) dlo = std::min(dlo, 0.0), dhi = std::max(dhi, 0.0);
-  if (a.min) dlo = *a.min;
-  if (a.max) dhi = *a.max;
-  if (!std::isfinite(dlo) || !std::isfinite(dhi)) dlo = 0, dhi = 1;
-  if (!(dhi > dlo)) {
-    const double d = std::max(1.0, std::fabs(dlo) * 0.1);
-    dlo -= a.min ? 0 : d;
-    dhi += d;
-  }
-  r.ticks = nice_ticks(dlo, dhi, target);
-  r.step = r.ticks.size() > 1 ? r.ticks[1] - r.ticks[0] : 1.0;
-  r.lo = a.min ? *a.min : r.ticks.front();
-  r.hi = a.max ? *a.max : r.ticks.back();
-  std::erase_if(r.ticks, [&](double t) { return t < r.lo - 1e-9 * r.step || t > r.hi + 1e-9 * r.step; });
-  // Minor grid: 5 (or 2 for a 2.5/2 step's leading digit 2) subdivisions.
-  const double lead = r.step / std::pow(10.0, std::floor(std::log10(r.step) + 1e-12));
-  const int sub = std::fabs(lead - 2.0) < 1e-9 ? 4 : std::fabs(lead - 2.5) < 1e-9 ? 5 : 5;
-  if (a.minor_grid)
-    for (double t = r.ticks.empty() ? r.lo : r.ticks.front() - r.step; t <= r.hi; t += r.step)
-      for (int k = 1; k < sub; ++k) {
-        const double v = t + r.step * k / sub;
-        if (v > r.lo && v < r.hi) r.minor.push_back(v);
-      }
-  return r;
-}
-
-double to_unit(const Range& r, double v) {
-  if (r.log) return std::log(v / r.lo) / std::log(r.hi / r.lo);
-  return (v - r.lo) / (r.hi - r.lo);
-}
-
-std::string label_of(const Range& r, double v) {
-  if (r.log) return fmt::format("{:g}", v);
-  return tick_label(v, r.step);
-}
 
 struct Box {
   double x0, y0, x1, y1;
@@ -271,167 +156,10 @@ struct PanelGeom {
   double height() const { return title_h + plot_h + 50 + (legend_h > 0 ? legend_h + 12 : 0) + 14; }
 };
 
-void data_range(const Panel& p, bool right, double& xlo, double& xhi, double& ylo, double& yhi, bool xlog, bool ylog) {
-  auto take_x = [&](double v) {
-    if (std::isfinite(v) && (!xlog || v > 0)) xlo = std::min(xlo, v), xhi = std::max(xhi, v);
-  };
-  auto take_y = [&](double v) {
-    if (std::isfinite(v) && (!ylog || v > 0)) ylo = std::min(ylo, v), yhi = std::max(yhi, v);
-  };
-  for (const auto& s : p.series) {
-    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      take_x(s.x[i]);
-      if (s.right_axis == right) take_y(s.y[i]);
-    }
-  }
-  for (const auto& r : p.rules) {
-    if (r.vertical) take_x(r.value);
-    else if (r.right_axis == right) take_y(r.value);
-  }
-  for (const auto& b : p.bands)
-    if (b.right_axis == right) take_y(b.lo), take_y(b.hi);
-  if (!right)
-    for (const auto& m : p.marks) take_x(m.x), take_y(m.y);
-}
-
 }  // namespace
 
 Style series_style(std::size_t i, double width) {
   return Style{kPalette[i % 6], width, kDashes[i % std::size(kDashes)], ""};
-}
-
-std::string xml_escape(std::string_view s) {
-  std::string o;
-  o.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&#39;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
-
-double text_width(std::string_view s, double fs, bool bold) {
-  double em = 0;
-  for (std::size_t i = 0; i < s.size();) {
-    const char32_t c = next_cp(s, i);
-    if (c >= 0x20 && c < 0x7F)
-      em += bold ? kAdvance[c - 0x20].bold : kAdvance[c - 0x20].regular;
-    else if (c >= 0x300 && c < 0x370)
-      continue;  // combining marks take no advance
-    else
-      em += 1.0;  // wide characters and the upper bound of the rest (see the header)
-  }
-  return em * fs;
-}
-
-TextBox text_box(std::string_view s, double x, double y, double fs, bool bold, std::string_view anchor,
-                 bool rotated) {
-  const double w = text_width(s, fs, bold);
-  const double a = anchor == "middle" ? w / 2 : anchor == "end" ? w : 0.0;
-  // Ascender and descender of DejaVu Sans / Noto Sans CJK: 0.93 and 0.24 em at most; glyphs of
-  // the labels used reach 0.8 above and 0.22 below the baseline.
-  const double up = 0.8 * fs, down = 0.22 * fs;
-  TextBox b;
-  b.text = std::string(s);
-  if (!rotated) {
-    b.x0 = x - a;
-    b.x1 = x - a + w;
-    b.y0 = y - up;
-    b.y1 = y + down;
-  } else {  // rotate(-90) about (x, y): the text runs upwards from (x, y + a)
-    b.x0 = x - up;
-    b.x1 = x + down;
-    b.y0 = y + a - w;
-    b.y1 = y + a;
-  }
-  return b;
-}
-
-std::vector<std::string> wrap_text(std::string_view s, double max_width, double fs, bool bold) {
-  std::vector<std::string> lines;
-  max_width += 0.5;  // a text measured to exactly the room it was given fits
-  if (text_width(s, fs, bold) <= max_width) {
-    lines.emplace_back(s);
-    return lines;
-  }
-  // Break points: after a space (dropped), or before/after a wide character.
-  std::string line;
-  std::string token;  // an unbreakable run
-  auto flush_token = [&](bool space_after) {
-    if (token.empty()) return;
-    const std::string cand = line.empty() ? token : line + token;
-    if (!line.empty() && text_width(cand, fs, bold) > max_width) {
-      while (!line.empty() && line.back() == ' ') line.pop_back();
-      lines.push_back(line);
-      line = token;
-    } else {
-      line = cand;
-    }
-    if (space_after) line += ' ';
-    token.clear();
-  };
-  for (std::size_t i = 0; i < s.size();) {
-    const std::size_t start = i;
-    const char32_t c = next_cp(s, i);
-    if (c == ' ') {
-      flush_token(true);
-    } else if (wide(c)) {
-      flush_token(false);
-      token.assign(s.substr(start, i - start));
-      flush_token(false);
-    } else {
-      token.append(s.substr(start, i - start));
-    }
-  }
-  flush_token(false);
-  while (!line.empty() && line.back() == ' ') line.pop_back();
-  if (!line.empty()) lines.push_back(line);
-  return lines;
-}
-
-std::vector<double> nice_ticks(double lo, double hi, int target) {
-  if (!(hi > lo)) hi = lo + 1;
-  target = std::max(target, 2);
-  const double raw = (hi - lo) / target;
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  const double f = raw / mag;
-  static const double kNice[] = {1.0, 2.0, 2.5, 5.0, 10.0};
-  std::size_t i = 0;
-  while (i + 1 < std::size(kNice) && f > kNice[i]) ++i;
-  auto ticks = [&](double step) {
-    const double a = std::floor(lo / step + 1e-9), b = std::ceil(hi / step - 1e-9);
-    std::vector<double> t;
-    for (double k = a; k <= b + 0.5; k += 1.0) t.push_back(k * step);
-    if (t.size() < 2) t.push_back((b + 1) * step);
-    return t;
-  };
-  std::vector<double> t = ticks(kNice[i] * mag);
-  // A step that wastes more than a seventh of the axis gives way to the next smaller one (0–2.5 s
-  // rather than 0–3 s), as long as the ticks stay fewer than twice the target.
-  for (std::size_t j = i; j > 0 && (t.back() - t.front()) > 1.15 * (hi - lo); --j) {
-    auto u = ticks(kNice[j - 1] * mag);
-    if (static_cast<int>(u.size()) - 1 > 2 * target) break;
-    t = std::move(u);
-  }
-  return t;
-}
-
-std::string tick_label(double v, double step) {
-  int decimals = 0;
-  while (decimals < 8 && std::fabs(step * std::pow(10.0, decimals) - std::round(step * std::pow(10.0, decimals))) >
-                             1e-6 * step * std::pow(10.0, decimals))
-    ++decimals;
-  if (std::fabs(v) < step * 1e-6) v = 0.0;
-  std::string s = fmt::format("{:.{}f}", v, decimals);
-  if (s.rfind("-", 0) == 0) s = "\u2212" + s.substr(1);  // a true minus sign
-  return s;
 }
 
 Rendered render(const Figure& f) {
