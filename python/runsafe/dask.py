@@ -22,7 +22,10 @@ import os
 import threading
 from typing import Optional
 
-from . import BatchResult, DeriveJob, DeriveResult, Engine, PathLike, _engine_args, _runsafe, batch_row_count, derive_spec
+from . import _runsafe
+from ._checks import PathLike
+from .assessment import Engine
+from .jobs import BatchResult, DeriveJob, DeriveResult, _engine_args, batch_row_count, derive_spec
 
 __all__ = ["derive", "batch", "derive_unit", "batch_block"]
 
