@@ -4,11 +4,19 @@ Every number comes from the runsafe C++ kernel, through the same calls the comma
 a result here equals the CLI's for the same request bit for bit (``runsafe check --json``).
 See docs/python.md.
 
+Every public function and class has a numpy-style docstring whose examples run as tests
+(python/tests/test_docstrings.py).
+
+    >>> import os
     >>> import runsafe
     >>> r = runsafe.check(teq=0.8, ground="G3")
-    >>> r.verdict, r.response, r.limit, r.unit
-    >>> rec = runsafe.read_record("data/records/kobe1995_jma_kobe_ns/kob.ns", units="gal")
+    >>> r.verdict, round(r.response, 1), round(r.limit, 1), r.unit
+    ('pass', 113.1, 176.7, 'cm/s')
+    >>> rec = runsafe.read_record(os.path.join(runsafe.data_root(), "data", "records", "kobe1995_jma_kobe_ns",
+    ...                                        "kob.ns"), units="gal")
     >>> s = runsafe.spectrum(rec)            # numpy arrays s.periods, s.psv, ...
+    >>> s.psv.shape
+    (241,)
 """
 from __future__ import annotations
 

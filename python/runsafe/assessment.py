@@ -14,13 +14,45 @@ from ._runsafe import Error
 from .records import Record, read_record
 
 
-
 class Result:
     """The verdict of one assessment, with its audit trace.
 
     ``verdict`` is 'pass', 'fail' or 'not_applicable' (an error verdict is raised as
     :class:`runsafe.Error`, whose ``result`` attribute holds this object). ``to_json()`` is the
-    exact text ``runsafe check --json`` writes for the same request.
+    exact text ``runsafe check --json`` writes for the same request. Made by :func:`check` and
+    :meth:`Engine.assess`, not by hand.
+
+    Attributes
+    ----------
+    verdict : str
+        ``'pass'`` (response <= limit), ``'fail'`` or ``'not_applicable'``.
+    index : str
+        The response index the edition compares: ``'SI'`` or ``'PV'``.
+    response, limit : float
+        The combined response and the edition's limit at T_eq, in ``unit`` (``'cm/s'``).
+    utilisation : float
+        response / limit (> 1 fails).
+    margin : float
+        limit − response, in ``unit``.
+    indicative : bool
+        True when the verdict rests on data that is not printed or digitised (``data_status``
+        says which); every verdict on the shipped data is indicative.
+    trace : dict
+        The audit trace (schema runsafe-trace/1).
+
+    Examples
+    --------
+    >>> r = runsafe.check(teq=0.8, ground="G3", level="L1")
+    >>> r.verdict, r.index, r.unit
+    ('pass', 'SI', 'cm/s')
+    >>> round(r.response, 1), round(r.limit, 1), round(r.utilisation, 3)
+    (113.1, 176.7, 0.64)
+    >>> r.indicative, r.data_status["limit"]
+    (True, 'derived')
+    >>> r.governing_motion, r.exit_code
+    ('G3-L1-3', 0)
+    >>> r.trace["schema"]
+    'runsafe-trace/1'
     """
 
     def __init__(self, d: dict):
@@ -55,11 +87,47 @@ class Result:
         return self._trace
 
     def to_json(self) -> str:
-        """The trace JSON, byte for byte what ``runsafe check --json FILE`` writes."""
+        """The trace JSON, byte for byte what ``runsafe check --json FILE`` writes.
+
+        Returns
+        -------
+        str
+            The trace as JSON text (schema runsafe-trace/1, docs/trace-schema.md).
+
+        Examples
+        --------
+        >>> import json
+        >>> text = runsafe.check(teq=0.8, ground="G3").to_json()
+        >>> json.loads(text)["request"]["ground_class"]
+        'G3'
+        """
         return self._d["trace_json"]
 
     def bundle(self, **kwargs) -> bytes:
-        """The audit bundle of this result, made on the engine that computed it: see Engine.bundle."""
+        """The audit bundle of this result, made on the engine that computed it.
+
+        Parameters
+        ----------
+        **kwargs
+            As :meth:`Engine.bundle` (``motion``, ``motion_units``, ``motion_dt``,
+            ``motion_format``, ``sign_key``).
+
+        Returns
+        -------
+        bytes
+            The ``.rsb`` file's bytes (docs/bundle.md).
+
+        Raises
+        ------
+        runsafe.Error
+            The trace does not reproduce on the engine, or a record file is missing.
+
+        Examples
+        --------
+        >>> data = runsafe.check(teq=0.8, ground="G3").bundle()
+        >>> data[:4]
+        b'RUNS'
+        """
         return (self._engine or _engine()).bundle(self, **kwargs)
 
     edition = property(lambda self: self._d["edition"], doc="the edition id the request resolved to")
@@ -103,11 +171,36 @@ class Result:
 class Engine:
     """Loads plugins, editions and ground classes once; assesses many requests.
 
-    ``provisions_dir`` / ``ground_dir``: empty = the defaults of the CLI ($RUNSAFE_PROVISIONS_DIR,
-    $RUNSAFE_GROUND_DIR, else the shipped folders). ``plugin_dirs`` are searched first.
-    ``plugins``: 'auto' (modules on the search path, built-ins fill in — the CLI default),
-    'builtin' (no dlopen, like ``--builtin-plugins``) or 'modules' (``--no-builtin-plugins``).
-    Calls on one Engine are serialised (the kernel engine is not re-entrant).
+    Calls on one Engine are serialised (the kernel engine is not re-entrant): use one engine per
+    thread for parallel assessments, or ``runsafe.dask``.
+
+    Parameters
+    ----------
+    provisions_dir : str or os.PathLike, optional
+        Folder of the editions; default as the CLI: ``$RUNSAFE_PROVISIONS_DIR``, else the shipped
+        ``provisions/``.
+    ground_dir : str or os.PathLike, optional
+        Folder of the ground classes; default ``$RUNSAFE_GROUND_DIR``, else the shipped one.
+    plugin_dirs : list of str or os.PathLike, optional
+        Folders of plugin modules, searched first (a list: a single string is refused).
+    plugins : {'auto', 'builtin', 'modules'}, optional
+        ``'auto'`` (default, as the CLI: modules on the search path, built-ins fill in),
+        ``'builtin'`` (no dlopen, ``--builtin-plugins``) or ``'modules'``
+        (``--no-builtin-plugins``).
+
+    Raises
+    ------
+    runsafe.Error
+        An unreadable folder, an unknown ``plugins`` value, a single string as ``plugin_dirs``.
+
+    Examples
+    --------
+    >>> e = runsafe.Engine(plugins="builtin")
+    >>> r = e.assess(0.8, ground="G3")
+    >>> r.verdict, round(r.response, 1)
+    ('pass', 113.1)
+    >>> e.default_edition
+    'rtri-2006-si-design-multibody'
     """
 
     def __init__(self, provisions_dir: Optional[PathLike] = None, ground_dir: Optional[PathLike] = None,
@@ -121,11 +214,57 @@ class Engine:
                edition: Optional[str] = None, motion: Union[None, Record, PathLike] = None, *,
                motion_units: Optional[str] = None, motion_dt: Optional[float] = None,
                motion_format: str = "auto", strict: bool = False) -> Result:
-        """Assesses one structure: ``teq`` [s] with a ground class (``ground='G3'``, ``level``) or a
-        user motion (a :class:`Record` or a record file, read as ``check --motion FILE``).
-        Raises :class:`runsafe.Error` for an error verdict (bad request, unusable data). With
-        ``strict=True`` (``check --strict``) a verdict that rests on a plausibility warning
-        (``Result.warnings``) is an error verdict."""
+        """Assesses one structure (``runsafe check``): its T_eq with a ground class or a user motion.
+
+        Parameters
+        ----------
+        teq : float
+            Equivalent natural period of the structure T_eq [s], > 0 (one period: check each
+            T_eq of a sweep in turn).
+        ground : str, optional
+            Ground class of the site (``'G0'`` … ``'G5'``, case-insensitive); its design motions
+            are assessed unless ``motion`` is given (then it is only recorded).
+        level : str, optional
+            Seismic level (``'L1'``, ``'L2-I'``, ``'L2-II'``); default: the defaults' level.
+        edition : str, optional
+            Edition id (see :meth:`editions`); default: the default edition.
+        motion : Record or str or os.PathLike, optional
+            A user motion instead of the class's design motions: a :class:`Record` or a record
+            file (read as ``check --motion FILE``).
+        motion_units : {'gal', 'cm/s2', 'm/s2', 'g'}, optional
+            Unit of a record file that does not state it (``--motion-units``).
+        motion_dt : float, optional
+            Time step [s] of a record file that does not state it (``--motion-dt``).
+        motion_format : str, optional
+            Format of the record file (``--motion-format``; default ``'auto'``).
+        strict : bool, optional
+            As ``check --strict``: a verdict that rests on a plausibility warning
+            (``Result.warnings``) is an error verdict.
+
+        Returns
+        -------
+        Result
+            The verdict (pass, fail or not applicable), its values and the trace.
+
+        Raises
+        ------
+        runsafe.Error
+            An error verdict (a bad request, unusable data), with the message the CLI prints
+            after ``runsafe: error:``; its ``result`` attribute holds the :class:`Result`.
+
+        Examples
+        --------
+        >>> e = runsafe.Engine()
+        >>> e.assess(0.8, ground="G3")
+        Result(pass, SI = 113.1 cm/s, limit 176.7 cm/s, indicative)
+        >>> e.assess(5.0, ground="G3").verdict         # outside the edition's T_eq range
+        'not_applicable'
+        >>> try:
+        ...     e.assess(0.8, ground="G9")
+        ... except runsafe.Error as err:
+        ...     print(err.result.verdict, "|", str(err)[:28])
+        error | unknown ground class 'G9' in
+        """
         if isinstance(teq, (bool, np.bool_)):  # True is not 1 s
             raise Error(f"teq: expected a period in s > 0, got {_shown_value(teq)}")
         try:
@@ -151,27 +290,82 @@ class Engine:
         return r
 
     def editions(self) -> list:
-        """The editions this engine loaded: dicts with id, title, status, levels, index, plugin,
-        unit, teq_range_s, file, default."""
+        """The editions this engine can assess (``runsafe editions``).
+
+        Returns
+        -------
+        list of dict
+            One dict per edition, with id, title, status, levels, index, plugin, unit,
+            teq_range_s [s], file, default (True for the default edition), vehicle.
+
+        Examples
+        --------
+        >>> eds = runsafe.Engine().editions()
+        >>> [e["id"] for e in eds if e["default"]]
+        ['rtri-2006-si-design-multibody']
+        >>> {e["index"] for e in eds} == {"SI", "PV"}
+        True
+        """
         return list(self._e.editions())
 
     def ground_classes(self) -> list:
-        """The ground classes: dicts with id, name, status, standard, levels (id, status,
-        description, motions), file."""
+        """The ground classes this engine reads.
+
+        Returns
+        -------
+        list of dict
+            One dict per class, with id, name, status, standard, levels (each: id, status,
+            description, motions) and file.
+
+        Examples
+        --------
+        >>> [g["id"] for g in runsafe.Engine().ground_classes()]
+        ['G0', 'G1', 'G2', 'G3', 'G4', 'G5']
+        """
         return list(self._e.ground_classes())
 
     @property
     def default_edition(self) -> str:
+        """The id of the edition used when a request names none (provisions/defaults.yaml)."""
         return self._e.default_edition()
 
     def bundle(self, result: Union["Result", str], *, motion: Union[None, PathLike, Sequence[PathLike]] = None,
                motion_units: Optional[str] = None, motion_dt: Optional[float] = None, motion_format: str = "auto",
                sign_key: Optional[PathLike] = None) -> bytes:
-        """The audit bundle (``runsafe bundle``, docs/bundle.md) of a :class:`Result` or a trace JSON
-        text, as bytes of a ``.rsb`` file: the trace, the data files it names, the plugin identity,
-        the report and a SHA-256 manifest, signed with the Ed25519 key file ``sign_key`` if given.
-        The trace must reproduce on this engine. A trace of user records needs the record files
-        (``motion``: one path or a list, read with ``motion_units``/``motion_dt``/``motion_format``)."""
+        """The audit bundle (``runsafe bundle``, docs/bundle.md) of a result or a trace.
+
+        The bundle holds the trace, the data files it names, the plugin identity, the report and a
+        SHA-256 manifest, signed when ``sign_key`` is given. The trace must reproduce on this engine.
+
+        Parameters
+        ----------
+        result : Result or str
+            A :class:`Result`, or a trace's JSON text.
+        motion : str or os.PathLike or list of them, optional
+            The record files of a trace of user motions (one path or a list).
+        motion_units, motion_dt, motion_format : optional
+            How to read those files, as :meth:`assess` (unit, time step [s], format).
+        sign_key : str or os.PathLike, optional
+            An Ed25519 private key file (PEM) to sign the manifest with.
+
+        Returns
+        -------
+        bytes
+            The ``.rsb`` file's bytes.
+
+        Raises
+        ------
+        runsafe.Error
+            The trace does not reproduce on this engine, a record file is missing or differs, the
+            key cannot be read.
+
+        Examples
+        --------
+        >>> e = runsafe.Engine()
+        >>> data = e.bundle(e.assess(0.8, ground="G3"))
+        >>> data[:4], len(data) > 1000
+        (b'RUNS', True)
+        """
         text = result.to_json() if isinstance(result, Result) else str(result)
         files = [] if motion is None else [motion] if isinstance(motion, (str, os.PathLike)) else list(motion)
         with self._lock:
@@ -180,8 +374,39 @@ class Engine:
                                   os.fspath(sign_key) if sign_key else "")
 
     def batch_block(self, csv: PathLike, begin: int, end: int, *, allow_motion_outside: bool = False) -> dict:
-        """One batch row block on this engine (its response cache carries over to later blocks):
-        see :func:`runsafe.batch_block`."""
+        """One batch row block [begin, end) on this engine; its response cache carries over to
+        later blocks. See :func:`runsafe.batch_block`.
+
+        Parameters
+        ----------
+        csv : str or os.PathLike
+            The batch file (docs/cli.md, ``runsafe batch``).
+        begin, end : int
+            The block's rows, counted from 0 (valid and invalid rows alike).
+        allow_motion_outside : bool, optional
+            Allow record files outside the CSV's folder (``--allow-motion-outside``).
+
+        Returns
+        -------
+        dict
+            header, csv and jsonl (bytes of the lines), counts per status.
+
+        Raises
+        ------
+        runsafe.Error
+            An unreadable file, a bad row range.
+
+        Examples
+        --------
+        >>> import os, tempfile
+        >>> d = tempfile.mkdtemp()
+        >>> path = os.path.join(d, "two.csv")
+        >>> with open(path, "w") as f:
+        ...     _ = f.write("id,T_eq,ground_class,level\\nP1,0.8,G3,L1\\nP2,0.45,G2,L1\\n")
+        >>> b = runsafe.Engine().batch_block(path, 0, 2)
+        >>> b["counts"]["pass"], b["csv"].decode().count("\\n")
+        (2, 2)
+        """
         with self._lock:
             return self._e.batch_rows(os.fspath(csv), int(begin), int(end), bool(allow_motion_outside))
 
@@ -200,20 +425,108 @@ def _engine() -> Engine:
 
 def check(teq: float, ground: Optional[str] = None, level: Optional[str] = None,
           edition: Optional[str] = None, motion: Union[None, Record, PathLike] = None, **kwargs) -> Result:
-    """``runsafe check`` on the default engine (shipped data, default plugins). See Engine.assess."""
+    """``runsafe check`` on the default engine (shipped data, the CLI's plugin search).
+
+    Parameters
+    ----------
+    teq : float
+        Equivalent natural period of the structure T_eq [s], > 0.
+    ground : str, optional
+        Ground class of the site (``'G0'`` … ``'G5'``).
+    level : str, optional
+        Seismic level (``'L1'``, ``'L2-I'``, ``'L2-II'``); default: the defaults' level.
+    edition : str, optional
+        Edition id; default: the default edition.
+    motion : Record or str or os.PathLike, optional
+        A user motion instead of the class's design motions.
+    **kwargs
+        ``motion_units``, ``motion_dt``, ``motion_format``, ``strict``: as :meth:`Engine.assess`.
+
+    Returns
+    -------
+    Result
+        The verdict, its values and the trace.
+
+    Raises
+    ------
+    runsafe.Error
+        An error verdict (the message the CLI prints; ``.result`` holds the :class:`Result`).
+
+    Examples
+    --------
+    >>> r = runsafe.check(teq=0.8, ground="G3")
+    >>> r
+    Result(pass, SI = 113.1 cm/s, limit 176.7 cm/s, indicative)
+    >>> r.edition, r.combination
+    ('rtri-2006-si-design-multibody', 'max')
+    >>> import os
+    >>> kobe = os.path.join(runsafe.data_root(), "data", "records", "kobe1995_jma_kobe_ns", "kob.ns")
+    >>> r = runsafe.check(teq=0.8, motion=kobe, motion_units="gal", level="L1")
+    >>> r.verdict, r.motions[0]["label"]
+    ('fail', 'kob.ns')
+    """
     return _engine().assess(teq, ground=ground, level=level, edition=edition, motion=motion, **kwargs)
 
 
 def bundle(result: Union["Result", str], **kwargs) -> bytes:
-    """The audit bundle of a Result or trace JSON on the default engine (see Engine.bundle)."""
+    """The audit bundle of a result or a trace on the default engine (``runsafe bundle``).
+
+    Parameters
+    ----------
+    result : Result or str
+        A :class:`Result`, or a trace's JSON text.
+    **kwargs
+        ``motion``, ``motion_units``, ``motion_dt``, ``motion_format``, ``sign_key``: as
+        :meth:`Engine.bundle`.
+
+    Returns
+    -------
+    bytes
+        The ``.rsb`` file's bytes (docs/bundle.md).
+
+    Raises
+    ------
+    runsafe.Error
+        The trace does not reproduce, or a record file is missing.
+
+    Examples
+    --------
+    >>> trace = runsafe.check(teq=0.8, ground="G3").to_json()
+    >>> runsafe.bundle(trace)[:4]
+    b'RUNS'
+    """
     return _engine().bundle(result, **kwargs)
 
 
 def editions() -> list:
-    """The editions of the default engine (see Engine.editions)."""
+    """The editions of the default engine (``runsafe editions``; see :meth:`Engine.editions`).
+
+    Returns
+    -------
+    list of dict
+        id, title, status, levels, index, plugin, unit, teq_range_s [s], file, default, vehicle.
+
+    Examples
+    --------
+    >>> ed = [e for e in runsafe.editions() if e["default"]][0]
+    >>> ed["id"], ed["index"], ed["unit"], ed["teq_range_s"]
+    ('rtri-2006-si-design-multibody', 'SI', 'cm/s', (0.1, 2.5))
+    """
     return _engine().editions()
 
 
 def ground_classes() -> list:
-    """The ground classes of the default engine (see Engine.ground_classes)."""
+    """The ground classes of the default engine (see :meth:`Engine.ground_classes`).
+
+    Returns
+    -------
+    list of dict
+        id, name, status, standard, levels (id, status, description, motions), file.
+
+    Examples
+    --------
+    >>> g3 = [g for g in runsafe.ground_classes() if g["id"] == "G3"][0]
+    >>> [lv["id"] for lv in g3["levels"]][:1]
+    ['L1']
+    """
     return _engine().ground_classes()
