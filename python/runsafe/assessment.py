@@ -62,17 +62,18 @@ class Result:
 
     verdict = property(lambda self: self._d["status"], doc="'pass', 'fail', 'not_applicable' or 'error'")
     status = verdict
-    passed = property(lambda self: self._d["status"] == "pass")
+    passed = property(lambda self: self._d["status"] == "pass", doc="True for a pass verdict")
     index = property(lambda self: self._d["index"], doc="'SI' or 'PV'")
     response = property(lambda self: self._d["response"], doc="combined response index, in unit")
     limit = property(lambda self: self._d["limit"], doc="the edition's limit at T_eq, in unit")
-    unit = property(lambda self: self._d["unit"])
+    unit = property(lambda self: self._d["unit"], doc="unit of response, limit and margin ('cm/s')")
     utilisation = property(lambda self: self._d["utilisation"], doc="response / limit")
     margin = property(lambda self: self._d["margin"], doc="limit − response, in unit")
-    message = property(lambda self: self._d["message"])
+    message = property(lambda self: self._d["message"], doc="the verdict in words, as the CLI prints it")
     indicative = property(lambda self: self._d["indicative"],
                           doc="True when the verdict rests on data that is not printed or digitised")
-    indicative_reasons = property(lambda self: list(self._d["indicative_reasons"]))
+    indicative_reasons = property(lambda self: list(self._d["indicative_reasons"]),
+                                  doc="why the verdict is indicative, in words (empty when it is not)")
     warnings = property(lambda self: list(self._d["warnings"]),
                         doc="the plausibility warnings the verdict rests on (unit, time step, duration of "
                             "the motion); a pass with warnings is only as good as its record "

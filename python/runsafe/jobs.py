@@ -354,12 +354,13 @@ class DeriveJob:
         self.spec = dict(spec)
         self._j = _runsafe.DeriveJob(self.spec)
 
-    motions = property(lambda self: self._j.motions)
-    teq_count = property(lambda self: self._j.teq_count)
-    labels = property(lambda self: list(self._j.labels))
-    skipped = property(lambda self: list(self._j.skipped))
+    motions = property(lambda self: self._j.motions, doc="number of motions derived from")
+    teq_count = property(lambda self: self._j.teq_count, doc="number of T_eq values of the grid")
+    labels = property(lambda self: list(self._j.labels), doc="the motions' labels, in unit order")
+    skipped = property(lambda self: list(self._j.skipped),
+                       doc="the optional entries of the set that are not available ('label: reason')")
     identity = property(lambda self: self._j.identity, doc="SHA-256 of what the points depend on")
-    command_line = property(lambda self: self._j.command_line)
+    command_line = property(lambda self: self._j.command_line, doc="the equivalent `runsafe derive` command")
 
     def units(self, teq_block: int = 7) -> list:
         """Every work unit as (motion, teq_begin, teq_end), motion-major.
