@@ -1,9 +1,9 @@
 // The multibody car's RK4 integrator on MB_LANES independent runs at once (one run per SIMD lane),
 // included once per instruction-set path by multibody_batch.cpp inside that path's target region
-// and namespace. Every expression is multibody.cpp's, written on lane vectors in the same order
-// (the build has -ffp-contract=off), and every branch of a force law is a per-lane select of the
-// two results, so each lane's numbers are the one-at-a-time run's to the bit. sin/cos are libm's,
-// lane by lane, so the trigonometry too is the scalar path's.
+// and namespace. Every expression is that of multibody_forces.cpp and multibody_run.cpp, written
+// on lane vectors in the same order (the build has -ffp-contract=off), and every branch of a force
+// law is a per-lane select of the two results, so each lane's numbers are the one-at-a-time run's
+// to the bit. sin/cos are libm's, lane by lane, so the trigonometry too is the scalar path's.
 
 using V = double __attribute__((vector_size(8 * MB_LANES)));
 using M = long long __attribute__((vector_size(8 * MB_LANES)));
@@ -41,7 +41,7 @@ struct PoseV {
 };
 using PosesV = std::array<PoseV, 3>;
 
-// Poses of lane l's bodies from its coordinates (libm cos and sin, as pose() in multibody.cpp).
+// Poses of lane l's bodies from its coordinates (libm cos and sin, as pose() in multibody_geometry.hpp).
 [[gnu::always_inline]] inline void pose_lane(PosesV& P, const VV& q, int l) {
   for (int b = 0; b < 3; ++b) {
     P[b].y[l] = q[3 * b][l];
