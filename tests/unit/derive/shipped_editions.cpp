@@ -16,6 +16,8 @@
 
 #include "runsafe/derive.hpp"
 #include "runsafe/edition.hpp"
+#include "runsafe/messages.hpp"
+#include "runsafe/summary.hpp"
 #include "test_files.hpp"
 #include "test_support.hpp"
 
@@ -357,6 +359,11 @@ TEST_CASE("the Japanese-type editions name their car and that it misses the publ
     CHECK(e.status == (sinusoid ? DataStatus::reconstructed : DataStatus::derived));
     CHECK_THAT(e.title, Catch::Contains("Japanese-type car (vehicles/shinkansen-200-type.yaml"));
     CHECK_THAT(e.title, Catch::Contains("misses the published derailment target of about >= 0.7 Hz and >= 10 cm"));
+    // every verdict shows the title (check, report, web page, editions show): it says the car is
+    // calibrated, not a manufacturer's data, in English and in the Japanese title
+    CHECK_THAT(e.title, Catch::Contains("calibrated to published behaviour, not a manufacturer's data"));
+    CHECK_THAT(edition_title(name, e.title, Language::ja, test::source_path("provisions")),
+               Catch::Contains("公表された挙動に合わせて較正した値で、メーカーのデータではない"));
     std::string desc, command;
     for (const auto& [k, v] : e.provenance) {
       if (k == "vehicle_description") desc = v;
@@ -384,4 +391,33 @@ TEST_CASE("the Japanese-type editions name their car and that it misses the publ
         CHECK_THAT(a.text, Catch::Contains("shinkansen-200-type"));
       }
   }
+}
+
+// A report figure is written with its report by the same `runsafe derive`: the mean CoVs its
+// panels print are the report's. A figure left from an earlier derivation (the design and PV
+// multibody figures said 0.175 / 0.256 after the 70° flange re-derivation gave 0.169 / 0.250) fails.
+TEST_CASE("every derived report figure prints the mean CoVs of the report beside it") {
+  static const std::regex md_cov(R"(Mean coefficient of variation: SI_L ([0-9.]+), PV_L ([0-9.]+))");
+  static const std::regex svg_cov(R"(mean CoV ([0-9.]+))");
+  std::size_t reports = 0;
+  for (const auto& f : std::filesystem::recursive_directory_iterator(test::source_path("docs/derived"))) {
+    const std::string name = f.path().filename().string();
+    if (name.size() < 10 || name.substr(name.size() - 10) != "-report.md") continue;
+    auto svg = f.path();
+    svg.replace_extension(".svg");
+    INFO(f.path().string());
+    REQUIRE(std::filesystem::exists(svg));
+    const std::string md = slurp(f.path()), fig = slurp(svg);
+    std::smatch m;
+    REQUIRE(std::regex_search(md, m, md_cov));
+    std::vector<std::string> in_figure;
+    for (auto it = std::sregex_iterator(fig.begin(), fig.end(), svg_cov); it != std::sregex_iterator(); ++it)
+      in_figure.push_back((*it)[1]);
+    std::string printed;
+    for (const auto& v : in_figure) printed += " " + v;
+    INFO("report: SI_L " << m[1] << ", PV_L " << m[2] << "; figure:" << printed);
+    CHECK(in_figure == std::vector<std::string>{m[1], m[2]});
+    ++reports;
+  }
+  CHECK(reports >= 20);
 }
