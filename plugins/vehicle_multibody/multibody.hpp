@@ -1,9 +1,10 @@
 #pragma once
 /// \file multibody.hpp  Planar (cross-section) multibody car: car body, bogie frame and wheelset,
 /// each with lateral, vertical and roll motion, coupled by the primary and secondary suspension,
-/// standing on two rails through unilateral tread contact on a conical tread, a vertical flange
-/// wall beyond the flange clearance and saturated linear creep. The equations are written for
-/// large rotations (no small-angle geometry); see docs/vehicle-models.md §5.
+/// standing on two rails through unilateral tread contact on a conical tread, a straight flange
+/// face at the flange angle (90°: a vertical wall) beyond the flange clearance and saturated linear
+/// creep. The equations are written for large rotations (no small-angle geometry); see
+/// docs/vehicle-models.md §5.
 ///
 /// Front and rear bogies (and the two wheelsets of a bogie) are assumed to move alike, so each
 /// "bogie" and "wheelset" body here lumps all of them (masses, inertias, springs and contacts
