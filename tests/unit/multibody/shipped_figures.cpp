@@ -1,0 +1,49 @@
+// The shipped sinusoid-curve figures (docs/derived/*curve.svg) are the ones their CSVs' runs drew:
+// each marks the damped modes its CSV lists. A figure left from an earlier run fails (the coach's
+// marked the undamped 0.58 / 1.07 / 1.58 Hz of the model without creep, issue 21 item 1).
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "test_files.hpp"
+#include "test_support.hpp"
+
+using namespace runsafe;
+
+TEST_CASE("every shipped sinusoid-curve figure marks the damped modes its CSV lists") {
+  static const std::regex modes_line(R"(# damped lateral/roll modes below 5 Hz[^:]*: ([0-9. ]+))");
+  static const std::regex label(R"(>([0-9]+\.[0-9]+) Hz</text>)");
+  std::size_t curves = 0;
+  for (const auto& f : std::filesystem::directory_iterator(test::source_path("docs/derived"))) {
+    const std::string name = f.path().filename().string();
+    if (name.size() < 9 || name.substr(name.size() - 9) != "curve.csv") continue;
+    auto svg = f.path();
+    svg.replace_extension(".svg");
+    INFO(f.path().string());
+    REQUIRE(std::filesystem::exists(svg));
+    const std::string csv = test::read_file(f.path()), fig = test::read_file(svg);
+    std::smatch m;
+    REQUIRE(std::regex_search(csv, m, modes_line));
+    std::vector<std::string> listed, marked;
+    std::istringstream in(m[1].str());
+    for (double hz; in >> hz;) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.2f", hz);  // the figure labels a mode to 0.01 Hz
+      listed.push_back(buf);
+    }
+    for (auto it = std::sregex_iterator(fig.begin(), fig.end(), label); it != std::sregex_iterator(); ++it)
+      marked.push_back((*it)[1]);
+    std::string a, b;
+    for (const auto& x : listed) a += " " + x;
+    for (const auto& x : marked) b += " " + x;
+    INFO("CSV modes:" << a << "; figure labels:" << b);
+    CHECK_FALSE(listed.empty());
+    CHECK(marked == listed);
+    ++curves;
+  }
+  CHECK(curves >= 4);
+}
