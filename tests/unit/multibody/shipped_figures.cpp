@@ -47,3 +47,27 @@ TEST_CASE("every shipped sinusoid-curve figure marks the damped modes its CSV li
   }
   CHECK(curves >= 4);
 }
+
+// The docs point readers at derived files by name; a name left after a file was superseded (the
+// docs said scripts/stability-compare.py draws stability-rigid-vs-multibody.svg, which is no longer
+// shipped) fails. An output prefix (`--out docs/derived/NAME`) counts when NAME.csv exists; a
+// pattern with '*' is not checked.
+TEST_CASE("every docs/derived file the docs name is shipped") {
+  static const std::regex named(R"(docs/derived/[A-Za-z0-9_./*-]*[A-Za-z0-9_*])");
+  std::vector<std::filesystem::path> docs{test::source_path("README.md")};
+  for (const auto& f : std::filesystem::directory_iterator(test::source_path("docs")))
+    if (f.path().extension() == ".md") docs.push_back(f.path());
+  std::size_t names = 0;
+  for (const auto& d : docs) {
+    const std::string text = test::read_file(d);
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), named); it != std::sregex_iterator(); ++it) {
+      const std::string rel = (*it)[0];
+      if (rel.find('*') != std::string::npos) continue;  // a pattern (docs/derived/rtri-2006-*), not a name
+      const auto p = test::source_path(rel);
+      INFO(d.filename().string() << " names " << rel);
+      CHECK((std::filesystem::exists(p) || std::filesystem::exists(p.string() + ".csv")));
+      ++names;
+    }
+  }
+  CHECK(names >= 20);
+}
