@@ -157,12 +157,13 @@ TEST_CASE("the layout checker finds an overlap and a text off the canvas", "[fig
 
 TEST_CASE("every shipped figure in docs/derived passes the layout check", "[figure]") {
   std::size_t n = 0;
-  for (const auto& e : fs::directory_iterator(test::source_path("docs/derived")))
+  // Recursive: the sensitivity and study reports live in sub-folders.
+  for (const auto& e : fs::recursive_directory_iterator(test::source_path("docs/derived")))
     if (e.path().extension() == ".svg") {
       check_layout(e.path().filename().string(), slurp(e.path()));
       ++n;
     }
-  CHECK(n >= 8);
+  CHECK(n >= 38);
 }
 
 TEST_CASE("figures the nomogram draws pass the layout check and the default is the paper's Fig. 9",

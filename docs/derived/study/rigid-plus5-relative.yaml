@@ -75,7 +75,7 @@ provenance:
   vehicle_param_onset_acceleration: "3.92266 m/s2 (derived: g tan α* (Eq. 2.1 at φ = 0))"
   vehicle_param_max_step: "0.0005 s (numerical: RK4 step bound (convergence test))"
   vehicle_param_rest_velocity: "1e-05 rad/s (numerical: landing with |φ̇⁺| below this ends the rocking (avoids Zeno chatter))"
-  motion_set: "paper11-plus5 (paper11-plus5.yaml, sha256 881153f8f2ca53475744c6dbb542206adb7813b60ceff5a915ffc265a83a0626)"
+  motion_set: "paper11-plus5 (paper11-plus5.yaml, sha256 54fb09b14c08759c5a0dfb7fe142bd784992335c7823916df7adada8403e49da)"
   motion_01: "hachinohe-ns: ../data/records/tokachioki1968_hachinohe_ns/HACHNS.dat component NS sha256 68af422dae52e668471313025dfbbbcebe782b8147afcf9770b0af531314a860 (stands in for Kushiro-oki 1993, JMA Kushiro NS)"
   motion_02: "chinohills-brea-090: ../data/records/chinohills2008_peer_ngawest2/RSN8884_14383980_13873090.AT2 component EW sha256 bc66319682fde37dcb6694a4fd3142cb6dacbd8fec0bf1871e7960174a5c58c8 (stands in for Kushiro-oki 1993, JMA Kushiro EW)"
   motion_03: "yonago-ns: ../data/records/jmacsv_tottori2000_yonago/AA06EA01.csv component NS sha256 6071cef71b51db92fbe2a4a9e593a296109eb8724a10161a12d8aff2aebcb916 (stands in for Hokkaido-Toho-oki 1994, Urawa NS)"
