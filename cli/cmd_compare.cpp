@@ -35,8 +35,13 @@ int run(const CompareArgs& a) {
   if (a.json != "-") {
     const DisplayOptions d{a.precision, Language::en, {}};
     if (motions.empty()) {
-      fmt::print("T_eq = {} s, ground class {}, level {}\n", teq, a.ground,
-                 a.level.empty() ? engine.editions().default_level() : a.level);
+      // The canonical ids the verdicts carry ("g3" → G3), as check prints them.
+      const auto& req = verdicts.front().trace.request;
+      const std::string level = !req.level.empty() ? req.level
+                                : a.level.empty()  ? engine.editions().default_level()
+                                                   : a.level;
+      fmt::print("T_eq = {} s, ground class {}, level {}\n", teq,
+                 req.ground_class.empty() ? a.ground : req.ground_class, level);
     } else {
       std::vector<std::string> names;
       for (const auto& v : verdicts.front().trace.motions) names.push_back(v.label);

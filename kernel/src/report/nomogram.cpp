@@ -226,8 +226,9 @@ Nomogram build_nomogram(Engine& engine, const NomogramOptions& o) {
       if (r == g->rules.end()) r = g->rules.insert(g->rules.end(), {e->combination, {}});
       r->second.push_back(e->id);
     }
-    for (const auto& cid : classes) {
-      const GroundClass& gc = ground->at(cid);
+    for (const auto& requested : classes) {
+      const GroundClass& gc = ground->at(requested);
+      const std::string& cid = gc.id;  // the canonical id ("g3" → G3): label and style as for G3
       const GroundLevel* lvl = nullptr;
       try {
         lvl = &gc.level(n.level);

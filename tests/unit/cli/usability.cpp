@@ -14,6 +14,7 @@
 #include "../report_fixture.hpp"
 #include "runsafe/display.hpp"
 #include "runsafe/edition.hpp"
+#include "runsafe/nomogram.hpp"
 
 using namespace runsafe;
 using runsafe::test::Fixture;
@@ -100,6 +101,21 @@ TEST_CASE("ground-class and level ids match without regard to case, outputs carr
   CHECK(v.trace.request.ground_class == "G3");
   CHECK(v.trace.request.level == "L1");
   CHECK(v.trace.request_sha256 == engine.assess(test::request("", "G3", "L1", 0.8)).trace.request_sha256);
+  // The nomogram (CLI, HTTP, report) draws "g3" as G3: its legend, style and CSV, not a new class.
+  NomogramOptions no;
+  no.teq_step = 0.1;
+  no.ground_classes = {"g3"};
+  const Nomogram lower_nomogram = build_nomogram(engine, no);
+  no.ground_classes = {"G3"};
+  const Nomogram upper_nomogram = build_nomogram(engine, no);
+  REQUIRE(lower_nomogram.responses.size() == 1);
+  CHECK(lower_nomogram.responses[0].ground_class == "G3");
+  CHECK(lower_nomogram.responses[0].style_rank == upper_nomogram.responses[0].style_rank);
+  CHECK(nomogram_svg(lower_nomogram) == nomogram_svg(upper_nomogram));
+  // compare's header names the class and level as its verdicts do.
+  const auto cmp = cli_in(fmt::format("compare {} --ground g3 --level l1 --teq 0.8", fx.cli_data()), fx.root);
+  INFO(cmp.err);
+  CHECK_THAT(cmp.out, Catch::StartsWith("T_eq = 0.8 s, ground class G3, level L1\n"));
 }
 
 TEST_CASE("editions list and compare keep their columns aligned for ids of any length", "[cli]") {
