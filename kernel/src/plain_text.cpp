@@ -341,9 +341,13 @@ Motion parse_plain_text(std::string_view text, const std::string& name, const Pl
       first_line = lineno;
       if (!header.empty() && header.size() != ncols)
         throw InputError(name, header_line,
-                         fmt::format("header row \"{}\" names {} column{}, but line {} has {} field{}", header_text,
+                         fmt::format("header row \"{}\" names {} column{}, but line {} has {} field{}{}", header_text,
                                      header.size(), header.size() == 1 ? "" : "s", lineno, ncols,
-                                     ncols == 1 ? "" : "s"));
+                                     ncols == 1 ? "" : "s",
+                                     // a comma-separated file read with the decimal comma declared
+                                     dc ? " (with the decimal comma declared, fields are separated by ';', tabs or "
+                                          "blanks)"
+                                        : ""));
       const auto chosen_a = column_of(options.column, options.column_name, "acceleration");
       const auto chosen_t = column_of(options.time_column, options.time_column_name, "time");
       if (chosen_t && options.dt)

@@ -128,6 +128,10 @@ TEST_CASE("plain: decimal commas are read when declared, refused when not", "[re
   // Declared, but the file separates its fields with commas: the field is named, with the rule.
   CHECK_THAT(error_of("# acc [gal]\n0,00,1,5\n0,01,2,5\n", o),
              Catch::Contains("column 1: expected a finite number") && Catch::Contains("separated by ';', tabs or blanks"));
+  // The same with a header row (the usual spreadsheet export): the count mismatch gives the rule too.
+  CHECK_THAT(error_of("time_s,acc_gal\n0.00,1.5\n0.01,2.5\n", o),
+             Catch::Contains("header row \"time_s,acc_gal\" names 2 columns, but line 2 has 1 field") &&
+                 Catch::Contains("separated by ';', tabs or blanks"));
   CHECK_THROWS_WITH(runsafe::parse_decimal_mark("dot", "--decimal"), Catch::Contains("expected comma or point"));
   // Ordinary CSV is untouched: "0.0, 1.0" has no decimal comma.
   CHECK(runsafe::parse_record("# acc [gal]\n0.0, 1.0\n0.01, 2.0\n", "r.csv").pga() == Approx(0.02));
