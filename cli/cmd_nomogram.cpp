@@ -76,12 +76,14 @@ int run(const NomogramArgs& a) {
     for (const auto& r : n.responses) points += r.teq.size() * r.per_motion.size();
     if (a.lang == "ja") {
       std::cerr << fmt::format("nomogram: 限界線 {} 本、応答曲線 {} 本（天端の応答 {} 回、{:.2f} s）、地震動レベル {}\n",
-                               n.limits.size(), n.responses.size(), points, secs, n.level);
+                               n.limits.size(), n.responses.size(), points, secs,
+                               n.level.empty() ? std::string("指定なし") : n.level);
       for (const auto& note : n.notes) std::cerr << "  注: " << translate_message(note, Language::ja) << "\n";
     } else {
       std::cerr << fmt::format("nomogram: {} limit line(s), {} response curve(s) ({} crest responses, "
                                "{:.2f} s), level {}\n",
-                               n.limits.size(), n.responses.size(), points, secs, n.level);
+                               n.limits.size(), n.responses.size(), points, secs,
+                               n.level.empty() ? std::string("not given") : n.level);  // a site record's
       for (const auto& note : n.notes) std::cerr << "  note: " << note << "\n";
     }
   }

@@ -226,6 +226,19 @@ TEST_CASE("figures the commands draw pass the layout check", "[figure]") {
   CHECK(mb.find("G3-L1-1") != std::string::npos);  // the motion's label, not its index
   check_layout("simulate cross-section", slurp(d / "mb-section.svg"));
 
+  // vehicle-curve (3 frequencies: the layout is under test) and the site-record nomogram.
+  r = test::run_cli_command(fmt::format("vehicle-curve --points 3 --out '{}'", (d / "vc").string()), d / "err5.txt");
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  check_layout("vehicle-curve", slurp(d / "vc.svg"));
+  r = test::run_cli_command(
+      fmt::format("nomogram --motion '{}' --motion-units gal --teq-step 0.05 --mark 0.8,300 --svg '{}'",
+                  test::source_path("data/records/kobe1995_jma_kobe_ns/kob.ns").string(), (d / "site.svg").string()),
+      d / "err6.txt");
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  check_layout("site-record nomogram", slurp(d / "site.svg"));
+
   // runsafe figure: a spec with Japanese labels, a band, a mark and a right axis.
   {
     std::ofstream s(d / "spec.json");

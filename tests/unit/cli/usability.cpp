@@ -323,3 +323,18 @@ TEST_CASE("check of a record without its level says to add --level L1", "[cli]")
   r = cli_in(base + " --lang ja", dir);
   CHECK_THAT(r.err, Catch::Contains("--level L1 を付けること"));
 }
+
+TEST_CASE("the nomogram of a site record says its level is not given, never a bare 'level'", "[cli]") {
+  Fixture fx;
+  const auto dir = fx.root / "site-nomogram";
+  std::filesystem::create_directories(dir);
+  const std::string base =
+      fmt::format("nomogram {} --motion '{}' --motion-units gal --teq-step 0.1 --svg '{}'", fx.cli_data(),
+                  test::source_path("data/records/kobe1995_jma_kobe_ns/kob.ns").string(), (dir / "n.svg").string());
+  auto r = cli_in(base, dir);
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  CHECK_THAT(r.err, Catch::Contains("s), level not given\n"));
+  r = cli_in(base + " --level L1", dir);
+  CHECK_THAT(r.err, Catch::Contains("s), level L1\n"));
+}
