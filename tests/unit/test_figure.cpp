@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "cli_run.hpp"
@@ -180,6 +181,17 @@ TEST_CASE("figures the nomogram draws pass the layout check and the default is t
   const std::string svg = nomogram_svg(def);
   check_layout("default nomogram", svg);
   CHECK(svg.find(">VD-101 Sakura (T_eq 0.8 s, SI 113 cm/s)</text>") != std::string::npos);
+  // In greyscale print the colours go: every line of the default view (the limit and six class
+  // curves) differs from the others in its dash pattern or its width.
+  {
+    std::set<std::pair<std::string, std::string>> styles;
+    std::size_t lines = 0;
+    const std::regex poly("<polyline\\s([^>]*)/?>");
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), poly); it != std::sregex_iterator(); ++it, ++lines)
+      styles.insert({attr((*it)[1], "stroke-dasharray"), attr((*it)[1], "stroke-width")});
+    CHECK(lines == 7);
+    CHECK(styles.size() == lines);
+  }
   // The label in the plot sits on an opaque box (no line shows through its word gap).
   const auto at = svg.find("VD-101 Sakura");
   const auto rect = svg.rfind("<rect", at);

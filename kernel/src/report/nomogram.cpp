@@ -396,8 +396,11 @@ std::string nomogram_svg(const Nomogram& n) {
     const std::size_t v = variant_of[r.ground_class]++;
     // Okabe–Ito without the vermillion, which is the check point's.
     static const char* kClassColours[] = {"#E69F00", "#56B4E9", "#009E73", "#0072B2", "#CC79A7", "#666666"};
+    // A dash per class too, six of them: G5 must not be drawn solid like G0 (greyscale print).
+    static const char* kClassDashes[] = {"", "9 4", "2 3", "10 3 2 3", "5 2 5 6", "12 3 2 3 2 3"};
     figure::Style st = figure::series_style(r.style_rank, v == 0 ? 2.0 : 1.4);
     st.colour = kClassColours[r.style_rank % std::size(kClassColours)];
+    st.dash = kClassDashes[r.style_rank % std::size(kClassDashes)];
     if (n.per_motion_curves)
       for (std::size_t m = 0; m < r.per_motion.size(); ++m)
         add_series(fmt::format("{} {} {}", r.ground_class, W(l, "motion", "波形"), r.motion_labels.at(m)), r.teq,
