@@ -15,6 +15,7 @@
 
 #include "commands.hpp"
 #include "engine_options.hpp"
+#include "figure_output.hpp"
 #include "motion_args.hpp"
 #include "multibody.hpp"
 #include "named_car.hpp"
@@ -40,6 +41,7 @@ struct SimulateArgs {
   std::size_t index = 0;
   double scale = 1.0;
   std::string out;
+  std::string figure_format = "svg";  ///< svg, png or pdf (a report's figure)
   EngineArgs engine;
 };
 
@@ -394,12 +396,13 @@ int run(const SimulateArgs& a) {
                            r.overturned ? ", OVERTURNED" : "");
   }
   const std::string svg = history_svg(title, t, panels);
+  const std::string ext = "." + a.figure_format;  // .png / .pdf: converted by rsvg-convert
   write_text_file(a.out + ".csv", csv);
-  write_text_file(a.out + ".svg", svg);
-  if (!section.empty()) write_text_file(a.out + "-section.svg", section);
+  write_figure(a.out + ext, svg);
+  if (!section.empty()) write_figure(a.out + "-section" + ext, section);
   std::cout << title << "\n"
-            << summary << "wrote " << a.out << ".csv, " << a.out << ".svg"
-            << (section.empty() ? "" : ", " + a.out + "-section.svg") << "\n";
+            << summary << "wrote " << a.out << ".csv, " << a.out << ext
+            << (section.empty() ? "" : ", " + a.out + "-section" + ext) << "\n";
   return 0;
 }
 
@@ -426,6 +429,9 @@ const Registrar reg_simulate("simulate", 45, [](CLI::App& app, int& exit_code) {
   c->add_option("--scale", args->scale, "factor on the ground motion")->capture_default_str();
   c->add_option("--out", args->out, "output prefix: PREFIX.csv, PREFIX.svg, PREFIX-section.svg")
       ->required();
+  c->add_option("--figure-format", args->figure_format,
+                "svg (default), png or pdf: the figures' format (png/pdf converted by rsvg-convert)")
+      ->check(CLI::IsMember({"svg", "png", "pdf"}));
   args->engine.add(c);
   c->footer(
       "Example:\n  runsafe simulate --vehicle multibody --ground G3 --teq 0.8 --scale 2 --out sim");

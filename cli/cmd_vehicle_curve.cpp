@@ -13,6 +13,7 @@
 
 #include "commands.hpp"
 #include "engine_options.hpp"
+#include "figure_output.hpp"
 #include "multibody.hpp"
 #include "named_car.hpp"
 #include "runsafe/edition.hpp"
@@ -37,6 +38,7 @@ struct CurveArgs {
   double duration = 20.0, ramp = 2.0, rel_tol = 0.01;
   unsigned threads = 2;
   std::string out;
+  std::string figure_format = "svg";  ///< svg, png or pdf (a report's figure)
   // the 1999-type edition (the old sinusoidal-wave method with this car and criterion)
   std::string edition_out, like, edition_id, title;
   double teq_min = 0.1, teq_max = 2.5, teq_step = 0.05;
@@ -289,10 +291,10 @@ int run(const CurveArgs& a) {
   const SinusoidCurve c = call_plugin("vehicle 'multibody'", [&] { return sinusoid_curve(*model, o); });
   progress.stop();
   write_text_file(a.out + ".csv", sinusoid_curve_csv(c, model->describe()));
-  write_text_file(a.out + ".svg",
-                  sinusoid_curve_svg(c, fmt::format("Sinusoidal derailment limit, multibody car ({} s "
-                                                    "sinusoid from rest)",
-                                                    a.duration)));
+  const std::string ext = "." + a.figure_format;  // .png / .pdf: converted by rsvg-convert
+  write_figure(a.out + ext, sinusoid_curve_svg(c, fmt::format("Sinusoidal derailment limit, multibody car ({} s "
+                                                              "sinusoid from rest)",
+                                                              a.duration)));
   const auto& m = c.points[c.minimum()];
   const auto& last = c.points.back();
   std::cout << fmt::format(
@@ -303,7 +305,7 @@ int run(const CurveArgs& a) {
       last.frequency, last.governing_amplitude(), last.governing(),
       m.governing_amplitude() > 0 ? last.governing_amplitude() / m.governing_amplitude() : 0.0);
   for (double f : c.modes) std::cout << fmt::format(" {:.3g}", f);
-  std::cout << fmt::format(" Hz\nwrote {}.csv, {}.svg\n", a.out, a.out);
+  std::cout << fmt::format(" Hz\nwrote {}.csv, {}{}\n", a.out, a.out, ext);
   return 0;
 }
 
@@ -325,6 +327,9 @@ const Registrar reg_vehicle_curve("vehicle-curve", 46, [](CLI::App& app, int& ex
   c->add_option("--threads", args->threads, "1 or 2 (one criterion per thread; same result)")
       ->capture_default_str();
   c->add_option("--out", args->out, "output prefix: PREFIX.csv, PREFIX.svg")->required();
+  c->add_option("--figure-format", args->figure_format,
+                "svg (default), png or pdf: the curve figure's format (png/pdf converted by rsvg-convert)")
+      ->check(CLI::IsMember({"svg", "png", "pdf"}));
   c->add_option("--edition-out", args->edition_out,
                 "also write a 1999-type sinusoidal-wave edition: SI of the limit sinusoid of period T_eq "
                 "(frequencies 1/T_eq instead of --f-min/--f-max/--points)");

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fmt/format.h>
@@ -279,5 +280,29 @@ TEST_CASE("figures the commands draw pass the layout check", "[figure]") {
   CHECK(r.rc != 0);
   CHECK(r.err.find("unknown key 'serie'") != std::string::npos);
   CHECK(!fs::exists(d / "bad.svg"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("simulate and vehicle-curve write their figures as PDF or PNG for a report", "[figure]") {
+  RUNSAFE_SKIP_UNLESS(std::system("command -v rsvg-convert >/dev/null 2>&1") == 0,
+                      "rsvg-convert is not installed (librsvg2-bin; scripts/test.sh installs it): no PDF/PNG");
+  const fs::path d = temp_dir("formats");
+  auto r = test::run_cli_command(fmt::format("simulate --ground G3 --teq 0.8 --scale 2 --figure-format pdf --out '{}'",
+                                             (d / "mb").string()),
+                                 d / "err1.txt");
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  CHECK_THAT(r.out, Catch::Contains("mb.pdf") && Catch::Contains("mb-section.pdf"));
+  CHECK(slurp(d / "mb.pdf").rfind("%PDF-", 0) == 0);
+  CHECK(slurp(d / "mb-section.pdf").rfind("%PDF-", 0) == 0);
+  CHECK(!fs::exists(d / "mb.svg"));
+  r = test::run_cli_command(
+      fmt::format("vehicle-curve --points 2 --figure-format png --out '{}'", (d / "vc").string()), d / "err2.txt");
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  CHECK(slurp(d / "vc.png").rfind("\x89PNG", 0) == 0);
+  r = test::run_cli_command(fmt::format("vehicle-curve --points 2 --figure-format jpg --out '{}'", (d / "x").string()),
+                            d / "err3.txt");
+  CHECK(r.rc == 64);
   fs::remove_all(d);
 }
