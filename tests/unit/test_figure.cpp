@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "cli_run.hpp"
@@ -157,12 +159,13 @@ TEST_CASE("the layout checker finds an overlap and a text off the canvas", "[fig
 
 TEST_CASE("every shipped figure in docs/derived passes the layout check", "[figure]") {
   std::size_t n = 0;
-  for (const auto& e : fs::directory_iterator(test::source_path("docs/derived")))
+  // Recursive: the sensitivity and study reports live in sub-folders.
+  for (const auto& e : fs::recursive_directory_iterator(test::source_path("docs/derived")))
     if (e.path().extension() == ".svg") {
       check_layout(e.path().filename().string(), slurp(e.path()));
       ++n;
     }
-  CHECK(n >= 8);
+  CHECK(n >= 38);
 }
 
 TEST_CASE("figures the nomogram draws pass the layout check and the default is the paper's Fig. 9",
@@ -179,6 +182,17 @@ TEST_CASE("figures the nomogram draws pass the layout check and the default is t
   const std::string svg = nomogram_svg(def);
   check_layout("default nomogram", svg);
   CHECK(svg.find(">VD-101 Sakura (T_eq 0.8 s, SI 113 cm/s)</text>") != std::string::npos);
+  // In greyscale print the colours go: every line of the default view (the limit and six class
+  // curves) differs from the others in its dash pattern or its width.
+  {
+    std::set<std::pair<std::string, std::string>> styles;
+    std::size_t lines = 0;
+    const std::regex poly("<polyline\\s([^>]*)/?>");
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), poly); it != std::sregex_iterator(); ++it, ++lines)
+      styles.insert({attr((*it)[1], "stroke-dasharray"), attr((*it)[1], "stroke-width")});
+    CHECK(lines == 7);
+    CHECK(styles.size() == lines);
+  }
   // The label in the plot sits on an opaque box (no line shows through its word gap).
   const auto at = svg.find("VD-101 Sakura");
   const auto rect = svg.rfind("<rect", at);
@@ -225,6 +239,19 @@ TEST_CASE("figures the commands draw pass the layout check", "[figure]") {
   CHECK(mb.find("G3-L1-1") != std::string::npos);  // the motion's label, not its index
   check_layout("simulate cross-section", slurp(d / "mb-section.svg"));
 
+  // vehicle-curve (3 frequencies: the layout is under test) and the site-record nomogram.
+  r = test::run_cli_command(fmt::format("vehicle-curve --points 3 --out '{}'", (d / "vc").string()), d / "err5.txt");
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  check_layout("vehicle-curve", slurp(d / "vc.svg"));
+  r = test::run_cli_command(
+      fmt::format("nomogram --motion '{}' --motion-units gal --teq-step 0.05 --mark 0.8,300 --svg '{}'",
+                  test::source_path("data/records/kobe1995_jma_kobe_ns/kob.ns").string(), (d / "site.svg").string()),
+      d / "err6.txt");
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  check_layout("site-record nomogram", slurp(d / "site.svg"));
+
   // runsafe figure: a spec with Japanese labels, a band, a mark and a right axis.
   {
     std::ofstream s(d / "spec.json");
@@ -253,5 +280,29 @@ TEST_CASE("figures the commands draw pass the layout check", "[figure]") {
   CHECK(r.rc != 0);
   CHECK(r.err.find("unknown key 'serie'") != std::string::npos);
   CHECK(!fs::exists(d / "bad.svg"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("simulate and vehicle-curve write their figures as PDF or PNG for a report", "[figure]") {
+  RUNSAFE_SKIP_UNLESS(std::system("command -v rsvg-convert >/dev/null 2>&1") == 0,
+                      "rsvg-convert is not installed (librsvg2-bin; scripts/test.sh installs it): no PDF/PNG");
+  const fs::path d = temp_dir("formats");
+  auto r = test::run_cli_command(fmt::format("simulate --ground G3 --teq 0.8 --scale 2 --figure-format pdf --out '{}'",
+                                             (d / "mb").string()),
+                                 d / "err1.txt");
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  CHECK_THAT(r.out, Catch::Contains("mb.pdf") && Catch::Contains("mb-section.pdf"));
+  CHECK(slurp(d / "mb.pdf").rfind("%PDF-", 0) == 0);
+  CHECK(slurp(d / "mb-section.pdf").rfind("%PDF-", 0) == 0);
+  CHECK(!fs::exists(d / "mb.svg"));
+  r = test::run_cli_command(
+      fmt::format("vehicle-curve --points 2 --figure-format png --out '{}'", (d / "vc").string()), d / "err2.txt");
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  CHECK(slurp(d / "vc.png").rfind("\x89PNG", 0) == 0);
+  r = test::run_cli_command(fmt::format("vehicle-curve --points 2 --figure-format jpg --out '{}'", (d / "x").string()),
+                            d / "err3.txt");
+  CHECK(r.rc == 64);
   fs::remove_all(d);
 }
