@@ -1,7 +1,8 @@
 #pragma once
 // The rows of the message catalogue (runsafe/messages.hpp), in two files by subject:
 // messages.cpp holds the engine's verdict texts, warnings and common input errors;
-// messages_data.cpp the data files' schema errors, path refusals and plugin failures.
+// messages_data.cpp the data files' schema errors, path refusals and plugin failures;
+// messages_system.cpp the texts runsafe quotes from outside itself.
 #include <span>
 
 namespace runsafe::detail {
@@ -15,5 +16,8 @@ struct MessageEntry {
 
 /// The rows of messages_data.cpp, searched after those of messages.cpp.
 std::span<const MessageEntry> data_file_messages();
+/// The rows of messages_system.cpp (texts quoted from libyaml, yaml-cpp, the C library; the output
+/// writer's refusals and the plugin guard's reports), searched last.
+std::span<const MessageEntry> system_messages();
 
 }  // namespace runsafe::detail

@@ -215,7 +215,8 @@ constexpr std::pair<const char*, const char*> kWordsJa[] = {
     {"PASS", "合格"},                          {"FAIL", "不合格"},
     {"pass", "合格"},                          {"fail", "不合格"},
     {"acceleration", "加速度"},                {"time", "時刻"},
-    {"record", "記録"},                        {"(ratio)", "（比）"}};
+    {"record", "記録"},                        {"(ratio)", "（比）"},
+    {"device", "デバイス"}};
 
 // Every row: the engine's texts first, then the data files' (a text both could match is the engine's).
 template <class F>
@@ -223,6 +224,8 @@ const Entry* find_if_entry(F&& f) {
   for (const auto& e : kCatalogue)
     if (f(e)) return &e;
   for (const auto& e : detail::data_file_messages())
+    if (f(e)) return &e;
+  for (const auto& e : detail::system_messages())
     if (f(e)) return &e;
   return nullptr;
 }
@@ -283,17 +286,23 @@ std::string fill(std::string_view id, std::string_view t, const MessageArgs& arg
       out += p.text;
       continue;
     }
+    // {~name} (Japanese templates only): a text from outside runsafe (libyaml's, the system's),
+    // translated when the catalogue knows it, else kept in English marked "(英語)".
+    const bool outside = p.text.rfind('~', 0) == 0;
+    const std::string name = outside ? p.text.substr(1) : p.text;
     const std::string* v = nullptr;
     for (const auto* list : {&args, &context})
       for (const auto& [k, x] : *list)
-        if (!v && k == p.text) v = &x;
-    if (!v) throw Error(fmt::format("message '{}': argument '{}' not given", id, p.text));
+        if (!v && k == name) v = &x;
+    if (!v) throw Error(fmt::format("message '{}': argument '{}' not given", id, name));
     std::string value = *v;
     if (ja) {
+      bool known = false;
       for (const auto& [en, j] : kWordsJa)
-        if (value == en) value = j;
+        if (value == en) value = j, known = true;
       // An argument that is itself a message of the catalogue (the warning a strict error quotes).
-      if (const auto inner = translate_known(value, context)) value = *inner;
+      if (const auto inner = translate_known(value, context)) value = *inner, known = true;
+      if (outside && !known) value = "(英語) " + value;
     }
     out += value;
   }
@@ -352,8 +361,28 @@ std::optional<std::string> translate_known(std::string_view english, const Messa
 
 }  // namespace
 
+namespace {
+
+// Several messages joined by "; " (the causes of a replay difference, verify.cpp): each part the
+// catalogue's, joined by "；". A part may itself hold "; " (the split is tried at every one).
+std::optional<std::string> translate_joined(std::string_view english, const MessageArgs& context) {
+  for (auto sep = english.find("; "); sep != std::string_view::npos; sep = english.find("; ", sep + 2)) {
+    const auto head = translate_known(english.substr(0, sep), context);
+    if (!head) continue;
+    const std::string_view tail = english.substr(sep + 2);
+    if (auto rest = translate_known(tail, context)) return *head + "；" + *rest;
+    if (auto rest = translate_joined(tail, context)) return *head + "；" + *rest;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::string translate_message(std::string_view english, Language lang, const MessageArgs& context) {
   if (lang == Language::en) return std::string(english);
+  // Joined messages first: a match of the whole text would take the rest into its last argument.
+  if (english.find("; ") != std::string_view::npos)
+    if (auto t = translate_joined(english, context)) return *t;
   if (auto t = translate_known(english, context)) return *t;
   return "(英語) " + std::string(english);
 }

@@ -117,7 +117,10 @@ constexpr MessageEntry kDataMessages[] = {
     {"yaml.complex_key", "complex keys (a list or map used as a key, '? ...') are not allowed; keys are plain text",
      "複合キー（キーとして使ったリストやマップ、'? ...'）は使えない：キーは単純な文字列"},
     {"yaml.depth", "nested deeper than {n} levels", "入れ子が {n} 段より深い"},
-    {"yaml.invalid", "not valid YAML: {what}", "YAML として正しくない：(英語) {what}"},
+    // libyaml's problem with its context (strict_yaml.hpp fail_parse; their words: messages_system.cpp).
+    {"yaml.invalid_context", "not valid YAML: {problem} ({context} that starts at line {line})",
+     "YAML として正しくない：{~problem}（{line} 行目に始まる{~context}）"},
+    {"yaml.invalid", "not valid YAML: {what}", "YAML として正しくない：{~what}"},
     {"yaml.utf8", "not valid UTF-8 (byte 0x{byte} at column {col}); save the file as UTF-8",
      "UTF-8 として正しくない（{col} 桁目のバイト 0x{byte}）：ファイルを UTF-8 で保存すること"},
     {"yaml.too_large", "the file has {n} bytes, more than the {max} allowed for a YAML data file",
@@ -165,7 +168,7 @@ constexpr MessageEntry kDataMessages[] = {
      "地震動ファイル '{path}' は通常のファイルではない（ディレクトリ、デバイスまたは FIFO）"},
     {"path.not_regular", "'{path}' is not a regular file (a directory, device or FIFO)",
      "'{path}' は通常のファイルではない（ディレクトリ、デバイスまたは FIFO）"},
-    {"path.unresolved", "'{path}' cannot be resolved: {reason}", "'{path}' のパスを解決できない：(英語) {reason}"},
+    {"path.unresolved", "'{path}' cannot be resolved: {reason}", "'{path}' のパスを解決できない：{~reason}"},
     {"path.changed_link", "'{path}' changed while it was checked (a symbolic link was put in its place)",
      "'{path}' が確認中に変わった（シンボリックリンクに置き換えられた）"},
     {"path.changed_dir",
@@ -205,7 +208,8 @@ constexpr MessageEntry kDataMessages[] = {
     {"note.no_grounds", "no ground classes: {why}", "地盤種別がない：{why}"},
     {"note.no_motions", "{id} {level}: no design motions in {file} (generate them with: {command})",
      "{id} {level}：{file} に設計地震動がない（生成するコマンド：{command}）"},
-    // Why a trace does not reproduce (verify.cpp's root cause; several are joined by "; ").
+    // Why a trace does not reproduce (verify.cpp's root cause; several are joined by "; ", shown
+    // joined by "；" under ja: translate_message).
     {"replay.schema", "the trace schema differs: {recorded} recorded, {now} now",
      "トレースのスキーマが異なる：記録は {recorded}、現在は {now}"},
     {"replay.engine", "runsafe changed: the trace was made with {recorded}, this is {now}",

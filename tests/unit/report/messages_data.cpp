@@ -92,11 +92,11 @@ TEST_CASE("data-file messages: an edition's schema errors are Japanese, the Engl
   (void)japanese_of(load("year: 2006", "year: 20061"), "edition.four_digit_year", seen);
   (void)japanese_of(load("levels: [L1]", "levels: [L2]"), "edition.l2_ambiguous", seen);
   (void)japanese_of(load("year: 2006\n", ""), "error.field_missing", seen);
-  // The strict YAML loader: an anchor, invalid YAML (libyaml's own words stay English, marked).
+  // The strict YAML loader: an anchor, invalid YAML (libyaml's own words: messages_system.cpp).
   CHECK(japanese_of(load("year: 2006", "year: &a 2006"), "yaml.anchor", seen) ==
         e + ":10：アンカー（&a）は runsafe のデータファイルでは使えない：値をそのまま書くこと");
-  CHECK_THAT(japanese_of(load("year: 2006", "year: [2006"), "yaml.invalid", seen),
-             Catch::Contains("：YAML として正しくない：(英語) did not find expected"));
+  CHECK_THAT(japanese_of(load("year: 2006", "year: [2006"), "yaml.invalid_context", seen),
+             Catch::Contains("：YAML として正しくない：あるべき ',' または ']' がない（10 行目に始まる"));
   CHECK(japanese_of(error_of([&] { (void)load_edition(dir / "none.yaml"); }), "error.cannot_read_missing", seen)
             .find("ファイルを読めない") != std::string::npos);
   // English stays English.
