@@ -34,6 +34,7 @@ std::vector<BundleMotion> bundle_motions(const MotionArgs& m) {
 }
 
 struct BundleArgs {
+  std::string lang = "en";  // --lang: the language of its messages
   EngineArgs engine;
   MotionArgs motions;
   std::string trace, out, sign, public_key;
@@ -124,7 +125,11 @@ const Registrar reg_bundle("bundle", 81, [](CLI::App& app, int& exit_code) {
       ->needs(c->get_option("--sign"));
   c->add_flag("-q,--quiet", args->quiet, "No output; the exit code tells");
   args->engine.add(c);
-  c->callback([args, &exit_code] { exit_code = run_bundle(*args); });
+  add_lang_option(c, args->lang, "Language of the messages: en (default) or ja");
+  c->callback([args, &exit_code] {
+    set_message_language(parse_language(args->lang));
+    exit_code = run_bundle(*args);
+  });
 });
 
 }  // namespace

@@ -24,7 +24,7 @@ struct CheckArgs {
 };
 
 int run(const CheckArgs& a) {
-  message_language() = parse_language(a.lang);  // its errors in its language
+  set_message_language(parse_language(a.lang));  // its errors (and the plugin guards') in its language
   const double teq = parse_period_option("--teq", a.teq);
   Engine engine(a.engine.options());
   AssessmentRequest r;

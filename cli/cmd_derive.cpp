@@ -25,6 +25,7 @@ namespace runsafe::cli {
 namespace {
 
 struct DeriveArgs {
+  std::string lang = "en";  // --lang: the language of its messages
   std::string motions;
   std::string vehicle = "rigid-rocking";
   std::string vehicle_config = "{}";
@@ -229,7 +230,9 @@ const Registrar reg_derive("derive", 40, [](CLI::App& app, int& exit_code) {
       "  runsafe derive --motions set.yaml --merge part*.json --out si.yaml  # = the unsplit run\n"
       "  runsafe derive --motions set.yaml --vehicle rigid-rocking --index pv --out pv.yaml \\\n"
       "      --vehicle-config '{\"h_g\": 1.7, \"restitution\": 0.9}'");
+  add_lang_option(c, args->lang, "Language of the messages: en (default) or ja");
   c->callback([args, &exit_code] {
+    set_message_language(parse_language(args->lang));
     exit_code = run(*args);
   });
 });

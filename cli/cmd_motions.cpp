@@ -17,6 +17,7 @@ namespace runsafe::cli {
 namespace {
 
 struct MotionsArgs {
+  std::string lang = "en";  // --lang: the language of its messages
   std::string dir;
   // generate
   std::string ground, level;
@@ -216,6 +217,7 @@ const Registrar reg_motions("motions", 41, [](CLI::App& app, int& exit_code) {
   c->add_option(
       "--ground-dir", args->dir,
       "directory of ground-class YAML files (default: $RUNSAFE_GROUND_DIR, else the shipped set)");
+  add_lang_option(c, args->lang, "Language of the messages: en (default) or ja");
   c->fallthrough();
   auto* g =
       c->add_subcommand("generate", "generate motions compatible with a class's target spectrum");
@@ -229,12 +231,18 @@ const Registrar reg_motions("motions", 41, [](CLI::App& app, int& exit_code) {
   g->add_option("--strong", args->strong, "envelope strong part [s]");
   g->add_option("--decay", args->decay, "envelope decay [s]");
   g->add_flag("--force", args->force, "write the files even if the acceptance check fails");
-  g->callback([args, &exit_code] { exit_code = generate(*args); });
+  g->callback([args, &exit_code] {
+    set_message_language(parse_language(args->lang));
+    exit_code = generate(*args);
+  });
   auto* k = c->add_subcommand("check", "re-verify every design motion's hash and spectrum");
   k->add_option("--ground", args->ground, "only this class");
   k->add_option("--level", args->level, "only this level");
   k->add_flag("--json", args->json, "print JSON");
-  k->callback([args, &exit_code] { exit_code = check(*args); });
+  k->callback([args, &exit_code] {
+    set_message_language(parse_language(args->lang));
+    exit_code = check(*args);
+  });
   c->footer(
       "Examples:\n  runsafe motions generate --ground G3 --level L1 --count 3 --seed 301 "
       "--out ground_classes/motions\n  runsafe motions check");

@@ -31,7 +31,7 @@ struct NomogramArgs {
 };
 
 int run(const NomogramArgs& a) {
-  if (a.lang == "ja") message_language() = Language::ja;  // its errors in its language
+  if (a.lang == "ja") set_message_language(Language::ja);  // its errors (and the plugin guards') in its language
   if (a.svg.empty() && a.csv.empty()) throw Error("nomogram: give --svg FILE and/or --csv FILE");
   NomogramOptions o;
   o.editions = a.editions;

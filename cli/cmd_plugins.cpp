@@ -12,6 +12,7 @@ namespace {
 struct PluginsArgs {
   EngineArgs engine;
   bool json = false;
+  std::string lang = "en";
 };
 
 int run(const PluginsArgs& a) {
@@ -41,13 +42,18 @@ int run(const PluginsArgs& a) {
                               {"version", r.info.version}, {"index", r.info.index}});
     fmt::print("{}\n", j.dump(2));
   } else {
-    fmt::print("host ABI {} ({})\nsearch path:\n", kPluginAbiVersion, kPluginAbiTag);
+    // The listing in the command's language (the JSON keeps the English reference texts).
+    const Language lang = message_language();
+    const auto words = [&](const std::string& english) { return translate_message(english, lang); };
+    fmt::print("{}\n{}\n",
+               message_text("plugins.host", {{"version", std::to_string(kPluginAbiVersion)}, {"tag", kPluginAbiTag}}, lang),
+               message_text("plugins.search_path", {}, lang));
     for (const auto& d : dirs) fmt::print("  {}\n", d.string());
-    fmt::print("load report:\n");
+    fmt::print("{}\n", message_text("plugins.load_report", {}, lang));
     for (const auto& r : reg.reports()) {
-      fmt::print("  {:<20} {:<10} {:<16} {:<7} {}\n", to_string(r.status), r.info.kind,
+      fmt::print("  {:<20} {:<10} {:<16} {:<7} {}\n", words(to_string(r.status)), r.info.kind,
                  r.info.name.empty() ? "-" : r.info.name, r.info.version, r.source);
-      if (!r.message.empty()) fmt::print("      {}\n", r.message);
+      if (!r.message.empty()) fmt::print("      {}\n", words(r.message));
     }
   }
   for (const auto& r : reg.reports())
@@ -60,8 +66,13 @@ const Registrar reg_plugins("plugins", 23, [](CLI::App& app, int& exit_code) {
   auto args = std::make_shared<PluginsArgs>();
   auto* c = app.add_subcommand("plugins", "Plugin search path and load report");
   c->add_flag("--json", args->json, "Report as JSON");
+  add_lang_option(c, args->lang, "Language of the load report and the messages: en (default) or ja (the JSON "
+                                 "stays English)");
   args->engine.add(c);
-  c->callback([args, &exit_code] { exit_code = run(*args); });
+  c->callback([args, &exit_code] {
+    set_message_language(parse_language(args->lang));
+    exit_code = run(*args);
+  });
 });
 
 }  // namespace

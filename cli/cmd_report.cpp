@@ -60,7 +60,7 @@ void require_distinct_outputs(const ReportArgs& a) {
 }
 
 int run(const ReportArgs& a) {
-  message_language() = parse_language(a.lang);  // its errors in its language
+  set_message_language(parse_language(a.lang));  // its errors (and the plugin guards') in its language
   if (a.html.empty() && a.md.empty()) throw Error("report: give --html FILE and/or --md FILE");
   require_distinct_outputs(a);
   const Trace t = read_trace_file(a.trace);

@@ -32,6 +32,7 @@ namespace runsafe::cli {
 namespace {
 
 struct SimulateArgs {
+  std::string lang = "en";  // --lang: the language of its messages
   std::string vehicle = "multibody";
   std::string vehicle_config = "{}";
   std::string ground, level = "L1", motion, teq;
@@ -429,7 +430,11 @@ const Registrar reg_simulate("simulate", 45, [](CLI::App& app, int& exit_code) {
   args->engine.add(c);
   c->footer(
       "Example:\n  runsafe simulate --vehicle multibody --ground G3 --teq 0.8 --scale 2 --out sim");
-  c->callback([args, &exit_code] { exit_code = run(*args); });
+  add_lang_option(c, args->lang, "Language of the messages: en (default) or ja");
+  c->callback([args, &exit_code] {
+    set_message_language(parse_language(args->lang));
+    exit_code = run(*args);
+  });
 });
 
 }  // namespace

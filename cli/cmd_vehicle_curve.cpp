@@ -31,6 +31,7 @@ namespace runsafe::cli {
 namespace {
 
 struct CurveArgs {
+  std::string lang = "en";  // --lang: the language of its messages
   std::string vehicle_config = "{}";
   double f_min = 0.2, f_max = 5.0;
   int points = 25;
@@ -337,7 +338,11 @@ const Registrar reg_vehicle_curve("vehicle-curve", 46, [](CLI::App& app, int& ex
   c->add_option("--teq-max", args->teq_max, "with --edition-out: last T_eq [s]")->capture_default_str();
   c->add_option("--teq-step", args->teq_step, "with --edition-out: T_eq step [s]")->capture_default_str();
   c->footer("Example:\n  runsafe vehicle-curve --out docs/derived/multibody-sinusoid-curve");
-  c->callback([args, &exit_code] { exit_code = run(*args); });
+  add_lang_option(c, args->lang, "Language of the messages: en (default) or ja");
+  c->callback([args, &exit_code] {
+    set_message_language(parse_language(args->lang));
+    exit_code = run(*args);
+  });
 });
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "engine_options.hpp"
 #include "linear_modes.hpp"
 #include "multibody.hpp"
 #include "named_car.hpp"
@@ -18,6 +19,7 @@ namespace runsafe::cli {
 namespace {
 
 struct ModesArgs {
+  std::string lang = "en";  // --lang: the language of its messages
   std::string vehicle_config = "{}";
   bool undamped = false;
   std::vector<double> response;  // frequencies [Hz] of the frequency-response table
@@ -72,7 +74,11 @@ const Registrar reg_vehicle_modes("vehicle-modes", 47, [](CLI::App& app, int& ex
   c->footer(
       "Example:\n  runsafe vehicle-modes\n  runsafe vehicle-modes --vehicle-config "
       "'{\"bump_stop_stiffness\": 0}'");
-  c->callback([args, &exit_code] { exit_code = run(*args); });
+  add_lang_option(c, args->lang, "Language of the messages: en (default) or ja");
+  c->callback([args, &exit_code] {
+    set_message_language(parse_language(args->lang));
+    exit_code = run(*args);
+  });
 });
 
 }  // namespace

@@ -116,11 +116,23 @@ inline std::string cli_hint(const std::string& message) {
   return {};
 }
 
-/// The language of the messages on stderr: a command's `--lang` (check, report, nomogram) sets it
+/// The language of the messages on stderr: a command's `--lang` sets it (set_message_language)
 /// before it runs, so its errors are shown in that language (main.cpp prints them).
 inline Language& message_language() {
   static Language lang = Language::en;
   return lang;
+}
+
+/// Sets the language of a command's messages: its errors on stderr (error_line) and the plugin
+/// guards' reports of a plugin that crashes, exits or hangs (runsafe/plugin_guard.hpp).
+inline void set_message_language(Language lang) {
+  message_language() = lang;
+  set_plugin_guard_language(lang);
+}
+
+/// `--lang en|ja`, the same option on every command that has one (`what`: its help text).
+inline CLI::Option* add_lang_option(CLI::App* c, std::string& lang, const std::string& what) {
+  return c->add_option("--lang", lang, what)->check(CLI::IsMember({"en", "ja"}));
 }
 
 /// "runsafe: error: <message>" plus the CLI's hint, as printed on stderr; in Japanese under

@@ -1,9 +1,10 @@
 // Plugin guards (plugin_guard.hpp): which plugin code runs, and the process-wide hooks that turn a
 // plugin's exit(), crash or hang into a named error. Everything the hooks touch is async-signal
-// safe: plain pointers, atomics, write(2) and _exit(2).
+// safe: plain pointers, atomics, texts made before they run, write(2) and _exit(2).
 #include "runsafe/plugin_guard.hpp"
 
 #include "plugin_guard_detail.hpp"
+#include "runsafe/messages.hpp"
 
 #include <signal.h>
 #include <unistd.h>
@@ -15,6 +16,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
+#include <string>
 #include <thread>
 
 namespace runsafe {
@@ -65,20 +67,89 @@ void put(const char* s) noexcept {
   }
 }
 
-// "runsafe: error: <plugin> <what> in <call>(); no result was produced\n", then _exit.
-[[noreturn]] void report_and_exit(const char* plugin, const char* what, const char* call,
-                                  const char* extra = nullptr) noexcept {
-  put("runsafe: error: ");
-  put(plugin ? plugin : "the program");
-  put(" ");
-  put(what);
-  if (call) {
-    put(" in ");
-    put(call);
-    put("()");
+// The reports, in both languages, as literal pieces and argument slots (plugin, call, signal),
+// made from the message catalogue before any handler runs: a handler allocates nothing, it writes
+// the pieces of g_lang's text. Index 0 English, 1 Japanese.
+enum Report { kExited, kLastExited, kProgramExited, kCrashed, kTimeout, kInterrupted, kReports };
+enum Signal { kSegv, kBus, kFpe, kIll, kAbrt, kOtherSignal, kSignals };
+enum Slot3 : char { kPluginSlot = 1, kCallSlot = 2, kSignalSlot = 3 };  // markers in the made text
+struct GuardText {
+  char text[1024] = {};  // the report with the slot markers \1 \2 \3 where the arguments go
+};
+GuardText g_reports[2][kReports];
+char g_signals[2][kSignals][128];
+char g_plugin_code[2][64];
+constexpr const char* kPluginWords[][2] = {{"plugin file ", "プラグインのファイル "}, {"plugin ", "プラグイン "}};
+std::atomic<int> g_lang{0};
+std::once_flag g_texts_made;
+
+void copy_text(char* to, std::size_t size, const std::string& from) {
+  const std::size_t n = std::min(from.size(), size - 1);
+  std::memcpy(to, from.data(), n);
+  to[n] = '\0';
+}
+
+void make_texts() {
+  std::call_once(g_texts_made, [] {
+    static constexpr const char* reports[kReports] = {"guard.exited",  "guard.last_exited", "guard.program_exited",
+                                                      "guard.crashed", "guard.timeout",     "guard.interrupted"};
+    static constexpr const char* signals[kSignals] = {"guard.sig.segv", "guard.sig.bus",  "guard.sig.fpe",
+                                                      "guard.sig.ill",  "guard.sig.abrt", "guard.sig.other"};
+    const MessageArgs slots = {{"plugin", std::string(1, kPluginSlot)},
+                               {"call", std::string(1, kCallSlot)},
+                               {"signal", std::string(1, kSignalSlot)}};
+    for (int l = 0; l < 2; ++l) {
+      const Language lang = l ? Language::ja : Language::en;
+      const std::string error = l ? "runsafe: エラー: " : "runsafe: error: ";
+      for (int r = 0; r < kReports; ++r)
+        copy_text(g_reports[l][r].text, sizeof g_reports[l][r].text,
+                  (r == kInterrupted ? std::string("\nrunsafe: ") : error) + message_text(reports[r], slots, lang) +
+                      "\n");
+      for (int i = 0; i < kSignals; ++i) copy_text(g_signals[l][i], sizeof g_signals[l][i], message_text(signals[i], {}, lang));
+      copy_text(g_plugin_code[l], sizeof g_plugin_code[l], message_text("guard.plugin_code", {}, lang));
+    }
+  });
+}
+
+// Writes report `r` in the current language with its arguments (async-signal safe).
+void write_report(Report r, const char* plugin, const char* call, int sig) noexcept {
+  const int l = g_lang.load();
+  for (const char* p = g_reports[l][r].text; *p; ++p) {
+    const char* run = p;
+    while (*p && *p != kPluginSlot && *p != kCallSlot && *p != kSignalSlot) ++p;
+    if (p > run) {
+      // A literal run: write it whole (put() writes a NUL-terminated string, so in pieces).
+      std::size_t n = static_cast<std::size_t>(p - run);
+      while (n > 0) {
+        const ssize_t w = ::write(STDERR_FILENO, run, n);
+        if (w <= 0) break;
+        run += w;
+        n -= static_cast<std::size_t>(w);
+      }
+    }
+    if (!*p) break;
+    if (*p == kPluginSlot) {
+      // "plugin 'x' (file)", "plugin file 'f'" (plugin.cpp): the words before the name in the
+      // report's language.
+      const char* name = plugin ? plugin : "?";
+      for (const auto& w : kPluginWords)
+        if (std::strncmp(name, w[0], std::strlen(w[0])) == 0) {
+          put(w[l]);
+          name += std::strlen(w[0]);
+          break;
+        }
+      put(name);
+    } else if (*p == kCallSlot) {
+      put(call ? call : g_plugin_code[l]);
+    } else {
+      put(g_signals[l][sig]);
+    }
   }
-  if (extra) put(extra);
-  put("; no result was produced (plugins are trusted code: docs/plugins.md)\n");
+}
+
+// The report, then _exit with the guards' exit code.
+[[noreturn]] void report_and_exit(Report r, const char* plugin, const char* call, int sig = kOtherSignal) noexcept {
+  write_report(r, plugin, call, sig);
   ::_exit(g_exit_code.load());
 }
 
@@ -86,26 +157,23 @@ void on_premature_exit() {
   if (g_complete.load()) return;
   const char* plugin = t_plugin ? t_plugin : g_last_plugin.load();
   const char* call = t_plugin ? t_call : g_last_call.load();
-  if (plugin)
-    report_and_exit(plugin, t_plugin ? "ended the process (exit() called)" :
-                                       "was the last plugin code to run when the process ended early (exit() called)",
-                    call);
-  report_and_exit(nullptr, "ended before the command finished (exit() called)", nullptr);
+  if (plugin) report_and_exit(t_plugin ? kExited : kLastExited, plugin, call);
+  report_and_exit(kProgramExited, nullptr, nullptr);
 }
 
-const char* signal_name(int sig) {
+int signal_index(int sig) {
   switch (sig) {
-    case SIGSEGV: return " (signal SIGSEGV, invalid memory access)";
-    case SIGBUS: return " (signal SIGBUS)";
-    case SIGFPE: return " (signal SIGFPE)";
-    case SIGILL: return " (signal SIGILL)";
-    case SIGABRT: return " (signal SIGABRT, abort())";
-    default: return " (fatal signal)";
+    case SIGSEGV: return kSegv;
+    case SIGBUS: return kBus;
+    case SIGFPE: return kFpe;
+    case SIGILL: return kIll;
+    case SIGABRT: return kAbrt;
+    default: return kOtherSignal;
   }
 }
 
 void on_fatal_signal(int sig) {
-  if (t_plugin) report_and_exit(t_plugin, "crashed", t_call, signal_name(sig));
+  if (t_plugin) report_and_exit(kCrashed, t_plugin, t_call, signal_index(sig));
   // Not plugin code: the default action (SA_RESETHAND restored it), so crashes look as before.
   ::raise(sig);
 }
@@ -125,13 +193,7 @@ void on_interrupt(int sig) {
         call = g_slots[i].call.load();
       }
   }
-  if (plugin) {
-    put("\nrunsafe: interrupted while ");
-    put(plugin);
-    put(" was running ");
-    put(call ? call : "plugin code");
-    put("(); no result was produced\n");
-  }
+  if (plugin) write_report(kInterrupted, plugin, call, kOtherSignal);
   ::signal(sig, SIG_DFL);
   ::raise(sig);
 }
@@ -146,8 +208,7 @@ void watchdog() {
     for (int i = 0; i < n; ++i) {
       const std::int64_t start = g_slots[i].start_ns.load();
       if (start != 0 && now - start > limit)
-        report_and_exit(g_slots[i].plugin.load(), "did not return", g_slots[i].call.load(),
-                        " within the plugin timeout set for this run");  // kernel text names no CLI option
+        report_and_exit(kTimeout, g_slots[i].plugin.load(), g_slots[i].call.load());  // names no CLI option
     }
   }
 }
@@ -184,6 +245,7 @@ const char* active_plugin_call() noexcept { return t_call; }
 
 void install_process_guards(int exit_code) {
   g_exit_code.store(exit_code);
+  make_texts();  // before any handler can run
   if (g_installed.exchange(true)) return;
   std::atexit(on_premature_exit);
   std::at_quick_exit(on_premature_exit);
@@ -223,6 +285,11 @@ void set_plugin_call_timeout(double seconds) {
   g_timeout_ns.store(ns);
   static std::once_flag started;
   if (ns > 0) std::call_once(started, [] { std::thread(watchdog).detach(); });
+}
+
+void set_plugin_guard_language(Language lang) {
+  make_texts();
+  g_lang.store(lang == Language::ja ? 1 : 0);
 }
 
 void mark_process_complete() noexcept { g_complete.store(true); }

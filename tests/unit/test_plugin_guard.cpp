@@ -13,6 +13,7 @@
 #include <string>
 
 #include "cli_run.hpp"
+#include "runsafe/messages.hpp"
 #include "test_files.hpp"
 #include "test_support.hpp"
 
@@ -176,4 +177,64 @@ TEST_CASE("a plugin that hangs, without a timeout: Ctrl-C or a supervisor's SIGT
     CHECK(r.err.find("runsafe_test_hang_in_limit.so") != std::string::npos);
     CHECK(r.err.find("was running limit()") != std::string::npos);
   }
+}
+
+// Issue 22: the guards' reports follow the command's --lang. They are made from the message
+// catalogue (guard.*) before a handler runs; the English is the same text to the byte.
+TEST_CASE("the guards' reports in Japanese under --lang ja, the English text unchanged") {
+  const std::string crash_so = std::string(RUNSAFE_TEST_PLUGIN_DIR) + "/runsafe_test_crash_in_limit.so";
+  const Run en = run_cli("crash-en", check_args("crash-en", "test-crash-in-limit"), "ASAN_OPTIONS=handle_segv=0");
+  INFO("stderr: " << en.err);
+  const std::string line = "runsafe: error: plugin 'test-crash-in-limit' (" + crash_so +
+                           ") crashed in limit() (signal SIGSEGV, invalid memory access); no result was produced "
+                           "(plugins are trusted code: docs/plugins.md)\n";
+  CHECK(en.err.find(line) != std::string::npos);
+  // The English line is the catalogue's row, rebuilt to the byte.
+  const std::string text = line.substr(16, line.size() - 17);
+  const auto m = runsafe::recognise_message(text);
+  REQUIRE(m);
+  CHECK(m->id == "guard.crashed");
+  CHECK(runsafe::message_text(m->id, m->args) == text);
+  const Run ja =
+      run_cli("crash-ja", check_args("crash-ja", "test-crash-in-limit", "--lang ja"), "ASAN_OPTIONS=handle_segv=0");
+  INFO("stderr: " << ja.err);
+  CHECK(ja.rc == 4);
+  CHECK(ja.err.find("runsafe: エラー: プラグイン 'test-crash-in-limit' (" + crash_so +
+                    ") が limit() で異常終了した（シグナル SIGSEGV、不正なメモリアクセス）。結果は出していない（プラグイン"
+                    "は信頼されたコード：docs/plugins.md）\n") != std::string::npos);
+  const Run hang = run_cli("hang-ja", check_args("hang-ja", "test-hang-in-limit", "--plugin-timeout 1 --lang ja"));
+  INFO("stderr: " << hang.err);
+  CHECK(hang.rc == 4);
+  CHECK(hang.err.find("の limit() がこの実行に設定したプラグインの制限時間内に戻らなかった。") != std::string::npos);
+  const Run exited = run_cli("exit-ja", check_args("exit-ja", "test-exit-in-limit", "--lang ja"));
+  INFO("stderr: " << exited.err);
+  CHECK(exited.rc == 4);
+  CHECK(exited.err.find("runsafe: エラー: プラグイン 'test-exit-in-limit' (") != std::string::npos);
+  CHECK(exited.err.find(") が limit() でプロセスを終了した（exit() の呼び出し）。") != std::string::npos);
+  for (const Run* r : {&ja, &hang, &exited}) CHECK(r->err.find("no result was produced") == std::string::npos);
+}
+
+TEST_CASE("runsafe plugins --lang ja: the load report's statuses and reasons in Japanese, the JSON English") {
+  const std::string dir = RUNSAFE_TEST_PLUGIN_DIR;
+  const Run en = run_cli("plugins-en", fmt::format("plugins --plugin-dir '{}'", dir));
+  const Run ja = run_cli("plugins-ja", fmt::format("plugins --plugin-dir '{}' --lang ja", dir));
+  INFO("en: " << en.out << "\nja: " << ja.out << ja.err);
+  REQUIRE(en.rc == 0);
+  REQUIRE(ja.rc == 0);
+  CHECK(en.out.find("load report:\n") != std::string::npos);
+  CHECK(en.out.find("  ABI mismatch ") != std::string::npos);
+  CHECK(en.out.find("wrong ABI version: got 9999, expected ") != std::string::npos);
+  CHECK(ja.out.find("読み込みの記録：\n") != std::string::npos);
+  CHECK(ja.out.find("  読み込み済み ") != std::string::npos);
+  CHECK(ja.out.find("  ABI の不一致 ") != std::string::npos);
+  CHECK(ja.out.find("ABI のバージョンが違う：9999（") != std::string::npos);
+  CHECK(ja.out.find("記述子のない古いホスト向けのプラグイン") != std::string::npos);
+  CHECK(ja.out.find("プラグインの入口 'runsafe_plugin_descriptor' が '") != std::string::npos);
+  CHECK(ja.out.find("load report") == std::string::npos);
+  // Every English status and reason of the listing is the catalogue's, except a plugin's own words.
+  std::size_t marked = 0;
+  for (auto at = ja.out.find("(英語)"); at != std::string::npos; at = ja.out.find("(英語)", at + 1)) ++marked;
+  CHECK(marked == 1);  // test-throwing-factory's own exception text
+  const Run json = run_cli("plugins-json", fmt::format("plugins --plugin-dir '{}' --lang ja --json", dir));
+  CHECK(json.out.find("\"status\": \"ABI mismatch\"") != std::string::npos);
 }

@@ -13,6 +13,8 @@
 /// result was produced".
 namespace runsafe {
 
+enum class Language;  // runsafe/summary.hpp
+
 /// Marks the calling thread as running plugin code for its lifetime. `plugin` (e.g.
 /// "plugin 'si-envelope' (/path/runsafe_provision_si_envelope.so)") and `call` ("limit") must
 /// outlive the scope. Cheap: a few thread-local and atomic stores and a clock read.
@@ -47,6 +49,11 @@ void install_process_guards(int exit_code);
 /// Limits every plugin call to `seconds` (0: no limit): a watchdog thread prints the plugin, the
 /// call and the limit and _exits with the guards' exit code. Needs install_process_guards first.
 void set_plugin_call_timeout(double seconds);
+/// The language of the guards' reports (English until set). The reports of both languages are
+/// made from the message catalogue (`guard.*`, runsafe/messages.hpp) at the first call, before a
+/// handler can run; the handlers only choose one (an atomic) and write(2) it. Call it before the
+/// command runs plugin code (the CLI does with a command's `--lang`).
+void set_plugin_guard_language(Language lang);
 /// The program is ending normally: exit() is no longer premature.
 void mark_process_complete() noexcept;
 

@@ -1,8 +1,8 @@
 // The message catalogue's rows for texts runsafe quotes from outside itself (see runsafe/messages.hpp
 // and message_catalogue.hpp): libyaml's syntax errors (the strict YAML loader quotes its `problem`
 // and `context`), yaml-cpp's node errors (a loader's catch of YAML::Exception quotes its `msg`), the
-// C library's strerror texts of the errno values a user meets on files and the output writer's
-// refusals (output_file.cpp).
+// C library's strerror texts of the errno values a user meets on files, the output writer's
+// refusals (output_file.cpp) and the plugin guard's reports (plugin_guard.cpp).
 //
 // The English templates are the outside texts byte for byte: libyaml 0.2.5's (test_report checks
 // each occurs in the libyaml library itself), yaml-cpp 0.7's exceptions.h ErrorMsg strings, glibc's
@@ -169,6 +169,81 @@ constexpr MessageEntry kSystemMessages[] = {
      "'{dir}' に一時ファイルを作れない：{~why}"},
     {"output.no_longer_regular", "it is no longer a regular file; refusing to replace it",
      "もう通常のファイルではないので置き換えない"},
+    // `runsafe plugins --lang ja`: the load report (cli/cmd_plugins.cpp; statuses and messages of plugin.cpp).
+    {"plugins.host", "host ABI {version} ({tag})", "ホストの ABI {version}（{tag}）"},
+    {"plugins.search_path", "search path:", "検索パス："},
+    {"plugins.load_report", "load report:", "読み込みの記録："},
+    {"plugins.status.loaded", "loaded", "読み込み済み"},
+    {"plugins.status.not_found", "not found", "見つからない"},
+    {"plugins.status.open_failed", "could not open", "開けない"},
+    {"plugins.status.missing_entry", "missing entry", "入口がない"},
+    {"plugins.status.abi_mismatch", "ABI mismatch", "ABI の不一致"},
+    {"plugins.status.init_failed", "failed to initialise", "初期化に失敗"},
+    {"plugins.status.duplicate", "duplicate", "重複"},
+    {"plugins.no_file", "no such file", "ファイルがない"},
+    {"plugins.no_directory", "no such directory", "ディレクトリがない"},
+    {"plugins.abi_old",
+     "wrong ABI version: got {got} (a plugin built for an older host, without a descriptor), expected {expected}",
+     "ABI のバージョンが違う：{got}（記述子のない古いホスト向けのプラグイン）。{expected} が必要"},
+    {"plugins.abi_version", "wrong ABI version: got {got}, expected {expected} (or {oldest})",
+     "ABI のバージョンが違う：{got}（{expected} または {oldest} が必要）"},
+    {"plugins.descriptor_size", "wrong descriptor size: got {got} bytes, expected {expected}",
+     "記述子の大きさが違う：{got} バイト（{expected} バイトが必要）"},
+    {"plugins.abi_tag", "wrong ABI tag: got '{got}', expected '{expected}'",
+     "ABI のタグが違う：'{got}'（'{expected}' が必要）"},
+    {"plugins.no_entry", "plugin entry point '{entry}' not found in '{file}'. Is this a runsafe plugin?",
+     "プラグインの入口 '{entry}' が '{file}' にない。runsafe のプラグインか確認すること"},
+    {"plugins.no_descriptor", "the plugin's entry '{entry}' of '{file}' returned no descriptor",
+     "'{file}' のプラグインの入口 '{entry}' が記述子を返さなかった"},
+    {"plugins.entry_threw_descriptor", "its entry '{entry}' threw an exception instead of returning the descriptor",
+     "入口 '{entry}' が記述子を返さずに例外を投げた"},
+    {"plugins.entry_threw", "its entry '{entry}' threw an exception", "入口 '{entry}' が例外を投げた"},
+    {"plugins.handshake_threw", "its handshake '{entry}' threw an exception", "ハンドシェイク '{entry}' が例外を投げた"},
+    {"plugins.no_name", "plugin has no name", "プラグインに名前がない"},
+    {"plugins.unknown_kind", "unknown plugin kind '{kind}' (expected provision or vehicle)",
+     "プラグインの種類 '{kind}' は不明（provision または vehicle が必要）"},
+    {"plugins.lacks_functions", "the descriptor of '{file}' lacks the {kind} functions (create_{kind2}, …)",
+     "'{file}' の記述子に {kind} の関数（create_{kind2} など）がない"},
+    {"plugins.index", "provision index must be SI or PV, got '{index}'",
+     "照査プラグインの指標は SI または PV でなければならない（与えられた値 '{index}'）"},
+    {"plugins.duplicate", "a plugin named '{name}' is already loaded; this one is not used",
+     "'{name}' という名前のプラグインはすでに読み込まれている。これは使わない"},
+    // The plugin guard's reports (plugin_guard.cpp), written from its handlers; "runsafe: error: "
+    // (ja "runsafe: エラー: ") before them, "\nrunsafe: " before the interrupt's. Made in both
+    // languages before a handler can run (set_plugin_guard_language).
+    {"guard.exited",
+     "{plugin} ended the process (exit() called) in {call}(); no result was produced (plugins are trusted code: "
+     "docs/plugins.md)",
+     "{plugin} が {call}() でプロセスを終了した（exit() の呼び出し）。結果は出していない（プラグインは信頼された"
+     "コード：docs/plugins.md）"},
+    {"guard.last_exited",
+     "{plugin} was the last plugin code to run when the process ended early (exit() called) in {call}(); no result "
+     "was produced (plugins are trusted code: docs/plugins.md)",
+     "プロセスが途中で終了した（exit() の呼び出し）。最後に実行したプラグインのコードは {plugin} の {call}()。結果は"
+     "出していない（プラグインは信頼されたコード：docs/plugins.md）"},
+    {"guard.program_exited",
+     "the program ended before the command finished (exit() called); no result was produced (plugins are trusted "
+     "code: docs/plugins.md)",
+     "コマンドが終わる前にプログラムが終了した（exit() の呼び出し）。結果は出していない（プラグインは信頼された"
+     "コード：docs/plugins.md）"},
+    {"guard.crashed",
+     "{plugin} crashed in {call}() ({signal}); no result was produced (plugins are trusted code: docs/plugins.md)",
+     "{plugin} が {call}() で異常終了した（{signal}）。結果は出していない（プラグインは信頼されたコード："
+     "docs/plugins.md）"},
+    {"guard.timeout",
+     "{plugin} did not return in {call}() within the plugin timeout set for this run; no result was produced "
+     "(plugins are trusted code: docs/plugins.md)",
+     "{plugin} の {call}() がこの実行に設定したプラグインの制限時間内に戻らなかった。結果は出していない（プラグインは"
+     "信頼されたコード：docs/plugins.md）"},
+    {"guard.interrupted", "interrupted while {plugin} was running {call}(); no result was produced",
+     "{plugin} が {call}() を実行中に中断された。結果は出していない"},
+    {"guard.sig.segv", "signal SIGSEGV, invalid memory access", "シグナル SIGSEGV、不正なメモリアクセス"},
+    {"guard.sig.bus", "signal SIGBUS", "シグナル SIGBUS"},
+    {"guard.sig.fpe", "signal SIGFPE", "シグナル SIGFPE"},
+    {"guard.sig.ill", "signal SIGILL", "シグナル SIGILL"},
+    {"guard.sig.abrt", "signal SIGABRT, abort()", "シグナル SIGABRT、abort()"},
+    {"guard.sig.other", "fatal signal", "致命的なシグナル"},
+    {"guard.plugin_code", "plugin code", "プラグインのコード"},
 };
 
 }  // namespace
