@@ -22,7 +22,20 @@ struct CompareArgs {
   std::string ground, level, json, teq;
   std::vector<std::string> editions;
   int precision = 4;
+  bool all = false;
 };
+
+// The editions compared by default: those of the standards. The index studies (basis kind
+// "index-study", e.g. the PV alternative: not part of any standard) only with --all or by name in
+// --editions; a user comparing editions compares what the standards require (usability #44).
+// `left_out` gets the ids not shown. All of them when every edition is a study.
+std::vector<std::string> default_editions(const Engine& engine, std::vector<std::string>& left_out) {
+  std::vector<std::string> shown_ids;
+  for (const auto& id : engine.editions().ids())
+    (engine.editions().at(id).basis_kind == "index-study" ? left_out : shown_ids).push_back(id);
+  if (shown_ids.empty()) left_out.clear();  // nothing but studies: compare them all
+  return shown_ids.empty() ? engine.editions().ids() : shown_ids;
+}
 
 int run(const CompareArgs& a) {
   const double teq = parse_period_option("--teq", a.teq);
@@ -30,7 +43,10 @@ int run(const CompareArgs& a) {
   if (!a.motions.given() && a.ground.empty()) throw Error("compare: give --ground CLASS (e.g. G3) or --motion FILE");
   const std::vector<Motion> motions = a.motions.read();
   Engine engine(a.engine.options());
-  const std::vector<Verdict> verdicts = compare_editions(engine, a.ground, a.level, teq, motions, rule, a.editions);
+  std::vector<std::string> left_out;
+  const std::vector<std::string> only =
+      a.all || !a.editions.empty() ? a.editions : default_editions(engine, left_out);
+  const std::vector<Verdict> verdicts = compare_editions(engine, a.ground, a.level, teq, motions, rule, only);
   if (!a.json.empty()) write_text_file(a.json, traces_json_array(verdicts));
   if (a.json != "-") {
     const DisplayOptions d{a.precision, Language::en, {}};
@@ -98,6 +114,9 @@ int run(const CompareArgs& a) {
       fmt::print("note: the rows differ in {}: their limits are not like for like, and the ratio of two "
                  "limits says nothing about how much stricter one standard is\n",
                  fmt::join(differ, ", "));
+    if (!left_out.empty())
+      fmt::print("not shown: {} index stud{} (not part of any standard: {}); --all shows every edition\n",
+                 left_out.size(), left_out.size() == 1 ? "y" : "ies", fmt::join(left_out, ", "));
   }
   for (const auto& v : verdicts)
     if (v.status == VerdictStatus::error) return 3;
@@ -112,8 +131,12 @@ const Registrar reg_compare("compare", 21, [](CLI::App& app, int& exit_code) {
   c->add_option("--level", args->level, "Seismic level: L1 (default), L2-II");
   c->add_option("--teq", args->teq, "Equivalent natural period T_eq [s]")->required();
   c->add_option("--json", args->json, "Write a JSON list of the traces to FILE ('-' = stdout)");
-  c->add_option("--editions", args->editions, "Only these editions, in this order (comma-separated ids; default: all)")
-      ->delimiter(',');
+  auto* only = c->add_option("--editions", args->editions,
+                             "Only these editions, in this order (comma-separated ids; default: the editions of "
+                             "the standards, without the index studies)")
+                   ->delimiter(',');
+  c->add_flag("--all", args->all, "Every edition, the index studies (e.g. the PV alternative) included")
+      ->excludes(only);
   c->add_option("--precision", args->precision, "Significant digits of displayed numbers (default 4)")
       ->check(CLI::Range(1, 17));
   args->motions.add(c, true);

@@ -80,7 +80,7 @@ TEST_CASE("check at a level outside the edition's scope is not applicable, with 
 
 TEST_CASE("compare: each row states its basis and data status, unlike rows get a note", "[cli]") {
   Fixture fx;
-  const auto r = test::run(fmt::format("{} compare {} --ground G3 --teq 0.8", test::cli(), fx.cli_data()), false);
+  const auto r = test::run(fmt::format("{} compare {} --ground G3 --teq 0.8 --all", test::cli(), fx.cli_data()), false);
   INFO(r.out);
   CHECK(r.code == 0);
   CHECK(r.out.find("index study of 2006") != std::string::npos);

@@ -200,7 +200,7 @@ TEST_CASE("an uploaded record is read from memory as runsafe check --motion read
 TEST_CASE("POST /api/compare is runsafe compare --json, bit for bit", "[serve]") {
   ServeFixture fx;
   auto c = fx.client();
-  const auto expected = cli("compare --ground G3 --teq 0.8 --json -");
+  const auto expected = cli("compare --ground G3 --teq 0.8 --all --json -");  // the API: every edition
   REQUIRE(expected.code == 0);
   const auto r = c.Post("/api/compare", R"({"ground_class": "G3", "teq_s": 0.8})", "application/json");
   REQUIRE(r);
@@ -210,7 +210,7 @@ TEST_CASE("POST /api/compare is runsafe compare --json, bit for bit", "[serve]")
   const json e = error_of(bad);
   CHECK(bad->status == 400);
   CHECK(e["cli_exit_code"] == 3);
-  CHECK(json::parse(bad->body)["traces"] == json::parse(relative_dirs(cli("compare --ground G9 --teq 0.8 --json -").out)));
+  CHECK(json::parse(bad->body)["traces"] == json::parse(relative_dirs(cli("compare --ground G9 --teq 0.8 --all --json -").out)));
   // The page's Japanese view of an error (issue 22): message_ja from the message catalogue.
   CHECK(e["message_ja"].get<std::string>().find("地盤種別 'G9' は") != std::string::npos);
   CHECK(e["message_ja"].get<std::string>().find("(英語)") == std::string::npos);

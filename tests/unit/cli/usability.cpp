@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
+#include <algorithm>
 #include <cmath>
 #include <regex>
 #include <set>
@@ -267,6 +268,46 @@ TEST_CASE("compare: each indicative reason once under the table, --editions choo
   CHECK(r.rc == 3);
   CHECK_THAT(r.err, Catch::Contains("unknown edition 'no-such-edition' (known: "));
   CHECK(r.out.empty());
+}
+
+TEST_CASE("compare shows the standards' editions by default, the index studies with --all", "[cli]") {
+  Fixture fx;
+  const auto rows_of = [](const std::string& out) {
+    std::vector<std::string> rows;
+    for (const auto& l : lines_of(out))
+      if (l.rfind("rtri-", 0) == 0) rows.push_back(l.substr(0, l.find(' ')));
+    return rows;
+  };
+  // Which editions are studies is the data's word (basis.kind), not a list in the test.
+  Engine engine(fx.options());
+  std::vector<std::string> standards, studies;
+  for (const auto& id : engine.editions().ids())
+    (engine.editions().at(id).basis_kind == "index-study" ? studies : standards).push_back(id);
+  REQUIRE(!studies.empty());
+  REQUIRE(!standards.empty());
+  auto r = cli_in(fmt::format("compare {} --ground G3 --teq 0.8", fx.cli_data()), fx.root);
+  INFO(r.out << r.err);
+  REQUIRE(r.rc == 0);
+  CHECK(rows_of(r.out) == standards);
+  CHECK(r.out.find("index study") == std::string::npos);
+  CHECK(r.out.find(fmt::format("\nnot shown: {} index studies (not part of any standard: {}); --all shows every "
+                               "edition\n",
+                               studies.size(), fmt::join(studies, ", "))) != std::string::npos);
+  // --json holds the rows shown.
+  r = cli_in(fmt::format("compare {} --ground G3 --teq 0.8 --json -", fx.cli_data()), fx.root);
+  CHECK(std::count(r.out.begin(), r.out.end(), '\n') > 0);
+  CHECK(nlohmann::json::parse(r.out).size() == standards.size());
+  // --all: every edition, in id order, no "not shown".
+  r = cli_in(fmt::format("compare {} --ground G3 --teq 0.8 --all", fx.cli_data()), fx.root);
+  REQUIRE(r.rc == 0);
+  CHECK(rows_of(r.out) == engine.editions().ids());
+  CHECK(r.out.find("not shown") == std::string::npos);
+  // A study named in --editions is shown; --all and --editions exclude each other.
+  r = cli_in(fmt::format("compare {} --ground G3 --teq 0.8 --editions {}", fx.cli_data(), studies.front()), fx.root);
+  CHECK(rows_of(r.out) == std::vector<std::string>{studies.front()});
+  r = cli_in(fmt::format("compare {} --ground G3 --teq 0.8 --all --editions {}", fx.cli_data(), studies.front()),
+             fx.root);
+  CHECK(r.rc == 64);
 }
 
 TEST_CASE("derive refuses a missing output folder before computing, without a lock-file word", "[cli]") {
