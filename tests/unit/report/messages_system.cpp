@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <cstring>
 #include <map>
+#include <tuple>
 
 #include "../report_fixture.hpp"
 #include "runsafe/edition.hpp"
@@ -194,5 +195,56 @@ TEST_CASE("replay causes, several joined: each translated, joined by the Japanes
   CHECK(translate_message(a + "; " + b, Language::ja) ==
         translate_message(a, Language::ja) + "；" + translate_message(b, Language::ja));
   CHECK(translate_message("something else; " + b, Language::ja) == "(英語) something else; " + b);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("derive, motions, vehicle files and bundles take --lang ja: their errors in Japanese, the English as before",
+          "[report][messages]") {
+  const fs::path dir = test::temp_dir("ja-commands");
+  // stderr of the CLI with `args`, in English and in Japanese (the line after "runsafe: error: ").
+  const auto error_of = [&](const std::string& args, const std::string& lang) {
+    const auto r = test::run(fmt::format("cd '{}' && {} {} {} 2>&1 >/dev/null", dir.string(), test::cli(), args, lang),
+                             false);
+    CHECK(r.code == 3);
+    const std::string prefix = lang.empty() ? "runsafe: error: " : "runsafe: エラー: ";
+    INFO(r.out);
+    REQUIRE(r.out.rfind(prefix, 0) == 0);
+    return r.out.substr(prefix.size(), r.out.find('\n') - prefix.size());
+  };
+  const auto both = [&](const std::string& args, const std::string& id) {
+    const std::string en = error_of(args, "");
+    const std::string ja = error_of(args, "--lang ja");
+    CHECK(japanese(en, id) == ja);  // the CLI's Japanese is the catalogue's, with no "(英語)"
+    return std::make_pair(en, ja);
+  };
+  const std::string set = test::source_path("motion_sets/paper11.yaml").string();
+  auto [en, ja] = both(fmt::format("derive --motions '{}' --vehicle rigid-rocking --part 9/8 --out x.json", set),
+                       "derive.part");
+  CHECK(en == "--part: expected i/N with 1 <= i <= N (e.g. 2/8), got \"9/8\"");
+  CHECK(ja == "--part：1 <= i <= N の i/N を与えること（例 2/8；与えられた値 \"9/8\"）");
+  std::tie(en, ja) = both("derive --motions none.yaml --vehicle rigid-rocking --out x.yaml", "motion_set.not_found");
+  CHECK(ja == "none.yaml：地震動の組のファイルがない");
+  // A motion set with a label twice (the real loader).
+  std::string y = test::read_file(set);
+  y.replace(y.find("label: chinohills-brea-090"), 26, "label: hachinohe-ns");
+  test::write_file(dir / "set.yaml", y);
+  std::tie(en, ja) = both("derive --motions set.yaml --vehicle rigid-rocking --out x.yaml", "motion_set.duplicate_label");
+  CHECK_THAT(ja, Catch::EndsWith(".label：ラベルの重複"));
+  (void)both("motions generate --ground G3 --level L1 --seed 1 --count 0 --out .", "motions.count");
+  // Vehicle files (the multibody plugin's reader): unreadable, a wrong schema, an unknown parameter.
+  std::tie(en, ja) = both("vehicle-modes --vehicle-config '{\"vehicle_file\": \"none.yaml\"}'", "vehicle.call");
+  CHECK(en == "vehicle 'multibody' (--vehicle-config): none.yaml: cannot read the vehicle file");
+  CHECK(ja == "車両 'multibody'（--vehicle-config）：none.yaml：車両ファイルを読めない");
+  std::string car = test::read_file(test::source_path("vehicles/shinkansen-200-type.yaml"));
+  test::write_file(dir / "wrong.yaml", "schema: x\n" + car.substr(car.find('\n', car.find("schema:")) + 1));
+  std::tie(en, ja) = both("vehicle-modes --vehicle-config '{\"vehicle_file\": \"wrong.yaml\"}'", "vehicle.call");
+  CHECK_THAT(ja, Catch::EndsWith("schema は 'runsafe-vehicle/1' でなければならない（与えられた値 'x'）"));
+  std::tie(en, ja) = both("vehicle-modes --vehicle-config '{\"vehicle_file\": \"none.yaml\", \"vehicle_yaml\": \"x\"}'",
+                          "vehicle.call");
+  CHECK_THAT(ja, Catch::EndsWith("multibody：'vehicle_file' と 'vehicle_yaml' の一方だけを与えること"));
+  // A bundle of a file that is no trace: runsafe's words in Japanese, the JSON library's marked.
+  test::write_file(dir / "t.json", "schema: x\n");
+  ja = error_of("bundle t.json --out b.tar", "--lang ja");
+  CHECK_THAT(ja, Catch::Contains("：JSON として正しくない：(英語) [json.exception.parse_error.101]"));
   fs::remove_all(dir);
 }
