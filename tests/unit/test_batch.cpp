@@ -137,6 +137,31 @@ TEST_CASE("batch output lines: CSV and JSON with trace references", "[batch]") {
   }
 }
 
+TEST_CASE("batch JSON line: every id is valid JSON text and a plain one is written as it is", "[batch]") {
+  // The plain-ASCII fast path of append_batch_json_line and json_escape must give the same text.
+  const std::vector<std::pair<std::string, std::string>> ids = {
+      {"S-1", "S-1"},         {"a\"b", "a\"b"},   {"back\\slash", "back\\slash"}, {"tab\there", "tab\there"},
+      {"c\x01x", "c\x01x"},   {"DEL\x7f", "DEL\x7f"}, {"\xe6\x97\xa5", "\xe6\x97\xa5"}, {"L\xe9", "L\\xE9"},
+      {"", ""}};
+  for (const auto& [id, expected] : ids) {
+    BatchResult r;
+    r.line = 7;
+    r.id = id;
+    r.status = "invalid";
+    r.message = "m";
+    const std::string line = batch_json_line(r);
+    INFO(line);
+    const auto j = nlohmann::json::parse(line);
+    CHECK(j.at("line") == 7);
+    CHECK(j.at("id").get<std::string>() == expected);
+  }
+  BatchResult plain;
+  plain.line = 12;
+  plain.id = "S 0.5/x";
+  plain.message = "m";
+  CHECK(batch_json_line(plain).rfind("{\"line\":12,\"id\":\"S 0.5/x\",", 0) == 0);
+}
+
 TEST_CASE("batch rows with a motion file", "[batch]") {
   Fixture fx;
   std::string rec;

@@ -584,8 +584,16 @@ void append_batch_csv_line(std::string& o, const BatchResult& r) {
 }
 
 void append_batch_json_line(std::string& o, const BatchResult& r) {
-  fmt::format_to(std::back_inserter(o), "{{\"line\":{},\"id\":\"", r.line);
-  o += json_escape(r.id);
+  const fmt::format_int line(r.line);
+  o += "{\"line\":";
+  o.append(line.data(), line.size());
+  o += ",\"id\":\"";
+  // The hot path: printable ASCII without '"' or '\\' is its own JSON text (json_escape would
+  // return it unchanged), so it is appended without the two temporary strings.
+  if (std::all_of(r.id.begin(), r.id.end(), [](char c) { return c >= 0x20 && c < 0x7f && c != '"' && c != '\\'; }))
+    o += r.id;
+  else
+    o += json_escape(r.id);
   o += "\",";
   if (r.entry)
     o += r.entry->json_fields;

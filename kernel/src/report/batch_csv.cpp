@@ -136,10 +136,15 @@ class BatchRecordParser {
       auto get = [&](int c) { return c >= 0 ? std::string_view(f_[static_cast<std::size_t>(c)]) : std::string_view(); };
       // Text that is not UTF-8 is carried escaped (it reaches traces and JSON); the motion column
       // keeps its bytes, since it names a file (shown escaped).
-      r.id = utf8_or_escaped(get(col_[c_id]));
-      r.ground_class = utf8_or_escaped(get(col_[c_ground]));
-      r.level = utf8_or_escaped(get(col_[c_level]));
-      r.edition = utf8_or_escaped(get(col_[c_edition]));
+      // (Valid text, the usual case, is assigned in place: no temporary string per field.)
+      auto text = [](std::string& to, std::string_view v) {
+        if (first_invalid_utf8(v) == std::string_view::npos) to.assign(v.data(), v.size());
+        else to = utf8_or_escaped(v);
+      };
+      text(r.id, get(col_[c_id]));
+      text(r.ground_class, get(col_[c_ground]));
+      text(r.level, get(col_[c_level]));
+      text(r.edition, get(col_[c_edition]));
       r.motion = get(col_[c_motion]);
       r.motion_units = get(col_[c_units]);
       r.motion_column = get(col_[c_column]);
@@ -280,6 +285,12 @@ BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path&
   BatchInput in;
   in.file = file;
   BatchRecordParser parser(file.string());
+  // Room for every row at once: growing by doubling moved each row's ten strings about twice and
+  // touched twice the pages (a 100,000-row batch: 36 MB of rows). A record takes a line, and a
+  // row at least 8 bytes (five fields, four commas, a newline), so the reservation is bounded by
+  // the text's size whatever it holds; shorter rows just grow the vector as before.
+  in.rows.reserve(std::min<std::size_t>(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1,
+                                        text.size() / 8 + 1));
   // A leading UTF-8 byte-order mark (Excel's "CSV UTF-8") is skipped.
   std::size_t pos = text.size() - strip_utf8_bom(text).size(), line_no = 0, next_line = 1;
   while (pos <= text.size()) {
