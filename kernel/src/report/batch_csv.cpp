@@ -9,6 +9,8 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <iterator>
+#include <cstdint>
+#include <sys/mman.h>
 
 #include "runsafe/batch.hpp"
 #include "runsafe/confine.hpp"
@@ -19,6 +21,23 @@
 namespace runsafe {
 
 namespace {
+
+// The row array of a large batch in huge pages where the system grants them on request
+// (transparent_hugepage "madvise", Debian's default): 100,000 rows are 36 MB, 8,800 fresh 4 kB
+// pages, and on a virtual machine each first touch costs microseconds (most of the parse's time,
+// docs/performance.md). Only a hint on the 2 MB-aligned inside of the array: nothing changes
+// where it is refused.
+void advise_huge_pages(const void* p, std::size_t bytes) noexcept {
+#ifdef MADV_HUGEPAGE
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const auto a = reinterpret_cast<std::uintptr_t>(p);
+  const std::uintptr_t b = (a + kHuge - 1) & ~(kHuge - 1), e = (a + bytes) & ~(kHuge - 1);
+  if (e > b) (void)::madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
 
 std::string lower(std::string s) {
   for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -291,6 +310,7 @@ BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path&
   // the text's size whatever it holds; shorter rows just grow the vector as before.
   in.rows.reserve(std::min<std::size_t>(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1,
                                         text.size() / 8 + 1));
+  advise_huge_pages(in.rows.data(), in.rows.capacity() * sizeof(BatchRow));
   // A leading UTF-8 byte-order mark (Excel's "CSV UTF-8") is skipped.
   std::size_t pos = text.size() - strip_utf8_bom(text).size(), line_no = 0, next_line = 1;
   while (pos <= text.size()) {
@@ -391,7 +411,9 @@ bool BatchCsvReader::next(BatchInput& block, std::size_t max_rows) {
   block.invalid.clear();
   block.file = s_->file;
   block.extra_columns = s_->extra_columns;
+  const BatchRow* const before = block.rows.data();
   block.rows.reserve(std::max<std::size_t>(max_rows, 1));  // no regrowth (each move copies a row's strings' heads)
+  if (block.rows.data() != before) advise_huge_pages(block.rows.data(), block.rows.capacity() * sizeof(BatchRow));
   while (batch_row_count(block) < std::max<std::size_t>(max_rows, 1) && s_->next_record(block)) {
   }
   return batch_row_count(block) > 0;
