@@ -9,6 +9,8 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <iterator>
+#include <cstdint>
+#include <sys/mman.h>
 
 #include "runsafe/batch.hpp"
 #include "runsafe/confine.hpp"
@@ -19,6 +21,23 @@
 namespace runsafe {
 
 namespace {
+
+// The row array of a large batch in huge pages where the system grants them on request
+// (transparent_hugepage "madvise", Debian's default): 100,000 rows are 36 MB, 8,800 fresh 4 kB
+// pages, and on a virtual machine each first touch costs microseconds (most of the parse's time,
+// docs/performance.md). Only a hint on the 2 MB-aligned inside of the array: nothing changes
+// where it is refused.
+void advise_huge_pages(const void* p, std::size_t bytes) noexcept {
+#ifdef MADV_HUGEPAGE
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const auto a = reinterpret_cast<std::uintptr_t>(p);
+  const std::uintptr_t b = (a + kHuge - 1) & ~(kHuge - 1), e = (a + bytes) & ~(kHuge - 1);
+  if (e > b) (void)::madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
 
 std::string lower(std::string s) {
   for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -136,10 +155,15 @@ class BatchRecordParser {
       auto get = [&](int c) { return c >= 0 ? std::string_view(f_[static_cast<std::size_t>(c)]) : std::string_view(); };
       // Text that is not UTF-8 is carried escaped (it reaches traces and JSON); the motion column
       // keeps its bytes, since it names a file (shown escaped).
-      r.id = utf8_or_escaped(get(col_[c_id]));
-      r.ground_class = utf8_or_escaped(get(col_[c_ground]));
-      r.level = utf8_or_escaped(get(col_[c_level]));
-      r.edition = utf8_or_escaped(get(col_[c_edition]));
+      // (Valid text, the usual case, is assigned in place: no temporary string per field.)
+      auto text = [](std::string& to, std::string_view v) {
+        if (first_invalid_utf8(v) == std::string_view::npos) to.assign(v.data(), v.size());
+        else to = utf8_or_escaped(v);
+      };
+      text(r.id, get(col_[c_id]));
+      text(r.ground_class, get(col_[c_ground]));
+      text(r.level, get(col_[c_level]));
+      text(r.edition, get(col_[c_edition]));
       r.motion = get(col_[c_motion]);
       r.motion_units = get(col_[c_units]);
       r.motion_column = get(col_[c_column]);
@@ -280,6 +304,13 @@ BatchInput parse_batch_csv(const std::string& text, const std::filesystem::path&
   BatchInput in;
   in.file = file;
   BatchRecordParser parser(file.string());
+  // Room for every row at once: growing by doubling moved each row's ten strings about twice and
+  // touched twice the pages (a 100,000-row batch: 36 MB of rows). A record takes a line, and a
+  // row at least 8 bytes (five fields, four commas, a newline), so the reservation is bounded by
+  // the text's size whatever it holds; shorter rows just grow the vector as before.
+  in.rows.reserve(std::min<std::size_t>(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1,
+                                        text.size() / 8 + 1));
+  advise_huge_pages(in.rows.data(), in.rows.capacity() * sizeof(BatchRow));
   // A leading UTF-8 byte-order mark (Excel's "CSV UTF-8") is skipped.
   std::size_t pos = text.size() - strip_utf8_bom(text).size(), line_no = 0, next_line = 1;
   while (pos <= text.size()) {
@@ -380,7 +411,9 @@ bool BatchCsvReader::next(BatchInput& block, std::size_t max_rows) {
   block.invalid.clear();
   block.file = s_->file;
   block.extra_columns = s_->extra_columns;
+  const BatchRow* const before = block.rows.data();
   block.rows.reserve(std::max<std::size_t>(max_rows, 1));  // no regrowth (each move copies a row's strings' heads)
+  if (block.rows.data() != before) advise_huge_pages(block.rows.data(), block.rows.capacity() * sizeof(BatchRow));
   while (batch_row_count(block) < std::max<std::size_t>(max_rows, 1) && s_->next_record(block)) {
   }
   return batch_row_count(block) > 0;
