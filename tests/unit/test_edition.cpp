@@ -180,6 +180,33 @@ TEST_CASE("validation names file, line and field") {
     CHECK_THAT(error_of(replace(good, "levels: [L1]", "levels: [L2]")), Catch::Contains("'L2' is ambiguous"));
     CHECK_THAT(error_of(replace(good, "  source: \"test fixture\"\n", "")), Catch::Contains("scope.source: missing"));
   }
+  SECTION("basis.vehicle_file: a confined relative path and a SHA-256, each refused with its line") {
+    const std::string sc = "  source: \"test fixture\"\n";
+    const std::string hash = "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef";
+    auto with = [&](const std::string& path, const std::string& sum) {
+      return replace(good, sc, sc + "basis:\n  kind: standard\n  vehicle_file: {path: " + path + ", sha256: " + sum + "}\n");
+    };
+    const Edition e = load_edition(write_edition("vf.yaml", with("vehicles/car.yaml", hash)));
+    CHECK(e.basis_vehicle_file == "vehicles/car.yaml");
+    CHECK(e.basis_vehicle_file_sha256 == hash);
+    for (const std::string bad : {"/etc/passwd", "../vehicles/car.yaml", "vehicles/../../car.yaml", "vehicles//car.yaml",
+                                  "./car.yaml", "'vehicles\\car.yaml'", "vehicles/"}) {
+      INFO(bad);
+      CHECK_THAT(error_of(with(bad, hash)),
+                 Catch::Contains(":15: basis.vehicle_file.path: must be a path relative to the data root"));
+    }
+    CHECK_THAT(error_of(with("vehicles/car.yaml", hash.substr(1))),
+               Catch::Contains(":15: basis.vehicle_file.sha256: must be 64 lower-case hex digits"));
+    std::string upper = hash;
+    upper[10] = 'A';
+    CHECK_THAT(error_of(with("vehicles/car.yaml", upper)), Catch::Contains("basis.vehicle_file.sha256: must be 64"));
+    CHECK_THAT(error_of(replace(good, sc, sc + "basis:\n  kind: standard\n  vehicle_file: {path: vehicles/car.yaml}\n")),
+               Catch::Contains("basis.vehicle_file.sha256: missing"));
+    CHECK_THAT(error_of(replace(good, sc, sc + "basis:\n  kind: standard\n  vehicle_file: vehicles/car.yaml\n")),
+               Catch::Contains("basis.vehicle_file"));
+    // no vehicle file: nothing recorded
+    CHECK(load_edition(kProvisions / "rtri-2006-si-envelope.yaml").basis_vehicle_file.empty());
+  }
   SECTION("wrong schema") {
     CHECK_THAT(error_of(replace(good, "runsafe-edition/1", "runsafe-edition/2")),
                Catch::Contains("schema: must be 'runsafe-edition/1'"));

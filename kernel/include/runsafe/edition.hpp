@@ -35,6 +35,11 @@ struct Edition {
   /// alternative index, not part of any standard), the vehicle model and the vehicle criterion.
   std::string basis_kind = "standard";
   std::string basis_vehicle, basis_criterion;  ///< empty: not stated
+  /// `basis.vehicle_file` (optional, written by `runsafe derive` and `vehicle-curve`): the vehicle
+  /// file the limit was derived from, its path relative to the edition's data root (the folder
+  /// that holds the edition's folder, e.g. "vehicles/shinkansen-200-type.yaml") and its SHA-256
+  /// (64 lower-case hex digits). A check never reads it; `runsafe bundle` carries it. Empty: none.
+  std::string basis_vehicle_file, basis_vehicle_file_sha256;
   std::string plugin_name;         ///< provision plugin that evaluates it
   std::string plugin_min_version;  ///< minimum plugin version "MAJOR.MINOR.PATCH"
   /// How the response index is computed: `index`, `si_definition`, `structure.damping` and the
@@ -73,6 +78,11 @@ SiDefinition check_si_definition(const Edition& edition);
 /// Parses a YAML node of a `limit:`-like block into JSON text (numbers, booleans, strings, null,
 /// lists, maps), as handed to the plugin. Exposed for tests.
 std::string yaml_text_to_json(const std::string& yaml_text);
+
+/// True when `path` is a relative '/'-separated path that stays below the folder it is relative to
+/// by its spelling: not empty, not absolute, no empty, "." or ".." part, no backslash or NUL (how
+/// an edition's `basis.vehicle_file.path` must be written; a reader still resolves it confined).
+bool is_confined_relative_path(const std::string& path);
 
 /// Compares "MAJOR.MINOR.PATCH" versions numerically: <0, 0, >0. Throws Error if malformed.
 int compare_versions(const std::string& a, const std::string& b);

@@ -84,6 +84,18 @@ std::string yaml_text_to_json(const std::string& yaml_text) {
   return to_json(detail::parse_yaml_strict(yaml_text, "<YAML text>")).dump();
 }
 
+bool is_confined_relative_path(const std::string& path) {
+  if (path.empty() || path.front() == '/' || path.find_first_of(std::string("\\\0", 2)) != std::string::npos)
+    return false;
+  for (std::size_t pos = 0;;) {
+    const std::size_t slash = path.find('/', pos);
+    const std::string part = path.substr(pos, slash == std::string::npos ? std::string::npos : slash - pos);
+    if (part.empty() || part == "." || part == "..") return false;
+    if (slash == std::string::npos) return true;
+    pos = slash + 1;
+  }
+}
+
 int compare_versions(const std::string& a, const std::string& b) {
   auto parse = [](const std::string& v) {
     std::vector<long> out;
@@ -206,6 +218,27 @@ void read_response_definition(const Reader& r, const YAML::Node& root, Edition& 
   }
 }
 
+bool is_hex64(const std::string& s) {
+  return s.size() == 64 &&
+         std::all_of(s.begin(), s.end(), [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
+}
+
+// basis.vehicle_file: {path, sha256} of the vehicle file the limit was derived from. The path is
+// checked by its spelling only: a check never reads the file (the limit table is in the edition),
+// and `runsafe bundle` reads it through resolve_confined below the edition's data root.
+void read_vehicle_file(const Reader& r, const YAML::Node& vf, Edition& e) {
+  r.keys(vf, "basis.vehicle_file", {"path", "sha256"}, {"path", "sha256"});
+  e.basis_vehicle_file = r.str(vf["path"], "basis.vehicle_file.path");
+  if (!is_confined_relative_path(e.basis_vehicle_file))
+    r.fail(vf["path"], "basis.vehicle_file.path",
+           join({"must be a path relative to the data root, e.g. vehicles/NAME.yaml (no absolute path, no '.', "
+                 "'..' or empty part, no backslash), got '",
+                 e.basis_vehicle_file, "'"}));
+  e.basis_vehicle_file_sha256 = r.str(vf["sha256"], "basis.vehicle_file.sha256");
+  if (!is_hex64(e.basis_vehicle_file_sha256))
+    r.fail(vf["sha256"], "basis.vehicle_file.sha256", "must be 64 lower-case hex digits");
+}
+
 // provenance.response_definition: the definition the limit data was derived with (written by
 // `runsafe derive`). Checking with another definition would compare unlike quantities.
 void check_derived_response(const Reader& r, const YAML::Node& recorded, const ResponseDefinition& declared) {
@@ -294,11 +327,12 @@ Edition load_edition_unchecked(const std::filesystem::path& file) {
     e.levels.push_back(id);
   }
   if (const YAML::Node b = root["basis"]) {
-    r.keys(b, "basis", {"kind", "vehicle", "criterion"}, {"kind"});
+    r.keys(b, "basis", {"kind", "vehicle", "vehicle_file", "criterion"}, {"kind"});
     e.basis_kind = r.str(b["kind"], "basis.kind");
     if (e.basis_kind != "standard" && e.basis_kind != "index-study")
       r.fail(b["kind"], "basis.kind", join({"must be standard or index-study, got '", e.basis_kind, "'"}));
     if (b["vehicle"]) e.basis_vehicle = r.str(b["vehicle"], "basis.vehicle");
+    if (const YAML::Node vf = b["vehicle_file"]) read_vehicle_file(r, vf, e);
     if (b["criterion"]) e.basis_criterion = r.str(b["criterion"], "basis.criterion");
   }
   e.levels_source = r.str(scope["source"], "scope.source");

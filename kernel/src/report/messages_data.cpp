@@ -42,6 +42,12 @@ constexpr MessageEntry kDataMessages[] = {
     {"schema.increasing", "must be strictly increasing", "狭義単調増加でなければならない"},
     {"schema.boolean", "must be true or false", "true または false でなければならない"},
     {"schema.one_of", "must be one of {list}, got '{text}'", "{list} のいずれかでなければならない（与えられた値 '{text}'）"},
+    // before the "must be {a} or {b}" rows, which would also match it (edition.cpp)
+    {"edition.vehicle_file_path",
+     "must be a path relative to the data root, e.g. vehicles/NAME.yaml (no absolute path, no '.', '..' or empty "
+     "part, no backslash), got '{text}'",
+     "データルートからの相対パス（例 vehicles/NAME.yaml）でなければならない（絶対パス、'.'、'..' や空の要素、"
+     "バックスラッシュは使えない。与えられた値 '{text}'）"},
     {"schema.two_words_quoted", "must be '{a}' or '{b}', got '{text}'",
      "'{a}' または '{b}' でなければならない（与えられた値 '{text}'）"},
     {"schema.exact_got", "must be '{value}', got '{text}'", "'{value}' でなければならない（与えられた値 '{text}'）"},
@@ -75,6 +81,7 @@ constexpr MessageEntry kDataMessages[] = {
     {"edition.two_points", "needs at least 2 points", "2 点以上が必要"},
     {"edition.whole_order", "must be a whole number in [1, 16]", "[1, 16] の整数でなければならない"},
     {"edition.pv_only", "applies to PV only; this edition's index is SI", "PV にのみ適用する。この版の指標は SI"},
+    {"schema.hex64", "must be 64 lower-case hex digits", "小文字の 16 進数 64 桁でなければならない"},
     {"edition.directory_missing", "edition directory '{dir}' does not exist", "基準の版のディレクトリ '{dir}' がない"},
     // Ground-class files (ground.cpp).
     {"ground.unit", "'unit' must be gal, m/s2 or g, got \"{text}\"",

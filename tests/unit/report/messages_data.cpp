@@ -92,6 +92,17 @@ TEST_CASE("data-file messages: an edition's schema errors are Japanese, the Engl
   (void)japanese_of(load("year: 2006", "year: 20061"), "edition.four_digit_year", seen);
   (void)japanese_of(load("levels: [L1]", "levels: [L2]"), "edition.l2_ambiguous", seen);
   (void)japanese_of(load("year: 2006\n", ""), "error.field_missing", seen);
+  // basis.vehicle_file: the path's spelling and the hash's form.
+  const std::string vf = "  kind: standard\n";
+  const std::string hash(64, 'a');
+  CHECK_THAT(japanese_of(load(vf, vf + "  vehicle_file: {path: ../vehicles/x.yaml, sha256: " + hash + "}\n"),
+                         "edition.vehicle_file_path", seen),
+             Catch::EndsWith("basis.vehicle_file.path：データルートからの相対パス（例 vehicles/NAME.yaml）でなければ"
+                             "ならない（絶対パス、'.'、'..' や空の要素、バックスラッシュは使えない。与えられた値 "
+                             "'../vehicles/x.yaml'）"));
+  CHECK_THAT(japanese_of(load(vf, vf + "  vehicle_file: {path: vehicles/x.yaml, sha256: ABC}\n"), "schema.hex64",
+                         seen),
+             Catch::EndsWith("basis.vehicle_file.sha256：小文字の 16 進数 64 桁でなければならない"));
   // The strict YAML loader: an anchor, invalid YAML (libyaml's own words stay English, marked).
   CHECK(japanese_of(load("year: 2006", "year: &a 2006"), "yaml.anchor", seen) ==
         e + ":10：アンカー（&a）は runsafe のデータファイルでは使えない：値をそのまま書くこと");
