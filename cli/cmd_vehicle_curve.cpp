@@ -15,6 +15,7 @@
 #include "engine_options.hpp"
 #include "multibody.hpp"
 #include "named_car.hpp"
+#include "runsafe/derive.hpp"
 #include "runsafe/edition.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/figure.hpp"
@@ -146,6 +147,9 @@ int write_edition(const CurveArgs& a, const MultibodyModel& model) {
   const NamedCar car = named_car(a.vehicle_config);
   // " (id)" after "the multibody car's": which car, where the file names no other
   const std::string car_tag = car.id.empty() ? "" : " (" + car.id + ")";
+  // basis.vehicle_file: the file and its hash, found before the curve is computed
+  const EditionVehicleFile car_in_edition =
+      car.file.empty() ? EditionVehicleFile{} : edition_vehicle_file(a.edition_out, car.file);
   const Edition like = load_edition(a.like);
   if (like.response.index != IndexKind::SI) throw Error(fmt::format("--like {}: not an SI edition", a.like));
   const SiDefinition& si = like.response.si;
@@ -191,7 +195,8 @@ int write_edition(const CurveArgs& a, const MultibodyModel& model) {
   y += "scope:\n  levels: [";
   for (std::size_t i = 0; i < like.levels.size(); ++i) y += (i ? ", " : "") + like.levels[i];
   y += fmt::format("]\n  source: {}\n", yq(like.levels_source));
-  y += fmt::format("basis:\n  kind: standard\n  vehicle: {}\n  criterion: {}\n", yq("multibody 1.1.0" + car_tag),
+  y += fmt::format("basis:\n  kind: standard\n  vehicle: {}\n{}  criterion: {}\n", yq("multibody 1.1.0" + car_tag),
+                   edition_vehicle_file_yaml(car_in_edition),
                    yq(fmt::format("{:g} mm wheel lift or {:g} mm lateral wheel/rail displacement, whichever a crest sinusoid "
                                   "reaches at the lower amplitude",
                                   model.input().lift_limit * 1e3, model.input().lateral_limit * 1e3)));

@@ -17,6 +17,7 @@ scope:
 basis:
   kind: standard
   vehicle: "multibody 1.1.0 (shinkansen-200-type)"
+  vehicle_file: {path: "vehicles/shinkansen-200-type.yaml", sha256: 517ae9b3a26decd389a08b9b7393ca7a987c623ba11c7e6fd79ff035ba8dcd65}
   criterion: "the vehicle model's governing criterion (see the assumption vehicle-criterion)"
 plugin: {name: si-envelope, min_version: "1.0.0"}
 index: SI

@@ -366,6 +366,8 @@ struct DeriveOutputInfo {
   std::string vehicle_description;
   /// The car of a vehicle file (DeriveJobSpec::car_id, car_file, car_title); empty: none.
   std::string car_id, car_file, car_title;
+  /// basis.vehicle_file of the edition (edition_vehicle_file()); empty: no vehicle file.
+  std::string vehicle_file_path, vehicle_file_sha256;
   std::vector<std::pair<std::string, std::string>> vehicle_parameters;  ///< name → text
   std::string motion_set_id, motion_set_file, motion_set_sha256;
   std::vector<DerivedMotionInfo> motions;  ///< in derivation order
@@ -376,6 +378,23 @@ struct DeriveOutputInfo {
   /// The edition's limit: "envelope" (the lower envelope) or "design" (design_curve() of it).
   std::string curve = "envelope";
 };
+
+/// An edition's `basis.vehicle_file` (docs/authoring-editions.md): the vehicle file's path
+/// relative to the edition's data root and its SHA-256.
+struct EditionVehicleFile {
+  std::string path, sha256;
+};
+/// The basis.vehicle_file of an edition written to `edition_out` and derived with the vehicle file
+/// `vehicle_file` (both as given, relative to the current directory): the data root is the folder
+/// that holds the edition's folder (`provisions/x.yaml` from the project root: the project root;
+/// "-" or no file: the current directory). The path is found by its spelling, as the edition will
+/// be read (a symbolic link inside the root is not followed). Throws Error when the vehicle file
+/// does not lie below that root (the edition could not name it, nor a bundle carry it) or cannot
+/// be read.
+EditionVehicleFile edition_vehicle_file(const std::filesystem::path& edition_out,
+                                        const std::filesystem::path& vehicle_file);
+/// The `basis:` line of `f` ("  vehicle_file: {path: \"...\", sha256: ...}\n"); empty when f.path is.
+std::string edition_vehicle_file_yaml(const EditionVehicleFile& f);
 
 /// The edition file (schema runsafe-edition/1) for the lower envelope of SI_L (index SI) or
 /// PV_L (index PV). Throws Error if some T_eq has no limit from any motion.

@@ -36,6 +36,8 @@ struct DeriveJobSpec {
   /// The car a vehicle file of `vehicle_config` names (empty: none): written as basis.vehicle's
   /// "(id)" and a header line, so that the edition says which car its limit came from.
   std::string car_id, car_file, car_title;
+  /// The edition's basis.vehicle_file (edition_vehicle_file() of `out` and car_file); empty: none.
+  EditionVehicleFile car_in_edition;
   std::filesystem::path records;            ///< empty: record paths relative to the manifest
   bool records_anywhere = false;            ///< records may lie outside the set's data root (--allow-motion-outside)
   std::filesystem::path edition_template;   ///< empty: the motion set's edition_template

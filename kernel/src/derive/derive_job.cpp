@@ -378,6 +378,8 @@ DeriveJob::DeriveJob(DeriveJobSpec spec) : impl_(std::make_unique<Impl>()) {
   info.car_id = a.car_id;
   info.car_file = a.car_file;
   info.car_title = a.car_title;
+  info.vehicle_file_path = a.car_in_edition.path;
+  info.vehicle_file_sha256 = a.car_in_edition.sha256;
   for (const auto& p : m.model->parameters())
     info.vehicle_parameters.push_back({p.name, fmt::format("{:.6g} {} ({}: {})", p.value, p.unit, p.status, p.source)});
   info.motion_set_id = m.set.id;

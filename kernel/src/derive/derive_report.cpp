@@ -9,7 +9,9 @@
 #include "runsafe/derive.hpp"
 #include "runsafe/figure.hpp"
 #include "runsafe/output_file.hpp"
+#include "runsafe/edition.hpp"
 #include "runsafe/error.hpp"
+#include "runsafe/hash.hpp"
 
 namespace runsafe {
 namespace {
@@ -116,9 +118,10 @@ std::string derivation_edition_yaml(const Derivation& d, const DeriveOutputInfo&
        "design motions of each ground class; JSCE Proc. Earthquake Eng. vol. 28 p. 131: railway structures "
        "are checked for running safety during L1 earthquakes (L1地震時); no source found extends the check to "
        "L2\"\n";
-  y += fmt::format("basis:\n  kind: {}\n  vehicle: {}\n  criterion: {}\n", pv ? "index-study" : "standard",
+  y += fmt::format("basis:\n  kind: {}\n  vehicle: {}\n{}  criterion: {}\n", pv ? "index-study" : "standard",
                    q(fmt::format("{} {}{}", info.vehicle_name, info.vehicle_version,
                                  info.car_id.empty() ? "" : " (" + info.car_id + ")")),
+                   edition_vehicle_file_yaml({info.vehicle_file_path, info.vehicle_file_sha256}),
                    q("the vehicle model's governing criterion (see the assumption vehicle-criterion)"));
   y += fmt::format("plugin: {{name: {}, min_version: \"{}\"}}\n", info.plugin_name, info.plugin_min_version);
   y += fmt::format("index: {}\n", info.index);
@@ -427,6 +430,27 @@ std::string derivation_report_markdown(const Derivation& d, const DeriveOutputIn
 
 void write_text_atomic(const std::filesystem::path& file, const std::string& text) {
   write_output_file(file, text);  // the shared writer: unique temp, lock, no clobbering
+}
+
+EditionVehicleFile edition_vehicle_file(const std::filesystem::path& edition_out,
+                                        const std::filesystem::path& vehicle_file) {
+  namespace fs = std::filesystem;
+  const fs::path out = edition_out.empty() || edition_out == "-" ? fs::path("provisions/-") : edition_out;
+  const fs::path root = fs::absolute(out).lexically_normal().parent_path().parent_path();
+  const fs::path file = fs::absolute(vehicle_file).lexically_normal();
+  const std::string rel = file.lexically_relative(root).generic_string();
+  if (!is_confined_relative_path(rel))
+    throw Error(fmt::format("the vehicle file {} does not lie below the data root {} of the edition {} (the folder "
+                            "that holds the edition's folder): the edition names its vehicle file by a path below "
+                            "that root (basis.vehicle_file), so that a bundle can carry it; put the vehicle file "
+                            "into {}/vehicles/",
+                            vehicle_file.string(), root.string(), out.string(), root.string()));
+  return {rel, sha256_file(file)};
+}
+
+std::string edition_vehicle_file_yaml(const EditionVehicleFile& f) {
+  if (f.path.empty()) return {};
+  return fmt::format("  vehicle_file: {{path: {}, sha256: {}}}\n", q(f.path), f.sha256);
 }
 
 }  // namespace runsafe

@@ -307,3 +307,29 @@ TEST_CASE("check of a record without its level says to add --level L1", "[cli]")
   r = cli_in(base + " --lang ja", dir);
   CHECK_THAT(r.err, Catch::Contains("--level L1 を付けること"));
 }
+
+// basis.vehicle_file names the car by a path below the edition's data root; a car outside it is
+// refused before anything is computed (derive and vehicle-curve), and nothing is written.
+TEST_CASE("derive and vehicle-curve refuse a vehicle file outside the edition's data root before computing", "[cli]") {
+  Fixture fx;
+  const auto dir = fx.root / "car-outside";
+  std::filesystem::create_directories(dir / "provisions");
+  const std::string car = test::source_path("vehicles/shinkansen-200-type.yaml").string();
+  const std::string config = fmt::format("--vehicle multibody --vehicle-config '{{\"vehicle_file\": \"{}\"}}'", car);
+  for (const std::string& cmd :
+       {fmt::format("derive --motions '{}' {} --out provisions/x.yaml --teq-min 0.5 --teq-max 1.0 --teq-step 0.25",
+                    test::source_path("motion_sets/paper11.yaml").string(), config),
+        fmt::format("vehicle-curve --vehicle-config '{{\"vehicle_file\": \"{}\"}}' --edition-out provisions/x.yaml "
+                    "--like '{}' --out x-curve --teq-min 0.5 --teq-max 1.0 --teq-step 0.25",
+                    car, test::source_path("provisions/rtri-1999-si-sinusoid.yaml").string())}) {
+    const auto r = cli_in(cmd, dir, dir);
+    INFO(cmd << "\n" << r.err);
+    CHECK(r.rc == 3);
+    // (paths as the CLI shows them: the shipped data as <data>, the working folder as .)
+    CHECK_THAT(r.err, Catch::Contains("the vehicle file <data>/vehicles/shinkansen-200-type.yaml does not lie below the "
+                                      "data root . of the edition provisions/x.yaml") &&
+                          Catch::Contains("(basis.vehicle_file)"));
+    CHECK_FALSE(std::filesystem::exists(dir / "provisions/x.yaml"));
+    CHECK_FALSE(std::filesystem::exists(dir / "x-curve.csv"));
+  }
+}

@@ -16,6 +16,7 @@
 
 #include "runsafe/derive.hpp"
 #include "runsafe/edition.hpp"
+#include "runsafe/hash.hpp"
 #include "test_files.hpp"
 #include "test_support.hpp"
 
@@ -181,6 +182,10 @@ void rederive_multibody_points(const std::string& name, const std::string& grid2
   // the edition's own numbers: the lower envelope over the 11 motions at each re-derived T_eq
   const auto edition = load_edition(root / ("provisions/" + name + ".yaml"));
   CHECK(edition.response.index == shipped.response.index);
+  // basis.vehicle_file is the command's own output, as shipped (the car's file and hash; none for
+  // the coach's '{}' config)
+  CHECK(edition.basis_vehicle_file == shipped.basis_vehicle_file);
+  CHECK(edition.basis_vehicle_file_sha256 == shipped.basis_vehicle_file_sha256);
   const auto a = nlohmann::json::parse(shipped.limit_json), b = nlohmann::json::parse(edition.limit_json);
   REQUIRE(b["teq_s"].size() == 2);
   for (std::size_t i = 0; i < 2; ++i) {
@@ -273,6 +278,8 @@ void recompute_sinusoid_points(const std::string& name, const std::string& grid2
   REQUIRE(std::system(run.c_str()) == 0);
   const auto fresh = load_edition(root / ("provisions/" + name + ".yaml"));
   CHECK(fresh.title == shipped.title);
+  CHECK(fresh.basis_vehicle_file == shipped.basis_vehicle_file);  // written by the command, as shipped
+  CHECK(fresh.basis_vehicle_file_sha256 == shipped.basis_vehicle_file_sha256);
   const auto a = nlohmann::json::parse(shipped.limit_json), b = nlohmann::json::parse(fresh.limit_json);
   REQUIRE(b["teq_s"].size() == 2);
   for (std::size_t i = 0; i < 2; ++i) {
@@ -372,6 +379,9 @@ TEST_CASE("the Japanese-type editions name their car and that it misses the publ
     CHECK_THAT(header, Catch::Contains("# The car: vehicles/shinkansen-200-type.yaml (\"Japanese-type"));
     // runsafe check / compare show basis.vehicle: it names the car, not only the model
     CHECK(e.basis_vehicle == "multibody 1.1.0 (shinkansen-200-type)");
+    // ... and basis.vehicle_file names the very file, by its path below the data root and its hash
+    CHECK(e.basis_vehicle_file == "vehicles/shinkansen-200-type.yaml");
+    CHECK(e.basis_vehicle_file_sha256 == sha256_file(test::source_path("vehicles/shinkansen-200-type.yaml")));
     // The limit's source and every assumption that names the vehicle model name the car too.
     const std::string text = slurp(path);
     const auto at = text.find("\n  source: \"", text.find("\nlimit:\n"));
