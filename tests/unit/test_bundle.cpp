@@ -416,3 +416,122 @@ TEST_CASE("runsafe bundle and runsafe verify on the command line", "[bundle][cli
     CHECK(fs::exists(x / "report.md"));
   }
 }
+
+namespace {
+
+// A manifest made again for `members` (as a bundle maker could), so that only the checks behind
+// the manifest can refuse them.
+std::string remade(std::vector<detail::TarMember> members) {
+  std::vector<std::pair<std::string, std::string>> lines;
+  for (const auto& m : members)
+    if (m.name != "MANIFEST.sha256") lines.emplace_back(m.name, sha256_hex(m.data));
+  std::sort(lines.begin(), lines.end());
+  std::string manifest;
+  for (const auto& [name, sum] : lines) manifest += sum + "  " + name + "\n";
+  for (auto& m : members)
+    if (m.name == "MANIFEST.sha256") m.data = manifest;
+  return detail::write_ustar(members);
+}
+
+// A data root with the shipped Japanese-type edition and its car (copies, so the car can change).
+struct CarData {
+  Fixture fx;
+  fs::path data = fx.root / "data", car = data / "vehicles" / "shinkansen-200-type.yaml";
+  const std::string edition = "rtri-2006-si-envelope-japanese-type";
+  CarData() {
+    fs::create_directories(data / "provisions");
+    fs::create_directories(data / "vehicles");
+    fs::copy_file(fs::path(RUNSAFE_SOURCE_DIR) / "provisions" / (edition + ".yaml"), data / "provisions" / (edition + ".yaml"));
+    fs::copy_file(fs::path(RUNSAFE_SOURCE_DIR) / "vehicles" / car.filename(), car);
+  }
+  EngineOptions options() const {
+    EngineOptions o = fx.options();
+    o.provisions_dir = data / "provisions";
+    return o;
+  }
+  Trace trace() const {
+    Engine engine(options());
+    const Verdict v = engine.assess(runsafe::test::request(edition, "G3", "L1", 0.8));
+    INFO(v.message);
+    REQUIRE((v.status == VerdictStatus::pass || v.status == VerdictStatus::fail));
+    return v.trace;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("a bundle carries the vehicle file its edition was derived from, and verify checks it", "[bundle]") {
+  CarData c;
+  const Trace t = c.trace();
+  const std::string car_sha = sha256_file(c.car);
+  // The trace lists the car after the edition, with the hash the edition records.
+  REQUIRE(t.data_files.size() >= 2);
+  CHECK(t.data_files[0].role == "edition");
+  CHECK(t.data_files[1] == TraceDataFile{"vehicle", "shinkansen-200-type.yaml", car_sha});
+  std::string bytes;
+  {
+    Engine engine(c.options());
+    bytes = make_bundle(engine, t);
+  }
+  const auto members = detail::read_ustar(bytes, "test.rsb");
+  const std::string member = "data/vehicles/shinkansen-200-type.yaml";
+  std::string manifest, meta;
+  bool held = false;
+  for (const auto& m : members) {
+    if (m.name == member) held = m.data == runsafe::test::read_file(c.car);
+    if (m.name == "MANIFEST.sha256") manifest = m.data;
+    if (m.name == "bundle.json") meta = m.data;
+  }
+  CHECK(held);
+  CHECK_THAT(manifest, Catch::Contains(car_sha + "  " + member + "\n"));
+  bool listed = false;
+  const json parsed = json::parse(meta);
+  for (const auto& d : parsed.at("data"))
+    listed = listed || (d["member"] == member && d["role"] == "vehicle" && d["sha256"] == car_sha);
+  CHECK(listed);
+
+  // Verified from its own data, the car identical to the installed one.
+  const BundleVerifyOptions installed{.engine = c.options(), .trusted_keys = {}};
+  const BundleVerification v = verify_bundle(bytes, "test.rsb", installed);
+  CHECK(v.replay.reproduced);
+  CHECK(v.ok());
+  const auto status_of = [&](const BundleVerification& w) {
+    for (const auto& f : w.files)
+      if (f.member == member) return f.installed;
+    FAIL("no status for " << member);
+    return BundleFileStatus::Installed::absent;
+  };
+  CHECK(status_of(v) == BundleFileStatus::Installed::identical);
+
+  // A vehicle member swapped, its manifest made again: refused by the edition's recorded hash.
+  auto swapped = members;
+  for (auto& m : swapped)
+    if (m.name == member) m.data += "# changed\n";
+  CHECK_THAT(refusal(remade(swapped), installed),
+             Catch::Contains("its vehicle file " + member + " has SHA-256") &&
+                 Catch::Contains("derived from the file with SHA-256 " + car_sha));
+  // ... or left out.
+  std::vector<detail::TarMember> without;
+  for (const auto& m : members)
+    if (m.name != member) without.push_back(m);
+  CHECK_THAT(refusal(remade(without), installed), Catch::Contains("which the bundle does not hold"));
+
+  // The installed car changed since: verify says that it differs (not verified) on the command
+  // line too; and no new bundle is made of the edition with that car.
+  runsafe::test::write_file(c.car, runsafe::test::read_file(c.car) + "# edited after the derivation\n");
+  const BundleVerification d = verify_bundle(bytes, "test.rsb", installed);
+  CHECK(d.replay.reproduced);
+  CHECK(status_of(d) == BundleFileStatus::Installed::differs);
+  CHECK_FALSE(d.ok());
+  const auto rsb = c.fx.root / "car.rsb", err = c.fx.root / "err.txt";
+  runsafe::test::write_file(rsb, bytes);
+  const auto r = runsafe::test::run_cli_command(
+      fmt::format("verify '{}' --builtin-plugins --provisions '{}' --ground-dir '{}'", rsb.string(),
+                  (c.data / "provisions").string(), c.fx.ground.string()),
+      err);
+  INFO(r.out << r.err);
+  CHECK(r.rc == 1);
+  CHECK_THAT(r.out, Catch::Contains("DIFFERS: " + member + " (vehicle shinkansen-200-type.yaml)"));
+  Engine engine(c.options());
+  CHECK_THROWS_WITH(make_bundle(engine, t), Catch::Contains("is not the one the edition " + c.edition + " was derived from"));
+}

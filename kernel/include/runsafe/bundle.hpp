@@ -14,7 +14,8 @@
 ///                          motions' reading options, the plugin identity, the creating engine
 ///   trace.json             the trace as `runsafe check --json` wrote it
 ///   report.md              the audit report of the trace (Markdown, as `runsafe report --md`)
-///   data/provisions/...    the edition and defaults.yaml; data/ground_classes/... the ground
+///   data/provisions/...    the edition and defaults.yaml; data/vehicles/... the vehicle file the
+///                          edition was derived from (basis.vehicle_file); data/ground_classes/... the ground
 ///                          class, its index and design motions; data/motions/... user records
 ///   MANIFEST.sha256        "<sha256>  <member>" for every member above (sha256sum's format)
 ///   MANIFEST.sig, SIGNER.pem  with signing: the Ed25519 signature of MANIFEST.sha256's bytes and

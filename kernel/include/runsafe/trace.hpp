@@ -67,7 +67,9 @@ struct TraceRequest {
 
 /// A data file used by the assessment.
 struct TraceDataFile {
-  std::string role;    ///< "edition", "defaults", "ground-class", "design-motion", "user-motion"
+  /// "edition", "vehicle" (the edition's basis.vehicle_file), "defaults", "ground-class",
+  /// "design-motion", "user-motion"
+  std::string role;
   std::string name;    ///< file name (no directory)
   std::string sha256;
   bool operator==(const TraceDataFile&) const = default;

@@ -13,6 +13,7 @@
 
 #include "../read_file.hpp"
 #include "runsafe/edition.hpp"
+#include "runsafe/confine.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/ground.hpp"
 #include "runsafe/hash.hpp"
@@ -135,6 +136,22 @@ std::string make_bundle(Engine& engine, const Trace& trace, const BundleOptions&
   if (!editions.defaults_file().empty())
     add_file("data/provisions/" + below(edir, editions.defaults_file()), editions.defaults_file(), "defaults",
              editions.defaults_file().filename().string());
+  // The vehicle file the limit was derived from (basis.vehicle_file), below the edition's data
+  // root, as data/<path>: it must be the very file the edition records.
+  if (!edition.basis_vehicle_file.empty()) {
+    const fs::path root = edition.file.parent_path().parent_path();
+    const std::string member = "data/" + edition.basis_vehicle_file;
+    if (std::any_of(members.begin(), members.end(), [&](const auto& m) { return m.name == member; }))
+      throw Error("bundle: the edition's basis.vehicle_file " + edition.basis_vehicle_file + " names another data file");
+    const fs::path file = resolve_confined(root, edition.basis_vehicle_file);
+    const std::string sum = sha256_file(file);
+    if (sum != edition.basis_vehicle_file_sha256)
+      throw Error(fmt::format("bundle: the vehicle file {} is not the one the edition {} was derived from: its SHA-256 "
+                              "is {}, basis.vehicle_file.sha256 says {} (the vehicle file was changed after the "
+                              "derivation, or the edition is out of date: re-derive it)",
+                              file.string(), edition.id, sum, edition.basis_vehicle_file_sha256));
+    add_file(member, file, "vehicle", file.filename().string());
+  }
 
   // 3. The ground class with every motion file it names (the catalog checks that they all exist)
   //    and the directory's index.yaml.
@@ -358,6 +375,20 @@ BundleVerification verify_bundle(const std::string& bytes, const std::string& wh
   {
     Engine engine(eo);
     v.replay = verify_trace(engine, recorded, std::move(motions));
+    // The vehicle file the bundled edition was derived from: the bundle holds it, with the hash
+    // that edition records (a member swapped with a manifest made again would pass step 1).
+    if (const Edition* e = engine.editions().find(v.replay.replay.request.edition); e && !e->basis_vehicle_file.empty()) {
+      const std::string name = "data/" + e->basis_vehicle_file;
+      const auto it = by_name.find(name);
+      if (it == by_name.end())
+        refuse(fmt::format("the edition {} was derived from the vehicle file {} (basis.vehicle_file), which the "
+                           "bundle does not hold",
+                           e->id, e->basis_vehicle_file));
+      if (const std::string sum = sha256_hex(*it->second); sum != e->basis_vehicle_file_sha256)
+        refuse(fmt::format("its vehicle file {} has SHA-256 {}, but the edition {} was derived from the file with "
+                           "SHA-256 {} (basis.vehicle_file.sha256)",
+                           name, sum, e->id, e->basis_vehicle_file_sha256));
+    }
   }
   v.self_check = trace_self_check(recorded);
 
@@ -374,7 +405,9 @@ BundleVerification verify_bundle(const std::string& bytes, const std::string& wh
       if (it == by_name.end()) refuse("bundle.json names a data file it does not hold: " + s.member);
       s.sha256 = sha256_hex(*it->second);
       fs::path installed;
-      if (s.member.rfind("data/provisions/", 0) == 0)
+      if (s.role == "vehicle")  // data/<path below the edition's data root>
+        installed = installed_editions.parent_path() / s.member.substr(5);
+      else if (s.member.rfind("data/provisions/", 0) == 0)
         installed = installed_editions / s.member.substr(16);
       else if (s.member.rfind("data/ground_classes/", 0) == 0)
         installed = installed_ground / s.member.substr(20);

@@ -541,6 +541,9 @@ TraceStep Engine::request_step(Assessment& a) {
   trace.combination = to_string(a.rule);
   trace.si_definition = def.trace_si_definition();
   trace.data_files.push_back({"edition", base_name(e.file.string()), e.file_sha256});
+  // The vehicle file the limit was derived from, by the hash the edition records (not read here).
+  if (!e.basis_vehicle_file.empty())
+    trace.data_files.push_back({"vehicle", base_name(e.basis_vehicle_file), e.basis_vehicle_file_sha256});
   // defaults.yaml only chose the edition; the trace records the resolved id, so a replay with
   // the explicit id is the same assessment (defaults.yaml is not a data file of the result).
   for (const auto& x : e.assumptions) {
