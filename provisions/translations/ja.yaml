@@ -48,6 +48,9 @@ editions:
   rtri-2006-pv-alternative-japanese-type:
     title: "runsafe が導出した代替指標 PV_L：多体車両、日本型車両（vehicles/shinkansen-200-type.yaml：公表された挙動に合わせて較正した値で、メーカーのデータではない。公表された脱線の目安（約 0.7 Hz 以上かつ 10 cm 以上）を満たさず、0.77〜1.5 Hz では 2.8〜9.3 cm の振幅で 25 mm の浮き上がりに達する）、地震動セット paper11（印刷された基準の値ではない）"
     source: "runsafe's own translation of the edition's English title"
+  rtri-2006-pv-relative-japanese-type:
+    title: "runsafe が導出した代替指標 PV_L（構造物の相対速度）：多体車両、日本型車両（vehicles/shinkansen-200-type.yaml：公表された挙動に合わせて較正した値で、メーカーのデータではない。公表された脱線の目安（約 0.7 Hz 以上かつ 10 cm 以上）を満たさず、0.77〜1.5 Hz では 2.8〜9.3 cm の振幅で 25 mm の浮き上がりに達する）、地震動セット paper11（印刷された基準の値ではない）"
+    source: "runsafe's own translation of the edition's English title"
   rtri-2006-si-design-japanese-type:
     title: "限界SI_L の設計曲線（包絡線の下の滑らかな曲線；2006年 変位制限の方法）：runsafe が多体車両、日本型車両（vehicles/shinkansen-200-type.yaml：公表された挙動に合わせて較正した値で、メーカーのデータではない。公表された脱線の目安（約 0.7 Hz 以上かつ 10 cm 以上）を満たさず、0.77〜1.5 Hz では 2.8〜9.3 cm の振幅で 25 mm の浮き上がりに達する）と地震動セット paper11 で導出（印刷された曲線ではない）"
     source: "runsafe's own translation of the edition's English title"

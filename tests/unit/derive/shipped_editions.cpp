@@ -224,7 +224,7 @@ TEST_CASE("the shipped multibody relative-velocity PV_L edition: two T_eq re-der
 // limit magnifications k, and SI of the crest are the same at every point (what lets the stability
 // study compose k x PV_rel for a criterion derived once, scripts/stability-compare.py).
 TEST_CASE("the absolute and relative PV editions share k and the crest SI, and differ in PV") {
-  for (const std::string v : {"", "-multibody"}) {
+  for (const std::string v : {"", "-multibody", "-japanese-type"}) {
     const std::string abs_name = "rtri-2006-pv-alternative" + v, rel_name = "rtri-2006-pv-relative" + v;
     INFO(abs_name << " vs " << rel_name);
     const auto a = csv_rows(slurp(test::source_path("docs/derived/" + abs_name + ".csv")));
@@ -350,6 +350,11 @@ TEST_CASE("the shipped Japanese-type PV_L edition: two T_eq re-derived equal its
                             " --teq-min 0.5 --teq-max 2 --teq-step 1.5", {0.5, 2.0});
 }
 
+TEST_CASE("the shipped Japanese-type relative-velocity PV_L edition: two T_eq re-derived equal its rows") {
+  rederive_multibody_points("rtri-2006-pv-relative-japanese-type",
+                            " --teq-min 0.5 --teq-max 2 --teq-step 1.5", {0.5, 2.0});
+}
+
 TEST_CASE("the shipped Japanese-type design edition lies under its envelope edition and is its design curve") {
   design_under_envelope("rtri-2006-si-envelope-japanese-type", "rtri-2006-si-design-japanese-type");
 }
@@ -358,7 +363,8 @@ TEST_CASE("the shipped Japanese-type design edition lies under its envelope edit
 // the recorded command, the title, the header and basis.vehicle; the provenance names the vehicle file.
 TEST_CASE("the Japanese-type editions name their car and that it misses the published derailment target") {
   for (const std::string name : {"rtri-2006-si-envelope-japanese-type", "rtri-2006-si-design-japanese-type",
-                                 "rtri-2006-pv-alternative-japanese-type", "rtri-1999-si-sinusoid-japanese-type"}) {
+                                 "rtri-2006-pv-alternative-japanese-type", "rtri-2006-pv-relative-japanese-type",
+                                 "rtri-1999-si-sinusoid-japanese-type"}) {
     INFO(name);
     const auto path = test::source_path("provisions/" + name + ".yaml");
     const auto e = load_edition(path);
