@@ -286,7 +286,7 @@ def write_report(a, cases, results, out):
               "*\"structure velocity response waves calculated by inputting the normalized seismic motions\"*: the "
               "response of an SDOF to an input ground motion is, in design practice, its relative response (§2.1: "
               "*\"structural response displacement obtained in seismic design is generally relative\"*) | "
-              "`rtri-2006-pv-relative`, `rtri-2006-pv-relative-multibody` |")
+              "`rtri-2006-pv-relative`, `rtri-2006-pv-relative-multibody`, `rtri-2006-pv-relative-japanese-type` |")
     md.append("")
     md.append("The SI definition is the same in every case (SI of the crest's absolute acceleration, 5 % PSV, "
               "0.1-2.5 s, divided by 2.4).")
@@ -349,7 +349,7 @@ def write_report(a, cases, results, out):
               "\"T_eq with CoV SI < PV\" counts the point estimates; the next column counts the T_eq where at least "
               "95 % of the resamples put SI_L's CoV below PV_L's (or at most 5 %, PV_L's below SI_L's). "
               "Where a case's relative-velocity PV_L has no derivation of its own it is composed as k x PV_rel of the "
-              "crest (marked); where it has one (the two shipped relative editions), the script checks that its k "
+              "crest (marked); where it has one (the shipped relative editions), the script checks that its k "
               "equals the absolute derivation's at every point.")
     md.append("")
     for c in cases:

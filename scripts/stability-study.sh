@@ -10,7 +10,7 @@
 #                                        lift_limit overridden to 1000 m, i.e. not checked)
 #   the same on motion set paper11-plus5 docs/derived/study/*-plus5.* (16 motions)
 #   Japanese-type car, 25 mm lift /     provisions/rtri-2006-si-envelope-japanese-type.yaml
-#     70 mm lateral                      (relative PV: k x PV_rel of the crest)
+#     70 mm lateral                      provisions/rtri-2006-pv-relative-japanese-type.yaml
 #   Japanese-type car, 70 mm lateral     docs/derived/study/jp-lateral70.yaml
 #     only                               (vehicles/shinkansen-200-type.yaml, issue 21 item 3)
 #
@@ -102,13 +102,14 @@ cases=(
   --case coach-lateral "lateral 70 mm alone" $study/coach-lateral70.csv
   --case-report coach-lateral $study/coach-lateral70-report.md
 )
-# the Japanese-type car (issue 21 item 3): its shipped SI envelope edition and a lateral-only study
-# input; the relative PV_L of both is k x PV_rel of the crest (--relative-crest: k and the crest's
-# PV_rel do not depend on the PV reading, test "the absolute and relative PV editions share k and the
-# crest SI, and differ in PV"), so no relative derivation of this car is run
+# the Japanese-type car (issue 21 item 3): its shipped SI envelope and relative-PV editions, and a
+# lateral-only study input whose relative PV_L is k x PV_rel of the crest (--relative-crest: k and
+# the crest's PV_rel do not depend on the PV reading, test "the absolute and relative PV editions
+# share k and the crest SI, and differ in PV"), so no relative derivation of that input is run
 jpcfg_lat='{"vehicle_file": "vehicles/shinkansen-200-type.yaml", "lift_limit": 1000}'
 JP="Japanese-type car (vehicles/shinkansen-200-type.yaml: calibrated to published behaviour, not a manufacturer's data; it misses the published derailment target of about >= 0.7 Hz and >= 10 cm, reaching 25 mm lift at 2.8-9.3 cm between 0.77 and 1.5 Hz)"
 shipped rtri-2006-si-envelope-japanese-type
+shipped rtri-2006-pv-relative-japanese-type
 derive $study/jp-lateral70.csv --motions motion_sets/paper11.yaml --vehicle multibody --vehicle-config "$jpcfg_lat" \
   --index si --out $study/jp-lateral70.yaml --id study-jp-lateral70 \
   --title "STUDY ONLY (not an edition): SI_L of the $JP with the 70 mm lateral criterion alone, motion set paper11" \
@@ -116,6 +117,7 @@ derive $study/jp-lateral70.csv --motions motion_sets/paper11.yaml --vehicle mult
 if [[ -n $only ]]; then echo "--only: no report written" >&2; exit 0; fi
 cases+=(
   --case japanese-type "wheel lift 25 mm (with 70 mm lateral)" docs/derived/rtri-2006-si-envelope-japanese-type.csv
+  --case-relative japanese-type docs/derived/rtri-2006-pv-relative-japanese-type.csv
   --case-report japanese-type docs/derived/rtri-2006-si-envelope-japanese-type-report.md
   --case japanese-type-lateral "lateral 70 mm alone" $study/jp-lateral70.csv
   --case-report japanese-type-lateral $study/jp-lateral70-report.md
