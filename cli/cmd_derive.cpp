@@ -60,7 +60,7 @@ DeriveJobSpec job_spec(const DeriveArgs& a) {
     s.car_title = car.title;
     // The edition names the file it was derived from, with its hash (basis.vehicle_file): found
     // before anything is computed (a part file is no edition: its merge names it).
-    if (!car.file.empty() && a.part.empty()) s.car_in_edition = edition_vehicle_file(a.out, car.file);
+    if (a.part.empty()) s.car_in_edition = car_in_edition(car, a.out);
   }
   s.records = a.records;
   s.records_anywhere = a.records_anywhere;

@@ -151,8 +151,7 @@ int write_edition(const CurveArgs& a, const MultibodyModel& model) {
   // " (id)" after "the multibody car's": which car, where the file names no other
   const std::string car_tag = car.id.empty() ? "" : " (" + car.id + ")";
   // basis.vehicle_file: the file and its hash, found before the curve is computed
-  const EditionVehicleFile car_in_edition =
-      car.file.empty() ? EditionVehicleFile{} : edition_vehicle_file(a.edition_out, car.file);
+  const EditionVehicleFile car_file = car_in_edition(car, a.edition_out);
   const Edition like = load_edition(a.like);
   if (like.response.index != IndexKind::SI) throw Error(fmt::format("--like {}: not an SI edition", a.like));
   const SiDefinition& si = like.response.si;
@@ -199,7 +198,7 @@ int write_edition(const CurveArgs& a, const MultibodyModel& model) {
   for (std::size_t i = 0; i < like.levels.size(); ++i) y += (i ? ", " : "") + like.levels[i];
   y += fmt::format("]\n  source: {}\n", yq(like.levels_source));
   y += fmt::format("basis:\n  kind: standard\n  vehicle: {}\n{}  criterion: {}\n", yq("multibody 1.1.0" + car_tag),
-                   edition_vehicle_file_yaml(car_in_edition),
+                   edition_vehicle_file_yaml(car_file),
                    yq(fmt::format("{:g} mm wheel lift or {:g} mm lateral wheel/rail displacement, whichever a crest sinusoid "
                                   "reaches at the lower amplitude",
                                   model.input().lift_limit * 1e3, model.input().lateral_limit * 1e3)));
@@ -372,8 +371,20 @@ NamedCar named_car(const std::string& vehicle_config) {
     const VehicleFile vf = call_plugin("vehicle 'multibody' (--vehicle-config)", [&] { return load_vehicle_file(car.file); });
     car.id = vf.id;
     car.title = vf.title;
+  } else if (j.is_object() && !j.contains("vehicle_yaml")) {
+    car.default_file = (resolve_data_directory(DataKind::vehicles).path / kDefaultVehicleFile).string();
   }
   return car;
+}
+
+EditionVehicleFile car_in_edition(const NamedCar& car, const std::filesystem::path& edition_out) {
+  if (!car.file.empty()) return edition_vehicle_file(edition_out, car.file);
+  if (car.default_file.empty()) return {};
+  try {
+    return edition_vehicle_file(edition_out, car.default_file);
+  } catch (const Error&) {
+    return {};  // outside the root, or unreadable (the model itself then says so)
+  }
 }
 
 }  // namespace runsafe::cli

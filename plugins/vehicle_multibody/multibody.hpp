@@ -245,8 +245,12 @@ class MultibodyModel final : public VehicleModel {
   MbGeometry geo_{};
 };
 
+/// The vehicle file the model reads from the host's vehicles directory when a configuration names
+/// none (the host names it in the editions it derives: basis.vehicle_file).
+inline constexpr const char* kDefaultVehicleFile = "manchester-coach.yaml";
+
 /// Parses config JSON: {"vehicle_file": path | "vehicle_yaml": text, <parameter>: number ...};
-/// without a file, <vehicles_dir>/manchester-coach.yaml is used (the host's vehicles directory,
+/// without a file, <vehicles_dir>/kDefaultVehicleFile is used (the host's vehicles directory,
 /// runsafe/paths.hpp; empty: a file must be given).
 std::unique_ptr<MultibodyModel> make_multibody_model(const std::string& config_json,
                                                      const std::string& vehicles_dir);

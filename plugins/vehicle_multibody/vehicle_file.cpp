@@ -233,7 +233,7 @@ std::unique_ptr<MultibodyModel> make_multibody_model(const std::string& config_j
     if (vehicles_dir.empty())
       throw std::invalid_argument(
           "multibody: no vehicle file given and the host named no vehicles directory");
-    vf = load_vehicle_file(std::filesystem::path(vehicles_dir) / "manchester-coach.yaml");
+    vf = load_vehicle_file(std::filesystem::path(vehicles_dir) / kDefaultVehicleFile);
   }
   for (const auto& [key, v] : j.items()) {
     if (key == "vehicle_file" || key == "vehicle_yaml") continue;
