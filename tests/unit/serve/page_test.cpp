@@ -56,6 +56,20 @@ const char* kWordsFit = R"((() => {
   return bad;
 })())";
 
+// The focusable controls a user tabs through (document order: no tabindex on the page), those
+// shown: each is below the one before, or in a column to its right (the two-column layout):
+// the tab order follows the order on the screen. Returns the pairs that break it.
+const char* kTabOrder = R"((() => {
+  const shown = Array.from(document.querySelectorAll('a[href], button, input, select, summary, textarea'))
+    .filter((e) => e.getClientRects().length && e.getBoundingClientRect().width > 0 && !e.closest('details:not([open]) > :not(summary)'));
+  const bad = [];
+  for (let i = 1; i < shown.length; ++i) {
+    const a = shown[i - 1].getBoundingClientRect(), b = shown[i].getBoundingClientRect();
+    if (!(b.top >= a.top - 1 || b.left >= a.right)) bad.push(shown[i - 1].id + ' > ' + shown[i].id);
+  }
+  return {count: shown.length, bad};
+})())";
+
 }  // namespace
 
 TEST_CASE("the page at 390 768 and 1366 px: no horizontal scroll with the verdict and the nomogram readable "
@@ -73,22 +87,34 @@ TEST_CASE("the page at 390 768 and 1366 px: no horizontal scroll with the verdic
     REQUIRE(r);
     return json::parse(r->body);
   };
-  // One browser; each width is the viewport's (device metrics), the page loaded afresh at it.
-  runsafe::test::Chromium browser(kChromium, dir / "profile", 1366, 900);
+  // The comparison list's length: every edition but the headline's.
+  const auto eds = api.Get("/api/editions");
+  REQUIRE(eds);
+  const std::size_t n_compare = json::parse(eds->body)["editions"].size() - 1;
+  // One browser; each width is the viewport's (device metrics), the page loaded afresh at it. The
+  // height is a phone's first screen: 844 CSS px, the viewport of the iPhone 12 to 14 (390 x 844),
+  // the usual phone of the audit that found the verdict 1,330 px down.
+  const int screen = 844;
+  runsafe::test::Chromium browser(kChromium, dir / "profile", 1366, screen);
   const std::string s = browser.open("about:blank");
-  for (const int width : {390, 1366, 768}) {
-    INFO("window width " << width);
+  for (const auto& [width, page_lang] : std::vector<std::pair<int, std::string>>{
+           {360, "en"}, {390, "en"}, {390, "ja"}, {1366, "en"}, {768, "en"}}) {
+    INFO("window width " << width << ", " << page_lang);
+    const std::string tag = fmt::format("{}-{}", width, page_lang);
     browser.call("Emulation.setDeviceMetricsOverride",
-                 {{"width", width}, {"height", 900}, {"deviceScaleFactor", 1}, {"mobile", false}}, s);
-    browser.call("Page.navigate", {{"url", fmt::format("http://127.0.0.1:{}/?teq=0.8&ground=G3&w={}", fx.port, width)}}, s);
-    REQUIRE(browser.wait_for(s, fmt::format("location.search.endsWith('w={}') && {}", width, ready), 180));
+                 {{"width", width}, {"height", screen}, {"deviceScaleFactor", 1}, {"mobile", false}}, s);
+    browser.call("Page.navigate", {{"url", fmt::format("http://127.0.0.1:{}/?teq=0.8&ground=G3&lang={}&w={}", fx.port,
+                                                       page_lang, tag)}}, s);
+    REQUIRE(browser.wait_for(s, fmt::format("location.search.endsWith('w={}') && {}", tag, ready), 180));
     const json m = browser.eval(s, R"((() => {
       const v = document.getElementById('verdict').getBoundingClientRect();
       const svg = document.querySelector('#figure svg');
       const f = svg.getBoundingClientRect();
       return {scroll: document.documentElement.scrollWidth, inner: window.innerWidth, verdict: v.width,
-              figure: f.width, scale: f.width / svg.viewBox.baseVal.width,
-              word: getComputedStyle(document.getElementById('verdict-word')).fontSize};
+              verdict_top: v.top + window.scrollY, figure: f.width, scale: f.width / svg.viewBox.baseVal.width,
+              word: getComputedStyle(document.getElementById('verdict-word')).fontSize,
+              folded: !(document.getElementById('compare-box') || {open: true}).open,
+              count: (document.getElementById('compare-count') || {}).textContent || ''};
     })())");
     INFO(m.dump());
     CHECK(m["scroll"].get<double>() <= m["inner"].get<double>());  // no horizontal scroll
@@ -96,6 +122,16 @@ TEST_CASE("the page at 390 768 and 1366 px: no horizontal scroll with the verdic
     CHECK(m["figure"].get<double>() >= std::min(0.8 * width, 600.0));
     // The figure's 12-13 px text is drawn at 75 % or more: at least 9 px on the screen.
     CHECK(m["scale"].get<double>() >= 0.75);
+    // One column (below 900 px): the verdict is on the first screen, the comparison list folded
+    // under a count of its editions; two columns: the list open beside the result, as before.
+    if (width < 900) CHECK(m["verdict_top"].get<double>() <= screen);
+    CHECK(m["folded"] == (width < 900));
+    CHECK(m["count"] == (page_lang == "ja" ? fmt::format("（{} 版，選択なし）", n_compare)
+                                           : fmt::format("({} editions, none ticked)", n_compare)));
+    const json tab = browser.eval(s, kTabOrder);
+    INFO(tab.dump());
+    CHECK(tab["count"].get<int>() >= 8);  // the checker saw the controls
+    CHECK(tab["bad"] == json::array());
     if (width != 768) continue;
 
     // Drive it: the headline is the chosen edition's; ticking a comparison adds a row, never
@@ -124,6 +160,8 @@ TEST_CASE("the page at 390 768 and 1366 px: no horizontal scroll with the verdic
                                 "e.dispatchEvent(new Event('change')); return true; }})()", other));
     REQUIRE(browser.wait_for(s, fmt::format("{} && !!document.querySelector('#comparison-table tr[data-edition=\"{}\"]')", ready, other),
                              180));
+    CHECK(browser.eval(s, "document.getElementById('compare-count').textContent") ==
+          fmt::format("({} editions, 1 ticked)", n_compare));
     CHECK(browser.eval(s, "document.getElementById('headline').title") == base["headline"]);
     const json cmp = headline_of({{"ground_class", "G3"}, {"teq_s", 0.8}, {"edition", other}});
     CHECK(browser.eval(s, fmt::format("document.querySelector('#comparison-table tr[data-edition=\"{}\"] td:last-child').title",
