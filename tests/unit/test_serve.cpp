@@ -307,6 +307,8 @@ TEST_CASE("bad requests get a clear JSON error and the server goes on answering"
       {"/api/nomogram", R"({"teq_min": 2, "teq_max": 1})", 400, "input", ""},
       {"/api/nomogram", R"({"mark": "0.8"})", 400, "input", "mark: expected TEQ,VALUE"},
       {"/api/nomogram", R"({"editions": ["no-such-edition"]})", 400, "input", "no-such-edition"},
+      {"/api/nomogram", R"({"editions": ["rtri-2006-si-desgin-multibody"]})", 400, "input",
+       "unknown edition 'rtri-2006-si-desgin-multibody' (did you mean rtri-2006-si-design-multibody? known: "},
       {"/api/nomogram", R"({"format": "png"})", 400, "usage", "json, svg or csv"},
       {"/api/compare", R"({"teq_s": 0.8})", 400, "usage", "ground_class"},
       {"/api/report", R"({"ground_class": "G3", "teq_s": 0.8, "title": {"author": "x"}})", 400, "usage", "unknown key \"author\""},

@@ -19,6 +19,7 @@
 #include "../yaml_reader.hpp"
 #include "runsafe/hash.hpp"
 #include "runsafe/paths.hpp"
+#include "runsafe/suggest.hpp"
 
 namespace runsafe {
 
@@ -511,9 +512,15 @@ const Edition* EditionCatalog::find(const std::string& id) const {
 const Edition& EditionCatalog::at(const std::string& id) const {
   if (const Edition* e = find(id)) return *e;
   std::string list;
-  for (const auto& e : editions()) list += (list.empty() ? "" : ", ") + e.id;
-  throw Error(join({"unknown edition '", id, "' (known: ", list.empty() ? "none" : list, "; directory ",
-                    dir_.string(), ")"}));
+  std::vector<std::string> ids;
+  for (const auto& e : editions()) {
+    list += (list.empty() ? "" : ", ") + e.id;
+    ids.push_back(e.id);
+  }
+  // A typo gets the nearest ids, by the rule the CLI uses for commands and options.
+  const auto near = nearest_names(id, ids);
+  throw Error(join({"unknown edition '", id, "' (", near.empty() ? "" : "did you mean " + or_list(near) + "? ",
+                    "known: ", list.empty() ? "none" : list, "; directory ", dir_.string(), ")"}));
 }
 
 }  // namespace runsafe

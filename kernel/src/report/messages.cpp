@@ -122,6 +122,8 @@ constexpr Entry kCatalogue[] = {
     {"error.unknown_level",
      "unknown level '{level}' of ground class {id} (available: {known}; 'L2' is an alias of L2-II)",
      "地盤種別 {id} に地震動レベル '{level}' はない（あるもの：{known}；'L2' は L2-II の別名）"},
+    {"error.unknown_edition_near", "unknown edition '{id}' (did you mean {near}? known: {known}; directory {dir})",
+     "基準の版 '{id}' はない（{near} の誤りではないか。あるもの：{known}；ディレクトリ {dir}）"},
     {"error.unknown_edition", "unknown edition '{id}' (known: {known}; directory {dir})",
      "基準の版 '{id}' はない（あるもの：{known}；ディレクトリ {dir}）"},
     {"error.period_malformed", "{option}: expected a period in s > 0, got \"{text}\"",

@@ -50,6 +50,11 @@ TEST_CASE("unknown commands and options: the nearest registered name is suggeste
   CHECK_THAT(r.err, Catch::StartsWith("runsafe editions: unknown command 'lst' (did you mean list?)"));
   r = cli_in("check --ground G3 --teq 0.8 --edtion x", fx.root);  // a transposition-like slip
   CHECK_THAT(r.err, Catch::Contains("(did you mean --edition?)"));
+  // An edition id gets the same rule (the engine's message: HTTP and Python say the same).
+  r = cli_in(fmt::format("check {} --ground G3 --teq 0.8 --edition rtri-2006-si-desgin-multibody", fx.cli_data()), fx.root);
+  CHECK(r.rc == 3);
+  CHECK_THAT(r.err, Catch::Contains("unknown edition 'rtri-2006-si-desgin-multibody' (did you mean "
+                                    "rtri-2006-si-design-multibody? known: "));
   // Nothing near: the unknown word is named, no guess.
   r = cli_in("check --ground G3 --teq 0.8 --xyzzy", fx.root);
   CHECK(r.rc == 64);

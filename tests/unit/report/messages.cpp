@@ -241,6 +241,14 @@ TEST_CASE("message catalogue: the common input errors, strict verdicts and plugi
   check_error(engine.assess(test::request("", "G3", "L7", 0.8)).message, "error.unknown_level", seen);
   check_error(engine.assess(test::request("no-such-edition", "G3", "L1", 0.8)).message, "error.unknown_edition",
               seen);
+  // A typo of an id: the nearest id (the CLI's rule for commands and options), in Japanese too.
+  const std::string typo = engine.assess(test::request("rtri-2006-si-desgin-multibody", "G3", "L1", 0.8)).message;
+  CHECK_THAT(typo, Catch::Contains("unknown edition 'rtri-2006-si-desgin-multibody' (did you mean "
+                                   "rtri-2006-si-design-multibody? known: rtri-"));
+  check_error(typo, "error.unknown_edition_near", seen);
+  CHECK_THAT(translate_message(typo, Language::ja),
+             Catch::Contains("基準の版 'rtri-2006-si-desgin-multibody' はない（rtri-2006-si-design-multibody の誤りではないか。"
+                             "あるもの：rtri-"));
   // Records: no unit, format errors, a missing file (the kernel's readers).
   PlainTextOptions unit_needed;
   unit_needed.detect_unit = unit_needed.unit_required = true;
