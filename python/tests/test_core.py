@@ -155,6 +155,12 @@ def test_errors_are_exceptions_with_the_kernel_message(cli, src, tmp):
     assert str(e.value) in p.stderr                  # the kernel's message, as the CLI prints it
     assert e.value.result.verdict == "error"
     assert "G9" in str(e.value)
+    # A typo of an edition id: the nearest id, the kernel's message as the CLI prints it.
+    p = cli("check", "--teq", "0.8", "--ground", "G3", "--edition", "rtri-2006-si-desgin-multibody", ok=(3,))
+    with pytest.raises(runsafe.Error) as e:
+        runsafe.check(teq=0.8, ground="G3", edition="rtri-2006-si-desgin-multibody")
+    assert "(did you mean rtri-2006-si-design-multibody? known: " in str(e.value)
+    assert str(e.value) in p.stderr
     with pytest.raises(runsafe.Error, match="period"):
         runsafe.check(teq=-1, ground="G3")
     with pytest.raises(runsafe.Error, match="ground"):
