@@ -16,6 +16,7 @@ scope:
 basis:
   kind: standard
   vehicle: "multibody 1.1.0"
+  vehicle_file: {path: "vehicles/manchester-coach.yaml", sha256: a5dc2cd14e14e6b191056bb7a0a68e1e92499e4dff78a4e72f06377b1d80db67}
   criterion: "25 mm wheel lift or 70 mm lateral wheel/rail displacement, whichever a crest sinusoid reaches at the lower amplitude"
 plugin: {name: si-envelope, min_version: "1.0.0"}
 index: SI

@@ -15,6 +15,7 @@ scope:
 basis:
   kind: standard
   vehicle: "multibody 1.1.0"
+  vehicle_file: {path: "vehicles/manchester-coach.yaml", sha256: a5dc2cd14e14e6b191056bb7a0a68e1e92499e4dff78a4e72f06377b1d80db67}
   criterion: "the vehicle model's governing criterion (see the assumption vehicle-criterion)"
 plugin: {name: si-envelope, min_version: "1.0.0"}
 index: SI
