@@ -144,6 +144,9 @@ TEST_CASE("a bundle of altered data reproduces but differs from the installed da
   Fixture fx;
   const auto crafted = fx.root / "crafted";
   fs::copy(fx.provisions, crafted, fs::copy_options::recursive);
+  // The default edition names its car (basis.vehicle_file) below its data root, the folder that
+  // holds the edition folder: the crafted folder's root gets the shipped cars beside it.
+  fs::copy(runsafe::test::source_path("vehicles"), fx.root / "vehicles", fs::copy_options::recursive);
   EngineOptions eo = fx.options();
   eo.provisions_dir = crafted;
   std::string edition_file;

@@ -166,11 +166,17 @@ void rederive_multibody_points(const std::string& name, const std::string& grid2
   REQUIRE(at != std::string::npos);
   command.replace(at, grid.size(), grid2);
   const auto root = temp_dir("rederive-points-" + name);
-  for (const char* d : {"motion_sets", "data", "ground_classes", "vehicles"})
+  for (const char* d : {"motion_sets", "data", "ground_classes"})
     std::filesystem::create_directory_symlink(test::source_path(d), root / d);
+  // a copy, not a link: the vehicles directory resolves to its real path, which must lie below
+  // the scratch root for the edition to name the model's default car
+  std::filesystem::copy(test::source_path("vehicles"), root / "vehicles");
   std::filesystem::create_directories(root / "provisions");
   std::filesystem::create_directories(root / "docs/derived");
-  const std::string run = "cd '" + root.string() + "' && '" RUNSAFE_CLI "'" +
+  // The model's default car ('{}') is read from the vehicles directory; naming the scratch root's
+  // makes it lie below the edition's data root, as the project's own does in a re-derivation there.
+  const std::string run = "cd '" + root.string() + "' && RUNSAFE_VEHICLES_DIR='" + (root / "vehicles").string() +
+                          "' '" RUNSAFE_CLI "'" +
                           command.substr(std::string("runsafe").size()) + " --quiet > /dev/null";
   REQUIRE(std::system(run.c_str()) == 0);
   const auto fresh = csv_rows(slurp(root / ("docs/derived/" + name + ".csv")));
@@ -184,8 +190,8 @@ void rederive_multibody_points(const std::string& name, const std::string& grid2
   // the edition's own numbers: the lower envelope over the 11 motions at each re-derived T_eq
   const auto edition = load_edition(root / ("provisions/" + name + ".yaml"));
   CHECK(edition.response.index == shipped.response.index);
-  // basis.vehicle_file is the command's own output, as shipped (the car's file and hash; none for
-  // the coach's '{}' config)
+  // basis.vehicle_file is the command's own output, as shipped (the car's file and hash; for the
+  // coach's '{}' config the model's default car, vehicles/manchester-coach.yaml)
   CHECK(edition.basis_vehicle_file == shipped.basis_vehicle_file);
   CHECK(edition.basis_vehicle_file_sha256 == shipped.basis_vehicle_file_sha256);
   const auto a = nlohmann::json::parse(shipped.limit_json), b = nlohmann::json::parse(edition.limit_json);
@@ -272,10 +278,13 @@ void recompute_sinusoid_points(const std::string& name, const std::string& grid2
   // shipped vehicles
   std::filesystem::create_directories(root / "provisions");
   std::filesystem::create_directories(root / "docs/derived");
-  std::filesystem::create_directory_symlink(test::source_path("vehicles"), root / "vehicles");
+  std::filesystem::copy(test::source_path("vehicles"), root / "vehicles");  // a copy: see above
   std::filesystem::copy_file(test::source_path("provisions/rtri-1999-si-sinusoid.yaml"),
                              root / "provisions/rtri-1999-si-sinusoid.yaml");
-  const std::string run = "cd '" + root.string() + "' && '" RUNSAFE_CLI "'" +
+  // The model's default car ('{}') is read from the vehicles directory; naming the scratch root's
+  // makes it lie below the edition's data root, as the project's own does in a re-derivation there.
+  const std::string run = "cd '" + root.string() + "' && RUNSAFE_VEHICLES_DIR='" + (root / "vehicles").string() +
+                          "' '" RUNSAFE_CLI "'" +
                           command.substr(std::string("runsafe").size()) + " > /dev/null";
   REQUIRE(std::system(run.c_str()) == 0);
   const auto fresh = load_edition(root / ("provisions/" + name + ".yaml"));
