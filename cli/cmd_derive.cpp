@@ -35,6 +35,7 @@ struct DeriveArgs {
   std::string out;
   std::string index = "si";
   std::string id, title, csv, report;
+  std::string sensitivity;  // --sensitivity: a study shown in the report
   double teq_min = 0.1, teq_max = 2.5, teq_step = 0.05;
   unsigned threads = 2;
   bool si_from_filtered = false;
@@ -71,6 +72,7 @@ DeriveJobSpec job_spec(const DeriveArgs& a) {
   s.out = a.out;
   s.csv = a.csv;
   s.report = a.report;
+  s.sensitivity = a.sensitivity;
   s.teq_min = a.teq_min;
   s.teq_max = a.teq_max;
   s.teq_step = a.teq_step;
@@ -124,6 +126,7 @@ int run(const DeriveArgs& a) {
   require_output_folder(a.out, "--out");
   require_output_folder(a.csv, "--csv");
   require_output_folder(a.report, "--report");
+  if (!a.sensitivity.empty()) note_input_file(a.sensitivity);  // no output of this run may replace it
   const DeriveJob job(job_spec(a));
   for (const auto& s : job.skipped()) std::cerr << "runsafe derive: skipped " << s << "\n";
 
@@ -189,6 +192,10 @@ const Registrar reg_derive("derive", 40, [](CLI::App& app, int& exit_code) {
   c->add_option("--title", args->title, "edition title");
   c->add_option("--csv", args->csv, "per-motion table (default: <out>.csv)");
   c->add_option("--report", args->report, "stability report, Markdown (default: <out>-report.md; SVG beside it)");
+  c->add_option("--sensitivity", args->sensitivity,
+                "a sensitivity study of the car (docs/derived/sensitivity-*.md, scripts/sensitivity-study.sh): "
+                "its table, SHA-256 and figure go into the report (the study's baseline must be this motion set "
+                "and car)");
   c->add_option("--teq-min", args->teq_min, "first T_eq [s]")->capture_default_str();
   c->add_option("--teq-max", args->teq_max, "last T_eq [s]")->capture_default_str();
   c->add_option("--teq-step", args->teq_step, "T_eq step [s]")->capture_default_str();

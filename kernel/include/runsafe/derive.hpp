@@ -352,6 +352,27 @@ struct DerivedMotionInfo {
   std::string label, source, sha256, stands_in_for;
 };
 
+/// A sensitivity study of the car's assumptions (`runsafe derive --sensitivity`, written by
+/// scripts/sensitivity-report.py) as the derivation report shows it.
+struct DeriveSensitivity {
+  std::string file;       ///< the study's Markdown file, as given
+  std::string sha256;     ///< of that file
+  std::string figure;     ///< its SVG (the file with .svg), as a link relative to the report
+  std::string figure_sha256;
+  std::string table;      ///< the study's "## Table" section without its heading and figure
+  std::vector<std::string> variants;  ///< the table's rows other than the baseline
+  std::string grid;       ///< "0.1-2.5 s, step 0.1 s": the T_eq grid of the study's baseline run
+  std::string baseline_command;  ///< the baseline run's `runsafe derive ...` (empty: not stated)
+};
+/// Reads the study `file` for a report written to `report` (the figure's link is relative to
+/// it). Throws Error naming the file when it cannot be read, has no "## Table" section with a
+/// table of a baseline row and at least one variant, or its figure (`file` with .svg) is missing.
+DeriveSensitivity load_sensitivity_study(const std::filesystem::path& file, const std::filesystem::path& report);
+/// The report's "Sensitivity to the car's assumptions" section of `study`, for an edition on a
+/// T_eq grid of step `edition_teq_step` of index `index` ("SI" or "PV").
+std::string sensitivity_report_section(const DeriveSensitivity& study, double edition_teq_step,
+                                       const std::string& index);
+
 /// What an output needs besides the numbers (all of it goes into provenance).
 struct DeriveOutputInfo {
   std::string edition_id;        ///< e.g. "rtri-2006-si-envelope"
@@ -377,6 +398,8 @@ struct DeriveOutputInfo {
   std::string engine_version;
   /// The edition's limit: "envelope" (the lower envelope) or "design" (design_curve() of it).
   std::string curve = "envelope";
+  /// The sensitivity study shown in the report (`--sensitivity`); file empty: none.
+  DeriveSensitivity sensitivity;
 };
 
 /// An edition's `basis.vehicle_file` (docs/authoring-editions.md): the vehicle file's path

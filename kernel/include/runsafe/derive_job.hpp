@@ -45,6 +45,7 @@ struct DeriveJobSpec {
   std::string id, title;                    ///< edition id (empty: stem of `out`) and title
   std::string out;                          ///< edition file; csv/report default beside it
   std::string csv, report;                  ///< empty: <out>.csv, <out>-report.md (SVG beside it)
+  std::string sensitivity;                  ///< a sensitivity study for the report (empty: none)
   double teq_min = 0.1, teq_max = 2.5, teq_step = 0.05;
   bool si_from_filtered = false;
   std::string pv_velocity = "absolute";     ///< PV of the absolute crest velocity or the structure's relative one

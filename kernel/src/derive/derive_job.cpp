@@ -44,6 +44,7 @@ std::string derive_command_line(const DeriveJobSpec& s) {
   if (!s.title.empty()) c += " --title " + quote(s.title);
   if (!s.csv.empty()) c += " --csv " + s.csv;
   if (!s.report.empty()) c += " --report " + s.report;
+  if (!s.sensitivity.empty()) c += " --sensitivity " + quote(s.sensitivity);
   if (!s.engine.ground_dir.empty()) c += " --ground-dir " + s.engine.ground_dir.string();
   for (const auto& d : s.engine.plugin_dirs) c += " --plugin-dir " + d.string();
   c += fmt::format(" --teq-min {:g} --teq-max {:g} --teq-step {:g}", s.teq_min, s.teq_max, s.teq_step);
@@ -232,6 +233,20 @@ DeriveJob::DeriveJob(DeriveJobSpec spec) : impl_(std::make_unique<Impl>()) {
     throw Error(fmt::format("--index must be 'si' or 'pv', got '{}'", a.index));
   const bool pv = a.index == "pv";
   if (a.vehicle.empty()) throw Error("--vehicle: no vehicle model named (e.g. --vehicle NAME; runsafe plugins lists them)");
+  if (!a.sensitivity.empty()) {  // read and checked before anything is computed
+    const auto out = std::filesystem::path(a.out);
+    const std::string report =
+        !a.report.empty() ? a.report : ((out.parent_path() / out.stem()).string() + "-report.md");
+    m.info.sensitivity = load_sensitivity_study(a.sensitivity, report);
+    // the study's baseline must be this derivation's motion set and car (the options before --index)
+    const auto car = [](const std::string& c) { return c.substr(0, c.find(" --index ")); };
+    const std::string& base = m.info.sensitivity.baseline_command;
+    if (base.empty() || car(base) != car(derive_command_line(a)))
+      throw Error(fmt::format(
+          "--sensitivity {}: the study's baseline run is not of this derivation's motion set and car: it was "
+          "`{}`, this derivation is `{}` (the options before --index must be equal)",
+          a.sensitivity, base.empty() ? "not stated" : car(base), car(derive_command_line(a))));
+  }
 
   // The vehicle plugin: modules on the search path first, built-ins fill in.
   const EngineOptions& eo = a.engine;

@@ -416,6 +416,8 @@ std::string derivation_report_markdown(const Derivation& d, const DeriveOutputIn
       s += fmt::format("| {:.2f} | {:.2f} | {:.2f} | {:.3f} |\n", d.envelope[j].teq, 100 * e[j], 100 * dc.values[j],
                        dc.values[j] / e[j]);
   }
+  if (!info.sensitivity.file.empty())
+    s += sensitivity_report_section(info.sensitivity, d.teq.size() > 1 ? d.teq[1] - d.teq[0] : 0.0, info.index);
   s += "\n## Non-monotonic and failed searches\n\n";
   bool any = false;
   for (const auto& p : d.points)
