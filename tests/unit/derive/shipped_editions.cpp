@@ -173,6 +173,11 @@ void rederive_multibody_points(const std::string& name, const std::string& grid2
   std::filesystem::copy(test::source_path("vehicles"), root / "vehicles");
   std::filesystem::create_directories(root / "provisions");
   std::filesystem::create_directories(root / "docs/derived");
+  // the sensitivity study the command's --sensitivity names (its report shows it)
+  for (const char* f : {"sensitivity-multibody", "sensitivity-japanese-type"})
+    for (const char* ext : {".md", ".svg"})
+      std::filesystem::copy_file(test::source_path(std::string("docs/derived/") + f + ext),
+                                 root / "docs/derived" / (std::string(f) + ext));
   // The model's default car ('{}') is read from the vehicles directory; naming the scratch root's
   // makes it lie below the edition's data root, as the project's own does in a re-derivation there.
   const std::string run = "cd '" + root.string() + "' && RUNSAFE_VEHICLES_DIR='" + (root / "vehicles").string() +
