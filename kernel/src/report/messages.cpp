@@ -123,7 +123,7 @@ constexpr Entry kCatalogue[] = {
      "unknown level '{level}' of ground class {id} (available: {known}; 'L2' is an alias of L2-II)",
      "地盤種別 {id} に地震動レベル '{level}' はない（あるもの：{known}；'L2' は L2-II の別名）"},
     {"error.unknown_edition_near", "unknown edition '{id}' (did you mean {near}? known: {known}; directory {dir})",
-     "基準の版 '{id}' はない（{near} の誤りではないか。あるもの：{known}；ディレクトリ {dir}）"},
+     "基準の版 '{id}' はない（{|near} の誤りではないか。あるもの：{known}；ディレクトリ {dir}）"},
     {"error.unknown_edition", "unknown edition '{id}' (known: {known}; directory {dir})",
      "基準の版 '{id}' はない（あるもの：{known}；ディレクトリ {dir}）"},
     {"error.period_malformed", "{option}: expected a period in s > 0, got \"{text}\"",
@@ -280,6 +280,23 @@ bool match_from(std::string_view s, std::size_t pos, const std::vector<Part>& pa
 
 std::optional<std::string> translate_known(std::string_view english, const MessageArgs& context);
 
+// "a, b or c" -> "a、b または c" (the separators of or_list, runsafe/suggest.hpp).
+std::string japanese_list(std::string_view english) {
+  std::string out;
+  for (std::size_t i = 0; i < english.size();) {
+    if (english.compare(i, 4, " or ") == 0) {
+      out += " または ";
+      i += 4;
+    } else if (english.compare(i, 2, ", ") == 0) {
+      out += "、";
+      i += 2;
+    } else {
+      out += english[i++];
+    }
+  }
+  return out;
+}
+
 std::string fill(std::string_view id, std::string_view t, const MessageArgs& args, const MessageArgs& context,
                  bool ja) {
   std::string out;
@@ -290,8 +307,11 @@ std::string fill(std::string_view id, std::string_view t, const MessageArgs& arg
     }
     // {~name} (Japanese templates only): a text from outside runsafe (libyaml's, the system's),
     // translated when the catalogue knows it, else kept in English marked "(英語)".
+    // {|name} (Japanese templates only): an English list "a, b or c" (or_list), joined the
+    // Japanese way ("a、b または c"); the items are ids and stay as they are.
     const bool outside = p.text.rfind('~', 0) == 0;
-    const std::string name = outside ? p.text.substr(1) : p.text;
+    const bool joined = p.text.rfind('|', 0) == 0;
+    const std::string name = outside || joined ? p.text.substr(1) : p.text;
     const std::string* v = nullptr;
     for (const auto* list : {&args, &context})
       for (const auto& [k, x] : *list)
@@ -305,6 +325,7 @@ std::string fill(std::string_view id, std::string_view t, const MessageArgs& arg
       // An argument that is itself a message of the catalogue (the warning a strict error quotes).
       if (const auto inner = translate_known(value, context)) value = *inner, known = true;
       if (outside && !known) value = "(英語) " + value;
+      if (joined && !known) value = japanese_list(value);
     }
     out += value;
   }

@@ -249,6 +249,11 @@ TEST_CASE("message catalogue: the common input errors, strict verdicts and plugi
   CHECK_THAT(translate_message(typo, Language::ja),
              Catch::Contains("基準の版 'rtri-2006-si-desgin-multibody' はない（rtri-2006-si-design-multibody の誤りではないか。"
                              "あるもの：rtri-"));
+  // Several equally near ids: the English "a, b or c" of or_list is joined the Japanese way.
+  CHECK_THAT(message_text("error.unknown_edition_near",
+                          {{"id", "x"}, {"near", "a-1, a-2 or a-3"}, {"known", "a-1, a-2, a-3"}, {"dir", "provisions"}},
+                          Language::ja),
+             Catch::StartsWith("基準の版 'x' はない（a-1、a-2 または a-3 の誤りではないか。あるもの：a-1, a-2, a-3；"));
   // Records: no unit, format errors, a missing file (the kernel's readers).
   PlainTextOptions unit_needed;
   unit_needed.detect_unit = unit_needed.unit_required = true;
