@@ -8,6 +8,7 @@
 #include <set>
 
 #include "../report_fixture.hpp"
+#include "catalogue_row.hpp"
 #include "runsafe/confine.hpp"
 #include "runsafe/edition.hpp"
 #include "runsafe/error.hpp"
@@ -24,19 +25,13 @@ namespace {
 // that part to the byte, and its Japanese text is the catalogue's; returns the Japanese text.
 std::string japanese_of(const std::string& text, const std::string& id, std::set<std::string>& seen) {
   INFO(text);
-  std::string part = text;
-  std::optional<RecognisedMessage> m = recognise_message(part);
-  for (auto colon = text.find(": "); !m && colon != std::string::npos; colon = text.find(": ", colon + 2))
-    m = recognise_message(part = text.substr(colon + 2));
-  REQUIRE(m);
-  CHECK(m->id == id);
-  CHECK(message_text(m->id, m->args, Language::en) == part);
+  const std::string part = test::rebuilt_row(text, id);
   const std::string ja = translate_message(text, Language::ja);
   INFO(ja);
   CHECK(ja.find("(英語) " + part) == std::string::npos);
   CHECK(ja.rfind("(英語)", 0) == std::string::npos);
   CHECK(ja != text);
-  seen.insert(m->id);
+  seen.insert(id);  // rebuilt_row checked that the text is row `id`
   return ja;
 }
 

@@ -15,6 +15,7 @@
 #include <tuple>
 
 #include "../report_fixture.hpp"
+#include "catalogue_row.hpp"
 #include "runsafe/edition.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/messages.hpp"
@@ -31,13 +32,7 @@ std::string english_of(const std::string& id) { return message_text(id, {}, Lang
 // `text` (after a "file:line: " or field prefix) is row `id`, rebuilt to the byte; its Japanese.
 std::string japanese(const std::string& text, const std::string& id) {
   INFO(text);
-  std::string part = text;
-  std::optional<RecognisedMessage> m = recognise_message(part);
-  for (auto colon = text.find(": "); !m && colon != std::string::npos; colon = text.find(": ", colon + 2))
-    m = recognise_message(part = text.substr(colon + 2));
-  REQUIRE(m);
-  CHECK(m->id == id);
-  CHECK(message_text(m->id, m->args, Language::en) == part);
+  (void)test::rebuilt_row(text, id);
   const std::string ja = translate_message(text, Language::ja);
   INFO(ja);
   CHECK(ja.find("(英語)") == std::string::npos);
