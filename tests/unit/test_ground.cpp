@@ -144,7 +144,8 @@ TEST_CASE("L2 is an alias of L2-II, L2-I, G6, G7 and unknown ids give clear erro
   // and the kernel source names none of these ids.
   const auto plain = GroundCatalog::load(test::source_path("tests/data/ground_ok"));
   CHECK(message_of([&] { plain.at("G6"); }).find("unknown ground class 'G6'") != std::string::npos);
-  const std::string code = test::read_file(test::source_path("kernel/src/ground/ground.cpp"));
+  const std::string code = test::read_file(test::source_path("kernel/src/ground/ground.cpp")) +
+                           test::read_file(test::source_path("kernel/src/ground/ground_file.cpp"));
   for (const char* id : {"\"G6\"", "\"G7\"", "\"L2-I\""}) CHECK(code.find(id) == std::string::npos);
   const std::string unk = message_of([&] { cat.at("G9"); });
   CHECK(unk.find("unknown ground class 'G9'") != std::string::npos);
