@@ -2,6 +2,9 @@
 // Every endpoint; every answer of the assessment endpoints equals, bit for bit, what the CLI writes
 // for the same request; bad requests get a clear JSON error and the server goes on answering; the
 // limits (body, record, grid, queue, time) hold.
+// This file: every endpoint against the CLI, bad requests, the audit bundle; the queue, time
+// limit, loopback, SIGTERM and bounded-load cases are in serve/limits_and_lifecycle.cpp, the page
+// in headless Chromium in serve/page_verdict.cpp; their shared helpers in serve/serve_cli.hpp.
 #include <catch2/catch.hpp>
 #include <httplib.h>
 #include <nlohmann/json.hpp>
@@ -18,23 +21,13 @@
 #include "runsafe/serve/server.hpp"
 #include "serve/chromium_driver.hpp"
 #include "serve/serve_test_support.hpp"
+#include "serve/serve_cli.hpp"
 
 using nlohmann::json;
 using runsafe::serve::ServerOptions;
 using runsafe::test::ServeFixture;
 
 namespace {
-
-// The CLI on the same data as the fixture's server (built-in plugins: the trace names them).
-std::string cli_data() {
-  return fmt::format("--builtin-plugins --provisions '{}' --ground-dir '{}'",
-                     runsafe::test::source_path("provisions").string(),
-                     runsafe::test::source_path("ground_classes").string());
-}
-
-runsafe::test::Run cli(const std::string& args) {
-  return runsafe::test::run(fmt::format("{} {} {}", runsafe::test::cli(), args, cli_data()), false);
-}
 
 // The CLI's output with the data directories named as the server names them in its answers (by
 // their last component: no absolute path of the server's machine goes out).
@@ -49,15 +42,6 @@ std::string relative_dirs(std::string out) {
 // The status the API gives for a CLI exit code of `check`.
 int status_for_exit(int code) { return code <= 1 ? 200 : code == 2 ? 422 : 400; }
 
-json error_of(const httplib::Result& r) {
-  REQUIRE(r);
-  INFO(r->body);
-  const json j = json::parse(r->body);
-  REQUIRE(j.contains("error"));
-  CHECK(j["error"]["status"] == r->status);
-  CHECK(!j["error"]["message"].get<std::string>().empty());
-  return j["error"];
-}
 
 }  // namespace
 
@@ -337,292 +321,6 @@ TEST_CASE("bad requests get a clear JSON error and the server goes on answering"
   CHECK(error_of(r)["message"].get<std::string>().find("max_record_bytes") != std::string::npos);
   CHECK(r->status == 413);
   CHECK(fx.healthy());
-}
-
-TEST_CASE("a full worker queue answers 503 with Retry-After and the server recovers", "[serve]") {
-  std::mutex m;
-  std::condition_variable cv;
-  bool hold = true, entered = false;
-  ServerOptions o = ServeFixture::default_options();
-  o.workers = 1;
-  o.max_queued = 0;
-  o.time_limit_s = 20;
-  o.before_job = [&] {
-    std::unique_lock lock(m);
-    entered = true;
-    cv.notify_all();
-    cv.wait(lock, [&] { return !hold; });
-  };
-  ServeFixture fx(o);
-  auto first = std::async(std::launch::async, [&] {
-    auto c = fx.client();
-    auto r = c.Post("/api/check", R"({"ground_class": "G3", "teq_s": 0.8})", "application/json");
-    return r ? r->status : -1;
-  });
-  {
-    std::unique_lock lock(m);
-    REQUIRE(cv.wait_for(lock, std::chrono::seconds(30), [&] { return entered; }));
-  }
-  auto c = fx.client();
-  auto r = c.Post("/api/check", R"({"ground_class": "G3", "teq_s": 0.9})", "application/json");
-  const json e = error_of(r);
-  CHECK(r->status == 503);
-  CHECK(e["class"] == "busy");
-  CHECK(r->get_header_value("Retry-After") == "1");
-  CHECK(fx.healthy());  // health needs no worker
-  {
-    std::lock_guard lock(m);
-    hold = false;
-  }
-  cv.notify_all();
-  CHECK(first.get() == 200);
-  r = c.Post("/api/check", R"({"ground_class": "G3", "teq_s": 0.9})", "application/json");
-  REQUIRE(r);
-  CHECK(r->status == 200);
-}
-
-TEST_CASE("the time limit counts the wait for a worker: 503 when it passes before the job starts", "[serve]") {
-  ServerOptions o = ServeFixture::default_options();
-  o.workers = 1;
-  o.time_limit_s = 0.2;
-  o.before_job = [] { std::this_thread::sleep_for(std::chrono::milliseconds(600)); };
-  ServeFixture fx(o);
-  auto c = fx.client();
-  const auto r = c.Post("/api/check", R"({"ground_class": "G3", "teq_s": 0.8})", "application/json");
-  const json e = error_of(r);
-  CHECK(r->status == 503);
-  CHECK(e["class"] == "time_limit");
-  CHECK(e["message"].get<std::string>().find("0.2 s") != std::string::npos);
-  CHECK(fx.healthy());
-}
-
-TEST_CASE("loopback addresses are recognised (the server binds to loopback by default)", "[serve]") {
-  using runsafe::serve::is_loopback;
-  CHECK(is_loopback("127.0.0.1"));
-  CHECK(is_loopback("127.1.2.3"));
-  CHECK(is_loopback("::1"));
-  CHECK(is_loopback("localhost"));
-  CHECK(!is_loopback("0.0.0.0"));
-  CHECK(!is_loopback("192.168.1.10"));
-  CHECK(!is_loopback("::"));
-}
-
-TEST_CASE("runsafe serve prints its URL, says it is bound to loopback, and stops on SIGTERM", "[serve][cli]") {
-  const auto dir = runsafe::test::temp_dir("serve-cli");
-  const auto out = dir / "out.txt";
-  // --port 0: a free port; the URL line names it.
-  const std::string cmd = fmt::format("{} serve --port 0 --workers 1 {} > '{}' 2>&1 & echo $!", runsafe::test::cli(),
-                                      cli_data(), out.string());
-  const auto started = runsafe::test::run(cmd, false);
-  const int pid = std::stoi(started.out);
-  std::string text;
-  for (int i = 0; i < 600 && text.find("Ctrl-C") == std::string::npos; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    text = runsafe::test::read_file(out);
-  }
-  INFO(text);
-  REQUIRE(text.find("runsafe serve: http://127.0.0.1:") == 0);
-  CHECK(text.find("(loopback): reachable from this machine only") != std::string::npos);
-  const int port = std::stoi(text.substr(std::string("runsafe serve: http://127.0.0.1:").size()));
-  httplib::Client c("127.0.0.1", port);
-  c.set_read_timeout(60, 0);
-  auto r = c.Get("/api/health");
-  REQUIRE(r);
-  CHECK(r->status == 200);
-  ::kill(pid, SIGTERM);
-  for (int i = 0; i < 300 && text.find("stopped") == std::string::npos; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    text = runsafe::test::read_file(out);
-  }
-  CHECK(text.find("runsafe serve: stopped; every request in progress finished within the stop grace of 5 s\n") !=
-        std::string::npos);
-  std::filesystem::remove_all(dir);
-}
-
-namespace {
-
-// The drawn check point of the page's figure: the SVG circle of radius 7 (figure.cpp), its
-// centre in CSS pixels of the viewport.
-const char* kMarkCentre = R"(( () => {
-  const c = document.querySelector('#figure svg circle[r="7"]');
-  if (!c) return null;
-  const b = c.getBoundingClientRect();
-  return [b.left + b.width / 2, b.top + b.height / 2];
-})())";
-
-bool red_near(const runsafe::test::Image& img, double x, double y) {
-  // the mark's fill #D55E00 (Okabe-Ito vermillion)
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx) {
-      const auto p = img.at(static_cast<int>(x) + dx, static_cast<int>(y) + dy);
-      if (std::abs(p[0] - 213) < 30 && std::abs(p[1] - 94) < 30 && std::abs(p[2] - 0) < 30) return true;
-    }
-  return false;
-}
-
-}  // namespace
-
-TEST_CASE("the page in headless Chromium: change T_eq and ground class, read the verdict, the drawn point moves",
-          "[serve][chromium]") {
-  const char* chromium = "/usr/bin/chromium";
-  RUNSAFE_SKIP_UNLESS(std::filesystem::exists(chromium),
-                      "/usr/bin/chromium is absent (scripts/test.sh installs it): the page is not checked");
-  ServeFixture fx;
-  auto api = fx.client();
-  const auto dir = runsafe::test::temp_dir("serve-page");
-  const runsafe::test::RemoveWhenDone cleanup{dir};
-  runsafe::test::Chromium browser(chromium, dir / "profile", 1280, 1500);
-  const std::string s = browser.open(fmt::format("http://127.0.0.1:{}/?teq=0.5&ground=G3", fx.port));
-  const char* ready = "!!document.body && document.body.dataset.state === 'ready'";
-  // Ready, and showing the result of this request (not the previous one).
-  auto shown = [&](const std::string& ground, const std::string& teq) {
-    return fmt::format("!!document.body && document.body.dataset.state === 'ready' && "
-                       "document.getElementById('status').textContent"
-                       ".startsWith('T_eq {} s, {} ')", teq, ground);
-  };
-  REQUIRE(browser.wait_for(s, ready, 180));
-
-  // What the page says is what the API says for the same request (the CLI's words).
-  auto expect = [&](const std::string& ground, double teq) {
-    const json req = {{"ground_class", ground}, {"teq_s", teq}};
-    const auto r = api.Post("/api/check?view=summary", req.dump(), "application/json");
-    REQUIRE(r);
-    const json j = json::parse(r->body);
-    INFO(ground << " " << teq);
-    // The CLI's verdict line is the headline's title; its text is the word (and "indicative"),
-    // the reasons stand once, in the box below.
-    CHECK(browser.eval(s, "document.getElementById('headline').title") == j["headline"].get<std::string>());
-    const std::string word = runsafe::verdict_word(j["trace"]["verdict"]["status"].get<std::string>());
-    CHECK(browser.eval(s, "document.getElementById('headline').textContent") ==
-          "verdict: " + word + (j["trace"]["verdict"]["indicative"].get<bool>() ? " (indicative)" : ""));
-    CHECK(browser.eval(s, "document.getElementById('verdict-word').textContent") == word);
-    CHECK(browser.eval(s, "document.getElementById('teq').value").get<std::string>() == fmt::format("{}", teq));
-    if (j["trace"]["verdict"]["indicative"].get<bool>())
-      for (const auto& reason : j["indicative_reasons"]) {
-        const std::string box = browser.eval(s, "document.getElementById('indicative').textContent");
-        CHECK(box.find("Indicative") == 0);
-        CHECK(box.find(reason.get<std::string>()) != std::string::npos);
-      }
-    CHECK(browser.eval(s, "document.getElementById('governing').textContent").get<std::string>().find(
-              j["governing_motion"]["label"].get<std::string>()) != std::string::npos);
-  };
-  expect("G3", 0.5);
-  const json p1 = browser.eval(s, kMarkCentre);
-  REQUIRE(p1.is_array());
-  const auto shot1 = runsafe::test::decode_png(browser.screenshot(s));
-  CHECK(red_near(shot1, p1[0], p1[1]));  // the point is drawn where the DOM says
-
-  // Type a new T_eq (the input's change event, as after typing and Enter).
-  browser.eval(s, "(() => { const e = document.getElementById('teq'); e.value = '1.6'; "
-                  "e.dispatchEvent(new Event('change')); return true; })()");
-  REQUIRE(browser.wait_for(s, shown("G3", "1.6"), 180));
-  expect("G3", 1.6);
-  const json p2 = browser.eval(s, kMarkCentre);
-  REQUIRE(p2.is_array());
-  CHECK(p2[0].get<double>() > p1[0].get<double>() + 100);  // 0.5 s → 1.6 s: to the right
-  const auto shot2 = runsafe::test::decode_png(browser.screenshot(s));
-  CHECK(red_near(shot2, p2[0], p2[1]));
-  CHECK(!red_near(shot2, p1[0], p1[1]));  // and no longer where it was
-
-  // Another ground class: a new curve, the point at another height.
-  browser.eval(s, "(() => { const e = document.getElementById('ground'); e.value = 'G1'; "
-                  "e.dispatchEvent(new Event('change')); return true; })()");
-  REQUIRE(browser.wait_for(s, shown("G1", "1.6"), 180));
-  expect("G1", 1.6);
-  const json p3 = browser.eval(s, kMarkCentre);
-  REQUIRE(p3.is_array());
-  CHECK(p3[1].get<double>() != p2[1].get<double>());
-  const auto shot3 = runsafe::test::decode_png(browser.screenshot(s));
-  CHECK(red_near(shot3, p3[0], p3[1]));
-
-  // Drag: the slider's input events (one request after the pause).
-  browser.eval(s, "(() => { const e = document.getElementById('teq-range'); for (const v of ['1.0', '0.9', '0.8']) "
-                  "{ e.value = v; e.dispatchEvent(new Event('input')); } return true; })()");
-  REQUIRE(browser.wait_for(s, shown("G1", "0.8"), 180));
-  expect("G1", 0.8);
-  // The downloads: what the buttons hand to the browser is the CLI's trace and the CLI's report.
-  auto download = [&](const std::string& button) {
-    return browser.eval(s, fmt::format(R"((async () => {{
-      window.__dl = null;
-      let blob = null;
-      const click = HTMLAnchorElement.prototype.click, url = URL.createObjectURL;
-      URL.createObjectURL = (b) => {{ blob = b; return url(b); }};
-      HTMLAnchorElement.prototype.click = function () {{ window.__dl = {{name: this.download}}; }};
-      document.getElementById('{}').click();
-      for (let i = 0; i < 3000 && !window.__dl; ++i) await new Promise((r) => setTimeout(r, 50));
-      HTMLAnchorElement.prototype.click = click;
-      URL.createObjectURL = url;
-      if (!window.__dl || !blob) return null;
-      return {{name: window.__dl.name, text: await blob.text()}};
-    }})())", button), 240);
-  };
-  const auto trace_file = dir / "t.json";
-  REQUIRE(cli(fmt::format("check --ground G1 --teq 0.8 --json '{}' -q", trace_file.string())).code <= 2);
-  const json t = download("dl-trace");
-  REQUIRE(t.is_object());
-  CHECK(t["name"] == "runsafe-trace.json");
-  CHECK(t["text"] == runsafe::test::read_file(trace_file));
-  const json h = download("dl-report");
-  REQUIRE(h.is_object());
-  CHECK(h["name"] == "runsafe-report.html");
-  CHECK(h["text"] == cli(fmt::format("report '{}' --ground G1 --html - -q", trace_file.string())).out);
-}
-
-TEST_CASE("bounded load on loopback: 2,000 requests from 16 clients, every answer the CLI's", "[serve][load]") {
-  ServerOptions o = ServeFixture::default_options();
-  o.workers = 0;  // the cores
-  ServeFixture fx(o);
-  // 20 distinct requests (two classes, ten periods); each answer is checked against the CLI's.
-  std::vector<std::string> bodies, expected;
-  for (const char* g : {"G1", "G3"})
-    for (int k = 1; k <= 10; ++k) {
-      const std::string teq = fmt::format("{}", 0.25 * k);
-      bodies.push_back(json{{"ground_class", g}, {"teq_s", std::stod(teq)}}.dump());
-      const auto r = cli(fmt::format("check --ground {} --teq {} --json -", g, teq));
-      REQUIRE(r.code <= 2);
-      expected.push_back(r.out);
-    }
-  constexpr int kClients = 16, kPerClient = 125;  // 2,000 requests
-  std::vector<std::vector<double>> latency(kClients);
-  std::atomic<int> wrong{0}, failed{0};
-  std::mutex errors_mutex;
-  std::vector<std::string> errors;  // what the client library said for a request without an answer
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::thread> clients;
-  for (int c = 0; c < kClients; ++c)
-    clients.emplace_back([&, c] {
-      auto client = fx.client();  // one keep-alive connection per client
-      client.set_keep_alive(true);
-      client.set_tcp_nodelay(true);
-      for (int i = 0; i < kPerClient; ++i) {
-        const std::size_t k = static_cast<std::size_t>(c * 7 + i * 3) % bodies.size();
-        const auto a = std::chrono::steady_clock::now();
-        const auto r = client.Post("/api/check", bodies[k], "application/json");
-        latency[static_cast<std::size_t>(c)].push_back(
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
-        if (!r) {
-          ++failed;
-          std::lock_guard lock(errors_mutex);
-          errors.push_back(fmt::format("client {} request {}: {}", c, i, httplib::to_string(r.error())));
-        } else if (r->status == 200 ? r->body != expected[k] : json::parse(r->body)["trace"] != json::parse(expected[k]))
-          ++wrong;
-      }
-    });
-  for (auto& t : clients) t.join();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::vector<double> all;
-  for (const auto& l : latency) all.insert(all.end(), l.begin(), l.end());
-  std::sort(all.begin(), all.end());
-  REQUIRE(all.size() == static_cast<std::size_t>(kClients * kPerClient));
-  INFO(fmt::format("{}", fmt::join(errors, "\n")));
-  CHECK(failed == 0);
-  CHECK(wrong == 0);
-  CHECK(fx.healthy());
-  const double p50 = all[all.size() / 2], p99 = all[all.size() * 99 / 100];
-  std::cout << fmt::format("load: {} requests from {} clients in {:.2f} s: {:.0f} requests/s, p50 {:.2f} ms, "
-                           "p99 {:.2f} ms ({} workers)\n",
-                           all.size(), kClients, wall, static_cast<double>(all.size()) / wall, p50, p99,
-                           fx.server->options().workers);
 }
 
 TEST_CASE("POST /api/bundle answers with the check's audit bundle, which verify accepts", "[serve][bundle]") {
