@@ -106,12 +106,19 @@ class SerialWorker {
 class BatchOut {
  public:
   explicit BatchOut(const std::string& file) {
-    if (!file.empty()) out_ = std::make_unique<OutputFile>(file);
+    if (!file.empty()) {
+      out_ = std::make_unique<OutputFile>(file);
+      stdout_ = file == "-";
+      buf_ = fresh_buffer();
+    }
   }
   explicit operator bool() const { return out_ != nullptr; }
+  // Text before the rows (the CSV header). To a file it goes into the buffer, so the first full
+  // buffer still goes out as one block (a header waiting in OutputFile's own buffer made it copy
+  // every block of the CSV once more); standard output gets it at once, as before.
   void write(const std::string& s) {
-    writer_.wait();
-    out_->write(s);
+    if (stdout_) out_->write(s);
+    else buf_ += s;
   }
   std::string& buffer() { return buf_; }
   // A full buffer is written by the writer thread while the rows go on into another one (the
@@ -119,7 +126,7 @@ class BatchOut {
   // at a time, in order, so the bytes are those of writing in line. At most a few buffers wait
   // (bounded memory); written buffers are reused (no fresh 1 MiB, and its page faults, each time).
   void flush_if_full() {
-    if (buf_.size() < (1u << 20)) return;
+    if (buf_.size() < kBlockBytes) return;
     writer_.wait(kMaxQueued - 1);
     auto full = std::make_shared<std::string>(std::move(buf_));
     buf_ = take_spare();
@@ -141,15 +148,26 @@ class BatchOut {
   }
 
  private:
-  static constexpr std::size_t kMaxQueued = 3;
+  // One block written while the next is filled: two buffers an output in the steady state (each
+  // new one is fresh pages, microseconds each on a VM; docs/performance.md, seventh pass).
+  static constexpr std::size_t kMaxQueued = 1;
+  static constexpr std::size_t kBlockBytes = std::size_t{1} << 20;
+  // A buffer that takes a block and the line that fills it without growing (growing by doubling
+  // copied each new buffer about once and touched twice its pages; longer lines still grow it).
+  static std::string fresh_buffer() {
+    std::string b;
+    b.reserve(kBlockBytes + (std::size_t{64} << 10));
+    return b;
+  }
   std::string take_spare() {
     std::lock_guard<std::mutex> lock(spare_mu_);
-    if (spare_.empty()) return {};
+    if (spare_.empty()) return fresh_buffer();
     std::string b = std::move(spare_.back());
     spare_.pop_back();
     return b;
   }
   std::unique_ptr<OutputFile> out_;
+  bool stdout_ = false;
   std::string buf_;
   std::mutex spare_mu_;
   std::vector<std::string> spare_;
