@@ -38,7 +38,7 @@ struct BatchArgs {
 };
 
 // One thread that runs the tasks given to it one at a time, in order (started at the first task):
-// the batch's read-ahead, rendering and writing lanes. A thread kept for the whole run instead
+// the batch's read-ahead and rendering lanes. A thread kept for the whole run instead
 // of one std::async per block or per MiB (about 75 thread starts for a 100k-row batch, each
 // 0.1-0.7 ms of latency on a loaded 2-core VM). A task's exception is kept and rethrown by
 // wait(); the tasks after it are skipped.
@@ -121,57 +121,37 @@ class BatchOut {
     else buf_ += s;
   }
   std::string& buffer() { return buf_; }
-  // A full buffer is written by the writer thread while the rows go on into another one (the
-  // writes, about 10 % of the batch thread's time for a 50 MB CSV, overlap the work); one write
-  // at a time, in order, so the bytes are those of writing in line. At most a few buffers wait
-  // (bounded memory); written buffers are reused (no fresh 1 MiB, and its page faults, each time).
+  // A full buffer is written at once by the thread that fills it (the rendering thread when the
+  // batch is pipelined, so the write still overlaps the assessment), then filled again: one
+  // buffer an output, its pages touched once and warm in this core's cache when the kernel copies
+  // it. A writer thread of its own made the kernel read each block from the other core's cache
+  // and kept several fresh buffers: more CPU and more wall time at --threads 1 and 2
+  // (docs/performance.md, seventh pass).
   void flush_if_full() {
     if (buf_.size() < kBlockBytes) return;
-    writer_.wait(kMaxQueued - 1);
-    auto full = std::make_shared<std::string>(std::move(buf_));
-    buf_ = take_spare();
-    writer_.submit([this, full] {
-      out_->write(*full);
-      full->clear();
-      std::lock_guard<std::mutex> lock(spare_mu_);
-      spare_.push_back(std::move(*full));
-    });
+    out_->write(buf_);  // (a block >= 1 MiB goes to the file as it is: OutputFile::write)
+    buf_.clear();
   }
   void flush_buffer() {
-    writer_.wait();
     if (out_ && !buf_.empty()) out_->write(buf_);
     buf_.clear();
   }
   void commit() {
-    writer_.wait();
     if (out_) out_->commit();
   }
 
  private:
-  // One block written while the next is filled: two buffers an output in the steady state (each
-  // new one is fresh pages, microseconds each on a VM; docs/performance.md, seventh pass).
-  static constexpr std::size_t kMaxQueued = 1;
   static constexpr std::size_t kBlockBytes = std::size_t{1} << 20;
   // A buffer that takes a block and the line that fills it without growing (growing by doubling
-  // copied each new buffer about once and touched twice its pages; longer lines still grow it).
+  // copied it about once and touched twice its pages; longer lines still grow it).
   static std::string fresh_buffer() {
     std::string b;
     b.reserve(kBlockBytes + (std::size_t{64} << 10));
     return b;
   }
-  std::string take_spare() {
-    std::lock_guard<std::mutex> lock(spare_mu_);
-    if (spare_.empty()) return fresh_buffer();
-    std::string b = std::move(spare_.back());
-    spare_.pop_back();
-    return b;
-  }
   std::unique_ptr<OutputFile> out_;
   bool stdout_ = false;
   std::string buf_;
-  std::mutex spare_mu_;
-  std::vector<std::string> spare_;
-  SerialWorker writer_;  // last: stopped and joined before the buffers and the file go
 };
 
 // "A:B", "A:" (to the end) or ":B" of --rows: 0-based, B exclusive, rows valid or invalid in file order.
