@@ -5,16 +5,16 @@
 
 The input is bench_batch's: 100,000 rows with 1,000 distinct T_eq spread over the default
 edition's validity range (row i takes period k = i * 7919 mod 1000), ground class G0, level L1.
-Each round runs, for every CLI given, `batch --threads 1 -q --out-csv --out-jsonl` (--threads N to
-change it) over the first
-1,000 rows (every distinct T_eq once) and over all 100,000 rows, each process spawned directly
-(posix_spawn, no shell), its user + system time read from wait4. A row after the bank is
-(CPU of 100,000 rows - CPU of 1,000 rows) / 99,000: the engine start, the 1,000 assessments
-and their traces cancel. The response cache is warm (a private cache directory filled by one
-untimed run of each CLI first), as in docs/performance.md. Prints, per CLI, the median, minimum
-and maximum of the per-round figure and the medians of the two CPU times (and of the 100,000 rows' wall time), with the kernel path
-and the load; the CSV and JSONL of every CLI must be byte-identical to the first CLI's (checked
-after the untimed run), else the script stops.
+Each round runs, for every CLI given, `batch --threads 1 -q --out-csv --out-jsonl` (--threads N
+changes it) over the first 1,000 rows (every distinct T_eq once) and over all 100,000 rows, each
+process spawned directly (posix_spawn, no shell), its user + system time read from wait4. A row
+after the bank is (CPU of 100,000 rows - CPU of 1,000 rows) / 99,000: the engine start, the 1,000
+assessments and their traces cancel. The response cache is warm (a private cache directory filled
+by one untimed run of each CLI first), as in docs/performance.md. Prints, per CLI, the median,
+minimum and maximum of the per-round figure and the medians of the two CPU times and of the
+100,000 rows' wall time, with the kernel path and the load; the CSV and JSONL of every CLI must be
+byte-identical to the first CLI's (checked after the untimed run), else the script stops. A CLI
+must sit where it finds its data (a `cp` copy in the build tree's cli/ directory).
 """
 import argparse
 import filecmp
