@@ -49,7 +49,7 @@ int run(const CompareArgs& a) {
   const std::vector<Verdict> verdicts = compare_editions(engine, a.ground, a.level, teq, motions, rule, only);
   if (!a.json.empty()) write_text_file(a.json, traces_json_array(verdicts));
   if (a.json != "-") {
-    const DisplayOptions d{a.precision, Language::en, {}};
+    const DisplayOptions d{a.precision, Language::en, engine.editions().directory()};
     if (motions.empty()) {
       // The canonical ids the verdicts carry ("g3" → G3), as check prints them.
       const auto& req = verdicts.front().trace.request;
@@ -97,6 +97,9 @@ int run(const CompareArgs& a) {
                  valued ? display_number(v.utilisation, d.precision) : "-",
                  verdict_word(t.status, Language::en) + reasons_of(t),
                  valued ? std::string() : fmt::format(": {}", shown(v.message)));
+      // What the limit rests on, in check's words (derived, reconstructed, the car's calibration
+      // label): a row is never read as the printed standard's.
+      fmt::print("    title: {}\n", verdict_edition_title(t, d));
       const std::string what = e.basis_kind == "index-study"
                                    ? fmt::format("index study of {} ({}), not part of any standard", e.year, e.document)
                                    : fmt::format("{} standard ({})", e.year, e.document);

@@ -22,13 +22,22 @@
 
 namespace runsafe::cli {
 
+/// The edition's title as every verdict shows it, in `d.lang` (edition_title(): the translations
+/// file's entry in Japanese). It is where the limit's basis is said in words: "derived by runsafe",
+/// "reconstructed", "not the printed curve", and the car's calibration label ("calibrated to
+/// published behaviour, not a manufacturer's data"). `check`'s summary, `compare`'s rows and the
+/// HTTP summary (the page's verdict and comparison column) all take it from here.
+inline std::string verdict_edition_title(const Trace& t, const DisplayOptions& d) {
+  return edition_title(t.request.edition, t.edition_title, d.lang, d.editions_dir);
+}
+
 /// The verdict summary `runsafe check` prints on stdout (English): edition, data status,
 /// structure, plugin, the steps with their outputs, response, limit, verdict headline (with the
 /// "indicative" wording) and the trace line.
 inline std::string verdict_summary_en(const Verdict& v, const DisplayOptions& d) {
   const Trace& t = v.trace;
   std::string o;
-  o += fmt::format("edition   {} — {}\n", t.request.edition, t.edition_title);
+  o += fmt::format("edition   {} — {}\n", t.request.edition, verdict_edition_title(t, {d.precision, Language::en, {}}));
   if (!t.edition_status.empty())
     o += fmt::format("data      limit: {}{}\n", t.edition_status,
                      t.ground_status.empty() ? "" : fmt::format("; {} {} spectra: {}", t.request.ground_class,
@@ -113,7 +122,7 @@ inline std::string verdict_summary_ja(const Verdict& v, const DisplayOptions& d)
   const bool si = t.index != "PV";
   std::string o;
   o += fmt::format("走行安全性の照査  {} — {}\n", t.request.edition,
-                   edition_title(t.request.edition, t.edition_title, Language::ja, d.editions_dir));
+                   verdict_edition_title(t, {d.precision, Language::ja, d.editions_dir}));
   if (!t.edition_status.empty())
     o += fmt::format("データの状態      {}: {}{}\n", si ? "限界SI" : "限界PV", data_status_ja(t.edition_status),
                      t.ground_status.empty()

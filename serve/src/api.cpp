@@ -327,7 +327,7 @@ Reply check_reply(const Verdict& v, bool summary, Language lang, const std::file
     words.editions_dir = editions_dir;
     s["summary"] = cli::verdict_summary(v, words);
     s["headline"] = verdict_headline(t, lang);
-    s["edition_title"] = edition_title(t.request.edition, t.edition_title, lang, editions_dir);  // the page's words
+    s["edition_title"] = cli::verdict_edition_title(t, words);  // the page's words (verdict and comparison column)
     s["comparison"] = t.message.empty() ? std::string() : verdict_comparison(t, words);
     s["vehicle"] = t.edition_vehicle;  // the edition's basis.vehicle ("" when it names none)
     s["status"] = t.status;

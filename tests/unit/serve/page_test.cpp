@@ -172,6 +172,9 @@ TEST_CASE("the page at 390 768 and 1366 px: no horizontal scroll with the verdic
     CHECK(cmp["vehicle"] != base["vehicle"]);
     CHECK(browser.eval(s, fmt::format("document.querySelector('#comparison-table tr[data-edition=\"{}\"] td.vehicle').textContent",
                                       other)) == cmp["vehicle"]);
+    // Under the row, what its limit rests on, in the summary's words (the edition's title).
+    CHECK(browser.eval(s, fmt::format("document.querySelector('#comparison-table tr[data-title-of=\"{}\"]').textContent",
+                                      other)) == cmp["edition_title"]);
     // The figure draws both editions: two limit lines in the legend.
     CHECK(browser.eval(s, fmt::format("document.querySelector('#figure svg').textContent.includes('SI_L {}')", other)) == true);
 
@@ -276,6 +279,31 @@ TEST_CASE("the page at 390 768 and 1366 px: no horizontal scroll with the verdic
               Approx(site["trace"]["verdict"]["response"].get<double>()).epsilon(1e-9));
       }
     CHECK(at_teq);
+  }
+
+  // A compared edition of the calibrated Japanese-type car: its row carries the car's calibration
+  // label, as the check's summary does (never read as the printed standard's), in both languages,
+  // on a phone without horizontal scroll.
+  {
+    const std::string jp = "rtri-2006-si-envelope-japanese-type";
+    browser.call("Emulation.setDeviceMetricsOverride",
+                 {{"width", 360}, {"height", screen}, {"deviceScaleFactor", 1}, {"mobile", false}}, s);
+    for (const std::string page_lang : {"en", "ja"}) {
+      INFO(page_lang);
+      const json cmp = headline_of({{"ground_class", "G3"}, {"teq_s", 0.8}, {"edition", jp}, {"lang", page_lang}});
+      const std::string label = page_lang == "ja" ? "公表された挙動に合わせて較正した値で、メーカーのデータではない"
+                                                  : "calibrated to published behaviour, not a manufacturer's data";
+      REQUIRE(cmp["edition_title"].get<std::string>().find(label) != std::string::npos);
+      CHECK(cmp["summary"].get<std::string>().find(label) != std::string::npos);
+      browser.call("Page.navigate", {{"url", fmt::format("http://127.0.0.1:{}/?teq=0.8&ground=G3&lang={}&edition="
+                                                         "rtri-2006-si-design-multibody,{}&w=jp-{}",
+                                                         fx.port, page_lang, jp, page_lang)}}, s);
+      const std::string row = fmt::format("document.querySelector('#comparison-table tr[data-title-of=\"{}\"]')", jp);
+      REQUIRE(browser.wait_for(s, fmt::format("location.search.endsWith('w=jp-{}') && {} && !!{}", page_lang, ready, row),
+                               180));
+      CHECK(browser.eval(s, row + ".textContent") == cmp["edition_title"]);
+      CHECK(browser.eval(s, "document.documentElement.scrollWidth <= window.innerWidth") == true);
+    }
   }
 
   // Editions that name no vehicle (the test fixtures): no vehicle field, as the summary has no
