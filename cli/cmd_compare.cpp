@@ -21,6 +21,7 @@ struct CompareArgs {
   MotionArgs motions;
   std::string ground, level, json, teq;
   std::vector<std::string> editions;
+  std::string lang = "en";  // --lang: the verdict words, titles, reasons and messages
   int precision = 4;
   bool all = false;
 };
@@ -49,7 +50,9 @@ int run(const CompareArgs& a) {
   const std::vector<Verdict> verdicts = compare_editions(engine, a.ground, a.level, teq, motions, rule, only);
   if (!a.json.empty()) write_text_file(a.json, traces_json_array(verdicts));
   if (a.json != "-") {
-    const DisplayOptions d{a.precision, Language::en, engine.editions().directory()};
+    // --lang ja: what the catalogue and the translations file have (verdict words, titles,
+    // indicative reasons, the rows' messages) in Japanese; the table's frame stays English.
+    const DisplayOptions d{a.precision, message_language(), engine.editions().directory()};
     if (motions.empty()) {
       // The canonical ids the verdicts carry ("g3" → G3), as check prints them.
       const auto& req = verdicts.front().trace.request;
@@ -82,10 +85,13 @@ int run(const CompareArgs& a) {
     std::vector<std::string> reason_sets;
     const auto reasons_of = [&](const Trace& t) -> std::string {
       if (!t.indicative || t.indicative_reasons.empty()) return {};
-      const std::string text = fmt::format("{}", fmt::join(t.indicative_reasons, "; "));
+      std::string text;
+      for (const auto& r : t.indicative_reasons)
+        text += (text.empty() ? "" : d.lang == Language::ja ? "。" : "; ") + indicative_reason(t, r, d.lang);
       auto it = std::find(reason_sets.begin(), reason_sets.end(), text);
       if (it == reason_sets.end()) it = reason_sets.insert(reason_sets.end(), text);
-      return fmt::format(" (indicative [{}])", it - reason_sets.begin() + 1);
+      return (d.lang == Language::ja ? "" : " ") +
+             message_text("compare.indicative_mark", {{"n", std::to_string(it - reason_sets.begin() + 1)}}, d.lang);
     };
     for (const auto& v : verdicts) {
       const auto& t = v.trace;
@@ -95,11 +101,13 @@ int run(const CompareArgs& a) {
                  valued ? display_number(v.response, d.precision) : "-",
                  valued ? display_number(v.limit, d.precision) : "-", valued ? v.unit : "",
                  valued ? display_number(v.utilisation, d.precision) : "-",
-                 verdict_word(t.status, Language::en) + reasons_of(t),
-                 valued ? std::string() : fmt::format(": {}", shown(v.message)));
+                 verdict_word(t.status, d.lang) + reasons_of(t),
+                 valued ? std::string()
+                        : fmt::format("{}{}", d.lang == Language::ja ? "：" : ": ",
+                                      translate_message(shown(v.message), d.lang)));
       // What the limit rests on, in check's words (derived, reconstructed, the car's calibration
       // label): a row is never read as the printed standard's.
-      fmt::print("    title: {}\n", verdict_edition_title(t, d));
+      fmt::print("    {}\n", message_text("compare.title", {{"title", verdict_edition_title(t, d)}}, d.lang));
       const std::string what = e.basis_kind == "index-study"
                                    ? fmt::format("index study of {} ({}), not part of any standard", e.year, e.document)
                                    : fmt::format("{} standard ({})", e.year, e.document);
@@ -112,7 +120,8 @@ int run(const CompareArgs& a) {
       kinds.insert(e.basis_kind);
     }
     for (std::size_t i = 0; i < reason_sets.size(); ++i)
-      fmt::print("[{}] indicative: {}\n", i + 1, reason_sets[i]);
+      fmt::print("{}\n", message_text("compare.indicative_reasons",
+                                      {{"n", std::to_string(i + 1)}, {"reasons", reason_sets[i]}}, d.lang));
     std::vector<std::string> differ;
     if (indices.size() > 1) differ.push_back("index");
     if (vehicles.size() > 1) differ.push_back("vehicle model");
@@ -147,9 +156,14 @@ const Registrar reg_compare("compare", 21, [](CLI::App& app, int& exit_code) {
       ->excludes(only);
   c->add_option("--precision", args->precision, "Significant digits of displayed numbers (default 4)")
       ->check(CLI::Range(1, 17));
+  add_lang_option(c, args->lang,
+                  "Language of the verdict words, titles, indicative reasons and messages: en (default) or ja");
   args->motions.add(c, true);
   args->engine.add(c);
-  c->callback([args, &exit_code] { exit_code = run(*args); });
+  c->callback([args, &exit_code] {
+    set_message_language(parse_language(args->lang));  // its errors too
+    exit_code = run(*args);
+  });
 });
 
 }  // namespace

@@ -31,6 +31,12 @@ constexpr Entry kCatalogue[] = {
     {"verdict.error", "ERROR", "エラー"},
     {"verdict.indicative", "{verdict} — indicative: {reasons}",
      "{verdict} — 参考値（印刷された基準のデータによる照査ではない）：{reasons}"},
+    // `runsafe compare --lang ja`: the words of a row (cli/cmd_compare.cpp).
+    {"compare.title", "title: {title}", "表題：{title}"},
+    {"compare.indicative_mark", "(indicative [{n}])", "（参考値 [{n}]）"},
+    {"compare.indicative_reasons", "[{n}] indicative: {reasons}", "[{n}] 参考値：{reasons}"},
+    {"compare.no_ground", "compare: give --ground CLASS (e.g. G3) or --motion FILE",
+     "compare：--ground CLASS（例 G3）または --motion FILE を与えること"},
     {"verdict.rests_on_warnings",
      "the {verdict} rests on {warnings}; check the record, or run with --strict to make this an error",
      "この{verdict}は妥当性の注意 {count} 件を伴う：記録を確認すること（--strict を付けるとエラーとして扱う）"},

@@ -9,8 +9,10 @@
 
 #include "cli_run.hpp"
 #include "../report_fixture.hpp"
+#include "runsafe/data_status.hpp"
 #include "runsafe/edition.hpp"
 #include "runsafe/messages.hpp"
+#include "runsafe/summary.hpp"
 
 using namespace runsafe;
 using runsafe::test::Fixture;
@@ -68,4 +70,34 @@ TEST_CASE("compare: each row carries its edition's title, the calibrated car's l
   const auto traces = nlohmann::json::parse(j.out);
   REQUIRE(traces.size() == 1);
   CHECK_THAT(traces[0]["edition"]["title"].get<std::string>(), Catch::Contains(kLabel));
+}
+
+TEST_CASE("compare --lang ja: verdict words, titles with the car's label, reasons and errors in Japanese", "[cli][compare]") {
+  Fixture fx;
+  const std::string jp = "rtri-2006-si-envelope-japanese-type";
+  const std::string args = fmt::format("compare {} --ground G3 --teq 0.8 --editions {},rtri-2006-si-envelope", fx.cli_data(), jp);
+  const auto en = test::run_cli_command(args, fx.root / "cmp-en.txt");
+  const auto en2 = test::run_cli_command(args + " --lang en", fx.root / "cmp-en2.txt");
+  const auto ja = test::run_cli_command(args + " --lang ja", fx.root / "cmp-ja.txt");
+  INFO(ja.out << ja.err);
+  REQUIRE(ja.rc == 0);
+  CHECK(en2.out == en.out);  // --lang en is the default
+  Engine engine(fx.options());
+  const Edition& e = engine.editions().at(jp);
+  // The title in the check summary's Japanese (the translations file), the label with it.
+  const std::string title = edition_title(jp, e.title, Language::ja, fx.provisions);
+  CHECK_THAT(title, Catch::Contains("公表された挙動に合わせて較正した値で、メーカーのデータではない"));
+  CHECK_THAT(ja.out, Catch::Contains("\n    表題：" + title + "\n"));
+  CHECK_THAT(ja.out, Catch::Contains(" 不合格（参考値 [1]）\n"));
+  CHECK_THAT(ja.out, Catch::Contains("\n[1] 参考値：" +
+                                     indicative_reason(Trace{}, limit_status_reason(e.status), Language::ja)));
+  CHECK(ja.out.find("(英語)") == std::string::npos);
+  CHECK(ja.out.find("indicative") == std::string::npos);
+  // An error through the catalogue.
+  const auto err = test::run_cli_command(fmt::format("compare {} --teq 0.8 --lang ja", fx.cli_data()),
+                                         fx.root / "cmp-err.txt");
+  CHECK(err.rc == 3);
+  CHECK(err.err == "runsafe: エラー: " + message_text("compare.no_ground", {}, Language::ja) + "\n");
+  const auto err_en = test::run_cli_command(fmt::format("compare {} --teq 0.8", fx.cli_data()), fx.root / "cmp-err-en.txt");
+  CHECK(err_en.err == "runsafe: error: " + message_text("compare.no_ground", {}) + "\n");
 }
