@@ -18,6 +18,7 @@ namespace {
 struct EditionsArgs {
   EngineArgs engine;
   std::string id;
+  std::string lang = "en";  // --lang: the language of its messages
 };
 
 // `runsafe editions import`: a digitised SI_L (or PV_L) curve plus its provenance → an edition.
@@ -282,12 +283,21 @@ const Registrar reg_editions("editions", 22, [](CLI::App& app, int& exit_code) {
   s->add_option("id", args->id, "Edition id")->required();
   args->engine.add(l);
   args->engine.add(s);
-  l->callback([args, &exit_code] { exit_code = list(*args); });
+  // Before or after the subcommand (fallthrough), for list, show and import alike.
+  add_lang_option(c, args->lang, "Language of the messages: en (default) or ja");
+  l->callback([args, &exit_code] {
+    set_message_language(parse_language(args->lang));
+    exit_code = list(*args);
+  });
   args->engine.add(c);  // `runsafe editions --provisions DIR` lists too
   c->callback([c, args, &exit_code] {
+    set_message_language(parse_language(args->lang));
     if (c->get_subcommands().empty()) exit_code = list(*args);
   });
-  s->callback([args, &exit_code] { exit_code = show(*args); });
+  s->callback([args, &exit_code] {
+    set_message_language(parse_language(args->lang));
+    exit_code = show(*args);
+  });
 
   auto ia = std::make_shared<ImportArgs>();
   auto* im = c->add_subcommand("import", "Turn a digitised SI_L (or PV_L) curve (CSV: T_eq [s], value [cm/s]) and "
@@ -311,7 +321,10 @@ const Registrar reg_editions("editions", 22, [](CLI::App& app, int& exit_code) {
   im->add_option("--clause", ia->clause_limit, "Clause reference of the limit (default: \"<document>, clause not known\")");
   im->add_flag("--force", ia->force, "Replace an existing --out file");
   ia->engine.add(im);
-  im->callback([ia, &exit_code] { exit_code = import_curve(*ia); });
+  im->callback([ia, args, &exit_code] {
+    set_message_language(parse_language(args->lang));
+    exit_code = import_curve(*ia);
+  });
 });
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "engine_options.hpp"
 #include "figure_output.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/figure.hpp"
@@ -144,6 +145,7 @@ figure::Figure figure_of(const json& j) {
 
 struct FigureArgs {
   std::string spec, out;
+  std::string lang = "en";  // --lang: the language of its messages
 };
 
 int run(const FigureArgs& a) {
@@ -162,7 +164,11 @@ const Registrar reg_figure("figure", 62, [](CLI::App& app, int& exit_code) {
                                "PNG or PDF (exit 0 written, 3 error)");
   c->add_option("--spec", args->spec, "the figure as JSON")->required();
   c->add_option("--out", args->out, "FILE.svg, FILE.png or FILE.pdf (PNG/PDF through rsvg-convert)")->required();
-  c->callback([args, &exit_code] { exit_code = run(*args); });
+  add_lang_option(c, args->lang, "Language of the messages: en (default) or ja");
+  c->callback([args, &exit_code] {
+    set_message_language(parse_language(args->lang));
+    exit_code = run(*args);
+  });
 });
 
 }  // namespace

@@ -16,6 +16,7 @@ namespace {
 
 struct GroundsArgs {
   std::string dir;
+  std::string lang = "en";  // --lang: the language of its messages
   std::string ground;
   std::string level;
   bool json = false;
@@ -160,18 +161,26 @@ const Registrar reg_grounds("grounds", 40, [](CLI::App& app, int& exit_code) {
   c->add_option(
       "--ground-dir", args->dir,
       "directory of ground-class YAML files (default: $RUNSAFE_GROUND_DIR, else the shipped set)");
+  add_lang_option(c, args->lang, "Language of the messages: en (default) or ja");
   c->fallthrough();
   auto* l = c->add_subcommand("list", "list the ground classes and their levels");
   l->add_flag("--json", args->json, "print JSON");
-  l->callback([args, &exit_code] { exit_code = list(*args); });
+  l->callback([args, &exit_code] {
+    set_message_language(parse_language(args->lang));
+    exit_code = list(*args);
+  });
   c->callback([c, args, &exit_code] {
+    set_message_language(parse_language(args->lang));
     if (c->get_subcommands().empty()) exit_code = list(*args);
   });
   auto* s = c->add_subcommand("show", "spectrum table, motions and provenance of one class");
   s->add_option("ground", args->ground, "ground class id (G0 … G5)")->required();
   s->add_option("--level", args->level, "only this level (L1, L2-II; L2 = L2-II)");
   s->add_flag("--json", args->json, "print JSON");
-  s->callback([args, &exit_code] { exit_code = show(*args); });
+  s->callback([args, &exit_code] {
+    set_message_language(parse_language(args->lang));
+    exit_code = show(*args);
+  });
   c->footer(
       "Examples:\n  runsafe grounds list\n  runsafe grounds show G3 --level L1\n"
       "  runsafe grounds show S1 --ground-dir my_site/");

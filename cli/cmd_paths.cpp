@@ -14,6 +14,7 @@ namespace {
 struct PathsArgs {
   EngineArgs engine;
   std::string vehicles_dir;
+  std::string lang = "en";  // --lang: the language of its messages
   bool json = false;
 };
 
@@ -54,8 +55,12 @@ const Registrar reg_paths("paths", 24, [](CLI::App& app, int& exit_code) {
   c->add_flag("--json", args->json, "Report as JSON (a list of {kind, path, rule, why, exists})");
   c->add_option("--vehicles-dir", args->vehicles_dir,
                 "Vehicle-data directory (default: $RUNSAFE_VEHICLES_DIR, else the shipped vehicles/)");
+  add_lang_option(c, args->lang, "Language of the messages: en (default) or ja");
   args->engine.add(c);
-  c->callback([args, &exit_code] { exit_code = run(*args); });
+  c->callback([args, &exit_code] {
+    set_message_language(parse_language(args->lang));
+    exit_code = run(*args);
+  });
 });
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "engine_options.hpp"
 #include "motion_args.hpp"
 #include "runsafe/output_file.hpp"
 #include "runsafe/demo.hpp"
@@ -22,6 +23,7 @@ namespace {
 
 struct SpectrumArgs {
   std::string file;
+  std::string lang = "en";  // --lang: the language of its messages
   std::string format = "auto";
   std::string units;
   double dt = 0.0;
@@ -167,6 +169,7 @@ const Registrar reg_spectrum("spectrum", 10, [](CLI::App& app, int& exit_code) {
   c->add_option("--si-step", args->si_step, "user SI: period step [s]")->capture_default_str();
   c->add_option("--si-norm", args->si_norm, "user SI: normalisation 'none' (c=1) or 'range' (c=1/(T2-T1))")
       ->capture_default_str();
+  add_lang_option(c, args->lang, "Language of the messages: en (default) or ja");
   c->footer(
       "Examples:\n"
       "  runsafe spectrum                                  # built-in demo motion\n"
@@ -174,6 +177,7 @@ const Registrar reg_spectrum("spectrum", 10, [](CLI::App& app, int& exit_code) {
       "  runsafe spectrum acc.txt --motion-dt 0.01 --motion-units g --csv spectrum.csv\n"
       "  runsafe spectrum rec.csv --si-kind SV --si-damping 0.2 --si-norm range");
   c->callback([args, dt_opt, &exit_code] {
+    set_message_language(parse_language(args->lang));
     args->dt_given = dt_opt->count() > 0;
     exit_code = run(*args);
   });

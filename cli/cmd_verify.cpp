@@ -82,6 +82,7 @@ struct VerifyArgs {
   EngineArgs engine;
   MotionArgs motions;
   std::string trace, json, trusted_keys;
+  std::string lang = "en";  // --lang: the language of its messages
   bool quiet = false, detail = false;
 };
 
@@ -142,8 +143,12 @@ const Registrar reg_verify("verify", 80, [](CLI::App& app, int& exit_code) {
   c->add_flag("--detail", args->detail, "Also show each numeric difference bit by bit (absolute "
                                         "difference, units in the last place, IEEE-754 bits)");
   c->add_flag("-q,--quiet", args->quiet, "No output; the exit code tells");
+  add_lang_option(c, args->lang, "Language of the messages: en (default) or ja");
   args->engine.add(c);
-  c->callback([args, &exit_code] { exit_code = run(*args); });
+  c->callback([args, &exit_code] {
+    set_message_language(parse_language(args->lang));
+    exit_code = run(*args);
+  });
 });
 
 }  // namespace

@@ -37,6 +37,32 @@ constexpr Entry kCatalogue[] = {
     {"compare.indicative_reasons", "[{n}] indicative: {reasons}", "[{n}] 参考値：{reasons}"},
     {"compare.no_ground", "compare: give --ground CLASS (e.g. G3) or --motion FILE",
      "compare：--ground CLASS（例 G3）または --motion FILE を与えること"},
+    // The errors of verify, editions, grounds, spectrum and figure under their --lang ja.
+    {"verify.bundle_motion", "verify {file}: a bundle carries its own records: leave out --motion",
+     "verify {file}：バンドルは自身の記録を含む：--motion を外すこと"},
+    {"verify.bundle_json", "verify {file}: --json is for a trace file (a bundle holds its trace.json)",
+     "verify {file}：--json はトレースファイル用（バンドルは自身の trace.json を含む）"},
+    {"verify.trusted_keys", "--trusted-keys applies to a bundle (.rsb), not to a trace file",
+     "--trusted-keys はバンドル（.rsb）に使うもので、トレースファイルには使えない"},
+    {"editions.import_cannot_open", "cannot open the digitised curve", "デジタイズした曲線のファイルを開けない"},
+    {"ground.dir_not_found",
+     "ground-class directory '{dir}' not found (write a ground-class YAML file in the schema of "
+     "docs/ground-classes.md into a directory of your own and use it as the ground-class directory (or set the "
+     "environment variable RUNSAFE_GROUND_DIR))",
+     "地盤種別のディレクトリ '{dir}' がない（docs/ground-classes.md の形式で地盤種別の YAML "
+     "ファイルを自分のディレクトリに書き、それを地盤種別のディレクトリとして使うこと（または環境変数 "
+     "RUNSAFE_GROUND_DIR を設定する））"},
+    {"spectrum.si_norm", "--si-norm must be 'none' or 'range', got '{value}'",
+     "--si-norm は 'none' か 'range' でなければならない（与えられた値 '{value}'）"},
+    {"figure.schema", "figure spec: \"schema\" must be \"runsafe-figure/1\"",
+     "図の仕様：\"schema\" は \"runsafe-figure/1\" でなければならない"},
+    {"figure.panels", "figure spec: \"panels\" must be a non-empty array",
+     "図の仕様：\"panels\" は空でない配列でなければならない"},
+    {"figure.object", "figure spec: {where} must be an object", "図の仕様：{where} はオブジェクトでなければならない"},
+    {"figure.unknown_key", "figure spec: {where}: unknown key '{key}' (accepted: {keys})",
+     "図の仕様：{where}：不明なキー '{key}'（使えるキー：{keys}）"},
+    {"figure.wrong_type", "figure spec: {where}: wrong type ({type})", "図の仕様：{where}：型が違う（{type}）"},
+    {"figure.xy_length", "figure spec: {where}: x and y differ in length", "図の仕様：{where}：x と y の長さが違う"},
     {"verdict.rests_on_warnings",
      "the {verdict} rests on {warnings}; check the record, or run with --strict to make this an error",
      "この{verdict}は妥当性の注意 {count} 件を伴う：記録を確認すること（--strict を付けるとエラーとして扱う）"},

@@ -1,0 +1,61 @@
+// verify, editions, grounds, paths, spectrum and figure take --lang en|ja as check does: under
+// `--lang ja` their errors are the message catalogue's Japanese on stderr ("runsafe: エラー: …", no
+// "(英語)" fallback), and the English is as before (`--lang en` is the default).
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "cli_run.hpp"
+#include "../report_fixture.hpp"
+#include "runsafe/messages.hpp"
+#include "runsafe/summary.hpp"
+
+using namespace runsafe;
+namespace fs = std::filesystem;
+
+TEST_CASE("verify, editions, grounds, paths, spectrum and figure --lang ja: their errors in Japanese", "[cli][messages]") {
+  const fs::path dir = test::temp_dir("lang-commands");
+  test::write_file(dir / "schema.json", R"({"schema": "x"})");
+  test::write_file(dir / "panels.json", R"({"schema": "runsafe-figure/1", "panels": []})");
+  test::write_file(dir / "key.json", R"({"schema": "runsafe-figure/1", "panels": [{"zzz": 1}]})");
+  test::write_file(dir / "xy.json", R"({"schema": "runsafe-figure/1", "panels": [{"series": [{"x": [1], "y": [1, 2]}]}]})");
+  int n = 0;
+  // The first line of stderr after the prefix, the command run in `dir`.
+  const auto error_of = [&](const std::string& args, const std::string& lang, const std::string& prefix) {
+    const auto r = test::run_cli_command(fmt::format("{} {}", args, lang), dir / fmt::format("err{}.txt", n++),
+                                         fmt::format("cd '{}' &&", dir.string()));
+    INFO(args << " " << lang << "\n" << r.err);
+    CHECK(r.rc == 3);
+    REQUIRE(r.err.rfind(prefix, 0) == 0);
+    return r.err.substr(prefix.size(), r.err.find('\n') - prefix.size());
+  };
+  for (const std::string args : {
+           "verify none.json",
+           "verify none.json --trusted-keys keys",
+           "editions show no-such-edition",
+           "editions import none.csv --out x.yaml --id a --title t --document d --year 1 --figure f --method m "
+           "--error e --levels-source l",
+           "grounds --ground-dir no-such-dir",
+           "grounds show G9",
+           "paths --plugin-timeout abc",
+           "spectrum none.txt",
+           "spectrum --si-norm x",
+           "figure --spec schema.json --out x.svg",
+           "figure --spec panels.json --out x.svg",
+           "figure --spec key.json --out x.svg",
+           "figure --spec xy.json --out x.svg",
+       }) {
+    INFO(args);
+    const std::string en = error_of(args, "", "runsafe: error: ");
+    CHECK(error_of(args, "--lang en", "runsafe: error: ") == en);  // English as before
+    const std::string ja = error_of(args, "--lang ja", "runsafe: エラー: ");
+    // The catalogue's Japanese of the English message, with no English fallback.
+    CHECK(ja == translate_message(en, Language::ja));
+    CHECK(ja != en);
+    CHECK(ja.find("(英語)") == std::string::npos);
+  }
+  // An unknown language is refused as check refuses it.
+  const auto bad = test::run_cli_command("paths --lang fr", dir / "fr.txt");
+  CHECK(bad.rc == 64);
+  fs::remove_all(dir);
+}
