@@ -179,7 +179,8 @@ int list(const EditionsArgs& a) {
              wstat, "title");
   for (const auto& e : c.editions())
     fmt::print("{} {:<{}} {:>5} {:>5} {:<{}} {:<{}} {}\n", e.id == c.default_edition() ? "*" : " ", e.id, wid, e.year,
-               e.response.symbol(), e.plugin_name, wplug, to_string(e.status), wstat, e.title);
+               e.response.symbol(), e.plugin_name, wplug, to_string(e.status), wstat,
+               edition_title(e.id, e.title, message_language(), c.directory()));  // --lang ja: the translations file's
   if (!c.default_edition().empty()) fmt::print("(* default edition, from {})\n", c.defaults_file().filename().string());
   return 0;
 }
@@ -248,7 +249,7 @@ int show(const EditionsArgs& a) {
   const EditionCatalog c = catalog(a.engine);
   const Edition& e = c.at(a.id);
   fmt::print("id           {}\ntitle        {}\ndocument     {}\npublisher    {}\nyear         {}\n", e.id,
-             e.title, e.document, e.publisher, e.year);
+             edition_title(e.id, e.title, message_language(), c.directory()), e.document, e.publisher, e.year);
   std::string levels;
   for (const auto& l : e.levels) levels += (levels.empty() ? "" : ", ") + l;
   fmt::print("status       {}{}\nlevels       {} ({})\nbasis        {}{}{}\n", to_string(e.status),

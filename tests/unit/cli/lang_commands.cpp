@@ -7,6 +7,7 @@
 
 #include "cli_run.hpp"
 #include "../report_fixture.hpp"
+#include "runsafe/edition.hpp"
 #include "runsafe/messages.hpp"
 #include "runsafe/summary.hpp"
 
@@ -57,5 +58,31 @@ TEST_CASE("verify, editions, grounds, paths, spectrum and figure --lang ja: thei
   // An unknown language is refused as check refuses it.
   const auto bad = test::run_cli_command("paths --lang fr", dir / "fr.txt");
   CHECK(bad.rc == 64);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("editions --lang ja: list and show give the titles of the translations file", "[cli][messages]") {
+  const fs::path dir = test::temp_dir("lang-editions");
+  const fs::path provisions = test::source_path("provisions");
+  const std::string data = fmt::format("--provisions '{}'", provisions.string());
+  const auto en = test::run_cli_command("editions list " + data, dir / "en.txt");
+  const auto en2 = test::run_cli_command("editions list --lang en " + data, dir / "en2.txt");
+  const auto ja = test::run_cli_command("editions list --lang ja " + data, dir / "ja.txt");
+  REQUIRE(ja.rc == 0);
+  CHECK(en2.out == en.out);
+  const EditionCatalog c = EditionCatalog::load(provisions);
+  for (const auto& e : c.editions()) {
+    INFO(e.id);
+    const std::string title = edition_title(e.id, e.title, Language::ja, provisions);
+    CHECK(title != e.title);
+    CHECK_THAT(ja.out, Catch::Contains(" " + title + "\n"));
+    CHECK_THAT(en.out, Catch::Contains(" " + e.title + "\n"));
+  }
+  const std::string jp = "rtri-2006-si-envelope-japanese-type";
+  const auto show = test::run_cli_command(fmt::format("editions show {} --lang ja {}", jp, data), dir / "show.txt");
+  REQUIRE(show.rc == 0);
+  const std::string title = edition_title(jp, c.at(jp).title, Language::ja, provisions);
+  CHECK_THAT(title, Catch::Contains("公表された挙動に合わせて較正した値で、メーカーのデータではない"));
+  CHECK_THAT(show.out, Catch::Contains("\ntitle        " + title + "\n"));
   fs::remove_all(dir);
 }
