@@ -86,3 +86,44 @@ TEST_CASE("editions --lang ja: list and show give the titles of the translations
   CHECK_THAT(show.out, Catch::Contains("\ntitle        " + title + "\n"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("verify --lang ja: reproduced or not in Japanese, the root cause by the catalogue", "[cli][messages]") {
+  test::Fixture fx;
+  const fs::path dir = test::temp_dir("lang-verify");
+  fs::copy(fx.provisions, dir / "eds", fs::copy_options::recursive);
+  const std::string data = fmt::format("--builtin-plugins --provisions '{}' --ground-dir '{}'", (dir / "eds").string(),
+                                       fx.ground.string());
+  const std::string trace = (dir / "t.json").string();
+  REQUIRE(test::run_cli_command(
+              fmt::format("check {} --edition rtri-2006-si-envelope --ground G3 --teq 0.8 --json '{}' -q", data, trace),
+              dir / "check.txt")
+              .rc <= 1);
+  const auto verify = [&](const std::string& lang) {
+    return test::run_cli_command(fmt::format("verify '{}' {} {}", trace, data, lang), dir / "verify.txt");
+  };
+  auto en = verify(""), ja = verify("--lang ja");
+  REQUIRE(en.rc == 0);
+  REQUIRE(ja.rc == 0);
+  CHECK(verify("--lang en").out == en.out);
+  CHECK(en.out.rfind("reproduced: FAIL — indicative: ", 0) == 0);
+  CHECK(ja.out.rfind("再現された：不合格 — 参考値", 0) == 0);
+  CHECK_THAT(ja.out, Catch::EndsWith("、すべての値とハッシュが一致\n"));
+  // The edition's limit edited: not reproduced, the root cause in Japanese.
+  std::string y = test::read_file(dir / "eds/rtri-2006-si-envelope.yaml");
+  REQUIRE(y.find(", 77.6994,") != std::string::npos);
+  y.replace(y.find(", 77.6994,"), 10, ", 70.0,");
+  test::write_file(dir / "eds/rtri-2006-si-envelope.yaml", y);
+  en = verify("");
+  ja = verify("--lang ja");
+  CHECK(en.rc == 1);
+  CHECK(ja.rc == 1);
+  CHECK(verify("--lang en").out == en.out);
+  const std::string prefix = "NOT reproduced: ";
+  REQUIRE(en.out.rfind(prefix, 0) == 0);
+  const std::string root = en.out.substr(prefix.size(), en.out.find('\n') - prefix.size());
+  const std::string first = ja.out.substr(0, ja.out.find('\n'));
+  CHECK(first == "再現されない：" + translate_message(root, Language::ja));
+  CHECK(first.find("(英語)") == std::string::npos);
+  CHECK_THAT(ja.out, Catch::Contains("\n  記録された照査結果 不合格、現在の再計算 不合格；違い "));
+  fs::remove_all(dir);
+}
