@@ -135,7 +135,13 @@ class Result:
     combination = property(lambda self: self._d["combination"], doc="'max' or 'mean' over the motions")
     vehicle = property(lambda self: self._d["vehicle"] or None,
                        doc="the vehicle model behind the edition's limit (its basis.vehicle, e.g. "
-                           "'multibody 1.1.0 (shinkansen-200-type)'); None when the edition names none")
+                           "'multibody 1.1.0 (shinkansen-200-type)'); None when the edition names none; "
+                           "the car's calibration label is in edition_title")
+    edition_title = property(lambda self: self._d["edition_title"],
+                             doc="the edition's title, as `runsafe check` prints it beside the verdict: what "
+                                 "the limit rests on ('derived by runsafe', 'not the printed curve', and for "
+                                 "the Japanese-type car 'calibrated to published behaviour, not a "
+                                 "manufacturer's data')")
 
     @property
     def data_status(self) -> dict:

@@ -160,6 +160,7 @@ py::dict verdict_dict(const Verdict& v) {
   d["edition"] = t.request.edition;
   d["edition_status"] = t.edition_status;
   d["vehicle"] = t.edition_vehicle;  // the edition's basis.vehicle ("" when it names none)
+  d["edition_title"] = t.edition_title;  // what the limit rests on, as check prints it beside the verdict
   d["edition_levels"] = t.edition_levels;
   d["ground_status"] = t.ground_status;
   d["combination"] = t.combination;

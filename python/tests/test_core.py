@@ -76,6 +76,9 @@ def test_engine_options_and_listing(src):
     assert eds["rtri-2006-si-envelope"]["vehicle"] == "rigid-rocking 1.0.0"
     jt = e.assess(0.8, ground="G3", edition="rtri-2006-si-design-japanese-type")
     assert jt.vehicle == "multibody 1.1.0 (shinkansen-200-type)" == jt.trace["edition"]["vehicle"]
+    # The car's calibration label where the verdict is read, as check prints it (the edition's title).
+    assert jt.edition_title == jt.trace["edition"]["title"]
+    assert "calibrated to published behaviour, not a manufacturer's data" in jt.edition_title
     assert {d["id"] for d in runsafe.editions()} == set(eds)
     g = {d["id"]: d for d in runsafe.ground_classes()}
     assert {"G0", "G3", "G5"} <= set(g)
