@@ -514,6 +514,10 @@ runsafe_status runsafe_result_vehicle(const runsafe_result* result, const char**
   return read_field("runsafe_result_vehicle", result, vehicle,
                     [](const runsafe_result& r) { return r.verdict.trace.edition_vehicle.c_str(); });
 }
+runsafe_status runsafe_result_edition_title(const runsafe_result* result, const char** title) {
+  return read_field("runsafe_result_edition_title", result, title,
+                    [](const runsafe_result& r) { return r.verdict.trace.edition_title.c_str(); });
+}
 runsafe_status runsafe_result_message(const runsafe_result* result, const char** message) {
   return read_field("runsafe_result_message", result, message,
                     [](const runsafe_result& r) { return r.verdict.message.c_str(); });

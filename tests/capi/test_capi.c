@@ -146,6 +146,7 @@ static void test_default_job(void) {
   size_t cli_len = 0, len = 0, n = 0, i;
   int code, applicable = -1, indicative = -1;
   const char *json = NULL, *unit = NULL, *index = NULL, *edition = NULL, *message = NULL, *vehicle = NULL;
+  const char* title = NULL;
   runsafe_engine* e = make_engine(RUNSAFE_PLUGINS_BUILTIN_ONLY);
   runsafe_result* r = NULL;
   runsafe_verdict v = RUNSAFE_VERDICT_ERROR;
@@ -185,6 +186,10 @@ static void test_default_job(void) {
   CHECK(vehicle != NULL && vehicle[0] != '\0');
   CHECK(json_string(cli_json, "vehicle", field, sizeof field) && strcmp(vehicle, field) == 0);
   printf("default job: vehicle behind the limit: %s\n", vehicle);
+  /* What the limit rests on, as check prints it beside the verdict: the trace's edition.title. */
+  CHECK_OK(runsafe_result_edition_title(r, &title));
+  CHECK(title != NULL && strstr(title, "derived by runsafe") != NULL);
+  CHECK(json_string(cli_json, "title", field, sizeof field) && strcmp(title, field) == 0);
   CHECK_OK(runsafe_result_message(r, &message));
   CHECK(json_string(cli_json, "message", field, sizeof field) && strcmp(message, field) == 0);
   printf("default job: %s %s, edition %s: %s\n", index, unit, edition, message);
