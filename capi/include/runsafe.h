@@ -213,7 +213,7 @@ RUNSAFE_API runsafe_status runsafe_result_edition(const runsafe_result* result, 
 RUNSAFE_API runsafe_status runsafe_result_vehicle(const runsafe_result* result, const char** vehicle);
 /** The edition's title, as `runsafe check` prints it beside the verdict: what the limit rests on
  *  ("derived by runsafe", "not the printed curve", and a car's calibration label such as "calibrated
- *  to published behaviour, not a manufacturer's data"). Added in 1.x; compatible (no version bump). */
+ *  to published behaviour, not a manufacturer's data"). Added 2026-12-25, a compatible addition. */
 RUNSAFE_API runsafe_status runsafe_result_edition_title(const runsafe_result* result, const char** title);
 /** One line: why (not applicable / error reason), or the comparison ("SI = ... > SI_L = ..."). */
 RUNSAFE_API runsafe_status runsafe_result_message(const runsafe_result* result, const char** message);
