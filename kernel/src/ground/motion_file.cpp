@@ -66,6 +66,49 @@ bool plain_decimal(const char* p, const char* e, double& v) {
   return true;
 }
 
+// One data line "t,a" in the form the generator writes: two plain decimals as plain_decimal
+// takes them (no blanks, no '+'), one comma, then '\n', "\r\n" or the end of the text. On a
+// match sets t and a to plain_decimal's values (so the bits the general path gives) and `next` to
+// the start of the following line. False for any other line, which the general path then reads
+// (blanks, '+', exponents, errors, long numbers: their messages and values stay its own). Why: a
+// cold check reads the 12,000 lines of three design motions, and the general path's per-line
+// search, trims and field views cost several times these two digit loops.
+bool plain_data_line(const char* p, const char* end, double& t, double& a, const char*& next) {
+  double v[2];
+  for (int field = 0; field < 2; ++field) {
+    const bool negative = p != end && *p == '-';
+    if (negative) ++p;
+    std::uint64_t m = 0;
+    int digits = 0, frac = 0;
+    for (; p != end && static_cast<unsigned>(*p - '0') < 10u; ++p, ++digits)
+      m = m * 10u + static_cast<unsigned>(*p - '0');
+    if (digits == 0) return false;
+    if (p != end && *p == '.') {
+      const char* const frac_begin = ++p;
+      for (; p != end && static_cast<unsigned>(*p - '0') < 10u; ++p, ++digits)
+        m = m * 10u + static_cast<unsigned>(*p - '0');
+      frac = static_cast<int>(p - frac_begin);
+      if (frac == 0) return false;
+    }
+    if (digits > 19 || m > (std::uint64_t{1} << 53) || frac > 22) return false;  // as plain_decimal
+    const double x = static_cast<double>(m) / kPow10[frac];
+    v[field] = negative ? -x : x;
+    if (field == 0) {
+      if (p == end || *p != ',') return false;
+      ++p;
+    }
+  }
+  if (p != end && *p == '\r') ++p;
+  if (p != end) {
+    if (*p != '\n') return false;
+    ++p;
+  }
+  t = v[0];
+  a = v[1];
+  next = p;
+  return true;
+}
+
 }  // namespace
 
 bool parse_motion_number(std::string_view s, double& v) {
@@ -93,6 +136,14 @@ Motion parse_motion_csv(std::string_view text, const std::string& fname, MotionF
   double dt = 0.0;
   long long expected = -1;
   std::vector<std::pair<std::string, std::size_t>> field_lines;  // header key → its line
+  const auto check_time = [&](double t, std::size_t line_number) {
+    const double tk = dt * static_cast<double>(a.size());
+    if (std::abs(t - tk) > 1e-6 + 1e-6 * dt)
+      throw InputError(fname, line_number,
+                       fmt::format("time {} s does not match sample {} at dt = {} s "
+                                   "(expected {} s)",
+                                   t, a.size(), dt, tk));
+  };
   // Lines as std::getline gives them (the last one may lack its '\n'), viewed in place.
   while (pos < text.size()) {
     std::size_t nl = text.find('\n', pos);
@@ -151,20 +202,24 @@ Motion parse_motion_csv(std::string_view text, const std::string& fname, MotionF
       a.reserve(static_cast<std::size_t>(expected));
       continue;
     }
+    double t = 0.0, v = 0.0;
     if (trim(line).empty()) continue;
     const auto comma = line.find(',');
-    double t = 0.0, v = 0.0;
     if (comma == std::string_view::npos || !parse_motion_number(line.substr(0, comma), t) ||
         !parse_motion_number(line.substr(comma + 1), v))
       throw InputError(fname, lineno,
                        fmt::format("expected 't_s,acc_gal' numbers, got \"{}\"", line));
-    const double tk = dt * static_cast<double>(a.size());
-    if (std::abs(t - tk) > 1e-6 + 1e-6 * dt)
-      throw InputError(fname, lineno,
-                       fmt::format("time {} s does not match sample {} at dt = {} s "
-                                   "(expected {} s)",
-                                   t, a.size(), dt, tk));
+    check_time(t, lineno);
     a.push_back(v);
+    // The lines that follow in the generator's own form take the fast path (plain_data_line);
+    // the first other line goes back to the loop above, with its line number.
+    const char* const end = text.data() + text.size();
+    for (const char* next = nullptr; pos < text.size() && plain_data_line(text.data() + pos, end, t, v, next);) {
+      pos = static_cast<std::size_t>(next - text.data());
+      ++lineno;
+      check_time(t, lineno);
+      a.push_back(v);
+    }
   }
   if (!columns_seen) throw InputError(fname, lineno, "no column header 't_s,acc_gal' found");
   if (static_cast<long long>(a.size()) != expected)
