@@ -29,6 +29,7 @@ bool is_within(const fs::path& inner, const fs::path& outer) {
 
 struct ConfineRootsOnce::Memo {
   std::vector<std::pair<fs::path, std::shared_ptr<const detail::RootDir>>> roots;  // absolute path → opened
+  std::vector<std::pair<fs::path, fs::path>> dirs;  // absolute directory of a file → its canonical path
 };
 
 namespace {
@@ -44,6 +45,38 @@ std::shared_ptr<const detail::RootDir> opened_root(const fs::path& r) {
   auto d = detail::open_root(r);
   root_memo->roots.emplace_back(a, d);
   return d;
+}
+
+// weakly_canonical(a) of an absolute path. Inside a ConfineRootsOnce the directory part is
+// resolved once for all the files named in it (weakly_canonical costs a readlink per component:
+// six motion files below a five-deep data directory were 36 of a cold check's system calls); a
+// last component that exists and is no symbolic link then adds only itself, as weakly_canonical
+// would. Anything else (a link, a missing file, ".", "..") takes the whole call. What the memo
+// can get wrong is bounded by the open: a directory of the path swapped for a link after its
+// first resolution is still opened beneath the root's descriptor (openat2 RESOLVE_BENEATH, or the
+// walk without following links), which refuses a way out as "changed while it was checked", the
+// same refusal as the same swap made between today's check and open.
+// `st` and `have_st`: the lstat taken on that fast path, which is the file's stat(2) too (no link).
+fs::path confined_canonical(const fs::path& a, std::error_code& ec, struct stat& st, bool& have_st) {
+  const fs::path name = a.filename();
+  have_st = false;
+  if (root_memo && !name.empty() && name != "." && name != "..") {
+    struct stat ls {};
+    if (::lstat(a.c_str(), &ls) == 0 && !S_ISLNK(ls.st_mode)) {
+      st = ls;
+      have_st = true;
+      const fs::path dir = a.parent_path();
+      for (const auto& [k, v] : root_memo->dirs)
+        if (k == dir) return v / name;
+      std::error_code dec;
+      fs::path c = fs::weakly_canonical(dir, dec);
+      if (!dec) {
+        root_memo->dirs.emplace_back(dir, c);
+        return c / name;
+      }
+    }
+  }
+  return fs::weakly_canonical(a, ec);
 }
 }  // namespace
 
@@ -69,7 +102,9 @@ fs::path resolve_confined(const fs::path& base_dir, const std::string& written, 
   std::vector<std::shared_ptr<const detail::RootDir>> dirs;
   std::shared_ptr<const detail::RootDir> root;  // the one the file lies beneath
   std::error_code cec;
-  const fs::path canonical = fs::weakly_canonical(fs::absolute(full), cec);
+  struct stat st {};
+  bool have_st = false;
+  const fs::path canonical = confined_canonical(fs::absolute(full), cec, st, have_st);
   if (!allow_outside) {
     if (rel.is_absolute())
       throw Error(fmt::format("'{}': an absolute path is not allowed here; give a path relative to '{}'",
@@ -95,8 +130,7 @@ fs::path resolve_confined(const fs::path& base_dir, const std::string& written, 
                               shown, where, roots.size() == 1 ? "that directory" : "these directories"));
     }
   }
-  struct stat st {};
-  if (::stat(full.c_str(), &st) != 0) throw MissingFileError(fmt::format("'{}': no such file", shown));
+  if (!have_st && ::stat(full.c_str(), &st) != 0) throw MissingFileError(fmt::format("'{}': no such file", shown));
   if (!S_ISREG(st.st_mode))  // before any open: opening a device may act on it
     throw Error(fmt::format("'{}' is not a regular file (a directory, device or FIFO)", shown));
   if (cec) throw Error(fmt::format("'{}' cannot be resolved: {}", shown, cec.message()));
@@ -132,7 +166,7 @@ fs::path resolve_confined(const fs::path& base_dir, const std::string& written, 
     ::close(fd);
     throw Error(fmt::format("'{}' is not a regular file (a directory, device or FIFO)", shown));
   }
-  detail::note_confined(full, canonical, fd, root, beneath);
+  detail::note_confined(full, canonical, fd, root, beneath, &fst);
   return full;
 }
 

@@ -159,9 +159,12 @@ void run_confine_check_hook() {
 }
 
 void note_confined(const std::filesystem::path& path, const std::filesystem::path& canonical, int fd,
-                   std::shared_ptr<const RootDir> root, const std::filesystem::path& rel) {
+                   std::shared_ptr<const RootDir> root, const std::filesystem::path& rel,
+                   const struct stat* known) {
   struct stat st {};
-  if (::fstat(fd, &st) != 0) {
+  if (known)
+    st = *known;
+  else if (::fstat(fd, &st) != 0) {
     ::close(fd);
     return;
   }

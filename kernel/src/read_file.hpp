@@ -3,6 +3,8 @@
 // faults for its first std::ifstream on this project's 2-core KVM machine, a tenth of what a
 // cold `check` adds to `--version` (issue 13); the kernel's data files are read here instead.
 #pragma once
+#include <sys/stat.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -86,9 +88,11 @@ void run_confine_check_hook();
 inline constexpr std::size_t kConfinedDescriptorsKept = 64;
 /// Takes `fd` (open on a regular file, checked by the caller) as the confined file `path`;
 /// `root` and `rel` (the path beneath it) reopen it when its descriptor has been closed (null
-/// root: the canonical path with O_NOFOLLOW).
+/// root: the canonical path with O_NOFOLLOW). `known`: the caller's fstat of `fd`, if it has one
+/// (else it is taken here).
 void note_confined(const std::filesystem::path& path, const std::filesystem::path& canonical, int fd,
-                   std::shared_ptr<const RootDir> root = nullptr, const std::filesystem::path& rel = {});
+                   std::shared_ptr<const RootDir> root = nullptr, const std::filesystem::path& rel = {},
+                   const struct stat* known = nullptr);
 /// A new descriptor for reading `file`: the confined file checked under that name when there is
 /// one (ReadStatus::changed in `why` when it is no longer there), else open_for_reading(file).
 int open_checked(const std::filesystem::path& file, ReadStatus& why);

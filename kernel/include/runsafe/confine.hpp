@@ -39,8 +39,12 @@ std::filesystem::path resolve_confined(const std::filesystem::path& base_dir, co
 /// While one lives on the calling thread, resolve_confined opens and resolves each root
 /// directory once, not once per file: the loader of one data file (a ground class naming six
 /// motion files in its own directory) holds one for the time it reads that file. Every file is
-/// still opened beneath the root's descriptor kept from that first open. Nests (the outermost
-/// one counts).
+/// still opened beneath the root's descriptor kept from that first open. The canonical path of
+/// each directory holding the files checked is resolved once too (a file that is itself a link,
+/// or missing, is resolved whole, as without it); a directory swapped for a link after that is
+/// still refused by the open beneath the root ("changed while it was checked"). Thread-local,
+/// for the lifetime of the object only: nothing is remembered across loads or requests. Nests
+/// (the outermost one counts).
 class ConfineRootsOnce {
  public:
   ConfineRootsOnce();
