@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <linux/openat2.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -231,6 +232,19 @@ int open_checked(const std::filesystem::path& file, ReadStatus& why) {
   return fd;
 }
 
+void populate_for_writing(void* p, std::size_t bytes) noexcept {
+#ifdef MADV_POPULATE_WRITE
+  static const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+  if (bytes < 4 * page) return;
+  const auto lo = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
+  const auto hi = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
+  if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_POPULATE_WRITE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
 int open_for_reading(const std::filesystem::path& file) {
   int fd = -1;
   do fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
@@ -286,6 +300,8 @@ ReadStatus read_file(const std::filesystem::path& file, std::string& out, std::s
   // Every file the kernel reads is an input of the run: no output may replace it (issue 23).
   if (note_as_input)
     note_input_file_id(static_cast<unsigned long long>(st.st_dev), static_cast<unsigned long long>(st.st_ino));
+  out.reserve(static_cast<std::size_t>(st.st_size));
+  populate_for_writing(out.data(), out.capacity());  // a motion file's 72 kB: fresh pages at first
   out.resize(static_cast<std::size_t>(st.st_size));
   std::size_t have = 0;
   while (have < out.size()) {

@@ -33,6 +33,14 @@ enum class ReadStatus {
 ReadStatus read_file(const std::filesystem::path& file, std::string& out, std::size_t max_bytes = SIZE_MAX,
                      bool note_as_input = true);
 
+/// Makes the whole pages inside [p, p + bytes) present and writable in one call
+/// (madvise MADV_POPULATE_WRITE, Linux 5.14) instead of one page fault each when they are first
+/// written: on the KVM guests measured a fault on a fresh heap page costs 7.5 us, the populate
+/// 3.7 us a page (docs/performance.md, issue 24 seventh pass). Pages already present cost
+/// nothing more; without the call (an older kernel) it does nothing. Blocks under 4 pages are
+/// left alone (the call would cost more than it can save).
+void populate_for_writing(void* p, std::size_t bytes) noexcept;
+
 /// What a ReadStatus other than ok means, for a message ("cannot open the file", ...).
 const char* read_status_text(ReadStatus s) noexcept;
 

@@ -200,6 +200,8 @@ Motion parse_motion_csv(std::string_view text, const std::string& fname, MotionF
             fmt::format("expected the column header '{}', got \"{}\"", kColumns, line));
       columns_seen = true;
       a.reserve(static_cast<std::size_t>(expected));
+      // Its fresh heap pages made present at once (three motions: 21 pages on a cold check).
+      detail::populate_for_writing(a.data(), a.capacity() * sizeof(double));
       continue;
     }
     double t = 0.0, v = 0.0;
