@@ -3,6 +3,8 @@
 // faults for its first std::ifstream on this project's 2-core KVM machine, a tenth of what a
 // cold `check` adds to `--version` (issue 13); the kernel's data files are read here instead.
 #pragma once
+#include <sys/stat.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -30,6 +32,14 @@ enum class ReadStatus {
 /// the run rewrites atomically after reading them).
 ReadStatus read_file(const std::filesystem::path& file, std::string& out, std::size_t max_bytes = SIZE_MAX,
                      bool note_as_input = true);
+
+/// Makes the whole pages inside [p, p + bytes) present and writable in one call
+/// (madvise MADV_POPULATE_WRITE, Linux 5.14) instead of one page fault each when they are first
+/// written: on the KVM guests measured a fault on a fresh heap page costs 7.5 us, the populate
+/// 3.7 us a page (docs/performance.md, issue 24 seventh pass). Pages already present cost
+/// nothing more; without the call (an older kernel) it does nothing. Blocks under 4 pages are
+/// left alone (the call would cost more than it can save).
+void populate_for_writing(void* p, std::size_t bytes) noexcept;
 
 /// What a ReadStatus other than ok means, for a message ("cannot open the file", ...).
 const char* read_status_text(ReadStatus s) noexcept;
@@ -86,9 +96,11 @@ void run_confine_check_hook();
 inline constexpr std::size_t kConfinedDescriptorsKept = 64;
 /// Takes `fd` (open on a regular file, checked by the caller) as the confined file `path`;
 /// `root` and `rel` (the path beneath it) reopen it when its descriptor has been closed (null
-/// root: the canonical path with O_NOFOLLOW).
+/// root: the canonical path with O_NOFOLLOW). `known`: the caller's fstat of `fd`, if it has one
+/// (else it is taken here).
 void note_confined(const std::filesystem::path& path, const std::filesystem::path& canonical, int fd,
-                   std::shared_ptr<const RootDir> root = nullptr, const std::filesystem::path& rel = {});
+                   std::shared_ptr<const RootDir> root = nullptr, const std::filesystem::path& rel = {},
+                   const struct stat* known = nullptr);
 /// A new descriptor for reading `file`: the confined file checked under that name when there is
 /// one (ReadStatus::changed in `why` when it is no longer there), else open_for_reading(file).
 int open_checked(const std::filesystem::path& file, ReadStatus& why);
