@@ -26,14 +26,7 @@
 #include "runsafe/records.hpp"
 #include "test_files.hpp"  // read_file
 #include "test_support.hpp"
-#include "record_checks.hpp"
-
-using runsafe::AccelUnit;
-using runsafe::InputError;
-using runsafe::Motion;
-using runsafe::RecordOptions;
-using runsafe::test::record;
-using runsafe::test::shared_record;
+#include "record_checks.hpp"  // with its using-declarations
 
 // ---------------------------------------------------------------------------------------------
 // JMA csv
