@@ -21,6 +21,7 @@
 #include <unordered_map>
 #include <tuple>
 
+#include "command_core.hpp"
 #include "commands.hpp"
 #include "engine_options.hpp"
 #include "runsafe/batch.hpp"
@@ -348,6 +349,13 @@ int run(const BatchArgs& a) {
     std::cerr << fmt::format("batch: warning: {} row{} rest on a plausibility warning (column `warnings`); "
                              "--strict makes them errors\n",
                              warned_rows, warned_rows == 1 ? "" : "s");
+  // What the verdicts' limits rest on, once per edition beside the counts (the words `check`
+  // prints beside its verdict: "derived by runsafe", "not the printed curve", a car's calibration
+  // label). Once per batch, not per row: the JSON lines carry it per row, the CSV stays compact.
+  if (!a.quiet)
+    for (const auto& [edition, title] : runner.edition_titles())
+      std::cerr << fmt::format("batch: edition {} — {}\n", edition,
+                               verdict_edition_title(edition, title, {4, Language::en, engine.editions().directory()}));
   if (!a.quiet)
     std::cerr << fmt::format("batch: {} row{}: {} pass, {} fail, {} not applicable, {} error, {} invalid "
                              "({} distinct request{} assessed, {:.2f} s); exit {}\n",

@@ -25,10 +25,15 @@ namespace runsafe::cli {
 /// The edition's title as every verdict shows it, in `d.lang` (edition_title(): the translations
 /// file's entry in Japanese). It is where the limit's basis is said in words: "derived by runsafe",
 /// "reconstructed", "not the printed curve", and the car's calibration label ("calibrated to
-/// published behaviour, not a manufacturer's data"). `check`'s summary, `compare`'s rows and the
-/// HTTP summary (the page's verdict and comparison column) all take it from here.
+/// published behaviour, not a manufacturer's data"). `check`'s summary, `compare`'s rows, `batch`'s
+/// summary and the HTTP summary (the page's verdict and comparison column) all take it from here.
+inline std::string verdict_edition_title(const std::string& edition, const std::string& english_title,
+                                         const DisplayOptions& d) {
+  return edition_title(edition, english_title, d.lang, d.editions_dir);
+}
+/// verdict_edition_title() of a verdict's trace (its edition and English title).
 inline std::string verdict_edition_title(const Trace& t, const DisplayOptions& d) {
-  return edition_title(t.request.edition, t.edition_title, d.lang, d.editions_dir);
+  return verdict_edition_title(t.request.edition, t.edition_title, d);
 }
 
 /// The verdict summary `runsafe check` prints on stdout (English): edition, data status,

@@ -20,6 +20,7 @@
 #include <unordered_map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "runsafe/engine.hpp"
@@ -148,6 +149,7 @@ class BatchRunner {
     verdict_count_ = 0;
     ++groups_version_;
     motions_.clear();
+    edition_titles_.clear();
   }
   /// Lets a row's `motion` name any file (absolute, `..`, symlinks out of the CSV's directory).
   /// Off by default: a CSV may only name files below its own directory (docs/security.md).
@@ -173,6 +175,13 @@ class BatchRunner {
   void threads(unsigned n) noexcept { threads_ = n; }
   /// The threads run() uses (threads() resolved: at least 1).
   unsigned thread_count() const noexcept;
+  /// The editions whose limits the verdicts so far rest on, as (edition id, English title) in the
+  /// order first assessed (file order, for any thread count), each once: the title says what the
+  /// limit rests on ("derived by runsafe", "not the printed curve", a car's calibration label), so
+  /// a batch can show it once beside its verdicts (`runsafe batch`'s summary on stderr) rather
+  /// than on every row. Editions that gave no title (an unknown edition's error rows) are not
+  /// listed. Collected at each new assessment, not per row.
+  const std::vector<std::pair<std::string, std::string>>& edition_titles() const noexcept { return edition_titles_; }
 
  private:
   std::string relative_to_data_dirs(std::string message) const;
@@ -200,6 +209,8 @@ class BatchRunner {
   std::size_t verdict_count_ = 0;
   std::size_t groups_version_ = 0;  // bumped when a first-level entry is added or all are cleared
   std::map<std::string, std::shared_ptr<const Motion>> motions_;    // motion file → motion
+  // (a few entries: one per edition file used, so a linear search at each new assessment)
+  std::vector<std::pair<std::string, std::string>> edition_titles_;
 };
 
 /// CSV header of batch_csv_line(), then the carried input columns.
@@ -214,7 +225,8 @@ void append_batch_csv_line(std::string& out, const BatchResult& r);
 void append_batch_json_line(std::string& out, const BatchResult& r);
 /// One result as a JSON line with its trace references: request (what was assessed), verdict
 /// values, request_sha256, edition_sha256, plugin name/version/sha256, data files with SHA-256,
-/// and the `runsafe check` command that reproduces the full trace.
+/// and the `runsafe check` command that reproduces the full trace. `edition_title` is the
+/// edition's English title (what the limit rests on; null when the verdict has none).
 std::string batch_json_line(const BatchResult& r);
 
 }  // namespace runsafe

@@ -374,6 +374,10 @@ BatchSummary BatchRunner::run(const BatchInput& input, const std::function<void(
             rq.ground_class = row.ground_class;
           }
           if (ok) bv->verdict = engine_.assess(rq);
+          if (const Trace& t = bv->verdict.trace; !t.edition_title.empty() &&
+              std::none_of(edition_titles_.begin(), edition_titles_.end(),
+                           [&](const auto& e) { return e.first == t.request.edition; }))
+            edition_titles_.emplace_back(t.request.edition, t.edition_title);
           bv->verdict.message = relative_to_data_dirs(bv->verdict.message);
           ++s.assessed;
           render_batch_verdict(*bv, row, precision_);

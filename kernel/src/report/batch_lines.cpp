@@ -130,9 +130,12 @@ void render_batch_verdict(BatchVerdict& bv, const BatchRow& row, int precision) 
   } else
     replay += fmt::format(" --ground {} --level {}", shell_arg(r.ground_class), shell_arg(r.level));
   replay += " --json TRACE.json";
+  // Each JSON line is read on its own by a program that shows its verdict, so it carries the
+  // edition's title (what the limit rests on) as the C, Python and HTTP results do; rendered here
+  // once per verdict. The CSV has the `indicative` columns and the stderr summary the titles.
   bv.json_fields = fmt::format(
       "\"status\":{},\"request\":{{\"edition\":{},\"ground_class\":{},\"level\":{},\"teq_s\":{},\"motion\":{}}},"
-      "\"index\":{},\"response\":{},\"limit\":{},\"unit\":{},\"utilisation\":{},\"margin\":{},\"message\":{},"
+      "\"edition_title\":{},\"index\":{},\"response\":{},\"limit\":{},\"unit\":{},\"utilisation\":{},\"margin\":{},\"message\":{},"
       "\"indicative\":{},\"indicative_reasons\":{},\"warnings\":{},"
       "\"trace\":{{\"schema\":{},\"engine_version\":{},\"request_sha256\":{},\"edition_sha256\":{},"
       "\"plugin\":{{\"name\":{},\"version\":{},\"builtin\":{},\"sha256\":{}}},\"data_files\":{},"
@@ -140,7 +143,8 @@ void render_batch_verdict(BatchVerdict& bv, const BatchRow& row, int precision) 
       jstr(to_string(v.status)), jstr(r.edition.empty() ? row.edition : r.edition),
       r.user_motion && r.ground_class.empty() ? "null" : jstr(r.ground_class.empty() ? row.ground_class : r.ground_class),
       r.user_motion && r.level.empty() ? "null" : jstr(r.level.empty() ? row.level : r.level), jnum(row.teq_s),
-      row.motion.empty() ? "null" : jstr(row.motion), t.index.empty() ? "null" : jstr(t.index),
+      row.motion.empty() ? "null" : jstr(row.motion), t.edition_title.empty() ? "null" : jstr(t.edition_title),
+      t.index.empty() ? "null" : jstr(t.index),
       d ? jnum(v.response) : "null", d ? jnum(v.limit) : "null", d ? jstr(v.unit) : "null",
       d ? jnum(v.utilisation) : "null", d ? jnum(v.margin) : "null", jstr(v.message),
       d ? (v.indicative ? "true" : "false") : "null", jreasons, jwarnings, jstr(t.schema),
