@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Per-row CPU time of `runsafe batch` after the bank, through the CLI, in interleaved rounds.
 
-    bench/batch-rounds.py [--rounds N] [--threads N] [--keep DIR] CLI [CLI...]
+    bench/batch-rounds.py [--rounds N] [--threads N] [--keep DIR] [--ignore-jsonl-member NAME] CLI [CLI...]
 
 The input is bench_batch's: 100,000 rows with 1,000 distinct T_eq spread over the default
 edition's validity range (row i takes period k = i * 7919 mod 1000), ground class G0, level L1.
@@ -13,17 +13,22 @@ assessments and their traces cancel. The response cache is warm (a private cache
 by one untimed run of each CLI first), as in docs/performance.md. Prints, per CLI, the median,
 minimum and maximum of the per-round figure and the medians of the two CPU times and of the
 100,000 rows' wall time, with the kernel path and the load; the CSV and JSONL of every CLI must be
-byte-identical to the first CLI's (checked after the untimed run), else the script stops. A CLI
-must sit where it finds its data (a `cp` copy in the build tree's cli/ directory).
+byte-identical to the first CLI's (checked after the untimed run), else the script stops;
+`--ignore-jsonl-member NAME` compares the JSON lines without that member (one a newer CLI adds,
+such as `edition_title`), the CSV still byte for byte. A CLI must sit where it finds its data (a
+`cp` copy in the build tree's cli/ directory). The spawning and timing are bench/rounds_common.py's,
+shared with bench/cold-rounds.py.
 """
 import argparse
 import filecmp
+import json
 import os
 import shutil
 import statistics
 import sys
 import tempfile
-import time
+
+from rounds_common import cpu_of, loadavg
 
 ROWS, DISTINCT = 100000, 1000
 TEQ_MIN, TEQ_MAX = 0.1, 2.5  # the default edition's T_eq range (`runsafe editions show`)
@@ -42,21 +47,25 @@ def write_rows(path, n):
 WALL = []  # wall time of each process, in spawn order
 
 
-def cpu_of(argv, env):
-    t0 = time.monotonic()
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    try:
-        pid = os.posix_spawn(argv[0], argv, env,
-                             file_actions=[(os.POSIX_SPAWN_DUP2, devnull, 1),
-                                           (os.POSIX_SPAWN_DUP2, devnull, 2)])
-    finally:
-        os.close(devnull)
-    _, status, ru = os.wait4(pid, 0)
-    WALL.append(time.monotonic() - t0)
-    code = os.waitstatus_to_exitcode(status)
-    if code not in (0, 1, 2):  # 1, 2: some rows fail / are not applicable, still a full run
-        sys.exit(f"batch-rounds: {argv} exited with {code}")
-    return ru.ru_utime + ru.ru_stime
+def batch_cpu(argv, env):
+    return cpu_of(argv, env, "batch-rounds", WALL)  # 1, 2: some rows fail / are not applicable
+
+
+def same_jsonl(first, this, ignored):
+    """The two JSON-lines files are the same rows once the `ignored` top-level members are dropped."""
+    with open(first) as f, open(this) as g:
+        a, b = f.read().splitlines(), g.read().splitlines()
+    if len(a) != len(b):
+        return False
+    for x, y in zip(a, b):
+        if x != y:
+            jx, jy = json.loads(x), json.loads(y)
+            for k in ignored:
+                jx.pop(k, None)
+                jy.pop(k, None)
+            if jx != jy:
+                return False
+    return True
 
 
 def main():
@@ -64,6 +73,9 @@ def main():
     ap.add_argument("--rounds", type=int, default=7)
     ap.add_argument("--threads", default="1", help="batch --threads (default 1)")
     ap.add_argument("--keep", help="keep the inputs and outputs in this directory")
+    ap.add_argument("--ignore-jsonl-member", action="append", default=[], metavar="NAME",
+                    help="a top-level JSON-lines member the CLIs may differ in (one a newer CLI adds); "
+                         "the rest of each line must be equal")
     ap.add_argument("cli", nargs="+")
     a = ap.parse_args()
     work = a.keep or tempfile.mkdtemp(prefix="runsafe-batch-rounds.")
@@ -80,24 +92,27 @@ def main():
         return [c, "batch", rows, "-q", "--threads", a.threads, "--out-csv", out + ".csv", "--out-jsonl", out + ".jsonl"]
 
     for i, c in enumerate(clis):  # fills the cache; the outputs must be the same bytes
-        cpu_of(cmd(c, i, big), env)
+        batch_cpu(cmd(c, i, big), env)
         for ext in (".csv", ".jsonl"):
             first, this = os.path.join(work, "out0" + ext), os.path.join(work, f"out{i}" + ext)
-            if not filecmp.cmp(first, this, shallow=False):
+            same = filecmp.cmp(first, this, shallow=False)
+            if not same and ext == ".jsonl" and a.ignore_jsonl_member:
+                same = same_jsonl(first, this, a.ignore_jsonl_member)
+            if not same:
                 sys.exit(f"batch-rounds: {c} writes another {ext} than {clis[0]}")
     per = {c: ([], [], [], []) for c in clis}
-    load0 = open("/proc/loadavg").read().split()[:3]
+    load0 = loadavg()
     for _ in range(a.rounds):
         for i, c in enumerate(clis):
-            t1 = cpu_of(cmd(c, i, small), env)
-            t100 = cpu_of(cmd(c, i, big), env)
+            t1 = batch_cpu(cmd(c, i, small), env)
+            t100 = batch_cpu(cmd(c, i, big), env)
             per[c][0].append(1e6 * (t100 - t1) / (ROWS - DISTINCT))
             per[c][1].append(t1)
             per[c][2].append(t100)
             per[c][3].append(WALL[-1])
-    load1 = open("/proc/loadavg").read().split()[:3]
+    load1 = loadavg()
     print(f"{a.rounds} interleaved rounds, kernel path {env.get('RUNSAFE_KERNEL_PATH') or 'automatic'}, "
-          f"load {' '.join(load0)} (start) {' '.join(load1)} (end)")
+          f"load {load0} (start) {load1} (end)")
     print(f"batch ROWS -q --threads {a.threads} --out-csv F.csv --out-jsonl F.jsonl (response cache warm)")
     for c in clis:
         us, t1, t100, wall = per[c]

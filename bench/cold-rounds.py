@@ -9,28 +9,15 @@ them alike. Each process is spawned directly (posix_spawn, no shell) with stdout
 /dev/null, and its user + system time is read from wait4. Prints, per CLI, the medians and minima
 of the two CPU times, their ratio (medians, minima) and the median of the per-round ratios, with
 the kernel path and the load. The response cache is off (RUNSAFE_NO_CACHE=1): a cold check.
+The spawning and timing are bench/rounds_common.py's, shared with bench/batch-rounds.py.
 """
 import argparse
 import os
 import statistics
-import sys
+
+from rounds_common import cpu_of, loadavg
 
 CHECK = ["check", "--ground", "G3", "--level", "L1", "--teq", "0.8", "-q"]
-
-
-def cpu_of(argv, env):
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    try:
-        pid = os.posix_spawn(argv[0], argv, env,
-                             file_actions=[(os.POSIX_SPAWN_DUP2, devnull, 1),
-                                           (os.POSIX_SPAWN_DUP2, devnull, 2)])
-    finally:
-        os.close(devnull)
-    _, status, ru = os.wait4(pid, 0)
-    code = os.waitstatus_to_exitcode(status)
-    if code not in (0, 1, 2):  # 1, 2: a verdict of fail / not applicable is still a full run
-        sys.exit(f"cold-rounds: {argv} exited with {code}")
-    return ru.ru_utime + ru.ru_stime
 
 
 def main():
@@ -42,14 +29,14 @@ def main():
     env["RUNSAFE_NO_CACHE"] = "1"
     clis = [os.path.abspath(c) for c in a.cli]
     times = {c: ([], []) for c in clis}
-    load0 = open("/proc/loadavg").read().split()[:3]
+    load0 = loadavg()
     for _ in range(a.rounds):
         for c in clis:
-            times[c][0].append(cpu_of([c, "--version"], env))
-            times[c][1].append(cpu_of([c] + CHECK, env))
-    load1 = open("/proc/loadavg").read().split()[:3]
+            times[c][0].append(cpu_of([c, "--version"], env, "cold-rounds"))
+            times[c][1].append(cpu_of([c] + CHECK, env, "cold-rounds"))
+    load1 = loadavg()
     print(f"{a.rounds} interleaved rounds, kernel path {env.get('RUNSAFE_KERNEL_PATH') or 'automatic'}, "
-          f"load {' '.join(load0)} (start) {' '.join(load1)} (end)")
+          f"load {load0} (start) {load1} (end)")
     print(f"check: {' '.join(CHECK)}")
     for c in clis:
         v, k = times[c]
