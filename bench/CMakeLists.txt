@@ -10,6 +10,8 @@ foreach(src IN LISTS RUNSAFE_BENCH_SOURCES)
   target_compile_definitions(${name} PRIVATE RUNSAFE_SHARED_DIR="${RUNSAFE_SHARED_DIR}"
                                              RUNSAFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+# bench_assess writes its ground class with the tests' fixture writer (a header of the kernel only).
+target_include_directories(bench_assess PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 # bench_vehicle times MultibodyModel::run_batch against run() directly (the plugin's own header).
 target_include_directories(bench_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/plugins/vehicle_multibody)
 target_link_libraries(bench_vehicle PRIVATE fmt::fmt)

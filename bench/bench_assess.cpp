@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "ground_fixture.hpp"  // tests/support: the fixture ground-class writer
 #include "runsafe/demo.hpp"
 #include "runsafe/engine.hpp"
 #include "runsafe/ground.hpp"
@@ -26,30 +27,19 @@ using namespace runsafe;
 namespace {
 
 // A ground class "GB" with 3 synthetic motions of 4,000 points (demo motion variants), written
-// with the kernel's CSV writer. Benchmark data only.
+// with the kernel's CSV writer (the tests' ground_fixture.hpp). Benchmark data only.
 fs::path bench_ground_dir() {
   const fs::path dir = fs::temp_directory_path() / "runsafe_bench_ground";
   if (fs::exists(dir / "GB.yaml")) return dir;
-  fs::create_directories(dir / "motions");
-  std::string motions;
+  test::GroundClassFixture g{"GB",        "benchmark", "benchmark", "benchmark", "benchmark",
+                             "benchmark", {},          "benchmark data: scaled demo motion"};
   for (int k = 1; k <= 3; ++k) {
     const Motion d = demo_motion();
     std::vector<double> s(d.samples().begin(), d.samples().begin() + 4000);
     for (auto& x : s) x *= 0.8 + 0.2 * k;
-    const fs::path f = dir / "motions" / ("GB_L1_" + std::to_string(k) + ".csv");
-    write_motion_csv(f, Motion(s, d.dt()), {{"note", "benchmark data: scaled demo motion"}});
-    motions += "      - {label: M" + std::to_string(k) + ", file: motions/" + f.filename().string() +
-               ", sha256: " + sha256_file(f) + "}\n";
+    g.motions.emplace_back("M" + std::to_string(k), Motion(s, d.dt()));
   }
-  std::ofstream(dir / "GB.yaml")
-      << "schema: runsafe-ground-class/1\nid: GB\nname: 'benchmark'\ndescription: 'benchmark'\n"
-         "standard: 'none'\nsource: 'benchmark'\nstatus: 'fixture'\nlevels:\n"
-         "  - id: L1\n    description: 'benchmark'\n    source: 'benchmark'\n"
-         "    spectrum: {damping: 0.05, unit: gal, plateau: 350, tc: 1.4,\n"
-         "               falling: {coefficient: 490, exponent: -1},\n"
-         "               sources: {plateau: x, tc: x, falling: x}}\n"
-         "    motions:\n"
-      << motions;
+  test::write_ground_class(dir, g);
   return dir;
 }
 

@@ -20,7 +20,8 @@
 #include "runsafe/hash.hpp"
 #include "runsafe/si.hpp"
 #include "runsafe/signal.hpp"
-#include "test_files.hpp"  // read_file, write_file
+#include "ground_fixture.hpp"  // write_ground_class, ProcessTempDir
+#include "test_files.hpp"      // read_file, write_file
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -31,42 +32,21 @@ inline const fs::path kFixtures = fs::path(RUNSAFE_SOURCE_DIR) / "tests/data/edi
 inline const fs::path kProvisions = fs::path(RUNSAFE_SOURCE_DIR) / "provisions";
 
 // A fixture ground-class directory "GT" with two synthetic design motions (scaled demo motion),
-// written with the kernel's own CSV writer and pinned by SHA-256 like the shipped data.
+// written with the kernel's own CSV writer and pinned by SHA-256 like the shipped data
+// (ground_fixture.hpp). One directory per process (ctest may run cases in parallel), removed at exit.
 inline fs::path fixture_ground_dir() {
-  // One directory per process (ctest may run cases in parallel), removed at exit.
-  struct TempDir {
-    fs::path path = fs::temp_directory_path() /
-                    ("runsafe_test_engine_ground_" + std::to_string(::getpid()));
-    TempDir() { fs::remove_all(path); }
-    ~TempDir() {
-      std::error_code ec;
-      fs::remove_all(path, ec);
-    }
-  };
-  static const TempDir temp;
+  static const test::ProcessTempDir temp("runsafe_test_engine_ground");
   const fs::path& dir = temp.path;
   if (fs::exists(dir / "GT.yaml")) return dir;
-  fs::create_directories(dir / "motions");
-  std::string motions;
+  test::GroundClassFixture g{"GT",      "TEST FIXTURE", "fixture", "test fixture", "fixture level",
+                             "fixture", {},             "TEST FIXTURE: scaled demo motion"};
   for (int k = 1; k <= 2; ++k) {
     const Motion d = demo_motion();
     std::vector<double> s(d.samples().begin(), d.samples().end());
     for (auto& x : s) x *= (k == 1 ? 1.0 : 1.6);
-    const Motion m(s, d.dt());
-    const fs::path f = dir / "motions" / ("GT_L1_" + std::to_string(k) + ".csv");
-    write_motion_csv(f, m, {{"note", "TEST FIXTURE: scaled demo motion"}});
-    motions += "      - {label: M" + std::to_string(k) + ", file: motions/" + f.filename().string() +
-               ", sha256: " + sha256_file(f) + "}\n";
+    g.motions.emplace_back("M" + std::to_string(k), Motion(s, d.dt()));
   }
-  std::ofstream(dir / "GT.yaml")
-      << "schema: runsafe-ground-class/1\nid: GT\nname: 'TEST FIXTURE'\ndescription: 'fixture'\n"
-         "standard: 'none'\nsource: 'test fixture'\nstatus: 'fixture'\nlevels:\n"
-         "  - id: L1\n    description: 'fixture level'\n    source: 'fixture'\n"
-         "    spectrum: {damping: 0.05, unit: gal, plateau: 350, tc: 1.4,\n"
-         "               falling: {coefficient: 490, exponent: -1},\n"
-         "               sources: {plateau: x, tc: x, falling: x}}\n"
-         "    motions:\n"
-      << motions;
+  test::write_ground_class(dir, g);
   return dir;
 }
 

@@ -35,19 +35,9 @@ constexpr double kSineA = 40.0;                              // gal
 constexpr double kSineOmega = 2.0 * 3.14159265358979323846;  // rad/s (ground period 1 s)
 
 fs::path sine_ground_dir() {
-  struct TempDir {
-    fs::path path =
-        fs::temp_directory_path() / ("runsafe_test_engine_sine_" + std::to_string(::getpid()));
-    TempDir() { fs::remove_all(path); }
-    ~TempDir() {
-      std::error_code ec;
-      fs::remove_all(path, ec);
-    }
-  };
-  static const TempDir temp;
+  static const test::ProcessTempDir temp("runsafe_test_engine_sine");
   const fs::path& dir = temp.path;
   if (fs::exists(dir / "GS.yaml")) return dir;
-  fs::create_directories(dir / "motions");
   const double dt = 0.01, ramp = 60.0, total = 140.0;
   std::vector<double> a;
   for (std::size_t i = 0; dt * static_cast<double>(i) < total; ++i) {
@@ -57,19 +47,8 @@ fs::path sine_ground_dir() {
     const double w = t < ramp ? 0.5 * (1.0 - std::cos(3.14159265358979323846 * t / ramp)) : 1.0;
     a.push_back(kSineA * w * std::sin(kSineOmega * t));
   }
-  const fs::path f = dir / "motions" / "GS_L1_1.csv";
-  write_motion_csv(f, Motion(a, dt, AccelUnit::gal),
-                   {{"note", "TEST FIXTURE: sinusoid 40 gal, 1 s"}});
-  std::ofstream(dir / "GS.yaml")
-      << "schema: runsafe-ground-class/1\nid: GS\nname: 'TEST FIXTURE sinusoid'\ndescription: "
-         "'fixture'\n"
-         "standard: 'none'\nsource: 'test fixture'\nstatus: 'fixture'\nlevels:\n"
-         "  - id: L1\n    description: 'fixture level'\n    source: 'fixture'\n"
-         "    spectrum: {damping: 0.05, unit: gal, plateau: 350, tc: 1.4,\n"
-         "               falling: {coefficient: 490, exponent: -1},\n"
-         "               sources: {plateau: x, tc: x, falling: x}}\n"
-         "    motions:\n      - {label: S1, file: motions/GS_L1_1.csv, sha256: "
-      << sha256_file(f) << "}\n";
+  test::write_ground_class(dir, {"GS", "TEST FIXTURE sinusoid", "fixture", "test fixture", "fixture level", "fixture",
+                                 {{"S1", Motion(a, dt, AccelUnit::gal)}}, "TEST FIXTURE: sinusoid 40 gal, 1 s"});
   return dir;
 }
 
