@@ -35,7 +35,11 @@ struct BatchArgs {
   bool quiet = false, no_progress = false, motion_anywhere = false, strict = false;
   unsigned threads = 0;  // 0: one per core
   int precision = 0;     // 0: full (the shortest text that reads back to the same double)
+  std::string lang = "en";  // --lang: its lines on stderr (the CSV and JSON lines are data: unchanged)
 };
+
+// A line of batch's on stderr in the command's --lang (the catalogue's batch.* rows).
+std::string say(const std::string& id, const MessageArgs& args) { return message_text(id, args, message_language()); }
 
 // One thread that runs the tasks given to it one at a time, in order (started at the first task):
 // the batch's read-ahead and rendering lanes. A thread kept for the whole run instead
@@ -268,8 +272,11 @@ int run(const BatchArgs& a) {
             const auto seen = first_line_of_id.find(r.id);
             if (seen != first_line_of_id.end()) {
               if (++repeated_ids <= 10)
-                std::cerr << fmt::format("{}{}:{}: warning: id '{}' was already used on line {}\n",
-                                         tty ? "\r\033[K" : "", a.input, r.line, r.id, seen->second);
+                std::cerr << (tty ? "\r\033[K" : "")
+                          << say("batch.repeated_id", {{"where", fmt::format("{}:{}", a.input, r.line)},
+                                                       {"id", r.id},
+                                                       {"first", std::to_string(seen->second)}})
+                          << "\n";
             } else if (first_line_of_id.size() < kMaxTrackedIds) {
               first_line_of_id.emplace(r.id, r.line);
             }
@@ -278,15 +285,23 @@ int run(const BatchArgs& a) {
           // every row's `warnings` column has them all).
           if (r.entry && !r.entry->verdict.warnings.empty() && r.status != "error") {
             if (++warned_rows <= 10 && !a.quiet)
-              std::cerr << fmt::format("{}{}:{}: warning: row{} ({}): {}\n", tty ? "\r\033[K" : "", a.input, r.line,
-                                       r.id.empty() ? "" : " '" + r.id + "'", r.status,
-                                       r.entry->verdict.warnings.front());
+              std::cerr << (tty ? "\r\033[K" : "")
+                        << say("batch.row_warning", {{"where", fmt::format("{}:{}", a.input, r.line)},
+                                                     {"id", r.id.empty() ? "" : " '" + r.id + "'"},
+                                                     {"status", r.status},
+                                                     {"warning", translate_message(r.entry->verdict.warnings.front(),
+                                                                                   message_language())}})
+                        << "\n";
           }
           // Invalid rows and error rows alike are echoed, so the terminal says why, not just how many.
           if ((r.status == "invalid" || r.status == "error") && !a.quiet)
-            std::cerr << fmt::format("{}{}:{}: {} row{}: {}\n", tty ? "\r\033[K" : "", a.input, r.line,
-                                     r.status == "invalid" ? "invalid" : "error", r.id.empty() ? "" : " '" + r.id + "'",
-                                     r.status == "invalid" ? r.message : r.entry->verdict.message);
+            std::cerr << (tty ? "\r\033[K" : "")
+                      << say(r.status == "invalid" ? "batch.invalid_row" : "batch.error_row",
+                             {{"where", fmt::format("{}:{}", a.input, r.line)},
+                              {"id", r.id.empty() ? "" : " '" + r.id + "'"},
+                              {"message", translate_message(r.status == "invalid" ? r.message : r.entry->verdict.message,
+                                                            message_language())}})
+                      << "\n";
           if (r.entry && !a.trace_dir.empty()) {
             const Trace& t = r.entry->verdict.trace;
             if (traces_written.size() >= 100000) traces_written.clear();  // bounded memory: rewrites at worst
@@ -342,17 +357,23 @@ int run(const BatchArgs& a) {
   jsonl.commit();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (repeated_ids > 10 && !a.quiet)
-    std::cerr << fmt::format("batch: warning: {} rows repeat an earlier id (the first 10 are listed above)\n",
-                             repeated_ids);
+    std::cerr << say("batch.repeated_ids", {{"n", std::to_string(repeated_ids)}}) << "\n";
   if (warned_rows > 0 && !a.quiet)
-    std::cerr << fmt::format("batch: warning: {} row{} rest on a plausibility warning (column `warnings`); "
-                             "--strict makes them errors\n",
-                             warned_rows, warned_rows == 1 ? "" : "s");
+    std::cerr << say("batch.warned_rows", {{"n", std::to_string(warned_rows)}, {"rows", warned_rows == 1 ? "row" : "rows"}})
+              << "\n";
   if (!a.quiet)
-    std::cerr << fmt::format("batch: {} row{}: {} pass, {} fail, {} not applicable, {} error, {} invalid "
-                             "({} distinct request{} assessed, {:.2f} s); exit {}\n",
-                             s.total(), s.total() == 1 ? "" : "s", s.pass, s.fail, s.not_applicable, s.error,
-                             s.invalid, s.assessed, s.assessed == 1 ? "" : "s", secs, s.exit_code());
+    std::cerr << say("batch.summary", {{"n", std::to_string(s.total())},
+                                       {"rows", s.total() == 1 ? "row" : "rows"},
+                                       {"pass", std::to_string(s.pass)},
+                                       {"fail", std::to_string(s.fail)},
+                                       {"na", std::to_string(s.not_applicable)},
+                                       {"error", std::to_string(s.error)},
+                                       {"invalid", std::to_string(s.invalid)},
+                                       {"assessed", std::to_string(s.assessed)},
+                                       {"requests", s.assessed == 1 ? "request" : "requests"},
+                                       {"secs", fmt::format("{:.2f}", secs)},
+                                       {"exit", std::to_string(s.exit_code())}})
+              << "\n";
   return s.exit_code();
 }
 
@@ -389,8 +410,13 @@ const Registrar reg_batch("batch", 90, [](CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 17));
   c->add_flag("--no-progress", args->no_progress, "No progress bar (it is shown only on a terminal)");
   c->add_flag("-q,--quiet", args->quiet, "No progress, no messages; the exit code tells");
+  add_lang_option(c, args->lang,
+                  "Language of its messages on stderr: en (default) or ja (the CSV and JSON lines are the same)");
   args->engine.add(c);
-  c->callback([args, &exit_code] { exit_code = run(*args); });
+  c->callback([args, &exit_code] {
+    set_message_language(parse_language(args->lang));  // its errors too
+    exit_code = run(*args);
+  });
 });
 
 }  // namespace

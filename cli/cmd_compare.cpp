@@ -50,36 +50,46 @@ int run(const CompareArgs& a) {
   const std::vector<Verdict> verdicts = compare_editions(engine, a.ground, a.level, teq, motions, rule, only);
   if (!a.json.empty()) write_text_file(a.json, traces_json_array(verdicts));
   if (a.json != "-") {
-    // --lang ja: what the catalogue and the translations file have (verdict words, titles,
-    // indicative reasons, the rows' messages) in Japanese; the table's frame stays English.
+    // --lang ja: the frame, verdict words, indicative reasons and the rows' messages by the
+    // catalogue, the titles by the translations file; ids, numbers and the data's words as they are.
     const DisplayOptions d{a.precision, message_language(), engine.editions().directory()};
+    const bool ja = d.lang == Language::ja;
+    const auto say = [&](const std::string& id, const MessageArgs& args = {}) {
+      return message_text(id, args, d.lang);
+    };
+    const std::string sep = ja ? "、" : ", ";
     if (motions.empty()) {
       // The canonical ids the verdicts carry ("g3" → G3), as check prints them.
       const auto& req = verdicts.front().trace.request;
       const std::string level = !req.level.empty() ? req.level
                                 : a.level.empty()  ? engine.editions().default_level()
                                                    : a.level;
-      fmt::print("T_eq = {} s, ground class {}, level {}\n", teq,
-                 req.ground_class.empty() ? a.ground : req.ground_class, level);
+      fmt::print("{}\n", say("compare.head.design", {{"teq", fmt::format("{}", teq)},
+                                                     {"ground", req.ground_class.empty() ? a.ground : req.ground_class},
+                                                     {"level", level}}));
     } else {
       std::vector<std::string> names;
       for (const auto& v : verdicts.front().trace.motions) names.push_back(v.label);
       if (names.empty())
         for (const auto& f : a.motions.files) names.push_back(std::filesystem::path(f).filename().string());
-      fmt::print("T_eq = {} s, {} {}{}{}{}\n", teq, motions.size() == 1 ? "site record" : "site records",
-                 fmt::join(names, ", "),
-                 motions.size() > 1 ? fmt::format(" (combined by {})", rule ? to_string(*rule) : "each edition's rule")
-                                    : std::string(),
-                 a.level.empty() ? ", level not given" : ", level " + a.level,
-                 a.ground.empty() ? "" : ", site ground class " + a.ground);
+      fmt::print("{}{}{}{}\n",
+                 say(motions.size() == 1 ? "compare.head.record" : "compare.head.records",
+                     {{"teq", fmt::format("{}", teq)}, {"names", fmt::format("{}", fmt::join(names, sep))}}),
+                 motions.size() > 1
+                     ? say("compare.head.combined",
+                           {{"rule", rule ? say(fmt::format("compare.rule.{}", to_string(*rule))) : say("compare.head.each_rule")}})
+                     : std::string(),
+                 a.level.empty() ? say("compare.head.no_level") : say("compare.head.level", {{"level", a.level}}),
+                 a.ground.empty() ? "" : say("compare.head.site_class", {{"ground", a.ground}}));
       for (const auto& m : verdicts.front().trace.motions)
         if (const std::string desc = motion_description(m, d); !desc.empty())
-          fmt::print("motion    {}: {}\n", m.label, desc);
+          fmt::print("{}\n", say("compare.motion", {{"label", m.label}, {"description", desc}}));
     }
     std::size_t wid = 7;  // the id column as wide as the longest id
     for (const auto& v : verdicts) wid = std::max(wid, v.trace.request.edition.size());
-    fmt::print("{:<{}} {:>5} {:>10} {:>10} {:>5} {:>7}  {}\n", "edition", wid, "index", "response", "limit", "unit",
-               "util.", "verdict");
+    fmt::print("{:<{}} {:>5} {:>10} {:>10} {:>5} {:>7}  {}\n", say("compare.col.edition"), wid,
+               say("compare.col.index"), say("compare.col.response"), say("compare.col.limit"),
+               say("compare.col.unit"), say("compare.col.utilisation"), say("compare.col.verdict"));
     std::set<std::string> vehicles, criteria, indices, kinds;
     // The indicative reasons once each, under the table: a row names its set by number ("[1]").
     std::vector<std::string> reason_sets;
@@ -108,12 +118,15 @@ int run(const CompareArgs& a) {
       // What the limit rests on, in check's words (derived, reconstructed, the car's calibration
       // label): a row is never read as the printed standard's.
       fmt::print("    {}\n", message_text("compare.title", {{"title", verdict_edition_title(t, d)}}, d.lang));
-      const std::string what = e.basis_kind == "index-study"
-                                   ? fmt::format("index study of {} ({}), not part of any standard", e.year, e.document)
-                                   : fmt::format("{} standard ({})", e.year, e.document);
-      fmt::print("    {}; data: {}; vehicle: {}; criterion: {}\n", what, to_string(e.status),
-                 e.basis_vehicle.empty() ? "not stated" : e.basis_vehicle,
-                 e.basis_criterion.empty() ? "not stated" : e.basis_criterion);
+      const MessageArgs source{{"year", fmt::format("{}", e.year)}, {"document", e.document}};
+      const std::string what = say(e.basis_kind == "index-study" ? "compare.kind.study" : "compare.kind.standard", source);
+      const std::string status(to_string(e.status));
+      fmt::print("    {}\n", say("compare.basis", {{"what", what},
+                                                   {"status", ja ? data_status_ja(status) : status},
+                                                   {"vehicle", e.basis_vehicle.empty() ? say("compare.not_stated")
+                                                                                       : e.basis_vehicle},
+                                                   {"criterion", e.basis_criterion.empty() ? say("compare.not_stated")
+                                                                                           : e.basis_criterion}}));
       vehicles.insert(e.basis_vehicle);
       criteria.insert(e.basis_criterion);
       indices.insert(e.response.symbol());
@@ -123,17 +136,14 @@ int run(const CompareArgs& a) {
       fmt::print("{}\n", message_text("compare.indicative_reasons",
                                       {{"n", std::to_string(i + 1)}, {"reasons", reason_sets[i]}}, d.lang));
     std::vector<std::string> differ;
-    if (indices.size() > 1) differ.push_back("index");
-    if (vehicles.size() > 1) differ.push_back("vehicle model");
-    if (criteria.size() > 1) differ.push_back("vehicle criterion");
-    if (kinds.size() > 1) differ.push_back("kind (standard or index study)");
-    if (!differ.empty())
-      fmt::print("note: the rows differ in {}: their limits are not like for like, and the ratio of two "
-                 "limits says nothing about how much stricter one standard is\n",
-                 fmt::join(differ, ", "));
+    if (indices.size() > 1) differ.push_back(say("compare.differ.index"));
+    if (vehicles.size() > 1) differ.push_back(say("compare.differ.vehicle"));
+    if (criteria.size() > 1) differ.push_back(say("compare.differ.criterion"));
+    if (kinds.size() > 1) differ.push_back(say("compare.differ.kind"));
+    if (!differ.empty()) fmt::print("{}\n", say("compare.differ", {{"what", fmt::format("{}", fmt::join(differ, sep))}}));
     if (!left_out.empty())
-      fmt::print("not shown: {} index stud{} (not part of any standard: {}); --all shows every edition\n",
-                 left_out.size(), left_out.size() == 1 ? "y" : "ies", fmt::join(left_out, ", "));
+      fmt::print("{}\n", say(left_out.size() == 1 ? "compare.not_shown_one" : "compare.not_shown_many",
+                             {{"n", std::to_string(left_out.size())}, {"ids", fmt::format("{}", fmt::join(left_out, sep))}}));
   }
   for (const auto& v : verdicts)
     if (v.status == VerdictStatus::error) return 3;

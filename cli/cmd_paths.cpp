@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "engine_options.hpp"
+#include "runsafe/messages.hpp"
 #include "runsafe/paths.hpp"
 
 namespace runsafe::cli {
@@ -39,11 +40,33 @@ int run(const PathsArgs& a) {
     fmt::print("{}\n", j.dump(2));
     return 0;
   }
-  fmt::print("binary    {}\n", kernel_binary().string());
+  // --lang ja: the labels, kinds, rules and reasons by the catalogue; paths and variables as they are.
+  const Language lang = message_language();
+  const auto say = [&](const std::string& id, const MessageArgs& args = {}) { return message_text(id, args, lang); };
+  // A reason the catalogue knows (paths.why.*) in `lang`; "$RUNSAFE_…" (a variable's name) as it is.
+  const auto why = [&](const std::string& english) {
+    const auto m = recognise_message(english);
+    return m && m->id.rfind("paths.why.", 0) == 0 ? message_text(m->id, m->args, lang) : english;
+  };
+  fmt::print("{}\n", say("paths.binary", {{"path", kernel_binary().string()}}));
   for (const auto& r : rows) {
-    fmt::print("{:<15} {}{}\n", to_string(r.kind), r.where.path.string(),
-               r.where.exists ? "" : "  (does not exist)");
-    fmt::print("{:<15} rule: {} ({})\n", "", to_string(r.where.rule), r.where.why);
+    const std::string kind = say(std::string("paths.kind.") + (r.kind == DataKind::editions         ? "editions"
+                                                               : r.kind == DataKind::ground_classes ? "ground_classes"
+                                                               : r.kind == DataKind::vehicles       ? "vehicles"
+                                                                                                    : "plugins"));
+    fmt::print("{:<15} {}{}\n", kind, r.where.path.string(), r.where.exists ? "" : say("paths.missing"));
+    const auto rule = [&] {
+      switch (r.where.rule) {
+        case PathRule::option: return "option";
+        case PathRule::environment: return "environment";
+        case PathRule::build_tree: return "build_tree";
+        case PathRule::relative_to_binary: return "relative_to_binary";
+        case PathRule::install_prefix: return "install_prefix";
+      }
+      return "option";
+    }();
+    fmt::print("{:<15} {}\n", "", say("paths.rule", {{"rule", say(std::string("paths.rule.") + rule)},
+                                                      {"why", why(r.where.why)}}));
   }
   return 0;
 }

@@ -20,11 +20,13 @@ struct ServeArgs {
   std::string bind = "127.0.0.1";
   int port = 8080;
   serve::ServerOptions server;
+  std::string lang = "en";  // --lang: the answers' and the page's language when a request names none
 };
 
 int run(ServeArgs& a) {
   serve::ServerOptions o = a.server;
   o.engine = a.engine.options();
+  o.lang = parse_language(a.lang);
   // SIGINT/SIGTERM are taken by one thread (sigwait) that stops the server: every thread the
   // server starts inherits the blocked mask. Stopping is bounded: no new connection, the requests
   // in progress get --stop-grace seconds to finish, then their workers (a hung plugin's too) are
@@ -97,8 +99,14 @@ const Registrar reg_serve("serve", 80, [](CLI::App& app, int& exit_code) {
   c->add_option("--stop-grace", args->server.stop_grace_s, "Seconds the requests in progress at SIGTERM/SIGINT may "
                                       "take to finish before they are ended with 503 (default 5)")
       ->check(CLI::NonNegativeNumber);
+  add_lang_option(c, args->lang,
+                  "Language of the answers' words (summary views, report, nomogram) and of the page when a "
+                  "request names none (its \"lang\" field or ?lang= decides): en (default) or ja");
   args->engine.add(c);
-  c->callback([args, &exit_code] { exit_code = run(*args); });
+  c->callback([args, &exit_code] {
+    set_message_language(parse_language(args->lang));  // its errors too
+    exit_code = run(*args);
+  });
 });
 
 }  // namespace

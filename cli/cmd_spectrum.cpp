@@ -13,6 +13,7 @@
 #include "runsafe/demo.hpp"
 #include "runsafe/edition.hpp"
 #include "runsafe/error.hpp"
+#include "runsafe/messages.hpp"
 #include "runsafe/records.hpp"
 #include "runsafe/si.hpp"
 #include "runsafe/signal.hpp"
@@ -126,17 +127,22 @@ int run(const SpectrumArgs& a) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::cout << fmt::format("motion   {}\n", m.provenance().source);
-  std::cout << fmt::format("         {} samples, dt = {:g} s, duration {:.2f} s\n", m.size(), m.dt(),
-                           m.duration());
-  std::cout << fmt::format("PGA      {:10.3f} gal\n", pga * 100.0);
-  std::cout << fmt::format("PGV      {:10.3f} cm/s  (trapezoid, no baseline correction)\n", v * 100.0);
+  // --lang ja: the labels and sentences by the catalogue, the SI definitions' words translated
+  // (response_definition_text); numbers, names and symbols as they are.
+  const Language lang = message_language();
+  const auto say = [&](const std::string& id, const MessageArgs& args) { return message_text(id, args, lang); };
+  std::cout << say("spectrum.motion", {{"source", m.provenance().source}}) << "\n";
+  std::cout << say("spectrum.samples", {{"n", std::to_string(m.size())},
+                                        {"dt", fmt::format("{:g}", m.dt())},
+                                        {"duration", fmt::format("{:.2f}", m.duration())}})
+            << "\n";
+  std::cout << say("spectrum.pga", {{"value", fmt::format("{:10.3f}", pga * 100.0)}}) << "\n";
+  std::cout << say("spectrum.pgv", {{"value", fmt::format("{:10.3f}", v * 100.0)}}) << "\n";
   for (std::size_t k = 0; k < res.size(); ++k) {
     const auto& r = res[k];
     std::cout << fmt::format("SI {:<7}{:10.3f} {:<5} {}\n", r.definition.name, r.display_value(),
-                             r.definition.display_unit(), r.definition.describe());
-    if (k == 0)
-      std::cout << fmt::format("         the check's SI (as edition {} defines it), {}\n", edition_id, applies);
+                             r.definition.display_unit(), response_definition_text(r.definition.describe(), lang));
+    if (k == 0) std::cout << say("spectrum.check_si", {{"edition", edition_id}}) << "\n";
   }
   return 0;
 }

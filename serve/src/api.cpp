@@ -237,7 +237,7 @@ std::optional<Motion> read_uploaded(const std::optional<std::string>& text, cons
 }
 }  // namespace
 
-CheckInput parse_check(const std::string& body, const ApiLimits& limits, bool report) {
+CheckInput parse_check(const std::string& body, const ApiLimits& limits, bool report, Language lang) {
   std::vector<std::string> accepted = {"edition", "ground_class", "ground",      "level",        "teq_s",
                                        "teq",     "motion",       "motion_name", "motion_format", "motion_units",
                                        "motion_dt", "lang", "strict"};
@@ -246,6 +246,7 @@ CheckInput parse_check(const std::string& body, const ApiLimits& limits, bool re
       accepted.push_back(k);
   const Fields f(body, report ? "/api/report" : "/api/check", accepted);
   CheckInput in;
+  in.lang = lang;  // the server's --lang unless the request names one
   in.request.edition = f.text("edition").value_or("");
   const auto [g, gname] = f.alias("ground_class", "ground");
   in.request.ground_class = f.text_of(g, gname).value_or("");
@@ -364,9 +365,17 @@ Reply check_reply(const Verdict& v, bool summary, Language lang, const std::file
   return e;
 }
 
-CompareInput parse_compare(const std::string& body) {
-  const Fields f(body, "/api/compare", {"ground_class", "ground", "level", "teq_s", "teq"});
+CompareInput parse_compare(const std::string& body, Language lang) {
+  const Fields f(body, "/api/compare", {"ground_class", "ground", "level", "teq_s", "teq", "lang"});
   CompareInput in;
+  in.lang = lang;
+  if (const auto l = f.text("lang")) {  // as /api/check: the words of the summary view
+    try {
+      in.lang = parse_language(*l);
+    } catch (const Error& e) {
+      throw f.usage(e.what());
+    }
+  }
   const auto [g, gname] = f.alias("ground_class", "ground");
   in.ground = f.text_of(g, gname).value_or("");
   if (in.ground.empty()) throw f.usage("field \"ground_class\" (e.g. G3) is required");
@@ -375,17 +384,42 @@ CompareInput parse_compare(const std::string& body) {
   return in;
 }
 
-Reply compare_reply(const std::vector<Verdict>& verdicts) {
+Reply compare_reply(const std::vector<Verdict>& verdicts, bool summary, Language lang,
+                    const std::filesystem::path& editions_dir) {
   const std::string list = cli::traces_json_array(verdicts);
+  std::string extra = "\"traces\": " + list;
+  if (summary) {
+    // The words of `runsafe compare --lang`: a row per edition, in the order of the traces.
+    DisplayOptions words;
+    words.lang = lang;
+    words.editions_dir = editions_dir;
+    json rows = json::array();
+    for (const auto& v : verdicts) {
+      const Trace& t = v.trace;
+      std::vector<std::string> reasons;
+      for (const auto& x : t.indicative_reasons) reasons.push_back(indicative_reason(t, x, lang));
+      const bool valued = v.status == VerdictStatus::pass || v.status == VerdictStatus::fail;
+      rows.push_back(json{{"edition", t.request.edition},
+                      {"status", t.status},
+                      {"verdict", verdict_word(t.status, lang)},
+                      {"headline", verdict_headline(t, lang)},
+                      {"edition_title", cli::verdict_edition_title(t, words)},
+                      {"indicative", t.indicative},
+                      {"indicative_reasons", reasons},
+                      {"comparison", valued && !t.message.empty() ? verdict_comparison(t, words) : std::string()},
+                      {"message", valued ? std::string() : translate_message(cli::shown(v.message), lang)}});
+    }
+    extra = "\"rows\": " + rows.dump() + ",\n" + extra;
+  }
   for (const auto& v : verdicts)
     if (v.status == VerdictStatus::error)
-      return error_reply(400, "input", fmt::format("{}: {}", v.trace.request.edition, v.message), "\"traces\": " + list);
+      return error_reply(400, "input", fmt::format("{}: {}", v.trace.request.edition, v.message), extra);
   Reply r;
-  r.body = list;
+  r.body = summary ? "{" + extra + "}\n" : list;
   return r;
 }
 
-NomogramInput parse_nomogram(const std::string& body, const ApiLimits& limits) {
+NomogramInput parse_nomogram(const std::string& body, const ApiLimits& limits, Language lang) {
   const Fields f(body, "/api/nomogram",
                  {"editions", "ground_classes", "ground", "level", "index", "teq_min", "teq_max", "teq_step", "mark",
                   "mark_label", "per_motion", "format", "lang", "width", "class_curves", "motion", "motion_name",
@@ -437,6 +471,7 @@ NomogramInput parse_nomogram(const std::string& body, const ApiLimits& limits) {
     }
   }
   in.mark_label = f.text("mark_label").value_or("");
+  o.lang = lang == Language::ja ? "ja" : "";  // the server's --lang unless the request names one
   if (const auto l = f.text("lang")) {
     if (*l != "en" && *l != "ja") throw f.usage(fmt::format("field \"lang\" must be en or ja, got \"{}\"", *l));
     o.lang = *l == "ja" ? "ja" : "";

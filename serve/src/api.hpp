@@ -54,8 +54,9 @@ struct CheckInput {
   cli::ReportSetup report;
 };
 
-/// Parses the body of /api/check (`report` = false) or /api/report (true). Throws ApiError.
-CheckInput parse_check(const std::string& body, const ApiLimits& limits, bool report);
+/// Parses the body of /api/check (`report` = false) or /api/report (true); `lang` is the language
+/// when the body has no "lang" field (the server's `--lang`). Throws ApiError.
+CheckInput parse_check(const std::string& body, const ApiLimits& limits, bool report, Language lang = Language::en);
 /// Reads the uploaded record from memory, as `runsafe check --motion` reads the file (the same
 /// plausibility check of the time step). Throws runsafe::Error / ApiError (samples limit).
 std::optional<Motion> read_uploaded_motion(const CheckInput& in, const ApiLimits& limits);
@@ -70,10 +71,15 @@ Reply check_reply(const Verdict& v, bool summary, Language lang = Language::en,
 struct CompareInput {
   std::string ground, level;
   double teq = 0.0;
+  Language lang = Language::en;  ///< the summary view's words
 };
-CompareInput parse_compare(const std::string& body);
-/// 200 with the CLI's JSON list, or 400 with the first error and the list.
-Reply compare_reply(const std::vector<Verdict>& verdicts);
+/// Parses the body of /api/compare (`lang`: as parse_check's). Throws ApiError.
+CompareInput parse_compare(const std::string& body, Language lang = Language::en);
+/// 200 with the CLI's JSON list, or 400 with the first error and the list. `summary`
+/// (`?view=summary`): {"rows": [...], "traces": [...]}, a row per edition with the words of
+/// `runsafe compare --lang` in `lang` (verdict word, headline, title, reasons, message).
+Reply compare_reply(const std::vector<Verdict>& verdicts, bool summary = false, Language lang = Language::en,
+                    const std::filesystem::path& editions_dir = {});
 
 /// A parsed /api/nomogram request.
 struct NomogramInput {
@@ -86,7 +92,8 @@ struct NomogramInput {
   std::string motion_name = "upload";
   RecordOptions motion_options;
 };
-NomogramInput parse_nomogram(const std::string& body, const ApiLimits& limits);
+/// Parses the body of /api/nomogram (`lang`: as parse_check's). Throws ApiError.
+NomogramInput parse_nomogram(const std::string& body, const ApiLimits& limits, Language lang = Language::en);
 /// The uploaded record of a nomogram request (as read_uploaded_motion() of a check).
 std::optional<Motion> read_uploaded_motion(const NomogramInput& in, const ApiLimits& limits);
 /// The nomogram of a request with a site record: the limit lines (and the classes' curves when

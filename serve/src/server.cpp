@@ -179,6 +179,7 @@ struct Server::Impl {
   ServerOptions opt;
   ApiLimits limits;
   std::string editions, grounds;
+  std::string page;  // web/index.html, in the server's --lang
   std::vector<std::pair<std::string, std::string>> dirs;  // absolute data directory → its name
   bool loopback = true;
   // The HTTP layer outlives the pool (declared first: destroyed last): a job still queued holds
@@ -200,9 +201,15 @@ struct Server::Impl {
     // Each worker process has its own copy of this cache (made before the fork): a new check
     // point on the same curves only redraws the figure when the same worker answers.
     auto cache = std::make_shared<NomogramCache>(opt.nomogram_cache);
-    pool = std::make_unique<WorkerPool>(opt.engine, po, [lim = limits, cache](Engine& engine, const WorkRequest& w) {
-      return guarded([&] { return execute(engine, w, lim, *cache); });
-    });
+    pool = std::make_unique<WorkerPool>(opt.engine, po,
+                                        [lim = limits, cache, lang = opt.lang](Engine& engine, const WorkRequest& w) {
+                                          return guarded([&] { return execute(engine, w, lim, *cache, lang); });
+                                        });
+    // The page in the server's language: its script takes <html lang> when the address has no ?lang=.
+    page.assign(reinterpret_cast<const char*>(kPageHtml), kPageHtmlSize);
+    if (opt.lang == Language::ja)
+      if (const auto at = page.find("<html lang=\"en\">"); at != std::string::npos)
+        page.replace(at, 16, "<html lang=\"ja\">");
     // The catalogs do not change while the server runs: their answers are made once.
     // messages built in this process name data directories relatively (the answers are scrubbed too)
     set_message_directories(pool->engine(), opt.engine.plugin_dirs);
@@ -223,20 +230,22 @@ struct Server::Impl {
   }
 
   // In the worker process: the answer to one request (parsed again there: the parent checked it).
-  static Reply execute(Engine& engine, const WorkRequest& w, const ApiLimits& lim, NomogramCache& cache) {
+  static Reply execute(Engine& engine, const WorkRequest& w, const ApiLimits& lim, NomogramCache& cache,
+                       Language lang) {
     switch (w.kind) {
       case kCheck: {
-        const CheckInput in = parse_check(w.body, lim, false);
+        const CheckInput in = parse_check(w.body, lim, false, lang);
         AssessmentRequest r = in.request;
         r.motion = read_uploaded_motion(in, lim);
         return check_reply(engine.assess(r), (w.flags & kSummary) != 0, in.lang, engine.editions().directory());
       }
       case kCompare: {
-        const CompareInput in = parse_compare(w.body);
-        return compare_reply(cli::compare_editions(engine, in.ground, in.level, in.teq));
+        const CompareInput in = parse_compare(w.body, lang);
+        return compare_reply(cli::compare_editions(engine, in.ground, in.level, in.teq), (w.flags & kSummary) != 0,
+                             in.lang, engine.editions().directory());
       }
       case kNomogram: {
-        const NomogramInput in = parse_nomogram(w.body, lim);
+        const NomogramInput in = parse_nomogram(w.body, lim, lang);
         if (in.motion_text) return nomogram_reply(site_record_nomogram(engine, in, lim), in);
         auto n = cache.find(in.cache_key);
         if (!n) {
@@ -248,7 +257,7 @@ struct Server::Impl {
         return nomogram_reply(*n, in);
       }
       case kReport: {
-        const CheckInput in = parse_check(w.body, lim, true);
+        const CheckInput in = parse_check(w.body, lim, true, lang);
         AssessmentRequest r = in.request;
         const std::optional<Motion> motion = read_uploaded_motion(in, lim);
         r.motion = motion;
@@ -378,18 +387,22 @@ struct Server::Impl {
                                                    path, req.content_type.substr(0, 80)));
     check_json_bounds(req.body, path.c_str());
     WorkRequest w;
-    if (path == "/api/check") {
+    // ?view=trace|summary of /api/check and /api/compare.
+    const auto view = [&](const char* where) {
       for (const auto& [k, v] : query_params(req.target)) {
         if (k != "view")
-          throw ApiError{400, "usage", fmt::format("/api/check: unknown query parameter \"{}\" (accepted: view)", k)};
+          throw ApiError{400, "usage", fmt::format("{}: unknown query parameter \"{}\" (accepted: view)", where, k)};
         if (v != "summary" && v != "trace")
-          throw ApiError{400, "usage", fmt::format("/api/check: view must be trace or summary, got \"{}\"", v)};
+          throw ApiError{400, "usage", fmt::format("{}: view must be trace or summary, got \"{}\"", where, v)};
         w.flags = v == "summary" ? kSummary : 0;
       }
+    };
+    if (path == "/api/check") {
+      view("/api/check");
       (void)parse_check(req.body, limits, false);  // a bad request is answered here, without a worker
       w.kind = kCheck;
     } else if (path == "/api/compare") {
-      no_params(req.target, "/api/compare");
+      view("/api/compare");
       (void)parse_compare(req.body);
       w.kind = kCompare;
     } else if (path == "/api/nomogram") {
@@ -423,7 +436,7 @@ struct Server::Impl {
 
   Reply get(const HttpRequest& req, const std::string& path) const {
     if (path == "/") {
-      Reply r{200, std::string(reinterpret_cast<const char*>(kPageHtml), kPageHtmlSize), "text/html; charset=utf-8", {}};
+      Reply r{200, page, "text/html; charset=utf-8", {}};
       // Nothing may be fetched from elsewhere: the page's own script and style only.
       r.headers = {{"Content-Security-Policy",
                     "default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; "

@@ -228,6 +228,12 @@ constexpr Entry kCatalogue[] = {
     {"error.unknown_format", "unknown record format '{name}' (supported: {list})",
      "記録の形式 '{name}' は不明（対応する形式：{list}）"},
     {"error.field_missing", "{field}: missing", "{field}：項目がない"},
+    // Why a data directory is where it is (runsafe/paths.hpp, ResolvedPath::why; `runsafe paths`).
+    {"paths.why.option", "given explicitly", "明示的に指定"},
+    {"paths.why.build_tree", "the binary {binary} is in the build tree {tree}",
+     "実行ファイル {binary} がビルドツリー {tree} の中にある"},
+    {"paths.why.beside_binary", "<prefix>/{folder} of the binary {binary}", "実行ファイル {binary} の <prefix>/{folder}"},
+    {"paths.why.install_prefix", "configured install prefix {prefix}", "構成時のインストール先 {prefix}"},
     // The command line's hints (cli/engine_options.hpp).
     {"hint.units", "give the record's unit with --motion-units gal, --motion-units g or --motion-units m/s2",
      "記録の単位を --motion-units gal、--motion-units g または --motion-units m/s2 で与えること"},
@@ -253,14 +259,19 @@ constexpr std::pair<const char*, const char*> kWordsJa[] = {
     {"device", "デバイス"}};
 
 // Every row: the engine's texts first, then the data files' (a text both could match is the engine's).
+// The commands' output words (`output` rows: bare words such as "index" or "editions") are only
+// looked up by id, never recognised in a text: a field named "editions" in an error stays a name.
 template <class F>
-const Entry* find_if_entry(F&& f) {
+const Entry* find_if_entry(F&& f, bool output = true) {
   for (const auto& e : kCatalogue)
     if (f(e)) return &e;
   for (const auto& e : detail::data_file_messages())
     if (f(e)) return &e;
   for (const auto& e : detail::system_messages())
     if (f(e)) return &e;
+  if (output)
+    for (const auto& e : detail::output_messages())
+      if (f(e)) return &e;
   return nullptr;
 }
 
@@ -386,7 +397,7 @@ std::optional<RecognisedMessage> recognise_message(std::string_view english) {
   const Entry* e = find_if_entry([&](const Entry& x) {
     args.clear();
     return match_from(english, 0, parse_template(x.en), 0, args);
-  });
+  }, false);
   if (!e) return std::nullopt;
   return RecognisedMessage{e->id, std::move(args)};
 }

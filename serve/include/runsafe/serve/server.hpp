@@ -20,6 +20,7 @@
 #include <string>
 
 #include "runsafe/engine.hpp"
+#include "runsafe/summary.hpp"
 
 namespace runsafe::serve {
 
@@ -41,6 +42,9 @@ struct ServerOptions {
   int retry_after_s = 1;                   ///< Retry-After of a 503
   std::size_t nomogram_cache = 32;         ///< nomograms kept (curves; a new mark is redrawn only)
   std::size_t clear_cache_every = 4096;    ///< a worker drops its engine's response cache after so many jobs
+  /// The language of an answer's words (summary views, report, nomogram) when the request names
+  /// none, and the page's language when its address has no ?lang= (`runsafe serve --lang`).
+  Language lang = Language::en;
   /// stop(): seconds the requests in progress may take to finish; then their workers are killed
   /// and they are answered 503 (the server exits at most HttpServer's 2 s of writing later).
   double stop_grace_s = 5.0;

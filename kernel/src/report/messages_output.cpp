@@ -1,0 +1,145 @@
+// The message catalogue's rows for the commands' ordinary output (see runsafe/messages.hpp and
+// message_catalogue.hpp): the frame of `compare`'s table, the lines `batch` writes on stderr, and
+// the labels and sentences of `grounds`, `paths` and `spectrum`. The English templates are those
+// commands' texts byte for byte (their English output is made from these rows); numbers, ids, file
+// names and the data files' own words are arguments and are shown as they are. These rows are
+// looked up by id only, never recognised in a text (messages.cpp, find_if_entry).
+#include "message_catalogue.hpp"
+
+namespace runsafe::detail {
+
+namespace {
+
+constexpr MessageEntry kOutputMessages[] = {
+    // runsafe compare (cli/cmd_compare.cpp): the lines above, in and under the table.
+    {"compare.head.design", "T_eq = {teq} s, ground class {ground}, level {level}",
+     "T_eq = {teq} s、地盤種別 {ground}、地震動レベル {level}"},
+    {"compare.head.record", "T_eq = {teq} s, site record {names}",
+     "T_eq = {teq} s、サイト観測記録 {names}"},
+    {"compare.head.records", "T_eq = {teq} s, site records {names}",
+     "T_eq = {teq} s、サイト観測記録 {names}"},
+    {"compare.head.combined", " (combined by {rule})", "（{rule}で合成）"},
+    {"compare.head.each_rule", "each edition's rule", "各版の規則"},
+    {"compare.rule.mean", "mean", "平均"},
+    {"compare.rule.max", "max", "最大"},
+    {"compare.head.no_level", ", level not given", "、地震動レベルの指定なし"},
+    {"compare.head.level", ", level {level}", "、地震動レベル {level}"},
+    {"compare.head.site_class", ", site ground class {ground}", "、サイトの地盤種別 {ground}"},
+    {"compare.motion", "motion    {label}: {description}", "観測記録  {label}：{description}"},
+    {"compare.col.edition", "edition", "版"},
+    {"compare.col.index", "index", "指標"},
+    {"compare.col.response", "response", "応答値"},
+    {"compare.col.limit", "limit", "限界値"},
+    {"compare.col.unit", "unit", "単位"},
+    {"compare.col.utilisation", "util.", "照査値"},
+    {"compare.col.verdict", "verdict", "判定"},
+    {"compare.kind.standard", "{year} standard ({document})", "{year} 年の基準（{document}）"},
+    {"compare.kind.study", "index study of {year} ({document}), not part of any standard",
+     "{year} 年の指標の研究（{document}）、どの基準にも含まれない"},
+    {"compare.basis", "{what}; data: {status}; vehicle: {vehicle}; criterion: {criterion}",
+     "{what}；データ：{status}；車両：{vehicle}；判定基準：{criterion}"},
+    {"compare.not_stated", "not stated", "記載なし"},
+    {"compare.differ.index", "index", "指標"},
+    {"compare.differ.vehicle", "vehicle model", "車両モデル"},
+    {"compare.differ.criterion", "vehicle criterion", "車両の判定基準"},
+    {"compare.differ.kind", "kind (standard or index study)", "種類（基準か指標の研究か）"},
+    {"compare.differ",
+     "note: the rows differ in {what}: their limits are not like for like, and the ratio of two "
+     "limits says "
+     "nothing about how much stricter one standard is",
+     "注：各行は{what}"
+     "が異なる：限界値は同じ条件で比べたものではなく、二つの限界値の比はある基準がどれだけ"
+     "厳しいかを何も示さない"},
+    {"compare.not_shown_one",
+     "not shown: {n} index study (not part of any standard: {ids}); --all shows every edition",
+     "表示しない：指標の研究 {n} 件（どの基準にも含まれない：{ids}）；--all ですべての版を表示"},
+    {"compare.not_shown_many",
+     "not shown: {n} index studies (not part of any standard: {ids}); --all shows every edition",
+     "表示しない：指標の研究 {n} 件（どの基準にも含まれない：{ids}）；--all ですべての版を表示"},
+
+    // runsafe batch (cli/cmd_batch.cpp): its lines on stderr (the CSV and JSON lines are data).
+    {"batch.repeated_id", "{where}: warning: id '{id}' was already used on line {first}",
+     "{where}：注意：id '{id}' は {first} 行目で既に使われている"},
+    {"batch.row_warning", "{where}: warning: row{id} ({status}): {warning}",
+     "{where}：注意：行{id}（{status}）：{warning}"},
+    {"batch.invalid_row", "{where}: invalid row{id}: {message}",
+     "{where}：無効な行{id}：{message}"},
+    {"batch.error_row", "{where}: error row{id}: {message}", "{where}：エラーの行{id}：{message}"},
+    {"batch.repeated_ids",
+     "batch: warning: {n} rows repeat an earlier id (the first 10 are listed above)",
+     "batch：注意：{n} 行が前の行の id を繰り返す（最初の 10 件は上に示した）"},
+    {"batch.warned_rows",
+     "batch: warning: {n} {rows} rest on a plausibility warning (column `warnings`); --strict "
+     "makes them errors",
+     "batch：注意：{n} 行の判定が妥当性の注意を伴う（列 `warnings`）；--strict "
+     "を付けるとエラーとして扱う"},
+    {"batch.summary",
+     "batch: {n} {rows}: {pass} pass, {fail} fail, {na} not applicable, {error} error, {invalid} "
+     "invalid ({assessed} "
+     "distinct {requests} assessed, {secs} s); exit {exit}",
+     "batch：{n} 行：合格 {pass}、不合格 {fail}、適用外 {na}、エラー {error}、無効 "
+     "{invalid}（異なる照査 {assessed} "
+     "件を計算、{secs} s）；終了コード {exit}"},
+
+    // runsafe grounds (cli/cmd_grounds.cpp).
+    {"grounds.list_head", "ground classes in {dir}", "地盤種別（{dir}）"},
+    {"grounds.level_motions", "{level} ({n} motions)", "{level}（設計地震動 {n} 波）"},
+    {"grounds.level_word", "level {level}", "地震動レベル {level}"},
+    {"grounds.not_shipped", "not shipped: {missing} (values unavailable; see {dir}/index.yaml)",
+     "同梱していない：{missing}（値が入手できない；{dir}/index.yaml を参照）"},
+    {"grounds.show_standard", "standard: {standard}", "基準：    {standard}"},
+    {"grounds.show_source", "source:   {source}", "出典：    {source}"},
+    {"grounds.show_status", "status:   {status}", "状態：    {status}"},
+    {"grounds.show_file", "file:     {file} (sha256 {sha256})",
+     "ファイル：{file}（sha256 {sha256}）"},
+    {"grounds.level_head", "level {level}: {description}", "地震動レベル {level}：{description}"},
+    {"grounds.target", "  target (5 % damping): Sa = {formula}",
+     "  目標スペクトル（減衰定数 5 %）：Sa = {formula}"},
+    {"grounds.corner_jump", "  largest jump at a corner period: {jump} %",
+     "  折れ点周期での最大の段差：{jump} %"},
+    {"grounds.discontinuity", "  discontinuity: {reason}", "  不連続：{reason}"},
+    {"grounds.level_source", "  source: {source}", "  出典：{source}"},
+    {"grounds.motions", "  design motions ({n}):", "  設計地震動（{n} 波）："},
+    {"grounds.file_ok", "(file matches)", "（ファイルが一致）"},
+    {"grounds.file_mismatch", "(MISMATCH: the file's hash starts {prefix}…)",
+     "（不一致：ファイルのハッシュは {prefix}… で始まる）"},
+    {"grounds.file_missing", "(file missing or not a regular file)",
+     "（ファイルがないか、通常のファイルでない）"},
+    {"grounds.generated_by", "  generated by: {how}", "  生成：{how}"},
+
+    // runsafe paths (cli/cmd_paths.cpp; the reasons are runsafe/paths.hpp's ResolvedPath::why).
+    {"paths.binary", "binary    {path}", "実行ファイル {path}"},
+    {"paths.missing", "  (does not exist)", "（存在しない）"},
+    {"paths.rule", "rule: {rule} ({why})", "規則：{rule}（{why}）"},
+    {"paths.kind.editions", "editions", "版"},
+    {"paths.kind.ground_classes", "ground classes", "地盤種別"},
+    {"paths.kind.vehicles", "vehicles", "車両"},
+    {"paths.kind.plugins", "plugins", "プラグイン"},
+    {"paths.rule.option", "option", "オプション"},
+    {"paths.rule.environment", "environment", "環境変数"},
+    {"paths.rule.build_tree", "build tree", "ビルドツリー"},
+    {"paths.rule.relative_to_binary", "relative to binary", "実行ファイルからの相対位置"},
+    {"paths.rule.install_prefix", "install prefix", "インストール先"},
+    // runsafe spectrum (cli/cmd_spectrum.cpp).
+    {"spectrum.motion", "motion   {source}", "記録     {source}"},
+    {"spectrum.samples", "         {n} samples, dt = {dt} s, duration {duration} s",
+     "         {n} サンプル、dt = {dt} s、継続時間 {duration} s"},
+    {"spectrum.pga", "PGA      {value} gal", "最大加速度 {value} gal"},
+    {"spectrum.pgv", "PGV      {value} cm/s  (trapezoid, no baseline correction)",
+     "最大速度   {value} cm/s  （台形則、基線補正なし）"},
+    {"spectrum.check_si",
+     "         the check's SI (as edition {edition} defines it), of this record; the check applies "
+     "it to the crest "
+     "response",
+     "         照査の SI（版 {edition} "
+     "の定義による）をこの記録について計算した値；照査はこれを構造物天端の応答に"
+     "適用する"},
+};
+
+}  // namespace
+
+std::span<const MessageEntry> output_messages() {
+  return kOutputMessages;
+}
+
+}  // namespace runsafe::detail
