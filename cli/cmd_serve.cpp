@@ -40,15 +40,15 @@ int run(ServeArgs& a) {
   const int port = server.bind(a.bind, a.port);
   const std::string host = a.bind.find(':') != std::string::npos ? "[" + a.bind + "]" : a.bind;
   fmt::print("runsafe serve: http://{}:{}/\n", host, port);
-  if (serve::is_loopback(a.bind))
-    fmt::print("  bound to {} (loopback): reachable from this machine only; --bind ADDRESS to change\n", a.bind);
-  else
-    fmt::print("  WARNING: bound to {}: reachable from other machines; there is no authentication and no TLS\n",
-               a.bind);
+  // The log in the server's --lang (the catalogue's serve.* rows); the URL line as it is.
+  const auto say = [&](const std::string& id, const MessageArgs& args) { return message_text(id, args, o.lang); };
+  fmt::print("{}\n", say(serve::is_loopback(a.bind) ? "serve.loopback" : "serve.exposed", {{"address", a.bind}}));
   const auto& so = server.options();
-  fmt::print("  {} worker(s), {} waiting at most; body <= {} bytes, record <= {} bytes, time limit {} s; "
-             "Ctrl-C stops\n",
-             so.workers, so.max_queued, so.max_body_bytes, so.max_record_bytes, so.time_limit_s);
+  fmt::print("{}\n", say("serve.limits", {{"workers", fmt::format("{}", so.workers)},
+                                          {"queued", fmt::format("{}", so.max_queued)},
+                                          {"body", fmt::format("{}", so.max_body_bytes)},
+                                          {"record", fmt::format("{}", so.max_record_bytes)},
+                                          {"limit", fmt::format("{}", so.time_limit_s)}}));
   std::fflush(stdout);
   std::atomic<bool> done{false};
   std::thread waiter([&] {
@@ -69,16 +69,16 @@ int run(ServeArgs& a) {
   // The log says how it stopped, so that a supervisor (or a test) reads the bound kept from the
   // server itself rather than timing it.
   const auto r = server.stop_report();
+  const std::string grace = fmt::format("{}", so.stop_grace_s);
   if (!r.graceful)
-    fmt::print("runsafe serve: stopped at once (second signal): requests in progress were dropped\n");
+    fmt::print("{}\n", say("serve.stopped_at_once", {}));
   else if (r.ended_at_grace == 0)
-    fmt::print("runsafe serve: stopped; every request in progress finished within the stop grace of {} s\n",
-               so.stop_grace_s);
+    fmt::print("{}\n", say("serve.stopped", {{"grace", grace}}));
   else
-    fmt::print("runsafe serve: stopped at the stop grace deadline ({} s): {} request(s) still in progress "
-               "ended and answered 503{}\n",
-               so.stop_grace_s, r.ended_at_grace,
-               r.dropped ? fmt::format("; {} answer(s) not written within 2 s were dropped", r.dropped) : "");
+    fmt::print("{}\n", say("serve.stopped_at_grace",
+                           {{"grace", grace},
+                            {"n", std::to_string(r.ended_at_grace)},
+                            {"dropped", r.dropped ? say("serve.dropped", {{"n", std::to_string(r.dropped)}}) : ""}}));
   std::fflush(stdout);
   return r.dropped ? 4 : 0;  // answers lost: the bound was not kept
 }

@@ -1,9 +1,10 @@
 // The message catalogue's rows for the commands' ordinary output (see runsafe/messages.hpp and
 // message_catalogue.hpp): the frame of `compare`'s table, the lines `batch` writes on stderr, and
-// the labels and sentences of `grounds`, `paths` and `spectrum`. The English templates are those
-// commands' texts byte for byte (their English output is made from these rows); numbers, ids, file
-// names and the data files' own words are arguments and are shown as they are. These rows are
-// looked up by id only, never recognised in a text (messages.cpp, find_if_entry).
+// the labels and sentences of `grounds`, `paths` and `spectrum`, and the log of `serve`. The
+// English templates are those commands' texts byte for byte (their English output is made from
+// these rows); numbers, ids, file names and the data files' own words are arguments and are shown
+// as they are. These rows are looked up by id only, never recognised in a text (messages.cpp,
+// find_if_entry).
 #include "message_catalogue.hpp"
 
 namespace runsafe::detail {
@@ -80,6 +81,39 @@ constexpr MessageEntry kOutputMessages[] = {
      "batch：{n} 行：合格 {pass}、不合格 {fail}、適用外 {na}、エラー {error}、無効 "
      "{invalid}（異なる照査 {assessed} "
      "件を計算、{secs} s）；終了コード {exit}"},
+
+    // runsafe serve (cli/cmd_serve.cpp): its log on stdout after the URL line (which stays as it
+    // is: tools read the port from it).
+    {"serve.loopback",
+     "  bound to {address} (loopback): reachable from this machine only; --bind ADDRESS to change",
+     "  {address} で待ち受け（ループバック）：このマシンからだけ接続できる；変えるには --bind "
+     "ADDRESS"},
+    {"serve.exposed",
+     "  WARNING: bound to {address}: reachable from other machines; there is no authentication and "
+     "no TLS",
+     "  警告：{address} で待ち受け：他のマシンから接続できる；認証も TLS もない"},
+    {"serve.limits",
+     "  {workers} worker(s), {queued} waiting at most; body <= {body} bytes, record <= {record} "
+     "bytes, time limit "
+     "{limit} s; Ctrl-C stops",
+     "  ワーカー {workers}、待ちは最大 {queued}；本文 <= {body} バイト、記録 <= {record} "
+     "バイト、制限時間 {limit} s；"
+     "Ctrl-C で停止"},
+    {"serve.stopped_at_once",
+     "runsafe serve: stopped at once (second signal): requests in progress were dropped",
+     "runsafe serve：直ちに停止（2 回目のシグナル）：処理中の要求は破棄した"},
+    {"serve.stopped",
+     "runsafe serve: stopped; every request in progress finished within the stop grace of {grace} "
+     "s",
+     "runsafe serve：停止；処理中の要求はすべて停止猶予 {grace} s 以内に終わった"},
+    {"serve.stopped_at_grace",
+     "runsafe serve: stopped at the stop grace deadline ({grace} s): {n} request(s) still in "
+     "progress ended and "
+     "answered 503{dropped}",
+     "runsafe serve：停止猶予の期限（{grace} s）で停止：処理中だった要求 {n} 件を終えて 503 "
+     "で答えた{dropped}"},
+    {"serve.dropped", "; {n} answer(s) not written within 2 s were dropped",
+     "；2 s 以内に書けなかった答え {n} 件は破棄した"},
 
     // runsafe grounds (cli/cmd_grounds.cpp).
     {"grounds.list_head", "ground classes in {dir}", "地盤種別（{dir}）"},
