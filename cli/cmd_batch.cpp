@@ -39,7 +39,7 @@ struct BatchArgs {
 };
 
 // A line of batch's on stderr in the command's --lang (the catalogue's batch.* rows).
-std::string say(const std::string& id, const MessageArgs& args) { return message_text(id, args, message_language()); }
+std::string batch_says(const std::string& id, const MessageArgs& args) { return message_text(id, args, message_language()); }
 
 // One thread that runs the tasks given to it one at a time, in order (started at the first task):
 // the batch's read-ahead and rendering lanes. A thread kept for the whole run instead
@@ -273,7 +273,7 @@ int run(const BatchArgs& a) {
             if (seen != first_line_of_id.end()) {
               if (++repeated_ids <= 10)
                 std::cerr << (tty ? "\r\033[K" : "")
-                          << say("batch.repeated_id", {{"where", fmt::format("{}:{}", a.input, r.line)},
+                          << batch_says("batch.repeated_id", {{"where", fmt::format("{}:{}", a.input, r.line)},
                                                        {"id", r.id},
                                                        {"first", std::to_string(seen->second)}})
                           << "\n";
@@ -286,7 +286,7 @@ int run(const BatchArgs& a) {
           if (r.entry && !r.entry->verdict.warnings.empty() && r.status != "error") {
             if (++warned_rows <= 10 && !a.quiet)
               std::cerr << (tty ? "\r\033[K" : "")
-                        << say("batch.row_warning", {{"where", fmt::format("{}:{}", a.input, r.line)},
+                        << batch_says("batch.row_warning", {{"where", fmt::format("{}:{}", a.input, r.line)},
                                                      {"id", r.id.empty() ? "" : " '" + r.id + "'"},
                                                      {"status", r.status},
                                                      {"warning", translate_message(r.entry->verdict.warnings.front(),
@@ -296,7 +296,7 @@ int run(const BatchArgs& a) {
           // Invalid rows and error rows alike are echoed, so the terminal says why, not just how many.
           if ((r.status == "invalid" || r.status == "error") && !a.quiet)
             std::cerr << (tty ? "\r\033[K" : "")
-                      << say(r.status == "invalid" ? "batch.invalid_row" : "batch.error_row",
+                      << batch_says(r.status == "invalid" ? "batch.invalid_row" : "batch.error_row",
                              {{"where", fmt::format("{}:{}", a.input, r.line)},
                               {"id", r.id.empty() ? "" : " '" + r.id + "'"},
                               {"message", translate_message(r.status == "invalid" ? r.message : r.entry->verdict.message,
@@ -357,12 +357,12 @@ int run(const BatchArgs& a) {
   jsonl.commit();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (repeated_ids > 10 && !a.quiet)
-    std::cerr << say("batch.repeated_ids", {{"n", std::to_string(repeated_ids)}}) << "\n";
+    std::cerr << batch_says("batch.repeated_ids", {{"n", std::to_string(repeated_ids)}}) << "\n";
   if (warned_rows > 0 && !a.quiet)
-    std::cerr << say("batch.warned_rows", {{"n", std::to_string(warned_rows)}, {"rows", warned_rows == 1 ? "row" : "rows"}})
+    std::cerr << batch_says("batch.warned_rows", {{"n", std::to_string(warned_rows)}, {"rows", warned_rows == 1 ? "row" : "rows"}})
               << "\n";
   if (!a.quiet)
-    std::cerr << say("batch.summary", {{"n", std::to_string(s.total())},
+    std::cerr << batch_says("batch.summary", {{"n", std::to_string(s.total())},
                                        {"rows", s.total() == 1 ? "row" : "rows"},
                                        {"pass", std::to_string(s.pass)},
                                        {"fail", std::to_string(s.fail)},

@@ -70,32 +70,32 @@ nlohmann::json level_json(const GroundLevel& l) {
 
 // The words of the listing in the command's --lang (the catalogue's grounds.* rows); ids, numbers,
 // file names and the data files' own texts (names, descriptions, sources) as they are.
-std::string say(const std::string& id, const MessageArgs& args = {}) {
+std::string grounds_says(const std::string& id, const MessageArgs& args = {}) {
   return message_text(id, args, message_language());
 }
 
 void print_level(const GroundLevel& l) {
-  std::cout << "\n" << say("grounds.level_head", {{"level", l.id}, {"description", l.description}}) << "\n";
-  std::cout << say("grounds.target", {{"formula", l.target.formula()}}) << "\n";
-  std::cout << say("grounds.corner_jump", {{"jump", fmt::format("{:.3f}", 100.0 * l.target.max_corner_jump())}})
+  std::cout << "\n" << grounds_says("grounds.level_head", {{"level", l.id}, {"description", l.description}}) << "\n";
+  std::cout << grounds_says("grounds.target", {{"formula", l.target.formula()}}) << "\n";
+  std::cout << grounds_says("grounds.corner_jump", {{"jump", fmt::format("{:.3f}", 100.0 * l.target.max_corner_jump())}})
             << "\n";
   if (!l.target.discontinuity_reason.empty())
-    std::cout << say("grounds.discontinuity", {{"reason", l.target.discontinuity_reason}}) << "\n";
-  std::cout << say("grounds.level_source", {{"source", l.source}}) << "\n";
+    std::cout << grounds_says("grounds.discontinuity", {{"reason", l.target.discontinuity_reason}}) << "\n";
+  std::cout << grounds_says("grounds.level_source", {{"source", l.source}}) << "\n";
   for (const auto& [k, v] : l.coefficient_sources) std::cout << fmt::format("    {:<8} {}\n", k, v);
   std::cout << "  T [s]    Sa [gal]\n";
   for (double t : kTablePeriods)
     std::cout << fmt::format("  {:5.2f}  {:9.1f}\n", t, l.target.sa(t) * 100.0);
-  std::cout << say("grounds.motions", {{"n", std::to_string(l.motions.size())}}) << "\n";
+  std::cout << grounds_says("grounds.motions", {{"n", std::to_string(l.motions.size())}}) << "\n";
   for (const auto& m : l.motions) {
     std::string prefix;
     const std::string c = file_check(m, &prefix);
     std::cout << fmt::format("    {:<12} {}  sha256 {}  {}\n", m.label, m.file.filename().string(), m.sha256,
-                             c == "ok"         ? say("grounds.file_ok")
-                             : c == "mismatch" ? say("grounds.file_mismatch", {{"prefix", prefix}})
-                                               : say("grounds.file_missing"));
+                             c == "ok"         ? grounds_says("grounds.file_ok")
+                             : c == "mismatch" ? grounds_says("grounds.file_mismatch", {{"prefix", prefix}})
+                                               : grounds_says("grounds.file_missing"));
   }
-  if (!l.generated_by.empty()) std::cout << say("grounds.generated_by", {{"how", l.generated_by}}) << "\n";
+  if (!l.generated_by.empty()) std::cout << grounds_says("grounds.generated_by", {{"how", l.generated_by}}) << "\n";
 }
 
 int list(const GroundsArgs& a) {
@@ -113,12 +113,12 @@ int list(const GroundsArgs& a) {
     return 0;
   }
   const bool ja = message_language() == Language::ja;
-  std::cout << shown(say("grounds.list_head", {{"dir", cat.directory().string()}}) + "\n");
+  std::cout << shown(grounds_says("grounds.list_head", {{"dir", cat.directory().string()}}) + "\n");
   for (const auto& g : cat.classes()) {
     std::string lv;
     for (const auto& l : g.levels)
       lv += (lv.empty() ? "" : ja ? "、" : ", ") +
-            say("grounds.level_motions", {{"level", l.id}, {"n", std::to_string(l.motions.size())}});
+            grounds_says("grounds.level_motions", {{"level", l.id}, {"n", std::to_string(l.motions.size())}});
     std::cout << fmt::format("  {:<4} {:<40} {}\n", g.id, g.name, lv);
   }
   // what the standard has but the data does not: from the directory's index.yaml
@@ -126,9 +126,9 @@ int list(const GroundsArgs& a) {
   const std::string sep = ja ? "、" : ", ";
   for (const auto& n : cat.classes_not_shipped()) missing += (missing.empty() ? "" : sep) + n.id;
   for (const auto& n : cat.levels_not_shipped())
-    missing += (missing.empty() ? "" : sep) + say("grounds.level_word", {{"level", n.id}});
+    missing += (missing.empty() ? "" : sep) + grounds_says("grounds.level_word", {{"level", n.id}});
   if (!missing.empty())
-    std::cout << shown(say("grounds.not_shipped", {{"missing", missing}, {"dir", cat.directory().string()}}) + "\n");
+    std::cout << shown(grounds_says("grounds.not_shipped", {{"missing", missing}, {"dir", cat.directory().string()}}) + "\n");
   return 0;
 }
 
@@ -157,10 +157,10 @@ int show(const GroundsArgs& a) {
   std::cout << fmt::format("{} — {}\n{}\n", g.id, g.name, g.description);
   const std::string status = message_language() == Language::ja ? data_status_ja(to_string(g.status))
                                                                  : std::string(to_string(g.status));
-  std::cout << say("grounds.show_standard", {{"standard", g.standard}}) << "\n"
-            << say("grounds.show_source", {{"source", g.source}}) << "\n"
-            << say("grounds.show_status", {{"status", status}}) << "\n"
-            << say("grounds.show_file", {{"file", shown(g.file.string())}, {"sha256", g.file_sha256}}) << "\n";
+  std::cout << grounds_says("grounds.show_standard", {{"standard", g.standard}}) << "\n"
+            << grounds_says("grounds.show_source", {{"source", g.source}}) << "\n"
+            << grounds_says("grounds.show_status", {{"status", status}}) << "\n"
+            << grounds_says("grounds.show_file", {{"file", shown(g.file.string())}, {"sha256", g.file_sha256}}) << "\n";
   for (const auto* l : lv) print_level(*l);
   return 0;
 }
