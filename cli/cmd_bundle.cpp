@@ -66,29 +66,39 @@ int verify_bundle_file(const std::string& file, const std::string& bytes, const 
   o.trusted_keys = trusted_keys;
   const BundleVerification v = verify_bundle(bytes, file, o);
   if (quiet) return v.ok() ? 0 : 1;
-  fmt::print("bundle    {}: {}, each matching MANIFEST.sha256 (manifest sha256 {}); made by {}\n", file,
-             plural(v.members, "member"), v.manifest_sha256.substr(0, 16), v.created_by);
+  // In verify's --lang (the catalogue's bundle.v.* rows): ids, hashes, paths and the differences'
+  // field names as they are.
+  const Language lang = message_language();
+  const auto say = [&](const std::string& id, const MessageArgs& args = {}) {
+    fmt::print("{}\n", message_text(id, args, lang));
+  };
+  say("bundle.v.head", {{"file", file},
+                        {"members", plural(v.members, "member")},
+                        {"n", std::to_string(v.members)},
+                        {"manifest", v.manifest_sha256.substr(0, 16)},
+                        {"by", v.created_by}});
   if (!v.signed_)
-    fmt::print("signed    no: nothing says who made this bundle (runsafe bundle --sign KEY signs one)\n");
+    say("bundle.v.unsigned");
   else if (!v.trusted)
-    fmt::print("signed    by Ed25519 key sha256:{} (valid signature; give --trusted-keys DIR to decide trust)\n",
-               v.signer_fingerprint);
+    say("bundle.v.signed", {{"key", v.signer_fingerprint}});
   else if (*v.trusted)
-    fmt::print("signed    by Ed25519 key sha256:{}: trusted ({} in {})\n", v.signer_fingerprint, v.trusted_as, trusted_keys);
+    say("bundle.v.trusted", {{"key", v.signer_fingerprint}, {"as", v.trusted_as}, {"dir", trusted_keys}});
   else
-    fmt::print("signed    by Ed25519 key sha256:{}: NOT trusted (no key in {} matches)\n", v.signer_fingerprint,
-               trusted_keys);
-  if (v.signed_ == false && v.trusted.has_value())
-    fmt::print("trust     NOT trusted: the bundle is unsigned and --trusted-keys asks for a trusted signer\n");
+    say("bundle.v.not_trusted", {{"key", v.signer_fingerprint}, {"dir", trusted_keys}});
+  if (v.signed_ == false && v.trusted.has_value()) say("bundle.v.unsigned_untrusted");
   const auto& r = v.replay;
-  if (!v.self_check.empty()) fmt::print("trace     NOT consistent: {}\n", v.self_check);
-  if (r.reproduced)
-    fmt::print("replay    reproduced from the bundle's own data: {} ({}), {}, every value and hash identical\n",
-               verdict_headline(r.replay), verdict_comparison(r.replay), plural(r.replay.steps.size(), "step"));
-  else {
-    fmt::print("replay    NOT reproduced from the bundle's own data: {}\n", r.root_cause);
+  if (!v.self_check.empty()) say("bundle.v.inconsistent", {{"why", translate_message(v.self_check, lang)}});
+  if (r.reproduced) {
+    DisplayOptions d;
+    d.lang = lang;
+    say("bundle.v.reproduced", {{"headline", verdict_headline(r.replay, lang)},
+                                {"comparison", verdict_comparison(r.replay, d)},
+                                {"steps", plural(r.replay.steps.size(), "step")},
+                                {"n", std::to_string(r.replay.steps.size())}});
+  } else {
+    say("bundle.v.not_reproduced", {{"cause", translate_message(r.root_cause, lang)}});
     for (const auto& d : r.differences) fmt::print("  - {}\n", d.describe(detail));
-    if (r.replay.status == "error") fmt::print("  replay error: {}\n", r.replay.message);
+    if (r.replay.status == "error") say("bundle.v.replay_error", {{"message", translate_message(r.replay.message, lang)}});
   }
   std::size_t same = 0, absent = 0;
   std::vector<const BundleFileStatus*> differ;
@@ -97,13 +107,17 @@ int verify_bundle_file(const std::string& file, const std::string& bytes, const 
     else if (f.installed == BundleFileStatus::Installed::absent) ++absent;
     else differ.push_back(&f);
   }
-  fmt::print("installed {} identical to this installation's, {} different, {} not installed here\n",
-             plural(same, "data file"), differ.size(), absent);
+  say("bundle.v.installed", {{"files", plural(same, "data file")},
+                             {"n", std::to_string(same)},
+                             {"differ", std::to_string(differ.size())},
+                             {"absent", std::to_string(absent)}});
   for (const auto* f : differ)
-    fmt::print("  - DIFFERS: {} ({} {}): the bundle's SHA-256 {}, the installed {} has another\n", f->member, f->role,
-               f->name, f->sha256.substr(0, 16), f->installed_path);
-  fmt::print("{}\n", v.ok() ? "verified: the bundle reproduces from its own data, which matches this installation's"
-                            : "NOT verified (above)");
+    say("bundle.v.differs", {{"member", f->member},
+                             {"role", f->role},
+                             {"name", f->name},
+                             {"sha256", f->sha256.substr(0, 16)},
+                             {"path", f->installed_path}});
+  say(v.ok() ? "bundle.v.verified" : "bundle.v.not_verified");
   return v.ok() ? 0 : 1;
 }
 

@@ -1,6 +1,7 @@
 // The message catalogue's rows for the commands' ordinary output (see runsafe/messages.hpp and
 // message_catalogue.hpp): the frame of `compare`'s table, the lines `batch` writes on stderr, and
-// the labels and sentences of `grounds`, `paths` and `spectrum`, and the log of `serve`. The
+// the labels and sentences of `grounds`, `paths` and `spectrum`, the log of `serve` and
+// `verify` of a bundle. The
 // English templates are those commands' texts byte for byte (their English output is made from
 // these rows); numbers, ids, file names and the data files' own words are arguments and are shown
 // as they are. These rows are looked up by id only, never recognised in a text (messages.cpp,
@@ -114,6 +115,54 @@ constexpr MessageEntry kOutputMessages[] = {
      "で答えた{dropped}"},
     {"serve.dropped", "; {n} answer(s) not written within 2 s were dropped",
      "；2 s 以内に書けなかった答え {n} 件は破棄した"},
+
+    // runsafe verify BUNDLE (cli/cmd_bundle.cpp, verify_bundle_file).
+    {"bundle.v.head",
+     "bundle    {file}: {members}, each matching MANIFEST.sha256 (manifest sha256 {manifest}); "
+     "made by {by}",
+     "バンドル  {file}：メンバー {n} 個、いずれも MANIFEST.sha256 と一致（manifest sha256 "
+     "{manifest}）；作成 {by}"},
+    {"bundle.v.unsigned",
+     "signed    no: nothing says who made this bundle (runsafe bundle --sign KEY signs one)",
+     "署名      なし：このバンドルを誰が作ったかを示すものがない（runsafe bundle --sign KEY "
+     "で署名する）"},
+    {"bundle.v.signed",
+     "signed    by Ed25519 key sha256:{key} (valid signature; give --trusted-keys DIR to decide "
+     "trust)",
+     "署名      Ed25519 鍵 sha256:{key}（署名は有効；信頼するかどうかは --trusted-keys DIR "
+     "で決める）"},
+    {"bundle.v.trusted", "signed    by Ed25519 key sha256:{key}: trusted ({as} in {dir})",
+     "署名      Ed25519 鍵 sha256:{key}：信頼する（{dir} の {as}）"},
+    {"bundle.v.not_trusted",
+     "signed    by Ed25519 key sha256:{key}: NOT trusted (no key in {dir} matches)",
+     "署名      Ed25519 鍵 sha256:{key}：信頼しない（{dir} に一致する鍵がない）"},
+    {"bundle.v.unsigned_untrusted",
+     "trust     NOT trusted: the bundle is unsigned and --trusted-keys asks for a trusted signer",
+     "信頼      信頼しない：バンドルに署名がなく、--trusted-keys は信頼できる署名者を求めている"},
+    {"bundle.v.inconsistent", "trace     NOT consistent: {why}", "トレース  整合しない：{why}"},
+    {"bundle.v.reproduced",
+     "replay    reproduced from the bundle's own data: {headline} ({comparison}), {steps}, every "
+     "value and hash "
+     "identical",
+     "再計算    バンドル自身のデータから再現された：{headline}（{comparison}）、{n} "
+     "手順、すべての値とハッシュが一致"},
+    {"bundle.v.not_reproduced", "replay    NOT reproduced from the bundle's own data: {cause}",
+     "再計算    バンドル自身のデータから再現されない：{cause}"},
+    {"bundle.v.replay_error", "  replay error: {message}", "  再計算のエラー：{message}"},
+    {"bundle.v.installed",
+     "installed {files} identical to this installation's, {differ} different, {absent} not "
+     "installed here",
+     "導入済み  データファイル {n} 個がこの環境のものと同一、{differ} 個が異なる、{absent} "
+     "個はこの環境にない"},
+    {"bundle.v.differs",
+     "  - DIFFERS: {member} ({role} {name}): the bundle's SHA-256 {sha256}, the installed {path} "
+     "has another",
+     "  - 異なる：{member}（{role} {name}）：バンドルの SHA-256 は {sha256}、導入済みの {path} "
+     "は別の値"},
+    {"bundle.v.verified",
+     "verified: the bundle reproduces from its own data, which matches this installation's",
+     "検証済み：バンドルは自身のデータから再現され、そのデータはこの環境のものと一致する"},
+    {"bundle.v.not_verified", "NOT verified (above)", "検証されない（上記）"},
 
     // runsafe grounds (cli/cmd_grounds.cpp).
     {"grounds.list_head", "ground classes in {dir}", "地盤種別（{dir}）"},

@@ -173,3 +173,33 @@ TEST_CASE("batch --lang ja: its lines on stderr in Japanese, the CSV unchanged",
   CHECK(test::run_cli_command("serve --lang fr --port 0", dir / "serve-fr.txt").rc == 64);
   fs::remove_all(dir);
 }
+
+TEST_CASE("verify of a bundle --lang ja: what was checked, in Japanese", "[cli][messages]") {
+  const fs::path dir = test::temp_dir("lang-bundle");
+  const std::string trace = (dir / "t.json").string(), bundle = (dir / "t.rsb").string();
+  REQUIRE(
+      test::run_cli_command(
+          fmt::format("check --edition rtri-2006-si-envelope --ground G3 --teq 0.8 --json '{}' -q",
+                      trace),
+          dir / "check.txt")
+          .rc <= 1);
+  REQUIRE(test::run_cli_command(fmt::format("bundle '{}' --out '{}'", trace, bundle),
+                                dir / "bundle.txt")
+              .rc == 0);
+  const auto o = run_three(fmt::format("verify '{}'", bundle), dir);
+  REQUIRE(o.none.rc == 0);
+  CHECK_THAT(
+      o.none.out,
+      Catch::StartsWith("bundle    ") &&
+          Catch::Contains("\nreplay    reproduced from the bundle's own data: FAIL — ") &&
+          Catch::EndsWith("\nverified: the bundle reproduces from its own data, which matches this "
+                          "installation's\n"));
+  CHECK_THAT(
+      o.japanese.out,
+      Catch::StartsWith("バンドル  ") && Catch::Contains("\n署名      なし：") &&
+          Catch::Contains("\n再計算    バンドル自身のデータから再現された：不合格 — 参考値") &&
+          Catch::Contains("、6 手順、すべての値とハッシュが一致\n") &&
+          Catch::EndsWith("\n" + ja("bundle.v.verified") + "\n"));
+  CHECK_THAT(o.japanese.out, !Catch::Contains("replay ") && !Catch::Contains("installed "));
+  fs::remove_all(dir);
+}
