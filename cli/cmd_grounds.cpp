@@ -175,7 +175,8 @@ const Registrar reg_grounds("grounds", 40, [](CLI::App& app, int& exit_code) {
   c->add_option(
       "--ground-dir", args->dir,
       "directory of ground-class YAML files (default: $RUNSAFE_GROUND_DIR, else the shipped set)");
-  add_lang_option(c, args->lang, "Language of the messages: en (default) or ja");
+  add_lang_option(c, args->lang,
+                  "Language of the output and the messages (the JSON stays English): en (default) or ja");
   c->fallthrough();
   auto* l = c->add_subcommand("list", "list the ground classes and their levels");
   l->add_flag("--json", args->json, "print JSON");

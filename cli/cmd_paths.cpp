@@ -78,7 +78,8 @@ const Registrar reg_paths("paths", 24, [](CLI::App& app, int& exit_code) {
   c->add_flag("--json", args->json, "Report as JSON (a list of {kind, path, rule, why, exists})");
   c->add_option("--vehicles-dir", args->vehicles_dir,
                 "Vehicle-data directory (default: $RUNSAFE_VEHICLES_DIR, else the shipped vehicles/)");
-  add_lang_option(c, args->lang, "Language of the messages: en (default) or ja");
+  add_lang_option(c, args->lang,
+                  "Language of the output and the messages (the JSON stays English): en (default) or ja");
   args->engine.add(c);
   c->callback([args, &exit_code] {
     set_message_language(parse_language(args->lang));

@@ -175,7 +175,8 @@ const Registrar reg_spectrum("spectrum", 10, [](CLI::App& app, int& exit_code) {
   c->add_option("--si-step", args->si_step, "user SI: period step [s]")->capture_default_str();
   c->add_option("--si-norm", args->si_norm, "user SI: normalisation 'none' (c=1) or 'range' (c=1/(T2-T1))")
       ->capture_default_str();
-  add_lang_option(c, args->lang, "Language of the messages: en (default) or ja");
+  add_lang_option(c, args->lang,
+                  "Language of the output and the messages (the JSON stays English): en (default) or ja");
   c->footer(
       "Examples:\n"
       "  runsafe spectrum                                  # built-in demo motion\n"

@@ -156,7 +156,8 @@ const Registrar reg_verify("verify", 80, [](CLI::App& app, int& exit_code) {
   c->add_flag("--detail", args->detail, "Also show each numeric difference bit by bit (absolute "
                                         "difference, units in the last place, IEEE-754 bits)");
   c->add_flag("-q,--quiet", args->quiet, "No output; the exit code tells");
-  add_lang_option(c, args->lang, "Language of the messages: en (default) or ja");
+  add_lang_option(c, args->lang,
+                  "Language of the output and the messages (the JSON stays English): en (default) or ja");
   args->engine.add(c);
   c->callback([args, &exit_code] {
     set_message_language(parse_language(args->lang));
