@@ -11,7 +11,11 @@
 #include <yaml-cpp/yaml.h>
 #include <yaml.h>  // libyaml: the scanner and parser (see LibyamlEvents)
 
+#include <bit>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -84,6 +88,13 @@ inline std::string yaml_excerpt(std::string_view s) {
   return o;
 }
 
+/// True when the 8 bytes at `p` are all ASCII (below 0x80).
+inline bool ascii8(const char* p) noexcept {
+  std::uint64_t w;
+  std::memcpy(&w, p, 8);
+  return (w & 0x8080808080808080ull) == 0;
+}
+
 /// Offset of the first byte that is not valid UTF-8 (RFC 3629), or npos.
 inline std::size_t first_invalid_utf8(std::string_view s) noexcept {
   const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
@@ -91,6 +102,7 @@ inline std::size_t first_invalid_utf8(std::string_view s) noexcept {
     const unsigned char c = b(i);
     if (c < 0x80) {
       ++i;
+      while (i + 8 <= s.size() && ascii8(s.data() + i)) i += 8;  // most of a data file: 8 bytes a step
       continue;
     }
     std::size_t n = 0;
@@ -144,10 +156,19 @@ class StrictChecker : public YAML::EventHandler {
   }
 
  private:
+  // A map's keys sit in keys_ from `first` on (a stack shared by the open maps, so a map costs no
+  // allocation of its own); a linear scan finds a duplicate among a few keys, and a map that
+  // grows past kLinearKeys moves its keys into a hash index, so a huge map stays linear in time.
+  static constexpr std::size_t kLinearKeys = 24;
+  struct Key {
+    std::string text;
+    std::size_t line;  // of its first occurrence
+  };
   struct Frame {
     bool map = false;
     bool expect_key = true;
-    std::unordered_map<std::string, std::size_t> keys;  // key → line of its first occurrence
+    std::size_t first = 0;  // its keys in keys_ (unless `index` holds them)
+    std::unique_ptr<std::unordered_map<std::string, std::size_t>> index;
   };
 
   [[noreturn]] void fail(const YAML::Mark& mark, const std::string& what) const {
@@ -169,12 +190,27 @@ class StrictChecker : public YAML::EventHandler {
       f.expect_key = true;
       return;
     }
-    const std::string key = value ? *value : std::string("~");
-    const auto [it, fresh] = f.keys.emplace(key, yaml_line(mark));
-    if (!fresh)
-      fail(mark, yaml_cat("{}: duplicate key (first at line {}); each key may appear once",
-                             yaml_excerpt(key), it->second));
+    const std::string_view key = value ? std::string_view(*value) : std::string_view("~");
+    const std::size_t line = yaml_line(mark);
+    if (!f.index) {
+      for (std::size_t i = f.first; i < keys_.size(); ++i)
+        if (keys_[i].text == key) duplicate(mark, key, keys_[i].line);
+      if (keys_.size() - f.first < kLinearKeys) {
+        keys_.push_back({std::string(key), line});
+        f.expect_key = false;
+        return;
+      }
+      f.index = std::make_unique<std::unordered_map<std::string, std::size_t>>();
+      for (std::size_t i = f.first; i < keys_.size(); ++i) f.index->emplace(std::move(keys_[i].text), keys_[i].line);
+      keys_.resize(f.first);
+    }
+    const auto [it, fresh] = f.index->emplace(std::string(key), line);
+    if (!fresh) duplicate(mark, key, it->second);
     f.expect_key = false;
+  }
+  [[noreturn]] void duplicate(const YAML::Mark& mark, std::string_view key, std::size_t first_line) const {
+    fail(mark, yaml_cat("{}: duplicate key (first at line {}); each key may appear once", yaml_excerpt(key),
+                        first_line));
   }
   void open(const YAML::Mark& mark, YAML::anchor_t anchor, bool map) {
     count(mark, anchor);
@@ -184,15 +220,20 @@ class StrictChecker : public YAML::EventHandler {
       fail(mark, yaml_cat("nested deeper than {} levels", kMaxYamlDepth));
     Frame f;
     f.map = map;
+    f.first = keys_.size();
     stack_.push_back(std::move(f));
   }
   void close() {
-    if (!stack_.empty()) stack_.pop_back();
+    if (!stack_.empty()) {
+      keys_.resize(stack_.back().first);  // a map's keys go with it
+      stack_.pop_back();
+    }
     if (!stack_.empty() && stack_.back().map) stack_.back().expect_key = true;
   }
 
   const std::string& name_;
   std::vector<Frame> stack_;
+  std::vector<Key> keys_;
   std::size_t documents_ = 0, nodes_ = 0;
 };
 
@@ -354,18 +395,20 @@ class LibyamlEvents {
           const auto& sc = ev.data.scalar;
           anchor(h, mark, sc.anchor);
           const bool plain = sc.style == YAML_PLAIN_SCALAR_STYLE;
-          // yaml-cpp's non-specific tags: "?" for a plain node, "!" for a quoted or block scalar.
-          const std::string tag = sc.tag ? reinterpret_cast<const char*>(sc.tag) : (plain ? "?" : "!");
-          const std::string value(reinterpret_cast<const char*>(sc.value), sc.length);
+          // yaml-cpp's non-specific tags: "?" for a plain node, "!" for a quoted or block scalar
+          // (kept as strings here, not built per scalar).
+          static const std::string plain_tag("?"), other_tag("!");
+          const std::string own_tag = sc.tag ? reinterpret_cast<const char*>(sc.tag) : std::string();
+          const std::string& tag = sc.tag ? own_tag : plain ? plain_tag : other_tag;
+          const std::string_view v(reinterpret_cast<const char*>(sc.value), sc.length);
           // yaml-cpp: an untagged plain null (~, null, Null, NULL or nothing) is a null node; an
           // empty node with a tag is an empty scalar.
-          if (plain && !sc.tag && !sc.anchor && value.empty())
+          if (plain && !sc.tag && !sc.anchor && v.empty())
             pending_null = true;
-          else if (plain && tag == "?" &&
-                   (value.empty() || value == "~" || value == "null" || value == "Null" || value == "NULL"))
+          else if (plain && tag == "?" && (v.empty() || v == "~" || v == "null" || v == "Null" || v == "NULL"))
             h.OnNull(mark, YAML::NullAnchor);
           else
-            h.OnScalar(mark, tag, YAML::NullAnchor, value);
+            h.OnScalar(mark, tag, YAML::NullAnchor, std::string(v));
           break;
         }
         case YAML_SEQUENCE_START_EVENT: {
@@ -411,6 +454,21 @@ class LibyamlEvents {
   YAML::Mark to_mark(const yaml_mark_t& m) {
     if (m.index < chars_) chars_ = bytes_ = line_start_ = 0;
     while (chars_ < m.index && bytes_ < text_.size()) {
+      // Eight ASCII characters at a step (one byte each); a line starts after the last '\n'.
+      if (std::endian::native == std::endian::little && m.index - chars_ >= 8 && bytes_ + 8 <= text_.size() &&
+          ascii8(text_.data() + bytes_)) {
+        std::uint64_t w;
+        std::memcpy(&w, text_.data() + bytes_, 8);
+        const std::uint64_t v = w ^ 0x0A0A0A0A0A0A0A0Aull;  // a zero byte where a '\n' was
+        // The high bit of each byte of `nl` is set exactly where v's byte is zero (no carry
+        // crosses a byte: (v & 0x7F) + 0x7F <= 0xFE).
+        const std::uint64_t lo7 = 0x7F7F7F7F7F7F7F7Full;
+        const std::uint64_t nl = ~(((v & lo7) + lo7) | v | lo7);
+        if (nl) line_start_ = bytes_ + static_cast<std::size_t>((63 - std::countl_zero(nl)) / 8) + 1;
+        bytes_ += 8;
+        chars_ += 8;
+        continue;
+      }
       const auto c = static_cast<unsigned char>(text_[bytes_]);
       bytes_ += c < 0x80 ? 1 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : 4;
       ++chars_;

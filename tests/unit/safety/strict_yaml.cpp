@@ -116,12 +116,50 @@ TEST_CASE("D3: the strict loader scans a file once and builds the tree YAML::Loa
   }
   // flow styles, an explicit null key, tags, an empty document and a lone scalar
   for (const std::string text : {"a: {b: [1, 2, {c: d}], ~: x}\nq: \"1.0\"\nt: !foo bar\nn:\n", "", "---\n", "7\n",
-                                 "- [a, b]\n- {k: v}\n- - nested\n  - list\n"}) {
+                                 "- [a, b]\n- {k: v}\n- - nested\n  - list\n",
+                                 // marks after multi-byte characters, on long and short lines, at
+                                 // every offset of an 8-byte step, and after CRLF line ends
+                                 "title: \"\u5730\u9707\u6642 running safety of a long line\"\nkey: [\u00e9, '\u00fc x', "
+                                 "{k: \u5b57}]\n# \u30b3\u30e1\u30f3\u30c8 a comment that is long\nlast: words and more words\n"
+                                 "z: \u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9\u00e9 x\n",
+                                 "a: 1\r\nbb: [x, yyyyyyyyyyyy, z]\r\nccc: {k: v, kk: vv}\r\n",
+                                 "k1: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]\nk22: [1,2,3,4,5,6,7,8,9,10,11,12,13]\n"
+                                 "k333:\n  - aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa\n  - b\n  -  c\n"}) {
     require_same_tree(runsafe::plugin_common::parse_strict_yaml(text, "inline"), YAML::Load(text), text);
   }
   // a second document is still refused, after the first one was built
   CHECK_THROWS_WITH(runsafe::plugin_common::parse_strict_yaml("a: 1\n---\nb: 2\n", "two"),
                     Catch::Contains("two:2: only one YAML document"));
+}
+
+TEST_CASE("D3: a duplicate key is found in a map of any size, with the line of its first occurrence") {
+  // Keys k0..k{n-1} one a line (line i+3 holds k{i}), nested one level down, then a copy of key
+  // `dup` at the end: small maps are scanned, large ones indexed; both must see it.
+  const auto text = [](int n, int dup) {
+    std::string t = "outer: 1\nm:\n";
+    for (int i = 0; i < n; ++i) t += fmt::format("  k{}: {}\n", i, i);
+    if (dup >= 0) t += fmt::format("  k{}: again\n", dup);
+    return t + "after: {k0: 1, k1: 2}\n";
+  };
+  for (int n : {1, 5, 23, 24, 25, 26, 40, 300}) {
+    INFO("n = " << n);
+    CHECK(runsafe::plugin_common::parse_strict_yaml(text(n, -1), "big")["m"].size() == static_cast<std::size_t>(n));
+    for (int dup : {0, n / 2, n - 1}) {
+      INFO("dup = " << dup);
+      CHECK_THROWS_WITH(runsafe::plugin_common::parse_strict_yaml(text(n, dup), "big"),
+                        Catch::Contains(fmt::format("big:{}: k{}: duplicate key (first at line {})", n + 3, dup,
+                                                    dup + 3)));
+    }
+  }
+  // keys of a closed map do not count in its parent or its sibling, at any size
+  std::string siblings = "a:\n";
+  for (int i = 0; i < 60; ++i) siblings += fmt::format("  k{}: 1\n", i);
+  siblings += "b:\n";
+  for (int i = 0; i < 60; ++i) siblings += fmt::format("  k{}: 1\n", i);
+  siblings += "k0: top\n";
+  CHECK(runsafe::plugin_common::parse_strict_yaml(siblings, "siblings")["b"].size() == 60);
+  CHECK_THROWS_WITH(runsafe::plugin_common::parse_strict_yaml(siblings + "a: again\n", "siblings"),
+                    Catch::Contains("siblings:124: a: duplicate key (first at line 1)"));
 }
 
 TEST_CASE("D4: an alias bomb is refused at its first anchor, in bounded memory") {
