@@ -44,6 +44,10 @@ function(runsafe_add_plugin id)
   set_target_properties(${mod} PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
                                           VISIBILITY_INLINES_HIDDEN ON)
   target_compile_definitions(${mod} PRIVATE RUNSAFE_PLUGIN_MODULE)
+  # Every load hashes the whole module file (the trace's plugin hash) and a cold `runsafe check`
+  # loads one: a Release module ships without its static symbol table (a fifth of the file);
+  # the dynamic symbols that Boost.DLL looks up stay.
+  target_link_options(${mod} PRIVATE $<$<CONFIG:Release>:LINKER:--strip-all>)
   target_link_libraries(${mod} PRIVATE runsafe::plugin_api Boost::headers runsafe_warnings ${P_LINK})
   if(P_TEST)
     set_target_properties(${mod} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${RUNSAFE_TEST_PLUGIN_DIR}")
