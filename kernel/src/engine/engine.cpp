@@ -66,11 +66,13 @@ Engine::Engine(EngineOptions options) : options_(std::move(options)), cache_(std
     }
     // Listed now, loaded when needed (load_plugins_until): dlopen and SHA-256 of modules the
     // request does not use (the vehicle plugins, for a check) are cold start-up's largest cost.
-    for (const auto& d : PluginRegistry::search_path(options_.plugin_dirs))
+    for (const auto& d : PluginRegistry::search_path(options_.plugin_dirs)) {
+      note_data_directory(d, "plugins", ".so", false);  // no output may become a module there (N4)
       for (auto& f : PluginRegistry::module_files(d)) {
         note_input_file(f);  // a module of the run's plugin path is an input, loaded or not
         plugin_files_.push_back(std::move(f));
       }
+    }
   }
   if (options_.plugin_sources != PluginSources::dynamic_only) {
     if (options_.plugin_sources == PluginSources::builtin_only && registered_builtin_plugins().empty())

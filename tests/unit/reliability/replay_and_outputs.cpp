@@ -148,6 +148,32 @@ TEST_CASE("outputs: the edition, defaults, ground class and title block read by 
   CHECK(slurp(d / "tb.yaml") == "project: P\n");
 }
 
+TEST_CASE("outputs: no output becomes a new module of a --plugin-dir the engine lists lazily") {
+  // The review's N4 with a plugin directory: the engine lists the modules of --plugin-dir and
+  // loads only the one a request needs, so the directory must be noted as data there too (a trace
+  // written as pl/new.so would be offered to dlopen by every later run).
+  const fs::path d = scratch("plugin_dir_output");
+  fs::create_directories(d / "pl");
+  const std::string base = fmt::format("--provisions {} --ground-dir {} --plugin-dir {}",
+                                       q(test::source_path("provisions")),
+                                       q(test::source_path("ground_classes")), q(d / "pl"));
+  for (const std::string& cmd :
+       {fmt::format("check --ground G3 --teq 0.8 {} --json {}", base, q(d / "pl" / "new.so")),
+        fmt::format("nomogram --ground G3 {} --svg {}", base, q(d / "pl" / "fig.so"))}) {
+    INFO(cmd);
+    const auto r = run_cli(cmd, d);
+    CHECK(r.rc == 3);
+    CHECK_THAT(r.err, Catch::Contains("would be a data file of the directory of plugins"));
+  }
+  CHECK(fs::is_empty(d / "pl"));  // nothing written, no temporary or lock file left behind
+  // Beside the modules in a kind not loaded as a module, an output is written as before.
+  CHECK(
+      run_cli(fmt::format("check --ground G3 --teq 0.8 {} --json {}", base, q(d / "pl" / "t.json")),
+              d)
+          .rc <= 1);
+  CHECK(fs::exists(d / "pl" / "t.json"));
+}
+
 TEST_CASE("outputs: identity is taken from the descriptor read (a hard link is the same file)") {
   const fs::path d = scratch("identity");
   write(d / "a.yaml", "x: 1\n");
