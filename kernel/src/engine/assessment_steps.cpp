@@ -11,6 +11,7 @@
 #include "runsafe/ground.hpp"
 #include "runsafe/response.hpp"
 #include "runsafe/response_cache.hpp"
+#include "runsafe/text.hpp"
 
 namespace runsafe {
 
@@ -23,6 +24,19 @@ std::vector<TraceQuantity> to_trace(const std::vector<ProvisionQuantity>& qs) {
   std::vector<TraceQuantity> out;
   for (const auto& q : qs) out.push_back({q.name, q.value, q.unit});
   return out;
+}
+
+// An id with a control character is refused before it is looked up or echoed: a NUL cuts the
+// message wherever it is read as a C string (Python's runsafe.Error, the HTTP answer), and a
+// line break would print a line of the caller's choosing.
+void refuse_control_characters(const char* field, const std::string& id) {
+  if (std::none_of(id.begin(), id.end(), [](char c) {
+        const auto u = static_cast<unsigned char>(c);
+        return u < 0x20 || u == 0x7f;
+      }))
+    return;
+  throw Error(fmt::format("{} '{}' contains a control character (a NUL, line break or tab is no part of an id)",
+                          field, printable_excerpt(id, 64)));
 }
 
 }  // namespace
@@ -80,6 +94,9 @@ Verdict Engine::assess_impl(const AssessmentRequest& req, Trace& trace) {
 // the edition and binds it to its plugin.
 TraceStep Engine::request_step(Assessment& a) {
   const AssessmentRequest& req = a.request;
+  refuse_control_characters("edition", req.edition);
+  refuse_control_characters("ground class", req.ground_class);
+  refuse_control_characters("level", req.level);
   Trace& trace = a.trace;
   TraceRequest& tr = trace.request;
   tr.edition = req.edition.empty() ? editions_.default_edition() : req.edition;

@@ -1,6 +1,6 @@
 // The reliability review's minor items (2026-12-24), each checked against the current code: a
 // bare-CR record, an empty YAML file, `--motion-dt -1`, a report whose two outputs are one file,
-// and an invalid batch row's id.
+// an invalid batch row's id, and a NUL or line break in a requested id.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fmt/format.h>
@@ -9,6 +9,7 @@
 #include "cli_run.hpp"
 #include "runsafe/batch.hpp"
 #include "runsafe/edition.hpp"
+#include "runsafe/engine.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/records.hpp"
 #include "runsafe/units.hpp"
@@ -98,4 +99,43 @@ TEST_CASE("minor: a batch row with an unterminated quote keeps its id") {
   CHECK(in.invalid[0].line == 3);
   CHECK_THAT(in.invalid[0].message, Catch::Contains("unterminated quoted field"));
   CHECK(in.rows.size() == 2);
+}
+
+TEST_CASE("minor: a NUL or a line break in a requested edition, class or level is refused, escaped") {
+  // The review's Python case `ground='G3\x00x'`: the message was cut at the NUL on every surface
+  // that takes it as a C string (Python's runsafe.Error, the HTTP answer), so the reader saw
+  // "unknown ground class 'G3" and nothing more; a line break would forge a line of its own.
+  EngineOptions o;
+  o.plugin_sources = PluginSources::builtin_only;
+  o.provisions_dir = test::source_path("provisions");
+  o.ground_dir = test::source_path("ground_classes");
+  Engine engine(o);
+  const std::string nul("G3\0x", 4);
+  struct Case {
+    const char* field;
+    std::string edition, ground, level, shown;
+  };
+  for (const Case& c : {Case{"ground class", "", nul, "L1", "'G3\\x00x'"},
+                        Case{"ground class", "", "G3\nverdict PASS", "L1", "'G3\\x0Averdict PASS'"},
+                        Case{"level", "", "G3", std::string("L1\0", 3), "'L1\\x00'"},
+                        Case{"edition", std::string("rtri\0", 5), "G3", "L1", "'rtri\\x00'"}}) {
+    INFO(c.field << " " << c.shown);
+    AssessmentRequest r;
+    r.edition = c.edition;
+    r.ground_class = c.ground;
+    r.level = c.level;
+    r.teq_s = 0.8;
+    const Verdict v = engine.assess(r);
+    CHECK(v.status == VerdictStatus::error);
+    CHECK(v.message.find('\0') == std::string::npos);
+    CHECK(v.message.find('\n') == std::string::npos);
+    CHECK_THAT(v.message, Catch::Contains(std::string(c.field) + " " + c.shown) &&
+                              Catch::Contains("control character"));
+  }
+  // Ids without control characters are judged as before (lower case is the class's id).
+  AssessmentRequest ok;
+  ok.ground_class = "g3";
+  ok.level = "L1";
+  ok.teq_s = 0.8;
+  CHECK(engine.assess(ok).status != VerdictStatus::error);
 }
