@@ -71,3 +71,19 @@ TEST_CASE("every docs/derived file the docs name is shipped") {
   }
   CHECK(names >= 20);
 }
+
+// The SI envelope and the absolute-PV alternative of one car come from one derivation, which draws
+// both panels: their report figures are the same file, and docs/figures.md says so (the review of
+// 2026-12-24 found the identical pair and no word about it). A pair that stops being identical, or
+// the sentence dropped, fails.
+TEST_CASE("the SI and absolute-PV derivations of one car ship one figure, as docs/figures.md says") {
+  const std::string doc = test::read_file(test::source_path("docs/figures.md"));
+  for (const char* car : {"", "-multibody", "-japanese-type"}) {
+    const std::string si = std::string("rtri-2006-si-envelope") + car + "-report.svg";
+    const std::string pv = std::string("rtri-2006-pv-alternative") + car + "-report.svg";
+    INFO(si << " / " << pv);
+    CHECK(test::read_file(test::source_path("docs/derived/" + si)) ==
+          test::read_file(test::source_path("docs/derived/" + pv)));
+    CHECK(doc.find("`" + si + "` = `" + pv + "`") != std::string::npos);
+  }
+}
