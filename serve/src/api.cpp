@@ -212,6 +212,10 @@ bool read_motion_fields(const Fields& f, const ApiLimits& limits, std::optional<
   // A name only: it stands for the file in messages and the trace, and is never opened.
   if (name.empty() || name.find_first_of("/\\") != std::string::npos || name.size() > 255)
     throw f.usage("field \"motion_name\" must be a file name without directories (1-255 characters)");
+  // It is echoed in messages and the trace: a NUL would cut a message, a line break forge a line.
+  const auto control = [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; };
+  if (std::any_of(name.begin(), name.end(), control))
+    throw f.usage("field \"motion_name\" must not contain control characters (a NUL, line break or tab)");
   options.format = f.text("motion_format").value_or("auto");
   if (const auto u = f.text("motion_units")) {
     try {

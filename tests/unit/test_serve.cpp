@@ -285,6 +285,9 @@ TEST_CASE("bad requests get a clear JSON error and the server goes on answering"
       {"/api/check", R"({"teq_s": 0.8, "motion": "1\n2\nnot a number\n", "motion_name": "bad.txt", "motion_units": "gal", "motion_dt": 0.01})",
        400, "input", "bad.txt:3"},
       {"/api/check", R"({"teq_s": 0.8, "motion": "x", "motion_name": "../../etc/passwd"})", 400, "usage", "without directories"},
+      // Review 2026-12-24 §9: a NUL was accepted into the trace's motion_source.
+      {"/api/check", R"({"teq_s": 0.8, "motion": "x", "motion_name": "a\u0000b.txt"})", 400, "usage", "control characters"},
+      {"/api/check", R"({"teq_s": 0.8, "motion": "x", "motion_name": "a\nverdict PASS"})", 400, "usage", "control characters"},
       {"/api/check", R"({"teq_s": 0.8, "motion": "0.1\n0.2\n", "motion_units": "furlongs"})", 400, "input", "furlongs"},
       {"/api/check?verbose=1", R"({"ground_class": "G3", "teq_s": 0.8})", 400, "usage", "unknown query parameter"},
       {"/api/nomogram", R"({"teq_step": 0.00001})", 400, "input", "max_grid_points"},
