@@ -75,6 +75,14 @@ int run(const CompareArgs& a) {
       for (const auto& m : verdicts.front().trace.motions)
         if (const std::string desc = motion_description(m, d); !desc.empty())
           fmt::print("motion    {}: {}\n", m.label, desc);
+      // The records' plausibility warnings (unit, time step, duration), as check prints them
+      // beside its verdict: the rows below rest on them (the review's N1, on this command).
+      std::vector<std::string> warned;
+      for (const auto& v : verdicts)
+        for (const auto& w : v.warnings)
+          if (std::find(warned.begin(), warned.end(), w) == warned.end()) warned.push_back(w);
+      for (const auto& w : warned)
+        fmt::print("{}{}\n", d.lang == Language::ja ? "注意（判定）      " : "warning   ", translate_message(w, d.lang));
     }
     std::size_t wid = 7;  // the id column as wide as the longest id
     for (const auto& v : verdicts) wid = std::max(wid, v.trace.request.edition.size());

@@ -302,3 +302,37 @@ TEST_CASE("warnings: check prints them beside the verdict and on stderr, --stric
   CHECK_THAT(s.err, Catch::Contains("strict: the pass"));
 }
 
+
+// The review's N1 (a record in m/s² read as gal) and N2 (a 10x time-step slip) on the two other
+// commands that take a site record: compare printed the rows without the warning, and the
+// site-record nomogram drew the curve of either record without a word.
+TEST_CASE("N1/N2 on compare and the site-record nomogram: the record's warning is shown, a refused time step refused") {
+  const fs::path d = scratch("site_record_warnings");
+  const fs::path ms2 = elcentro_ms2_text(d);
+  const auto c = run_cli(fmt::format("compare --teq 0.8 --level L1 --builtin-plugins --editions rtri-2006-si-envelope "
+                                     "--motion {} --motion-units gal",
+                                     q(ms2)),
+                         d);
+  CHECK(c.rc == 0);
+  CHECK_THAT(c.out, Catch::Contains("warning   PGA 2.754 gal of elc_ms2.txt is outside the plausible range"));
+  const auto n = run_cli(fmt::format("nomogram --builtin-plugins --motion {} --motion-units gal --teq-step 0.1 --svg {}",
+                                     q(ms2), q(d / "n.svg")),
+                         d);
+  CHECK(n.rc == 0);
+  CHECK_THAT(n.err, Catch::Contains("note: PGA 2.754 gal of elc_ms2.txt is outside the plausible range"));
+  CHECK_THAT(slurp(d / "n.svg"), Catch::Contains("outside the plausible range"));
+  // A 10x slip of the stated time step: refused as check refuses it, nothing drawn.
+  const fs::path slipped = elcentro_with_dt(d, ".0010");
+  const auto s = run_cli(fmt::format("nomogram --builtin-plugins --motion {} --teq-step 0.1 --svg {}", q(slipped),
+                                     q(d / "s.svg")),
+                         d);
+  CHECK(s.rc == 3);
+  CHECK_THAT(s.err, Catch::Contains("mean period Tm = 0.0582 s"));
+  CHECK_FALSE(fs::exists(d / "s.svg"));
+  // A plausible record: no note.
+  const auto ok = run_cli(fmt::format("nomogram --builtin-plugins --motion {} --teq-step 0.1 --svg {}",
+                                      q(test::record(kElc)), q(d / "ok.svg")),
+                          d);
+  CHECK(ok.rc == 0);
+  CHECK_THAT(ok.err, !Catch::Contains("plausible range") && !Catch::Contains("mean period"));
+}

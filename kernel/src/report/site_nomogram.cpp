@@ -8,6 +8,7 @@
 #include "runsafe/engine.hpp"
 #include "runsafe/error.hpp"
 #include "runsafe/nomogram.hpp"
+#include "runsafe/plausibility.hpp"
 
 namespace runsafe {
 
@@ -34,6 +35,13 @@ void add_site_curves(Nomogram& n, Engine& engine, const NomogramOptions& o, std:
   names.resize(motions.size());
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i].empty()) names[i] = fmt::format("record {}", i + 1);
+  // The record checks of `check --motion` (docs/security.md, "Plausibility"): a time step the
+  // samples refuse is refused here too, and a unit or time-step warning becomes a note under the
+  // figure, so that a curve of a slipped record is never drawn without a word.
+  for (std::size_t i = 0; i < motions.size(); ++i) {
+    for (auto& w : record_time_scale_warnings(motions[i], names[i])) n.notes.push_back(std::move(w));
+    if (std::string w = pga_plausibility_warning(motions[i], names[i]); !w.empty()) n.notes.push_back(std::move(w));
+  }
   for (const auto& g : groups) {
     const MotionResponses mr = compute_motion_responses(motions, g.def, grid, o.threads);
     NomogramResponse R;
