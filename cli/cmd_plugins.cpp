@@ -48,12 +48,13 @@ int run(const PluginsArgs& a) {
     fmt::print("{}\n{}\n",
                message_text("plugins.host", {{"version", std::to_string(kPluginAbiVersion)}, {"tag", kPluginAbiTag}}, lang),
                message_text("plugins.search_path", {}, lang));
-    for (const auto& d : dirs) fmt::print("  {}\n", d.string());
+    // Paths as every listing names them: relative, or <data>/…, unless --verbose (docs/cli.md).
+    for (const auto& d : dirs) fmt::print("  {}\n", shown(d.string()));
     fmt::print("{}\n", message_text("plugins.load_report", {}, lang));
     for (const auto& r : reg.reports()) {
       fmt::print("  {:<20} {:<10} {:<16} {:<7} {}\n", words(to_string(r.status)), r.info.kind,
-                 r.info.name.empty() ? "-" : r.info.name, r.info.version, r.source);
-      if (!r.message.empty()) fmt::print("      {}\n", words(r.message));
+                 r.info.name.empty() ? "-" : r.info.name, r.info.version, shown(r.source));
+      if (!r.message.empty()) fmt::print("      {}\n", shown(words(r.message)));
     }
   }
   for (const auto& r : reg.reports())

@@ -139,3 +139,18 @@ TEST_CASE("minor: a NUL or a line break in a requested edition, class or level i
   ok.teq_s = 0.8;
   CHECK(engine.assess(ok).status != VerdictStatus::error);
 }
+
+TEST_CASE("minor: runsafe plugins names its directories and modules as every listing does") {
+  // docs/cli.md: messages and listings name files relative to the current directory unless
+  // --verbose; `runsafe plugins` printed the search path and every module absolute.
+  const fs::path d = fs::absolute(scratch("plugins-listing"));
+  fs::create_directories(d / "pl");
+  test::write_file(d / "pl" / "junk.so", "not a module\n");
+  const std::string prefix = fmt::format("cd '{}' &&", d.string());
+  const auto r = test::run_cli_command("plugins --plugin-dir pl", d / "stderr.txt", prefix);
+  CHECK_THAT(r.out, Catch::Contains("\n  pl\n") && Catch::Contains(" pl/junk.so\n") &&
+                        Catch::Contains("\n      pl/junk.so: "));
+  CHECK(r.out.find((d / "pl").string()) == std::string::npos);
+  const auto v = test::run_cli_command("plugins --plugin-dir pl --verbose", d / "stderr.txt", prefix);
+  CHECK_THAT(v.out, Catch::Contains((d / "pl" / "junk.so").string()));
+}
