@@ -130,35 +130,15 @@ TEST_CASE("serve --lang ja: the default of answers and page, a request's lang st
 
 TEST_CASE("runsafe serve --lang ja: its log in Japanese, the page in Japanese by default",
           "[serve][cli]") {
-  const auto dir = runsafe::test::temp_dir("serve-lang");
-  const auto out = dir / "out.txt";
-  const std::string cmd =
-      fmt::format("{} serve --lang ja --port 0 --workers 1 {} > '{}' 2>&1 & echo $!",
-                  runsafe::test::cli(), cli_data(), out.string());
-  const int pid = std::stoi(runsafe::test::run(cmd, false).out);
-  // Stopped however the case ends (a failed REQUIRE must not leave the server running).
-  struct Stop {
-    int pid;
-    bool done = false;
-    void now() {
-      if (!done) ::kill(pid, SIGTERM);
-      done = true;
-    }
-    ~Stop() { now(); }
-  } stop{pid};
-  std::string text;
-  for (int i = 0; i < 600 && text.find("Ctrl-C") == std::string::npos; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    text = runsafe::test::read_file(out);
-  }
+  CliServer server("--lang ja");
+  std::string text = server.wait_for("Ctrl-C", 600);
   INFO(text);
   // The URL line as in English (tools read the port from it), the rest in Japanese.
-  REQUIRE(text.find("runsafe serve: http://127.0.0.1:") == 0);
+  const int port = CliServer::port_of(text);
   CHECK_THAT(
       text,
       Catch::Contains("\n  127.0.0.1 で待ち受け（ループバック）：このマシンからだけ接続できる") &&
           Catch::Contains("\n  ワーカー 1、待ちは最大 64；") && !Catch::Contains("bound to"));
-  const int port = std::stoi(text.substr(std::string("runsafe serve: http://127.0.0.1:").size()));
   httplib::Client c("127.0.0.1", port);
   c.set_read_timeout(60, 0);
   const auto page = c.Get("/");
@@ -170,12 +150,8 @@ TEST_CASE("runsafe serve --lang ja: its log in Japanese, the page in Japanese by
              "application/json");
   REQUIRE(r);
   CHECK_THAT(json::parse(r->body)["headline"].get<std::string>(), Catch::StartsWith("不合格"));
-  stop.now();
-  for (int i = 0; i < 300 && text.find("停止；") == std::string::npos; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    text = runsafe::test::read_file(out);
-  }
+  server.stop();
+  text = server.wait_for("停止；", 300);
   CHECK_THAT(text, Catch::EndsWith(
                        "runsafe serve：停止；処理中の要求はすべて停止猶予 5 s 以内に終わった\n"));
-  std::filesystem::remove_all(dir);
 }

@@ -92,35 +92,20 @@ TEST_CASE("loopback addresses are recognised (the server binds to loopback by de
 }
 
 TEST_CASE("runsafe serve prints its URL, says it is bound to loopback, and stops on SIGTERM", "[serve][cli]") {
-  const auto dir = runsafe::test::temp_dir("serve-cli");
-  const auto out = dir / "out.txt";
-  // --port 0: a free port; the URL line names it.
-  const std::string cmd = fmt::format("{} serve --port 0 --workers 1 {} > '{}' 2>&1 & echo $!", runsafe::test::cli(),
-                                      cli_data(), out.string());
-  const auto started = runsafe::test::run(cmd, false);
-  const int pid = std::stoi(started.out);
-  std::string text;
-  for (int i = 0; i < 600 && text.find("Ctrl-C") == std::string::npos; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    text = runsafe::test::read_file(out);
-  }
+  CliServer server("");  // --port 0: a free port; the URL line names it.
+  std::string text = server.wait_for("Ctrl-C", 600);
   INFO(text);
-  REQUIRE(text.find("runsafe serve: http://127.0.0.1:") == 0);
+  const int port = CliServer::port_of(text);
   CHECK(text.find("(loopback): reachable from this machine only") != std::string::npos);
-  const int port = std::stoi(text.substr(std::string("runsafe serve: http://127.0.0.1:").size()));
   httplib::Client c("127.0.0.1", port);
   c.set_read_timeout(60, 0);
   auto r = c.Get("/api/health");
   REQUIRE(r);
   CHECK(r->status == 200);
-  ::kill(pid, SIGTERM);
-  for (int i = 0; i < 300 && text.find("stopped") == std::string::npos; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    text = runsafe::test::read_file(out);
-  }
+  server.stop();
+  text = server.wait_for("stopped", 300);
   CHECK(text.find("runsafe serve: stopped; every request in progress finished within the stop grace of 5 s\n") !=
         std::string::npos);
-  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("bounded load on loopback: 2,000 requests from 16 clients, every answer the CLI's", "[serve][load]") {
