@@ -310,6 +310,15 @@ TEST_CASE("bad requests get a clear JSON error and the server goes on answering"
     CHECK(e["message"].get<std::string>().find(k.says) != std::string::npos);
     CHECK(fx.healthy());
   }
+  // The page's Japanese view of the motion_name refusals: the catalogue's rows, not "(英語) ...".
+  for (const auto& [name, ja] : {std::pair{R"("a\u0000b.txt")", "項目 \"motion_name\" に制御文字"},
+                                 std::pair{R"("../x.txt")", "項目 \"motion_name\" はディレクトリを含まない"}}) {
+    const json e = error_of(c.Post(
+        "/api/check", std::string(R"({"teq_s": 0.8, "motion": "x", "motion_name": )") + name + "}", "application/json"));
+    INFO(e.dump());
+    CHECK(e["message_ja"].get<std::string>().find("(英語)") == std::string::npos);
+    CHECK(e["message_ja"].get<std::string>().find(ja) != std::string::npos);
+  }
   // Wrong method, and an oversize body (rejected before it is read).
   auto r = c.Get("/api/check");
   CHECK(error_of(r)["class"] == "method");

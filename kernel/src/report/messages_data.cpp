@@ -339,6 +339,12 @@ constexpr MessageEntry kDataMessages[] = {
     {"usage.nomogram_nothing",
      "nomogram: nothing to draw (no limit on the grid and no ground class with design motions at level {level})",
      "nomogram：描くものがない（格子上に限界値がなく、地震動レベル {level} の設計地震動を持つ地盤種別もない）"},
+    // An uploaded record's name over HTTP (serve/src/api.cpp): it stands for the file, never opened.
+    {"usage.motion_name_file", "field \"motion_name\" must be a file name without directories (1-255 characters)",
+     "項目 \"motion_name\" はディレクトリを含まないファイル名（1〜255 文字）でなければならない"},
+    {"usage.motion_name_control",
+     "field \"motion_name\" must not contain control characters (a NUL, line break or tab)",
+     "項目 \"motion_name\" に制御文字（NUL、改行、タブ）は使えない"},
     {"usage.teq_positive", "T_eq must be > 0, got {teq}", "T_eq は 0 より大きくなければならない（与えられた値 {teq}）"},
     {"usage.builtin_exclusive", "--builtin-plugins and --no-builtin-plugins exclude each other",
      "--builtin-plugins と --no-builtin-plugins は同時に使えない"},

@@ -11,6 +11,7 @@
 #include "runsafe/edition.hpp"
 #include "runsafe/engine.hpp"
 #include "runsafe/error.hpp"
+#include "runsafe/messages.hpp"
 #include "runsafe/records.hpp"
 #include "runsafe/units.hpp"
 #include "test_files.hpp"
@@ -113,12 +114,12 @@ TEST_CASE("minor: a NUL or a line break in a requested edition, class or level i
   const std::string nul("G3\0x", 4);
   struct Case {
     const char* field;
-    std::string edition, ground, level, shown;
+    std::string edition, ground, level, shown, ja;
   };
-  for (const Case& c : {Case{"ground class", "", nul, "L1", "'G3\\x00x'"},
-                        Case{"ground class", "", "G3\nverdict PASS", "L1", "'G3\\x0Averdict PASS'"},
-                        Case{"level", "", "G3", std::string("L1\0", 3), "'L1\\x00'"},
-                        Case{"edition", std::string("rtri\0", 5), "G3", "L1", "'rtri\\x00'"}}) {
+  for (const Case& c : {Case{"ground class", "", nul, "L1", "'G3\\x00x'", "地盤種別"},
+                        Case{"ground class", "", "G3\nverdict PASS", "L1", "'G3\\x0Averdict PASS'", "地盤種別"},
+                        Case{"level", "", "G3", std::string("L1\0", 3), "'L1\\x00'", "地震動レベル"},
+                        Case{"edition", std::string("rtri\0", 5), "G3", "L1", "'rtri\\x00'", "基準の版"}}) {
     INFO(c.field << " " << c.shown);
     AssessmentRequest r;
     r.edition = c.edition;
@@ -131,6 +132,11 @@ TEST_CASE("minor: a NUL or a line break in a requested edition, class or level i
     CHECK(v.message.find('\n') == std::string::npos);
     CHECK_THAT(v.message, Catch::Contains(std::string(c.field) + " " + c.shown) &&
                               Catch::Contains("control character"));
+    // --lang ja: the catalogue's row (it showed "(英語) ..."), the escaped id kept.
+    const std::string ja = translate_message(v.message, Language::ja);
+    INFO(ja);
+    CHECK(ja.find("(英語)") == std::string::npos);
+    CHECK_THAT(ja, Catch::Contains(c.ja + " " + c.shown + " に制御文字がある"));
   }
   // Ids without control characters are judged as before (lower case is the class's id).
   AssessmentRequest ok;
