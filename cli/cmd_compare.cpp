@@ -91,7 +91,7 @@ int run(const CompareArgs& a) {
         for (const auto& w : v.warnings)
           if (std::find(warned.begin(), warned.end(), w) == warned.end()) warned.push_back(w);
       for (const auto& w : warned)
-        fmt::print("{}{}\n", d.lang == Language::ja ? "注意（判定）      " : "warning   ", translate_message(w, d.lang));
+        fmt::print("{}\n", say("compare.warning", {{"warning", translate_message(w, d.lang)}}));
     }
     std::size_t wid = 7;  // the id column as wide as the longest id
     for (const auto& v : verdicts) wid = std::max(wid, v.trace.request.edition.size());

@@ -28,6 +28,8 @@ constexpr MessageEntry kOutputMessages[] = {
     {"compare.head.level", ", level {level}", "、地震動レベル {level}"},
     {"compare.head.site_class", ", site ground class {ground}", "、サイトの地盤種別 {ground}"},
     {"compare.motion", "motion    {label}: {description}", "観測記録  {label}：{description}"},
+    // A record's plausibility warning under the motion lines ({warning}: already in the output's language).
+    {"compare.warning", "warning   {warning}", "注意（判定）      {warning}"},
     {"compare.col.edition", "edition", "版"},
     {"compare.col.index", "index", "指標"},
     {"compare.col.response", "response", "応答値"},

@@ -84,6 +84,19 @@ TEST_CASE("compare --lang ja: the table's frame in Japanese", "[cli][messages]")
              Catch::StartsWith(
                  "T_eq = 0.8 s、サイト観測記録 G3_L1_1.csv、G3_L1_2.csv（各版の規則で合成）、"
                  "地震動レベルの指定なし\n観測記録  G3_L1_1.csv："));
+  // A record's plausibility warning (values in gal read as m/s2): the catalogue's line in either language.
+  const auto w = run_three(
+      fmt::format("compare --motion '{}' --motion-units m/s2 --teq 0.8 --editions rtri-2006-si-envelope", m1), dir);
+  REQUIRE(w.none.rc == 0);
+  const std::string warning =
+      "PGA 2.271e+04 gal of G3_L1_1.csv is outside the plausible range of a design check (50-3000 gal): check its "
+      "unit (values read as m/s2, given by the caller)";
+  CHECK_THAT(w.none.out, Catch::Contains("\n" + en("compare.warning", {{"warning", warning}}) + "\n"));
+  CHECK_THAT(w.none.out, Catch::Contains("\nwarning   PGA 2.271e+04 gal"));  // the bytes of before the row
+  const std::string warning_ja = translate_message(warning, Language::ja);
+  CHECK(warning_ja.find("(英語)") == std::string::npos);
+  CHECK_THAT(w.japanese.out, Catch::Contains("\n" + ja("compare.warning", {{"warning", warning_ja}}) + "\n") &&
+                                 Catch::Contains("\n注意（判定）      G3_L1_1.csv の最大加速度"));
   fs::remove_all(dir);
 }
 
