@@ -213,7 +213,8 @@ class BatchRunner {
   std::vector<std::pair<std::string, std::string>> edition_titles_;
 };
 
-/// CSV header of batch_csv_line(), then the carried input columns.
+/// CSV header of batch_csv_line(), then the carried input columns: each by its own name, or
+/// "input_" + it when runsafe's CSV has a column of that name (case-insensitively: `note`, `Status`).
 std::string batch_csv_header(const std::vector<std::string>& extra_columns = {});
 /// One result as a CSV line: line,id,status,edition,ground_class,level,T_eq_s,index,response,
 /// limit,unit,utilisation,margin,request_sha256,edition_sha256,motion,message,indicative,

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <sys/mman.h>
 
+#include "batch_lines.hpp"
 #include "runsafe/batch.hpp"
 #include "runsafe/confine.hpp"
 #include "runsafe/error.hpp"
@@ -202,6 +203,20 @@ class BatchRecordParser {
 
  private:
   enum Col { c_id, c_teq, c_ground, c_level, c_edition, c_motion, c_units, c_column, c_time_column, c_decimal, c_count };
+  // The carried columns are keys of the JSON line's `columns` (a repeated name would drop a
+  // value) and names of the CSV header after runsafe's own (batch_csv_carried_name).
+  void refuse_repeated_names(const std::vector<std::string>& carried, std::size_t line_no) const {
+    for (std::size_t i = 0; i < carried.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j) {
+        if (carried[j] == carried[i])
+          throw InputError(fname_, line_no, fmt::format("header: column '{}' appears twice", carried[i]));
+        if (const std::string csv = batch_csv_carried_name(carried[i]); csv == batch_csv_carried_name(carried[j]))
+          throw InputError(fname_, line_no,
+                           fmt::format("header: columns '{}' and '{}' would both be '{}' in the output CSV (an input "
+                                       "column named as one of runsafe's gets the prefix input_); rename one of them",
+                                       carried[j], carried[i], csv));
+      }
+  }
   void header(std::string_view line, std::size_t line_no, BatchInput& in) {
     if (!split_csv(line, f_, why_)) throw InputError(fname_, line_no, "header: " + why_);
     for (std::size_t i = 0; i < f_.size(); ++i) {
@@ -226,6 +241,7 @@ class BatchRecordParser {
         throw InputError(fname_, line_no, fmt::format("header: column '{}' appears twice", f_[i]));
       col_[which] = static_cast<int>(i);
     }
+    refuse_repeated_names(in.extra_columns, line_no);
     ncols_ = f_.size();
     std::vector<std::string> missing;
     if (col_[c_id] < 0) missing.push_back("id");

@@ -4,7 +4,9 @@
 #include "batch_lines.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <iterator>
 #include <fmt/format.h>
 
 #include "runsafe/summary.hpp"
@@ -153,12 +155,35 @@ void render_batch_verdict(BatchVerdict& bv, const BatchRow& row, int precision) 
       r.user_motion ? jstr(r.motion_samples_sha256) : "null", jstr(replay));
 }
 
+namespace {
+constexpr const char* kCsvColumns[] = {"line",           "id",       "status",  "edition",    "ground_class",
+                                       "level",          "T_eq_s",   "index",   "response",   "limit",
+                                       "unit",           "utilisation", "margin", "request_sha256",
+                                       "edition_sha256", "motion",   "message", "indicative", "indicative_reasons",
+                                       "note",           "warnings"};
+}  // namespace
+
+std::string batch_csv_carried_name(std::string_view column) {
+  // Matched as the input's own columns are (case-insensitively): "Note" beside runsafe's "note"
+  // would be as ambiguous to a reader as "note" twice is to a CSV tool.
+  const auto same = [&](std::string_view name) {
+    return name.size() == column.size() && std::equal(name.begin(), name.end(), column.begin(), [](char a, char b) {
+             return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+           });
+  };
+  if (std::any_of(std::begin(kCsvColumns), std::end(kCsvColumns), same)) return "input_" + std::string(column);
+  return std::string(column);
+}
+
 std::string batch_csv_header(const std::vector<std::string>& extra_columns) {
-  std::string h = "line,id,status,edition,ground_class,level,T_eq_s,index,response,limit,unit,utilisation,margin,"
-                  "request_sha256,edition_sha256,motion,message,indicative,indicative_reasons,note,warnings";
+  std::string h;
+  for (const char* c : kCsvColumns) {
+    if (!h.empty()) h += ',';
+    h += c;
+  }
   for (const auto& c : extra_columns) {
     h += ',';
-    h += csv_field(c);
+    h += csv_field(batch_csv_carried_name(c));
   }
   return h + "\n";
 }

@@ -339,6 +339,13 @@ constexpr MessageEntry kDataMessages[] = {
     {"usage.nomogram_nothing",
      "nomogram: nothing to draw (no limit on the grid and no ground class with design motions at level {level})",
      "nomogram：描くものがない（格子上に限界値がなく、地震動レベル {level} の設計地震動を持つ地盤種別もない）"},
+    // A batch input's header (report/batch_csv.cpp).
+    {"batch.header_twice", "header: column '{name}' appears twice", "見出し行：列 '{name}' が 2 回ある"},
+    {"batch.header_clash",
+     "header: columns '{a}' and '{b}' would both be '{csv}' in the output CSV (an input column named as one of "
+     "runsafe's gets the prefix input_); rename one of them",
+     "見出し行：列 '{a}' と '{b}' は出力の CSV でどちらも '{csv}' になる（runsafe の列と同じ名前の入力の列には接頭辞 "
+     "input_ を付ける）：どちらかの名前を変えること"},
     // An uploaded record's name over HTTP (serve/src/api.cpp): it stands for the file, never opened.
     {"usage.motion_name_file", "field \"motion_name\" must be a file name without directories (1-255 characters)",
      "項目 \"motion_name\" はディレクトリを含まないファイル名（1〜255 文字）でなければならない"},
