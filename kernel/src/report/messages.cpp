@@ -178,6 +178,22 @@ constexpr Entry kCatalogue[] = {
      "m/s2 or g",
      "ファイルに値の単位の記載がない（\"# t [s], acc [gal]\" のような見出しコメントがない）：単位（gal、m/s2 または "
      "g）を与えること"},
+    // A PEER AT2 file cut inside its last value (records/peer_at2.cpp).
+    {"error.peer_cut_no_exponent",
+     "PEER AT2: the last value \"{value}\" has no exponent, while every other value is in E-notation (e.g. "
+     "\"{example}\"): the file looks cut inside its last value (truncated file?)",
+     "PEER AT2：最後の値 \"{value}\" に指数部がない。ほかの値はすべて指数表記（例 \"{example}\"）：ファイルが最後の"
+     "値の途中で切れている可能性がある（途中で切れたファイル？）"},
+    {"error.peer_cut_exponent",
+     "PEER AT2: the last value \"{value}\" has {n} exponent digit(s), while every other value has at least {m} (e.g. "
+     "\"{example}\"): the file looks cut inside its last value (truncated file?)",
+     "PEER AT2：最後の値 \"{value}\" の指数部は {n} 桁で、ほかの値はすべて {m} 桁以上（例 \"{example}\"）：ファイルが"
+     "最後の値の途中で切れている可能性がある（途中で切れたファイル？）"},
+    {"error.peer_cut_fraction",
+     "PEER AT2: the last value \"{value}\" has {n} digit(s) after the point, while every other value has {m} (e.g. "
+     "\"{example}\"): the file looks cut inside its last value (truncated file?)",
+     "PEER AT2：最後の値 \"{value}\" の小数点以下は {n} 桁で、ほかの値はすべて {m} 桁（例 \"{example}\"）：ファイルが"
+     "最後の値の途中で切れている可能性がある（途中で切れたファイル？）"},
     {"error.cannot_open_record", "cannot open the record file", "記録ファイルを開けない"},
     {"error.cannot_open_file", "cannot open the {what} file", "{what} ファイルを開けない"},
     {"error.no_such_file", "'{file}': no such file", "'{file}'：ファイルがない"},
