@@ -42,7 +42,11 @@ inline std::string verdict_edition_title(const Trace& t, const DisplayOptions& d
 inline std::string verdict_summary_en(const Verdict& v, const DisplayOptions& d) {
   const Trace& t = v.trace;
   std::string o;
-  o += fmt::format("edition   {} — {}\n", t.request.edition, verdict_edition_title(t, {d.precision, Language::en, {}}));
+  // An edition that could not be found has no title: its id alone, not an empty " — ".
+  const std::string title = verdict_edition_title(t, {d.precision, Language::en, {}});
+  // A request refused before it was read (a control character in an id) has no edition to name.
+  if (!t.request.edition.empty())
+    o += fmt::format("edition   {}{}\n", t.request.edition, title.empty() ? "" : " — " + title);
   if (!t.edition_status.empty())
     o += fmt::format("data      limit: {}{}\n", t.edition_status,
                      t.ground_status.empty() ? "" : fmt::format("; {} {} spectra: {}", t.request.ground_class,
@@ -60,8 +64,9 @@ inline std::string verdict_summary_en(const Verdict& v, const DisplayOptions& d)
                      t.request.level.empty() ? "" : ", level " + t.request.level,
                      t.request.ground_class.empty() ? "" : ", site ground class " + t.request.ground_class);
   else
-    o += fmt::format("structure T_eq = {} s, ground class {}, level {}\n", fmt::format("{}", t.request.teq_s),
-                     t.request.ground_class, t.request.level);
+    o += fmt::format("structure T_eq = {} s{}{}\n", fmt::format("{}", t.request.teq_s),
+                     t.request.ground_class.empty() ? "" : ", ground class " + t.request.ground_class,
+                     t.request.level.empty() ? "" : ", level " + t.request.level);
   if (!t.plugin.name.empty())
     o += fmt::format("plugin    {} {} ({}, ABI {})\n", t.plugin.name, t.plugin.version,
                      t.plugin.builtin ? "built-in" : t.plugin.file, t.plugin.abi_version);
@@ -126,8 +131,9 @@ inline std::string verdict_summary_ja(const Verdict& v, const DisplayOptions& d)
   const Trace& t = v.trace;
   const bool si = t.index != "PV";
   std::string o;
-  o += fmt::format("走行安全性の照査  {} — {}\n", t.request.edition,
-                   verdict_edition_title(t, {d.precision, Language::ja, d.editions_dir}));
+  const std::string title = verdict_edition_title(t, {d.precision, Language::ja, d.editions_dir});
+  if (!t.request.edition.empty())
+    o += fmt::format("走行安全性の照査  {}{}\n", t.request.edition, title.empty() ? "" : " — " + title);
   if (!t.edition_status.empty())
     o += fmt::format("データの状態      {}: {}{}\n", si ? "限界SI" : "限界PV", data_status_ja(t.edition_status),
                      t.ground_status.empty()
@@ -142,8 +148,9 @@ inline std::string verdict_summary_ja(const Verdict& v, const DisplayOptions& d)
                      t.request.level.empty() ? "" : "、地震動レベル " + t.request.level,
                      t.request.ground_class.empty() ? "" : "、サイトの地盤種別 " + t.request.ground_class);
   } else {
-    o += fmt::format("等価固有周期      T_eq = {} s、地盤種別 {}、地震動レベル {}\n",
-                     fmt::format("{}", t.request.teq_s), t.request.ground_class, t.request.level);
+    o += fmt::format("等価固有周期      T_eq = {} s{}{}\n", fmt::format("{}", t.request.teq_s),
+                     t.request.ground_class.empty() ? "" : "、地盤種別 " + t.request.ground_class,
+                     t.request.level.empty() ? "" : "、地震動レベル " + t.request.level);
   }
   for (const auto& s : t.steps)
     for (const auto& w : s.warnings) o += fmt::format("  注意: {}\n", message_ja(t, w));

@@ -192,6 +192,30 @@ TEST_CASE("an error verdict is said once, on stderr, and stdout keeps the trace 
   CHECK(r.out.find(msg) == std::string::npos);
   CHECK(r.out.find("verdict   ERROR") != std::string::npos);
   CHECK(r.out.find("the error is on stderr") != std::string::npos);
+  // An unknown class is the request's error: no limit looked up, no step of a check that could
+  // not be made (review 2026-12-24 R-m9); the edition's title stays on its line.
+  CHECK(r.out.find("      SI_L ") == std::string::npos);
+  CHECK(r.out.find("3. limit") == std::string::npos);
+  CHECK(r.out.find("trace     0 steps") != std::string::npos);
+  CHECK(r.out.find("ground class G9, level L1") != std::string::npos);
+}
+
+TEST_CASE("an error verdict's summary names only what the request resolved", "[cli]") {
+  Fixture fx;
+  // An unknown edition has no title: its id alone, not "nosuch — ".
+  auto r = test::run(fmt::format("{} check {} --ground G3 --teq 0.8 --edition nosuch", test::cli(), fx.cli_data()),
+                     false);
+  INFO(r.out);
+  CHECK(r.code == 3);
+  CHECK(r.out.find("edition   nosuch\n") == 0);
+  // A request refused before it was read (a control character in an id): no empty edition,
+  // class or level, and the T_eq given.
+  r = test::run(fmt::format("{} check {} --ground \"$(printf 'G3\\001')\" --teq 0.8", test::cli(), fx.cli_data()), false);
+  INFO(r.out);
+  CHECK(r.code == 3);
+  CHECK(r.out.find("edition") == std::string::npos);
+  CHECK(r.out.find("structure T_eq = 0.8 s\n") != std::string::npos);
+  CHECK(r.out.find("ground class ,") == std::string::npos);
 }
 
 TEST_CASE("check shows every motion it used: PGA, dt, duration, samples, unit and its origin", "[cli]") {

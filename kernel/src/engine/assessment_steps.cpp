@@ -94,14 +94,14 @@ Verdict Engine::assess_impl(const AssessmentRequest& req, Trace& trace) {
 // the edition and binds it to its plugin.
 TraceStep Engine::request_step(Assessment& a) {
   const AssessmentRequest& req = a.request;
+  Trace& trace = a.trace;
+  TraceRequest& tr = trace.request;
+  tr.teq_s = req.teq_s;  // what the summary of a refused request can still show
+  tr.strict = req.strict;
   refuse_control_characters("edition", req.edition);
   refuse_control_characters("ground class", req.ground_class);
   refuse_control_characters("level", req.level);
-  Trace& trace = a.trace;
-  TraceRequest& tr = trace.request;
   tr.edition = req.edition.empty() ? editions_.default_edition() : req.edition;
-  tr.teq_s = req.teq_s;
-  tr.strict = req.strict;
   tr.user_motion = req.motion.has_value();
   if (tr.user_motion) {
     const Motion& m = *req.motion;
@@ -138,6 +138,12 @@ TraceStep Engine::request_step(Assessment& a) {
   trace.edition_title = e.title;
   trace.edition_vehicle = e.basis_vehicle;
   trace.edition_sha256 = e.file_sha256;
+  // An unknown ground class is the request's error: found here, before a limit is looked up, so
+  // the steps shown with the error are not those of a check that could not have been made.
+  if (!tr.user_motion) {
+    if (!ground_) throw Error(join({"no ground classes available: ", ground_error_}));
+    (void)ground_->at(tr.ground_class);
+  }
   // A set of user motions may be combined by another rule than the edition's; the request records
   // it only then, so a trace with the edition's rule reads as before.
   a.rule = req.combination.value_or(e.combination);
