@@ -416,14 +416,33 @@ std::string message_text(std::string_view id, const MessageArgs& args, Language 
   return fill(id, lang == Language::ja ? e->ja : e->en, args, context, lang == Language::ja);
 }
 
+namespace {
+
+// The English templates a text is recognised against, parsed once per process, in the catalogue's
+// order (find_if_entry without the output rows). Parsing them on every recognition was a third of
+// every command's start-up: the process guards fill their Japanese texts at start, and each
+// argument of a Japanese text is tried against the whole catalogue.
+const std::vector<std::pair<const Entry*, std::vector<Part>>>& recognisable_templates() {
+  static const auto templates = [] {
+    std::vector<std::pair<const Entry*, std::vector<Part>>> v;
+    find_if_entry([&](const Entry& e) {
+      v.emplace_back(&e, parse_template(e.en));
+      return false;
+    }, false);
+    return v;
+  }();
+  return templates;
+}
+
+}  // namespace
+
 std::optional<RecognisedMessage> recognise_message(std::string_view english) {
   MessageArgs args;
-  const Entry* e = find_if_entry([&](const Entry& x) {
+  for (const auto& [e, parts] : recognisable_templates()) {
     args.clear();
-    return match_from(english, 0, parse_template(x.en), 0, args);
-  }, false);
-  if (!e) return std::nullopt;
-  return RecognisedMessage{e->id, std::move(args)};
+    if (match_from(english, 0, parts, 0, args)) return RecognisedMessage{e->id, std::move(args)};
+  }
+  return std::nullopt;
 }
 
 namespace {
