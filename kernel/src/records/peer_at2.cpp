@@ -85,15 +85,19 @@ struct ShapeEvidence {
   }
 };
 
+/// Whether a sign at tok[i] starts a new number of a token holding Fortran-style numbers run
+/// together: it follows a digit or '.'.
+inline bool starts_number(std::string_view tok, std::size_t i) {
+  return (tok[i] == '-' || tok[i] == '+') && ((tok[i - 1] >= '0' && tok[i - 1] <= '9') || tok[i - 1] == '.');
+}
+
 /// Where a token holding Fortran-style numbers run together ("-1.2E-03-4.5E-03") is cut: a sign
 /// that follows a digit or '.' starts a new number. Calls `piece` with each number's text.
 template <class Piece>
 void for_each_piece(std::string_view tok, Piece&& piece) {
   std::size_t start = 0;
   for (std::size_t i = 1; i <= tok.size(); ++i) {
-    const bool cut = i == tok.size() ||
-                     ((tok[i] == '-' || tok[i] == '+') &&
-                      ((tok[i - 1] >= '0' && tok[i - 1] <= '9') || tok[i - 1] == '.'));
+    const bool cut = i == tok.size() || starts_number(tok, i);
     if (!cut) continue;
     piece(tok.substr(start, i - start));
     start = i;
@@ -110,9 +114,7 @@ bool split_values(std::string_view tok, std::vector<double>& out) {
   }
   std::size_t start = 0;
   for (std::size_t i = 1; i <= tok.size(); ++i) {
-    const bool cut = i == tok.size() ||
-                     ((tok[i] == '-' || tok[i] == '+') &&
-                      ((tok[i - 1] >= '0' && tok[i - 1] <= '9') || tok[i - 1] == '.'));
+    const bool cut = i == tok.size() || starts_number(tok, i);
     if (!cut) continue;
     const auto v = to_double(tok.substr(start, i - start));
     if (!v) return false;
