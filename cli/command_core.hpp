@@ -111,7 +111,7 @@ inline std::string verdict_summary_en(const Verdict& v, const DisplayOptions& d)
 
 /// Japanese name of a data status (the closed list of docs/authoring-editions.md).
 inline std::string data_status_ja(const std::string& s) {
-  if (s == "printed") return "印刷された基準";
+  if (s == "printed") return "設計標準の原典値";
   if (s == "digitised") return "基準の図からデジタイズ";
   if (s == "transcribed-unverified") return "第三者による転記（未照合）";
   if (s == "reconstructed") return "runsafe による再構成";

@@ -379,7 +379,7 @@ TEST_CASE("lang ja: the indicative reasons and the verdict summary in the standa
   REQUIRE((r.code == 0 || r.code == 1));
   const std::string verdict = line_starting(r.out, "照査結果");
   CHECK_THAT(verdict, Catch::Contains("参考値"));
-  CHECK_THAT(verdict, Catch::Contains("限界SIは runsafe が導出した値で、印刷された基準の値ではない"));
+  CHECK_THAT(verdict, Catch::Contains("限界SIは runsafe が導出した値で、設計標準の原典値ではない"));
   CHECK_THAT(verdict, Catch::Contains("地盤種別 G3 の L1 設計スペクトルは試験用データ"));
   CHECK(verdict.find("derived") == std::string::npos);
   CHECK(verdict.find("test data") == std::string::npos);

@@ -13,7 +13,7 @@
 /// location ("file:line: ") or option ("--teq: ") before a message is kept (docs/cli.md, "Languages").
 ///
 ///   translate_message("limit derived by runsafe, not the printed standard", Language::ja, {{"index", "SI"}})
-///     // "限界SIは runsafe が導出した値で、印刷された基準の値ではない"
+///     // "限界SIは runsafe が導出した値で、設計標準の原典値ではない"
 #include <filesystem>
 #include <optional>
 #include <string>

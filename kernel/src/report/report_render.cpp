@@ -44,7 +44,7 @@ std::string quantity_text(const TraceQuantity& q, const DisplayOptions& d) {
 std::string status_text(const std::string& s, Language l) {
   if (l != Language::ja) return s;
   static const std::pair<const char*, const char*> words[] = {
-      {"printed", "印刷された基準の値"}, {"digitised", "印刷図からのデジタイズ値"},
+      {"printed", "設計標準の原典値"}, {"digitised", "印刷図からのデジタイズ値"},
       {"transcribed-unverified", "転記値（印刷版と未照合）"}, {"reconstructed", "runsafe による再構成値"},
       {"derived", "runsafe による導出値"}, {"fixture", "試験用データ"}};
   for (const auto& [en, ja] : words)
@@ -303,7 +303,7 @@ std::string indicative_text(const Trace& t, Language l) {
   return W(l, "Indicative only — ", "参考値のみ — ") + join_list(reasons, l == Language::ja ? "。" : "; ") +
          W(l, ". Not a verdict to the printed standard: load a printed or digitised limit and ground-class data "
               "before using it for design.",
-           "。印刷された基準による照査結果ではない：設計に用いる前に、印刷版またはデジタイズした限界値と地盤種別データを読み込むこと。");
+           "。設計標準の原典による照査結果ではない：設計に用いる前に、印刷版またはデジタイズした限界値と地盤種別データを読み込むこと。");
 }
 
 const char* kCss = R"(body{font-family:"DejaVu Sans","Noto Sans CJK JP",Arial,Helvetica,sans-serif;margin:24px;color:#111;max-width:1100px}

@@ -72,7 +72,7 @@ TEST_CASE("message catalogue: every English template is the engine's own text, w
     check_message(spectrum_status_reason(s, "G3", "L2-I"), "reason.spectrum." + std::string(to_string(s)), seen);
   }
   CHECK(translate_message(limit_status_reason(DataStatus::derived), Language::ja, {{"index", "PV"}}) ==
-        "限界PVは runsafe が導出した値で、印刷された基準の値ではない");
+        "限界PVは runsafe が導出した値で、設計標準の原典値ではない");
   // The engine's not-applicable messages and the unknown-level warning, from real assessments.
   Fixture fx;
   Engine engine(fx.options());
