@@ -49,8 +49,9 @@ int run(const CheckArgs& a) {
     std::cerr << error_line(v.message);
   else
     for (const auto& w : v.warnings)
-      std::cerr << (d.lang == Language::ja ? "runsafe: 注意: " + translate_message(shown(w), Language::ja)
-                                           : "runsafe: warning: " + shown(w))
+      std::cerr << message_text("check.warning",
+                                {{"warning", d.lang == Language::ja ? translate_message(shown(w), Language::ja) : shown(w)}},
+                                d.lang)
                 << "\n";
   // A user record without its level: the warning says the level is unknown; the CLI says how to
   // give it (kernel messages name no option).
@@ -62,12 +63,7 @@ int run(const CheckArgs& a) {
           for (const auto& [k, x] : m->args)
             if (k == "levels") levels = x;
           const std::string first = levels.substr(0, levels.find_first_of(", "));
-          std::cerr << (d.lang == Language::ja
-                            ? fmt::format("runsafe: ヒント: 記録が {} の地震動なら --level {} を付けること（この注意も消える）\n",
-                                          first, first)
-                            : fmt::format("runsafe: hint: add --level {} if the record is an {} motion (that also "
-                                          "silences this warning)\n",
-                                          first, first));
+          std::cerr << message_text("check.hint_level", {{"level", first}}, d.lang) << "\n";
         }
   return exit_code(v.status);
 }

@@ -111,33 +111,35 @@ int run(const VerifyArgs& a) {
   Engine engine(a.engine.options());
   const VerifyResult r = verify_trace(engine, recorded, std::move(motions));
   if (!a.json.empty()) write_text_file(a.json, to_json(r.replay));
-  // --lang ja: the frame in Japanese (as report's), the verdict words and the causes by the catalogue.
+  // In --lang (the catalogue's verify.* rows): the verdict words and the causes by the catalogue;
+  // the differences are the trace's field names and values, listed as they are.
   const Language lang = message_language();
+  const bool ja = lang == Language::ja;
   if (r.reproduced) {
-    if (!a.quiet && lang == Language::ja)
-      fmt::print("再現された：{}（{}）、{} 手順、{} データファイル、すべての値とハッシュが一致\n",
-                 verdict_headline(r.replay, lang), verdict_comparison(r.replay, {4, lang, {}}), r.replay.steps.size(),
-                 r.replay.data_files.size());
-    else if (!a.quiet)
-      fmt::print("reproduced: {} ({}), {}, {}, every value and hash identical\n", verdict_headline(r.replay),
-                 verdict_comparison(r.replay), plural(r.replay.steps.size(), "step"),
-                 plural(r.replay.data_files.size(), "data file"));
+    if (!a.quiet)
+      fmt::print("{}\n", message_text("verify.reproduced",
+                                      {{"headline", verdict_headline(r.replay, lang)},
+                                       {"comparison", verdict_comparison(r.replay, {4, lang, {}})},
+                                       {"steps", plural(r.replay.steps.size(), "step")},
+                                       {"files", plural(r.replay.data_files.size(), "data file")},
+                                       {"n", std::to_string(r.replay.steps.size())},
+                                       {"n_files", std::to_string(r.replay.data_files.size())}},
+                                      lang));
     return 0;
   }
-  if (!a.quiet && lang == Language::ja) {
-    fmt::print("再現されない：{}\n", translate_message(r.root_cause, lang));
-    // The differences are the trace's field names and values: as the English lists them, said once.
-    fmt::print("  記録された照査結果 {}、現在の再計算 {}；違い {} 件（トレースの項目名のまま）：\n",
-               verdict_word(recorded.status, lang), verdict_word(r.replay.status, lang), r.differences.size());
-    for (const auto& d : r.differences) fmt::print("  - {}\n", d.describe(a.detail));
-    if (r.replay.status == "error") fmt::print("  再計算のエラー：{}\n", translate_message(r.replay.message, lang));
-  } else if (!a.quiet) {
+  if (!a.quiet) {
     // The root cause first, in words; then the consequences, numbered as in the report.
-    fmt::print("NOT reproduced: {}\n", r.root_cause);
-    fmt::print("  recorded verdict {}, replayed now {}; {}:\n", recorded.status, r.replay.status,
-               plural(r.differences.size(), "difference"));
+    fmt::print("{}\n", message_text("verify.not_reproduced", {{"cause", translate_message(r.root_cause, lang)}}, lang));
+    fmt::print("{}\n", message_text("verify.differences",
+                                    {{"recorded", ja ? verdict_word(recorded.status, lang) : recorded.status},
+                                     {"replayed", ja ? verdict_word(r.replay.status, lang) : r.replay.status},
+                                     {"differences", plural(r.differences.size(), "difference")},
+                                     {"n", std::to_string(r.differences.size())}},
+                                    lang));
     for (const auto& d : r.differences) fmt::print("  - {}\n", d.describe(a.detail));
-    if (r.replay.status == "error") fmt::print("  replay error: {}\n", r.replay.message);
+    if (r.replay.status == "error")
+      fmt::print("{}\n", message_text("bundle.v.replay_error", {{"message", translate_message(r.replay.message, lang)}},
+                                      lang));
   }
   return 1;
 }

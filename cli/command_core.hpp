@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <stdexcept>
@@ -36,89 +37,15 @@ inline std::string verdict_edition_title(const Trace& t, const DisplayOptions& d
   return verdict_edition_title(t.request.edition, t.edition_title, d);
 }
 
-/// The verdict summary `runsafe check` prints on stdout (English): edition, data status,
-/// structure, plugin, the steps with their outputs, response, limit, verdict headline (with the
-/// "indicative" wording) and the trace line.
-inline std::string verdict_summary_en(const Verdict& v, const DisplayOptions& d) {
-  const Trace& t = v.trace;
-  std::string o;
-  // An edition that could not be found has no title: its id alone, not an empty " — ".
-  const std::string title = verdict_edition_title(t, {d.precision, Language::en, {}});
-  // A request refused before it was read (a control character in an id) has no edition to name.
-  if (!t.request.edition.empty())
-    o += fmt::format("edition   {}{}\n", t.request.edition, title.empty() ? "" : " — " + title);
-  if (!t.edition_status.empty())
-    o += fmt::format("data      limit: {}{}\n", t.edition_status,
-                     t.ground_status.empty() ? "" : fmt::format("; {} {} spectra: {}", t.request.ground_class,
-                                                                t.request.level, t.ground_status));
-  // The car the limit comes from, where the verdict is read (issue 21): the edition's basis.vehicle.
-  if (!t.edition_vehicle.empty()) o += fmt::format("vehicle   {} — the vehicle model behind the limit\n", t.edition_vehicle);
-  if (t.request.user_motion)
-    o += fmt::format("structure T_eq = {} s, user motion{} {}{}{}\n", fmt::format("{}", t.request.teq_s),
-                     t.request.more_motions.empty() ? "" : "s",
-                     [&] {
-                       std::string names = t.request.motion_source;
-                       for (const auto& m : t.request.more_motions) names += ", " + m.source;
-                       return names;
-                     }(),
-                     t.request.level.empty() ? "" : ", level " + t.request.level,
-                     t.request.ground_class.empty() ? "" : ", site ground class " + t.request.ground_class);
-  else
-    o += fmt::format("structure T_eq = {} s{}{}\n", fmt::format("{}", t.request.teq_s),
-                     t.request.ground_class.empty() ? "" : ", ground class " + t.request.ground_class,
-                     t.request.level.empty() ? "" : ", level " + t.request.level);
-  if (!t.plugin.name.empty())
-    o += fmt::format("plugin    {} {} ({}, ABI {})\n", t.plugin.name, t.plugin.version,
-                     t.plugin.builtin ? "built-in" : t.plugin.file, t.plugin.abi_version);
-  // Clause references once per edition: when none is known, say so once instead of per step.
-  const bool no_clauses = std::all_of(t.steps.begin(), t.steps.end(),
-                                      [](const TraceStep& s) { return clause_unknown(s.clause); });
-  if (no_clauses && !t.steps.empty()) o += "clauses   not known (the edition gives no clause numbers)\n";
-  for (std::size_t i = 0; i < t.steps.size(); ++i) {
-    const auto& s = t.steps[i];
-    o += fmt::format("  {}. {}{}\n", i + 1, s.id, no_clauses ? std::string() : fmt::format(" — {}", s.clause));
-    for (const auto& q : s.outputs) o += fmt::format("      {:<28} {}\n", q.name, display_quantity(q, d));
-    for (const auto& w : s.warnings) o += fmt::format("      warning: {}\n", w);
-  }
-  // Every motion the verdict used, with what it was: a unit slip shows as an odd PGA here.
-  for (const auto& m : t.motions)
-    if (const std::string desc = motion_description(m, d); !desc.empty())
-      o += fmt::format("motion    {}{}: {}\n", m.label, m.file.empty() || m.file == m.label ? "" : " (" + m.file + ")",
-                       desc);
-  if (v.status == VerdictStatus::pass || v.status == VerdictStatus::fail) {
-    const char* sym = t.index.c_str();
-    o += fmt::format("response  {} = {} {} ({} of {})\n", sym, display_number(v.response, d.precision), v.unit,
-                     t.combination, plural(t.motions.size(), "motion"));
-    o += fmt::format("limit     {}_L = {} {}\n", sym, display_number(v.limit, d.precision), v.unit);
-    o += fmt::format("utilisation {}, margin {} {}\n", display_number(v.utilisation, d.precision),
-                     display_number(v.margin, d.precision), v.unit);
-  }
-  o += fmt::format("verdict   {}\n", verdict_headline(t, d.lang));
-  // An error is said once, on stderr (cmd_check): stdout only points there.
-  if (t.status == "error") o += "          the error is on stderr\n";
-  else if (!t.message.empty()) o += fmt::format("          {}\n", verdict_comparison(t, d));
-  // The plausibility warnings belong to the verdict: repeated beside it (issue 23).
-  for (const auto& w : t.warnings) o += fmt::format("warning   {}\n", w);
-  if (!t.warnings.empty() && (t.status == "pass" || t.status == "fail"))
-    o += fmt::format("          {}\n", message_text("verdict.rests_on_warnings",
-                                                  {{"verdict", verdict_word(t.status, Language::en)},
-                                                   {"warnings", plural(t.warnings.size(), "plausibility warning")},
-                                                   {"count", std::to_string(t.warnings.size())}}));
-  o += fmt::format("trace     {}, {}, request sha256 {}\n", plural(t.steps.size(), "step"),
-                   plural(t.data_files.size(), "data file"), t.request_sha256.substr(0, 16));
-  return o;
-}
-
-/// Japanese name of a data status (the closed list of docs/authoring-editions.md).
-inline std::string data_status_ja(const std::string& s) {
-  if (s == "printed") return "設計標準の原典値";
-  if (s == "digitised") return "基準の図からデジタイズ";
-  if (s == "transcribed-unverified") return "第三者による転記（未照合）";
-  if (s == "reconstructed") return "runsafe による再構成";
-  if (s == "derived") return "runsafe による導出";
-  if (s == "fixture") return "試験用データ";
+/// The text of data status `s` (the closed list of docs/authoring-editions.md; the catalogue's
+/// data_status.* rows) in `lang`; a status outside that list as it is.
+inline std::string data_status_text(const std::string& s, Language lang) {
+  for (const char* k : {"printed", "digitised", "transcribed-unverified", "reconstructed", "derived", "fixture"})
+    if (s == k) return message_text(std::string("data_status.") + k, {}, lang);
   return s;
 }
+/// Japanese name of a data status (data_status_text()).
+inline std::string data_status_ja(const std::string& s) { return data_status_text(s, Language::ja); }
 
 /// A verdict message or a warning of the trace in Japanese, by the message catalogue
 /// (runsafe/messages.hpp); a text it does not know stays English, marked "(英語)".
@@ -126,67 +53,118 @@ inline std::string message_ja(const Trace& t, const std::string& text) {
   return translate_message(text, Language::ja, {{"index", t.index.empty() ? std::string("SI") : t.index}});
 }
 
-/// The same summary in Japanese, in the standard's own terms (`runsafe check --lang ja`).
-inline std::string verdict_summary_ja(const Verdict& v, const DisplayOptions& d) {
+/// The verdict summary `runsafe check` prints on stdout, in `d.lang`, line by line from the
+/// catalogue's check.* rows: edition, data status, vehicle, structure, the motions, response, limit,
+/// verdict headline (with the "indicative" wording), the verdict's warnings and the trace line.
+/// English also lists the plugin and the steps with their outputs; Japanese, in the standard's own
+/// terms, only the steps' warnings, and gives the comparison after the verdict's warnings.
+inline std::string verdict_summary(const Verdict& v, const DisplayOptions& d) {
   const Trace& t = v.trace;
-  const bool si = t.index != "PV";
+  const bool ja = d.lang == Language::ja;
+  const auto line = [&](const char* id, const MessageArgs& args = {}) { return message_text(id, args, d.lang) + "\n"; };
+  const auto text = [&](const char* id, const MessageArgs& args = {}) { return message_text(id, args, d.lang); };
+  // The Japanese names the index as the standard does (SI unless PV); the English as the trace has it.
+  const std::string index = ja ? std::string(t.index == "PV" ? "PV" : "SI") : t.index;
   std::string o;
-  const std::string title = verdict_edition_title(t, {d.precision, Language::ja, d.editions_dir});
+  // An edition that could not be found has no title: its id alone, not an empty " — " (nor, in
+  // Japanese, the "no translation" mark of an empty title).
+  const std::string title =
+      t.edition_title.empty()
+          ? std::string()
+          : verdict_edition_title(t, {d.precision, d.lang, ja ? d.editions_dir : std::filesystem::path{}});
+  // A request refused before it was read (a control character in an id) has no edition to name.
   if (!t.request.edition.empty())
-    o += fmt::format("走行安全性の照査  {}{}\n", t.request.edition, title.empty() ? "" : " — " + title);
-  if (!t.edition_status.empty())
-    o += fmt::format("データの状態      {}: {}{}\n", si ? "限界SI" : "限界PV", data_status_ja(t.edition_status),
-                     t.ground_status.empty()
-                         ? ""
-                         : fmt::format("、地盤種別 {} {} の設計スペクトル: {}", t.request.ground_class, t.request.level,
-                                       data_status_ja(t.ground_status)));
-  if (!t.edition_vehicle.empty()) o += fmt::format("車両モデル        {}（限界値の根拠）\n", t.edition_vehicle);
+    o += title.empty() ? line("check.edition", {{"edition", t.request.edition}})
+                       : line("check.edition_titled", {{"edition", t.request.edition}, {"title", title}});
+  if (!t.edition_status.empty()) {
+    const std::string status = data_status_text(t.edition_status, d.lang);
+    o += t.ground_status.empty()
+             ? line("check.data", {{"status", status}, {"index", index}})
+             : line("check.data_spectra", {{"status", status},
+                                           {"index", index},
+                                           {"ground", t.request.ground_class},
+                                           {"level", t.request.level},
+                                           {"spectra", data_status_text(t.ground_status, d.lang)}});
+  }
+  // The car the limit comes from, where the verdict is read (issue 21): the edition's basis.vehicle.
+  if (!t.edition_vehicle.empty()) o += line("check.vehicle", {{"vehicle", t.edition_vehicle}});
+  const std::string teq = fmt::format("{}", t.request.teq_s);
   if (t.request.user_motion) {
     std::string names = t.request.motion_source;
-    for (const auto& m : t.request.more_motions) names += "、" + m.source;
-    o += fmt::format("等価固有周期      T_eq = {} s、サイト観測記録 {}{}{}\n", fmt::format("{}", t.request.teq_s), names,
-                     t.request.level.empty() ? "" : "、地震動レベル " + t.request.level,
-                     t.request.ground_class.empty() ? "" : "、サイトの地盤種別 " + t.request.ground_class);
+    for (const auto& m : t.request.more_motions) names += text("check.list_separator") + m.source;
+    o += text(t.request.more_motions.empty() ? "check.structure.record" : "check.structure.records",
+              {{"teq", teq}, {"names", names}});
+    if (!t.request.level.empty()) o += text("check.structure.level", {{"level", t.request.level}});
+    if (!t.request.ground_class.empty()) o += text("check.structure.site_class", {{"ground", t.request.ground_class}});
   } else {
-    o += fmt::format("等価固有周期      T_eq = {} s{}{}\n", fmt::format("{}", t.request.teq_s),
-                     t.request.ground_class.empty() ? "" : "、地盤種別 " + t.request.ground_class,
-                     t.request.level.empty() ? "" : "、地震動レベル " + t.request.level);
+    o += text("check.structure.design", {{"teq", teq}});
+    if (!t.request.ground_class.empty()) o += text("check.structure.ground", {{"ground", t.request.ground_class}});
+    if (!t.request.level.empty()) o += text("check.structure.level", {{"level", t.request.level}});
   }
-  for (const auto& s : t.steps)
-    for (const auto& w : s.warnings) o += fmt::format("  注意: {}\n", message_ja(t, w));
+  o += "\n";
+  if (ja) {
+    for (const auto& s : t.steps)
+      for (const auto& w : s.warnings) o += line("check.step_warning", {{"warning", message_ja(t, w)}});
+  } else {
+    if (!t.plugin.name.empty())
+      o += fmt::format("plugin    {} {} ({}, ABI {})\n", t.plugin.name, t.plugin.version,
+                       t.plugin.builtin ? "built-in" : t.plugin.file, t.plugin.abi_version);
+    // Clause references once per edition: when none is known, say so once instead of per step.
+    const bool no_clauses = std::all_of(t.steps.begin(), t.steps.end(),
+                                        [](const TraceStep& s) { return clause_unknown(s.clause); });
+    if (no_clauses && !t.steps.empty()) o += "clauses   not known (the edition gives no clause numbers)\n";
+    for (std::size_t i = 0; i < t.steps.size(); ++i) {
+      const auto& s = t.steps[i];
+      o += fmt::format("  {}. {}{}\n", i + 1, s.id, no_clauses ? std::string() : fmt::format(" — {}", s.clause));
+      for (const auto& q : s.outputs) o += fmt::format("      {:<28} {}\n", q.name, display_quantity(q, d));
+      for (const auto& w : s.warnings) o += line("check.step_warning", {{"warning", w}});
+    }
+  }
+  // Every motion the verdict used, with what it was: a unit slip shows as an odd PGA here.
   for (const auto& m : t.motions)
-    if (const std::string desc = motion_description(m, d); !desc.empty())
-      o += fmt::format("{}  {}: {}\n", t.request.user_motion ? "観測記録" : "設計地震動", m.label, desc);
+    if (const std::string desc = motion_description(m, d); !desc.empty()) {
+      const bool file = !m.file.empty() && m.file != m.label;
+      const char* id = t.request.user_motion ? (file ? "check.motion.record_file" : "check.motion.record")
+                                             : (file ? "check.motion.design_file" : "check.motion.design");
+      o += line(id, {{"label", m.label}, {"file", m.file}, {"description", desc}});
+    }
   if (v.status == VerdictStatus::pass || v.status == VerdictStatus::fail) {
-    o += fmt::format("{}            {} {}（{}波の{}）\n", si ? "応答SI" : "応答PV",
-                     display_number(v.response, d.precision), v.unit, t.motions.size(),
-                     t.combination == "max" ? "最大" : "平均");
-    o += fmt::format("{}            {} {}\n", si ? "限界SI" : "限界PV", display_number(v.limit, d.precision), v.unit);
-    o += fmt::format("照査値            {}（応答／限界）、余裕 {} {}\n", display_number(v.utilisation, d.precision),
-                     display_number(v.margin, d.precision), v.unit);
+    const std::string rule =
+        t.combination == "max" || t.combination == "mean" ? text(("compare.rule." + t.combination).c_str())
+        : ja                                              ? text("compare.rule.mean")
+                                                          : t.combination;
+    o += line("check.response", {{"index", index},
+                                 {"response", display_number(v.response, d.precision)},
+                                 {"unit", v.unit},
+                                 {"rule", rule},
+                                 {"motions", plural(t.motions.size(), "motion")},
+                                 {"n", std::to_string(t.motions.size())}});
+    o += line("check.limit", {{"index", index}, {"limit", display_number(v.limit, d.precision)}, {"unit", v.unit}});
+    o += line("check.utilisation", {{"utilisation", display_number(v.utilisation, d.precision)},
+                                    {"margin", display_number(v.margin, d.precision)},
+                                    {"unit", v.unit}});
   }
-  o += fmt::format("照査結果          {}\n", verdict_headline(t, Language::ja));
-  for (const auto& w : t.warnings) o += fmt::format("注意（判定）      {}\n", message_ja(t, w));
+  o += line("check.verdict", {{"headline", verdict_headline(t, d.lang)}});
+  // An error is said once, on stderr (cmd_check): stdout only points there.
+  const std::string under = t.status == "error"  ? line("check.error_on_stderr")
+                            : t.message.empty() ? std::string()
+                                                : line("check.continued", {{"text", verdict_comparison(t, d)}});
+  if (!ja) o += under;
+  // The plausibility warnings belong to the verdict: repeated beside it (issue 23).
+  for (const auto& w : t.warnings) o += line("check.verdict_warning", {{"warning", ja ? message_ja(t, w) : w}});
   if (!t.warnings.empty() && (t.status == "pass" || t.status == "fail"))
-    o += fmt::format("                  {}\n",
-                     message_text("verdict.rests_on_warnings",
-                                  {{"verdict", verdict_word(t.status, Language::ja)},
-                                   {"warnings", plural(t.warnings.size(), "plausibility warning")},
-                                   {"count", std::to_string(t.warnings.size())}},
-                                  Language::ja));
-  if (t.status == "error")  // said once, on stderr (cmd_check)
-    o += "                  エラーの内容は標準エラー出力\n";
-  else if (!t.message.empty())
-    o += fmt::format("                  {}\n", t.status == "pass" || t.status == "fail" ? verdict_comparison(t, d)
-                                                                                     : message_ja(t, t.message));
-  o += fmt::format("トレース          {} 手順、{} データファイル、request sha256 {}\n", t.steps.size(),
-                   t.data_files.size(), t.request_sha256.substr(0, 16));
+    o += line("check.continued", {{"text", message_text("verdict.rests_on_warnings",
+                                                        {{"verdict", verdict_word(t.status, d.lang)},
+                                                         {"warnings", plural(t.warnings.size(), "plausibility warning")},
+                                                         {"count", std::to_string(t.warnings.size())}},
+                                                        d.lang)}});
+  if (ja) o += under;
+  o += line("check.trace", {{"steps", plural(t.steps.size(), "step")},
+                            {"files", plural(t.data_files.size(), "data file")},
+                            {"n", std::to_string(t.steps.size())},
+                            {"n_files", std::to_string(t.data_files.size())},
+                            {"sha256", t.request_sha256.substr(0, 16)}});
   return o;
-}
-
-/// The summary in the language of `d`.
-inline std::string verdict_summary(const Verdict& v, const DisplayOptions& d) {
-  return d.lang == Language::ja ? verdict_summary_ja(v, d) : verdict_summary_en(v, d);
 }
 
 /// `runsafe compare`: the structure through every edition of the catalog, in id order (only those

@@ -1,7 +1,7 @@
 // The message catalogue's rows for the commands' ordinary output (see runsafe/messages.hpp and
 // message_catalogue.hpp): the frame of `compare`'s table, the lines `batch` writes on stderr, and
-// the labels and sentences of `grounds`, `paths` and `spectrum`, the log of `serve` and
-// `verify` of a bundle. The
+// the labels and sentences of `grounds`, `paths` and `spectrum`, the log of `serve`, the verdict
+// summary of `check` (and of the HTTP service) and what `verify` says of a trace or a bundle. The
 // English templates are those commands' texts byte for byte (their English output is made from
 // these rows); numbers, ids, file names and the data files' own words are arguments and are shown
 // as they are. These rows are looked up by id only, never recognised in a text (messages.cpp,
@@ -60,6 +60,71 @@ constexpr MessageEntry kOutputMessages[] = {
     {"compare.not_shown_many",
      "not shown: {n} index studies (not part of any standard: {ids}); --all shows every edition",
      "表示しない：指標の研究 {n} 件（どの基準にも含まれない：{ids}）；--all ですべての版を表示"},
+
+    // runsafe check (cli/command_core.hpp, verdict_summary, which the HTTP summary also uses; and
+    // cli/cmd_check.cpp's stderr). Each line of the summary in both languages; the English one
+    // alone has the plugin, clause and step lines (the Japanese names the steps' warnings only).
+    {"check.edition", "edition   {edition}", "走行安全性の照査  {edition}"},
+    {"check.edition_titled", "edition   {edition} — {title}", "走行安全性の照査  {edition} — {title}"},
+    // {index}: SI or PV (Japanese only: the English says "limit").
+    {"check.data", "data      limit: {status}", "データの状態      限界{index}: {status}"},
+    {"check.data_spectra", "data      limit: {status}; {ground} {level} spectra: {spectra}",
+     "データの状態      限界{index}: {status}、地盤種別 {ground} {level} の設計スペクトル: {spectra}"},
+    {"check.vehicle", "vehicle   {vehicle} — the vehicle model behind the limit",
+     "車両モデル        {vehicle}（限界値の根拠）"},
+    {"check.structure.design", "structure T_eq = {teq} s", "等価固有周期      T_eq = {teq} s"},
+    {"check.structure.ground", ", ground class {ground}", "、地盤種別 {ground}"},
+    {"check.structure.record", "structure T_eq = {teq} s, user motion {names}",
+     "等価固有周期      T_eq = {teq} s、サイト観測記録 {names}"},
+    {"check.structure.records", "structure T_eq = {teq} s, user motions {names}",
+     "等価固有周期      T_eq = {teq} s、サイト観測記録 {names}"},
+    {"check.structure.level", ", level {level}", "、地震動レベル {level}"},
+    {"check.structure.site_class", ", site ground class {ground}", "、サイトの地盤種別 {ground}"},
+    // Between two record names of the structure line.
+    {"check.list_separator", ", ", "、"},
+    {"check.step_warning", "      warning: {warning}", "  注意: {warning}"},
+    {"check.motion.design", "motion    {label}: {description}", "設計地震動  {label}: {description}"},
+    {"check.motion.design_file", "motion    {label} ({file}): {description}",
+     "設計地震動  {label}（{file}）: {description}"},
+    {"check.motion.record", "motion    {label}: {description}", "観測記録  {label}: {description}"},
+    {"check.motion.record_file", "motion    {label} ({file}): {description}",
+     "観測記録  {label}（{file}）: {description}"},
+    // {rule}: the combination's word (compare.rule.*), {motions} "3 motions", {n} 3.
+    {"check.response", "response  {index} = {response} {unit} ({rule} of {motions})",
+     "応答{index}            {response} {unit}（{n}波の{rule}）"},
+    {"check.limit", "limit     {index}_L = {limit} {unit}", "限界{index}            {limit} {unit}"},
+    {"check.utilisation", "utilisation {utilisation}, margin {margin} {unit}",
+     "照査値            {utilisation}（応答／限界）、余裕 {margin} {unit}"},
+    {"check.verdict", "verdict   {headline}", "照査結果          {headline}"},
+    // A line under the verdict (its comparison, or that it rests on warnings).
+    {"check.continued", "          {text}", "                  {text}"},
+    {"check.error_on_stderr", "          the error is on stderr", "                  エラーの内容は標準エラー出力"},
+    {"check.verdict_warning", "warning   {warning}", "注意（判定）      {warning}"},
+    {"check.trace", "trace     {steps}, {files}, request sha256 {sha256}",
+     "トレース          {n} 手順、{n_files} データファイル、request sha256 {sha256}"},
+    // check's stderr (cli/cmd_check.cpp): a warning of the verdict, and the hint of a record without --level.
+    {"check.warning", "runsafe: warning: {warning}", "runsafe: 注意: {warning}"},
+    {"check.hint_level",
+     "runsafe: hint: add --level {level} if the record is an {level} motion (that also silences this "
+     "warning)",
+     "runsafe: ヒント: 記録が {level} の地震動なら --level {level} を付けること（この注意も消える）"},
+    // The closed list of data statuses (docs/authoring-editions.md): the English is the status id.
+    {"data_status.printed", "printed", "設計標準の原典値"},
+    {"data_status.digitised", "digitised", "基準の図からデジタイズ"},
+    {"data_status.transcribed-unverified", "transcribed-unverified", "第三者による転記（未照合）"},
+    {"data_status.reconstructed", "reconstructed", "runsafe による再構成"},
+    {"data_status.derived", "derived", "runsafe による導出"},
+    {"data_status.fixture", "fixture", "試験用データ"},
+
+    // runsafe verify TRACE (cli/cmd_verify.cpp); a replay error's line is bundle.v.replay_error.
+    {"verify.reproduced",
+     "reproduced: {headline} ({comparison}), {steps}, {files}, every value and hash identical",
+     "再現された：{headline}（{comparison}）、{n} 手順、{n_files} データファイル、すべての値とハッシュが一致"},
+    {"verify.not_reproduced", "NOT reproduced: {cause}", "再現されない：{cause}"},
+    // {recorded}, {replayed}: the status (English: its id, Japanese: verdict_word); the
+    // differences are the trace's field names and values, listed as they are.
+    {"verify.differences", "  recorded verdict {recorded}, replayed now {replayed}; {differences}:",
+     "  記録された照査結果 {recorded}、現在の再計算 {replayed}；違い {n} 件（トレースの項目名のまま）："},
 
     // runsafe batch (cli/cmd_batch.cpp): its lines on stderr (the CSV and JSON lines are data).
     {"batch.repeated_id", "{where}: warning: id '{id}' was already used on line {first}",
