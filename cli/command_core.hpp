@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -203,6 +204,34 @@ inline std::string traces_json_array(const std::vector<Verdict>& verdicts) {
   }
   out += "]\n";
   return out;
+}
+
+/// The words of a comparison's rows in `words.lang`, a row per verdict in their order (the words of
+/// `runsafe compare --lang`): edition, status, verdict, headline, edition_title, indicative,
+/// indicative_reasons, comparison (pass, fail) and message (a not-applicable or error row, by the
+/// message catalogue; `shown` gives the message as the caller shows it, e.g. with relative paths).
+/// `/api/compare?view=summary` answers these rows; the C and Python APIs' compare give the same.
+inline nlohmann::json compare_rows_json(const std::vector<Verdict>& verdicts, const DisplayOptions& words,
+                                        std::string (*shown)(const std::string&) = nullptr) {
+  const Language lang = words.lang;
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& v : verdicts) {
+    const Trace& t = v.trace;
+    std::vector<std::string> reasons;
+    for (const auto& x : t.indicative_reasons) reasons.push_back(indicative_reason(t, x, lang));
+    const bool valued = v.status == VerdictStatus::pass || v.status == VerdictStatus::fail;
+    rows.push_back(nlohmann::json{
+        {"edition", t.request.edition},
+        {"status", t.status},
+        {"verdict", verdict_word(t.status, lang)},
+        {"headline", verdict_headline(t, lang)},
+        {"edition_title", verdict_edition_title(t, words)},
+        {"indicative", t.indicative},
+        {"indicative_reasons", reasons},
+        {"comparison", valued && !t.message.empty() ? verdict_comparison(t, words) : std::string()},
+        {"message", valued ? std::string() : translate_message(shown ? shown(v.message) : v.message, lang)}});
+  }
+  return rows;
 }
 
 /// "TEQ,VALUE" of `--mark` → the two numbers (a clear message otherwise); `option` names the

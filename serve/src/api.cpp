@@ -397,22 +397,7 @@ Reply compare_reply(const std::vector<Verdict>& verdicts, bool summary, Language
     DisplayOptions words;
     words.lang = lang;
     words.editions_dir = editions_dir;
-    json rows = json::array();
-    for (const auto& v : verdicts) {
-      const Trace& t = v.trace;
-      std::vector<std::string> reasons;
-      for (const auto& x : t.indicative_reasons) reasons.push_back(indicative_reason(t, x, lang));
-      const bool valued = v.status == VerdictStatus::pass || v.status == VerdictStatus::fail;
-      rows.push_back(json{{"edition", t.request.edition},
-                      {"status", t.status},
-                      {"verdict", verdict_word(t.status, lang)},
-                      {"headline", verdict_headline(t, lang)},
-                      {"edition_title", cli::verdict_edition_title(t, words)},
-                      {"indicative", t.indicative},
-                      {"indicative_reasons", reasons},
-                      {"comparison", valued && !t.message.empty() ? verdict_comparison(t, words) : std::string()},
-                      {"message", valued ? std::string() : translate_message(cli::shown(v.message), lang)}});
-    }
+    const json rows = cli::compare_rows_json(verdicts, words, &cli::shown);
     extra = "\"rows\": " + rows.dump() + ",\n" + extra;
   }
   for (const auto& v : verdicts)
