@@ -22,6 +22,9 @@ target_include_directories(runsafe_c PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(runsafe_c PRIVATE runsafe::kernel runsafe::builtin_plugins runsafe_warnings)
+# cli/command_core.hpp (header only): compare's editions and rows, the CLI's and serve's own code.
+target_include_directories(runsafe_c PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+target_link_libraries(runsafe_c PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(runsafe_c PRIVATE
   RUNSAFE_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}
   RUNSAFE_VERSION_MINOR=${PROJECT_VERSION_MINOR}

@@ -240,6 +240,46 @@ RUNSAFE_API runsafe_status runsafe_result_warning(const runsafe_result* result, 
 RUNSAFE_API runsafe_status runsafe_result_trace_json(const runsafe_result* result, const char** json,
                                                      size_t* length);
 
+/* ---------------------------------------------------------------------------------------- */
+/* Comparison                                                                               */
+
+/** How runsafe_compare runs and in which language it words its rows. Fill it with
+ *  runsafe_compare_options_init (which sets `size`), then change what you need. Added
+ *  2026-12-25, a compatible addition. */
+typedef struct runsafe_compare_options {
+  size_t size;       /**< sizeof(runsafe_compare_options), set by _init (lets the struct grow in
+                          later versions without breaking old callers) */
+  const char* level; /**< seismic level; NULL or "": L1 */
+  const char* lang;  /**< language of the rows' words: NULL, "" or "en" English (default), "ja"
+                          Japanese, as `runsafe compare --lang ja` and /api/compare's `lang`; the
+                          traces stay English in both */
+} runsafe_compare_options;
+
+/** Sets the defaults. */
+RUNSAFE_API runsafe_status runsafe_compare_options_init(runsafe_compare_options* options);
+
+typedef struct runsafe_comparison runsafe_comparison;
+
+/** One structure of equivalent natural period `teq_s` [s] on ground class `ground_class` through
+ *  every edition, in id order (`runsafe compare --all --ground G3 --teq 0.8`; POST /api/compare).
+ *  `options` NULL: all defaults. As `runsafe compare`, runsafe_engine_options.strict does not
+ *  apply. An edition that errs is an ERROR row, not a failure of the call. */
+RUNSAFE_API runsafe_status runsafe_compare(runsafe_engine* engine, const char* ground_class, double teq_s,
+                                           const runsafe_compare_options* options, runsafe_comparison** out);
+
+/** The comparison as JSON, the body of POST /api/compare?view=summary for the same request:
+ *  {"rows": [...], "traces": [...]}, a row per edition with its words in the options' `lang`
+ *  (edition, status, verdict, headline, edition_title, indicative, indicative_reasons,
+ *  comparison, message; docs/http-api.md) and the traces as `runsafe compare --all --json`
+ *  writes them (UTF-8, trailing newline, NUL-terminated); `length` (may be NULL) gets its byte
+ *  count. Owned by the comparison. */
+RUNSAFE_API runsafe_status runsafe_comparison_json(const runsafe_comparison* comparison, const char** json,
+                                                   size_t* length);
+
+/** Frees a comparison (NULL: nothing; a handle that is not live is ignored, with
+ *  runsafe_last_error set). */
+RUNSAFE_API void runsafe_comparison_destroy(runsafe_comparison* comparison);
+
 #ifdef __cplusplus
 } /* extern "C" */
 #endif

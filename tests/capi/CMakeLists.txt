@@ -21,6 +21,7 @@ add_test(NAME "capi: error paths" COMMAND test_capi errors ${capi_args})
 add_test(NAME "capi: threads" COMMAND test_capi threads ${capi_args})
 add_test(NAME "capi: warnings, handles, lengths and UTF-8 (issue 23)" COMMAND test_capi handles ${capi_args})
 add_test(NAME "capi: version" COMMAND test_capi version ${capi_args} ${PROJECT_VERSION})
+add_test(NAME "capi: compare in English and Japanese" COMMAND test_capi compare ${capi_args})
 # The record test loads the plugin modules of the build tree, as the CLI does.
 set_tests_properties("capi: user motion equals the CLI" PROPERTIES
   ENVIRONMENT "RUNSAFE_PLUGIN_PATH=${RUNSAFE_BUILD_PLUGIN_DIR}")

@@ -641,9 +641,76 @@ static void test_version(const char* expected) {
   CHECK(strcmp(built, expected) == 0);
 }
 
+/* runsafe_compare: `runsafe compare --all`, its rows' words in the options' language (en by
+ * default, ja as `compare --lang ja` and /api/compare's `lang`), the traces the CLI's bytes in both. */
+static void test_compare(void) {
+  char out[2048], cmd[8192];
+  char* cli_json;
+  size_t cli_len = 0, len = 0;
+  int rc;
+  const char *en = NULL, *ja = NULL, *traces = NULL, *traces_ja = NULL;
+  runsafe_engine* e = make_engine(RUNSAFE_PLUGINS_BUILTIN_ONLY);
+  runsafe_compare_options o;
+  runsafe_comparison *ce = NULL, *cj = NULL, *bad = NULL;
+
+  snprintf(out, sizeof out, "%s/capi_compare.json", work_dir);
+  snprintf(cmd, sizeof cmd, "\"%s\" compare --all --ground G3 --teq 0.8 --builtin-plugins --provisions \"%s/provisions\" "
+                            "--ground-dir \"%s/ground_classes\" --json \"%s\" >/dev/null",
+           cli_path, source_dir, source_dir, out);
+  remove(out);
+  rc = system(cmd);
+  CHECK(rc != -1 && WIFEXITED(rc) && WEXITSTATUS(rc) <= 2);
+  cli_json = read_file(out, &cli_len);
+  CHECK(cli_json != NULL);
+  if (cli_json == NULL || e == NULL) return;
+
+  CHECK_OK(runsafe_compare(e, "G3", 0.8, NULL, &ce)); /* no options: English, level L1 */
+  CHECK_OK(runsafe_comparison_json(ce, &en, &len));
+  CHECK(en != NULL && len == strlen(en));
+  CHECK(contains(en, "{\"rows\": [{\"comparison\":\"SI = "));
+  CHECK(contains(en, "\"verdict\":\"PASS\""));
+  CHECK(!contains(en, "\xe5\x90\x88\xe6\xa0\xbc")); /* 合格 */
+  traces = strstr(en, ",\n\"traces\": ");
+  CHECK(traces != NULL);
+  if (traces != NULL) {
+    traces += strlen(",\n\"traces\": ");
+    CHECK(strlen(traces) == cli_len + 2 && strncmp(traces, cli_json, cli_len) == 0 && strcmp(traces + cli_len, "}\n") == 0);
+  }
+
+  CHECK_OK(runsafe_compare_options_init(&o));
+  CHECK(o.size == sizeof o && o.level == NULL && o.lang == NULL);
+  o.level = "L1";
+  o.lang = "ja";
+  CHECK_OK(runsafe_compare(e, "G3", 0.8, &o, &cj));
+  CHECK_OK(runsafe_comparison_json(cj, &ja, NULL));
+  printf("compare: %zu bytes in English, %zu in Japanese\n", len, ja != NULL ? strlen(ja) : 0);
+  CHECK(contains(ja, "\"verdict\":\"\xe5\x90\x88\xe6\xa0\xbc\"")); /* 合格 */
+  CHECK(!contains(ja, "\"verdict\":\"PASS\""));
+  CHECK(contains(ja, "runsafe \xe3\x81\xab\xe3\x82\x88\xe3\x82\x8b\xe8\xa8\xb3")); /* a title's "runsafe による訳" */
+  traces_ja = ja != NULL ? strstr(ja, ",\n\"traces\": ") : NULL;
+  CHECK(traces != NULL && traces_ja != NULL && strcmp(traces_ja + strlen(",\n\"traces\": "), traces) == 0);
+
+  o.lang = "de";
+  CHECK(runsafe_compare(e, "G3", 0.8, &o, &bad) == RUNSAFE_E_INVALID && bad == NULL);
+  CHECK(contains(runsafe_last_error(), "unknown language 'de' (choices: en, ja)"));
+  o.lang = NULL;
+  o.size = 0; /* not filled by runsafe_compare_options_init */
+  CHECK(runsafe_compare(e, "G3", 0.8, &o, &bad) == RUNSAFE_E_INVALID && contains(runsafe_last_error(), "options->size"));
+  CHECK(runsafe_compare(e, NULL, 0.8, NULL, &bad) == RUNSAFE_E_INVALID);
+  CHECK(runsafe_compare(e, "G3", -1.0, NULL, &bad) == RUNSAFE_E_INVALID && bad == NULL);
+  CHECK(runsafe_compare(e, "G3", 0.8, NULL, NULL) == RUNSAFE_E_NULL);
+  CHECK(runsafe_compare_options_init(NULL) == RUNSAFE_E_NULL);
+  runsafe_comparison_destroy(ce);
+  CHECK(runsafe_comparison_json(ce, &en, NULL) == RUNSAFE_E_INVALID); /* freed: refused, not read */
+  runsafe_comparison_destroy(ce);                                     /* a second destroy is ignored */
+  runsafe_comparison_destroy(cj);
+  runsafe_engine_destroy(e);
+  free(cli_json);
+}
+
 int main(int argc, char** argv) {
   if (argc < 5) {
-    fprintf(stderr, "usage: test_capi default-job|record|errors|threads|version CLI SOURCE_DIR WORK_DIR [VERSION]\n");
+    fprintf(stderr, "usage: test_capi default-job|record|errors|threads|handles|compare|version CLI SOURCE_DIR WORK_DIR [VERSION]\n");
     return 64;
   }
   cli_path = argv[2];
@@ -654,6 +721,7 @@ int main(int argc, char** argv) {
   else if (strcmp(argv[1], "errors") == 0) test_errors();
   else if (strcmp(argv[1], "threads") == 0) test_threads();
   else if (strcmp(argv[1], "handles") == 0) test_handles();
+  else if (strcmp(argv[1], "compare") == 0) test_compare();
   else if (strcmp(argv[1], "version") == 0 && argc > 5) test_version(argv[5]);
   else {
     fprintf(stderr, "test_capi: unknown mode '%s'\n", argv[1]);
