@@ -4,6 +4,8 @@
 set(RUNSAFE_PYTHON_PACKAGE_DIR "${PROJECT_BINARY_DIR}/python/runsafe")
 
 pybind11_add_module(runsafe_python MODULE NO_EXTRAS src/module.cpp)
+# cli/command_core.hpp (header only): compare's editions and rows, the CLI's and serve's own code.
+target_include_directories(runsafe_python PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 set_target_properties(runsafe_python PROPERTIES OUTPUT_NAME _runsafe
                                                 LIBRARY_OUTPUT_DIRECTORY "${RUNSAFE_PYTHON_PACKAGE_DIR}")
 # The kernel and the built-in plugins are linked in (both static, position-independent): the

@@ -14,6 +14,19 @@ from ._runsafe import Error
 from .records import Record, read_record
 
 
+def _period(teq) -> float:
+    """T_eq as a float, or the CLI's error for --teq (True is not 1 s)."""
+    if isinstance(teq, (bool, np.bool_)):
+        raise Error(f"teq: expected a period in s > 0, got {_shown_value(teq)}")
+    try:
+        teq_f = float(teq)
+    except (TypeError, ValueError):
+        raise Error(f"teq: expected a period in s > 0, got {_shown_value(teq)}") from None
+    if not (teq_f > 0.0 and np.isfinite(teq_f)):
+        raise Error(f"teq: expected a period in s > 0, got {_shown_value(teq)}")
+    return teq_f
+
+
 class Result:
     """The verdict of one assessment, with its audit trace.
 
@@ -272,14 +285,7 @@ class Engine:
         ...     print(err.result.verdict, "|", str(err)[:28])
         error | unknown ground class 'G9' in
         """
-        if isinstance(teq, (bool, np.bool_)):  # True is not 1 s
-            raise Error(f"teq: expected a period in s > 0, got {_shown_value(teq)}")
-        try:
-            teq_f = float(teq)
-        except (TypeError, ValueError):
-            raise Error(f"teq: expected a period in s > 0, got {_shown_value(teq)}") from None
-        if not (teq_f > 0.0 and np.isfinite(teq_f)):
-            raise Error(f"teq: expected a period in s > 0, got {_shown_value(teq)}")
+        teq_f = _period(teq)
         m = None
         if motion is not None:
             if isinstance(motion, Record):
@@ -314,6 +320,56 @@ class Engine:
         True
         """
         return list(self._e.editions())
+
+    def compare(self, teq: float, ground: str, level: Optional[str] = None, *, lang: str = "en") -> list:
+        """One structure through every edition, in id order (``runsafe compare --all``).
+
+        Parameters
+        ----------
+        teq : float
+            Equivalent natural period of the structure T_eq [s], > 0.
+        ground : str
+            Ground class of the site (``'G0'`` … ``'G5'``).
+        level : str, optional
+            Seismic level (``'L1'``, ``'L2-II'``); default ``'L1'``.
+        lang : {'en', 'ja'}, optional
+            Language of the rows' words (verdict, headline, edition title, indicative reasons,
+            message), as ``runsafe compare --lang ja`` and ``/api/compare``'s ``lang``; the traces
+            stay English in both.
+
+        Returns
+        -------
+        list of dict
+            A row per edition, as ``/api/compare?view=summary`` answers it: edition, status,
+            verdict, headline, edition_title, indicative, indicative_reasons, comparison (pass,
+            fail), message (not applicable, error), and trace (the edition's audit trace, as
+            ``runsafe compare --all --json`` writes it).
+
+        Raises
+        ------
+        runsafe.Error
+            A bad T_eq, no ground class or an unknown language (an edition that errs is a row
+            with status ``'error'``).
+
+        Examples
+        --------
+        >>> e = runsafe.Engine()
+        >>> rows = e.compare(0.8, ground="G3")
+        >>> rows[0]["edition"], rows[0]["verdict"]
+        ('rtri-1999-si-sinusoid', 'PASS')
+        >>> e.compare(0.8, ground="G3", lang="ja")[0]["verdict"]
+        '合格'
+        >>> rows[0]["trace"]["schema"]
+        'runsafe-trace/1'
+        """
+        teq_f = _period(teq)
+        if lang not in ("en", "ja"):
+            raise Error(f"lang: expected 'en' or 'ja', got {_shown_value(lang)}")
+        with self._lock:
+            d = json.loads(self._e.compare(ground or "", level or "", teq_f, lang))
+        for row, trace in zip(d["rows"], d["traces"]):
+            row["trace"] = trace
+        return d["rows"]
 
     def ground_classes(self) -> list:
         """The ground classes this engine reads.

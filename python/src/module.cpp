@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "command_core.hpp"  // cli/: compare_editions, compare_rows_json (shared with the CLI and serve)
 #include "runsafe/batch.hpp"
 #include "runsafe/bundle.hpp"
 #include "runsafe/builtin_plugins.hpp"
@@ -266,6 +267,17 @@ class PyEngine {
     o.sign_key = sign_key;
     return py::bytes(make_bundle(engine_, trace_from_json(trace_json), o));
   }
+  /// `runsafe compare --all` (every edition, in id order): {"rows": [...], "traces": [...]} as
+  /// /api/compare?view=summary answers it, the rows' words in `lang` ("en" or "ja").
+  std::string compare(const std::string& ground, const std::string& level, double teq, const std::string& lang) {
+    if (ground.empty()) throw Error("compare: give ground='G3' (a ground class)");
+    DisplayOptions words;
+    words.lang = parse_language(lang);  // "unknown language 'de' (choices: en, ja)"
+    words.editions_dir = engine_.editions().directory();
+    const auto verdicts = cli::compare_editions(engine_, ground, level, teq);
+    return "{\"rows\": " + cli::compare_rows_json(verdicts, words).dump() + ",\n\"traces\": " +
+           cli::traces_json_array(verdicts) + "}\n";
+  }
   /// A row block on this engine: its response cache carries over to the next block.
   py::dict batch_rows(const std::string& csv, std::size_t begin, std::size_t end, bool allow_outside) {
     return run_batch_rows(engine_, csv, begin, end, allow_outside);
@@ -467,6 +479,7 @@ PYBIND11_MODULE(_runsafe, m) {
       .def("editions", &PyEngine::editions)
       .def("ground_classes", &PyEngine::ground_classes)
       .def("default_edition", &PyEngine::default_edition)
+      .def("compare", &PyEngine::compare, py::arg("ground"), py::arg("level"), py::arg("teq"), py::arg("lang"))
       .def("bundle", &PyEngine::bundle, py::arg("trace_json"), py::arg("motion_files"), py::arg("format"),
            py::arg("units"), py::arg("dt"), py::arg("sign_key"))
       .def("batch_rows", &PyEngine::batch_rows, py::arg("csv"), py::arg("begin"), py::arg("end"),

@@ -20,7 +20,7 @@ MEMBERS = {
                "indicative", "indicative_reasons", "limit", "margin", "message", "motions", "passed",
                "response", "status", "to_json", "trace", "unit", "utilisation", "vehicle", "verdict", "warnings",
                "edition_title"],
-    "Engine": ["assess", "batch_block", "bundle", "default_edition", "editions", "ground_classes"],
+    "Engine": ["assess", "batch_block", "bundle", "compare", "default_edition", "editions", "ground_classes"],
     "BatchResult": ["records"],
     "DeriveJob": ["command_line", "identity", "labels", "merge", "motions", "run_unit", "skipped",
                   "teq_count", "units"],
