@@ -7,7 +7,7 @@
 
 # The soname's major version: bumped with RUNSAFE_C_API_VERSION in runsafe.h on an incompatible change.
 set(RUNSAFE_C_SOVERSION 1 CACHE INTERNAL "soname version of librunsafe_c")
-add_library(runsafe_c SHARED ${CMAKE_CURRENT_SOURCE_DIR}/src/runsafe_c.cpp)
+add_library(runsafe_c SHARED ${CMAKE_CURRENT_SOURCE_DIR}/src/runsafe_c.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/runsafe_c_compare.cpp)
 add_library(runsafe::c ALIAS runsafe_c)
 set_target_properties(runsafe_c PROPERTIES
   EXPORT_NAME c

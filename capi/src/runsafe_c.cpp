@@ -18,7 +18,6 @@
 #include <utility>
 #include <vector>
 
-#include "command_core.hpp"  // cli/: compare_editions, compare_rows_json (shared with the CLI and serve)
 #include "runsafe/builtin_plugins.hpp"
 #include "runsafe/data_status.hpp"
 #include "runsafe/engine.hpp"
@@ -30,127 +29,11 @@
 #include "runsafe/units.hpp"
 #include "runsafe/version.hpp"
 
-// Every handle starts with a tag and a generation number, and lives in a registry of live handles
-// (pointer → generation): a handle is looked up there before it is dereferenced, so a freed,
-// foreign or garbage pointer is refused instead of read (issue 23, N12).
-inline constexpr std::uint64_t kEngineTag = 0x52534e47494e4531ULL;  // "RSNGINE1"
-inline constexpr std::uint64_t kResultTag = 0x52535245534c5431ULL;  // "RSRESLT1"
-inline constexpr std::uint64_t kComparisonTag = 0x5253434f4d505231ULL;  // "RSCOMPR1"
-inline constexpr std::uint64_t kDeadTag = 0xdeadde5752554e53ULL;
+#include "handles.hpp"
 
-struct runsafe_engine {
-  std::uint64_t tag = kEngineTag;
-  std::uint64_t generation = 0;
-  std::mutex lock;  // runsafe::Engine is not safe for concurrent assess(): calls on one handle queue
-  std::unique_ptr<runsafe::Engine> engine;
-  bool strict = false;  // runsafe_engine_options.strict
-};
-
-struct runsafe_result {
-  std::uint64_t tag = kResultTag;
-  std::uint64_t generation = 0;
-  runsafe::Verdict verdict;
-  std::string json;  // to_json(trace), built once so the pointer handed out stays valid
-  runsafe_data_status limit_status = RUNSAFE_DATA_NONE;
-  runsafe_data_status spectrum_status = RUNSAFE_DATA_NONE;
-};
-
-struct runsafe_comparison {
-  std::uint64_t tag = kComparisonTag;
-  std::uint64_t generation = 0;
-  std::string json;  // {"rows": ..., "traces": ...}, built once so the pointer handed out stays valid
-};
+using namespace runsafe_capi;
 
 namespace {
-
-struct Registry {
-  std::mutex lock;
-  std::unordered_map<const void*, std::uint64_t> live;  // handle → its generation
-  std::uint64_t next = 1;
-};
-Registry& registry() {
-  static Registry* r = new Registry;  // never destroyed: handles may be freed during exit
-  return *r;
-}
-template <class H>
-void register_handle(H* h) {
-  Registry& r = registry();
-  const std::lock_guard<std::mutex> g(r.lock);
-  h->generation = r.next++;
-  r.live[h] = h->generation;
-}
-// True when `h` is a live handle of its kind (looked up before it is read).
-template <class H>
-bool live_handle(const H* h, std::uint64_t tag) noexcept {
-  if (h == nullptr) return false;
-  Registry& r = registry();
-  const std::lock_guard<std::mutex> g(r.lock);
-  const auto it = r.live.find(h);
-  return it != r.live.end() && h->tag == tag && h->generation == it->second;
-}
-// Removes `h` from the registry; false when it was not live (double free, foreign pointer).
-template <class H>
-bool unregister_handle(H* h, std::uint64_t tag) noexcept {
-  Registry& r = registry();
-  const std::lock_guard<std::mutex> g(r.lock);
-  const auto it = r.live.find(h);
-  if (it == r.live.end() || h->tag != tag || h->generation != it->second) return false;
-  r.live.erase(it);
-  h->tag = kDeadTag;
-  return true;
-}
-
-/// Longest string argument accepted (ids, names, units, paths): longer is a caller's slip and
-/// would be echoed whole into messages and traces.
-inline constexpr std::size_t kMaxStringArg = 4096;
-
-thread_local std::string t_last_error;
-// Used when even the message cannot be stored (out of memory while reporting).
-thread_local const char* t_fallback = nullptr;
-
-void clear_error() noexcept {
-  t_last_error.clear();
-  t_fallback = nullptr;
-}
-
-runsafe_status fail(runsafe_status code, const char* where, const std::string& what) noexcept {
-  try {
-    t_last_error.assign(where).append(": ").append(what);
-    t_fallback = nullptr;
-  } catch (...) {
-    t_fallback = "runsafe: out of memory while reporting an error";
-  }
-  return code;
-}
-
-/// Runs `body` (returning a runsafe_status) with every exception turned into a status code:
-/// runsafe::Error becomes `kernel_code` (what a kernel error means depends on the call).
-template <class Body>
-runsafe_status guarded(const char* where, runsafe_status kernel_code, Body&& body) noexcept {
-  try {
-    const runsafe_status s = body();
-    if (s == RUNSAFE_OK) clear_error();
-    return s;
-  } catch (const std::bad_alloc&) {
-    return fail(RUNSAFE_E_NO_MEMORY, where, "out of memory");
-  } catch (const runsafe::Error& e) {
-    return fail(kernel_code, where, e.what());
-  } catch (const std::exception& e) {
-    return fail(RUNSAFE_E_INTERNAL, where, std::string("internal error: ") + e.what());
-  } catch (...) {
-    return fail(RUNSAFE_E_INTERNAL, where, "internal error: unknown exception");
-  }
-}
-
-std::string number_text(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-// The CLI's rule for --teq (cli/engine_options.hpp, parse_period_option): finite and > 0, else an
-// input error before the engine; an impossible period never reaches a trace.
-bool valid_period(double teq) { return std::isfinite(teq) && teq > 0.0; }
 
 runsafe_data_status data_status_of(const std::string& text) {
   if (text.empty()) return RUNSAFE_DATA_NONE;
@@ -217,18 +100,6 @@ int enum_bits(const E* e) {
   int v = 0;
   std::memcpy(&v, e, sizeof v);
   return v;
-}
-
-std::string str_or_empty(const char* s) { return s == nullptr ? std::string() : std::string(s); }
-
-// A string argument: at most kMaxStringArg bytes (strnlen: an unterminated buffer is not read
-// past the cap); its name in the message, never its content. Returns RUNSAFE_OK or the failure.
-runsafe_status check_string(const char* where, const char* name, const char* s) {
-  if (s == nullptr) return RUNSAFE_OK;
-  if (::strnlen(s, kMaxStringArg + 1) > kMaxStringArg)
-    return fail(RUNSAFE_E_INVALID, where,
-                std::string(name) + " is longer than " + std::to_string(kMaxStringArg) + " bytes");
-  return RUNSAFE_OK;
 }
 
 runsafe_status check_result(const char* where, const runsafe_result* r) {
@@ -583,80 +454,6 @@ runsafe_status runsafe_result_trace_json(const runsafe_result* result, const cha
   if (length != nullptr) *length = result->json.size();
   clear_error();
   return RUNSAFE_OK;
-}
-
-runsafe_status runsafe_compare_options_init(runsafe_compare_options* options) {
-  if (options == nullptr) return fail(RUNSAFE_E_NULL, "runsafe_compare_options_init", "options is NULL");
-  std::memset(options, 0, sizeof *options);
-  options->size = sizeof *options;
-  clear_error();
-  return RUNSAFE_OK;
-}
-
-runsafe_status runsafe_compare(runsafe_engine* engine, const char* ground_class, double teq_s,
-                               const runsafe_compare_options* options, runsafe_comparison** out) {
-  static const char* const where = "runsafe_compare";
-  if (out == nullptr) return fail(RUNSAFE_E_NULL, where, "out is NULL (give the address of a runsafe_comparison*)");
-  *out = nullptr;
-  if (engine == nullptr) return fail(RUNSAFE_E_NULL, where, "engine is NULL");
-  if (!live_handle(engine, kEngineTag) || !engine->engine)
-    return fail(RUNSAFE_E_INVALID, where, "engine is not a live engine handle (freed, or not from runsafe_engine_create)");
-  if (ground_class == nullptr || *ground_class == '\0')
-    return fail(RUNSAFE_E_INVALID, where, "ground_class is required (e.g. \"G3\")");
-  if (!valid_period(teq_s))
-    return fail(RUNSAFE_E_INVALID, where, "teq_s: expected a period in s > 0, got " + number_text(teq_s));
-  for (const auto& [name, text] : {std::pair<const char*, const char*>{"ground_class", ground_class},
-                                   {"level", options ? options->level : nullptr},
-                                   {"lang", options ? options->lang : nullptr}})
-    if (const runsafe_status st = check_string(where, name, text); st != RUNSAFE_OK) return st;
-  return guarded(where, RUNSAFE_E_INVALID, [&] {
-    runsafe::DisplayOptions words;
-    std::string level;
-    if (options != nullptr) {
-      // Version 1 of the struct is the whole struct; a later, larger one starts with it.
-      if (options->size < sizeof(runsafe_compare_options))
-        return fail(RUNSAFE_E_INVALID, where,
-                    "options->size is " + std::to_string(options->size) + ", expected " +
-                        std::to_string(sizeof(runsafe_compare_options)) +
-                        " (fill the options with runsafe_compare_options_init first)");
-      level = str_or_empty(options->level);
-      const std::string lang = str_or_empty(options->lang);
-      // The language's own error ("unknown language 'de' (choices: en, ja)"), as /api/compare's.
-      if (!lang.empty()) words.lang = runsafe::parse_language(lang);
-    }
-    auto c = std::make_unique<runsafe_comparison>();
-    {
-      const std::lock_guard<std::mutex> guard(engine->lock);
-      const auto verdicts = runsafe::cli::compare_editions(*engine->engine, ground_class, level, teq_s);
-      words.editions_dir = engine->engine->editions().directory();
-      c->json = "{\"rows\": " + runsafe::cli::compare_rows_json(verdicts, words).dump() +
-                ",\n\"traces\": " + runsafe::cli::traces_json_array(verdicts) + "}\n";
-    }
-    register_handle(c.get());
-    *out = c.release();
-    return RUNSAFE_OK;
-  });
-}
-
-runsafe_status runsafe_comparison_json(const runsafe_comparison* comparison, const char** json, size_t* length) {
-  static const char* const where = "runsafe_comparison_json";
-  if (comparison == nullptr) return fail(RUNSAFE_E_NULL, where, "comparison is NULL");
-  if (!live_handle(comparison, kComparisonTag))
-    return fail(RUNSAFE_E_INVALID, where, "comparison is not a live comparison handle (freed, or not from runsafe_compare)");
-  if (json == nullptr) return fail(RUNSAFE_E_NULL, where, "json is NULL");
-  *json = comparison->json.c_str();
-  if (length != nullptr) *length = comparison->json.size();
-  clear_error();
-  return RUNSAFE_OK;
-}
-
-void runsafe_comparison_destroy(runsafe_comparison* comparison) {
-  if (comparison == nullptr) return;
-  if (!unregister_handle(comparison, kComparisonTag)) {
-    fail(RUNSAFE_E_INVALID, "runsafe_comparison_destroy", "not a live comparison handle (already destroyed?); ignored");
-    return;
-  }
-  delete comparison;
 }
 
 }  // extern "C"
