@@ -61,12 +61,15 @@ Trace read_trace_file(const std::string& file) {
     std::vector<std::string> extra;
     unread_keys(parse_json_strict(ss.str(), file), nlohmann::json::parse(to_json(t)), "", extra);
     if (!extra.empty()) {
+      // In the command's --lang (verify, report): the keys are the file's own and stay as written.
+      const Language lang = message_language();
       std::string list;
       for (std::size_t i = 0; i < extra.size() && i < 5; ++i) list += (i ? ", " : "") + extra[i];
-      if (extra.size() > 5) list += fmt::format(" and {} more", extra.size() - 5);
-      std::cerr << fmt::format("runsafe: warning: {}: not part of the trace schema, neither read nor "
-                               "verified: {}\n",
-                               file, list);
+      if (extra.size() > 5) list += message_text("verify.more_keys", {{"n", std::to_string(extra.size() - 5)}}, lang);
+      // The keys after the row, not as an argument: a key that is an English word the catalogue
+      // knows ("time") would be translated as one.
+      const std::string w = message_text("verify.unread_keys", {{"file", file}}, lang) + list;
+      std::cerr << message_text("check.warning", {{"warning", w}}, lang) << "\n";
     }
     return t;
   } catch (const InputError&) {

@@ -121,6 +121,11 @@ constexpr MessageEntry kOutputMessages[] = {
      "reproduced: {headline} ({comparison}), {steps}, {files}, every value and hash identical",
      "再現された：{headline}（{comparison}）、{n} 手順、{n_files} データファイル、すべての値とハッシュが一致"},
     {"verify.not_reproduced", "NOT reproduced: {cause}", "再現されない：{cause}"},
+    // A trace's keys the reader does not know (cli/cmd_verify.cpp, read_trace_file; also report's).
+    // The keys follow the text as written (cmd_verify.cpp appends them).
+    {"verify.unread_keys", "{file}: not part of the trace schema, neither read nor verified: ",
+     "{file}：トレースの形式にない項目で、読まれず検証もされない："},
+    {"verify.more_keys", " and {n} more", " ほか {n} 件"},
     // {recorded}, {replayed}: the status (English: its id, Japanese: verdict_word); the
     // differences are the trace's field names and values, listed as they are.
     {"verify.differences", "  recorded verdict {recorded}, replayed now {replayed}; {differences}:",

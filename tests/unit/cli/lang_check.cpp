@@ -145,6 +145,11 @@ TEST_CASE("verify --lang ja: what it says of a trace is the catalogue's verify.*
   REQUIRE(test::run_cli_command("check --ground G3 --teq 0.8 -q --json '" + trace.string() + "'", dir / "c.txt").rc == 0);
   const Trace t = trace_from_json(test::read_file(trace));
   nlohmann::json j = nlohmann::json::parse(test::read_file(trace));
+  // Keys the reader does not know: said on stderr (seven: five listed, "and 2 more").
+  const fs::path extra = dir / "extra.json";
+  nlohmann::json x = j;
+  for (const char* k : {"time", "u1", "u2", "u3", "u4", "u5", "u6"}) x[k] = 1;
+  test::write_file(extra, x.dump(1));
   j["verdict"]["status"] = "fail";
   test::write_file(edited, j.dump(1));
   for (const Language lang : {Language::en, Language::ja}) {
@@ -160,6 +165,18 @@ TEST_CASE("verify --lang ja: what it says of a trace is the catalogue's verify.*
                          {"n", "6"},
                          {"n_files", "6"}}) +
                         "\n");
+    const auto unread = test::run_cli_command("verify '" + extra.string() + "'" + flag, dir / "x.txt");
+    INFO(unread.err);
+    CHECK(unread.rc == 0);
+    // In the key order of the JSON object (sorted); a key stays as written ("time", not 時刻).
+    const std::string keys = "time, u1, u2, u3, u4" + row("verify.more_keys", lang, {{"n", "2"}});
+    CHECK(unread.err == row("check.warning", lang,
+                            {{"warning", row("verify.unread_keys", lang, {{"file", extra.string()}}) + keys}}) +
+                            "\n");
+    if (lang == Language::en)
+      CHECK(unread.err == "runsafe: warning: " + extra.string() +
+                              ": not part of the trace schema, neither read nor verified: time, u1, u2, u3, u4 and 2 "
+                              "more\n");
     const auto bad = test::run_cli_command("verify '" + edited.string() + "'" + flag, dir / "b.txt");
     INFO(bad.out << bad.err);
     CHECK(bad.rc == 1);
