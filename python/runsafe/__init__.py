@@ -56,13 +56,13 @@ from ._runsafe import Error, InputError  # noqa: E402
 from ._checks import PathLike  # noqa: E402
 from .records import Record, data_root, read_record, record_formats  # noqa: E402
 from .spectra import SiValue, Spectrum, period_grid, si, spectrum  # noqa: E402
-from .assessment import Engine, Result, bundle, check, editions, ground_classes  # noqa: E402
+from .assessment import Engine, Result, bundle, check, compare, editions, ground_classes  # noqa: E402
 from .jobs import (BatchResult, DeriveJob, DeriveResult, batch, batch_block, batch_row_count,  # noqa: E402
                    derive, derive_spec)
 
 __all__ = [
     "Error", "InputError", "Record", "Result", "Spectrum", "SiValue", "Engine",
-    "read_record", "record_formats", "data_root", "bundle", "spectrum", "si", "period_grid", "check", "editions",
+    "read_record", "record_formats", "data_root", "bundle", "spectrum", "si", "period_grid", "check", "compare", "editions",
     "ground_classes", "batch", "batch_block", "batch_row_count", "BatchResult", "derive",
     "derive_spec", "DeriveJob", "DeriveResult", "__version__",
 ]

@@ -531,6 +531,34 @@ def check(teq: float, ground: Optional[str] = None, level: Optional[str] = None,
     return _engine().assess(teq, ground=ground, level=level, edition=edition, motion=motion, **kwargs)
 
 
+def compare(teq: float, ground: str, level: Optional[str] = None, *, lang: str = "en") -> list:
+    """``runsafe compare --all`` on the default engine (shipped data, the CLI's plugin search).
+
+    Parameters
+    ----------
+    teq : float
+        Equivalent natural period of the structure T_eq [s], > 0.
+    ground : str
+        Ground class of the site (``'G0'`` … ``'G5'``).
+    level : str, optional
+        Seismic level; default ``'L1'``.
+    lang : {'en', 'ja'}, optional
+        Language of the rows' words, as ``runsafe compare --lang``: see :meth:`Engine.compare`.
+
+    Returns
+    -------
+    list of dict
+        A row per edition, in id order, each with its ``trace`` (:meth:`Engine.compare`).
+
+    Examples
+    --------
+    >>> rows = runsafe.compare(0.8, ground="G3", lang="ja")
+    >>> [r["verdict"] for r in rows if r["edition"] == "rtri-2006-si-design-multibody"]
+    ['合格']
+    """
+    return _engine().compare(teq, ground=ground, level=level, lang=lang)
+
+
 def bundle(result: Union["Result", str], **kwargs) -> bytes:
     """The audit bundle of a result or a trace on the default engine (``runsafe bundle``).
 

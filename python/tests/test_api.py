@@ -10,7 +10,7 @@ import runsafe
 PUBLIC = [
     "BatchResult", "DeriveJob", "DeriveResult", "Engine", "Error", "InputError", "PathLike", "Record",
     "Result", "SiValue", "Spectrum", "__version__", "batch", "batch_block", "batch_row_count", "bundle",
-    "check", "data_root", "derive", "derive_spec", "editions", "ground_classes", "period_grid",
+    "check", "compare", "data_root", "derive", "derive_spec", "editions", "ground_classes", "period_grid",
     "read_record", "record_formats", "si", "spectrum",
 ]
 

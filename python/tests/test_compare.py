@@ -50,3 +50,9 @@ def test_compare_refuses_a_bad_language_period_or_ground(engine):
         engine.compare(-1, ground="G3")
     with pytest.raises(runsafe.Error, match="give ground='G3'"):
         engine.compare(0.8, ground="")
+
+
+def test_module_compare_is_the_default_engines(engine):
+    ja = runsafe.compare(0.8, ground="G3", lang="ja")
+    assert [r["verdict"] for r in ja] == [r["verdict"] for r in engine.compare(0.8, ground="G3", lang="ja")]
+    assert runsafe.compare(0.8, ground="G3")[0]["verdict"] in ("PASS", "FAIL", "NOT APPLICABLE")
