@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <string>
 
+#include "../../plugins/common/strict_tree.hpp"
 #include "../../plugins/common/strict_yaml.hpp"
 
 namespace runsafe::detail {
@@ -27,5 +28,14 @@ YAML::Node parse_yaml_strict(const std::string& text, const std::string& name);
 /// Reads `file` (a regular file of at most kMaxYamlBytes) and parses it strictly. With `sha256`,
 /// also the SHA-256 of the bytes read (one read per file: the hash is of the text parsed).
 YAML::Node load_yaml_strict(const std::filesystem::path& file, std::string* sha256 = nullptr);
+
+/// The light read-only tree of the cold check's files (plugins/common/strict_tree.hpp).
+using YamlNode = plugin_common::StrictNode;
+
+/// As parse_yaml_strict, into the light tree: the same checks, values, marks and messages.
+YamlNode parse_yaml_tree(const std::string& text, const std::string& name);
+
+/// As load_yaml_strict, into the light tree.
+YamlNode load_yaml_tree(const std::filesystem::path& file, std::string* sha256 = nullptr);
 
 }  // namespace runsafe::detail

@@ -1,6 +1,7 @@
 #pragma once
 // Strict YAML field reading shared by the edition and motion-set loaders: unknown keys are
-// errors, and every error names the file, the line and the field (runsafe::InputError).
+// errors, and every error names the file, the line and the field (runsafe::InputError). Each
+// method takes a YAML::Node or the light tree's StrictNode (strict_tree.hpp), which answer alike.
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -18,17 +19,20 @@ class YamlReader {
   explicit YamlReader(std::string file) : file_(std::move(file)) {}
 
   /// 1-based line of a node (0 when yaml-cpp has no mark).
-  static std::size_t line(const YAML::Node& n) {
+  template <class Node>
+  static std::size_t line(const Node& n) {
     const auto m = n.Mark();
     return m.line >= 0 ? static_cast<std::size_t>(m.line) + 1 : 0;
   }
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& field, const std::string& what) const {
+  template <class Node>
+  [[noreturn]] void fail(const Node& at, const std::string& field, const std::string& what) const {
     std::string msg;  // appended piecewise (GCC 12 -Wrestrict false positive on chained +)
     msg.append(field).append(": ").append(what);
     throw InputError(file_, line(at), msg);
   }
   /// Checks that `map` is a map whose keys are all in `allowed` and that `required` are present.
-  void keys(const YAML::Node& map, const std::string& where, const std::set<std::string>& allowed,
+  template <class Node>
+  void keys(const Node& map, const std::string& where, const std::set<std::string>& allowed,
             const std::set<std::string>& required) const {
     if (!map.IsMap()) {
       if (where.empty())  // the document itself: no field to name
@@ -38,7 +42,7 @@ class YamlReader {
       fail(map, where, "must be a map");
     }
     for (auto it = map.begin(); it != map.end(); ++it) {
-      const auto k = it->first.as<std::string>();
+      const auto k = it->first.template as<std::string>();
       if (!allowed.count(k)) {
         std::string list;
         for (const auto& a : allowed) list.append(list.empty() ? "" : ", ").append(a);
@@ -49,12 +53,14 @@ class YamlReader {
     for (const auto& r : required)
       if (!map[r]) fail(map, qualified(where, r), "missing");
   }
-  std::string str(const YAML::Node& n, const std::string& field) const {
+  template <class Node>
+  std::string str(const Node& n, const std::string& field) const {
     if (!n.IsScalar() || n.Scalar().empty()) fail(n, field, "must be a non-empty string");
     return n.Scalar();
   }
   /// A finite number; a quoted scalar ("1.0") is refused so strings never pass as numbers.
-  double num(const YAML::Node& n, const std::string& field) const {
+  template <class Node>
+  double num(const Node& n, const std::string& field) const {
     if (!n.IsScalar() || n.Tag() == "!") fail(n, field, "must be a number");
     const std::string& s = n.Scalar();
     char* end = nullptr;
@@ -66,7 +72,8 @@ class YamlReader {
   }
   /// A finite number inside its documented plausible range [lo, hi] (docs/security.md,
   /// "Plausibility bounds"): outside it is an error naming the field, the range and why.
-  double num_in(const YAML::Node& n, const std::string& field, double lo, double hi, const char* unit,
+  template <class Node>
+  double num_in(const Node& n, const std::string& field, double lo, double hi, const char* unit,
                 const char* why) const {
     const double v = num(n, field);
     if (!(v >= lo && v <= hi))
@@ -80,7 +87,8 @@ class YamlReader {
     std::snprintf(b, sizeof b, "%.6g", v);
     return b;
   }
-  bool boolean(const YAML::Node& n, const std::string& field) const {
+  template <class Node>
+  bool boolean(const Node& n, const std::string& field) const {
     if (n.IsScalar() && (n.Scalar() == "true" || n.Scalar() == "false")) return n.Scalar() == "true";
     fail(n, field, "must be true or false");
   }

@@ -497,9 +497,9 @@ class LibyamlEvents {
   std::size_t chars_ = 0, bytes_ = 0, line_start_ = 0;
 };
 
-/// Parses YAML text strictly; `name` stands for the file in messages. Throws YamlStrictError.
-/// The text is scanned once: the checks run on the events the tree is built from.
-inline YAML::Node parse_strict_yaml(std::string_view text, const std::string& name) {
+/// The text a strict parse reads: at most kMaxYamlBytes, valid UTF-8, without a leading
+/// byte-order mark. Throws YamlStrictError.
+inline std::string_view checked_yaml_text(std::string_view text, const std::string& name) {
   if (text.size() > kMaxYamlBytes)
     throw YamlStrictError(name, 0, yaml_cat("the file has {} bytes, more than the {} allowed for a YAML data file",
                                             text.size(), kMaxYamlBytes));
@@ -514,6 +514,13 @@ inline YAML::Node parse_strict_yaml(std::string_view text, const std::string& na
     throw YamlStrictError(name, line, yaml_cat("not valid UTF-8 (byte 0x{} at column {}); save the file as UTF-8",
                                                yaml_excerpt(text.substr(bad, 1)).substr(2), col));
   }
+  return text;
+}
+
+/// Parses YAML text strictly; `name` stands for the file in messages. Throws YamlStrictError.
+/// The text is scanned once: the checks run on the events the tree is built from.
+inline YAML::Node parse_strict_yaml(std::string_view text, const std::string& name) {
+  text = checked_yaml_text(text, name);
   StrictTreeBuilder builder(name);
   LibyamlEvents(text, name).run(builder);
   return builder.root();

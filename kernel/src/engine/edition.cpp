@@ -23,6 +23,8 @@
 
 namespace runsafe {
 
+using detail::YamlNode;  // the light tree (plugins/common/strict_tree.hpp)
+
 namespace {
 
 std::string join(std::initializer_list<std::string_view> parts) {
@@ -33,7 +35,7 @@ std::string join(std::initializer_list<std::string_view> parts) {
 
 using Reader = detail::YamlReader;
 
-nlohmann::ordered_json to_json(const YAML::Node& n) {
+nlohmann::ordered_json to_json(const YamlNode& n) {
   switch (n.Type()) {
     case YAML::NodeType::Null:
     case YAML::NodeType::Undefined: return nullptr;
@@ -75,14 +77,14 @@ bool valid_id(const std::string& id) {
   });
 }
 
-YAML::Node load_yaml(const std::filesystem::path& file, std::string* sha256 = nullptr) {
-  return detail::load_yaml_strict(file, sha256);
+YamlNode load_yaml(const std::filesystem::path& file, std::string* sha256 = nullptr) {
+  return detail::load_yaml_tree(file, sha256);
 }
 
 }  // namespace
 
 std::string yaml_text_to_json(const std::string& yaml_text) {
-  return to_json(detail::parse_yaml_strict(yaml_text, "<YAML text>")).dump();
+  return to_json(detail::parse_yaml_tree(yaml_text, "<YAML text>")).dump();
 }
 
 bool is_confined_relative_path(const std::string& path) {
@@ -125,7 +127,7 @@ namespace {
 
 // The response definition: index, si_definition, structure.damping and the optional response:
 // block (input_filter, pv_baseline, unit). Defaults keep files written before the block valid.
-void read_response_definition(const Reader& r, const YAML::Node& root, Edition& e) {
+void read_response_definition(const Reader& r, const YamlNode& root, Edition& e) {
   ResponseDefinition& d = e.response;
   try {
     d.index = parse_index_kind(r.str(root["index"], "index"));
@@ -133,7 +135,7 @@ void read_response_definition(const Reader& r, const YAML::Node& root, Edition& 
     r.fail(root["index"], "index", x.what());
   }
 
-  const YAML::Node si = root["si_definition"];
+  const YamlNode si = root["si_definition"];
   const std::set<std::string> si_keys{"spectrum", "damping", "t1_s", "t2_s", "step_s",
                                       "normalisation", "rule"};
   r.keys(si, "si_definition", si_keys, si_keys);
@@ -161,15 +163,15 @@ void read_response_definition(const Reader& r, const YAML::Node& root, Edition& 
     r.fail(si, "si_definition", x.what());
   }
 
-  const YAML::Node st = root["structure"];
+  const YamlNode st = root["structure"];
   r.keys(st, "structure", {"damping"}, {"damping"});
   d.structure_damping = r.num_in(st["damping"], "structure.damping", 0.0, 0.5, "(ratio)",
                                  "structures are damped 2-10 %; 5 for 0.05 is a percent slip");
 
-  const YAML::Node rs = root["response"];
+  const YamlNode rs = root["response"];
   if (!rs) return;
   r.keys(rs, "response", {"input_filter", "pv_baseline", "pv_velocity", "unit"}, {});
-  if (const YAML::Node f = rs["input_filter"]) {
+  if (const YamlNode f = rs["input_filter"]) {
     if (f.IsScalar()) {
       if (f.Scalar() != "none")
         r.fail(f, "response.input_filter", join({"must be none or {highpass_hz, order}, got '", f.Scalar(), "'"}));
@@ -186,7 +188,7 @@ void read_response_definition(const Reader& r, const YAML::Node& root, Edition& 
       d.input_filter.order = static_cast<int>(order);
     }
   }
-  if (const YAML::Node b = rs["pv_baseline"]) {
+  if (const YamlNode b = rs["pv_baseline"]) {
     const std::string name = r.str(b, "response.pv_baseline");
     try {
       d.pv_baseline = parse_baseline(name);
@@ -196,7 +198,7 @@ void read_response_definition(const Reader& r, const YAML::Node& root, Edition& 
     if (d.index != IndexKind::PV && d.pv_baseline != Baseline::none)
       r.fail(b, "response.pv_baseline", "applies to PV only; this edition's index is SI");
   }
-  if (const YAML::Node v = rs["pv_velocity"]) {
+  if (const YamlNode v = rs["pv_velocity"]) {
     const std::string name = r.str(v, "response.pv_velocity");
     try {
       d.pv_velocity = parse_pv_velocity(name);
@@ -211,7 +213,7 @@ void read_response_definition(const Reader& r, const YAML::Node& root, Edition& 
     if (d.pv_velocity == PvVelocity::relative && d.pv_baseline != Baseline::none)
       r.fail(v, "response.pv_velocity", "relative takes no baseline correction (write pv_baseline: none)");
   }
-  if (const YAML::Node u = rs["unit"]) {
+  if (const YamlNode u = rs["unit"]) {
     const std::string unit = r.str(u, "response.unit");
     if (unit != d.unit())
       r.fail(u, "response.unit", join({"is '", unit, "' but this definition gives ", d.symbol(), " in '",
@@ -227,7 +229,7 @@ bool is_hex64(const std::string& s) {
 // basis.vehicle_file: {path, sha256} of the vehicle file the limit was derived from. The path is
 // checked by its spelling only: a check never reads the file (the limit table is in the edition),
 // and `runsafe bundle` reads it through resolve_confined below the edition's data root.
-void read_vehicle_file(const Reader& r, const YAML::Node& vf, Edition& e) {
+void read_vehicle_file(const Reader& r, const YamlNode& vf, Edition& e) {
   r.keys(vf, "basis.vehicle_file", {"path", "sha256"}, {"path", "sha256"});
   e.basis_vehicle_file = r.str(vf["path"], "basis.vehicle_file.path");
   if (!is_confined_relative_path(e.basis_vehicle_file))
@@ -242,7 +244,7 @@ void read_vehicle_file(const Reader& r, const YAML::Node& vf, Edition& e) {
 
 // provenance.response_definition: the definition the limit data was derived with (written by
 // `runsafe derive`). Checking with another definition would compare unlike quantities.
-void check_derived_response(const Reader& r, const YAML::Node& recorded, const ResponseDefinition& declared) {
+void check_derived_response(const Reader& r, const YamlNode& recorded, const ResponseDefinition& declared) {
   if (!recorded) return;
   const std::string text = r.str(recorded, "provenance.response_definition");
   if (text == declared.canonical()) return;
@@ -288,7 +290,7 @@ namespace {
 Edition load_edition_unchecked(const std::filesystem::path& file) {
   const Reader r(file.string());
   std::string file_sha256;
-  const YAML::Node root = load_yaml(file, &file_sha256);  // one read: the hash is of the text parsed
+  const YamlNode root = load_yaml(file, &file_sha256);  // one read: the hash is of the text parsed
   r.keys(root, "", {"schema", "id", "title", "document", "publisher", "year", "status", "scope", "basis",
                     "plugin", "index", "si_definition", "structure", "response", "combination", "teq_range_s",
                     "clauses", "limit", "assumptions", "provenance"},
@@ -315,9 +317,9 @@ Edition load_edition_unchecked(const std::filesystem::path& file) {
   if (!ds) r.fail(root["status"], "status", join({"must be one of ", data_status_names(), ", got '", status, "'"}));
   e.status = *ds;
 
-  const YAML::Node scope = root["scope"];
+  const YamlNode scope = root["scope"];
   r.keys(scope, "scope", {"levels", "source"}, {"levels", "source"});
-  const YAML::Node lv = scope["levels"];
+  const YamlNode lv = scope["levels"];
   if (!lv.IsSequence() || lv.size() == 0)
     r.fail(lv, "scope.levels", "must be a non-empty list of seismic levels, e.g. [L1]");
   for (std::size_t i = 0; i < lv.size(); ++i) {
@@ -327,19 +329,19 @@ Edition load_edition_unchecked(const std::filesystem::path& file) {
     if (std::find(e.levels.begin(), e.levels.end(), id) != e.levels.end()) r.fail(lv[i], w, "duplicate level");
     e.levels.push_back(id);
   }
-  if (const YAML::Node b = root["basis"]) {
+  if (const YamlNode b = root["basis"]) {
     r.keys(b, "basis", {"kind", "vehicle", "vehicle_file", "criterion"}, {"kind"});
     e.basis_kind = r.str(b["kind"], "basis.kind");
     if (e.basis_kind != "standard" && e.basis_kind != "index-study")
       r.fail(b["kind"], "basis.kind", join({"must be standard or index-study, got '", e.basis_kind, "'"}));
     if (b["vehicle"]) e.basis_vehicle = r.str(b["vehicle"], "basis.vehicle");
-    if (const YAML::Node vf = b["vehicle_file"]) read_vehicle_file(r, vf, e);
+    if (const YamlNode vf = b["vehicle_file"]) read_vehicle_file(r, vf, e);
     if (b["criterion"]) e.basis_criterion = r.str(b["criterion"], "basis.criterion");
   }
   e.levels_source = r.str(scope["source"], "scope.source");
   if (e.levels_source.empty()) r.fail(scope["source"], "scope.source", "must say where the scope comes from");
 
-  const YAML::Node plugin = root["plugin"];
+  const YamlNode plugin = root["plugin"];
   r.keys(plugin, "plugin", {"name", "min_version"}, {"name", "min_version"});
   e.plugin_name = r.str(plugin["name"], "plugin.name");
   e.plugin_min_version = r.str(plugin["min_version"], "plugin.min_version");
@@ -356,7 +358,7 @@ Edition load_edition_unchecked(const std::filesystem::path& file) {
   else if (comb == "max") e.combination = Combination::max;
   else r.fail(root["combination"], "combination", join({"must be mean or max, got '", comb, "'"}));
 
-  const YAML::Node range = root["teq_range_s"];
+  const YamlNode range = root["teq_range_s"];
   if (!range.IsSequence() || range.size() != 2)
     r.fail(range, "teq_range_s", "must be a list [min, max] in seconds");
   e.teq_min = r.num_in(range[0], "teq_range_s[0]", 0.01, 20.0, "s", "structure periods of viaducts are 0.1-3 s");
@@ -365,7 +367,7 @@ Edition load_edition_unchecked(const std::filesystem::path& file) {
   if (!(e.teq_min > 0.0 && e.teq_max > e.teq_min))
     r.fail(range, "teq_range_s", "needs 0 < min < max");
 
-  const YAML::Node cl = root["clauses"];
+  const YamlNode cl = root["clauses"];
   r.keys(cl, "clauses", std::set<std::string>(std::begin(kClauseSteps), std::end(kClauseSteps)),
          {"response", "limit", "verdict"});
   for (const char* step : kClauseSteps)
@@ -375,12 +377,12 @@ Edition load_edition_unchecked(const std::filesystem::path& file) {
                                    std::pair{"combination", "response"}})
     if (!e.clauses.count(step)) e.clauses[step] = e.clauses.at(from);
 
-  const YAML::Node limit = root["limit"];
+  const YamlNode limit = root["limit"];
   if (!limit.IsMap()) r.fail(limit, "limit", "must be a map (the plugin's parameters)");
   e.limit_json = to_json(limit).dump();
   e.limit_line = Reader::line(limit);
 
-  const YAML::Node as = root["assumptions"];
+  const YamlNode as = root["assumptions"];
   if (!as.IsSequence()) r.fail(as, "assumptions", "must be a list (may be empty: [])");
   std::set<std::string> seen;
   for (std::size_t i = 0; i < as.size(); ++i) {
@@ -390,7 +392,7 @@ Edition load_edition_unchecked(const std::filesystem::path& file) {
     a.id = r.str(as[i]["id"], w + ".id");
     if (!seen.insert(a.id).second) r.fail(as[i]["id"], w + ".id", "duplicate assumption id");
     a.text = r.str(as[i]["text"], w + ".text");
-    const YAML::Node alt = as[i]["alternatives"];
+    const YamlNode alt = as[i]["alternatives"];
     if (!alt.IsSequence() || alt.size() == 0)
       r.fail(alt, w + ".alternatives", "must be a non-empty list of strings");
     for (std::size_t k = 0; k < alt.size(); ++k)
@@ -398,10 +400,10 @@ Edition load_edition_unchecked(const std::filesystem::path& file) {
     e.assumptions.push_back(std::move(a));
   }
 
-  if (const YAML::Node pv = root["provenance"]) {
+  if (const YamlNode pv = root["provenance"]) {
     if (!pv.IsMap()) r.fail(pv, "provenance", "must be a map");
     for (auto it = pv.begin(); it != pv.end(); ++it) {
-      const YAML::Node v = it->second;  // a copy: it->second lives in a temporary proxy
+      const YamlNode v = it->second;  // a copy: it->second lives in a temporary proxy
       e.provenance.emplace_back(it->first.as<std::string>(),
                                 v.IsScalar() ? v.Scalar() : to_json(v).dump());
     }
@@ -430,7 +432,7 @@ struct EditionCatalog::Lazy {
 namespace {
 // defaults.yaml: the default edition and level.
 void read_defaults(const std::filesystem::path& f, std::string& edition, std::string& level,
-                   std::string& sha256, YAML::Node& defaults) {
+                   std::string& sha256, YamlNode& defaults) {
   const Reader r(f.string());
   defaults = load_yaml(f, &sha256);
   r.keys(defaults, "", {"schema", "default_edition", "default_level", "notes"}, {"schema", "default_edition"});
@@ -453,7 +455,7 @@ EditionCatalog EditionCatalog::load(const std::filesystem::path& dir) {
   for (const auto& f : std::filesystem::directory_iterator(dir))
     if (f.is_regular_file() && f.path().extension() == ".yaml") files.push_back(f.path());
   std::sort(files.begin(), files.end());
-  YAML::Node defaults;
+  YamlNode defaults;
   for (const auto& f : files) {
     if (f.filename() == kDefaultsFile) {
       read_defaults(f, c.default_edition_, c.default_level_, c.defaults_sha256_, defaults);
@@ -489,7 +491,7 @@ EditionCatalog EditionCatalog::open(const std::filesystem::path& dir) {
   note_data_directory(dir, "editions", ".yaml", true);  // read lazily: no output may land there
   const std::filesystem::path f = dir / kDefaultsFile;
   if (std::filesystem::is_regular_file(f, ec)) {
-    YAML::Node defaults;
+    YamlNode defaults;
     read_defaults(f, c.default_edition_, c.default_level_, c.defaults_sha256_, defaults);
     c.defaults_file_ = f;
   }

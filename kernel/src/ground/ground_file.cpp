@@ -21,6 +21,8 @@
 
 namespace runsafe {
 
+using detail::YamlNode;  // the light tree (plugins/common/strict_tree.hpp)
+
 // Reads <dir>/index.yaml (schema runsafe-ground-index/1) if present: the classes and levels the
 // standard defines that the directory does not contain, each with its reason.
 void load_index(const std::filesystem::path& dir, std::vector<NotShipped>& classes,
@@ -28,15 +30,15 @@ void load_index(const std::filesystem::path& dir, std::vector<NotShipped>& class
   const auto file = dir / kIndexFile;
   if (!std::filesystem::is_regular_file(file)) return;
   const std::string name = file.string();
-  const YAML::Node root = detail::load_yaml_strict(file);  // the one strict loader
+  const YamlNode root = detail::load_yaml_tree(file);  // the one strict loader
   const detail::YamlReader r(name);
   r.keys(root, "", {"schema", "standard", "not_shipped"}, {"schema", "not_shipped"});
   if (r.str(root["schema"], "schema") != "runsafe-ground-index/1")
     r.fail(root["schema"], "schema", "must be 'runsafe-ground-index/1'");
-  const YAML::Node ns = root["not_shipped"];
+  const YamlNode ns = root["not_shipped"];
   r.keys(ns, "not_shipped", {"classes", "levels"}, {});
   auto list = [&](const char* key, std::vector<NotShipped>& out) {
-    const YAML::Node l = ns[key];
+    const YamlNode l = ns[key];
     if (!l) return;
     const std::string where = fmt::format("not_shipped.{}", key);
     if (!l.IsSequence()) r.fail(l, where, "must be a list");
@@ -58,7 +60,7 @@ class Reader {
  public:
   explicit Reader(std::filesystem::path file) : file_(std::move(file)) {}
 
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& ctx,
+  [[noreturn]] void fail(const YamlNode& at, const std::string& ctx,
                          const std::string& what) const {
     const YAML::Mark m = at.Mark();
     const std::size_t line = m.line >= 0 ? static_cast<std::size_t>(m.line) + 1 : 0;
@@ -66,7 +68,7 @@ class Reader {
   }
 
   // Checks that `map` is a map whose keys are all in `allowed`.
-  void keys(const YAML::Node& map, const std::string& ctx,
+  void keys(const YamlNode& map, const std::string& ctx,
             const std::set<std::string>& allowed) const {
     if (!map.IsMap()) fail(map, ctx, "expected a mapping (key: value lines)");
     for (const auto& kv : map) {
@@ -79,15 +81,15 @@ class Reader {
     }
   }
 
-  YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& ctx) const {
-    const YAML::Node n = map[key];
+  YamlNode required(const YamlNode& map, const std::string& key, const std::string& ctx) const {
+    const YamlNode n = map[key];
     if (!n) fail(map, ctx, fmt::format("missing required field '{}'", key));
     return n;
   }
 
-  std::string text(const YAML::Node& map, const std::string& key, const std::string& ctx,
+  std::string text(const YamlNode& map, const std::string& key, const std::string& ctx,
                    bool is_required = true) const {
-    const YAML::Node n = map[key];
+    const YamlNode n = map[key];
     if (!n) {
       if (is_required) fail(map, ctx, fmt::format("missing required field '{}'", key));
       return {};
@@ -99,7 +101,7 @@ class Reader {
   }
 
   // A number; `what` describes the expectation ("a positive number in gal").
-  double number(const YAML::Node& n, const std::string& key, const std::string& ctx,
+  double number(const YamlNode& n, const std::string& key, const std::string& ctx,
                 const std::string& what, bool positive) const {
     const std::string s = n.IsScalar() ? n.as<std::string>() : std::string("<not a scalar>");
     double v = 0.0;
@@ -113,7 +115,7 @@ class Reader {
     return v;
   }
 
-  double number(const YAML::Node& map, const std::string& key, const std::string& ctx,
+  double number(const YamlNode& map, const std::string& key, const std::string& ctx,
                 const std::string& what, bool positive, bool) const {
     return number(required(map, key, ctx), key, ctx, what, positive);
   }
@@ -124,7 +126,7 @@ class Reader {
   std::filesystem::path file_;
 };
 
-PowerLaw read_power_law(const Reader& r, const YAML::Node& n, const std::string& key,
+PowerLaw read_power_law(const Reader& r, const YamlNode& n, const std::string& key,
                         const std::string& ctx, const std::string& unit) {
   const std::string c = fmt::format("{}: '{}'", ctx, key);
   r.keys(n, c, {"coefficient", "exponent"});
@@ -135,7 +137,7 @@ PowerLaw read_power_law(const Reader& r, const YAML::Node& n, const std::string&
   return p;
 }
 
-TargetSpectrum read_spectrum(const Reader& r, const YAML::Node& n, const std::string& ctx,
+TargetSpectrum read_spectrum(const Reader& r, const YamlNode& n, const std::string& ctx,
                              GroundLevel& lvl) {
   r.keys(n, ctx,
          {"damping", "unit", "rising", "tb", "plateau", "tc", "falling", "sources",
@@ -148,7 +150,7 @@ TargetSpectrum read_spectrum(const Reader& r, const YAML::Node& n, const std::st
            fmt::format("'damping' must be 0.05 (target spectra are defined for "
                        "5 % damping), got \"{}\"",
                        n["damping"].as<std::string>()));
-  const YAML::Node un = r.required(n, "unit", ctx);
+  const YamlNode un = r.required(n, "unit", ctx);
   s.unit = r.text(n, "unit", ctx);
   try {
     s.unit_to_mps2 = to_mps2(parse_accel_unit(s.unit));
@@ -192,7 +194,7 @@ TargetSpectrum read_spectrum(const Reader& r, const YAML::Node& n, const std::st
   // discontinuity_reason lets the branches jump at the corners.
   const auto branch_check = [&](const char* key, const PowerLaw& law, double lo, double hi, double corner,
                                 const char* corner_name) {
-    const YAML::Node b = n[key];
+    const YamlNode b = n[key];
     if (!(law.exponent >= lo && law.exponent <= hi))
       r.fail(b["exponent"], ctx + ": '" + key + "'",
              fmt::format("'exponent' = {} is outside the plausible range [{}, {}] of a design spectrum's {} branch "
@@ -210,7 +212,7 @@ TargetSpectrum read_spectrum(const Reader& r, const YAML::Node& n, const std::st
   if (n["discontinuity_reason"]) s.discontinuity_reason = r.text(n, "discontinuity_reason", ctx);
 
   // Every coefficient present needs a source.
-  const YAML::Node src = r.required(n, "sources", ctx);
+  const YamlNode src = r.required(n, "sources", ctx);
   const std::string sctx = ctx + ": sources";
   r.keys(src, sctx, {"rising", "tb", "plateau", "tc", "falling"});
   std::vector<std::string> need = {"plateau", "tc", "falling"};
@@ -233,7 +235,7 @@ TargetSpectrum read_spectrum(const Reader& r, const YAML::Node& n, const std::st
   return s;
 }
 
-DataStatus read_status(const Reader& r, const YAML::Node& n, const std::string& ctx) {
+DataStatus read_status(const Reader& r, const YamlNode& n, const std::string& ctx) {
   const std::string s = r.text(n, "status", ctx);
   const auto ds = parse_data_status(s);
   if (!ds)
@@ -247,7 +249,7 @@ bool is_hex64(const std::string& s) {
          });
 }
 
-GroundLevel read_level(const Reader& r, const YAML::Node& n, const std::string& class_ctx,
+GroundLevel read_level(const Reader& r, const YamlNode& n, const std::string& class_ctx,
                        DataStatus class_status) {
   GroundLevel lvl;
   lvl.status = class_status;
@@ -268,7 +270,7 @@ GroundLevel read_level(const Reader& r, const YAML::Node& n, const std::string& 
                          n["seed"].as<std::string>()));
     lvl.seed = static_cast<std::uint64_t>(s);
   }
-  const YAML::Node ms = r.required(n, "motions", ctx);
+  const YamlNode ms = r.required(n, "motions", ctx);
   if (!ms.IsSequence()) r.fail(ms, ctx, "'motions' must be a list (possibly empty: [])");
   std::set<std::string> labels;
   const std::filesystem::path base = r.file().parent_path();
@@ -300,9 +302,9 @@ GroundLevel read_level(const Reader& r, const YAML::Node& n, const std::string& 
 // One class file. `index_levels`: the levels of its directory's index.yaml when the caller has
 // read it already (the catalog reads it once, not once per class).
 GroundClass load_class(const std::filesystem::path& file, const std::vector<NotShipped>* index_levels) {
-  YAML::Node root;
+  YamlNode root;
   std::string file_sha256;  // one read per file: the hash is of the text parsed
-  root = detail::load_yaml_strict(file, &file_sha256);  // duplicates, aliases, complex keys, size: refused
+  root = detail::load_yaml_tree(file, &file_sha256);  // duplicates, aliases, complex keys, size: refused
   Reader r(file);
   const std::string stem = file.stem().string();
   try {
@@ -326,7 +328,7 @@ GroundClass load_class(const std::filesystem::path& file, const std::vector<NotS
     g.standard = r.text(root, "standard", ctx);
     g.source = r.text(root, "source", ctx);
     g.status = read_status(r, root, ctx);
-    const YAML::Node lv = r.required(root, "levels", ctx);
+    const YamlNode lv = r.required(root, "levels", ctx);
     if (!lv.IsSequence() || lv.size() == 0) r.fail(lv, ctx, "'levels' must be a non-empty list");
     std::set<std::string> ids;
     const ConfineRootsOnce roots_once;  // the file's directory resolved once for all its motions
