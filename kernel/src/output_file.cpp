@@ -162,17 +162,18 @@ void note_input_file_id(unsigned long long device, unsigned long long inode) noe
   }
 }
 
-void note_data_directory(const fs::path& dir, const char* what, const char* extension, bool below) noexcept {
+bool note_data_directory(const fs::path& dir, const char* what, const char* extension, bool below) noexcept {
   struct stat st {};
-  if (::stat(dir.empty() ? "." : dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) return;
+  if (::stat(dir.empty() ? "." : dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) return false;
   Noted& n = noted();
   std::lock_guard<std::mutex> lock(n.mutex);
   try {
     for (const auto& d : n.data_dirs)
-      if (d.id == FileId{st.st_dev, st.st_ino} && d.extension == extension && d.below == below) return;
+      if (d.id == FileId{st.st_dev, st.st_ino} && d.extension == extension && d.below == below) return true;
     n.data_dirs.push_back({{st.st_dev, st.st_ino}, dir.string(), what, extension, below});
   } catch (...) {  // out of memory: the check is lost for this directory, nothing else
   }
+  return true;
 }
 
 namespace {

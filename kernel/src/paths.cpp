@@ -79,8 +79,12 @@ bool is_dir(const fs::path& p) {
   return !p.empty() && fs::is_directory(p, ec);
 }
 
+// weakly_canonical(p), else p lexically normal. For a path that exists, weakly_canonical is
+// canonical after a stat of its own: canonical is tried first (the data directories of every
+// command exist), and anything it cannot resolve takes weakly_canonical's own way.
 fs::path normal(const fs::path& p) {
   std::error_code ec;
+  if (auto c = fs::canonical(p, ec); !ec) return c;
   auto c = fs::weakly_canonical(p, ec);
   return ec ? p.lexically_normal() : c;
 }
@@ -165,9 +169,10 @@ std::vector<fs::path> split_path_list(const std::string& s) {
   return out;
 }
 
-ResolvedPath make(fs::path p, PathRule rule, std::string why) {
+// `known_dir`: the caller has just found p to be a directory (one stat less).
+ResolvedPath make(fs::path p, PathRule rule, std::string why, bool known_dir = false) {
   ResolvedPath r;
-  r.exists = is_dir(p);
+  r.exists = known_dir || is_dir(p);
   r.path = r.exists ? normal(p) : p.lexically_normal();
   r.rule = rule;
   r.why = std::move(why);
@@ -184,11 +189,11 @@ ResolvedPath default_location(DataKind kind) {
     const fs::path p = plugins ? t.plugins : t.source / data_folder(kind);
     if (is_dir(p))
       return make(p, PathRule::build_tree,
-                  "the binary " + bin.string() + " is in the build tree " + t.dir.string());
+                  "the binary " + bin.string() + " is in the build tree " + t.dir.string(), true);
   }
   if (const fs::path prefix = prefix_of_binary(); !prefix.empty() && is_dir(prefix / rel))
     return make(prefix / rel, PathRule::relative_to_binary,
-                "<prefix>/" + rel.string() + " of the binary " + bin.string());
+                "<prefix>/" + rel.string() + " of the binary " + bin.string(), true);
   const fs::path installed = fs::path(RUNSAFE_INSTALL_PREFIX) / rel;
   return make(installed, PathRule::install_prefix,
               "configured install prefix " + std::string(RUNSAFE_INSTALL_PREFIX));

@@ -52,8 +52,7 @@ std::function<void()>& check_hook() {
   static auto* h = new std::function<void()>;  // never destroyed: tests set it from any thread
   return *h;
 }
-bool same_file(int fd, const Confined& c) {
-  struct stat st {};
+bool same_file(int fd, const Confined& c, struct stat& st) {
   return ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && static_cast<unsigned long long>(st.st_dev) == c.dev &&
          static_cast<unsigned long long>(st.st_ino) == c.ino;
 }
@@ -194,6 +193,13 @@ void note_confined(const std::filesystem::path& path, const std::filesystem::pat
 }
 
 int open_checked(const std::filesystem::path& file, ReadStatus& why) {
+  struct stat st {};
+  bool have_st = false;
+  return open_checked(file, why, st, have_st);
+}
+
+int open_checked(const std::filesystem::path& file, ReadStatus& why, struct stat& st, bool& have_st) {
+  have_st = false;
   Confined c;
   {
     auto& r = confined();
@@ -208,7 +214,10 @@ int open_checked(const std::filesystem::path& file, ReadStatus& why) {
       // The very file checked, not its name: a duplicate of the descriptor kept (read with
       // pread, so the shared offset does not matter; no /proc needed).
       const int fd = ::fcntl(c.fd, F_DUPFD_CLOEXEC, 0);
-      if (fd >= 0 && same_file(fd, c)) return fd;
+      if (fd >= 0 && same_file(fd, c, st)) {
+        have_st = true;
+        return fd;
+      }
       if (fd >= 0) ::close(fd);
     }
   }
@@ -224,11 +233,12 @@ int open_checked(const std::filesystem::path& file, ReadStatus& why) {
     why = errno == ELOOP || errno == EXDEV ? ReadStatus::changed : ReadStatus::open_failed;
     return -1;
   }
-  if (!same_file(fd, c)) {
+  if (!same_file(fd, c, st)) {
     ::close(fd);
     why = ReadStatus::changed;
     return -1;
   }
+  have_st = true;
   return fd;
 }
 
@@ -285,10 +295,12 @@ ReadStatus read_file(const std::filesystem::path& file, std::string& out, std::s
                      bool note_as_input) {
   out.clear();
   ReadStatus why = ReadStatus::open_failed;
-  const int fd = open_checked(file, why);
-  if (fd < 0) return why;
   struct stat st {};
-  if (::fstat(fd, &st) != 0 || st.st_size < 0) {
+  bool have_st = false;
+  const int fd = open_checked(file, why, st, have_st);
+  if (fd < 0) return why;
+  // A confined file's descriptor was compared by its fstat already: that one is taken.
+  if ((!have_st && ::fstat(fd, &st) != 0) || st.st_size < 0) {
     close_fd(fd);
     return ReadStatus::read_failed;
   }

@@ -104,6 +104,9 @@ void note_confined(const std::filesystem::path& path, const std::filesystem::pat
 /// A new descriptor for reading `file`: the confined file checked under that name when there is
 /// one (ReadStatus::changed in `why` when it is no longer there), else open_for_reading(file).
 int open_checked(const std::filesystem::path& file, ReadStatus& why);
+/// The same; when it took the new descriptor's fstat (to compare a confined file with the one
+/// checked) it leaves it in `st` and sets `have_st`, so the caller need not take it again.
+int open_checked(const std::filesystem::path& file, ReadStatus& why, struct stat& st, bool& have_st);
 /// pread(2) at `offset` with EINTR retried: bytes read, 0 at end of file, -1 on error. The
 /// descriptors of open_checked may share one open file description (a dup of the one kept), so
 /// reads never use its offset.

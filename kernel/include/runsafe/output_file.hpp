@@ -44,8 +44,9 @@ void note_input_file_id(unsigned long long device, unsigned long long inode) noe
 /// this run may be such a file there, existing or new. The catalogs read their files lazily, so a
 /// file of the folder this run has not read (another edition, another ground class) would
 /// otherwise be replaced by a trace and break every later run (issue 23, N4). Missing
-/// directories are ignored. Thread-safe.
-void note_data_directory(const std::filesystem::path& dir, const char* what, const char* extension,
+/// directories are ignored. Thread-safe. Returns whether `dir` is a directory (its one `stat`,
+/// so a caller that must check that need not `stat` it again).
+bool note_data_directory(const std::filesystem::path& dir, const char* what, const char* extension,
                          bool below) noexcept;
 
 /// Forgets every noted input and output (tests; a long-lived embedding between jobs).

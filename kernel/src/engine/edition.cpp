@@ -447,10 +447,10 @@ EditionCatalog EditionCatalog::load(const std::filesystem::path& dir) {
   EditionCatalog c;
   c.dir_ = dir;
   std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec))
-    throw Error(join({"edition directory '", dir.string(), "' does not exist"}));
   // Its files are data of this run, also those it never reads (issue 23, N4); translations too.
-  note_data_directory(dir, "editions", ".yaml", true);
+  // The note's stat is also the check (an empty name is no directory, as is_directory says).
+  if (dir.empty() || !note_data_directory(dir, "editions", ".yaml", true))
+    throw Error(join({"edition directory '", dir.string(), "' does not exist"}));
   std::vector<std::filesystem::path> files;
   for (const auto& f : std::filesystem::directory_iterator(dir))
     if (f.is_regular_file() && f.path().extension() == ".yaml") files.push_back(f.path());
@@ -486,9 +486,9 @@ EditionCatalog EditionCatalog::open(const std::filesystem::path& dir) {
   EditionCatalog c;
   c.dir_ = dir;
   std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec))
+  // Read lazily: no output may land there. The note's stat is also the check.
+  if (dir.empty() || !note_data_directory(dir, "editions", ".yaml", true))
     throw Error(join({"edition directory '", dir.string(), "' does not exist"}));
-  note_data_directory(dir, "editions", ".yaml", true);  // read lazily: no output may land there
   const std::filesystem::path f = dir / kDefaultsFile;
   if (std::filesystem::is_regular_file(f, ec)) {
     YamlNode defaults;

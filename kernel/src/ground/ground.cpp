@@ -92,12 +92,16 @@ GroundClass GroundCatalog::load_file(const std::filesystem::path& file) { return
 
 namespace {
 std::vector<std::filesystem::path> class_files(const std::filesystem::path& dir) {
-  if (!std::filesystem::is_directory(dir))
-    throw Error(
-        fmt::format("ground-class directory '{}' not found ({})", dir.string(), kHowToSupply));
   // Its class files are data of this run, also those it never reads (issue 23, N4). Design
   // motions are protected once read (by identity): `motions generate` writes new ones beside them.
-  note_data_directory(dir, "ground classes", ".yaml", false);
+  // The note's stat is also the check; anything else takes is_directory's own answer (it throws
+  // on errors other than a missing directory).
+  if (dir.empty() || !note_data_directory(dir, "ground classes", ".yaml", false)) {
+    if (!std::filesystem::is_directory(dir))
+      throw Error(
+          fmt::format("ground-class directory '{}' not found ({})", dir.string(), kHowToSupply));
+    note_data_directory(dir, "ground classes", ".yaml", false);
+  }
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     if (e.is_regular_file() && e.path().extension() == ".yaml" && e.path().filename() != kIndexFile)
@@ -253,9 +257,14 @@ std::vector<std::string> GroundClass::level_ids() const {
 std::vector<Motion> GroundLevel::load_motions() const {
   std::vector<Motion> out;
   for (const auto& d : motions) {
-    if (!std::filesystem::is_regular_file(d.file))
+    // One stat for the three checks by name (found, regular, size; noted as an input) when it
+    // passes them; anything else takes the checks one by one, each with its own message.
+    struct stat st {};
+    const bool checked = ::stat(d.file.c_str(), &st) == 0 && motion_file_ok(st);
+    if (!checked && !std::filesystem::is_regular_file(d.file))
       throw Error(fmt::format("{}: design motion {} not found", d.file.string(), d.label));
-    const std::string bytes = read_motion_csv_bytes(d.file);  // one read: hashed and parsed
+    // one read: hashed and parsed
+    const std::string bytes = checked ? read_motion_csv_bytes(d.file, st) : read_motion_csv_bytes(d.file);
     const std::string h = sha256_hex(bytes);
     if (h != d.sha256)
       throw Error(

@@ -236,15 +236,31 @@ Motion parse_motion_csv(std::string_view text, const std::string& fname, MotionF
   return Motion(std::move(a), dt, AccelUnit::gal, 0.0, std::move(p));
 }
 
-std::string read_motion_csv_bytes(const std::filesystem::path& file) {
-  require_regular_file(file, kMaxTraceBytes, "design-motion");
-  note_input_file(file);  // no output of this run may replace it
+namespace {
+std::string read_motion_bytes(const std::filesystem::path& file) {
   std::string text;
   const detail::ReadStatus status = detail::read_file(file, text, kMaxTraceBytes);
   if (status == detail::ReadStatus::open_failed)
     throw InputError(file.string(), 0, "cannot open the design-motion file");
   if (status != detail::ReadStatus::ok) throw InputError(file.string(), 0, detail::read_status_text(status));
   return text;
+}
+}  // namespace
+
+bool motion_file_ok(const struct stat& st) {
+  return S_ISREG(st.st_mode) && static_cast<std::uintmax_t>(st.st_size) <= kMaxTraceBytes;
+}
+
+std::string read_motion_csv_bytes(const std::filesystem::path& file) {
+  require_regular_file(file, kMaxTraceBytes, "design-motion");
+  note_input_file(file);  // no output of this run may replace it
+  return read_motion_bytes(file);
+}
+
+std::string read_motion_csv_bytes(const std::filesystem::path& file, const struct stat& checked) {
+  // What require_regular_file and note_input_file would find by their own stat of the name.
+  note_input_file_id(static_cast<unsigned long long>(checked.st_dev), static_cast<unsigned long long>(checked.st_ino));
+  return read_motion_bytes(file);
 }
 
 Motion read_motion_csv(const std::filesystem::path& file, MotionFileHeader* header_out) {
