@@ -135,14 +135,14 @@ class StrictNode {
   StrictNode(std::shared_ptr<const tree_detail::Data> d, std::uint32_t i)
       : data_(std::move(d)), n_(&data_->nodes[i]) {}
   void valid() const {
-    if (!valid_) throw YAML::InvalidNode(key_);
+    if (!valid_) throw YAML::InvalidNode(key_ ? *key_ : std::string());
   }
   StrictNode child(std::uint32_t kid) const { return StrictNode(data_, data_->kids[kid]); }
   template <typename Key>
   static StrictNode zombie(const Key& key) {
     StrictNode z;
     z.valid_ = false;
-    z.key_ = YAML::key_to_string(key);
+    z.key_ = std::make_shared<const std::string>(YAML::key_to_string(key));
     return z;
   }
   static StrictNode zombie_empty() {
@@ -165,7 +165,8 @@ class StrictNode {
   std::shared_ptr<const tree_detail::Data> data_;
   const tree_detail::Node* n_ = nullptr;
   bool valid_ = true;
-  std::string key_;  // a zombie's first missing key
+  // A zombie's first missing key (none for a node, so copying a node copies no text).
+  std::shared_ptr<const std::string> key_;
 };
 
 /// What iterating gives, as yaml-cpp's iterator_value: a sequence's element (first and second
