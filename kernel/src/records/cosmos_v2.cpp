@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "last_value.hpp"
 #include "runsafe/hash.hpp"
 #include "text_scan.hpp"
 
@@ -248,8 +249,21 @@ Motion parse_cosmos_v2(std::string_view bytes, const std::string& name, const Re
 
   check_stated_duration(*npts, dt_ms, real[62], ud, name, data_head);
 
+  const std::size_t data_begin = c.offset();
   std::vector<double> a =
       read_block(c, static_cast<std::size_t>(*npts), *ffmt, name, "acceleration", data_head);
+  // Fortran right-aligns each value in its field of the declared format: a last value cut and given
+  // a line break again ends before its field's end (last_value.hpp), an E or F value also shows it
+  // in its shape.
+  {
+    DeclaredFields fields;
+    fields.width = ffmt->width;
+    fields.line = data_head;
+    const std::string_view f = std::string_view(line).substr(std::min(line.size(), ud.find("FORMAT")));
+    const auto l = f.find('('), r = f.find(')');
+    if (l != std::string_view::npos && r != std::string_view::npos && r > l) fields.format = f.substr(l, r - l + 1);
+    check_last_value(bytes, data_begin, c.offset(), ValueSeparators::blanks, "COSMOS V2", name, fields);
+  }
   // After the values: "End-of-data", another section header, or the end of the file.
   while (c.next(line)) {
     if (trim(line).empty()) continue;

@@ -1,6 +1,7 @@
 // eqsig text reader: line 1 a record name, line 2 "<npts> <dt>", then the values (one a line in
 // eqsig's own files; any whitespace layout is accepted). The format states no unit, so the caller
 // must give it: the reader refuses rather than guess.
+#include "last_value.hpp"
 #include "runsafe/hash.hpp"
 #include "text_scan.hpp"
 
@@ -19,7 +20,10 @@ bool looks_like_eqsig_txt(std::string_view bytes) {
   return name_is_text && n && *n >= 2 && dt && *dt > 0.0 && to_double(t3[0]).has_value();
 }
 
-Motion parse_eqsig_txt(std::string_view bytes, const std::string& name, const RecordOptions& o) {
+namespace {
+// The reading itself; parse_eqsig_txt adds the last-value check (two functions, as in knet.cpp).
+Motion read_eqsig_txt(std::string_view bytes, const std::string& name, const RecordOptions& o,
+                      std::size_t& data_begin) {
   LineCursor c(bytes);
   std::string_view title, line;
   if (!c.next(title)) throw InputError(name, 1, "eqsig txt: empty file; expected a record name line");
@@ -42,6 +46,7 @@ Motion parse_eqsig_txt(std::string_view bytes, const std::string& name, const Re
     throw InputError(name, 0,
                      "eqsig txt: the file states no unit; give the unit of the values "
                      "(m/s2, gal or g)");
+  data_begin = c.offset();
   std::vector<double> a;
   a.reserve(safe_reserve(*npts, bytes.size(), 2));
   std::size_t last = 2;
@@ -68,6 +73,17 @@ Motion parse_eqsig_txt(std::string_view bytes, const std::string& name, const Re
   p.notes = fmt::format("eqsig txt, values in {} (as given by the caller; the file states none)",
                         unit_name(*o.unit));
   return Motion(std::move(a), *dt, *o.unit, 0.0, std::move(p));
+}
+
+}  // namespace
+
+Motion parse_eqsig_txt(std::string_view bytes, const std::string& name, const RecordOptions& o) {
+  std::size_t data_begin = 0;
+  Motion m = read_eqsig_txt(bytes, name, o, data_begin);
+  // eqsig writes no final line break, so only the last value's shape shows a cut inside it
+  // (last_value.hpp): "-3.15E-05" cut to "-3.1" still makes npts values.
+  check_last_value(bytes, data_begin, bytes.size(), ValueSeparators::blanks, "eqsig txt", name);
+  return m;
 }
 
 }  // namespace runsafe::records_detail

@@ -9,6 +9,7 @@
 //    NS,EW,UD             <- column names; data rows follow, one sample per row
 #include <algorithm>
 
+#include "last_value.hpp"
 #include "runsafe/hash.hpp"
 #include "text_scan.hpp"
 
@@ -118,6 +119,7 @@ Motion parse_jma_csv(std::string_view bytes, const std::string& name, const Reco
                                  printable(o.component.empty() ? want : o.component, 20), have));
   }
   const auto col = static_cast<std::size_t>(it - columns.begin());
+  const std::size_t data_begin = c.offset();
 
   std::vector<double> a;
   a.reserve(bytes.size() / (2 * columns.size()) + 1);
@@ -138,6 +140,10 @@ Motion parse_jma_csv(std::string_view bytes, const std::string& name, const Reco
     throw InputError(name, c.line(),
                      fmt::format("JMA csv: expected at least 2 data rows after line {}, found {}",
                                  columns_line, a.size()));
+  // JMA writes every value with one count of decimals ("-0.562"): a last row cut inside its last
+  // field and given a line break again has a shorter one (last_value.hpp), whichever column is
+  // read. The format has no count, so a cut at a row's end cannot be seen.
+  check_last_value(bytes, data_begin, bytes.size(), ValueSeparators::blanks_commas, "JMA csv", name);
 
   Provenance p;
   p.source = name;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "last_value.hpp"
 #include "runsafe/hash.hpp"
 #include "text_scan.hpp"
 
@@ -54,7 +55,11 @@ bool looks_like_knet(std::string_view bytes) {
   return starts_with(l, "Station Code");
 }
 
-Motion parse_knet(std::string_view bytes, const std::string& name, const RecordOptions& o) {
+namespace {
+// The reading itself; parse_knet adds the last-value check. Two functions, as in peer_at2.cpp: the
+// call after the reading loop in the same function cost that loop ~13 instructions a value (GCC 12,
+// callgrind on a 30,000-count KiK-net file). `data_begin`: where the counts start.
+Motion read_knet(std::string_view bytes, const std::string& name, const RecordOptions& o, std::size_t& data_begin) {
   LineCursor c(bytes);
   std::string value[kHeaderLines];
   std::string_view line;
@@ -71,6 +76,7 @@ Motion parse_knet(std::string_view bytes, const std::string& name, const RecordO
     if (kKeys[k].required && value[k].empty())
       throw InputError(name, c.line(), fmt::format("K-NET: \"{}\" has no value", kKeys[k].label));
   }
+  data_begin = c.offset();
   const auto& origin = value[0];
   const auto& station = value[5];
 
@@ -182,6 +188,17 @@ Motion parse_knet(std::string_view bytes, const std::string& name, const RecordO
     p.notes += fmt::format("; header Max. Acc. {} gal, as read {:.3f} gal", printable(value[14], 20), peak);
   p.notes += fmt::format("; record time {}", printable(value[9], 40));
   return Motion(std::move(a), 1.0 / *fs, AccelUnit::gal, 0.0, std::move(p));
+}
+
+}  // namespace
+
+Motion parse_knet(std::string_view bytes, const std::string& name, const RecordOptions& o) {
+  std::size_t data_begin = 0;
+  Motion m = read_knet(bytes, name, o, data_begin);
+  // The counts are right-aligned in fixed-width columns (eight to a line): a last value cut and
+  // given a line break again ends before its column (last_value.hpp).
+  check_last_value(bytes, data_begin, bytes.size(), ValueSeparators::blanks, "K-NET", name);
+  return m;
 }
 
 }  // namespace runsafe::records_detail

@@ -7,8 +7,9 @@
 //   4  NPTS=  16396, DT=   .0050 SEC             (NGA-West2)  or  "4096 0.0100 NPTS, DT" (old)
 #include <algorithm>
 
-#include "text_scan.hpp"
+#include "last_value.hpp"
 #include "runsafe/hash.hpp"
+#include "text_scan.hpp"
 
 namespace runsafe::records_detail {
 namespace {
@@ -25,88 +26,9 @@ std::optional<std::string_view> value_after(std::string_view up_line, std::strin
   return original.substr(i, j - i);
 }
 
-/// How a value is written: its exponent's digits (-1: none) and its digits after the point (-1: no
-/// point). A file cut inside its last value and given a line break again (an editor adds one)
-/// still holds NPTS numbers; only the last one's shape shows the cut ("-.1790158E-03" ->
-/// "-.179015", a sample about 1000x too large).
-struct ValueShape {
-  int exponent_digits = -1;
-  int fraction_digits = -1;
-};
-ValueShape shape_of(std::string_view v) {
-  // One pass (it runs for every value of the file): digits after the point, then after the 'E'.
-  ValueShape s;
-  int* counting = nullptr;
-  for (const char c : v) {
-    if (c >= '0' && c <= '9') {
-      if (counting) ++*counting;
-    } else if (c == '.') {
-      s.fraction_digits = 0;
-      counting = &s.fraction_digits;
-    } else if (c == 'e' || c == 'E') {
-      s.exponent_digits = 0;
-      counting = &s.exponent_digits;
-    }
-  }
-  return s;
-}
-
-/// What the values before the last have in common (the evidence a last value is measured by).
-struct ShapeEvidence {
-  std::size_t values = 0;
-  bool all_exponent = true, no_exponent = true;
-  int fewest_exponent_digits = 1 << 20;
-  int fraction_digits = -2;  // the count all share; -3 once two differ
-  std::string_view example;  // the value before the last, for the message
-  void add(const ValueShape& s, std::string_view text) {
-    ++values;
-    all_exponent = all_exponent && s.exponent_digits >= 0;
-    no_exponent = no_exponent && s.exponent_digits < 0;
-    if (s.exponent_digits >= 0) fewest_exponent_digits = std::min(fewest_exponent_digits, s.exponent_digits);
-    fraction_digits = fraction_digits == -2 || fraction_digits == s.fraction_digits ? s.fraction_digits : -3;
-    example = text;
-  }
-  /// Why `last` (its text `text`) looks cut: the whole message, or empty.
-  std::string cut(const ValueShape& last, std::string_view text) const {
-    if (values == 0) return {};
-    std::string why;
-    if (all_exponent && last.exponent_digits < 0)
-      why = "has no exponent, while every other value is in E-notation";
-    else if (all_exponent && last.exponent_digits < fewest_exponent_digits)
-      why = fmt::format("has {} exponent digit(s), while every other value has at least {}", last.exponent_digits,
-                        fewest_exponent_digits);
-    else if (no_exponent && fraction_digits >= 1 && last.fraction_digits < fraction_digits)
-      why = fmt::format("has {} digit(s) after the point, while every other value has {}",
-                        std::max(last.fraction_digits, 0), fraction_digits);
-    if (why.empty()) return {};
-    return fmt::format("PEER AT2: the last value \"{}\" {} (e.g. \"{}\"): the file looks cut inside its last value "
-                       "(truncated file?)",
-                       printable(text), why, printable(example));
-  }
-};
-
-/// Whether a sign at tok[i] starts a new number of a token holding Fortran-style numbers run
-/// together: it follows a digit or '.'.
-inline bool starts_number(std::string_view tok, std::size_t i) {
-  return (tok[i] == '-' || tok[i] == '+') && ((tok[i - 1] >= '0' && tok[i - 1] <= '9') || tok[i - 1] == '.');
-}
-
-/// Where a token holding Fortran-style numbers run together ("-1.2E-03-4.5E-03") is cut: a sign
-/// that follows a digit or '.' starts a new number. Calls `piece` with each number's text.
-template <class Piece>
-void for_each_piece(std::string_view tok, Piece&& piece) {
-  std::size_t start = 0;
-  for (std::size_t i = 1; i <= tok.size(); ++i) {
-    const bool cut = i == tok.size() || starts_number(tok, i);
-    if (!cut) continue;
-    piece(tok.substr(start, i - start));
-    start = i;
-  }
-}
-
-/// The numbers of a token, one or run together, cut as for_each_piece cuts (its own loop: with
-/// for_each_piece here GCC 12 compiled the reading loop ~25 instructions a value longer, callgrind).
-/// Returns false if a piece is not a number.
+/// The numbers of a token holding Fortran-style numbers run together ("-1.2E-03-4.5E-03"): a sign
+/// that follows a digit or '.' starts a new number (starts_number, which the last-value check
+/// cuts by too). Returns false if a piece is not a number.
 bool split_values(std::string_view tok, std::vector<double>& out) {
   if (const auto v = to_double(tok)) {
     out.push_back(*v);
@@ -122,39 +44,6 @@ bool split_values(std::string_view tok, std::vector<double>& out) {
     start = i;
   }
   return true;
-}
-
-/// Refuses a last value cut by a truncation (see ValueShape). The others are looked at only when
-/// the last value has no exponent or one of fewer than two digits (every E-notation writer gives
-/// two: Fortran's E15.7, C's %E), so a whole file is walked again only then.
-[[gnu::noinline]] void check_last_value(std::string_view bytes, const std::string& name) {
-  // The last line with a value, found from the end (the reading loop keeps no more state).
-  std::size_t end = bytes.size();
-  while (end > 0 && (is_blank_char(bytes[end - 1]) || bytes[end - 1] == '\n')) --end;
-  const std::size_t nl = end == 0 ? std::string_view::npos : bytes.rfind('\n', end - 1);
-  const std::size_t begin = nl == std::string_view::npos ? 0 : nl + 1;
-  const auto t = tokens(bytes.substr(begin, end - begin));
-  if (t.empty()) return;
-  std::string_view last;
-  for_each_piece(t.back(), [&](std::string_view p) { last = p; });
-  const ValueShape shape = shape_of(last);
-  if (shape.exponent_digits >= 2) return;
-  ShapeEvidence others;
-  std::string_view previous;
-  LineCursor c(bytes);
-  std::string_view line;
-  for (int k = 0; k < 4; ++k) c.next(line);  // the header
-  while (c.next(line))
-    for (const auto tok : tokens(line))
-      for_each_piece(tok, [&](std::string_view p) {
-        if (!previous.empty()) others.add(shape_of(previous), previous);
-        previous = p;
-      });
-  if (const std::string why = others.cut(shape, last); !why.empty()) {
-    // Counted here (only on a refusal), from the start of the file.
-    const std::size_t line_no = 1 + static_cast<std::size_t>(std::count(bytes.data(), last.data(), '\n'));
-    throw InputError(name, line_no, why);
-  }
 }
 
 }  // namespace
@@ -300,7 +189,11 @@ Motion read_peer_at2(std::string_view bytes, const std::string& name, const Reco
 
 Motion parse_peer_at2(std::string_view bytes, const std::string& name, const RecordOptions& o) {
   Motion m = read_peer_at2(bytes, name, o);
-  check_last_value(bytes, name);
+  // A cut inside the last value (last_value.hpp): the data begin after the four header lines.
+  LineCursor c(bytes);
+  std::string_view line;
+  for (int k = 0; k < 4; ++k) c.next(line);
+  check_last_value(bytes, c.offset(), bytes.size(), ValueSeparators::peer, "PEER AT2", name);
   return m;
 }
 

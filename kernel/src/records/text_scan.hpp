@@ -37,6 +37,8 @@ class LineCursor {
   bool at_end() const noexcept { return pos_ >= text_.size(); }
   /// Bytes after the line last returned (what a declared count can be checked against).
   std::size_t remaining_bytes() const noexcept { return text_.size() - pos_; }
+  /// Offset of the first byte after the line last returned (where the next line starts).
+  std::size_t offset() const noexcept { return pos_; }
 
  private:
   std::string_view text_;
@@ -89,6 +91,12 @@ inline std::vector<std::string_view> tokens(std::string_view s) {
     i = j;
   }
   return t;
+}
+
+/// Whether a sign at tok[i] (i > 0) starts a new number of a token holding Fortran-style numbers
+/// run together ("-1.2E-03-4.5E-03"): it follows a digit or '.'.
+inline bool starts_number(std::string_view tok, std::size_t i) {
+  return (tok[i] == '-' || tok[i] == '+') && ((tok[i - 1] >= '0' && tok[i - 1] <= '9') || tok[i - 1] == '.');
 }
 
 /// Parses the whole token as a finite double (optional leading '+'); nullopt otherwise.

@@ -194,6 +194,35 @@ constexpr Entry kCatalogue[] = {
      "\"{example}\"): the file looks cut inside its last value (truncated file?)",
      "PEER AT2：最後の値 \"{value}\" の小数点以下は {n} 桁で、ほかの値はすべて {m} 桁（例 \"{example}\"）：ファイルが"
      "最後の値の途中で切れている可能性がある（途中で切れたファイル？）"},
+    // A record cut inside its last value, the other line-based formats (records/last_value.cpp); the
+    // format's name before it ("K-NET: ") is kept as a prefix.
+    {"error.cut_no_exponent",
+     "the last value \"{value}\" has no exponent, while every other value is in E-notation (e.g. "
+     "\"{example}\"): the file looks cut inside its last value (truncated file?)",
+     "最後の値 \"{value}\" に指数部がない。ほかの値はすべて指数表記（例 \"{example}\"）：ファイルが最後の"
+     "値の途中で切れている可能性がある（途中で切れたファイル？）"},
+    {"error.cut_exponent",
+     "the last value \"{value}\" has {n} exponent digit(s), while every other value has at least {m} (e.g. "
+     "\"{example}\"): the file looks cut inside its last value (truncated file?)",
+     "最後の値 \"{value}\" の指数部は {n} 桁で、ほかの値はすべて {m} 桁以上（例 \"{example}\"）：ファイルが"
+     "最後の値の途中で切れている可能性がある（途中で切れたファイル？）"},
+    {"error.cut_fraction",
+     "the last value \"{value}\" has {n} digit(s) after the point, while every other value has {m} (e.g. "
+     "\"{example}\"): the file looks cut inside its last value (truncated file?)",
+     "最後の値 \"{value}\" の小数点以下は {n} 桁で、ほかの値はすべて {m} 桁（例 \"{example}\"）：ファイルが"
+     "最後の値の途中で切れている可能性がある（途中で切れたファイル？）"},
+    {"error.cut_column",
+     "the last value \"{value}\" ends at column {n}, while every other value in its place on a line ends at "
+     "column {m} (fixed-width columns, e.g. \"{example}\"): the file looks cut inside its last value (truncated file?)",
+     "最後の値 \"{value}\" は {n} 桁目で終わる。行の同じ位置のほかの値はすべて {m} 桁目で終わる（固定幅の"
+     "列、例 \"{example}\"）：ファイルが最後の値の途中で切れている可能性がある（途中で切れたファイル？）"},
+    {"error.cut_column_declared",
+     "the last value \"{value}\" ends at column {n}, while its field of the format {declared} (line {line}) "
+     "ends at column {m}, as every other value in its place on a line does (e.g. \"{example}\"): the file looks cut "
+     "inside its last value (truncated file?)",
+     "最後の値 \"{value}\" は {n} 桁目で終わるが、{line} 行目の書式 {declared} ではその欄は {m} 桁目で終わり、"
+     "行の同じ位置のほかの値もすべてそこで終わる（例 \"{example}\"）：ファイルが最後の値の途中で切れている可能性が"
+     "ある（途中で切れたファイル？）"},
     {"error.cannot_open_record", "cannot open the record file", "記録ファイルを開けない"},
     {"error.cannot_open_file", "cannot open the {what} file", "{what} ファイルを開けない"},
     {"error.no_such_file", "'{file}': no such file", "'{file}'：ファイルがない"},

@@ -3,7 +3,8 @@
 // "-.179015", a sample about 1000x too large, and the record was assessed (review 2026-12-24,
 // R-D9 residual). The last value is refused when its shape differs from every other value's: no
 // exponent or fewer exponent digits where all others are in E-notation, fewer digits after the
-// point where all others share one count. Every shipped PEER record still reads.
+// point where all others share one count (records/last_value.hpp; the other formats and fixed-width
+// columns: cut_last_value.cpp). Every shipped PEER record still reads.
 #include "record_checks.hpp"
 
 #include "runsafe/messages.hpp"
@@ -33,15 +34,20 @@ TEST_CASE("PEER AT2: a file cut inside its last value, then given a line break, 
   const Motion whole = runsafe::parse_record(cut_el_centro(13), "whole.AT2");
   CHECK(whole.size() == 5372);
   CHECK(whole.samples().back() == Approx(-.1790158E-03 * 9.80665).epsilon(1e-12));
-  // Fixed-point values all with one count of digits after the point: a shorter last one is refused.
-  const std::string head = kAt2Head + "NPTS=      4, DT=   .0100 SEC\n";
-  expect_error(head + "  0.001250 -0.002500  0.003750\n -0.0050\n", "peer-at2", 6,
+  // Fixed-point values all with one count of digits after the point (16 of them, the fewest a rule
+  // takes): a shorter last one is refused.
+  const std::string head = kAt2Head + "NPTS=     20, DT=   .0100 SEC\n";
+  std::string fixed;
+  for (int i = 0; i < 4; ++i) fixed += "  0.001250 -0.002500  0.003750 -0.005000\n";
+  expect_error(head + fixed + " 0.001250  0.002500  0.003750\n -0.0050\n", "peer-at2", 10,
                "the last value \"-0.0050\" has 4 digit(s) after the point, while every other value has 6");
   // Free-format values (counts that differ, integers, E-notation with mixed exponent widths) read.
   for (const char* values : {" .1 .25 .3 .4\n", " 1 2 3 4\n", " 1.5E-3 2.5E-12 3.5E-3 4.5E-3\n", " .1 .2 .3 .4\n",
                              "  0.001250 -0.002500  0.003750 -0.005000\n"}) {
     INFO(values);
-    CHECK(runsafe::parse_record(head + values, "free.AT2").size() == 4);
+    std::string text = head;
+    for (int i = 0; i < 5; ++i) text += values;
+    CHECK(runsafe::parse_record(text, "free.AT2").size() == 20);
   }
   // The message under --lang ja is the catalogue's.
   try {
