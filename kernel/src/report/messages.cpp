@@ -393,6 +393,21 @@ std::string japanese_list(std::string_view english) {
   return out;
 }
 
+// Arguments that carry user data by construction (names, labels, ids, file names, paths, keys): shown
+// as written under ja, never looked up among the catalogue's words or messages, so a motion labelled
+// "record" or an edition or file named like a catalogue text is not translated. `who` is a motion's
+// label or file, or runsafe's own "the motion" (pga_plausibility_warning), the one value translated.
+bool data_argument(std::string_view name, std::string_view value) {
+  static constexpr std::string_view kData[] = {
+      "name",  "names", "label",  "id",     "ids",     "file",     "files",  "path", "dir",    "folder",
+      "key",   "keys",  "edition", "source", "title",  "plugin",   "vehicle", "member", "members", "manifest",
+      "tag",   "csv",   "column", "columns", "header", "address",  "lock"};
+  if (name == "who") return value != "the motion";
+  for (const auto d : kData)
+    if (name == d) return true;
+  return false;
+}
+
 std::string fill(std::string_view id, std::string_view t, const MessageArgs& args, const MessageArgs& context,
                  bool ja) {
   std::string out;
@@ -414,7 +429,7 @@ std::string fill(std::string_view id, std::string_view t, const MessageArgs& arg
         if (!v && k == name) v = &x;
     if (!v) throw Error(fmt::format("message '{}': argument '{}' not given", id, name));
     std::string value = *v;
-    if (ja) {
+    if (ja && !data_argument(name, value)) {
       bool known = false;
       for (const auto& [en, j] : kWordsJa)
         if (value == en) value = j, known = true;

@@ -121,6 +121,33 @@ TEST_CASE("message catalogue: the verdict words and an unknown text", "[report][
   CHECK_THROWS_AS(message_text("warning.duration_band", {{"duration", "1"}}), Error);  // "band" not given
 }
 
+TEST_CASE("message catalogue: user data in an argument is shown as written, not translated", "[report][messages]") {
+  // A motion labelled "record" or "device", an edition or file named like a catalogue word or text:
+  // their names are data and stay as the user wrote them under ja.
+  std::vector<double> a(200, 0.0);
+  a[50] = 5000.0;
+  const Motion big(a, 0.01, AccelUnit::gal);
+  for (const std::string label : {"record", "device", "PASS", "time"}) {
+    INFO(label);
+    const std::string ja = translate_message(pga_plausibility_warning(big, label), Language::ja);
+    CHECK_THAT(ja, Catch::StartsWith(label + " の最大加速度"));
+    CHECK(message_text("check.motion.record", {{"label", label}, {"description", "x"}}, Language::ja) ==
+          "観測記録  " + label + ": x");
+    CHECK(message_text("check.edition", {{"edition", label}}, Language::ja) == "走行安全性の照査  " + label);
+  }
+  // A file named like a whole catalogue text is a name too.
+  CHECK(message_text("check.motion.record_file", {{"label", "a"}, {"file", "FAIL"}, {"description", "x"}},
+                     Language::ja) == "観測記録  a（FAIL）: x");
+  // runsafe's own words and messages in an argument are still translated: the motion without a
+  // label ("the motion"), a verdict, a quoted warning.
+  CHECK_THAT(translate_message(pga_plausibility_warning(big), Language::ja), Catch::StartsWith("地震動 の最大加速度"));
+  const std::string strict = message_text(
+      "strict.one", {{"verdict", "pass"}, {"message", "m"}, {"warning", pga_plausibility_warning(big, "record")}},
+      Language::ja);
+  CHECK_THAT(strict, Catch::StartsWith("strict：合格（m）"));
+  CHECK_THAT(strict, Catch::Contains("record の最大加速度"));
+}
+
 TEST_CASE("edition titles in Japanese: every shipped edition has one, a missing one falls back visibly",
           "[report][messages]") {
   const auto provisions = test::source_path("provisions");
