@@ -10,7 +10,8 @@ import pytest
 
 import runsafe
 
-MODULES = ["runsafe", "runsafe.records", "runsafe.spectra", "runsafe.assessment", "runsafe.jobs"]
+MODULES = ["runsafe", "runsafe.records", "runsafe.spectra", "runsafe.assessment", "runsafe.default_engine",
+           "runsafe.jobs"]
 KOBE = os.path.join("data", "records", "kobe1995_jma_kobe_ns", "kob.ns")
 
 
