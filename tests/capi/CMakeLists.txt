@@ -1,6 +1,6 @@
-# The C API (capi/): a C99 test program against librunsafe_c.so compared with the CLI's trace, the
-# exported-symbol check, the docs example built as C99 and as C++17, and the example's listing
-# in docs/embedding.md. The installed-tree C consumer is in tests/package/.
+# The C API (capi/): a C99 test program (test_capi.c, test_capi_errors.c) against librunsafe_c.so
+# compared with the CLI's trace, the exported-symbol check, the docs example built as C99 and as
+# C++17, and the example's listing in docs/embedding.md. The installed-tree C consumer is in tests/package/.
 if(NOT TARGET runsafe_c)
   return()
 endif()
@@ -9,7 +9,7 @@ find_package(Threads REQUIRED)
 # Strict C: the header and the test are plain C99 (no GNU extensions, every warning an error).
 set(RUNSAFE_C_STRICT -Wall -Wextra -pedantic -Werror -Wstrict-prototypes -Wmissing-prototypes -Wshadow)
 
-add_executable(test_capi ${CMAKE_CURRENT_SOURCE_DIR}/test_capi.c)
+add_executable(test_capi ${CMAKE_CURRENT_SOURCE_DIR}/test_capi.c ${CMAKE_CURRENT_SOURCE_DIR}/test_capi_errors.c)
 set_target_properties(test_capi PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_options(test_capi PRIVATE ${RUNSAFE_C_STRICT})
 target_link_libraries(test_capi PRIVATE runsafe::c Threads::Threads m)
